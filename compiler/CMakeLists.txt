@@ -1,0 +1,22 @@
+# The compiler library: one folder per phase (see docs/architecture.md).
+set(CGVK_COMPILER_PHASES source diag preprocess syntax sema spirv backends driver)
+set(CGVK_COMPILER_SOURCES)
+foreach(phase ${CGVK_COMPILER_PHASES})
+  file(GLOB phase_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${phase}/*.cpp)
+  list(FILTER phase_sources EXCLUDE REGEX "(_main|_test)\\.cpp$")
+  list(APPEND CGVK_COMPILER_SOURCES ${phase_sources})
+endforeach()
+
+add_library(cgvk_compiler STATIC ${CGVK_COMPILER_SOURCES})
+add_library(cgvk::compiler ALIAS cgvk_compiler)
+set_target_properties(cgvk_compiler PROPERTIES EXPORT_NAME compiler OUTPUT_NAME cgvk-compiler)
+target_include_directories(cgvk_compiler
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/grammar)
+target_link_libraries(cgvk_compiler
+  PRIVATE cgvk_warnings SPIRV-Headers::SPIRV-Headers SPIRV-Tools-opt SPIRV-Tools-static nlohmann_json::nlohmann_json)
+target_compile_definitions(cgvk_compiler PRIVATE CGVK_VERSION="${PROJECT_VERSION}")
+
+add_executable(cgc driver/cgc_main.cpp)
+target_include_directories(cgc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/grammar)
+target_link_libraries(cgc PRIVATE cgvk_compiler cgvk_warnings)

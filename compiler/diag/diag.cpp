@@ -1,0 +1,52 @@
+#include "diag/diag.h"
+
+namespace cgvk {
+
+namespace {
+const DiagInfo kTable[] = {
+#define DIAG(id, code, severity, summary) {code, Severity::severity, summary},
+#include "diagnostics.def"
+#undef DIAG
+};
+}  // namespace
+
+const DiagInfo& diagInfo(DiagId id) { return kTable[static_cast<size_t>(id)]; }
+
+const DiagInfo* diagTable(size_t* count) {
+  *count = sizeof(kTable) / sizeof(kTable[0]);
+  return kTable;
+}
+
+size_t DiagList::report(DiagId id, Loc loc, std::string message, uint32_t length) {
+  const DiagInfo& info = diagInfo(id);
+  Severity sev = info.severity;
+  if (sev == Severity::Warning) {
+    if (noWarnings) return SIZE_MAX;
+    if (warningsAsErrors) sev = Severity::Error;
+  }
+  if (sev == Severity::Error) {
+    if (errors_ >= kMaxErrors) return SIZE_MAX;
+    ++errors_;
+  }
+  Diagnostic d;
+  d.severity = sev;
+  d.code = info.code;
+  d.location = sm_.resolve(loc);
+  d.length = length;
+  d.message = std::move(message);
+  d.sourceLine = std::string(sm_.lineText(loc));
+  diags_.push_back(std::move(d));
+  return diags_.size() - 1;
+}
+
+void DiagList::note(size_t index, Loc loc, std::string message) {
+  if (index >= diags_.size()) return;
+  diags_[index].notes.push_back({sm_.resolve(loc), std::move(message)});
+}
+
+void DiagList::internal(Loc loc, std::string message) {
+  size_t i = report(DiagId::InternalError, loc, "internal compiler error: " + message);
+  if (i < diags_.size()) diags_[i].internal = true;
+}
+
+}  // namespace cgvk

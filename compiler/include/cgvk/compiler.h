@@ -1,0 +1,64 @@
+// The cgvk compiler: Cg source in, validated SPIR-V and its reflection out.
+//
+//   cgvk::CompileOptions opts;
+//   opts.entry = "C6E3v_keyFrame";
+//   cgvk::CompileResult r = cgvk::compile(source, "keyframe.cg", opts);
+//   if (!r.ok()) std::cerr << cgvk::renderDiagnostics(r.diagnostics, cgvk::DiagnosticFormat::Cgc);
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cgvk/diagnostics.h"
+#include "cgvk/reflection.h"
+
+namespace cgvk {
+
+// How a vertex program's entry point is wrapped.
+enum class VertexOutputMode : uint8_t {
+  Graphics,           // a vertex shader: inputs at attribute locations, outputs as varyings
+  TransformFeedback,  // the same, with every output captured by transform feedback
+  Compute,            // a compute shader: inputs and outputs in storage buffers
+};
+
+struct Define {
+  std::string name;
+  std::string value = "1";
+  bool undefine = false;  // -UNAME
+};
+
+struct CompileOptions {
+  std::string entry = "main";
+  Stage stage = Stage::Vertex;
+  std::vector<Define> defines;
+  std::vector<std::string> includeDirs;
+  int optimizationLevel = 1;  // 0: as emitted; 1..3: spirv-opt pipelines
+  VertexOutputMode vertexMode = VertexOutputMode::Graphics;
+  bool warningsAsErrors = false;
+  bool noWarnings = false;
+};
+
+struct CompileResult {
+  std::vector<uint32_t> spirv;  // empty when compilation failed
+  Reflection reflection;
+  std::vector<Diagnostic> diagnostics;
+
+  bool ok() const { return !spirv.empty() && !hasErrors(diagnostics); }
+};
+
+// Compiles one Cg program. `fileName` names the source in diagnostics and is
+// the folder that quoted includes are searched from first.
+CompileResult compile(std::string_view source, std::string_view fileName, const CompileOptions& options);
+
+// Reads the file and compiles it; an unreadable file is an error diagnostic.
+CompileResult compileFile(const std::string& path, const CompileOptions& options);
+
+// SPIR-V disassembly of a module, as spirv-dis prints it.
+std::string disassemble(const std::vector<uint32_t>& spirv);
+
+// The compiler's version string.
+const char* versionString();
+
+}  // namespace cgvk

@@ -1,0 +1,95 @@
+// Reflection: what a compiled program reads and writes, and where.
+//
+// The runtime builds pipelines and packs uniforms from this alone, so every
+// fact a caller needs about the module's interface lives here.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cgvk {
+
+enum class Stage : uint8_t { Vertex, Fragment };
+
+enum class ScalarKind : uint8_t { Float, Half, Fixed, Int, UInt, Bool };
+
+// A Cg value type: scalar, vector or matrix.
+struct ValueType {
+  ScalarKind scalar = ScalarKind::Float;
+  uint32_t rows = 1;     // matrix rows; 1 for scalars and vectors
+  uint32_t columns = 1;  // vector size, or matrix columns
+  bool matrix = false;
+  std::string name;      // Cg spelling: "float", "float3", "float4x4", "int2"
+
+  uint32_t components() const { return rows * columns; }
+};
+
+// A varying input or output of the entry point.
+struct Varying {
+  std::string name;       // parameter path: "positionA", "IN.position", or "return"
+  std::string semantic;   // canonical upper case: "POSITION", "TEXCOORD1", "COLOR0"
+  ValueType type;
+  int32_t location = -1;  // Vulkan location; -1 for a built-in
+  std::string builtin;    // "Position", "PointSize", "FragCoord", "FrontFacing", "FragDepth", "" if none
+  // Transform-feedback capture (VertexOutputMode::TransformFeedback): byte
+  // offset of this output in each captured vertex record.
+  uint32_t captureOffset = 0;
+  // Compute batch mode (VertexOutputMode::Compute): the storage-buffer binding
+  // of this input or output; each element occupies computeStride bytes.
+  int32_t computeBinding = -1;
+  uint32_t computeStride = 0;
+};
+
+// One leaf of the uniform block (a scalar, vector, matrix, or array of those),
+// named by its full path through structs and arrays: "light.eyePosition",
+// "lights[1].color", "weights".
+struct UniformMember {
+  std::string path;
+  ValueType type;
+  uint32_t offset = 0;       // bytes from the start of the block
+  uint32_t size = 0;         // bytes covered, including internal padding
+  uint32_t arraySize = 0;    // 0 when not an array
+  uint32_t arrayStride = 0;  // bytes between array elements
+  uint32_t matrixStride = 0; // bytes between matrix rows (rowMajor) or columns
+  bool rowMajor = true;      // each matrix row is contiguous in memory
+  bool referenced = true;    // the program reads it
+  std::vector<double> defaultValue;  // initializer of a global uniform, if any
+};
+
+enum class SamplerDim : uint8_t { Dim1D, Dim2D, Dim3D, Cube, Rect };
+
+struct Sampler {
+  std::string path;  // "decal", "IN.texture"
+  SamplerDim dim = SamplerDim::Dim2D;
+  bool shadow = false;
+  uint32_t set = 0;
+  uint32_t binding = 0;
+};
+
+struct Reflection {
+  Stage stage = Stage::Vertex;
+  std::string entry;
+  std::vector<Varying> inputs;
+  std::vector<Varying> outputs;
+
+  // All uniform values live in one std140 uniform block.
+  uint32_t uniformSet = 0;
+  uint32_t uniformBinding = 0;
+  uint32_t uniformBlockSize = 0;  // 0 when the program has no uniform values
+  std::vector<UniformMember> uniforms;
+
+  std::vector<Sampler> samplers;
+
+  // Transform-feedback capture: bytes per captured vertex record.
+  uint32_t captureStride = 0;
+  // Compute batch mode: workgroup size in x, and the push-constant offset of
+  // the vertex count (a uint).
+  uint32_t computeLocalSize = 0;
+  uint32_t computeCountOffset = 0;
+};
+
+const char* stageName(Stage stage);
+const char* scalarName(ScalarKind kind);
+
+}  // namespace cgvk

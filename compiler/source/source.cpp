@@ -1,0 +1,64 @@
+#include "source/source.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace cgvk {
+
+uint32_t SourceManager::add(std::string name, std::string text) {
+  auto f = std::make_unique<File>();
+  f->name = std::move(name);
+  f->text = std::move(text);
+  f->lineStarts.push_back(0);
+  for (uint32_t i = 0; i < f->text.size(); ++i)
+    if (f->text[i] == '\n') f->lineStarts.push_back(i + 1);
+  files_.push_back(std::move(f));
+  return static_cast<uint32_t>(files_.size());
+}
+
+std::optional<uint32_t> SourceManager::load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return add(path, ss.str());
+}
+
+void SourceManager::addLineDirective(uint32_t file, uint32_t offset, uint32_t line, std::string name) {
+  files_[file - 1]->directives.push_back({offset, line, std::move(name)});
+}
+
+SourceLocation SourceManager::resolve(Loc loc) const {
+  SourceLocation out;
+  if (!loc.valid() || loc.file > files_.size()) return out;
+  const File& f = *files_[loc.file - 1];
+  auto it = std::upper_bound(f.lineStarts.begin(), f.lineStarts.end(), loc.offset);
+  uint32_t lineIndex = static_cast<uint32_t>(it - f.lineStarts.begin()) - 1;
+  out.file = f.name;
+  out.line = lineIndex + 1;
+  out.column = loc.offset - f.lineStarts[lineIndex] + 1;
+  // The last #line directive before this place renumbers it.
+  for (auto d = f.directives.rbegin(); d != f.directives.rend(); ++d) {
+    if (d->offset > loc.offset) continue;
+    auto dl = std::upper_bound(f.lineStarts.begin(), f.lineStarts.end(), d->offset);
+    uint32_t dLineIndex = static_cast<uint32_t>(dl - f.lineStarts.begin()) - 1;
+    out.line = d->line + (lineIndex - dLineIndex);
+    if (!d->name.empty()) out.file = d->name;
+    break;
+  }
+  return out;
+}
+
+std::string_view SourceManager::lineText(Loc loc) const {
+  if (!loc.valid() || loc.file > files_.size()) return {};
+  const File& f = *files_[loc.file - 1];
+  auto it = std::upper_bound(f.lineStarts.begin(), f.lineStarts.end(), loc.offset);
+  uint32_t start = *(it - 1);
+  uint32_t end = start;
+  while (end < f.text.size() && f.text[end] != '\n' && f.text[end] != '\r') ++end;
+  return std::string_view(f.text).substr(start, end - start);
+}
+
+}  // namespace cgvk

@@ -1,0 +1,56 @@
+// Source files and places in them.
+//
+// A Loc is a (file, byte offset) pair; the SourceManager owns the text and
+// turns a Loc into file name, line and column, honouring #line directives.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cgvk/diagnostics.h"
+
+namespace cgvk {
+
+struct Loc {
+  uint32_t file = 0;    // 0: no place (built-in or command line)
+  uint32_t offset = 0;  // byte offset into the file's text
+  bool valid() const { return file != 0; }
+};
+
+class SourceManager {
+ public:
+  // Adds a file's text; returns its id (>= 1).
+  uint32_t add(std::string name, std::string text);
+  // Reads and adds a file; nullopt when it cannot be read.
+  std::optional<uint32_t> load(const std::string& path);
+
+  const std::string& name(uint32_t file) const { return files_[file - 1]->name; }
+  std::string_view text(uint32_t file) const { return files_[file - 1]->text; }
+  size_t fileCount() const { return files_.size(); }
+
+  // `#line N "name"` seen at `offset`: the line after it is line N.
+  void addLineDirective(uint32_t file, uint32_t offset, uint32_t line, std::string name);
+
+  SourceLocation resolve(Loc loc) const;
+  std::string_view lineText(Loc loc) const;
+
+ private:
+  struct LineDirective {
+    uint32_t offset;  // offset of the first byte of the line that becomes `line`
+    uint32_t line;
+    std::string name;
+  };
+  struct File {
+    std::string name;
+    std::string text;
+    std::vector<uint32_t> lineStarts;
+    std::vector<LineDirective> directives;
+  };
+  std::vector<std::unique_ptr<File>> files_;
+};
+
+}  // namespace cgvk

@@ -1,0 +1,180 @@
+#include "syntax/lexer.h"
+
+#include <algorithm>
+#include <cstring>
+#include <unordered_map>
+
+namespace cgvk {
+
+namespace {
+
+struct Punct {
+  const char* spelling;
+  Tok kind;
+};
+
+// Every punctuator, longest first so the first match is the longest.
+std::vector<Punct> punctsLongestFirst() {
+  std::vector<Punct> v = {
+#define TOKEN(id, desc)
+#define PUNCT(id, spelling) {spelling, Tok::id},
+#define KEYWORD(id, spelling)
+#include "tokens.def"
+#undef TOKEN
+#undef PUNCT
+#undef KEYWORD
+  };
+  std::stable_sort(v.begin(), v.end(),
+                   [](const Punct& a, const Punct& b) { return std::strlen(a.spelling) > std::strlen(b.spelling); });
+  return v;
+}
+
+bool isIdentStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isIdentChar(char c) { return isIdentStart(c) || isDigit(c); }
+
+}  // namespace
+
+const char* tokenDescription(Tok kind) {
+  switch (kind) {
+#define TOKEN(id, desc) case Tok::id: return desc;
+#define PUNCT(id, spelling) case Tok::id: return "'" spelling "'";
+#define KEYWORD(id, spelling) case Tok::id: return "'" spelling "'";
+#include "tokens.def"
+#undef TOKEN
+#undef PUNCT
+#undef KEYWORD
+  }
+  return "token";
+}
+
+Tok keywordKind(std::string_view text) {
+  static const std::unordered_map<std::string_view, Tok> table = {
+#define TOKEN(id, desc)
+#define PUNCT(id, spelling)
+#define KEYWORD(id, spelling) {spelling, Tok::id},
+#include "tokens.def"
+#undef TOKEN
+#undef PUNCT
+#undef KEYWORD
+  };
+  auto it = table.find(text);
+  return it == table.end() ? Tok::Identifier : it->second;
+}
+
+std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags) {
+  static const std::vector<Punct> puncts = punctsLongestFirst();
+  std::string_view src = sm.text(file);
+  std::vector<Token> out;
+  size_t i = 0;
+  // A UTF-8 byte-order mark at the start is not part of the program.
+  if (src.substr(0, 3) == "\xEF\xBB\xBF") i = 3;
+  bool lineStart = true;
+  bool space = false;
+  auto loc = [&](size_t off) { return Loc{file, static_cast<uint32_t>(off)}; };
+
+  while (i < src.size()) {
+    char c = src[i];
+    if (c == '\n') { lineStart = true; space = false; ++i; continue; }
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') { space = true; ++i; continue; }
+    // A backslash before a newline joins lines (translation phase 2).
+    if (c == '\\' && (i + 1 < src.size()) && (src[i + 1] == '\n' || src[i + 1] == '\r')) {
+      i += (src[i + 1] == '\r' && i + 2 < src.size() && src[i + 2] == '\n') ? 3 : 2;
+      space = true;
+      continue;
+    }
+    if (c == '/' && i + 1 < src.size() && src[i + 1] == '/') {
+      while (i < src.size() && src[i] != '\n') ++i;
+      space = true;
+      continue;
+    }
+    if (c == '/' && i + 1 < src.size() && src[i + 1] == '*') {
+      size_t end = src.find("*/", i + 2);
+      if (end == std::string_view::npos) {
+        diags.report(DiagId::UnterminatedComment, loc(i), "unterminated comment", 2);
+        i = src.size();
+        break;
+      }
+      // A comment that spans lines still counts as whitespace, not a line break,
+      // for the preprocessor: directives must start a line of their own.
+      i = end + 2;
+      space = true;
+      continue;
+    }
+
+    Token t;
+    t.loc = loc(i);
+    t.atLineStart = lineStart;
+    t.leadingSpace = space;
+    lineStart = false;
+    space = false;
+    size_t start = i;
+
+    if (isIdentStart(c)) {
+      while (i < src.size() && isIdentChar(src[i])) ++i;
+      t.kind = Tok::Identifier;
+    } else if (isDigit(c) || (c == '.' && i + 1 < src.size() && isDigit(src[i + 1]))) {
+      // A preprocessing number: digits, letters, dots, and signed exponents.
+      bool isFloat = false;
+      while (i < src.size()) {
+        char d = src[i];
+        if ((d == 'e' || d == 'E') && i + 1 < src.size() && (src[i + 1] == '+' || src[i + 1] == '-') &&
+            !(src[start] == '0' && start + 1 < src.size() && (src[start + 1] == 'x' || src[start + 1] == 'X'))) {
+          i += 2;
+          isFloat = true;
+          continue;
+        }
+        if (d == '.') isFloat = true;
+        if (isIdentChar(d) || d == '.') { ++i; continue; }
+        break;
+      }
+      std::string_view s = src.substr(start, i - start);
+      bool hex = s.size() > 1 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X');
+      if (!hex && (s.find_first_of("eE") != std::string_view::npos)) isFloat = true;
+      if (!hex && !s.empty() && (s.back() == 'f' || s.back() == 'F' || s.back() == 'h' || s.back() == 'H' ||
+                                 s.back() == 'x' || s.back() == 'X'))
+        isFloat = true;
+      t.kind = isFloat ? Tok::FloatLiteral : Tok::IntLiteral;
+    } else if (c == '"') {
+      ++i;
+      while (i < src.size() && src[i] != '"' && src[i] != '\n') {
+        if (src[i] == '\\' && i + 1 < src.size()) ++i;
+        ++i;
+      }
+      if (i >= src.size() || src[i] != '"') {
+        diags.report(DiagId::UnterminatedString, t.loc, "unterminated string literal", 1);
+      } else {
+        ++i;
+      }
+      t.kind = Tok::StringLiteral;
+    } else {
+      const Punct* match = nullptr;
+      for (const Punct& p : puncts) {
+        size_t n = std::strlen(p.spelling);
+        if (src.compare(i, n, p.spelling) == 0) { match = &p; break; }
+      }
+      if (match) {
+        t.kind = match->kind;
+        i += std::strlen(match->spelling);
+      } else {
+        // Skip a whole UTF-8 sequence as one invalid character.
+        ++i;
+        while (i < src.size() && (static_cast<unsigned char>(src[i]) & 0xC0) == 0x80) ++i;
+        unsigned char b = static_cast<unsigned char>(c);
+        std::string what = b == 0 ? "a NUL byte" : b >= 0x80 ? "a non-ASCII byte" : std::string("'") + c + "'";
+        diags.report(DiagId::InvalidCharacter, t.loc, "invalid character " + what + " in the source", 1);
+        continue;  // reported once here; the parser never sees it
+      }
+    }
+    t.text = src.substr(start, i - start);
+    out.push_back(t);
+  }
+  Token eof;
+  eof.kind = Tok::Eof;
+  eof.loc = loc(src.size());
+  eof.atLineStart = true;
+  out.push_back(eof);
+  return out;
+}
+
+}  // namespace cgvk

@@ -1,0 +1,17 @@
+// The lexer: one source file's text into raw tokens (before preprocessing).
+// Comments and whitespace vanish but are remembered as atLineStart and
+// leadingSpace; identifiers stay identifiers (keywords are classified by the
+// parser); numbers are C preprocessing numbers, checked by the parser.
+#pragma once
+
+#include <vector>
+
+#include "diag/diag.h"
+#include "syntax/token.h"
+
+namespace cgvk {
+
+// Lexes file `file` of `sm`; the result ends with one Tok::Eof.
+std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags);
+
+}  // namespace cgvk

@@ -1,0 +1,40 @@
+// Tokens: the lexer's output, the preprocessor's input and output, the
+// parser's input. Kinds come from grammar/tokens.def.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "source/source.h"
+
+namespace cgvk {
+
+enum class Tok : uint16_t {
+#define TOKEN(id, desc) id,
+#define PUNCT(id, spelling) id,
+#define KEYWORD(id, spelling) id,
+#include "tokens.def"
+#undef TOKEN
+#undef PUNCT
+#undef KEYWORD
+};
+
+struct Token {
+  Tok kind = Tok::Eof;
+  std::string_view text;  // spelling; points into the source or the preprocessor's arena
+  Loc loc;                // where the spelling is
+  Loc expansion;          // for tokens from a macro expansion: the macro use; else invalid
+  bool atLineStart = false;
+  bool leadingSpace = false;
+
+  // Where diagnostics about this token point: the macro use, or the token itself.
+  Loc where() const { return expansion.valid() ? expansion : loc; }
+  bool is(Tok k) const { return kind == k; }
+};
+
+// "identifier", "'+'": how diagnostics name a token kind.
+const char* tokenDescription(Tok kind);
+// Keyword kind for an identifier's spelling, or Tok::Identifier.
+Tok keywordKind(std::string_view text);
+
+}  // namespace cgvk

@@ -1,0 +1,105 @@
+// The cgvk runtime: runs compiled Cg programs on a Vulkan device.
+//
+//   auto device = cgvk::Device::create();              // lavapipe unless asked otherwise
+//   auto program = cgvk::VertexProgram::fromFile(device, "keyframe.cg", opts);
+//   program->setUniform("keyFrameBlend", {0.53f});
+//   program->setUniform("light.eyePosition", {0, 0, 5});
+//   program->setInput("POSITION", positions, 3);        // by semantic or parameter name
+//   program->run(vertexCount);
+//   std::vector<float> pos = program->output("oPosition");  // 4 floats per vertex
+//
+// Errors (a missing input, an unknown uniform, a wrong size, a compile error,
+// no Vulkan device) throw cgvk::Error with a message naming the item.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cgvk/compiler.h"
+
+namespace cgvk {
+
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A compile error, with the compiler's diagnostics.
+class CompileError : public Error {
+ public:
+  CompileError(std::string message, std::vector<Diagnostic> diagnostics)
+      : Error(std::move(message)), diagnostics(std::move(diagnostics)) {}
+  std::vector<Diagnostic> diagnostics;
+};
+
+struct DeviceOptions {
+  // Which device: "" picks lavapipe (llvmpipe) if present, else the first
+  // device; otherwise a device index ("1") or a name substring ("H100").
+  // The environment variable CGVK_DEVICE, when set, overrides an empty value.
+  std::string select;
+  // Enables the Khronos validation layer; every message it sends is kept
+  // (validationMessages()) and, with failOnValidation, thrown as an Error.
+  bool validation = false;
+  bool failOnValidation = true;
+};
+
+struct DeviceInfo {
+  std::string name;        // "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string driverName;  // "llvmpipe"
+  std::string type;        // "cpu", "discrete-gpu", "integrated-gpu", "virtual-gpu", "other"
+  uint32_t apiVersion = 0;
+  uint32_t index = 0;      // index among the instance's physical devices
+};
+
+class Device {
+ public:
+  static std::shared_ptr<Device> create(const DeviceOptions& options = {});
+  virtual ~Device() = default;
+  virtual const DeviceInfo& info() const = 0;
+  // Messages the validation layer has sent so far.
+  virtual std::vector<std::string> validationMessages() const = 0;
+};
+
+// A vertex program ready to run: compiled, with its pipeline, its uniform
+// block and its vertex inputs. Not thread-safe: use one per thread.
+class VertexProgram {
+ public:
+  static std::shared_ptr<VertexProgram> fromSource(std::shared_ptr<Device> device, std::string_view source,
+                                                   std::string_view fileName, const CompileOptions& options);
+  static std::shared_ptr<VertexProgram> fromFile(std::shared_ptr<Device> device, const std::string& path,
+                                                 const CompileOptions& options);
+  // From a module already compiled with VertexOutputMode::TransformFeedback.
+  static std::shared_ptr<VertexProgram> fromCompiled(std::shared_ptr<Device> device, CompileResult captureModule);
+  virtual ~VertexProgram() = default;
+
+  virtual const Reflection& reflection() const = 0;
+
+  // Sets a uniform leaf by its full path ("keyFrameBlend", "light.eyePosition",
+  // "lights[1].color"). Matrices are given row by row (row-major). A leaf
+  // that is an array takes all its elements at once; "name[i]" sets one.
+  virtual void setUniform(std::string_view path, std::span<const float> values) = 0;
+  virtual void setUniform(std::string_view path, std::span<const int32_t> values) = 0;
+  void setUniform(std::string_view path, std::initializer_list<float> values) {
+    setUniform(path, std::span<const float>(values.begin(), values.size()));
+  }
+
+  // Binds a varying input, named by semantic ("TEXCOORD1") or parameter
+  // name ("positionB"), to `componentsPerVertex` floats per vertex.
+  virtual void setInput(std::string_view semanticOrName, std::span<const float> data,
+                        uint32_t componentsPerVertex) = 0;
+
+  // Runs the program over `vertexCount` vertices; every input must be bound
+  // with at least that many vertices.
+  virtual void run(uint32_t vertexCount) = 0;
+
+  // An output of the last run, named by parameter path or semantic: the
+  // values the program wrote, type.components() floats per vertex.
+  virtual std::vector<float> output(std::string_view nameOrSemantic) const = 0;
+};
+
+}  // namespace cgvk

@@ -1,0 +1,1 @@
+// Runtime sources land here.

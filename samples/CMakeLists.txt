@@ -1,0 +1,1 @@
+# Samples: each folder is one program that uses the runtime.

@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Compiler unit tests: no device needed.
+file(GLOB CGVK_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+add_executable(cgvk_unit_tests ${CGVK_UNIT_TESTS})
+target_include_directories(cgvk_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/compiler ${PROJECT_SOURCE_DIR}/grammar)
+target_link_libraries(cgvk_unit_tests PRIVATE cgvk_compiler cgvk_warnings GTest::gtest_main
+  SPIRV-Tools-static SPIRV-Headers::SPIRV-Headers)
+target_compile_definitions(cgvk_unit_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(cgvk_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Runtime tests: run programs on lavapipe with the validation layer on.
+file(GLOB CGVK_RUNTIME_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_test.cpp)
+add_executable(cgvk_runtime_tests ${CGVK_RUNTIME_TESTS})
+target_include_directories(cgvk_runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cgvk_runtime_tests PRIVATE cgvk_runtime cgvk_warnings GTest::gtest_main
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(cgvk_runtime_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CGVK_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+add_dependencies(cgvk_runtime_tests cgc cgvk-run)
+set(CGVK_TEST_ENV "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" "LP_NUM_THREADS=2")
+gtest_discover_tests(cgvk_runtime_tests PROPERTIES LABELS runtime ENVIRONMENT "${CGVK_TEST_ENV}" DISCOVERY_TIMEOUT 60)

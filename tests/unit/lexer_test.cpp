@@ -1,0 +1,86 @@
+#include <gtest/gtest.h>
+
+#include "syntax/lexer.h"
+
+namespace cgvk {
+namespace {
+
+std::vector<Token> lexString(SourceManager& sm, DiagList& diags, const std::string& text) {
+  uint32_t f = sm.add("t.cg", text);
+  return lex(sm, f, diags);
+}
+
+TEST(Lexer, PunctuatorsAreLongestMatch) {
+  SourceManager sm;
+  DiagList diags(sm);
+  auto toks = lexString(sm, diags, "a<<=b>>c&&d");
+  ASSERT_EQ(toks.size(), 8u);
+  EXPECT_EQ(toks[1].kind, Tok::ShlAssign);
+  EXPECT_EQ(toks[3].kind, Tok::Shr);
+  EXPECT_EQ(toks[5].kind, Tok::AmpAmp);
+  EXPECT_EQ(toks[7].kind, Tok::Eof);
+  EXPECT_FALSE(diags.hasErrors());
+}
+
+TEST(Lexer, NumbersAndSuffixes) {
+  SourceManager sm;
+  DiagList diags(sm);
+  auto toks = lexString(sm, diags, "1 1.5 .5f 2e-3 3h 0x1F 4x 7.");
+  std::vector<Tok> kinds;
+  for (auto& t : toks) kinds.push_back(t.kind);
+  std::vector<Tok> want = {Tok::IntLiteral,   Tok::FloatLiteral, Tok::FloatLiteral, Tok::FloatLiteral, Tok::FloatLiteral,
+                           Tok::IntLiteral,   Tok::FloatLiteral, Tok::FloatLiteral, Tok::Eof};
+  EXPECT_EQ(kinds, want);
+  EXPECT_EQ(toks[3].text, "2e-3");
+}
+
+TEST(Lexer, CommentsLinesAndPlaces) {
+  SourceManager sm;
+  DiagList diags(sm);
+  auto toks = lexString(sm, diags, "a /* x\n y */ b\n// c\n  d");
+  ASSERT_EQ(toks.size(), 4u);
+  EXPECT_TRUE(toks[0].atLineStart);
+  EXPECT_FALSE(toks[1].atLineStart);
+  EXPECT_TRUE(toks[1].leadingSpace);
+  EXPECT_TRUE(toks[2].atLineStart);
+  SourceLocation where = sm.resolve(toks[2].loc);
+  EXPECT_EQ(where.line, 4u);
+  EXPECT_EQ(where.column, 3u);
+}
+
+TEST(Lexer, UnterminatedCommentIsAnError) {
+  SourceManager sm;
+  DiagList diags(sm);
+  lexString(sm, diags, "a /* never closed");
+  ASSERT_TRUE(diags.hasErrors());
+  EXPECT_EQ(diags.all()[0].code, "C0001");
+}
+
+TEST(Lexer, InvalidBytesAreReportedNotPassedOn) {
+  SourceManager sm;
+  DiagList diags(sm);
+  auto toks = lexString(sm, diags, std::string("a \xC3\xA9 @ b\0c", 10));
+  EXPECT_EQ(diags.errorCount(), 3u);
+  std::vector<std::string_view> texts;
+  for (auto& t : toks) texts.push_back(t.text);
+  ASSERT_EQ(toks.size(), 4u);
+  EXPECT_EQ(toks[1].text, "b");
+  EXPECT_EQ(toks[2].text, "c");
+}
+
+TEST(Lexer, ByteOrderMarkIsSkipped) {
+  SourceManager sm;
+  DiagList diags(sm);
+  auto toks = lexString(sm, diags, "\xEF\xBB\xBF" "float x;");
+  EXPECT_FALSE(diags.hasErrors());
+  EXPECT_EQ(toks[0].text, "float");
+}
+
+TEST(Lexer, KeywordsAreClassifiedFromTheTable) {
+  EXPECT_EQ(keywordKind("uniform"), Tok::KwUniform);
+  EXPECT_EQ(keywordKind("texture"), Tok::Identifier);
+  EXPECT_EQ(keywordKind("float4"), Tok::Identifier);
+}
+
+}  // namespace
+}  // namespace cgvk
