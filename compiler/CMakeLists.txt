@@ -1,3 +1,10 @@
+# SPIRV-Cross (libspirv-cross-c-shared-dev ships its static C++ libraries);
+# only compiler/backends uses it.
+find_package(spirv_cross_core REQUIRED)
+find_package(spirv_cross_glsl REQUIRED)
+find_package(spirv_cross_hlsl REQUIRED)
+find_package(spirv_cross_msl REQUIRED)
+
 # The compiler library: one folder per phase (see docs/architecture.md).
 set(CGVK_COMPILER_PHASES source diag preprocess syntax sema spirv backends driver)
 set(CGVK_COMPILER_SOURCES)
@@ -14,7 +21,8 @@ target_include_directories(cgvk_compiler
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/grammar)
 target_link_libraries(cgvk_compiler
-  PRIVATE cgvk_warnings SPIRV-Headers::SPIRV-Headers SPIRV-Tools-opt SPIRV-Tools-static nlohmann_json::nlohmann_json)
+  PRIVATE cgvk_warnings SPIRV-Headers::SPIRV-Headers SPIRV-Tools-opt SPIRV-Tools-static nlohmann_json::nlohmann_json
+          spirv-cross-msl spirv-cross-hlsl spirv-cross-glsl spirv-cross-core)
 target_compile_definitions(cgvk_compiler PRIVATE CGVK_VERSION="${PROJECT_VERSION}")
 
 add_executable(cgc driver/cgc_main.cpp)

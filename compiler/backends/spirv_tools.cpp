@@ -1,0 +1,182 @@
+// validate, optimize and disassemble through SPIRV-Tools.
+#include <spirv-tools/libspirv.hpp>
+#include <spirv-tools/optimizer.hpp>
+
+#include "backends/backends.h"
+
+namespace cgvk::backends {
+
+namespace {
+
+struct TargetEnvInfo {
+  TargetEnv env;
+  const char* name;
+  spv_target_env spv;
+};
+
+constexpr TargetEnvInfo kTargetEnvs[] = {
+    {TargetEnv::Vulkan1_0, "vulkan1.0", SPV_ENV_VULKAN_1_0},
+    {TargetEnv::Vulkan1_1, "vulkan1.1", SPV_ENV_VULKAN_1_1},
+    {TargetEnv::Vulkan1_2, "vulkan1.2", SPV_ENV_VULKAN_1_2},
+    {TargetEnv::Vulkan1_3, "vulkan1.3", SPV_ENV_VULKAN_1_3},
+};
+
+spv_target_env toSpv(TargetEnv env) {
+  for (const auto& e : kTargetEnvs)
+    if (e.env == env) return e.spv;
+  return SPV_ENV_VULKAN_1_0;
+}
+
+// Keeps the first SPIRV-Tools message for the caller's one-line message; later
+// ones are usually consequences of the first.
+class Messages {
+ public:
+  spvtools::MessageConsumer consumer() {
+    return [this](spv_message_level_t level, const char*, const spv_position_t& pos, const char* text) {
+      const char* word = level <= SPV_MSG_ERROR ? "error" : level == SPV_MSG_WARNING ? "warning" : "info";
+      std::string line = std::string(word) + ": " + text;
+      // spirv-val puts the offending instruction on its own lines; keep only the summary.
+      if (size_t nl = line.find('\n'); nl != std::string::npos) line.resize(nl);
+      if (pos.index) line += " (word " + std::to_string(pos.index) + ")";
+      if (level <= SPV_MSG_ERROR && firstError_.empty()) firstError_ = line;
+      if (firstAny_.empty()) firstAny_ = line;
+    };
+  }
+  // The first error, else the first message of any level, else `fallback`.
+  std::string first(const char* fallback) const {
+    return !firstError_.empty() ? firstError_ : !firstAny_.empty() ? firstAny_ : fallback;
+  }
+
+ private:
+  std::string firstError_;
+  std::string firstAny_;
+};
+
+void setMessage(std::string* message, std::string text) {
+  if (message) *message = std::move(text);
+}
+
+// A module shorter than its five-word header cannot be handed to any tool.
+bool hasHeader(const std::vector<uint32_t>& spirv, std::string* message) {
+  if (spirv.size() >= 5 && spirv[0] == 0x07230203u) return true;
+  setMessage(message, spirv.size() < 5 ? "not a SPIR-V module: " + std::to_string(spirv.size()) +
+                                             " words, shorter than the 5-word header"
+                                       : "not a SPIR-V module: bad magic number");
+  return false;
+}
+
+// -O1: cheap cleanups that turn the front end's variables into SSA values and
+// drop what is dead, without the loop, if-conversion and vector passes of -O2.
+// Chosen from the start of spirv-opt's performance recipe (optimizer.cpp).
+void registerLightPasses(spvtools::Optimizer& opt) {
+  opt.RegisterPass(spvtools::CreateWrapOpKillPass())
+      .RegisterPass(spvtools::CreateEliminateDeadFunctionsPass())
+      .RegisterPass(spvtools::CreateMergeReturnPass())
+      .RegisterPass(spvtools::CreateInlineExhaustivePass())
+      .RegisterPass(spvtools::CreateEliminateDeadFunctionsPass())
+      .RegisterPass(spvtools::CreatePrivateToLocalPass())
+      .RegisterPass(spvtools::CreateLocalSingleBlockLoadStoreElimPass())
+      .RegisterPass(spvtools::CreateLocalSingleStoreElimPass())
+      .RegisterPass(spvtools::CreateScalarReplacementPass())
+      .RegisterPass(spvtools::CreateLocalAccessChainConvertPass())
+      .RegisterPass(spvtools::CreateSSARewritePass())
+      .RegisterPass(spvtools::CreateCopyPropagateArraysPass())
+      .RegisterPass(spvtools::CreateSimplificationPass())
+      .RegisterPass(spvtools::CreateDeadBranchElimPass())
+      .RegisterPass(spvtools::CreateBlockMergePass())
+      .RegisterPass(spvtools::CreateAggressiveDCEPass())
+      .RegisterPass(spvtools::CreateCFGCleanupPass());
+}
+
+}  // namespace
+
+std::optional<TargetEnv> parseTargetEnv(std::string_view name) {
+  for (const auto& e : kTargetEnvs)
+    if (name == e.name) return e.env;
+  return std::nullopt;
+}
+
+const char* targetEnvName(TargetEnv env) {
+  for (const auto& e : kTargetEnvs)
+    if (e.env == env) return e.name;
+  return "vulkan1.0";
+}
+
+bool validate(const std::vector<uint32_t>& spirv, TargetEnv env, std::string* message) {
+  if (!hasHeader(spirv, message)) return false;
+  spvtools::SpirvTools tools(toSpv(env));
+  Messages msgs;
+  tools.SetMessageConsumer(msgs.consumer());
+  // glslang's SpirvToolsValidate: relaxed block layout only for HLSL offsets,
+  // scalar layout only with GL_EXT_scalar_block_layout; Cg uses neither.
+  spvtools::ValidatorOptions options;
+  options.SetRelaxBlockLayout(false);
+  options.SetScalarBlockLayout(false);
+  options.SetWorkgroupScalarBlockLayout(false);
+  if (tools.Validate(spirv.data(), spirv.size(), options)) return true;
+  setMessage(message, msgs.first("spirv-val rejected the module"));
+  return false;
+}
+
+// Levels (docs/cgc.md, "Optimization"):
+//   0  nothing: the module exactly as the front end emitted it
+//   1  registerLightPasses: inlining, SSA, constant folding, dead code
+//   2  spirv-opt -O (RegisterPerformancePasses)
+//   3  -O, then full unrolling of loops with constant trip counts, then -O
+//      again to fold what the unrolled bodies expose
+bool optimize(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message) {
+  if (level < 0 || level > kMaxOptimizationLevel) {
+    setMessage(message, "optimization level " + std::to_string(level) + " is not one of 0..3");
+    return false;
+  }
+  // The optimizer assumes valid input; an invalid module could crash it.
+  std::string why;
+  if (!validate(spirv, env, &why)) {
+    setMessage(message, "module is invalid before optimization: " + why);
+    return false;
+  }
+  if (level == 0) return true;
+
+  spvtools::Optimizer opt(toSpv(env));
+  Messages msgs;
+  opt.SetMessageConsumer(msgs.consumer());
+  if (level == 1) {
+    registerLightPasses(opt);
+  } else {
+    opt.RegisterPerformancePasses();
+    if (level == 3) {
+      opt.RegisterPass(spvtools::CreateLoopUnrollPass(true));
+      opt.RegisterPerformancePasses();
+    }
+  }
+  std::vector<uint32_t> out;
+  spvtools::OptimizerOptions options;
+  options.set_run_validator(false);  // validated above, with our options
+  if (!opt.Run(spirv.data(), spirv.size(), &out, options)) {
+    setMessage(message, "spirv-opt failed: " + msgs.first("no message"));
+    return false;
+  }
+  if (!validate(out, env, &why)) {
+    setMessage(message, "module is invalid after optimization at -O" + std::to_string(level) + ": " + why);
+    return false;
+  }
+  spirv = std::move(out);
+  return true;
+}
+
+std::string disassemble(const std::vector<uint32_t>& spirv, std::string* message) {
+  if (!hasHeader(spirv, message)) return {};
+  spvtools::SpirvTools tools(SPV_ENV_UNIVERSAL_1_6);
+  Messages msgs;
+  tools.SetMessageConsumer(msgs.consumer());
+  std::string text;
+  // spirv-dis's defaults: names from OpName instead of %12, operands aligned.
+  const uint32_t options = SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT;
+  if (!tools.Disassemble(spirv, &text, options)) {
+    setMessage(message, msgs.first("spirv-dis could not read the module"));
+    return {};
+  }
+  return text;
+}
+
+}  // namespace cgvk::backends
