@@ -1,6 +1,7 @@
 // validate, optimize and disassemble through SPIRV-Tools.
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
+#include <spirv/unified1/spirv.hpp>
 
 #include "backends/backends.h"
 
@@ -88,6 +89,29 @@ void registerLightPasses(spvtools::Optimizer& opt) {
       .RegisterPass(spvtools::CreateCFGCleanupPass());
 }
 
+// spirv-opt's loop unroller only unrolls loops that carry the Unroll hint
+// (optimizer.hpp, CreateLoopUnrollPass), and Cg has no way to write one. -O3
+// wants every loop the unroller can prove safe, so it sets the hint on each
+// OpLoopMerge that does not ask for DontUnroll, and clears it afterwards from
+// loops that remain, so that drivers see the loops as the program wrote them.
+// Returns whether any loop carried the hint before.
+bool setUnrollHints(std::vector<uint32_t>& words, bool on) {
+  bool had = false;
+  for (size_t i = 5; i < words.size();) {
+    uint32_t count = words[i] >> 16;
+    if (count == 0 || i + count > words.size()) break;  // validated modules never do this
+    // OpLoopMerge %merge %continue LoopControl [parameters]
+    if ((words[i] & 0xffffu) == spv::OpLoopMerge && count >= 4) {
+      uint32_t& control = words[i + 3];
+      had |= (control & spv::LoopControlUnrollMask) != 0;
+      if (on && !(control & spv::LoopControlDontUnrollMask)) control |= spv::LoopControlUnrollMask;
+      if (!on) control &= ~static_cast<uint32_t>(spv::LoopControlUnrollMask);
+    }
+    i += count;
+  }
+  return had;
+}
+
 }  // namespace
 
 std::optional<TargetEnv> parseTargetEnv(std::string_view name) {
@@ -122,8 +146,9 @@ bool validate(const std::vector<uint32_t>& spirv, TargetEnv env, std::string* me
 //   0  nothing: the module exactly as the front end emitted it
 //   1  registerLightPasses: inlining, SSA, constant folding, dead code
 //   2  spirv-opt -O (RegisterPerformancePasses)
-//   3  -O, then full unrolling of loops with constant trip counts, then -O
-//      again to fold what the unrolled bodies expose
+//   3  -O, then full unrolling of every loop whose trip count spirv-opt can
+//      compute (see setUnrollHints), then -O again to fold what the unrolled
+//      bodies expose; modules with long constant loops grow accordingly
 bool optimize(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message) {
   if (level < 0 || level > kMaxOptimizationLevel) {
     setMessage(message, "optimization level " + std::to_string(level) + " is not one of 0..3");
@@ -149,13 +174,16 @@ bool optimize(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::strin
       opt.RegisterPerformancePasses();
     }
   }
+  std::vector<uint32_t> in = spirv;
+  bool programHints = level == 3 && setUnrollHints(in, true);
   std::vector<uint32_t> out;
   spvtools::OptimizerOptions options;
   options.set_run_validator(false);  // validated above, with our options
-  if (!opt.Run(spirv.data(), spirv.size(), &out, options)) {
+  if (!opt.Run(in.data(), in.size(), &out, options)) {
     setMessage(message, "spirv-opt failed: " + msgs.first("no message"));
     return false;
   }
+  if (level == 3 && !programHints) setUnrollHints(out, false);
   if (!validate(out, env, &why)) {
     setMessage(message, "module is invalid after optimization at -O" + std::to_string(level) + ": " + why);
     return false;

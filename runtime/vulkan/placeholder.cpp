@@ -1,1 +1,0 @@
-// Runtime sources land here.

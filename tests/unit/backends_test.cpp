@@ -1,0 +1,406 @@
+// Backends against modules glslangValidator makes at test time, and
+// cross-compiled text checked by glslangValidator's GLSL and HLSL front ends.
+#include <gtest/gtest.h>
+
+#include <spirv-tools/libspirv.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "backends/backends.h"
+
+namespace cgvk::backends {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh folder per test process for sources, modules and tool logs.
+fs::path scratch() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("cgvk_backends_test_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+// Runs a command with its output in a log; returns the exit status and the log.
+int run(const std::string& command, std::string* log) {
+  static std::atomic<int> n{0};
+  fs::path out = scratch() / ("log" + std::to_string(n++) + ".txt");
+  int rc = std::system((command + " >" + out.string() + " 2>&1").c_str());
+  if (log) *log = slurp(out);
+  return rc;
+}
+
+// Compiles GLSL (or HLSL with `hlsl`) for Vulkan with glslangValidator.
+std::vector<uint32_t> glslang(const std::string& source, const std::string& stage, const std::string& env = "vulkan1.0",
+                              bool hlsl = false) {
+  static std::atomic<int> n{0};
+  int id = n++;
+  fs::path src = scratch() / ("src" + std::to_string(id) + "." + (hlsl ? "hlsl" : stage));
+  fs::path spv = scratch() / ("mod" + std::to_string(id) + ".spv");
+  spit(src, source);
+  std::string log;
+  std::string cmd = "glslangValidator -V --target-env " + env + " -S " + stage + (hlsl ? " -D -e main" : "") +
+                    " -o " + spv.string() + " " + src.string();
+  int rc = run(cmd, &log);
+  EXPECT_EQ(rc, 0) << cmd << "\n" << log;
+  std::string bytes = slurp(spv);
+  std::vector<uint32_t> words(bytes.size() / 4);
+  if (!words.empty()) std::memcpy(words.data(), bytes.data(), words.size() * 4);
+  return words;
+}
+
+// Asks glslangValidator whether it accepts cross-compiled text.
+void expectGlslangAccepts(const std::string& text, const std::string& stage, const std::string& extraFlags) {
+  static std::atomic<int> n{0};
+  fs::path src = scratch() / ("cross" + std::to_string(n++) + "." + stage);
+  spit(src, text);
+  std::string log;
+  int rc = run("glslangValidator " + extraFlags + " -S " + stage + " " + src.string(), &log);
+  EXPECT_EQ(rc, 0) << "glslangValidator " << extraFlags << " rejected:\n" << text << "\n" << log;
+}
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+
+// C6E3v's shape: two blended positions, a colour and a texture coordinate at
+// their Cg attribute locations, a matrix and a scalar in one uniform block,
+// and a helper function (so -O1 has something to inline).
+const char* kVertex = R"(#version 450
+layout(location = 0) in vec4 positionA;
+layout(location = 9) in vec4 positionB;
+layout(location = 3) in vec4 color;
+layout(location = 8) in vec2 texCoord;
+layout(location = 3) out vec4 oColor;
+layout(location = 8) out vec2 oTexCoord;
+layout(set = 0, binding = 0) uniform Globals { mat4 modelViewProj; float keyFrameBlend; } g;
+vec4 blendPosition(vec4 a, vec4 b) { vec4 unused = a * 3.0; return mix(a, b, g.keyFrameBlend); }
+void main() {
+  gl_Position = g.modelViewProj * blendPosition(positionA, positionB);
+  oColor = color;
+  oTexCoord = texCoord;
+}
+)";
+
+const char* kFragment = R"(#version 450
+layout(location = 3) in vec4 color;
+layout(location = 8) in vec2 texCoord;
+layout(set = 0, binding = 1) uniform sampler2D decal;
+layout(location = 0) out vec4 outColor;
+void main() { outColor = color * texture(decal, texCoord); }
+)";
+
+// A loop with a constant trip count, for -O3's unrolling.
+const char* kLoop = R"(#version 450
+layout(location = 0) in vec4 v;
+layout(location = 0) out float o;
+void main() { float acc = 0.0; for (int i = 0; i < 4; ++i) acc += v[i] * float(i + 1); o = acc; }
+)";
+
+// The reflection cgvk would report for kVertex.
+Reflection vertexReflection() {
+  Reflection r;
+  r.stage = Stage::Vertex;
+  r.entry = "main";
+  auto varying = [](const char* name, const char* semantic, int32_t loc) {
+    Varying v;
+    v.name = name;
+    v.semantic = semantic;
+    v.location = loc;
+    return v;
+  };
+  r.inputs = {varying("positionA", "POSITION", 0), varying("positionB", "TEXCOORD1", 9),
+              varying("color", "COLOR0", 3), varying("texCoord", "TEXCOORD0", 8)};
+  Varying pos = varying("oPosition", "POSITION", -1);
+  pos.builtin = "Position";
+  r.outputs = {pos, varying("oColor", "COLOR0", 3), varying("oTexCoord", "TEXCOORD0", 8)};
+  return r;
+}
+
+TEST(BackendsTargetEnv, NamesRoundTrip) {
+  EXPECT_EQ(parseTargetEnv("vulkan1.0"), TargetEnv::Vulkan1_0);
+  EXPECT_EQ(parseTargetEnv("vulkan1.3"), TargetEnv::Vulkan1_3);
+  EXPECT_EQ(parseTargetEnv("vulkan2.0"), std::nullopt);
+  EXPECT_EQ(parseTargetEnv("Vulkan1.1"), std::nullopt);
+  EXPECT_STREQ(targetEnvName(TargetEnv::Vulkan1_2), "vulkan1.2");
+}
+
+TEST(BackendsValidate, AcceptsGlslangModules) {
+  for (auto [src, stage] : {std::pair{kVertex, "vert"}, {kFragment, "frag"}, {kLoop, "vert"}}) {
+    auto words = glslang(src, stage);
+    ASSERT_FALSE(words.empty());
+    std::string msg = "untouched";
+    EXPECT_TRUE(validate(words, TargetEnv::Vulkan1_0, &msg)) << msg;
+    EXPECT_EQ(msg, "untouched");
+  }
+}
+
+TEST(BackendsValidate, TargetEnvDecidesSpirvVersion) {
+  // glslang emits SPIR-V 1.6 for Vulkan 1.3, which Vulkan 1.0 does not accept.
+  auto words = glslang(kVertex, "vert", "vulkan1.3");
+  ASSERT_FALSE(words.empty());
+  std::string msg;
+  EXPECT_TRUE(validate(words, TargetEnv::Vulkan1_3, &msg)) << msg;
+  EXPECT_FALSE(validate(words, TargetEnv::Vulkan1_0, &msg));
+  EXPECT_NE(msg.find("version"), std::string::npos) << msg;
+}
+
+TEST(BackendsValidate, RejectsNonModulesWithAMessage) {
+  std::string msg;
+  EXPECT_FALSE(validate({}, TargetEnv::Vulkan1_0, &msg));
+  EXPECT_NE(msg.find("header"), std::string::npos) << msg;
+  EXPECT_FALSE(validate({0x07230203u, 0x10000u}, TargetEnv::Vulkan1_0, &msg));
+  EXPECT_FALSE(msg.empty());
+  auto words = glslang(kVertex, "vert");
+  ASSERT_GT(words.size(), 5u);
+  words[0] = 0xdeadbeefu;
+  EXPECT_FALSE(validate(words, TargetEnv::Vulkan1_0, &msg));
+  EXPECT_NE(msg.find("magic"), std::string::npos) << msg;
+}
+
+TEST(BackendsValidate, CorruptedModulesNeverCrash) {
+  auto good = glslang(kVertex, "vert");
+  ASSERT_GT(good.size(), 20u);
+  // Truncations and overwritten words at every position of the body.
+  for (size_t keep : {good.size() / 2, good.size() - 1, size_t{6}}) {
+    std::vector<uint32_t> cut(good.begin(), good.begin() + static_cast<long>(keep));
+    std::string msg;
+    EXPECT_FALSE(validate(cut, TargetEnv::Vulkan1_0, &msg)) << keep;
+    EXPECT_FALSE(msg.empty());
+  }
+  size_t rejected = 0;
+  for (size_t i = 5; i < good.size(); ++i) {
+    auto bad = good;
+    bad[i] = 0xffffffffu;
+    std::string msg;
+    if (!validate(bad, TargetEnv::Vulkan1_0, &msg)) {
+      ++rejected;
+      EXPECT_FALSE(msg.empty()) << i;
+    }
+  }
+  // Most words are opcodes, ids or type operands that 0xffffffff breaks; the
+  // rest are string and literal words it may leave valid.
+  EXPECT_GT(rejected, (good.size() - 5) * 3 / 4);
+}
+
+TEST(BackendsValidate, ReportsTheBrokenRule) {
+  // Well-formed words, ill-typed instruction: integer add on floats.
+  const char* text = R"(OpCapability Shader
+OpMemoryModel Logical GLSL450
+OpEntryPoint Vertex %main "main"
+%void = OpTypeVoid
+%fn = OpTypeFunction %void
+%float = OpTypeFloat 32
+%one = OpConstant %float 1
+%main = OpFunction %void None %fn
+%entry = OpLabel
+%sum = OpIAdd %float %one %one
+OpReturn
+OpFunctionEnd
+)";
+  spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
+  std::vector<uint32_t> words;
+  ASSERT_TRUE(tools.Assemble(text, &words));
+  std::string msg;
+  EXPECT_FALSE(validate(words, TargetEnv::Vulkan1_0, &msg));
+  EXPECT_NE(msg.find("IAdd"), std::string::npos) << msg;
+}
+
+TEST(BackendsOptimize, EveryLevelKeepsTheModuleValid) {
+  for (auto [src, stage] : {std::pair{kVertex, "vert"}, {kFragment, "frag"}, {kLoop, "vert"}}) {
+    auto input = glslang(src, stage);
+    ASSERT_FALSE(input.empty());
+    for (int level = 0; level <= kMaxOptimizationLevel; ++level) {
+      auto words = input;
+      std::string msg;
+      ASSERT_TRUE(optimize(words, level, TargetEnv::Vulkan1_0, &msg)) << "-O" << level << ": " << msg;
+      EXPECT_TRUE(validate(words, TargetEnv::Vulkan1_0, &msg)) << "-O" << level << ": " << msg;
+      if (level == 0) {
+        EXPECT_EQ(words, input);
+      }
+    }
+  }
+}
+
+TEST(BackendsOptimize, LevelsDoWhatTheyPromise) {
+  auto input = glslang(kVertex, "vert");
+  auto o1 = input;
+  std::string msg;
+  ASSERT_TRUE(optimize(o1, 1, TargetEnv::Vulkan1_0, &msg)) << msg;
+  // glslang leaves blendPosition a function with its dead `unused`; -O1 inlines it and drops both.
+  EXPECT_EQ(count(disassemble(input), "OpFunction "), 2u);
+  EXPECT_EQ(count(disassemble(o1), "OpFunction "), 1u);
+  EXPECT_EQ(count(disassemble(o1), "OpVectorTimesScalar"), 0u);
+  EXPECT_LT(o1.size(), input.size());
+
+  auto loop = glslang(kLoop, "vert");
+  EXPECT_EQ(count(disassemble(loop), "OpLoopMerge"), 1u);
+  auto o3 = loop;
+  ASSERT_TRUE(optimize(o3, 3, TargetEnv::Vulkan1_0, &msg)) << msg;
+  EXPECT_EQ(count(disassemble(o3), "OpLoopMerge"), 0u) << disassemble(o3);
+  // -O2 keeps the loop: it has no unrolling.
+  auto o2 = loop;
+  ASSERT_TRUE(optimize(o2, 2, TargetEnv::Vulkan1_0, &msg)) << msg;
+  EXPECT_EQ(count(disassemble(o2), "OpLoopMerge"), 1u);
+}
+
+TEST(BackendsOptimize, RefusesBadLevelsAndInvalidModules) {
+  auto words = glslang(kVertex, "vert");
+  std::string msg;
+  EXPECT_FALSE(optimize(words, 4, TargetEnv::Vulkan1_0, &msg));
+  EXPECT_NE(msg.find("0..3"), std::string::npos) << msg;
+  EXPECT_FALSE(optimize(words, -1, TargetEnv::Vulkan1_0, &msg));
+  auto bad = words;
+  bad.resize(bad.size() / 2);
+  auto before = bad;
+  EXPECT_FALSE(optimize(bad, 2, TargetEnv::Vulkan1_0, &msg));
+  EXPECT_NE(msg.find("invalid before optimization"), std::string::npos) << msg;
+  EXPECT_EQ(bad, before);
+}
+
+TEST(BackendsDisassemble, FriendlyNamesAndIndentation) {
+  auto words = glslang(kVertex, "vert");
+  std::string text = disassemble(words);
+  EXPECT_NE(text.find("OpEntryPoint Vertex %main \"main\""), std::string::npos) << text;
+  EXPECT_NE(text.find("%positionA = OpVariable"), std::string::npos) << text;
+  EXPECT_NE(text.find("               OpCapability Shader"), std::string::npos) << text;
+  std::string msg;
+  EXPECT_EQ(disassemble({1, 2, 3}, &msg), "");
+  EXPECT_FALSE(msg.empty());
+  words[5] = (0xffffu << 16) | (words[5] & 0xffffu);  // first instruction runs past the end
+  msg.clear();
+  EXPECT_EQ(disassemble(words, &msg), "");
+  EXPECT_FALSE(msg.empty());
+}
+
+struct GlslCase {
+  uint32_t version;
+  bool es;
+};
+
+TEST(BackendsCross, GlslThatGlslangAccepts) {
+  auto vert = glslang(kVertex, "vert");
+  auto frag = glslang(kFragment, "frag");
+  for (GlslCase c : {GlslCase{450, false}, {330, false}, {120, false}, {100, true}, {300, true}, {310, true}}) {
+    CrossOptions o;
+    o.target = CrossTarget::Glsl;
+    o.glslVersion = c.version;
+    o.glslEs = c.es;
+    // ESSL 1.00 is spelled without "es" (ESSL 3.00 section 3.3).
+    std::string version = "#version " + std::to_string(c.version) + (c.es && c.version >= 300 ? " es" : "");
+    for (auto [words, stage] : {std::pair{&vert, "vert"}, {&frag, "frag"}}) {
+      std::string text, msg;
+      ASSERT_TRUE(crossCompile(*words, o, nullptr, &text, &msg)) << version << " " << stage << ": " << msg;
+      EXPECT_EQ(text.rfind(version, 0), 0u) << text;
+      expectGlslangAccepts(text, stage, "");
+    }
+  }
+}
+
+TEST(BackendsCross, GlslVaryingsAreNamedBySemantic) {
+  auto vert = glslang(kVertex, "vert");
+  Reflection r = vertexReflection();
+  std::string text, msg;
+  ASSERT_TRUE(crossCompile(vert, {CrossTarget::Glsl, 330}, &r, &text, &msg)) << msg;
+  EXPECT_NE(text.find("out vec4 cg_COLOR0;"), std::string::npos) << text;
+  EXPECT_NE(text.find("out vec2 cg_TEXCOORD0;"), std::string::npos) << text;
+  expectGlslangAccepts(text, "vert", "");
+}
+
+TEST(BackendsCross, HlslThatGlslangAccepts) {
+  auto vert = glslang(kVertex, "vert");
+  auto frag = glslang(kFragment, "frag");
+  for (uint32_t sm : {30u, 40u, 50u}) {
+    CrossOptions o;
+    o.target = CrossTarget::Hlsl;
+    o.hlslShaderModel = sm;
+    for (auto [words, stage] : {std::pair{&vert, "vert"}, {&frag, "frag"}}) {
+      std::string text, msg;
+      ASSERT_TRUE(crossCompile(*words, o, nullptr, &text, &msg)) << sm << " " << stage << ": " << msg;
+      if (sm >= 40) expectGlslangAccepts(text, stage, "-V -D -e main -o /dev/null");
+    }
+  }
+}
+
+TEST(BackendsCross, HlslCarriesCgSemantics) {
+  auto vert = glslang(kVertex, "vert");
+  Reflection r = vertexReflection();
+  CrossOptions o;
+  o.target = CrossTarget::Hlsl;
+  std::string text, msg;
+  ASSERT_TRUE(crossCompile(vert, o, &r, &text, &msg)) << msg;
+  EXPECT_NE(text.find("positionA : POSITION;"), std::string::npos) << text;
+  EXPECT_NE(text.find("positionB : TEXCOORD1;"), std::string::npos) << text;
+  EXPECT_NE(text.find("color : COLOR0;"), std::string::npos) << text;
+  EXPECT_NE(text.find(" : SV_Position;"), std::string::npos) << text;
+  EXPECT_NE(text.find("cg_COLOR0 : COLOR0;"), std::string::npos) << text;
+  EXPECT_NE(text.find("cg_TEXCOORD0 : TEXCOORD0;"), std::string::npos) << text;
+  EXPECT_EQ(text.find("TEXCOORD8"), std::string::npos) << text;
+  expectGlslangAccepts(text, "vert", "-V -D -e main -o /dev/null");
+}
+
+TEST(BackendsCross, Msl) {
+  auto vert = glslang(kVertex, "vert");
+  CrossOptions o;
+  o.target = CrossTarget::Msl;
+  o.mslMajor = 2;
+  o.mslMinor = 1;
+  std::string text, msg;
+  ASSERT_TRUE(crossCompile(vert, o, nullptr, &text, &msg)) << msg;
+  EXPECT_NE(text.find("#include <metal_stdlib>"), std::string::npos) << text;
+  EXPECT_NE(text.find("vertex main0_out main0("), std::string::npos) << text;
+  EXPECT_NE(text.find("[[attribute(9)]]"), std::string::npos) << text;
+  EXPECT_NE(text.find("[[position]]"), std::string::npos) << text;
+}
+
+TEST(BackendsCross, InvalidModulesGiveAMessage) {
+  auto vert = glslang(kVertex, "vert");
+  vert.resize(vert.size() - 4);
+  for (CrossTarget t : {CrossTarget::Glsl, CrossTarget::Hlsl, CrossTarget::Msl}) {
+    CrossOptions o;
+    o.target = t;
+    std::string text = "untouched", msg;
+    EXPECT_FALSE(crossCompile(vert, o, nullptr, &text, &msg));
+    EXPECT_EQ(text, "untouched");
+    EXPECT_NE(msg.find("invalid module"), std::string::npos) << msg;
+  }
+}
+
+TEST(BackendsCross, UnsupportedFeaturesGiveAMessage) {
+  // Legacy GLSL (ESSL 1.00, GLSL 1.10) has no unsigned integers; SPIRV-Cross refuses them.
+  auto frag = glslang(R"(#version 450
+layout(location = 0) flat in uint count;
+layout(location = 0) out vec4 outColor;
+void main() { outColor = vec4(float(count)); }
+)", "frag");
+  for (GlslCase c : {GlslCase{100, true}, {110, false}}) {
+    CrossOptions o;
+    o.target = CrossTarget::Glsl;
+    o.glslVersion = c.version;
+    o.glslEs = c.es;
+    std::string text, msg;
+    EXPECT_FALSE(crossCompile(frag, o, nullptr, &text, &msg)) << text;
+    EXPECT_NE(msg.find("SPIRV-Cross: "), std::string::npos) << msg;
+  }
+}
+
+}  // namespace
+}  // namespace cgvk::backends
