@@ -1,0 +1,35 @@
+// The standard library's functions, from grammar/stdlib.def.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace cgvk {
+
+enum class BuiltinFn : uint16_t {
+  None = 0,
+#define BUILTIN(id, name, sig, flags, fop, iop) id,
+#include "stdlib.def"
+#undef BUILTIN
+  Mul,  // resolved by hand: every vector/matrix shape pairing
+  Count
+};
+
+enum BuiltinFlags : uint8_t { NONE = 0, INT = 1, FRAG = 2 };
+
+struct BuiltinInfo {
+  BuiltinFn id;
+  const char* name;
+  const char* signature;
+  uint8_t flags;
+  uint32_t floatOp;  // GLSL.std.450 instruction, 0 when lowering spells it out
+  uint32_t intOp;
+};
+
+const BuiltinInfo& builtinInfo(BuiltinFn fn);
+// Every table entry with this name (overloads), in table order.
+std::vector<const BuiltinInfo*> builtinsNamed(std::string_view name);
+bool isBuiltinName(std::string_view name);
+
+}  // namespace cgvk

@@ -1,0 +1,325 @@
+// Calls: user functions with overloads, the standard library from
+// grammar/stdlib.def, mul's shapes, and constructors.
+#include <algorithm>
+
+#include "sema/sema_impl.h"
+
+namespace cgvk {
+
+namespace {
+
+std::string argTypesText(const Expr* e) {
+  std::string s = e->name + "(";
+  for (size_t i = 0; i < e->operands.size(); ++i) s += (i ? ", " : "") + e->operands[i]->type->name;
+  return s + ")";
+}
+
+// The signature's pieces: "T(T,&T)" -> result "T", params {"T", "&T"}.
+void splitSignature(const char* sig, std::string* result, std::vector<std::string>* params) {
+  std::string s(sig);
+  size_t open = s.find('(');
+  *result = s.substr(0, open);
+  std::string inner = s.substr(open + 1, s.size() - open - 2);
+  size_t start = 0;
+  while (start <= inner.size() && !inner.empty()) {
+    size_t comma = inner.find(',', start);
+    params->push_back(inner.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+}
+
+bool isGeneric(const std::string& p) { return p == "T" || p == "V" || p == "N" || p == "&T"; }
+
+}  // namespace
+
+void Checker::applyArguments(Expr* e, const std::vector<const Type*>& params, const std::vector<bool>& outParams) {
+  for (size_t i = 0; i < params.size() && i < e->operands.size(); ++i) {
+    if (outParams[i]) {
+      requireLValue(e->operands[i].get(), "an out parameter");
+      markWritten(e->operands[i].get());
+      continue;  // lowering copies the result back, converting as needed
+    }
+    e->operands[i] = convert(std::move(e->operands[i]), params[i], "a function argument");
+  }
+}
+
+bool Checker::instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*>* params, const Type** result,
+                          int* cost) {
+  std::string res;
+  std::vector<std::string> pats;
+  splitSignature(b.signature, &res, &pats);
+  if (pats.size() != e->operands.size()) return false;
+  // One shape for every generic parameter: the largest among the arguments,
+  // scalars smearing; float unless the function takes ints and all are ints.
+  const Type* shape = nullptr;
+  bool allInt = true;
+  for (size_t i = 0; i < pats.size(); ++i) {
+    if (!isGeneric(pats[i]) && pats[i] != "Q" && pats[i] != "M") continue;
+    const Type* t = e->operands[i]->type;
+    if (!t->isNumeric()) return false;
+    if (t->isFloatLike() || t->scalar == ScalarKind::Bool) allInt = false;
+    if (!shape || shape->isScalarLike()) {
+      shape = t;
+    } else if (!t->isScalarLike() && t->kind == shape->kind && t->components() < shape->components()) {
+      shape = t;  // mixed sizes: the smaller, with a truncation warning at the conversion
+    }
+  }
+  ScalarKind kind = (b.flags & INT) && allInt && shape ? ScalarKind::Int : ScalarKind::Float;
+  if (shape) {
+    if (shape->scalar == ScalarKind::Half || shape->scalar == ScalarKind::Fixed) kind = shape->scalar;
+    shape = types_.withScalar(shape, kind);
+    if (shape->kind == TypeKind::Vector && shape->cols == 1) shape = types_.scalar(kind);
+  }
+  auto patternType = [&](const std::string& p, size_t argIndex) -> const Type* {
+    if (p == "T" || p == "&T") return shape;
+    if (p == "V" || p == "N") return shape && shape->kind != TypeKind::Matrix ? shape : nullptr;
+    if (p == "S") return types_.scalar(kind);
+    if (p == "B") return shape ? types_.withScalar(shape, ScalarKind::Bool) : nullptr;
+    if (p == "b") return types_.scalar(ScalarKind::Bool);
+    if (p == "v") return types_.voidType();
+    if (p == "3") return types_.vector(ScalarKind::Float, 3);
+    if (p == "4") return types_.vector(ScalarKind::Float, 4);
+    if (p == "Q") return shape && shape->kind == TypeKind::Matrix && shape->rows == shape->cols ? shape : nullptr;
+    if (p == "M") return shape && shape->kind == TypeKind::Matrix ? shape : nullptr;
+    (void)argIndex;
+    return nullptr;
+  };
+  params->clear();
+  *cost = 0;
+  for (size_t i = 0; i < pats.size(); ++i) {
+    const Type* p = patternType(pats[i], i);
+    if (!p) return false;
+    int c = conversionCost(e->operands[i]->type, p);
+    if (c >= kNoConversion) return false;
+    if (pats[i] == "&T" && e->operands[i]->type != p) return false;  // out arguments match exactly
+    *cost += c;
+    params->push_back(p);
+  }
+  *result = patternType(res, 0);
+  return *result != nullptr;
+}
+
+bool Checker::resolveMul(Expr* e) {
+  // mul(M, v): v is a column vector; mul(v, M): a row vector; mul(A, B): the
+  // matrix product (Cg 3.1 standard library, "mul").
+  if (e->operands.size() != 2) return false;
+  const Type* a = e->operands[0]->type;
+  const Type* b = e->operands[1]->type;
+  if (!a->isNumeric() || !b->isNumeric()) return false;
+  ScalarKind k = a->isFloatLike() || b->isFloatLike() ? ScalarKind::Float : ScalarKind::Int;
+  auto vec = [&](uint32_t n) { return n == 1 ? types_.scalar(k) : types_.vector(k, n); };
+  const Type *pa = nullptr, *pb = nullptr, *r = nullptr;
+  bool am = a->kind == TypeKind::Matrix, bm = b->kind == TypeKind::Matrix;
+  if (am && bm) {
+    if (a->cols != b->rows) return false;
+    pa = types_.withScalar(a, k);
+    pb = types_.withScalar(b, k);
+    r = types_.matrix(k, a->rows, b->cols);
+  } else if (am) {
+    if (b->components() != a->cols || b->isScalarLike()) return false;
+    pa = types_.withScalar(a, k);
+    pb = vec(a->cols);
+    r = vec(a->rows);
+  } else if (bm) {
+    if (a->components() != b->rows || a->isScalarLike()) return false;
+    pa = vec(b->rows);
+    pb = types_.withScalar(b, k);
+    r = vec(b->cols);
+  } else if (a->isScalarLike() || b->isScalarLike()) {
+    pa = types_.withScalar(a, k);
+    pb = types_.withScalar(b, k);
+    r = a->isScalarLike() ? pb : pa;
+  } else {
+    if (a->components() != b->components()) return false;
+    pa = pb = vec(a->components());
+    r = types_.scalar(k);  // mul(v, v) is the inner product
+  }
+  e->callKind = CallKind::Builtin;
+  e->builtin = static_cast<uint16_t>(BuiltinFn::Mul);
+  e->type = r;
+  e->operands[0] = convert(std::move(e->operands[0]), pa, "mul");
+  e->operands[1] = convert(std::move(e->operands[1]), pb, "mul");
+  return true;
+}
+
+bool Checker::resolveBuiltin(Expr* e) {
+  if (e->name == "mul") {
+    if (resolveMul(e)) return true;
+    diags_.report(DiagId::NoOverload, e->loc, "no compatible overloaded function for '" + argTypesText(e) + "'",
+                  e->length);
+    e->type = types_.error();
+    return true;
+  }
+  auto candidates = builtinsNamed(e->name);
+  if (candidates.empty()) return false;
+  const BuiltinInfo* best = nullptr;
+  std::vector<const Type*> bestParams;
+  const Type* bestResult = nullptr;
+  int bestCost = kNoConversion;
+  bool tie = false;
+  for (const BuiltinInfo* b : candidates) {
+    std::vector<const Type*> params;
+    const Type* result = nullptr;
+    int cost = 0;
+    if (!instantiate(*b, e, &params, &result, &cost)) continue;
+    if (cost < bestCost) {
+      best = b, bestParams = params, bestResult = result, bestCost = cost, tie = false;
+    } else if (cost == bestCost) {
+      tie = true;
+    }
+  }
+  if (!best) {
+    std::string res;
+    std::vector<std::string> pats;
+    splitSignature(candidates[0]->signature, &res, &pats);
+    DiagId id = DiagId::NoOverload;
+    if (candidates.size() == 1 && e->operands.size() < pats.size()) id = DiagId::TooFewArguments;
+    if (candidates.size() == 1 && e->operands.size() > pats.size()) id = DiagId::TooManyArguments;
+    std::string msg = id == DiagId::TooFewArguments    ? "too few parameters in call to '" + e->name + "'"
+                      : id == DiagId::TooManyArguments ? "too many parameters in call to '" + e->name + "'"
+                                                       : "no compatible overloaded function for '" + argTypesText(e) + "'";
+    diags_.report(id, e->loc, msg, e->length);
+    e->type = types_.error();
+    return true;
+  }
+  (void)tie;  // equal costs pick the earlier table entry, as the table orders them
+  if ((best->flags & FRAG) && opts_.stage != Stage::Fragment)
+    diags_.report(DiagId::SemanticStage, e->loc, "'" + e->name + "' is only available in fragment programs", e->length);
+  std::string res;
+  std::vector<std::string> pats;
+  splitSignature(best->signature, &res, &pats);
+  std::vector<bool> outs;
+  for (auto& p : pats) outs.push_back(p[0] == '&');
+  e->callKind = CallKind::Builtin;
+  e->builtin = static_cast<uint16_t>(best->id);
+  e->type = bestResult;
+  applyArguments(e, bestParams, outs);
+  return true;
+}
+
+void Checker::resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates) {
+  FunctionDecl* best = nullptr;
+  int bestCost = kNoConversion;
+  std::vector<FunctionDecl*> tied;
+  for (FunctionDecl* f : candidates) {
+    if (f->params.size() != e->operands.size()) continue;
+    int cost = 0;
+    for (size_t i = 0; i < f->params.size() && cost < kNoConversion; ++i) {
+      const Type* p = f->params[i]->type;
+      int c = conversionCost(e->operands[i]->type, p);
+      if (f->params[i]->dir != ParamDir::In && c < kNoConversion) c += conversionCost(p, e->operands[i]->type);
+      cost += c;
+    }
+    if (cost >= kNoConversion) continue;
+    if (cost < bestCost) {
+      best = f, bestCost = cost;
+      tied.clear();
+    } else if (cost == bestCost) {
+      tied.push_back(f);
+    }
+  }
+  if (!best) {
+    if (candidates.size() == 1) {
+      FunctionDecl* f = candidates[0];
+      if (e->operands.size() < f->params.size()) {
+        diags_.report(DiagId::TooFewArguments, e->loc, "too few parameters in call to '" + f->mangled + "'", e->length);
+      } else if (e->operands.size() > f->params.size()) {
+        diags_.report(DiagId::TooManyArguments, e->loc, "too many parameters in call to '" + f->mangled + "'",
+                      e->length);
+      } else {
+        for (size_t i = 0; i < f->params.size(); ++i)
+          if (conversionCost(e->operands[i]->type, f->params[i]->type) >= kNoConversion) {
+            diags_.report(DiagId::IncompatibleArgument, e->operands[i]->loc,
+                          "incompatible type for parameter " + std::to_string(i + 1) + " of '" + f->mangled +
+                              "': cannot convert '" + e->operands[i]->type->name + "' to '" +
+                              f->params[i]->type->name + "'",
+                          e->operands[i]->length);
+            break;
+          }
+      }
+    } else {
+      size_t d = diags_.report(DiagId::NoOverload, e->loc,
+                               "no compatible overloaded function for '" + argTypesText(e) + "'", e->length);
+      for (FunctionDecl* f : candidates) diags_.note(d, f->loc, "candidate: " + f->mangled);
+    }
+    e->type = types_.error();
+    return;
+  }
+  if (!tied.empty()) {
+    size_t d = diags_.report(DiagId::AmbiguousOverload, e->loc, "ambiguous call to '" + argTypesText(e) + "'",
+                             e->length);
+    diags_.note(d, best->loc, "candidate: " + best->mangled);
+    for (FunctionDecl* f : tied) diags_.note(d, f->loc, "candidate: " + f->mangled);
+  }
+  FunctionDecl* target = best->definition ? best->definition : best;
+  e->callKind = CallKind::Function;
+  e->callee = target;
+  e->type = target->type;
+  if (current_) calls_[current_].push_back(target);
+  std::vector<const Type*> params;
+  std::vector<bool> outs;
+  for (auto& p : best->params) {
+    params.push_back(p->type);
+    outs.push_back(p->dir != ParamDir::In);
+  }
+  applyArguments(e, params, outs);
+}
+
+void Checker::checkConstructor(Expr* e, const Type* t) {
+  e->callKind = CallKind::Constructor;
+  e->type = t;
+  if (!t->isNumeric()) {
+    diags_.report(DiagId::BadConstructor, e->loc, "'" + t->name + "' has no constructor", e->length);
+    e->type = types_.error();
+    return;
+  }
+  uint32_t total = 0;
+  for (auto& a : e->operands) {
+    if (a->type->isError()) { e->type = types_.error(); return; }
+    if (!a->type->isNumeric()) {
+      diags_.report(DiagId::BadConstructor, a->loc, "'" + a->type->name + "' cannot build a '" + t->name + "'",
+                    a->length);
+      e->type = types_.error();
+      return;
+    }
+    total += a->type->components();
+  }
+  // float4(x) smears one scalar; otherwise the components add up exactly.
+  bool smear = e->operands.size() == 1 && e->operands[0]->type->components() == 1;
+  if (!smear && total != t->components()) {
+    diags_.report(DiagId::BadConstructor, e->loc,
+                  "constructor of '" + t->name + "' needs " + std::to_string(t->components()) + " components, got " +
+                      std::to_string(total),
+                  e->length);
+    e->type = types_.error();
+    return;
+  }
+  for (auto& a : e->operands) a = convert(std::move(a), types_.withScalar(a->type, t->scalar), "a constructor");
+  if (e->operands.size() == 1 && e->operands[0]->constant) {
+    e->constant = t->components() == 1;
+    e->constValue = e->operands[0]->constValue;
+  }
+}
+
+void Checker::checkCall(ExprPtr& ep) {
+  Expr* e = ep.get();
+  for (auto& a : e->operands) checkExpr(a);
+  for (auto& a : e->operands)
+    if (a->type->isError()) { e->type = types_.error(); return; }
+  if (!e->castType.name.empty() || e->castType.inlineStruct) {
+    const Type* t = resolveType(e->castType, nullptr, e->loc);
+    if (t->isError()) { e->type = t; return; }
+    return checkConstructor(e, t);
+  }
+  auto it = functions_.find(e->name);
+  if (it != functions_.end() && !it->second.empty()) return resolveUserCall(e, it->second);
+  if (resolveBuiltin(e)) return;
+  if (lookup(e->name))
+    diags_.report(DiagId::UndefinedFunction, e->loc, "'" + e->name + "' is a variable, not a function", e->length);
+  else
+    diags_.report(DiagId::UndefinedFunction, e->loc, "call to undefined function '" + e->name + "'", e->length);
+  e->type = types_.error();
+}
+
+}  // namespace cgvk

@@ -1,0 +1,352 @@
+// Declarations: types, structs, typedefs, globals, functions, the entry point.
+#include <algorithm>
+#include <functional>
+#include <set>
+
+#include "sema/sema_impl.h"
+#include "syntax/parser.h"
+
+namespace cgvk {
+
+// Largest array the compiler accepts, in elements: far beyond what the
+// profiles' register files held, small enough that layouts fit in 32 bits.
+constexpr uint32_t kMaxArrayElements = 1u << 16;
+
+bool Checker::declare(VarDecl* v) {
+  auto& scope = scopes_.back();
+  auto [it, inserted] = scope.emplace(v->name, v);
+  if (!inserted) {
+    size_t d = diags_.report(DiagId::Redefinition, v->loc, "redefinition of '" + v->name + "'",
+                             static_cast<uint32_t>(v->name.size()));
+    diags_.note(d, it->second->loc, "'" + v->name + "' was declared here");
+    return false;
+  }
+  return true;
+}
+
+VarDecl* Checker::lookup(std::string_view name) const {
+  for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s) {
+    auto it = s->find(std::string(name));
+    if (it != s->end()) return it->second;
+  }
+  return nullptr;
+}
+
+bool Checker::evalArraySize(Expr* e, uint32_t* out) {
+  ExprPtr holder;  // checkExpr may replace the node; dims are owned elsewhere
+  (void)holder;
+  if (!e->constant || !e->type || !e->type->isNumeric() || e->type->components() != 1 || e->constValue < 1 ||
+      e->constValue != static_cast<double>(static_cast<int64_t>(e->constValue))) {
+    diags_.report(DiagId::NonConstantSize, e->loc, "array size must be a positive integer constant", e->length);
+    return false;
+  }
+  if (e->constValue > kMaxArrayElements) {
+    diags_.report(DiagId::LimitExceeded, e->loc,
+                  "array size " + std::to_string(static_cast<int64_t>(e->constValue)) + " exceeds the limit of " +
+                      std::to_string(kMaxArrayElements) + " elements",
+                  e->length);
+    return false;
+  }
+  *out = static_cast<uint32_t>(e->constValue);
+  return true;
+}
+
+const Type* Checker::resolveType(TypeSpec& spec, std::vector<ExprPtr>* dims, Loc loc) {
+  const Type* base = nullptr;
+  if (spec.inlineStruct) {
+    base = spec.inlineStruct->type ? spec.inlineStruct->type : resolveStruct(spec.inlineStruct);
+  } else if (auto it = typeNames_.find(spec.name); it != typeNames_.end()) {
+    base = it->second;
+  } else {
+    base = types_.builtin(spec.name);
+    if (base && spec.isUnsigned) base = types_.withScalar(base, ScalarKind::UInt);
+  }
+  if (!base) {
+    diags_.report(DiagId::UndefinedType, spec.loc, "undefined type '" + spec.name + "'",
+                  static_cast<uint32_t>(std::max<size_t>(1, spec.name.size())));
+    spec.resolved = types_.error();
+    return types_.error();
+  }
+  spec.resolved = base;
+  if (!dims) return base;
+  // float a[3][2] is an array of 3 arrays of 2: apply sizes innermost first.
+  for (auto d = dims->rbegin(); d != dims->rend(); ++d) {
+    if (!*d) {  // unsized: the caller sizes it from the initializer
+      base = types_.array(base, 0);
+      continue;
+    }
+    checkExpr(*d);
+    uint32_t n = 0;
+    if (!evalArraySize(d->get(), &n)) return types_.error();
+    base = types_.array(base, n);
+  }
+  (void)loc;
+  return base;
+}
+
+const Type* Checker::resolveStruct(StructDecl* s) {
+  std::vector<const Type*> fields;
+  std::vector<std::string> names;
+  std::set<std::string> seen;
+  for (auto& f : s->fields) {
+    f->type = resolveType(f->typeSpec, &f->arrayDims, f->loc);
+    if (!seen.insert(f->name).second)
+      diags_.report(DiagId::Redefinition, f->loc, "duplicate member '" + f->name + "' in struct '" + s->name + "'",
+                    static_cast<uint32_t>(f->name.size()));
+    fields.push_back(f->type);
+    names.push_back(f->name);
+  }
+  std::string name = s->name.empty() ? "<anonymous struct>" : s->name;
+  s->type = types_.structType(s, name, std::move(fields), std::move(names));
+  if (!s->name.empty()) {
+    if (typeNames_.count(s->name))
+      diags_.report(DiagId::Redefinition, s->loc, "redefinition of type '" + s->name + "'",
+                    static_cast<uint32_t>(s->name.size()));
+    typeNames_[s->name] = s->type;
+  }
+  return s->type;
+}
+
+namespace {
+
+// Sizes `t[]` from an initializer list's length.
+const Type* sizeFromInit(TypeTable& types, const Type* t, const Expr* init) {
+  if (t->kind != TypeKind::Array || t->arraySize != 0 || !init || init->kind != ExprKind::InitList) return t;
+  return types.array(t->element, static_cast<uint32_t>(init->operands.size()));
+}
+
+}  // namespace
+
+void Checker::checkVarDecl(VarDecl* v) {
+  v->id = nextId_++;
+  v->type = resolveType(v->typeSpec, &v->arrayDims, v->loc);
+  v->type = sizeFromInit(types_, v->type, v->init.get());
+  if (v->type->kind == TypeKind::Array && v->type->arraySize == 0) {
+    diags_.report(DiagId::NonConstantSize, v->loc, "array '" + v->name + "' has no size and no initializer list",
+                  static_cast<uint32_t>(v->name.size()));
+    v->type = types_.error();
+  }
+  if (v->type->kind == TypeKind::Void) {
+    diags_.report(DiagId::IncompatibleTypes, v->loc, "variable '" + v->name + "' declared void",
+                  static_cast<uint32_t>(v->name.size()));
+    v->type = types_.error();
+  }
+  if (v->init) {
+    checkInit(v->init, v->type);
+  } else if (v->isConst && !v->isParam && !v->isUniform && !v->isGlobal) {
+    diags_.report(DiagId::IncompatibleTypes, v->loc, "const variable '" + v->name + "' needs an initializer",
+                  static_cast<uint32_t>(v->name.size()));
+  }
+  // A const with a constant initializer folds like a literal (array sizes, constant indices).
+  if (v->isConst && v->init && v->init->constant) {
+    v->isConstant = true;
+    v->constValue = v->init->constValue;
+  }
+}
+
+void Checker::checkInit(ExprPtr& init, const Type* t) {
+  if (init->kind != ExprKind::InitList) {
+    checkExpr(init);
+    init = convert(std::move(init), t, "an initializer");
+    return;
+  }
+  Expr* list = init.get();
+  list->type = t;
+  auto wrong = [&](const std::string& why) {
+    diags_.report(DiagId::BadConstructor, list->loc, "initializer list for '" + t->name + "' " + why, 1);
+  };
+  switch (t->kind) {
+    case TypeKind::Array:
+      if (list->operands.size() != t->arraySize) return wrong("needs " + std::to_string(t->arraySize) + " elements");
+      for (auto& e : list->operands) checkInit(e, t->element);
+      return;
+    case TypeKind::Struct:
+      if (list->operands.size() != t->fields.size())
+        return wrong("needs " + std::to_string(t->fields.size()) + " members");
+      for (size_t i = 0; i < t->fields.size(); ++i) checkInit(list->operands[i], t->fields[i]);
+      return;
+    case TypeKind::Vector:
+    case TypeKind::Scalar:
+    case TypeKind::Matrix: {
+      // { 1, 2, 3 } for a float3: scalars (or rows for a matrix), row-major.
+      uint32_t count = 0;
+      for (auto& e : list->operands) {
+        if (e->kind == ExprKind::InitList) {
+          const Type* row = t->kind == TypeKind::Matrix ? types_.vector(t->scalar, t->cols) : types_.scalar(t->scalar);
+          checkInit(e, row);
+          count += row->components();
+          continue;
+        }
+        checkExpr(e);
+        if (e->type->isError()) continue;
+        count += e->type->components();
+        e = convert(std::move(e), types_.withScalar(e->type, t->scalar), "an initializer");
+      }
+      if (count != t->components())
+        wrong("needs " + std::to_string(t->components()) + " components, got " + std::to_string(count));
+      return;
+    }
+    default:
+      return wrong("is not allowed");
+  }
+}
+
+void Checker::declareGlobal(VarDecl* v) {
+  checkVarDecl(v);
+  // Non-static globals are uniform (Cg 3.1 specification, "Uniform inputs");
+  // a global const with an initializer is a constant, as cgc treats it.
+  if (!v->isStatic && !(v->isConst && v->init)) v->isUniform = true;
+  if (v->type->kind == TypeKind::Sampler) v->isUniform = true;
+  declare(v);
+}
+
+std::string Checker::signatureText(const FunctionDecl* f) const {
+  std::string s = f->name + "(";
+  for (size_t i = 0; i < f->params.size(); ++i) {
+    if (i) s += ", ";
+    const VarDecl* p = f->params[i].get();
+    if (p->dir == ParamDir::Out) s += "out ";
+    if (p->dir == ParamDir::InOut) s += "inout ";
+    s += p->type ? p->type->name : p->typeSpec.name;
+  }
+  return s + ")";
+}
+
+void Checker::declareFunction(FunctionDecl* f) {
+  f->id = nextId_++;
+  f->type = resolveType(f->returnType, nullptr, f->loc);
+  for (auto& p : f->params) {
+    p->isParam = true;
+    p->id = nextId_++;
+    p->type = resolveType(p->typeSpec, &p->arrayDims, p->loc);
+    if (p->type->kind == TypeKind::Void) {
+      diags_.report(DiagId::IncompatibleTypes, p->loc, "parameter '" + p->name + "' declared void",
+                    static_cast<uint32_t>(p->name.size()));
+      p->type = types_.error();
+    }
+  }
+  auto sameSignature = [](const FunctionDecl* a, const FunctionDecl* b) {
+    if (a->params.size() != b->params.size()) return false;
+    for (size_t i = 0; i < a->params.size(); ++i)
+      if (a->params[i]->type != b->params[i]->type || a->params[i]->dir != b->params[i]->dir) return false;
+    return true;
+  };
+  auto& overloads = functions_[f->name];
+  for (FunctionDecl* other : overloads) {
+    if (!sameSignature(other, f)) continue;
+    if (other->body && f->body) {
+      size_t d = diags_.report(DiagId::Redefinition, f->loc, "redefinition of function '" + signatureText(f) + "'",
+                               static_cast<uint32_t>(f->name.size()));
+      diags_.note(d, other->loc, "previous definition is here");
+      return;
+    }
+    if (other->type != f->type)
+      diags_.report(DiagId::Redefinition, f->loc, "'" + f->name + "' redeclared with a different return type",
+                    static_cast<uint32_t>(f->name.size()));
+    // A prototype and its definition are one function: calls bind to the definition.
+    FunctionDecl* def = f->body ? f : other;
+    FunctionDecl* proto = f->body ? other : f;
+    proto->definition = def;
+    if (f->body) *std::find(overloads.begin(), overloads.end(), other) = f;
+    f->mangled = signatureText(f);
+    return;
+  }
+  f->mangled = signatureText(f);
+  overloads.push_back(f);
+}
+
+void Checker::checkFunctionBody(FunctionDecl* f) {
+  if (!f->body) return;
+  current_ = f;
+  sawReturnValue_ = false;
+  push();
+  for (auto& p : f->params) {
+    if (p->init) checkInit(p->init, p->type);
+    declare(p.get());
+  }
+  checkStmt(f->body.get());
+  pop();
+  if (f->type->kind != TypeKind::Void && !f->type->isError() && !sawReturnValue_)
+    diags_.report(DiagId::NoReturn, f->loc, "function '" + f->name + "' has no return statement",
+                  static_cast<uint32_t>(f->name.size()));
+  current_ = nullptr;
+}
+
+void Checker::checkRecursion() {
+  // Cg has no recursion (no call stack on the profiles): find any cycle.
+  std::map<FunctionDecl*, int> state;  // 0 new, 1 on the path, 2 done
+  std::function<bool(FunctionDecl*)> visit = [&](FunctionDecl* f) -> bool {
+    state[f] = 1;
+    for (FunctionDecl* g : calls_[f]) {
+      if (state[g] == 1) {
+        diags_.report(DiagId::Recursion, g->loc,
+                      "recursive call: '" + g->name + "' calls itself through '" + f->name + "'",
+                      static_cast<uint32_t>(g->name.size()));
+        return true;
+      }
+      if (state[g] == 0 && visit(g)) return true;
+    }
+    state[f] = 2;
+    return false;
+  };
+  for (auto& [f, _] : calls_)
+    if (state[f] == 0 && visit(f)) return;
+}
+
+std::unique_ptr<EntryInterface> Checker::run() {
+  push();  // the global scope
+  for (TopLevel& top : tu_.order) {
+    if (diags_.full()) break;
+    switch (top.kind) {
+      case TopLevel::Kind::Struct:
+        if (!top.structDecl->type) resolveStruct(top.structDecl);
+        break;
+      case TopLevel::Kind::Typedef: {
+        TypedefDecl* t = top.typedefDecl;
+        t->type = resolveType(t->typeSpec, &t->arrayDims, t->loc);
+        typeNames_[t->name] = t->type;
+        break;
+      }
+      case TopLevel::Kind::Var:
+        declareGlobal(top.var);
+        break;
+      case TopLevel::Kind::Function:
+        declareFunction(top.function);
+        checkFunctionBody(top.function);
+        break;
+    }
+  }
+  checkRecursion();
+  if (diags_.hasErrors()) return nullptr;
+  if (!opts_.checkEntry) return std::make_unique<EntryInterface>();
+
+  FunctionDecl* entry = nullptr;
+  auto it = functions_.find(opts_.entry);
+  if (it != functions_.end())
+    for (FunctionDecl* f : it->second)
+      if (f->body) {
+        if (entry) {
+          diags_.report(DiagId::AmbiguousOverload, f->loc, "entry point '" + opts_.entry + "' is overloaded",
+                        static_cast<uint32_t>(f->name.size()));
+          return nullptr;
+        }
+        entry = f;
+      }
+  if (!entry) {
+    std::string defined;
+    for (auto& [name, fs] : functions_)
+      for (FunctionDecl* f : fs)
+        if (f->body) defined += (defined.empty() ? "" : ", ") + name;
+    diags_.report(DiagId::NoEntry, Loc{}, "entry point '" + opts_.entry + "' not found" +
+                                              (defined.empty() ? "" : "; the file defines: " + defined));
+    return nullptr;
+  }
+  return buildInterface(entry);
+}
+
+std::unique_ptr<EntryInterface> check(TranslationUnit& tu, TypeTable& types, const SemaOptions& options,
+                                      DiagList& diags) {
+  return Checker(tu, types, options, diags).run();
+}
+
+}  // namespace cgvk

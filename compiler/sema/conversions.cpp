@@ -1,0 +1,102 @@
+// Cg's implicit conversions (Cg 3.1 specification, "Type conversions"):
+// scalar kinds convert freely, a scalar smears to any vector or matrix, and
+// a vector or matrix truncates to a smaller one with a warning.
+#include "sema/sema_impl.h"
+
+namespace cgvk {
+
+namespace {
+
+// The shape of a numeric type, with 1-vectors counted as scalars.
+struct Shape {
+  TypeKind kind;
+  uint32_t rows, cols;
+};
+
+Shape shapeOf(const Type* t) {
+  if (t->isScalarLike()) return {TypeKind::Scalar, 1, 1};
+  return {t->kind, t->rows, t->cols};
+}
+
+constexpr int kTruncationCost = 8;
+constexpr int kSmearCost = 4;
+
+}  // namespace
+
+// bool < int < fixed < half < float: the result of mixing two kinds is the higher.
+int Checker::scalarRank(ScalarKind k) {
+  switch (k) {
+    case ScalarKind::Bool: return 0;
+    case ScalarKind::Int: return 1;
+    case ScalarKind::UInt: return 1;
+    case ScalarKind::Fixed: return 2;
+    case ScalarKind::Half: return 3;
+    case ScalarKind::Float: return 4;
+  }
+  return 4;
+}
+
+int Checker::conversionCost(const Type* from, const Type* to) const {
+  if (from == to || from->isError() || to->isError()) return 0;
+  if (!from->isNumeric() || !to->isNumeric()) return kNoConversion;
+  int kindCost = 0;
+  if (from->scalar != to->scalar) {
+    int rf = scalarRank(from->scalar), rt = scalarRank(to->scalar);
+    kindCost = (rf == 0 || rt == 0) ? 3 : rt > rf ? 1 : 2;
+  }
+  Shape f = shapeOf(from), t = shapeOf(to);
+  if (f.kind == TypeKind::Scalar && t.kind == TypeKind::Scalar) return kindCost;
+  if (f.kind == TypeKind::Scalar) return kSmearCost + kindCost;
+  if (f.kind == t.kind && f.rows == t.rows && f.cols == t.cols) return kindCost;
+  if (f.kind == TypeKind::Vector && t.kind == TypeKind::Scalar) return kTruncationCost + kindCost;
+  if (f.kind == TypeKind::Vector && t.kind == TypeKind::Vector && t.cols < f.cols) return kTruncationCost + kindCost;
+  if (f.kind == TypeKind::Matrix && t.kind == TypeKind::Matrix && t.rows <= f.rows && t.cols <= f.cols)
+    return kTruncationCost + kindCost;
+  return kNoConversion;
+}
+
+ExprPtr Checker::convert(ExprPtr e, const Type* to, const char* what) {
+  if (!e || !e->type || e->type == to || e->type->isError() || to->isError()) return e;
+  int cost = conversionCost(e->type, to);
+  if (cost >= kNoConversion) {
+    diags_.report(DiagId::IncompatibleTypes, e->loc,
+                  "cannot convert '" + e->type->name + "' to '" + to->name + "' in " + what, e->length);
+    e->type = types_.error();
+    return e;
+  }
+  Shape f = shapeOf(e->type), t = shapeOf(to);
+  bool truncates = (f.kind != TypeKind::Scalar && t.kind == TypeKind::Scalar) ||
+                   (f.kind == t.kind && (t.cols < f.cols || t.rows < f.rows));
+  if (truncates)
+    diags_.report(DiagId::ImplicitTruncation, e->loc,
+                  "implicit cast from '" + e->type->name + "' to '" + to->name + "' truncates in " + what, e->length);
+  auto c = std::make_unique<Expr>(ExprKind::Convert, e->loc);
+  c->length = e->length;
+  c->type = to;
+  c->constant = e->constant;
+  c->constValue = e->constValue;
+  c->operands.push_back(std::move(e));
+  return c;
+}
+
+const Type* Checker::commonType(const Type* a, const Type* b, Loc loc, bool* truncated) {
+  *truncated = false;
+  if (a->isError() || b->isError()) return types_.error();
+  if (!a->isNumeric() || !b->isNumeric()) return types_.error();
+  ScalarKind k = scalarRank(a->scalar) >= scalarRank(b->scalar) ? a->scalar : b->scalar;
+  Shape sa = shapeOf(a), sb = shapeOf(b);
+  if (sa.kind == TypeKind::Scalar && sb.kind == TypeKind::Scalar)
+    return types_.withScalar(a->kind == TypeKind::Vector ? a : b, k);
+  if (sa.kind == TypeKind::Scalar) return types_.withScalar(b, k);
+  if (sb.kind == TypeKind::Scalar) return types_.withScalar(a, k);
+  if (sa.kind != sb.kind) return types_.error();
+  if (sa.kind == TypeKind::Vector) {
+    *truncated = sa.cols != sb.cols;
+    return types_.vector(k, std::min(sa.cols, sb.cols));
+  }
+  *truncated = sa.rows != sb.rows || sa.cols != sb.cols;
+  return types_.matrix(k, std::min(sa.rows, sb.rows), std::min(sa.cols, sb.cols));
+  (void)loc;
+}
+
+}  // namespace cgvk

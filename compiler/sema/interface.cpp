@@ -1,0 +1,219 @@
+// The entry point's interface: varyings by semantic (parameters, connector
+// struct members, the result), the uniform block and its std140 layout, and
+// the samplers.
+#include <functional>
+#include <map>
+
+#include "sema/layout.h"
+#include "sema/sema_impl.h"
+#include "sema/semantics.h"
+
+namespace cgvk {
+
+namespace {
+
+// The constant components of an initializer, if it is made of constants.
+bool constantComponents(const Expr* e, std::vector<double>* out) {
+  if (!e) return false;
+  switch (e->kind) {
+    case ExprKind::IntLit: out->push_back(static_cast<double>(e->intValue)); return true;
+    case ExprKind::FloatLit: out->push_back(e->floatValue); return true;
+    case ExprKind::BoolLit: out->push_back(e->boolValue ? 1 : 0); return true;
+    case ExprKind::Convert:
+      if (e->type->components() != e->operands[0]->type->components()) {
+        if (e->operands[0]->type->components() != 1 || !e->operands[0]->constant) return false;
+        out->insert(out->end(), e->type->components(), e->operands[0]->constValue);
+        return true;
+      }
+      return constantComponents(e->operands[0].get(), out);
+    case ExprKind::Call:
+      if (e->callKind != CallKind::Constructor) return false;
+      if (e->operands.size() == 1 && e->operands[0]->type->components() == 1 && e->type->components() > 1) {
+        std::vector<double> one;
+        if (!constantComponents(e->operands[0].get(), &one)) return false;
+        out->insert(out->end(), e->type->components(), one[0]);
+        return true;
+      }
+      [[fallthrough]];
+    case ExprKind::InitList:
+      for (auto& o : e->operands)
+        if (!constantComponents(o.get(), out)) return false;
+      return true;
+    default:
+      if (e->constant && e->type && e->type->components() == 1) {
+        out->push_back(e->constValue);
+        return true;
+      }
+      return false;
+  }
+}
+
+void addLeaves(const Type* t, const std::string& path, uint32_t offset, bool referenced,
+               std::vector<UniformMember>* out) {
+  Std140 l = std140Layout(t);
+  if (t->kind == TypeKind::Struct) {
+    for (size_t i = 0; i < t->fields.size(); ++i)
+      if (t->fields[i]->kind != TypeKind::Sampler)
+        addLeaves(t->fields[i], path + "." + t->fieldNames[i], offset + l.fieldOffsets[i], referenced, out);
+    return;
+  }
+  if (t->kind == TypeKind::Array && (t->element->kind == TypeKind::Struct || t->element->kind == TypeKind::Array)) {
+    for (uint32_t i = 0; i < t->arraySize; ++i)
+      addLeaves(t->element, path + "[" + std::to_string(i) + "]", offset + i * l.arrayStride, referenced, out);
+    return;
+  }
+  UniformMember m;
+  m.path = path;
+  const Type* leaf = t->kind == TypeKind::Array ? t->element : t;
+  m.type = leaf->valueType();
+  m.offset = offset;
+  m.size = l.size;
+  m.arraySize = t->kind == TypeKind::Array ? t->arraySize : 0;
+  m.arrayStride = l.arrayStride;
+  m.matrixStride = l.matrixStride;
+  m.rowMajor = true;
+  m.referenced = referenced;
+  out->push_back(std::move(m));
+}
+
+}  // namespace
+
+std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
+  auto iface = std::make_unique<EntryInterface>();
+  iface->entry = entry;
+  iface->stage = opts_.stage;
+  bool vertex = opts_.stage == Stage::Vertex;
+  std::map<std::string, const InterfaceVar*> outputBySemantic;
+  size_t errorsBefore = diags_.errorCount();
+
+  // Adds the varying leaves of `t` (a struct connector is flattened).
+  std::function<void(const Type*, const std::string&, const SemanticSpec&, int, std::vector<int>, bool, Loc)> add =
+      [&](const Type* t, const std::string& path, const SemanticSpec& sem, int param, std::vector<int> fields,
+          bool output, Loc loc) {
+        if (t->kind == TypeKind::Struct) {
+          const StructDecl* sd = t->decl;
+          for (size_t i = 0; i < t->fields.size(); ++i) {
+            auto f = fields;
+            f.push_back(static_cast<int>(i));
+            add(t->fields[i], path + "." + t->fieldNames[i], sd->fields[i]->semantic, param, f, output,
+                sd->fields[i]->loc);
+          }
+          return;
+        }
+        if (!sem.present()) {
+          diags_.report(DiagId::MissingSemantic, loc,
+                        std::string(output ? "output '" : "varying input '") + path + "' has no semantic", 1);
+          return;
+        }
+        SemanticUse use = vertex ? (output ? SemanticUse::VertexOut : SemanticUse::VertexIn)
+                                 : (output ? SemanticUse::FragmentOut : SemanticUse::FragmentIn);
+        bool known = false;
+        auto info = resolveSemantic(sem.text, use, &known);
+        if (!info) {
+          if (known)
+            diags_.report(DiagId::SemanticStage, sem.loc,
+                          "semantic '" + sem.text + "' is not available for " + semanticUseName(use),
+                          static_cast<uint32_t>(sem.text.size()));
+          else
+            diags_.report(DiagId::UnknownSemantic, sem.loc, "unknown semantic '" + sem.text + "'",
+                          static_cast<uint32_t>(sem.text.size()));
+          return;
+        }
+        if (!t->isNumeric() || t->kind == TypeKind::Matrix || t->components() > 4) {
+          diags_.report(DiagId::UnsupportedFeature, loc,
+                        "varying '" + path + "' of type '" + t->name + "' is not supported; use a scalar or vector", 1);
+          return;
+        }
+        if (t->scalar == ScalarKind::Bool && info->builtin != "FrontFacing") {
+          diags_.report(DiagId::IncompatibleTypes, loc, "varying '" + path + "' cannot be bool", 1);
+          return;
+        }
+        InterfaceVar v;
+        v.path = path;
+        v.type = t;
+        v.semantic = info->canonical;
+        v.location = info->location;
+        v.builtin = info->builtin;
+        v.param = param;
+        v.fieldPath = std::move(fields);
+        v.loc = loc;
+        if (output) {
+          iface->outputs.push_back(v);
+        } else {
+          iface->inputs.push_back(v);
+        }
+      };
+
+  auto addUniform = [&](VarDecl* v, int param) {
+    if (v->type->kind == TypeKind::Sampler) {
+      SamplerBinding s;
+      s.path = v->name;
+      s.var = v;
+      s.param = param;
+      s.type = v->type;
+      iface->samplers.push_back(s);
+      return;
+    }
+    UniformRoot r;
+    r.var = v;
+    r.param = param;
+    iface->uniforms.push_back(r);
+  };
+
+  // Global uniforms come first, in declaration order, then uniform parameters.
+  for (TopLevel& top : tu_.order) {
+    if (top.kind != TopLevel::Kind::Var) continue;
+    VarDecl* v = top.var;
+    if (v->isUniform) addUniform(v, -1);
+    else iface->staticGlobals.push_back(v);
+  }
+  for (size_t i = 0; i < entry->params.size(); ++i) {
+    VarDecl* p = entry->params[i].get();
+    int pi = static_cast<int>(i);
+    if (p->isUniform) {
+      addUniform(p, pi);
+      continue;
+    }
+    if (p->dir != ParamDir::Out) add(p->type, p->name, p->semantic, pi, {}, false, p->loc);
+    if (p->dir != ParamDir::In) add(p->type, p->name, p->semantic, pi, {}, true, p->loc);
+  }
+  if (entry->type->kind != TypeKind::Void) add(entry->type, "return", entry->semantic, -1, {}, true, entry->loc);
+
+  for (const InterfaceVar& o : iface->outputs) {
+    auto [it, inserted] = outputBySemantic.emplace(o.semantic, &o);
+    if (!inserted) {
+      size_t d = diags_.report(DiagId::DuplicateSemantic, o.loc,
+                               "outputs '" + it->second->path + "' and '" + o.path + "' are both bound to " + o.semantic,
+                               1);
+      diags_.note(d, it->second->loc, "'" + it->second->path + "' is declared here");
+    }
+  }
+  if (vertex && !outputBySemantic.count("POSITION"))
+    diags_.report(DiagId::NoPositionOutput, entry->loc,
+                  "vertex program '" + entry->name + "' writes no POSITION output", static_cast<uint32_t>(entry->name.size()));
+
+  // The uniform block: std140, members in the order above.
+  uint32_t offset = 0;
+  for (size_t i = 0; i < iface->uniforms.size(); ++i) {
+    UniformRoot& r = iface->uniforms[i];
+    Std140 l = std140Layout(r.var->type);
+    offset = (offset + l.align - 1) / l.align * l.align;
+    r.member = static_cast<uint32_t>(i);
+    r.offset = offset;
+    size_t first = iface->uniformLeaves.size();
+    addLeaves(r.var->type, r.var->name, offset, r.var->referenced, &iface->uniformLeaves);
+    std::vector<double> defaults;
+    if (r.var->isGlobal && r.var->init && constantComponents(r.var->init.get(), &defaults) &&
+        iface->uniformLeaves.size() == first + 1)
+      iface->uniformLeaves[first].defaultValue = defaults;
+    offset += l.size;
+  }
+  iface->blockSize = (offset + 15) / 16 * 16;
+  if (iface->uniforms.empty()) iface->blockSize = 0;
+  for (size_t i = 0; i < iface->samplers.size(); ++i) iface->samplers[i].binding = static_cast<uint32_t>(i + 1);
+
+  if (diags_.errorCount() > errorsBefore) return nullptr;
+  return iface;
+}
+
+}  // namespace cgvk

@@ -1,0 +1,69 @@
+// Semantic analysis: names, types, conversions, overloads and Cg's rules,
+// written into the AST (Expr::type, Expr::var, implicit Convert nodes...),
+// and the entry point's interface (varyings by semantic, the uniform block).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cgvk/reflection.h"
+#include "diag/diag.h"
+#include "sema/types.h"
+#include "syntax/ast.h"
+
+namespace cgvk {
+
+// A varying of the entry point: a parameter, a member of a connector struct,
+// or the result, with its semantic resolved for the stage and direction.
+struct InterfaceVar {
+  std::string path;            // "oPosition", "IN.position", "return", "return.color"
+  const Type* type = nullptr;  // scalar or vector (or a matrix input spanning locations)
+  std::string semantic;        // canonical: "POSITION", "TEXCOORD1"
+  int32_t location = -1;
+  std::string builtin;         // "Position", "FragCoord"... or ""
+  int param = -1;              // entry parameter index; -1 for the result
+  std::vector<int> fieldPath;  // fields from the parameter (or result) down to this leaf
+  Loc loc;
+};
+
+// One member of the uniform block: a global uniform or a uniform entry parameter.
+struct UniformRoot {
+  VarDecl* var = nullptr;
+  int param = -1;       // entry parameter index, or -1 for a global
+  uint32_t member = 0;  // index in the block
+  uint32_t offset = 0;
+};
+
+struct SamplerBinding {
+  std::string path;
+  VarDecl* var = nullptr;      // the sampler variable (global or parameter)
+  int param = -1;
+  std::vector<int> fieldPath;  // for samplers inside uniform structs
+  const Type* type = nullptr;
+  uint32_t binding = 0;
+};
+
+struct EntryInterface {
+  FunctionDecl* entry = nullptr;
+  Stage stage = Stage::Vertex;
+  std::vector<InterfaceVar> inputs;
+  std::vector<InterfaceVar> outputs;
+  std::vector<UniformRoot> uniforms;
+  uint32_t blockSize = 0;
+  std::vector<SamplerBinding> samplers;
+  std::vector<UniformMember> uniformLeaves;  // for reflection
+  std::vector<VarDecl*> staticGlobals;        // static globals, in declaration order
+};
+
+struct SemaOptions {
+  std::string entry = "main";
+  Stage stage = Stage::Vertex;
+  bool checkEntry = true;  // false: check the whole file (cgc -noentry)
+};
+
+// Checks the program; returns the entry interface, or null after errors.
+std::unique_ptr<EntryInterface> check(TranslationUnit& tu, TypeTable& types, const SemaOptions& options,
+                                      DiagList& diags);
+
+}  // namespace cgvk

@@ -1,0 +1,98 @@
+// The checker's shared state; rules are split by area: check_decl.cpp
+// (declarations, functions, the entry), check_stmt.cpp, check_expr.cpp,
+// check_call.cpp (calls, overloads, the standard library, constructors),
+// conversions.cpp, interface.cpp (semantics and the uniform block).
+#pragma once
+
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "sema/builtins.h"
+#include "sema/sema.h"
+
+namespace cgvk {
+
+// Cost of an implicit conversion, for overload ranking; kNoConversion if none.
+constexpr int kNoConversion = 1 << 20;
+
+class Checker {
+ public:
+  Checker(TranslationUnit& tu, TypeTable& types, const SemaOptions& options, DiagList& diags)
+      : tu_(tu), types_(types), opts_(options), diags_(diags) {}
+  std::unique_ptr<EntryInterface> run();
+
+  // ---- conversions.cpp
+  int conversionCost(const Type* from, const Type* to) const;
+  // Wraps `e` in a Convert to `to`; reports C1020/C7011 for `what` when needed.
+  ExprPtr convert(ExprPtr e, const Type* to, const char* what);
+  const Type* commonType(const Type* a, const Type* b, Loc loc, bool* truncated);
+  static int scalarRank(ScalarKind k);
+
+ private:
+  // ---- check_decl.cpp
+  const Type* resolveType(TypeSpec& spec, std::vector<ExprPtr>* dims, Loc loc);
+  const Type* resolveStruct(StructDecl* s);
+  void declareGlobal(VarDecl* v);
+  void declareFunction(FunctionDecl* f);
+  void checkFunctionBody(FunctionDecl* f);
+  void checkVarDecl(VarDecl* v);
+  void checkInit(ExprPtr& init, const Type* t);
+  void checkRecursion();
+  bool evalArraySize(Expr* e, uint32_t* out);
+  std::string signatureText(const FunctionDecl* f) const;
+
+  // ---- check_stmt.cpp
+  void checkStmt(Stmt* s);
+  void checkCondition(ExprPtr& e, const char* what);
+
+  // ---- check_expr.cpp
+  // Checks an expression in place (it may be replaced by a converted node).
+  void checkExpr(ExprPtr& e);
+  void checkName(Expr* e);
+  void checkUnary(ExprPtr& e);
+  void checkIncDec(Expr* e);
+  void checkBinary(ExprPtr& e);
+  void checkAssign(ExprPtr& e);
+  void checkConditional(ExprPtr& e);
+  void checkMember(Expr* e);
+  void checkIndex(Expr* e);
+  void checkCast(ExprPtr& e);
+  void requireLValue(Expr* e, const char* what);
+  void markWritten(Expr* e);
+  void foldConstant(Expr* e);
+
+  // ---- check_call.cpp
+  void checkCall(ExprPtr& e);
+  void checkConstructor(Expr* e, const Type* t);
+  bool resolveBuiltin(Expr* e);
+  bool resolveMul(Expr* e);
+  bool instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*>* params, const Type** result, int* cost);
+  void resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates);
+  void applyArguments(Expr* e, const std::vector<const Type*>& params, const std::vector<bool>& outParams);
+
+  // ---- interface.cpp
+  std::unique_ptr<EntryInterface> buildInterface(FunctionDecl* entry);
+
+  // ---- scopes
+  void push() { scopes_.emplace_back(); }
+  void pop() { scopes_.pop_back(); }
+  bool declare(VarDecl* v);
+  VarDecl* lookup(std::string_view name) const;
+
+  TranslationUnit& tu_;
+  TypeTable& types_;
+  const SemaOptions& opts_;
+  DiagList& diags_;
+  std::vector<std::unordered_map<std::string, VarDecl*>> scopes_;
+  std::map<std::string, std::vector<FunctionDecl*>, std::less<>> functions_;
+  std::map<std::string, const Type*, std::less<>> typeNames_;  // structs and typedefs
+  FunctionDecl* current_ = nullptr;
+  int loopDepth_ = 0;
+  bool sawReturnValue_ = false;
+  uint32_t nextId_ = 1;
+  std::map<FunctionDecl*, std::vector<FunctionDecl*>> calls_;  // call graph, for recursion
+};
+
+}  // namespace cgvk

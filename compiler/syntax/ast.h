@@ -1,0 +1,210 @@
+// The abstract syntax tree of a Cg program, with source places.
+//
+// The parser builds it; semantic analysis (sema/) fills in the fields marked
+// "sema" (types, resolved names and calls, implicit conversions) and lowering
+// (spirv/) reads them. Nodes are owned by unique_ptrs from their parents.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "source/source.h"
+#include "syntax/token.h"
+
+namespace cgvk {
+
+struct Type;  // sema/types.h
+struct FunctionDecl;
+struct VarDecl;
+struct StructDecl;
+
+// ---- Types as written -------------------------------------------------------
+
+struct Expr;
+using ExprPtr = std::unique_ptr<Expr>;
+
+// A type as spelled: a name (float4, Light, sampler2D) or an inline struct.
+struct TypeSpec {
+  Loc loc;
+  std::string name;            // "float4", "Light"; empty for an inline struct
+  StructDecl* inlineStruct = nullptr;  // `struct { ... } x;` (owned by the translation unit)
+  bool isUnsigned = false;     // `unsigned int`
+  const Type* resolved = nullptr;  // sema
+};
+
+// ---- Expressions ------------------------------------------------------------
+
+enum class ExprKind : uint8_t {
+  IntLit, FloatLit, BoolLit,
+  Name,        // a variable
+  Unary,       // -x, !x, ~x, +x
+  PreIncDec,   // ++x, --x
+  PostIncDec,  // x++, x--
+  Binary,      // x op y
+  Assign,      // x = y, x op= y
+  Conditional, // c ? a : b
+  Comma,       // a, b
+  Call,        // f(args), float4(args) (constructor), when callee names a type
+  Cast,        // (float3)x
+  Member,      // s.member, v.xyz (swizzle), m._m00_m11 (matrix swizzle)
+  Index,       // a[i]
+  InitList,    // { a, b, c } in an initializer
+  Convert,     // sema: an implicit conversion of `operand` to `type`
+};
+
+enum class BuiltinFn : uint16_t;  // sema/builtins.h
+
+// What a call resolved to (sema).
+enum class CallKind : uint8_t { Unresolved, Function, Builtin, Constructor };
+// What a member access resolved to (sema).
+enum class MemberKind : uint8_t { Unresolved, Field, Swizzle, MatrixSwizzle };
+
+struct Expr {
+  ExprKind kind;
+  Loc loc;
+  uint32_t length = 1;  // characters covered on the first line, for carets
+
+  // Literals
+  double floatValue = 0;
+  int64_t intValue = 0;
+  bool boolValue = false;
+  char suffix = 0;  // 'f', 'h', 'x' on a float literal, 0 if none
+
+  // Name, Member (field or swizzle text), Call (callee name)
+  std::string name;
+  Tok op = Tok::Eof;  // Unary, IncDec, Binary, Assign ops
+
+  std::vector<ExprPtr> operands;  // children in source order
+  TypeSpec castType;              // Cast; Call of a constructor written as a type
+
+  // sema
+  const Type* type = nullptr;
+  bool isLValue = false;
+  VarDecl* var = nullptr;            // Name
+  CallKind callKind = CallKind::Unresolved;
+  FunctionDecl* callee = nullptr;    // Call of a user function
+  uint16_t builtin = 0;              // Call of a standard-library function (BuiltinFn)
+  MemberKind memberKind = MemberKind::Unresolved;
+  int fieldIndex = -1;               // Member of a struct
+  std::vector<uint32_t> swizzle;     // Swizzle: component indices; MatrixSwizzle: row*4+col
+  bool constant = false;             // a compile-time constant (for array sizes)
+  double constValue = 0;
+
+  Expr(ExprKind k, Loc l) : kind(k), loc(l) {}
+};
+
+// ---- Statements -------------------------------------------------------------
+
+struct Stmt;
+using StmtPtr = std::unique_ptr<Stmt>;
+
+enum class StmtKind : uint8_t {
+  Block, Decl, Expr, If, For, While, DoWhile, Break, Continue, Return, Discard, Empty,
+};
+
+struct Stmt {
+  StmtKind kind;
+  Loc loc;
+  std::vector<StmtPtr> body;        // Block statements; For: [init]
+  std::vector<std::unique_ptr<VarDecl>> decls;  // Decl
+  ExprPtr expr;                     // Expr, Return value, If/While/DoWhile/For condition
+  ExprPtr step;                     // For increment
+  StmtPtr then;                     // If then; loops: body
+  StmtPtr otherwise;                // If else
+  StmtPtr init;                     // For init (a Decl or Expr statement)
+
+  Stmt(StmtKind k, Loc l) : kind(k), loc(l) {}
+};
+
+// ---- Declarations -----------------------------------------------------------
+
+enum class ParamDir : uint8_t { In, Out, InOut };
+
+// A semantic as written after ':' (POSITION, TEXCOORD1, COLOR, register(...)).
+struct SemanticSpec {
+  Loc loc;
+  std::string text;  // as written; canonicalised by sema
+  bool present() const { return !text.empty(); }
+};
+
+struct VarDecl {
+  Loc loc;
+  std::string name;
+  TypeSpec typeSpec;
+  std::vector<ExprPtr> arrayDims;  // `float a[3][2]`: sizes outermost first
+  SemanticSpec semantic;
+  ExprPtr init;
+  bool isUniform = false;
+  bool isVarying = false;
+  bool isConst = false;
+  bool isStatic = false;
+  bool isExtern = false;
+  ParamDir dir = ParamDir::In;
+  bool dirWritten = false;   // `in`, `out` or `inout` was written
+  bool isParam = false;
+  bool isGlobal = false;
+  bool isField = false;
+
+  // sema
+  const Type* type = nullptr;
+  bool referenced = false;
+  bool written = false;
+  bool isConstant = false;  // a const with a constant initializer
+  double constValue = 0;
+  uint32_t id = 0;  // unique per compile, for lowering maps
+};
+
+struct StructDecl {
+  Loc loc;
+  std::string name;  // empty for an anonymous struct
+  std::vector<std::unique_ptr<VarDecl>> fields;
+  const Type* type = nullptr;  // sema
+};
+
+struct FunctionDecl {
+  Loc loc;
+  std::string name;
+  TypeSpec returnType;
+  SemanticSpec semantic;  // on the result: `float4 f(...) : POSITION`
+  std::vector<std::unique_ptr<VarDecl>> params;
+  StmtPtr body;           // null for a prototype
+  bool isInline = false;
+
+  // sema
+  const Type* type = nullptr;  // return type
+  FunctionDecl* definition = nullptr;  // for prototypes: the body-bearing declaration
+  std::string mangled;     // unique name among overloads
+  uint32_t id = 0;
+};
+
+struct TypedefDecl {
+  Loc loc;
+  std::string name;
+  TypeSpec typeSpec;
+  std::vector<ExprPtr> arrayDims;
+  const Type* type = nullptr;  // sema
+};
+
+// A top-level declaration, in source order.
+struct TopLevel {
+  enum class Kind : uint8_t { Var, Function, Struct, Typedef } kind;
+  VarDecl* var = nullptr;
+  FunctionDecl* function = nullptr;
+  StructDecl* structDecl = nullptr;
+  TypedefDecl* typedefDecl = nullptr;
+};
+
+struct TranslationUnit {
+  std::vector<std::unique_ptr<VarDecl>> globals;
+  std::vector<std::unique_ptr<FunctionDecl>> functions;
+  std::vector<std::unique_ptr<StructDecl>> structs;
+  std::vector<std::unique_ptr<TypedefDecl>> typedefs;
+  std::vector<TopLevel> order;
+};
+
+// Prints the tree as indented text, one node a line (golden tests, -dump-ast).
+std::string printAst(const TranslationUnit& tu, const SourceManager& sm);
+
+}  // namespace cgvk

@@ -1,0 +1,483 @@
+// The parser's core (token stream, recovery) and its declaration rules.
+#include <cstring>
+
+#include "syntax/parser_impl.h"
+
+namespace cgvk {
+
+namespace {
+
+const char* const kScalarTypeNames[] = {"float", "half", "fixed", "int", "bool", "double", "uint"};
+const char* const kOtherTypeNames[] = {"void",        "sampler",     "sampler1D",   "sampler2D",
+                                       "sampler3D",   "samplerCUBE", "samplerRECT", "string"};
+
+}  // namespace
+
+bool isBuiltinTypeName(std::string_view name) {
+  for (const char* n : kOtherTypeNames)
+    if (name == n) return true;
+  for (const char* base : kScalarTypeNames) {
+    size_t len = std::strlen(base);
+    if (name.substr(0, len) != base) continue;
+    std::string_view rest = name.substr(len);
+    if (rest.empty()) return true;
+    auto dim = [](char c) { return c >= '1' && c <= '4'; };
+    if (rest.size() == 1 && dim(rest[0])) return true;
+    if (rest.size() == 3 && dim(rest[0]) && rest[1] == 'x' && dim(rest[2])) return true;
+  }
+  return false;
+}
+
+Parser::Parser(const std::vector<Token>& tokens, DiagList& diags) : toks_(tokens), diags_(diags) {
+  // The preprocessor sees keywords as identifiers; the parser does not.
+  for (Token& t : toks_)
+    if (t.kind == Tok::Identifier) t.kind = keywordKind(t.text);
+  if (toks_.empty() || toks_.back().kind != Tok::Eof) toks_.push_back(Token{});
+}
+
+DepthGuard::DepthGuard(Parser& parser, const Token& at) : p(parser) {
+  if (++p.depth_ > kMaxNestingDepth && !p.depthReported_) {
+    p.depthReported_ = true;
+    p.diags_.report(DiagId::LimitExceeded, at.where(),
+                    "nesting is deeper than the limit of " + std::to_string(kMaxNestingDepth) + " levels");
+  }
+}
+
+const Token& Parser::peek(size_t ahead) const {
+  size_t i = pos_ + ahead;
+  return i < toks_.size() ? toks_[i] : toks_.back();
+}
+
+const Token& Parser::advance() {
+  const Token& t = peek();
+  if (pos_ + 1 < toks_.size()) ++pos_;
+  return t;
+}
+
+bool Parser::accept(Tok k) {
+  if (!at(k)) return false;
+  advance();
+  return true;
+}
+
+bool Parser::expect(Tok k, const char* context) {
+  if (accept(k)) return true;
+  std::string what = tokenDescription(k);
+  if (context && *context) what += std::string(" ") + context;
+  syntaxError(what.c_str());
+  return false;
+}
+
+void Parser::error(const Token& t, const std::string& message) {
+  diags_.report(DiagId::SyntaxError, t.where(), message, static_cast<uint32_t>(std::max<size_t>(1, t.text.size())));
+}
+
+// cgc's wording: "syntax error at token X"; we add what was expected.
+void Parser::syntaxError(const char* expected) {
+  if (depth_ > kMaxNestingDepth) return;  // already reported as a limit
+  const Token& t = peek();
+  std::string near = t.kind == Tok::Eof ? "end of file" : "token \"" + std::string(t.text) + "\"";
+  std::string msg = "syntax error at " + near;
+  if (expected) msg += ", expected " + std::string(expected);
+  error(t, msg);
+}
+
+void Parser::syncToStatementEnd() {
+  int braces = 0;
+  while (!at(Tok::Eof)) {
+    if (at(Tok::LBrace)) ++braces;
+    if (at(Tok::RBrace)) {
+      if (braces == 0) return;
+      --braces;
+    }
+    if (at(Tok::Semicolon) && braces == 0) {
+      advance();
+      return;
+    }
+    advance();
+  }
+}
+
+void Parser::syncToTopLevel() {
+  int braces = 0;
+  while (!at(Tok::Eof)) {
+    if (at(Tok::LBrace)) ++braces;
+    if (at(Tok::RBrace)) {
+      advance();
+      if (--braces <= 0) {
+        accept(Tok::Semicolon);
+        return;
+      }
+      continue;
+    }
+    if (at(Tok::Semicolon) && braces == 0) {
+      advance();
+      return;
+    }
+    advance();
+  }
+}
+
+bool Parser::isTypeName(const Token& t) const {
+  if (t.kind == Tok::KwStruct || t.kind == Tok::KwUnsigned) return true;
+  if (t.kind != Tok::Identifier) return false;
+  return isBuiltinTypeName(t.text) || typeNames_.count(t.text) > 0;
+}
+
+bool Parser::startsType(size_t ahead) const { return isTypeName(peek(ahead)); }
+
+bool Parser::isQualifier(Tok k) const {
+  switch (k) {
+    case Tok::KwUniform: case Tok::KwVarying: case Tok::KwConst: case Tok::KwStatic: case Tok::KwExtern:
+    case Tok::KwInline: case Tok::KwIn: case Tok::KwOut: case Tok::KwInout: case Tok::KwPacked:
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::unique_ptr<TranslationUnit> Parser::run() {
+  tu_ = std::make_unique<TranslationUnit>();
+  // translation_unit = { top_level } ;
+  while (!at(Tok::Eof) && !diags_.full()) {
+    size_t before = pos_;
+    topLevel();
+    if (pos_ == before) advance();  // never loop without progress
+  }
+  return std::move(tu_);
+}
+
+// top_level = struct_decl | typedef_decl | function_or_variable | ";" ;
+void Parser::topLevel() {
+  if (accept(Tok::Semicolon)) return;
+  if (at(Tok::KwTypedef)) return typedefDecl();
+  if (at(Tok::KwStruct) && (kind(1) == Tok::LBrace || (kind(1) == Tok::Identifier && kind(2) == Tok::LBrace))) {
+    StructDecl* s = structDecl();
+    if (!s) return syncToTopLevel();
+    if (accept(Tok::Semicolon)) return;
+    // struct S { ... } a, b;  declares variables of the new type.
+    TypeSpec spec;
+    spec.loc = s->loc;
+    spec.name = s->name;
+    spec.inlineStruct = s;
+    Qualifiers q;
+    do {
+      auto v = declarator(q, spec);
+      if (!v) return syncToTopLevel();
+      v->isGlobal = true;
+      tu_->order.push_back({TopLevel::Kind::Var, v.get()});
+      tu_->globals.push_back(std::move(v));
+    } while (accept(Tok::Comma));
+    if (!accept(Tok::Semicolon)) {
+      syntaxError("';'");
+      syncToTopLevel();
+    }
+    return;
+  }
+  switch (kind()) {
+    case Tok::KwSwitch: case Tok::KwCase: case Tok::KwDefault: case Tok::KwGoto: case Tok::KwEnum: case Tok::KwUnion:
+      diags_.report(DiagId::UnsupportedFeature, peek().where(),
+                    "'" + std::string(peek().text) + "' is reserved in Cg and not supported by its profiles");
+      return syncToTopLevel();
+    default:
+      break;
+  }
+  functionOrVariable();
+}
+
+// struct_decl = "struct" [ identifier ] "{" { field_decl } "}" ... ;
+StructDecl* Parser::structDecl() {
+  auto s = std::make_unique<StructDecl>();
+  s->loc = advance().where();  // 'struct'
+  if (at(Tok::Identifier)) {
+    s->name = std::string(advance().text);
+    // Cg (like C++) gives every struct an automatic typedef of its name.
+    typeNames_.insert(s->name);
+  }
+  if (!accept(Tok::LBrace)) {
+    syntaxError("'{'");
+    return nullptr;
+  }
+  while (!at(Tok::RBrace) && !at(Tok::Eof) && !diags_.full()) {
+    size_t before = pos_;
+    fieldDecl(s.get());
+    if (pos_ == before) advance();
+  }
+  if (!accept(Tok::RBrace)) {
+    syntaxError("'}'");
+    return nullptr;
+  }
+  StructDecl* raw = s.get();
+  tu_->order.push_back({TopLevel::Kind::Struct, nullptr, nullptr, raw});
+  tu_->structs.push_back(std::move(s));
+  return raw;
+}
+
+// field_decl = { qualifier } type_spec field_declarator { "," field_declarator } ";" ;
+void Parser::fieldDecl(StructDecl* s) {
+  Qualifiers q = qualifiers();
+  TypeSpec spec;
+  if (!typeSpec(spec)) {
+    syntaxError("a member type");
+    syncToStatementEnd();
+    return;
+  }
+  do {
+    if (!at(Tok::Identifier)) {
+      syntaxError("a member name");
+      syncToStatementEnd();
+      return;
+    }
+    auto v = std::make_unique<VarDecl>();
+    v->loc = peek().where();
+    v->name = std::string(advance().text);
+    v->typeSpec = spec;
+    v->isField = true;
+    applyQualifiers(*v, q);
+    arraySuffixes(v->arrayDims);
+    semantic(v->semantic);
+    s->fields.push_back(std::move(v));
+  } while (accept(Tok::Comma));
+  if (!accept(Tok::Semicolon)) {
+    syntaxError("';' after a struct member");
+    syncToStatementEnd();
+  }
+}
+
+// typedef_decl = "typedef" type_spec identifier { array_suffix } ";" ;
+void Parser::typedefDecl() {
+  auto t = std::make_unique<TypedefDecl>();
+  t->loc = advance().where();
+  if (!typeSpec(t->typeSpec) || !at(Tok::Identifier)) {
+    syntaxError("a type and a name after 'typedef'");
+    return syncToTopLevel();
+  }
+  t->name = std::string(advance().text);
+  arraySuffixes(t->arrayDims);
+  typeNames_.insert(t->name);
+  if (!accept(Tok::Semicolon)) {
+    syntaxError("';'");
+    syncToTopLevel();
+  }
+  tu_->order.push_back({TopLevel::Kind::Typedef, nullptr, nullptr, nullptr, t.get()});
+  tu_->typedefs.push_back(std::move(t));
+}
+
+// qualifier = "uniform" | "varying" | "const" | "static" | "extern" | "inline" | "in" | "out" | "inout" | "packed" ;
+Parser::Qualifiers Parser::qualifiers() {
+  Qualifiers q;
+  q.loc = peek().where();
+  while (isQualifier(kind())) {
+    switch (advance().kind) {
+      case Tok::KwUniform: q.uniform = true; break;
+      case Tok::KwVarying: q.varying = true; break;
+      case Tok::KwConst: q.isConst = true; break;
+      case Tok::KwStatic: q.isStatic = true; break;
+      case Tok::KwExtern: q.isExtern = true; break;
+      case Tok::KwInline: q.isInline = true; break;
+      case Tok::KwIn: q.dir = q.dir == ParamDir::Out ? ParamDir::InOut : ParamDir::In; q.dirWritten = true; break;
+      case Tok::KwOut: q.dir = q.dir == ParamDir::In && q.dirWritten ? ParamDir::InOut : ParamDir::Out; q.dirWritten = true; break;
+      case Tok::KwInout: q.dir = ParamDir::InOut; q.dirWritten = true; break;
+      default: break;
+    }
+  }
+  return q;
+}
+
+void Parser::applyQualifiers(VarDecl& v, const Qualifiers& q) {
+  v.isUniform = q.uniform;
+  v.isVarying = q.varying;
+  v.isConst = q.isConst;
+  v.isStatic = q.isStatic;
+  v.isExtern = q.isExtern;
+  v.dir = q.dir;
+  v.dirWritten = q.dirWritten;
+}
+
+// type_spec = [ "unsigned" ] type_name | "struct" [ identifier ] [ "{" { field_decl } "}" ] ;
+bool Parser::typeSpec(TypeSpec& spec) {
+  spec.loc = peek().where();
+  if (at(Tok::KwStruct)) {
+    if (kind(1) == Tok::LBrace || (kind(1) == Tok::Identifier && kind(2) == Tok::LBrace)) {
+      StructDecl* s = structDecl();
+      if (!s) return false;
+      spec.name = s->name;
+      spec.inlineStruct = s;
+      return true;
+    }
+    advance();
+    if (!at(Tok::Identifier)) return false;
+    spec.name = std::string(advance().text);
+    return true;
+  }
+  if (accept(Tok::KwUnsigned)) {
+    spec.isUnsigned = true;
+    spec.name = atIdent("int") ? std::string(advance().text) : "int";
+    return true;
+  }
+  if (!startsType()) return false;
+  spec.name = std::string(advance().text);
+  return true;
+}
+
+// array_suffix = "[" [ conditional_expr ] "]" ;
+void Parser::arraySuffixes(std::vector<ExprPtr>& dims) {
+  while (at(Tok::LBracket)) {
+    const Token& open = advance();
+    if (at(Tok::RBracket)) {
+      dims.push_back(nullptr);  // unsized: sized by its initializer
+    } else {
+      dims.push_back(conditionalExpr());
+    }
+    if (!accept(Tok::RBracket)) {
+      syntaxError("']'");
+      (void)open;
+      return;
+    }
+  }
+}
+
+// semantic = ":" identifier [ "(" { any_token } ")" ] ;
+void Parser::semantic(SemanticSpec& sem) {
+  if (!at(Tok::Colon)) return;
+  advance();
+  if (!at(Tok::Identifier) && kind() != Tok::KwIn && kind() != Tok::KwOut) {
+    syntaxError("a semantic after ':'");
+    return;
+  }
+  sem.loc = peek().where();
+  sem.text = std::string(advance().text);
+  // register(c0), TEXUNIT0 and friends: the resource form is kept whole.
+  if (at(Tok::LParen)) {
+    sem.text += "(";
+    advance();
+    while (!at(Tok::RParen) && !at(Tok::Eof) && !at(Tok::Semicolon)) sem.text += std::string(advance().text);
+    sem.text += ")";
+    if (!accept(Tok::RParen)) syntaxError("')'");
+  }
+}
+
+// annotation = "<" { any_token } ">" ;  CgFX annotations carry no meaning for a program.
+void Parser::skipAnnotation() {
+  if (!at(Tok::Less)) return;
+  advance();
+  while (!at(Tok::Greater) && !at(Tok::Eof)) advance();
+  accept(Tok::Greater);
+}
+
+// initializer = assignment_expr | "{" initializer { "," initializer } [ "," ] "}" ;
+ExprPtr Parser::initializer() {
+  if (!at(Tok::LBrace)) return assignmentExpr();
+  DepthGuard guard(*this, peek());
+  if (guard.tooDeep()) return nullptr;
+  auto list = make(ExprKind::InitList, advance());
+  while (!at(Tok::RBrace) && !at(Tok::Eof)) {
+    auto e = initializer();
+    if (!e) return nullptr;
+    list->operands.push_back(std::move(e));
+    if (!accept(Tok::Comma)) break;
+  }
+  if (!accept(Tok::RBrace)) {
+    syntaxError("'}' closing the initializer list");
+    return nullptr;
+  }
+  return list;
+}
+
+// declarator = identifier { array_suffix } [ semantic ] [ annotation ] [ "=" initializer ] ;
+std::unique_ptr<VarDecl> Parser::declarator(const Qualifiers& q, const TypeSpec& spec) {
+  if (!at(Tok::Identifier)) {
+    syntaxError("a name");
+    return nullptr;
+  }
+  auto v = std::make_unique<VarDecl>();
+  v->loc = peek().where();
+  v->name = std::string(advance().text);
+  v->typeSpec = spec;
+  applyQualifiers(*v, q);
+  arraySuffixes(v->arrayDims);
+  semantic(v->semantic);
+  skipAnnotation();
+  if (accept(Tok::Assign)) {
+    v->init = initializer();
+    if (!v->init) return nullptr;
+  }
+  return v;
+}
+
+// param = { qualifier } type_spec identifier { array_suffix } [ semantic ] [ "=" initializer ] ;
+void Parser::param(FunctionDecl* f) {
+  Qualifiers q = qualifiers();
+  TypeSpec spec;
+  if (!typeSpec(spec)) {
+    syntaxError("a parameter type");
+    return;
+  }
+  auto v = declarator(q, spec);
+  if (!v) return;
+  v->isParam = true;
+  f->params.push_back(std::move(v));
+}
+
+// function_or_variable = { qualifier } type_spec
+//     ( identifier "(" [ param_list ] ")" [ semantic ] ( block | ";" ) | declarator_list ";" ) ;
+void Parser::functionOrVariable() {
+  Qualifiers q = qualifiers();
+  TypeSpec spec;
+  if (!typeSpec(spec)) {
+    if (at(Tok::Identifier))
+      diags_.report(DiagId::UndefinedType, peek().where(), "undefined type '" + std::string(peek().text) + "'",
+                    static_cast<uint32_t>(peek().text.size()));
+    else
+      syntaxError("a declaration");
+    return syncToTopLevel();
+  }
+  if (at(Tok::Identifier) && kind(1) == Tok::LParen) {
+    auto f = std::make_unique<FunctionDecl>();
+    f->loc = peek().where();
+    f->name = std::string(advance().text);
+    f->returnType = spec;
+    f->isInline = q.isInline;
+    advance();  // '('
+    // param_list = "void" | param { "," param } ;
+    if (atIdent("void") && kind(1) == Tok::RParen) advance();
+    if (!at(Tok::RParen)) {
+      do {
+        size_t before = pos_;
+        param(f.get());
+        if (pos_ == before) break;
+      } while (accept(Tok::Comma));
+    }
+    if (!accept(Tok::RParen)) {
+      syntaxError("')' closing the parameter list");
+      return syncToTopLevel();
+    }
+    semantic(f->semantic);
+    if (at(Tok::LBrace)) {
+      f->body = block();
+    } else if (!accept(Tok::Semicolon)) {
+      syntaxError("a function body or ';'");
+      return syncToTopLevel();
+    }
+    tu_->order.push_back({TopLevel::Kind::Function, nullptr, f.get()});
+    tu_->functions.push_back(std::move(f));
+    return;
+  }
+  do {
+    auto v = declarator(q, spec);
+    if (!v) return syncToTopLevel();
+    v->isGlobal = true;
+    tu_->order.push_back({TopLevel::Kind::Var, v.get()});
+    tu_->globals.push_back(std::move(v));
+  } while (accept(Tok::Comma));
+  if (!accept(Tok::Semicolon)) {
+    syntaxError("';' after a declaration");
+    syncToTopLevel();
+  }
+}
+
+std::unique_ptr<TranslationUnit> parse(const std::vector<Token>& tokens, DiagList& diags) {
+  return Parser(tokens, diags).run();
+}
+
+}  // namespace cgvk

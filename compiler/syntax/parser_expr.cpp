@@ -1,0 +1,271 @@
+// Expression rules of the parser: C's precedence climbing (grammar/cg.ebnf).
+#include <cerrno>
+#include <cstdlib>
+
+#include "syntax/parser_impl.h"
+
+namespace cgvk {
+
+namespace {
+
+// Binary operators by precedence, lowest first: logical_or_expr .. multiplicative_expr.
+int binaryPrecedence(Tok k) {
+  switch (k) {
+    case Tok::PipePipe: return 1;
+    case Tok::AmpAmp: return 2;
+    case Tok::Pipe: return 3;
+    case Tok::Caret: return 4;
+    case Tok::Amp: return 5;
+    case Tok::EqualEqual: case Tok::NotEqual: return 6;
+    case Tok::Less: case Tok::Greater: case Tok::LessEqual: case Tok::GreaterEqual: return 7;
+    case Tok::Shl: case Tok::Shr: return 8;
+    case Tok::Plus: case Tok::Minus: return 9;
+    case Tok::Star: case Tok::Slash: case Tok::Percent: return 10;
+    default: return 0;
+  }
+}
+constexpr int kTightestBinary = 10;
+
+bool isAssignOp(Tok k) {
+  switch (k) {
+    case Tok::Assign: case Tok::PlusAssign: case Tok::MinusAssign: case Tok::StarAssign: case Tok::SlashAssign:
+    case Tok::PercentAssign: case Tok::AmpAssign: case Tok::PipeAssign: case Tok::CaretAssign:
+    case Tok::ShlAssign: case Tok::ShrAssign:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+ExprPtr Parser::make(ExprKind k, const Token& t) {
+  auto e = std::make_unique<Expr>(k, t.where());
+  e->length = static_cast<uint32_t>(std::max<size_t>(1, t.text.size()));
+  return e;
+}
+
+// expression = assignment_expr { "," assignment_expr } ;
+ExprPtr Parser::expression() {
+  ExprPtr e = assignmentExpr();
+  while (e && at(Tok::Comma)) {
+    auto comma = make(ExprKind::Comma, advance());
+    comma->operands.push_back(std::move(e));
+    ExprPtr rhs = assignmentExpr();
+    if (!rhs) return nullptr;
+    comma->operands.push_back(std::move(rhs));
+    e = std::move(comma);
+  }
+  return e;
+}
+
+// assignment_expr = conditional_expr [ assign_op assignment_expr ] ;
+ExprPtr Parser::assignmentExpr() {
+  DepthGuard guard(*this, peek());
+  if (guard.tooDeep()) return nullptr;
+  ExprPtr lhs = conditionalExpr();
+  if (!lhs || !isAssignOp(kind())) return lhs;
+  auto a = make(ExprKind::Assign, peek());
+  a->op = advance().kind;
+  ExprPtr rhs = assignmentExpr();
+  if (!rhs) return nullptr;
+  a->operands.push_back(std::move(lhs));
+  a->operands.push_back(std::move(rhs));
+  return a;
+}
+
+// conditional_expr = logical_or_expr [ "?" expression ":" assignment_expr ] ;
+ExprPtr Parser::conditionalExpr() {
+  ExprPtr c = binaryExpr(1);
+  if (!c || !at(Tok::Question)) return c;
+  auto q = make(ExprKind::Conditional, advance());
+  ExprPtr a = expression();
+  if (!a || !expect(Tok::Colon, "in a conditional expression")) return nullptr;
+  ExprPtr b = assignmentExpr();
+  if (!b) return nullptr;
+  q->operands.push_back(std::move(c));
+  q->operands.push_back(std::move(a));
+  q->operands.push_back(std::move(b));
+  return q;
+}
+
+// logical_or_expr .. multiplicative_expr: one loop per precedence level.
+ExprPtr Parser::binaryExpr(int precedence) {
+  if (precedence > kTightestBinary) return unaryExpr();
+  ExprPtr lhs = binaryExpr(precedence + 1);
+  while (lhs && binaryPrecedence(kind()) == precedence) {
+    auto b = make(ExprKind::Binary, peek());
+    b->op = advance().kind;
+    ExprPtr rhs = binaryExpr(precedence + 1);
+    if (!rhs) return nullptr;
+    b->operands.push_back(std::move(lhs));
+    b->operands.push_back(std::move(rhs));
+    lhs = std::move(b);
+  }
+  return lhs;
+}
+
+// unary_expr = postfix_expr | ( "-" | "+" | "!" | "~" | "++" | "--" ) unary_expr | "(" type_spec ")" unary_expr ;
+ExprPtr Parser::unaryExpr() {
+  DepthGuard guard(*this, peek());
+  if (guard.tooDeep()) return nullptr;
+  switch (kind()) {
+    case Tok::Minus: case Tok::Plus: case Tok::Bang: case Tok::Tilde: {
+      auto u = make(ExprKind::Unary, peek());
+      u->op = advance().kind;
+      ExprPtr operand = unaryExpr();
+      if (!operand) return nullptr;
+      u->operands.push_back(std::move(operand));
+      return u;
+    }
+    case Tok::PlusPlus: case Tok::MinusMinus: {
+      auto u = make(ExprKind::PreIncDec, peek());
+      u->op = advance().kind;
+      ExprPtr operand = unaryExpr();
+      if (!operand) return nullptr;
+      u->operands.push_back(std::move(operand));
+      return u;
+    }
+    case Tok::LParen:
+      // A cast: "(" type_name ")" — a type name alone in parentheses.
+      if (startsType(1) && kind(2) == Tok::RParen) {
+        auto c = make(ExprKind::Cast, advance());
+        typeSpec(c->castType);
+        advance();  // ')'
+        ExprPtr operand = unaryExpr();
+        if (!operand) return nullptr;
+        c->operands.push_back(std::move(operand));
+        return c;
+      }
+      break;
+    default:
+      break;
+  }
+  return postfixExpr();
+}
+
+// postfix_expr = primary_expr { "[" expression "]" | "." identifier | "(" [ arguments ] ")" | "++" | "--" } ;
+ExprPtr Parser::postfixExpr() {
+  ExprPtr e = primaryExpr();
+  while (e) {
+    if (at(Tok::LBracket)) {
+      auto ix = make(ExprKind::Index, advance());
+      ExprPtr index = expression();
+      if (!index || !expect(Tok::RBracket, "closing the index")) return nullptr;
+      ix->operands.push_back(std::move(e));
+      ix->operands.push_back(std::move(index));
+      e = std::move(ix);
+    } else if (at(Tok::Dot)) {
+      advance();
+      if (!at(Tok::Identifier)) {
+        syntaxError("a member name or swizzle after '.'");
+        return nullptr;
+      }
+      auto m = make(ExprKind::Member, peek());
+      m->name = std::string(advance().text);
+      m->operands.push_back(std::move(e));
+      e = std::move(m);
+    } else if (at(Tok::LParen) && e->kind == ExprKind::Name) {
+      // A call of a named function: the Name becomes the callee.
+      auto call = std::make_unique<Expr>(ExprKind::Call, e->loc);
+      call->name = e->name;
+      call->length = e->length;
+      advance();
+      arguments(call.get());
+      if (!expect(Tok::RParen, "closing the argument list")) return nullptr;
+      e = std::move(call);
+    } else if (at(Tok::PlusPlus) || at(Tok::MinusMinus)) {
+      auto p = make(ExprKind::PostIncDec, peek());
+      p->op = advance().kind;
+      p->operands.push_back(std::move(e));
+      e = std::move(p);
+    } else {
+      break;
+    }
+  }
+  return e;
+}
+
+// arguments = assignment_expr { "," assignment_expr } ;
+void Parser::arguments(Expr* call) {
+  if (at(Tok::RParen)) return;
+  do {
+    ExprPtr a = assignmentExpr();
+    if (!a) return;
+    call->operands.push_back(std::move(a));
+  } while (accept(Tok::Comma));
+}
+
+ExprPtr Parser::literal() {
+  const Token& t = advance();
+  std::string text(t.text);
+  if (t.kind == Tok::IntLiteral) {
+    auto e = make(ExprKind::IntLit, t);
+    // Integer suffixes u/U/l/L are accepted and ignored: Cg's int is 32-bit.
+    while (!text.empty() && (text.back() == 'u' || text.back() == 'U' || text.back() == 'l' || text.back() == 'L'))
+      text.pop_back();
+    errno = 0;
+    char* end = nullptr;
+    unsigned long long v = std::strtoull(text.c_str(), &end, 0);
+    if (text.empty() || *end != '\0' || errno == ERANGE) {
+      diags_.report(DiagId::BadNumber, t.where(), "malformed integer literal '" + std::string(t.text) + "'", e->length);
+      v = 0;
+    }
+    e->intValue = static_cast<int64_t>(v);
+    return e;
+  }
+  auto e = make(ExprKind::FloatLit, t);
+  char last = text.empty() ? 0 : text.back();
+  if (last == 'f' || last == 'F' || last == 'h' || last == 'H' || last == 'x' || last == 'X') {
+    e->suffix = static_cast<char>(last | 0x20);
+    text.pop_back();
+  }
+  char* end = nullptr;
+  e->floatValue = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0')
+    diags_.report(DiagId::BadNumber, t.where(), "malformed floating-point literal '" + std::string(t.text) + "'",
+                  e->length);
+  return e;
+}
+
+// primary_expr = identifier | int_literal | float_literal | "true" | "false" | "(" expression ")"
+//              | type_name "(" [ arguments ] ")" ;
+ExprPtr Parser::primaryExpr() {
+  const Token& t = peek();
+  switch (t.kind) {
+    case Tok::IntLiteral:
+    case Tok::FloatLiteral:
+      return literal();
+    case Tok::KwTrue:
+    case Tok::KwFalse: {
+      auto e = make(ExprKind::BoolLit, advance());
+      e->boolValue = t.kind == Tok::KwTrue;
+      return e;
+    }
+    case Tok::LParen: {
+      advance();
+      ExprPtr e = expression();
+      if (!e || !expect(Tok::RParen, "closing the parenthesis")) return nullptr;
+      return e;
+    }
+    case Tok::Identifier: {
+      if (isTypeName(t) && kind(1) == Tok::LParen) {
+        auto call = make(ExprKind::Call, t);
+        typeSpec(call->castType);
+        call->name = call->castType.name;
+        advance();  // '('
+        arguments(call.get());
+        if (!expect(Tok::RParen, "closing the constructor")) return nullptr;
+        return call;
+      }
+      auto e = make(ExprKind::Name, advance());
+      e->name = std::string(t.text);
+      return e;
+    }
+    default:
+      syntaxError("an expression");
+      return nullptr;
+  }
+}
+
+}  // namespace cgvk

@@ -1,0 +1,103 @@
+// The parser's shared state; the rules live in parser_decl.cpp,
+// parser_stmt.cpp and parser_expr.cpp, split by grammar area.
+#pragma once
+
+#include <set>
+#include <string>
+
+#include "syntax/parser.h"
+
+namespace cgvk {
+
+// Deepest nesting of expressions, statements and blocks the parser accepts.
+// Recursive descent uses stack per level; this bound keeps a hostile
+// 200,000-deep parenthesis an error instead of a stack overflow.
+constexpr int kMaxNestingDepth = 256;
+
+class Parser {
+ public:
+  Parser(const std::vector<Token>& tokens, DiagList& diags);
+  std::unique_ptr<TranslationUnit> run();
+
+ private:
+  friend struct DepthGuard;
+  // ---- token stream
+  const Token& peek(size_t ahead = 0) const;
+  Tok kind(size_t ahead = 0) const { return peek(ahead).kind; }
+  bool at(Tok k) const { return kind() == k; }
+  bool atIdent(std::string_view text) const { return at(Tok::Identifier) && peek().text == text; }
+  const Token& advance();
+  bool accept(Tok k);
+  bool expect(Tok k, const char* context);
+  void error(const Token& t, const std::string& message);
+  void syntaxError(const char* expected);
+  void syncToStatementEnd();
+  void syncToTopLevel();
+
+  // ---- types
+  bool isTypeName(const Token& t) const;
+  bool startsType(size_t ahead = 0) const;
+  bool isQualifier(Tok k) const;
+
+  // ---- declarations (parser_decl.cpp)
+  void topLevel();
+  StructDecl* structDecl();
+  void fieldDecl(StructDecl* s);
+  void typedefDecl();
+  void functionOrVariable();
+  struct Qualifiers {
+    bool uniform = false, varying = false, isConst = false, isStatic = false, isExtern = false, isInline = false;
+    bool dirWritten = false;
+    ParamDir dir = ParamDir::In;
+    Loc loc;
+  };
+  Qualifiers qualifiers();
+  bool typeSpec(TypeSpec& spec);
+  void arraySuffixes(std::vector<ExprPtr>& dims);
+  void semantic(SemanticSpec& sem);
+  void skipAnnotation();
+  ExprPtr initializer();
+  void param(FunctionDecl* f);
+  std::unique_ptr<VarDecl> declarator(const Qualifiers& q, const TypeSpec& spec);
+  void applyQualifiers(VarDecl& v, const Qualifiers& q);
+
+  // ---- statements (parser_stmt.cpp)
+  StmtPtr block();
+  StmtPtr statement();
+  StmtPtr declarationStmt();
+  StmtPtr ifStmt();
+  StmtPtr forStmt();
+  StmtPtr whileStmt();
+  StmtPtr doStmt();
+  bool startsDeclaration() const;
+
+  // ---- expressions (parser_expr.cpp)
+  ExprPtr expression();
+  ExprPtr assignmentExpr();
+  ExprPtr conditionalExpr();
+  ExprPtr binaryExpr(int precedence);
+  ExprPtr unaryExpr();
+  ExprPtr postfixExpr();
+  ExprPtr primaryExpr();
+  void arguments(Expr* call);
+  ExprPtr literal();
+  ExprPtr make(ExprKind k, const Token& t);
+
+  std::vector<Token> toks_;  // keywords classified
+  DiagList& diags_;
+  size_t pos_ = 0;
+  int depth_ = 0;
+  bool depthReported_ = false;
+  std::unique_ptr<TranslationUnit> tu_;
+  std::set<std::string, std::less<>> typeNames_;  // struct and typedef names seen so far
+};
+
+// Counts one level of nesting; reports once when kMaxNestingDepth is passed.
+struct DepthGuard {
+  DepthGuard(Parser& p, const Token& at);
+  ~DepthGuard() { --p.depth_; }
+  bool tooDeep() const { return p.depth_ > kMaxNestingDepth; }
+  Parser& p;
+};
+
+}  // namespace cgvk
