@@ -1,1 +1,160 @@
-int main() { return 0; }
+// cgvk-run: compiles a Cg vertex program, runs it over a job's vertices on
+// a Vulkan device (lavapipe by default) and prints every output as JSON.
+//
+// Exit status: 0 success, 1 compile error, 2 bad command line or bad job,
+// 3 device or run failure.
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cgvk/runtime.h"
+#include "run/job.h"
+
+namespace {
+
+constexpr int kExitCompile = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitRuntime = 3;
+
+constexpr const char* kUsage =
+    "usage: cgvk-run FILE.cg [-entry NAME] [-DNAME[=VALUE]] [-UNAME] [-IDIR] --job JOB.json\n"
+    "                [--device SELECTION] [--validation]\n"
+    "  -entry NAME       the vertex program's entry function (default main)\n"
+    "  -DNAME[=VALUE]    define a preprocessor macro; -UNAME undefines one\n"
+    "  -IDIR             add an include directory\n"
+    "  --job JOB.json    uniforms and inputs (see docs/runtime.md)\n"
+    "  --device SEL      Vulkan device: index or name substring (default: lavapipe; also CGVK_DEVICE)\n"
+    "  --validation      enable the Vulkan validation layer; any message fails the run\n"
+    "Prints {\"device\": ..., \"outputs\": [...]} on stdout. Exit status: 0 success, 1 compile error,\n"
+    "2 bad command line or job, 3 device or run failure.\n";
+
+struct Options {
+  std::string file;
+  std::string job;
+  std::string device;
+  bool validation = false;
+  cgvk::CompileOptions compile;
+};
+
+struct UsageError {
+  std::string message;
+};
+
+// The value of an option given as "-opt VALUE" or "--opt=VALUE".
+std::string value(const std::vector<std::string_view>& args, size_t& i, std::string_view name) {
+  std::string_view arg = args[i];
+  if (arg.size() > name.size() && arg.substr(0, name.size()) == name && arg[name.size()] == '=')
+    return std::string(arg.substr(name.size() + 1));
+  if (i + 1 >= args.size()) throw UsageError{std::string(name) + " needs a value"};
+  return std::string(args[++i]);
+}
+
+bool startsWith(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
+
+Options parseCommandLine(const std::vector<std::string_view>& args) {
+  Options o;
+  for (size_t i = 0; i < args.size(); ++i) {
+    std::string_view a = args[i];
+    if (a == "-entry" || a == "--entry" || startsWith(a, "--entry=")) {
+      o.compile.entry = value(args, i, startsWith(a, "--") ? "--entry" : "-entry");
+    } else if (a == "--job" || startsWith(a, "--job=")) {
+      o.job = value(args, i, "--job");
+    } else if (a == "--device" || startsWith(a, "--device=")) {
+      o.device = value(args, i, "--device");
+      if (o.device.empty()) throw UsageError{"--device needs a value"};
+    } else if (a == "--validation") {
+      o.validation = true;
+    } else if (startsWith(a, "-D")) {
+      std::string def = a.size() > 2 ? std::string(a.substr(2)) : value(args, i, "-D");
+      size_t eq = def.find('=');
+      cgvk::Define d;
+      d.name = def.substr(0, eq);
+      if (eq != std::string::npos) d.value = def.substr(eq + 1);
+      if (d.name.empty()) throw UsageError{"-D needs a macro name"};
+      o.compile.defines.push_back(d);
+    } else if (startsWith(a, "-U")) {
+      cgvk::Define d;
+      d.name = a.size() > 2 ? std::string(a.substr(2)) : value(args, i, "-U");
+      d.undefine = true;
+      if (d.name.empty()) throw UsageError{"-U needs a macro name"};
+      o.compile.defines.push_back(d);
+    } else if (startsWith(a, "-I")) {
+      std::string dir = a.size() > 2 ? std::string(a.substr(2)) : value(args, i, "-I");
+      if (dir.empty()) throw UsageError{"-I needs a directory"};
+      o.compile.includeDirs.push_back(dir);
+    } else if (!a.empty() && a[0] == '-' && a != "-") {
+      throw UsageError{"unknown option '" + std::string(a) + "'"};
+    } else if (o.file.empty()) {
+      o.file = std::string(a);
+    } else {
+      throw UsageError{"more than one source file ('" + o.file + "' and '" + std::string(a) + "')"};
+    }
+  }
+  if (o.file.empty()) throw UsageError{"no source file given"};
+  if (o.job.empty()) throw UsageError{"no job given (--job JOB.json)"};
+  o.compile.stage = cgvk::Stage::Vertex;
+  o.compile.vertexMode = cgvk::VertexOutputMode::TransformFeedback;
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string_view> args(argv + 1, argv + argc);
+  for (std::string_view a : args) {
+    if (a == "-h" || a == "-help" || a == "--help") {
+      std::cout << kUsage;
+      return 0;
+    }
+  }
+  Options options;
+  try {
+    options = parseCommandLine(args);
+  } catch (const UsageError& e) {
+    std::cerr << "cgvk-run: " << e.message << "\n" << kUsage;
+    return kExitUsage;
+  }
+
+  cgvk::CompileResult compiled = cgvk::compileFile(options.file, options.compile);
+  if (!compiled.diagnostics.empty())
+    std::cerr << cgvk::renderDiagnostics(compiled.diagnostics, cgvk::DiagnosticFormat::Cgc);
+  if (!compiled.ok()) {
+    if (compiled.diagnostics.empty()) std::cerr << options.file << ": error: the compiler produced no code\n";
+    return kExitCompile;
+  }
+
+  // The job is checked against the reflection before any device work, so a
+  // bad job fails fast and names its item.
+  cgvk::run::Job job;
+  try {
+    job = cgvk::run::readJob(options.job, compiled.reflection);
+  } catch (const cgvk::run::JobError& e) {
+    std::cerr << "cgvk-run: " << options.job << ": " << e.what() << "\n";
+    return kExitUsage;
+  }
+
+  try {
+    cgvk::DeviceOptions deviceOptions;
+    deviceOptions.select = options.device;
+    deviceOptions.validation = options.validation;
+    auto device = cgvk::Device::create(deviceOptions);
+    auto program = cgvk::VertexProgram::fromCompiled(device, std::move(compiled));
+    cgvk::run::applyJob(job, *program);
+    program->run(job.vertexCount);
+    std::cout << cgvk::run::renderOutputs(*program);
+    std::cout.flush();
+    if (!std::cout) {
+      std::cerr << "cgvk-run: cannot write the output\n";
+      return kExitRuntime;
+    }
+  } catch (const cgvk::Error& e) {
+    std::cerr << "cgvk-run: " << e.what() << "\n";
+    return kExitRuntime;
+  } catch (const std::exception& e) {
+    std::cerr << "cgvk-run: internal error: " << e.what() << "\n";
+    return kExitRuntime;
+  }
+  return 0;
+}

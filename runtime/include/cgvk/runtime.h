@@ -56,6 +56,8 @@ struct DeviceInfo {
   uint32_t index = 0;      // index among the instance's physical devices
 };
 
+// A Vulkan device. Thread-safe: programs on several threads may share one
+// (their runs are serialized on its queue).
 class Device {
  public:
   static std::shared_ptr<Device> create(const DeviceOptions& options = {});
@@ -82,15 +84,24 @@ class VertexProgram {
   // Sets a uniform leaf by its full path ("keyFrameBlend", "light.eyePosition",
   // "lights[1].color"). Matrices are given row by row (row-major). A leaf
   // that is an array takes all its elements at once; "name[i]" sets one.
+  // Int and bool leaves take integers. A uniform never set keeps its
+  // default initializer, or 0. Only the uniform bytes are uploaded again
+  // at the next run.
   virtual void setUniform(std::string_view path, std::span<const float> values) = 0;
   virtual void setUniform(std::string_view path, std::span<const int32_t> values) = 0;
   void setUniform(std::string_view path, std::initializer_list<float> values) {
     setUniform(path, std::span<const float>(values.begin(), values.size()));
   }
 
-  // Binds a varying input, named by semantic ("TEXCOORD1") or parameter
-  // name ("positionB"), to `componentsPerVertex` floats per vertex.
+  // Binds a varying input, named by semantic ("TEXCOORD1", "COLOR" meaning
+  // COLOR0; case does not matter) or parameter name ("positionB"), to
+  // `componentsPerVertex` values per vertex. Fewer components than the input
+  // has are allowed: the missing ones read (0, 0, 0, 1), as in Cg on OpenGL.
+  // The data is copied into device memory at once. Float data for an int
+  // input must hold whole numbers.
   virtual void setInput(std::string_view semanticOrName, std::span<const float> data,
+                        uint32_t componentsPerVertex) = 0;
+  virtual void setInput(std::string_view semanticOrName, std::span<const int32_t> data,
                         uint32_t componentsPerVertex) = 0;
 
   // Runs the program over `vertexCount` vertices; every input must be bound
@@ -99,7 +110,16 @@ class VertexProgram {
 
   // An output of the last run, named by parameter path or semantic: the
   // values the program wrote, type.components() floats per vertex.
+  // Int outputs convert to float here; outputInts() gives them exactly.
   virtual std::vector<float> output(std::string_view nameOrSemantic) const = 0;
+  // An int, unsigned or bool output of the last run, exactly.
+  virtual std::vector<int32_t> outputInts(std::string_view nameOrSemantic) const = 0;
+
+  // Vertices of the last run (0 before the first).
+  virtual uint32_t vertexCount() const = 0;
+
+  // The device the program runs on.
+  virtual std::shared_ptr<Device> device() const = 0;
 };
 
 }  // namespace cgvk

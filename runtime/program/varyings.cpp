@@ -1,0 +1,75 @@
+// Varying lookup; see varyings.h.
+#include "program/varyings.h"
+
+#include <cctype>
+#include <utility>
+
+namespace cgvk::program {
+namespace {
+
+// Old or short spellings and the semantic they stand for. The prefixes
+// (TEX, COL) take the index that follows them.
+constexpr std::pair<std::string_view, std::string_view> kAliases[] = {
+    {"COLOR", "COLOR0"},    {"TEXCOORD", "TEXCOORD0"}, {"DIFFUSE", "COLOR0"}, {"SPECULAR", "COLOR1"},
+    {"HPOS", "POSITION"},   {"PSIZ", "PSIZE"},         {"FOGC", "FOG"},       {"FOGCOORD", "FOG"},
+};
+constexpr std::pair<std::string_view, std::string_view> kIndexedAliases[] = {
+    {"TEX", "TEXCOORD"},
+    {"COL", "COLOR"},
+};
+
+}  // namespace
+
+std::string canonicalSemantic(std::string_view semantic) {
+  std::string s(semantic);
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  for (const auto& [alias, canonical] : kAliases)
+    if (s == alias) return std::string(canonical);
+  for (const auto& [prefix, canonical] : kIndexedAliases) {
+    if (s.size() > prefix.size() && s.compare(0, prefix.size(), prefix) == 0 &&
+        std::isdigit(static_cast<unsigned char>(s[prefix.size()]))) {
+      bool digits = true;
+      for (size_t i = prefix.size(); i < s.size(); ++i) digits = digits && std::isdigit(static_cast<unsigned char>(s[i]));
+      if (digits) return std::string(canonical) + s.substr(prefix.size());
+    }
+  }
+  return s;
+}
+
+std::vector<size_t> findVaryings(const std::vector<Varying>& list, std::string_view key) {
+  std::vector<size_t> found;
+  for (size_t i = 0; i < list.size(); ++i)
+    if (list[i].name == key) found.push_back(i);
+  if (!found.empty()) return found;
+  std::string wanted = canonicalSemantic(key);
+  for (size_t i = 0; i < list.size(); ++i)
+    if (!list[i].semantic.empty() && canonicalSemantic(list[i].semantic) == wanted) found.push_back(i);
+  return found;
+}
+
+std::string typeName(const ValueType& type) {
+  if (!type.name.empty()) return type.name;
+  std::string name = scalarName(type.scalar);
+  if (type.matrix) return name + std::to_string(type.rows) + "x" + std::to_string(type.columns);
+  if (type.columns > 1) return name + std::to_string(type.columns);
+  return name;
+}
+
+std::string describeVarying(const Varying& v) {
+  std::string out = v.name + " (";
+  if (!v.semantic.empty()) out += v.semantic + ", ";
+  return out + typeName(v.type) + ")";
+}
+
+std::string describeVaryings(const std::vector<Varying>& list) {
+  if (list.empty()) return "none";
+  std::string out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    if (i) out += ", ";
+    out += list[i].name;
+    if (!list[i].semantic.empty()) out += " (" + list[i].semantic + ")";
+  }
+  return out;
+}
+
+}  // namespace cgvk::program

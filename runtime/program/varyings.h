@@ -1,0 +1,37 @@
+// Looking up varying inputs and outputs by semantic or parameter name.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cgvk/reflection.h"
+
+namespace cgvk::program {
+
+// The canonical spelling of a semantic, for comparison: upper case, with a
+// bare COLOR/TEXCOORD meaning index 0 and the old aliases folded
+// (DIFFUSE = COLOR0, SPECULAR = COLOR1, HPOS = POSITION, TEX3 = TEXCOORD3,
+// COL1 = COLOR1, PSIZ = PSIZE, FOGC/FOGCOORD = FOG).
+std::string canonicalSemantic(std::string_view semantic);
+
+// Indices into `list` of the varyings `key` names: those whose parameter
+// path equals `key` if any, else those whose semantic matches it (inputs may
+// alias a semantic, hence several). Empty when nothing matches.
+std::vector<size_t> findVaryings(const std::vector<Varying>& list, std::string_view key);
+
+// "positionA (POSITION), texCoord (TEXCOORD0)" for error messages.
+std::string describeVaryings(const std::vector<Varying>& list);
+
+// "positionA (POSITION, float3)".
+std::string describeVarying(const Varying& v);
+
+// Int, UInt and Bool values travel as 32-bit integers; the rest as floats.
+inline bool isIntegerKind(ScalarKind kind) {
+  return kind == ScalarKind::Int || kind == ScalarKind::UInt || kind == ScalarKind::Bool;
+}
+
+// "float3x4" when the reflection left the type's name empty.
+std::string typeName(const ValueType& type);
+
+}  // namespace cgvk::program

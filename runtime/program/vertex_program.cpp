@@ -1,0 +1,342 @@
+// VertexProgram over Vulkan: inputs in vertex buffers at the Cg attribute
+// locations, uniforms in one std140 buffer, outputs captured by transform
+// feedback (see cgvk/runtime.h for the contract with the compiler).
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <optional>
+
+#include "cgvk/runtime.h"
+#include "program/spirv_scan.h"
+#include "program/uniform_block.h"
+#include "program/varyings.h"
+#include "vulkan/buffer.h"
+#include "vulkan/pipeline.h"
+
+namespace cgvk {
+namespace {
+
+using program::describeVarying;
+using program::describeVaryings;
+using program::isIntegerKind;
+
+// One vertex attribute location. Inputs whose semantics alias (TANGENT and
+// TEXCOORD6) share a location, hence a slot may serve several varyings.
+struct InputSlot {
+  uint32_t location = 0;
+  uint32_t components = 0;  // what the buffer holds per vertex: the input's full width
+  ScalarKind kind = ScalarKind::Float;
+  std::vector<size_t> varyings;  // indices into reflection.inputs
+  vk::Buffer buffer;
+  uint32_t vertices = 0;  // vertices bound so far
+  bool bound = false;
+};
+
+VkFormat attributeFormat(ScalarKind kind, uint32_t components) {
+  static constexpr VkFormat kFloat[] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT,
+                                        VK_FORMAT_R32G32B32A32_SFLOAT};
+  static constexpr VkFormat kInt[] = {VK_FORMAT_R32_SINT, VK_FORMAT_R32G32_SINT, VK_FORMAT_R32G32B32_SINT,
+                                      VK_FORMAT_R32G32B32A32_SINT};
+  static constexpr VkFormat kUInt[] = {VK_FORMAT_R32_UINT, VK_FORMAT_R32G32_UINT, VK_FORMAT_R32G32B32_UINT,
+                                       VK_FORMAT_R32G32B32A32_UINT};
+  if (kind == ScalarKind::Int) return kInt[components - 1];
+  if (kind == ScalarKind::UInt) return kUInt[components - 1];
+  return kFloat[components - 1];
+}
+
+class VulkanVertexProgram final : public VertexProgram {
+ public:
+  VulkanVertexProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult module);
+
+  const Reflection& reflection() const override { return module_.reflection; }
+  void setUniform(std::string_view path, std::span<const float> values) override {
+    device_->checkValidation("a previous call");
+    uniforms_.set(path, values);
+  }
+  void setUniform(std::string_view path, std::span<const int32_t> values) override {
+    device_->checkValidation("a previous call");
+    uniforms_.set(path, values);
+  }
+  void setInput(std::string_view key, std::span<const float> data, uint32_t components) override {
+    bind(key, data.size(), components, false, [&](size_t i) { return double(data[i]); });
+  }
+  void setInput(std::string_view key, std::span<const int32_t> data, uint32_t components) override {
+    bind(key, data.size(), components, true, [&](size_t i) { return double(data[i]); });
+  }
+  void run(uint32_t vertexCount) override;
+  std::vector<float> output(std::string_view key) const override;
+  std::vector<int32_t> outputInts(std::string_view key) const override;
+  uint32_t vertexCount() const override { return lastCount_; }
+  std::shared_ptr<Device> device() const override { return device_; }
+
+ private:
+  void checkInterface();
+  template <typename Get>
+  void bind(std::string_view key, size_t count, uint32_t components, bool intData, Get get);
+  const Varying& findOutput(std::string_view key) const;
+  // Reads component k of vertex v of an output as raw 32 bits.
+  uint32_t captured(const Varying& out, uint32_t v, uint32_t k) const;
+
+  // Declared first so that it is destroyed last: every Vulkan object below
+  // belongs to it.
+  std::shared_ptr<vk::VulkanDevice> device_;
+  CompileResult module_;
+  program::ModuleFacts facts_;
+  program::UniformBlock uniforms_;
+  std::vector<InputSlot> slots_;
+  std::vector<size_t> slotOf_;  // reflection.inputs index -> slots_ index
+  vk::Buffer uniformBuffer_;
+  vk::Buffer capture_;
+  std::unique_ptr<vk::CapturePipeline> pipeline_;
+  uint32_t lastCount_ = 0;
+  bool ran_ = false;
+};
+
+VulkanVertexProgram::VulkanVertexProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult module)
+    : device_(std::move(device)), module_(std::move(module)) {
+  device_->checkValidation("a previous call");
+  facts_ = program::scanModule(module_.spirv);
+  checkInterface();
+  const Reflection& r = module_.reflection;
+  uniforms_ = program::UniformBlock(r);
+
+  vk::CapturePipelineDesc desc;
+  desc.spirv = &module_.spirv;
+  desc.entry = facts_.vertexEntry;
+  for (const InputSlot& s : slots_)
+    desc.attributes.push_back({s.location, attributeFormat(s.kind, s.components), s.components * 4});
+  desc.hasUniforms = r.uniformBlockSize > 0;
+  desc.uniformSet = r.uniformSet;
+  desc.uniformBinding = r.uniformBinding;
+  pipeline_ = std::make_unique<vk::CapturePipeline>(*device_, desc);
+  if (desc.hasUniforms) {
+    // std140 blocks are a multiple of 16 bytes; round up in case the
+    // reflection reports the unpadded end.
+    VkDeviceSize size = (VkDeviceSize(r.uniformBlockSize) + 15) / 16 * 16;
+    uniformBuffer_ = vk::Buffer(*device_, size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::Buffer::Access::Upload);
+    pipeline_->bindUniformBuffer(uniformBuffer_.handle(), size);
+  }
+  device_->checkValidation("pipeline creation");
+}
+
+// Rejects what the capture pipeline cannot run, before Vulkan sees it.
+void VulkanVertexProgram::checkInterface() {
+  const Reflection& r = module_.reflection;
+  const VkPhysicalDeviceLimits& limits = device_->limits();
+  if (r.stage != Stage::Vertex) throw Error("the program is a fragment program; VertexProgram runs vertex programs");
+  if (!facts_.transformFeedback)
+    throw Error("the program was not compiled for capture: compile it with VertexOutputMode::TransformFeedback");
+  if (!r.samplers.empty())
+    throw Error("the program uses sampler '" + r.samplers[0].path + "'; textures are not supported by vertex runs yet");
+
+  std::map<uint32_t, size_t> byLocation;
+  slotOf_.resize(r.inputs.size());
+  for (size_t i = 0; i < r.inputs.size(); ++i) {
+    const Varying& v = r.inputs[i];
+    if (v.type.scalar == ScalarKind::Bool) throw Error("varying input " + describeVarying(v) + ": bool inputs are not allowed");
+    if (v.type.matrix || v.type.components() == 0 || v.type.components() > 4)
+      throw Error("varying input " + describeVarying(v) + ": only scalar and vector inputs are supported");
+    if (v.location < 0 || uint32_t(v.location) >= limits.maxVertexInputAttributes)
+      throw Error("varying input " + describeVarying(v) + " has location " + std::to_string(v.location) +
+                  "; the device has " + std::to_string(limits.maxVertexInputAttributes) + " attribute locations");
+    ScalarKind kind = v.type.scalar == ScalarKind::Half || v.type.scalar == ScalarKind::Fixed ? ScalarKind::Float
+                                                                                               : v.type.scalar;
+    auto [it, fresh] = byLocation.emplace(uint32_t(v.location), slots_.size());
+    if (fresh) {
+      slots_.emplace_back();
+      slots_.back().location = uint32_t(v.location);
+      slots_.back().kind = kind;
+    }
+    InputSlot& slot = slots_[it->second];
+    if (slot.kind != kind)
+      throw Error("varying inputs at location " + std::to_string(v.location) + " disagree on their scalar type");
+    slot.components = std::max(slot.components, v.type.components());
+    slot.varyings.push_back(i);
+    slotOf_[i] = it->second;
+  }
+
+  if (r.outputs.empty()) throw Error("the program has no outputs to capture");
+  const auto& xfb = device_->captureLimits();
+  if (r.captureStride == 0 || r.captureStride % 4 != 0 || r.captureStride > xfb.maxTransformFeedbackBufferDataStride)
+    throw Error("reflection reports a capture stride of " + std::to_string(r.captureStride) +
+                " bytes; the device takes multiples of 4 up to " +
+                std::to_string(xfb.maxTransformFeedbackBufferDataStride));
+  for (const Varying& o : r.outputs) {
+    if (o.captureOffset % 4 != 0 || o.captureOffset + 4ull * o.type.components() > r.captureStride)
+      throw Error("reflection places output " + describeVarying(o) + " at byte " + std::to_string(o.captureOffset) +
+                  ", outside the " + std::to_string(r.captureStride) + "-byte capture record");
+  }
+  if (r.uniformBlockSize > limits.maxUniformBufferRange)
+    throw Error("the uniform block has " + std::to_string(r.uniformBlockSize) + " bytes; the device allows " +
+                std::to_string(limits.maxUniformBufferRange));
+}
+
+template <typename Get>
+void VulkanVertexProgram::bind(std::string_view key, size_t count, uint32_t components, bool intData, Get get) {
+  device_->checkValidation("a previous call");
+  const Reflection& r = module_.reflection;
+  std::vector<size_t> found = program::findVaryings(r.inputs, key);
+  if (found.empty())
+    throw Error("unknown varying input '" + std::string(key) + "'; the inputs are " + describeVaryings(r.inputs));
+  const Varying& v = r.inputs[found[0]];
+  InputSlot& slot = slots_[slotOf_[found[0]]];
+  const std::string what = "varying input " + describeVarying(v);
+  if (components == 0 || components > v.type.components())
+    throw Error(what + " takes 1 to " + std::to_string(v.type.components()) + " components per vertex, got " +
+                std::to_string(components));
+  if (count % components != 0)
+    throw Error(what + ": " + std::to_string(count) + " values are not a whole number of vertices of " +
+                std::to_string(components) + " components");
+  size_t vertices = count / components;
+  if (vertices > std::numeric_limits<uint32_t>::max() / 16) throw Error(what + ": too many vertices");
+
+  // Room for the padding vertex an odd run draws (vk::captureVertexCount).
+  VkDeviceSize bytes = VkDeviceSize(vk::captureVertexCount(uint32_t(vertices))) * slot.components * 4;
+  if (bytes > slot.buffer.size())  // grow only when needed; the GPU is idle between runs
+    slot.buffer = vk::Buffer(*device_, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vk::Buffer::Access::Upload);
+  // Missing components read as Vulkan and OpenGL fill them: (0, 0, 0, 1).
+  static constexpr double kDefaults[4] = {0, 0, 0, 1};
+  std::byte* out = slot.buffer.data();
+  for (size_t vert = 0; vert < vertices; ++vert) {
+    for (uint32_t k = 0; k < slot.components; ++k) {
+      double value = k < components ? get(vert * components + k) : kDefaults[k];
+      uint32_t bits;
+      if (slot.kind == ScalarKind::Float) {
+        float f = static_cast<float>(value);
+        std::memcpy(&bits, &f, 4);
+      } else {
+        double lo = slot.kind == ScalarKind::UInt ? 0.0 : -2147483648.0;
+        double hi = slot.kind == ScalarKind::UInt ? 4294967295.0 : 2147483647.0;
+        if (!intData && (value != std::floor(value) || !(value >= lo && value <= hi)))
+          throw Error(what + ": value " + std::to_string(value) + " of vertex " + std::to_string(vert) +
+                      " is not a whole number in range for " + program::typeName(v.type));
+        if (value < lo) throw Error(what + ": value " + std::to_string(value) + " is negative");
+        bits = slot.kind == ScalarKind::UInt ? static_cast<uint32_t>(value)
+                                             : static_cast<uint32_t>(static_cast<int32_t>(value));
+      }
+      std::memcpy(out + (vert * slot.components + k) * 4, &bits, 4);
+    }
+  }
+  slot.vertices = static_cast<uint32_t>(vertices);
+  slot.bound = true;
+}
+
+void VulkanVertexProgram::run(uint32_t vertexCount) {
+  device_->checkValidation("a previous call");
+  const Reflection& r = module_.reflection;
+  for (const InputSlot& slot : slots_) {
+    const Varying& v = r.inputs[slot.varyings[0]];
+    if (!slot.bound) throw Error("varying input " + describeVarying(v) + " is not bound; set it with setInput()");
+    if (slot.vertices < vertexCount)
+      throw Error("varying input " + describeVarying(v) + " has " + std::to_string(slot.vertices) +
+                  " vertices; the run needs " + std::to_string(vertexCount));
+  }
+  ran_ = true;
+  lastCount_ = 0;
+  if (vertexCount == 0) return;  // nothing to draw; an empty capture
+
+  if (vertexCount > (1u << 30)) throw Error(std::to_string(vertexCount) + " vertices are more than one run takes");
+  const uint32_t drawn = vk::captureVertexCount(vertexCount);
+  VkDeviceSize captureBytes = VkDeviceSize(drawn) * r.captureStride;
+  if (captureBytes > device_->captureLimits().maxTransformFeedbackBufferSize)
+    throw Error(std::to_string(vertexCount) + " vertices need " + std::to_string(captureBytes) +
+                " bytes of capture; the device allows " +
+                std::to_string(device_->captureLimits().maxTransformFeedbackBufferSize) + " per run");
+  if (captureBytes > capture_.size())
+    capture_ = vk::Buffer(*device_, captureBytes, VK_BUFFER_USAGE_TRANSFORM_FEEDBACK_BUFFER_BIT_EXT,
+                          vk::Buffer::Access::Readback);
+  if (uniformBuffer_ && uniforms_.dirty()) {
+    std::memcpy(uniformBuffer_.data(), uniforms_.bytes().data(), uniforms_.bytes().size());
+    uniforms_.clearDirty();
+  }
+  std::vector<VkBuffer> vertexBuffers;
+  for (const InputSlot& slot : slots_) vertexBuffers.push_back(slot.buffer.handle());
+  device_->submitAndWait([&](VkCommandBuffer cmd) {
+    pipeline_->record(cmd, vertexBuffers, capture_.handle(), captureBytes, drawn);
+  });
+  lastCount_ = vertexCount;
+  device_->checkValidation("the run");
+}
+
+const Varying& VulkanVertexProgram::findOutput(std::string_view key) const {
+  const Reflection& r = module_.reflection;
+  if (!ran_) throw Error("no outputs yet: call run() before reading output '" + std::string(key) + "'");
+  std::vector<size_t> found = program::findVaryings(r.outputs, key);
+  if (found.empty())
+    throw Error("unknown output '" + std::string(key) + "'; the outputs are " + describeVaryings(r.outputs));
+  return r.outputs[found[0]];
+}
+
+uint32_t VulkanVertexProgram::captured(const Varying& out, uint32_t v, uint32_t k) const {
+  uint32_t bits;
+  std::memcpy(&bits, capture_.data() + size_t(v) * module_.reflection.captureStride + out.captureOffset + k * 4, 4);
+  return bits;
+}
+
+std::vector<float> VulkanVertexProgram::output(std::string_view key) const {
+  const Varying& out = findOutput(key);
+  uint32_t comps = out.type.components();
+  std::vector<float> values(size_t(lastCount_) * comps);
+  for (uint32_t v = 0; v < lastCount_; ++v) {
+    for (uint32_t k = 0; k < comps; ++k) {
+      uint32_t bits = captured(out, v, k);
+      float f;
+      if (out.type.scalar == ScalarKind::UInt) f = static_cast<float>(bits);
+      else if (isIntegerKind(out.type.scalar)) f = static_cast<float>(static_cast<int32_t>(bits));
+      else std::memcpy(&f, &bits, 4);
+      values[size_t(v) * comps + k] = f;
+    }
+  }
+  return values;
+}
+
+std::vector<int32_t> VulkanVertexProgram::outputInts(std::string_view key) const {
+  const Varying& out = findOutput(key);
+  if (!isIntegerKind(out.type.scalar))
+    throw Error("output " + describeVarying(out) + " holds floats; read it with output()");
+  uint32_t comps = out.type.components();
+  std::vector<int32_t> values(size_t(lastCount_) * comps);
+  for (uint32_t v = 0; v < lastCount_; ++v)
+    for (uint32_t k = 0; k < comps; ++k) values[size_t(v) * comps + k] = static_cast<int32_t>(captured(out, v, k));
+  return values;
+}
+
+std::shared_ptr<vk::VulkanDevice> vulkanDevice(const std::shared_ptr<Device>& device) {
+  if (!device) throw Error("no device: create one with cgvk::Device::create()");
+  auto vulkan = std::dynamic_pointer_cast<vk::VulkanDevice>(device);
+  if (!vulkan) throw Error("the device was not made by cgvk::Device::create()");
+  return vulkan;
+}
+
+[[noreturn]] void throwCompileError(CompileResult& result) {
+  std::string text = renderDiagnostics(result.diagnostics, DiagnosticFormat::Cgc);
+  if (text.empty()) text = "the compiler returned no code and no diagnostics\n";
+  throw CompileError("compile failed:\n" + text, std::move(result.diagnostics));
+}
+
+}  // namespace
+
+std::shared_ptr<VertexProgram> VertexProgram::fromCompiled(std::shared_ptr<Device> device, CompileResult captureModule) {
+  auto vulkan = vulkanDevice(device);
+  if (!captureModule.ok()) throwCompileError(captureModule);
+  return std::make_shared<VulkanVertexProgram>(std::move(vulkan), std::move(captureModule));
+}
+
+std::shared_ptr<VertexProgram> VertexProgram::fromSource(std::shared_ptr<Device> device, std::string_view source,
+                                                         std::string_view fileName, const CompileOptions& options) {
+  CompileOptions capture = options;
+  capture.vertexMode = VertexOutputMode::TransformFeedback;
+  capture.stage = Stage::Vertex;
+  return fromCompiled(std::move(device), compile(source, fileName, capture));
+}
+
+std::shared_ptr<VertexProgram> VertexProgram::fromFile(std::shared_ptr<Device> device, const std::string& path,
+                                                       const CompileOptions& options) {
+  CompileOptions capture = options;
+  capture.vertexMode = VertexOutputMode::TransformFeedback;
+  capture.stage = Stage::Vertex;
+  return fromCompiled(std::move(device), compileFile(path, capture));
+}
+
+}  // namespace cgvk

@@ -1,0 +1,77 @@
+// The Vulkan device behind cgvk::Device: instance, validation messages,
+// physical device choice, logical device, queue and one command buffer.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "cgvk/runtime.h"
+#include "vulkan/loader.h"
+
+namespace cgvk::vk {
+
+// Messages from the validation layer. The debug callback may run on any
+// thread the driver uses, hence the lock.
+struct ValidationLog {
+  mutable std::mutex mutex;
+  std::vector<std::string> messages;
+  size_t reported = 0;  // messages already thrown by checkValidation
+};
+
+class VulkanDevice final : public Device {
+ public:
+  explicit VulkanDevice(const DeviceOptions& options);
+  ~VulkanDevice() override;
+  VulkanDevice(const VulkanDevice&) = delete;
+  VulkanDevice& operator=(const VulkanDevice&) = delete;
+
+  const DeviceInfo& info() const override { return info_; }
+  std::vector<std::string> validationMessages() const override;
+
+  // With validation and failOnValidation: throws an Error holding every
+  // message sent since the last throw. `during` names what was being done.
+  void checkValidation(const char* during);
+
+  const Api& api() const { return api_; }
+  VkDevice handle() const { return device_; }
+  const VkPhysicalDeviceLimits& limits() const { return limits_; }
+  const VkPhysicalDeviceTransformFeedbackPropertiesEXT& captureLimits() const { return xfb_; }
+
+  // A memory type among `typeBits` with all `required` flags, preferring one
+  // that also has `preferred`; throws when there is none.
+  uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred) const;
+
+  // Records commands with `record`, submits them and waits for completion.
+  // Serialized by a lock: the queue and the command buffer are shared.
+  void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
+
+ private:
+  void createInstance();
+  void choosePhysicalDevice();
+  void createDevice();
+  void destroy() noexcept;
+
+  DeviceOptions options_;
+  DeviceInfo info_;
+  Api api_;
+  std::unique_ptr<ValidationLog> log_ = std::make_unique<ValidationLog>();
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceLimits limits_{};
+  VkPhysicalDeviceTransformFeedbackPropertiesEXT xfb_{};
+  VkPhysicalDeviceMemoryProperties memory_{};
+  uint32_t queueFamily_ = 0;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  VkCommandPool pool_ = VK_NULL_HANDLE;
+  VkCommandBuffer commands_ = VK_NULL_HANDLE;
+  VkFence fence_ = VK_NULL_HANDLE;
+  std::mutex submitMutex_;
+};
+
+}  // namespace cgvk::vk
