@@ -1,22 +1,129 @@
-// Placeholder pipeline while the phases land; replaced by the real pipeline.
+// The whole compile, as one short function: preprocess -> parse -> check ->
+// lower -> validate -> optimize. Each phase lives in its own folder.
+#include <fstream>
+#include <sstream>
+
+#include "backends/backends.h"
 #include "cgvk/compiler.h"
+#include "diag/diag.h"
+#include "preprocess/preprocess.h"
+#include "sema/sema.h"
+#include "spirv/lower.h"
+#include "syntax/parser.h"
 
 namespace cgvk {
 
-CompileResult compile(std::string_view, std::string_view fileName, const CompileOptions&) {
-  CompileResult r;
-  Diagnostic d;
-  d.code = "CV900";
-  d.location.file = std::string(fileName);
-  d.message = "internal compiler error: pipeline not built yet";
-  d.internal = true;
-  r.diagnostics.push_back(d);
-  return r;
+namespace {
+
+// Limits a source file to what a shader could plausibly be; a larger input
+// is refused before any phase allocates per byte.
+constexpr size_t kMaxSourceBytes = 64u << 20;
+
+struct Session {
+  SourceManager sm;
+  DiagList diags{sm};
+  uint32_t file = 0;
+
+  Session(std::string_view source, std::string_view fileName, const CompileOptions& o) {
+    diags.noWarnings = o.noWarnings;
+    diags.warningsAsErrors = o.warningsAsErrors;
+    file = sm.add(std::string(fileName), std::string(source));
+    if (source.size() > kMaxSourceBytes)
+      diags.report(DiagId::LimitExceeded, Loc{},
+                   "source file is larger than the limit of " + std::to_string(kMaxSourceBytes >> 20) + " MiB");
+  }
+};
+
+PreprocessOptions ppOptions(const CompileOptions& o) {
+  PreprocessOptions p;
+  p.defines = o.defines;
+  p.includeDirs = o.includeDirs;
+  return p;
 }
 
-CompileResult compileFile(const std::string& path, const CompileOptions& options) { return compile("", path, options); }
+}  // namespace
 
-std::string disassemble(const std::vector<uint32_t>&) { return {}; }
+CompileResult compile(std::string_view source, std::string_view fileName, const CompileOptions& options) {
+  CompileResult result;
+  Session s(source, fileName, options);
+  auto done = [&] {
+    result.diagnostics = s.diags.take();
+    if (hasErrors(result.diagnostics)) result.spirv.clear();
+    return result;
+  };
+  if (s.diags.hasErrors()) return done();
+
+  PreprocessResult pp = preprocess(s.sm, s.file, ppOptions(options), s.diags);
+  result.includedFiles = pp.includedFiles;
+  if (s.diags.hasErrors()) return done();
+
+  std::unique_ptr<TranslationUnit> tu = parse(pp.tokens, s.diags);
+  if (s.diags.hasErrors()) return done();
+
+  TypeTable types;
+  SemaOptions sema{options.entry, options.stage, !options.noEntry};
+  std::unique_ptr<EntryInterface> iface = check(*tu, types, sema, s.diags);
+  if (!iface || s.diags.hasErrors() || options.noEntry) return done();
+  if (options.stage == Stage::Fragment && options.vertexMode != VertexOutputMode::Graphics) {
+    s.diags.report(DiagId::UnsupportedFeature, Loc{}, "transform feedback and compute batch modes are for vertex programs");
+    return done();
+  }
+
+  LowerOptions lowering;
+  lowering.vertexMode = options.vertexMode;
+  std::vector<uint32_t> spirv = lower(*tu, *iface, types, lowering, s.diags, &result.reflection);
+  if (s.diags.hasErrors() || spirv.empty()) return done();
+
+  auto env = backends::parseTargetEnv(options.targetEnv);
+  if (!env) {
+    s.diags.report(DiagId::UnsupportedFeature, Loc{},
+                   "unknown target environment '" + options.targetEnv + "'; use vulkan1.0, vulkan1.1, vulkan1.2 or vulkan1.3");
+    return done();
+  }
+  std::string message;
+  if (!backends::validate(spirv, *env, &message)) {
+    s.diags.internal(Loc{}, "the generated SPIR-V fails validation: " + message);
+    return done();
+  }
+  if (options.optimizationLevel > 0 &&
+      !backends::optimize(spirv, options.optimizationLevel, *env, &message)) {
+    s.diags.internal(Loc{}, "optimization failed: " + message);
+    return done();
+  }
+  result.spirv = std::move(spirv);
+  return done();
+}
+
+CompileResult compileFile(const std::string& path, const CompileOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  if (!in || in.bad()) {
+    CompileResult r;
+    Diagnostic d;
+    d.code = "CV001";
+    d.location.file = path;
+    d.message = "cannot read input file '" + path + "'";
+    r.diagnostics.push_back(d);
+    return r;
+  }
+  return compile(text.str(), path, options);
+}
+
+PreprocessOutput preprocessOnly(std::string_view source, std::string_view fileName, const CompileOptions& options,
+                                bool lineMarkers) {
+  PreprocessOutput out;
+  Session s(source, fileName, options);
+  if (!s.diags.hasErrors()) {
+    PreprocessResult pp = preprocess(s.sm, s.file, ppOptions(options), s.diags);
+    out.includedFiles = pp.includedFiles;
+    if (!s.diags.hasErrors()) out.text = tokensToText(s.sm, pp.tokens, lineMarkers);
+  }
+  out.diagnostics = s.diags.take();
+  return out;
+}
+
+std::string disassemble(const std::vector<uint32_t>& spirv) { return backends::disassemble(spirv); }
 
 const char* versionString() { return CGVK_VERSION; }
 

@@ -38,14 +38,27 @@ struct CompileOptions {
   VertexOutputMode vertexMode = VertexOutputMode::Graphics;
   bool warningsAsErrors = false;
   bool noWarnings = false;
+  // The Vulkan environment the module is validated and optimized for:
+  // "vulkan1.0" (default) .. "vulkan1.3". Modules are SPIR-V 1.0 either way.
+  std::string targetEnv = "vulkan1.0";
+  // Check the whole file without an entry point and emit nothing (cgc -noentry).
+  bool noEntry = false;
 };
 
 struct CompileResult {
   std::vector<uint32_t> spirv;  // empty when compilation failed
   Reflection reflection;
   std::vector<Diagnostic> diagnostics;
+  std::vector<std::string> includedFiles;  // every file #included, in order (depfiles)
 
   bool ok() const { return !spirv.empty() && !hasErrors(diagnostics); }
+};
+
+struct PreprocessOutput {
+  std::string text;
+  std::vector<Diagnostic> diagnostics;
+  std::vector<std::string> includedFiles;
+  bool ok() const { return !hasErrors(diagnostics); }
 };
 
 // Compiles one Cg program. `fileName` names the source in diagnostics and is
@@ -54,6 +67,10 @@ CompileResult compile(std::string_view source, std::string_view fileName, const 
 
 // Reads the file and compiles it; an unreadable file is an error diagnostic.
 CompileResult compileFile(const std::string& path, const CompileOptions& options);
+
+// Preprocesses only (cgc -E); `lineMarkers` adds #line lines (cgc -E without -P).
+PreprocessOutput preprocessOnly(std::string_view source, std::string_view fileName, const CompileOptions& options,
+                                bool lineMarkers);
 
 // SPIR-V disassembly of a module, as spirv-dis prints it.
 std::string disassemble(const std::vector<uint32_t>& spirv);

@@ -1,0 +1,91 @@
+// A SPIR-V module builder: the sections of the logical layout (SPIR-V 1.6
+// specification, 2.4), deduplicated types and constants, and functions
+// whose local variables are gathered at the top of their first block.
+#pragma once
+
+#include <spirv/unified1/spirv.hpp>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cgvk {
+
+class ModuleBuilder {
+ public:
+  explicit ModuleBuilder(uint32_t version = 0x00010000) : version_(version) {}
+
+  uint32_t id() { return next_++; }
+
+  void capability(spv::Capability c);
+  uint32_t glslExt();
+  void entryPoint(spv::ExecutionModel model, uint32_t fn, std::string_view name, const std::vector<uint32_t>& iface);
+  void executionMode(uint32_t fn, spv::ExecutionMode mode, std::vector<uint32_t> operands = {});
+  void name(uint32_t target, std::string_view n);
+  void memberName(uint32_t type, uint32_t member, std::string_view n);
+  void decorate(uint32_t target, spv::Decoration d, std::vector<uint32_t> operands = {});
+  void memberDecorate(uint32_t type, uint32_t member, spv::Decoration d, std::vector<uint32_t> operands = {});
+
+  // Types: deduplicated, except structs and arrays (which may carry layout decorations).
+  uint32_t typeVoid();
+  uint32_t typeBool();
+  uint32_t typeInt(bool isSigned);
+  uint32_t typeFloat();
+  uint32_t typeVector(uint32_t component, uint32_t n);
+  uint32_t typeMatrix(uint32_t column, uint32_t n);
+  uint32_t typeArray(uint32_t element, uint32_t length, bool unique = false);
+  uint32_t typeRuntimeArray(uint32_t element);
+  uint32_t typeStruct(const std::vector<uint32_t>& members);
+  uint32_t typePointer(spv::StorageClass sc, uint32_t type);
+  uint32_t typeFunction(uint32_t ret, const std::vector<uint32_t>& params);
+  uint32_t typeImage(spv::Dim dim, bool depth, bool arrayed);
+  uint32_t typeSampledImage(uint32_t image);
+
+  // Constants: deduplicated.
+  uint32_t constInt(int32_t v);
+  uint32_t constUint(uint32_t v);
+  uint32_t constFloat(float v);
+  uint32_t constBool(bool v);
+  uint32_t constComposite(uint32_t type, const std::vector<uint32_t>& parts);
+  uint32_t constNull(uint32_t type);
+
+  // A module-scope variable.
+  uint32_t globalVariable(uint32_t pointerType, spv::StorageClass sc, uint32_t init = 0);
+
+  // Functions and their code.
+  void beginFunction(uint32_t fn, uint32_t returnType, uint32_t fnType);
+  uint32_t functionParameter(uint32_t type);
+  uint32_t localVariable(uint32_t pointerType, uint32_t init = 0);  // hoisted to the first block
+  void label(uint32_t id);
+  bool blockOpen() const { return blockOpen_; }
+  void endFunction();
+  // An instruction without a result; a terminator closes the block.
+  void op(spv::Op o, const std::vector<uint32_t>& operands = {});
+  // An instruction with a result type and id; returns the id.
+  uint32_t value(spv::Op o, uint32_t type, const std::vector<uint32_t>& operands);
+  uint32_t ext(uint32_t type, uint32_t instruction, const std::vector<uint32_t>& operands);
+
+  std::vector<uint32_t> finish();
+
+  static std::vector<uint32_t> stringWords(std::string_view s);
+
+ private:
+  using Words = std::vector<uint32_t>;
+  static void emit(Words& w, spv::Op o, const std::vector<uint32_t>& operands);
+  uint32_t cached(const std::string& key, spv::Op o, std::vector<uint32_t> operandsAfterId, bool hasType);
+
+  uint32_t version_;
+  uint32_t next_ = 1;
+  uint32_t glsl_ = 0;
+  std::vector<spv::Capability> caps_;
+  Words extImports_, entryPoints_, execModes_, debug_, annotations_, globals_;
+  Words functions_, fnHeader_, fnLocals_, fnBody_;
+  bool inFunction_ = false;
+  bool firstBlock_ = false;
+  bool blockOpen_ = false;
+  std::map<std::string, uint32_t> cache_;
+};
+
+}  // namespace cgvk

@@ -1,0 +1,179 @@
+// The standard library in SPIR-V: GLSL.std.450 where its meaning is Cg's,
+// spelled out where Cg differs (fmod, lerp, lit, saturate...) or GLSL has no
+// instruction. Component-wise functions on matrices apply row by row.
+#include <spirv/unified1/GLSL.std.450.h>
+
+#include <cmath>
+
+#include "spirv/lower_impl.h"
+
+namespace cgvk {
+
+uint32_t Lowerer::glsl(const Type* t, uint32_t inst, const std::vector<uint32_t>& args,
+                       const std::vector<const Type*>& argTypes) {
+  if (t->kind != TypeKind::Matrix) return b_.ext(typeId(t), inst, args);
+  return perRow(t, [&](const Type* row, uint32_t r) {
+    std::vector<uint32_t> rowArgs;
+    for (size_t i = 0; i < args.size(); ++i) {
+      const Type* at = argTypes[i];
+      rowArgs.push_back(at->kind == TypeKind::Matrix
+                            ? b_.value(spv::OpCompositeExtract, typeId(types_.vector(at->scalar, at->cols)), {args[i], r})
+                            : convertValue(args[i], at, row));
+    }
+    return b_.ext(typeId(row), inst, rowArgs);
+  });
+}
+
+uint32_t Lowerer::mul(const Expr* e) {
+  const Type* a = e->operands[0]->type;
+  const Type* b = e->operands[1]->type;
+  uint32_t va = expr(e->operands[0].get());
+  uint32_t vb = expr(e->operands[1].get());
+  uint32_t rt = typeId(e->type);
+  bool am = a->kind == TypeKind::Matrix, bm = b->kind == TypeKind::Matrix;
+  // Stored transposed (each SPIR-V column is a Cg row): see lower_impl.h.
+  if (am && bm) return b_.value(spv::OpMatrixTimesMatrix, rt, {vb, va});
+  if (am) return b_.value(spv::OpVectorTimesMatrix, rt, {vb, va});
+  if (bm) return b_.value(spv::OpMatrixTimesVector, rt, {vb, va});
+  if (a->isScalarLike() && b->isScalarLike()) return binary(Tok::Star, a, e->type, va, vb);
+  if (a->isScalarLike() || b->isScalarLike()) {
+    const Type* other = a->isScalarLike() ? b : a;
+    uint32_t s = a->isScalarLike() ? va : vb;
+    uint32_t v = a->isScalarLike() ? vb : va;
+    if (!other->isFloatLike()) return binary(Tok::Star, other, e->type, v, convertValue(s, types_.scalar(other->scalar), other));
+    return b_.value(other->kind == TypeKind::Matrix ? spv::OpMatrixTimesScalar : spv::OpVectorTimesScalar, rt, {v, s});
+  }
+  return b_.value(spv::OpDot, rt, {va, vb});  // mul(v, v): the inner product
+}
+
+uint32_t Lowerer::builtin(const Expr* e) {
+  auto fn = static_cast<BuiltinFn>(e->builtin);
+  if (fn == BuiltinFn::Mul) return mul(e);
+  const BuiltinInfo& info = builtinInfo(fn);
+  const Type* t = e->type;
+  std::vector<uint32_t> args;
+  std::vector<const Type*> argTypes;
+  for (auto& a : e->operands) {
+    argTypes.push_back(a->type);
+    // Out arguments are places, not values.
+    bool isOut = (fn == BuiltinFn::Modf || fn == BuiltinFn::Frexp) ? &a == &e->operands[1]
+                 : fn == BuiltinFn::Sincos                         ? &a != &e->operands[0]
+                                                                   : false;
+    args.push_back(isOut ? 0 : expr(a.get()));
+  }
+  const Type* a0 = argTypes.empty() ? t : argTypes[0];
+  bool isInt = !a0->isFloatLike();
+  uint32_t op = isInt ? info.intOp : info.floatOp;
+  if (op != 0) return glsl(t, op, args, argTypes);
+
+  auto zero = [&](const Type* ty) { return constant(ty, 0); };
+  auto one = [&](const Type* ty) { return constant(ty, 1); };
+  switch (fn) {
+    case BuiltinFn::All:
+    case BuiltinFn::Any: {
+      const Type* bt = types_.withScalar(a0, ScalarKind::Bool);
+      uint32_t v = convertValue(args[0], a0, bt);
+      if (a0->components() == 1) return v;
+      if (a0->kind == TypeKind::Matrix) {
+        diags_.report(DiagId::UnsupportedFeature, e->loc, "all/any of a matrix is not supported", e->length);
+        failed_ = true;
+        return constant(t, 0);
+      }
+      return b_.value(fn == BuiltinFn::All ? spv::OpAll : spv::OpAny, typeId(t), {v});
+    }
+    case BuiltinFn::Dot:
+      if (a0->components() == 1) return binary(Tok::Star, a0, t, args[0], args[1]);
+      if (a0->isFloatLike()) return b_.value(spv::OpDot, typeId(t), {args[0], args[1]});
+      {
+        uint32_t prod = b_.value(spv::OpIMul, typeId(a0), {args[0], args[1]});
+        uint32_t sum = b_.value(spv::OpCompositeExtract, typeId(t), {prod, 0});
+        for (uint32_t i = 1; i < a0->cols; ++i)
+          sum = b_.value(spv::OpIAdd, typeId(t), {sum, b_.value(spv::OpCompositeExtract, typeId(t), {prod, i})});
+        return sum;
+      }
+    case BuiltinFn::Fmod:  // the sign of x, like C's fmod: OpFRem, not GLSL's mod
+      return componentwise(spv::OpFRem, t, args[0], args[1]);
+    case BuiltinFn::Lerp:
+    case BuiltinFn::LerpScalar: {  // a + w * (b - a)
+      uint32_t w = fn == BuiltinFn::LerpScalar ? convertValue(args[2], argTypes[2], t) : args[2];
+      uint32_t d = binary(Tok::Minus, t, t, args[1], args[0]);
+      return binary(Tok::Plus, t, t, args[0], binary(Tok::Star, t, t, w, d));
+    }
+    case BuiltinFn::Saturate:
+      return glsl(t, GLSLstd450FClamp, {args[0], zero(t), one(t)}, {t, t, t});
+    case BuiltinFn::Log10: {  // log10(x) = log2(x) * log10(2)
+      uint32_t l = glsl(t, GLSLstd450Log2, {args[0]}, {t});
+      return binary(Tok::Star, t, t, l, constant(t, std::log10(2.0)));
+    }
+    case BuiltinFn::Isnan:
+    case BuiltinFn::Isinf:
+    case BuiltinFn::Isfinite: {
+      if (a0->kind == TypeKind::Matrix) break;
+      uint32_t bt = typeId(t);
+      if (fn == BuiltinFn::Isnan) return b_.value(spv::OpIsNan, bt, {args[0]});
+      if (fn == BuiltinFn::Isinf) return b_.value(spv::OpIsInf, bt, {args[0]});
+      uint32_t bad = b_.value(spv::OpLogicalOr, bt,
+                              {b_.value(spv::OpIsNan, bt, {args[0]}), b_.value(spv::OpIsInf, bt, {args[0]})});
+      return b_.value(spv::OpLogicalNot, bt, {bad});
+    }
+    case BuiltinFn::Ldexp: {  // x * 2^e with a float exponent
+      const Type* it = types_.withScalar(t, ScalarKind::Int);
+      if (t->kind == TypeKind::Matrix) break;
+      return b_.ext(typeId(t), GLSLstd450Ldexp, {args[0], convertValue(args[1], argTypes[1], it)});
+    }
+    case BuiltinFn::Frexp: {
+      if (t->kind == TypeKind::Matrix) break;
+      const Type* it = types_.withScalar(t, ScalarKind::Int);
+      uint32_t tmp = b_.localVariable(ptr(spv::StorageClassFunction, typeId(it)));
+      uint32_t m = b_.ext(typeId(t), GLSLstd450Frexp, {args[0], tmp});
+      uint32_t ex = b_.value(spv::OpLoad, typeId(it), {tmp});
+      store(lvalue(e->operands[1].get()), convertValue(ex, it, e->operands[1]->type));
+      return m;
+    }
+    case BuiltinFn::Modf: {
+      if (t->kind == TypeKind::Matrix) break;
+      uint32_t tmp = b_.localVariable(ptr(spv::StorageClassFunction, typeId(t)));
+      uint32_t frac = b_.ext(typeId(t), GLSLstd450Modf, {args[0], tmp});
+      store(lvalue(e->operands[1].get()), b_.value(spv::OpLoad, typeId(t), {tmp}));
+      return frac;
+    }
+    case BuiltinFn::Sincos: {
+      const Type* xt = argTypes[0];
+      store(lvalue(e->operands[1].get()), glsl(xt, GLSLstd450Sin, {args[0]}, {xt}));
+      store(lvalue(e->operands[2].get()), glsl(xt, GLSLstd450Cos, {args[0]}, {xt}));
+      return 0;
+    }
+    case BuiltinFn::Lit: {
+      // (1, max(NdotL, 0), NdotL > 0 && NdotH > 0 ? pow(NdotH, m) : 0, 1): the documented meaning.
+      const Type* ft = types_.scalar(ScalarKind::Float);
+      const Type* bt = types_.scalar(ScalarKind::Bool);
+      uint32_t f = typeId(ft);
+      uint32_t nl = args[0], nh = args[1], m = args[2];
+      uint32_t diffuse = b_.ext(f, GLSLstd450FMax, {nl, zero(ft)});
+      uint32_t lit = b_.value(spv::OpLogicalAnd, typeId(bt),
+                              {b_.value(spv::OpFOrdGreaterThan, typeId(bt), {nl, zero(ft)}),
+                               b_.value(spv::OpFOrdGreaterThan, typeId(bt), {nh, zero(ft)})});
+      uint32_t spec = b_.value(spv::OpSelect, f, {lit, b_.ext(f, GLSLstd450Pow, {nh, m}), zero(ft)});
+      return b_.value(spv::OpCompositeConstruct, typeId(t), {one(ft), diffuse, spec, one(ft)});
+    }
+    case BuiltinFn::Transpose:
+      return b_.value(spv::OpTranspose, typeId(t), {args[0]});
+    case BuiltinFn::Ddx:
+    case BuiltinFn::Ddy:
+    case BuiltinFn::Fwidth: {
+      spv::Op o = fn == BuiltinFn::Ddx ? spv::OpDPdx : fn == BuiltinFn::Ddy ? spv::OpDPdy : spv::OpFwidth;
+      if (t->kind != TypeKind::Matrix) return b_.value(o, typeId(t), {args[0]});
+      return perRow(t, [&](const Type* row, uint32_t r) {
+        return b_.value(o, typeId(row), {b_.value(spv::OpCompositeExtract, typeId(row), {args[0], r})});
+      });
+    }
+    default:
+      break;
+  }
+  diags_.report(DiagId::UnsupportedFeature, e->loc,
+                "'" + std::string(info.name) + "' of '" + a0->name + "' is not supported", e->length);
+  failed_ = true;
+  return constant(t->isNumeric() ? t : types_.scalar(ScalarKind::Float), 0);
+}
+
+}  // namespace cgvk

@@ -1,0 +1,470 @@
+// Expressions and l-values.
+#include "spirv/lower_impl.h"
+
+namespace cgvk {
+
+bool Lowerer::addressable(const Expr* e) const {
+  switch (e->kind) {
+    case ExprKind::Name: return true;
+    case ExprKind::Member: return addressable(e->operands[0].get());
+    case ExprKind::Index: {
+      const Expr* base = e->operands[0].get();
+      // An index into a swizzle is read from the value.
+      if (base->kind == ExprKind::Member && base->memberKind != MemberKind::Field) return false;
+      return addressable(base);
+    }
+    default: return false;
+  }
+}
+
+LValue Lowerer::lvalue(const Expr* e) {
+  switch (e->kind) {
+    case ExprKind::Name: {
+      auto it = vars_.find(e->var);
+      if (it != vars_.end()) return it->second;
+      auto bm = blockMember_.find(e->var);
+      if (bm != blockMember_.end()) {
+        LValue lv;
+        lv.storage = spv::StorageClassUniform;
+        lv.block = true;
+        lv.type = lv.resultType = e->var->type;
+        lv.pointer = b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, blockTypeId(e->var->type)),
+                              {blockVar_, b_.constInt(static_cast<int32_t>(bm->second))});
+        return lv;
+      }
+      auto sv = samplerVars_.find(e->var);
+      if (sv != samplerVars_.end()) {
+        LValue lv;
+        lv.storage = spv::StorageClassUniformConstant;
+        lv.type = lv.resultType = e->var->type;
+        lv.pointer = sv->second;
+        return lv;
+      }
+      diags_.internal(e->loc, "variable '" + e->name + "' has no storage");
+      failed_ = true;
+      LValue lv;
+      lv.type = lv.resultType = e->type;
+      lv.pointer = b_.localVariable(ptr(spv::StorageClassFunction, typeId(e->type)));
+      return lv;
+    }
+    case ExprKind::Member: {
+      LValue base = lvalue(e->operands[0].get());
+      if (e->memberKind == MemberKind::Field) {
+        const Type* ft = e->type;
+        LValue lv = base;
+        lv.type = lv.resultType = ft;
+        uint32_t pt = ptr(base.storage, base.block ? blockTypeId(ft) : typeId(ft));
+        lv.pointer = b_.value(spv::OpAccessChain, pt, {base.pointer, b_.constInt(e->fieldIndex)});
+        return lv;
+      }
+      if (e->memberKind == MemberKind::MatrixSwizzle) {
+        base.matrixElems = e->swizzle;
+        base.resultType = e->type;
+        return base;
+      }
+      if (!base.swizzle.empty()) {  // v.zyx.xy: compose the selections
+        std::vector<uint32_t> composed;
+        for (uint32_t i : e->swizzle) composed.push_back(base.swizzle[i]);
+        base.swizzle = composed;
+      } else {
+        base.swizzle = e->swizzle;
+      }
+      base.resultType = e->type;
+      return base;
+    }
+    case ExprKind::Index: {
+      LValue base = lvalue(e->operands[0].get());
+      uint32_t index = expr(e->operands[1].get());
+      LValue lv = base;
+      lv.type = lv.resultType = e->type;
+      uint32_t pt = ptr(base.storage, base.block ? blockTypeId(e->type) : typeId(e->type));
+      lv.pointer = b_.value(spv::OpAccessChain, pt, {base.pointer, index});
+      return lv;
+    }
+    default: {
+      // Not addressable: a temporary holding the value.
+      uint32_t v = expr(e);
+      LValue lv;
+      lv.type = lv.resultType = e->type;
+      lv.pointer = b_.localVariable(ptr(spv::StorageClassFunction, typeId(e->type)));
+      b_.op(spv::OpStore, {lv.pointer, v});
+      return lv;
+    }
+  }
+}
+
+uint32_t Lowerer::loadBlock(uint32_t pointer, const Type* t) {
+  if (t->kind == TypeKind::Struct || t->kind == TypeKind::Array) {
+    // Layout and value types differ: rebuild the value member by member.
+    std::vector<uint32_t> parts;
+    uint32_t n = t->kind == TypeKind::Struct ? static_cast<uint32_t>(t->fields.size()) : t->arraySize;
+    for (uint32_t i = 0; i < n; ++i) {
+      const Type* et = t->kind == TypeKind::Struct ? t->fields[i] : t->element;
+      uint32_t p = b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, blockTypeId(et)),
+                            {pointer, b_.constInt(static_cast<int32_t>(i))});
+      parts.push_back(loadBlock(p, et));
+    }
+    return b_.value(spv::OpCompositeConstruct, typeId(t), parts);
+  }
+  uint32_t v = b_.value(spv::OpLoad, blockTypeId(t), {pointer});
+  if (t->scalar == ScalarKind::Bool) v = convertValue(v, types_.withScalar(t, ScalarKind::UInt), t);
+  return v;
+}
+
+uint32_t Lowerer::load(const LValue& lv) {
+  uint32_t v = lv.block ? loadBlock(lv.pointer, lv.type) : b_.value(spv::OpLoad, typeId(lv.type), {lv.pointer});
+  if (!lv.swizzle.empty()) {
+    if (lv.type->isScalarLike()) {
+      if (lv.swizzle.size() == 1) return v;
+      return b_.value(spv::OpCompositeConstruct, typeId(lv.resultType), std::vector<uint32_t>(lv.swizzle.size(), v));
+    }
+    if (lv.swizzle.size() == 1) return b_.value(spv::OpCompositeExtract, typeId(lv.resultType), {v, lv.swizzle[0]});
+    std::vector<uint32_t> ops = {v, v};
+    ops.insert(ops.end(), lv.swizzle.begin(), lv.swizzle.end());
+    return b_.value(spv::OpVectorShuffle, typeId(lv.resultType), ops);
+  }
+  if (!lv.matrixElems.empty()) {
+    uint32_t st = scalarTypeId(lv.type->scalar);
+    std::vector<uint32_t> parts;
+    for (uint32_t rc : lv.matrixElems) parts.push_back(b_.value(spv::OpCompositeExtract, st, {v, rc / 4, rc % 4}));
+    if (parts.size() == 1) return parts[0];
+    return b_.value(spv::OpCompositeConstruct, typeId(lv.resultType), parts);
+  }
+  return v;
+}
+
+void Lowerer::store(const LValue& lv, uint32_t value) {
+  if (lv.block) {
+    diags_.internal(Loc{}, "store into the uniform block");
+    failed_ = true;
+    return;
+  }
+  auto storeParts = [&](const std::vector<uint32_t>& places, bool matrix) {
+    uint32_t st = scalarTypeId(lv.type->scalar);
+    for (size_t i = 0; i < places.size(); ++i) {
+      uint32_t part = places.size() == 1 ? value : b_.value(spv::OpCompositeExtract, st, {value, static_cast<uint32_t>(i)});
+      std::vector<uint32_t> chain = {lv.pointer};
+      if (matrix) {
+        chain.push_back(b_.constInt(static_cast<int32_t>(places[i] / 4)));
+        chain.push_back(b_.constInt(static_cast<int32_t>(places[i] % 4)));
+      } else {
+        chain.push_back(b_.constInt(static_cast<int32_t>(places[i])));
+      }
+      uint32_t p = b_.value(spv::OpAccessChain, ptr(lv.storage, st), chain);
+      b_.op(spv::OpStore, {p, part});
+    }
+  };
+  if (!lv.swizzle.empty()) {
+    if (lv.type->isScalarLike()) {
+      b_.op(spv::OpStore, {lv.pointer, value});
+      return;
+    }
+    storeParts(lv.swizzle, false);
+    return;
+  }
+  if (!lv.matrixElems.empty()) {
+    storeParts(lv.matrixElems, true);
+    return;
+  }
+  b_.op(spv::OpStore, {lv.pointer, value});
+}
+
+uint32_t Lowerer::perRow(const Type* t, const std::function<uint32_t(const Type*, uint32_t)>& f) {
+  const Type* row = types_.vector(t->scalar, t->cols);
+  std::vector<uint32_t> rows;
+  for (uint32_t r = 0; r < t->rows; ++r) rows.push_back(f(row, r));
+  return b_.value(spv::OpCompositeConstruct, typeId(t), rows);
+}
+
+uint32_t Lowerer::componentwise(spv::Op op, const Type* t, uint32_t a, uint32_t b) {
+  if (t->kind != TypeKind::Matrix) return b_.value(op, typeId(t), {a, b});
+  return perRow(t, [&](const Type* row, uint32_t r) {
+    uint32_t ra = b_.value(spv::OpCompositeExtract, typeId(row), {a, r});
+    uint32_t rb = b_.value(spv::OpCompositeExtract, typeId(row), {b, r});
+    return b_.value(op, typeId(row), {ra, rb});
+  });
+}
+
+uint32_t Lowerer::binary(Tok op, const Type* t, const Type* result, uint32_t a, uint32_t b) {
+  bool f = t->isFloatLike();
+  bool u = t->scalar == ScalarKind::UInt;
+  bool bl = t->scalar == ScalarKind::Bool;
+  spv::Op o = spv::OpNop;
+  switch (op) {
+    case Tok::Plus: o = f ? spv::OpFAdd : spv::OpIAdd; break;
+    case Tok::Minus: o = f ? spv::OpFSub : spv::OpISub; break;
+    case Tok::Star: o = f ? spv::OpFMul : spv::OpIMul; break;
+    case Tok::Slash: o = f ? spv::OpFDiv : u ? spv::OpUDiv : spv::OpSDiv; break;
+    case Tok::Percent: o = f ? spv::OpFRem : u ? spv::OpUMod : spv::OpSRem; break;  // C's sign of the dividend
+    case Tok::Less: o = f ? spv::OpFOrdLessThan : u ? spv::OpULessThan : spv::OpSLessThan; break;
+    case Tok::Greater: o = f ? spv::OpFOrdGreaterThan : u ? spv::OpUGreaterThan : spv::OpSGreaterThan; break;
+    case Tok::LessEqual: o = f ? spv::OpFOrdLessThanEqual : u ? spv::OpULessThanEqual : spv::OpSLessThanEqual; break;
+    case Tok::GreaterEqual:
+      o = f ? spv::OpFOrdGreaterThanEqual : u ? spv::OpUGreaterThanEqual : spv::OpSGreaterThanEqual;
+      break;
+    case Tok::EqualEqual: o = f ? spv::OpFOrdEqual : bl ? spv::OpLogicalEqual : spv::OpIEqual; break;
+    case Tok::NotEqual: o = f ? spv::OpFUnordNotEqual : bl ? spv::OpLogicalNotEqual : spv::OpINotEqual; break;
+    case Tok::AmpAmp: o = spv::OpLogicalAnd; break;
+    case Tok::PipePipe: o = spv::OpLogicalOr; break;
+    case Tok::Amp: o = bl ? spv::OpLogicalAnd : spv::OpBitwiseAnd; break;
+    case Tok::Pipe: o = bl ? spv::OpLogicalOr : spv::OpBitwiseOr; break;
+    case Tok::Caret: o = bl ? spv::OpLogicalNotEqual : spv::OpBitwiseXor; break;
+    case Tok::Shl: o = spv::OpShiftLeftLogical; break;
+    case Tok::Shr: o = u ? spv::OpShiftRightLogical : spv::OpShiftRightArithmetic; break;
+    default: break;
+  }
+  if (t->kind == TypeKind::Matrix) {
+    if (result->scalar == ScalarKind::Bool) {
+      diags_.report(DiagId::UnsupportedFeature, Loc{}, "comparing matrices component-wise is not supported");
+      failed_ = true;
+      return constant(result, 0);
+    }
+    return componentwise(o, t, a, b);
+  }
+  return b_.value(o, typeId(result), {a, b});
+}
+
+uint32_t Lowerer::unary(const Expr* e) {
+  uint32_t v = expr(e->operands[0].get());
+  const Type* t = e->type;
+  switch (e->op) {
+    case Tok::Minus:
+      if (t->kind == TypeKind::Matrix)
+        return perRow(t, [&](const Type* row, uint32_t r) {
+          return b_.value(spv::OpFNegate, typeId(row), {b_.value(spv::OpCompositeExtract, typeId(row), {v, r})});
+        });
+      return b_.value(t->isFloatLike() ? spv::OpFNegate : spv::OpSNegate, typeId(t), {v});
+    case Tok::Bang: return b_.value(spv::OpLogicalNot, typeId(t), {v});
+    case Tok::Tilde: return b_.value(spv::OpNot, typeId(t), {v});
+    default: return v;
+  }
+}
+
+uint32_t Lowerer::incDec(const Expr* e) {
+  LValue lv = lvalue(e->operands[0].get());
+  uint32_t old = load(lv);
+  const Type* t = e->type;
+  uint32_t one = constant(t, 1);
+  uint32_t now = binary(e->op == Tok::PlusPlus ? Tok::Plus : Tok::Minus, t, t, old, one);
+  store(lv, now);
+  return e->kind == ExprKind::PreIncDec ? now : old;
+}
+
+uint32_t Lowerer::assign(const Expr* e) {
+  const Expr* lhs = e->operands[0].get();
+  LValue lv = lvalue(lhs);
+  if (e->op == Tok::Assign) {
+    uint32_t v = expr(e->operands[1].get());
+    store(lv, v);
+    return v;
+  }
+  Tok base = Tok::Eof;
+  switch (e->op) {
+    case Tok::PlusAssign: base = Tok::Plus; break;
+    case Tok::MinusAssign: base = Tok::Minus; break;
+    case Tok::StarAssign: base = Tok::Star; break;
+    case Tok::SlashAssign: base = Tok::Slash; break;
+    case Tok::PercentAssign: base = Tok::Percent; break;
+    case Tok::AmpAssign: base = Tok::Amp; break;
+    case Tok::PipeAssign: base = Tok::Pipe; break;
+    case Tok::CaretAssign: base = Tok::Caret; break;
+    case Tok::ShlAssign: base = Tok::Shl; break;
+    case Tok::ShrAssign: base = Tok::Shr; break;
+    default: break;
+  }
+  uint32_t old = load(lv);
+  uint32_t rhs = expr(e->operands[1].get());
+  uint32_t v = binary(base, lhs->type, lhs->type, old, rhs);
+  store(lv, v);
+  return v;
+}
+
+uint32_t Lowerer::conditional(const Expr* e) {
+  // Both branches are evaluated (Cg's ?: does not short-circuit).
+  uint32_t c = expr(e->operands[0].get());
+  uint32_t a = expr(e->operands[1].get());
+  uint32_t b = expr(e->operands[2].get());
+  const Type* t = e->type;
+  const Type* ct = e->operands[0]->type;
+  if (t->isNumeric() && t->kind != TypeKind::Matrix) {
+    if (ct->components() == 1 && t->components() > 1)  // SPIR-V 1.0: the condition matches the result's size
+      c = b_.value(spv::OpCompositeConstruct, boolType(t), std::vector<uint32_t>(t->components(), c));
+    return b_.value(spv::OpSelect, typeId(t), {c, a, b});
+  }
+  // Matrices, structs and arrays: a branch storing the chosen value.
+  uint32_t tmp = b_.localVariable(ptr(spv::StorageClassFunction, typeId(t)));
+  uint32_t lt = b_.id(), lf = b_.id(), merge = b_.id();
+  b_.op(spv::OpSelectionMerge, {merge, 0});
+  b_.op(spv::OpBranchConditional, {c, lt, lf});
+  b_.label(lt);
+  b_.op(spv::OpStore, {tmp, a});
+  b_.op(spv::OpBranch, {merge});
+  b_.label(lf);
+  b_.op(spv::OpStore, {tmp, b});
+  b_.op(spv::OpBranch, {merge});
+  b_.label(merge);
+  return b_.value(spv::OpLoad, typeId(t), {tmp});
+}
+
+uint32_t Lowerer::member(const Expr* e) {
+  if (addressable(e)) return load(lvalue(e));
+  const Expr* base = e->operands[0].get();
+  uint32_t v = expr(base);
+  if (e->memberKind == MemberKind::Field)
+    return b_.value(spv::OpCompositeExtract, typeId(e->type), {v, static_cast<uint32_t>(e->fieldIndex)});
+  LValue lv;  // apply the selection to a value: reuse load()'s selection logic on a temporary
+  lv.type = base->type;
+  lv.resultType = e->type;
+  lv.pointer = b_.localVariable(ptr(spv::StorageClassFunction, typeId(base->type)));
+  b_.op(spv::OpStore, {lv.pointer, v});
+  if (e->memberKind == MemberKind::Swizzle) lv.swizzle = e->swizzle;
+  else lv.matrixElems = e->swizzle;
+  return load(lv);
+}
+
+uint32_t Lowerer::index(const Expr* e) {
+  if (addressable(e)) return load(lvalue(e));
+  const Expr* base = e->operands[0].get();
+  const Expr* idx = e->operands[1].get();
+  uint32_t v = expr(base);
+  if (idx->constant)
+    return b_.value(spv::OpCompositeExtract, typeId(e->type), {v, static_cast<uint32_t>(idx->constValue)});
+  uint32_t i = expr(idx);
+  if (base->type->kind == TypeKind::Vector) return b_.value(spv::OpVectorExtractDynamic, typeId(e->type), {v, i});
+  uint32_t tmp = b_.localVariable(ptr(spv::StorageClassFunction, typeId(base->type)));
+  b_.op(spv::OpStore, {tmp, v});
+  uint32_t p = b_.value(spv::OpAccessChain, ptr(spv::StorageClassFunction, typeId(e->type)), {tmp, i});
+  return b_.value(spv::OpLoad, typeId(e->type), {p});
+}
+
+namespace {
+// Appends the scalar components of `v` (of type t), row-major.
+void flatten(ModuleBuilder& b, Lowerer& l, uint32_t v, const Type* t, std::vector<uint32_t>* out) {
+  if (t->components() == 1 && t->kind != TypeKind::Matrix) {
+    out->push_back(v);
+    return;
+  }
+  uint32_t st = l.scalarTypeId(t->scalar);
+  if (t->kind == TypeKind::Vector) {
+    for (uint32_t i = 0; i < t->cols; ++i) out->push_back(b.value(spv::OpCompositeExtract, st, {v, i}));
+    return;
+  }
+  for (uint32_t r = 0; r < t->rows; ++r)
+    for (uint32_t c = 0; c < t->cols; ++c) out->push_back(b.value(spv::OpCompositeExtract, st, {v, r, c}));
+}
+}  // namespace
+
+uint32_t Lowerer::constructor(const Expr* e) {
+  const Type* t = e->type;
+  if (e->operands.size() == 1) {
+    const Expr* a = e->operands[0].get();
+    return convertValue(expr(a), a->type, t);
+  }
+  std::vector<uint32_t> parts;
+  if (t->kind == TypeKind::Vector) {
+    // Vectors may be built from scalars and vectors directly.
+    for (auto& a : e->operands) parts.push_back(expr(a.get()));
+    return b_.value(spv::OpCompositeConstruct, typeId(t), parts);
+  }
+  for (auto& a : e->operands) flatten(b_, *this, expr(a.get()), a->type, &parts);
+  if (t->kind != TypeKind::Matrix) return parts.empty() ? constant(t, 0) : parts[0];
+  const Type* row = types_.vector(t->scalar, t->cols);
+  std::vector<uint32_t> rows;
+  for (uint32_t r = 0; r < t->rows; ++r) {
+    std::vector<uint32_t> comps(parts.begin() + r * t->cols, parts.begin() + (r + 1) * t->cols);
+    rows.push_back(b_.value(spv::OpCompositeConstruct, typeId(row), comps));
+  }
+  return b_.value(spv::OpCompositeConstruct, typeId(t), rows);
+}
+
+uint32_t Lowerer::initList(const Expr* e, const Type* t) {
+  if (e->kind != ExprKind::InitList) return convertValue(expr(e), e->type, t);
+  std::vector<uint32_t> parts;
+  if (t->kind == TypeKind::Array || t->kind == TypeKind::Struct) {
+    for (size_t i = 0; i < e->operands.size(); ++i)
+      parts.push_back(initList(e->operands[i].get(), t->kind == TypeKind::Array ? t->element : t->fields[i]));
+    return b_.value(spv::OpCompositeConstruct, typeId(t), parts);
+  }
+  for (auto& o : e->operands) {
+    const Type* ot = o->kind == ExprKind::InitList ? o->type : o->type;
+    uint32_t v = o->kind == ExprKind::InitList ? initList(o.get(), ot) : expr(o.get());
+    flatten(b_, *this, v, ot, &parts);
+  }
+  if (t->kind == TypeKind::Scalar || t->components() == 1) return parts[0];
+  if (t->kind == TypeKind::Vector) return b_.value(spv::OpCompositeConstruct, typeId(t), parts);
+  const Type* row = types_.vector(t->scalar, t->cols);
+  std::vector<uint32_t> rows;
+  for (uint32_t r = 0; r < t->rows; ++r) {
+    std::vector<uint32_t> comps(parts.begin() + r * t->cols, parts.begin() + (r + 1) * t->cols);
+    rows.push_back(b_.value(spv::OpCompositeConstruct, typeId(row), comps));
+  }
+  return b_.value(spv::OpCompositeConstruct, typeId(t), rows);
+}
+
+uint32_t Lowerer::call(const Expr* e) {
+  if (e->callKind == CallKind::Constructor) return constructor(e);
+  if (e->callKind == CallKind::Builtin) return builtin(e);
+  const FunctionDecl* f = e->callee;
+  uint32_t fn = function(f);
+  std::vector<uint32_t> args;
+  struct CopyBack {
+    LValue place;
+    uint32_t temp;
+    const Type* paramType;
+    const Type* argType;
+  };
+  std::vector<CopyBack> copies;
+  for (size_t i = 0; i < f->params.size(); ++i) {
+    const VarDecl* p = f->params[i].get();
+    const Expr* a = e->operands[i].get();
+    if (p->type->kind == TypeKind::Sampler) {
+      args.push_back(lvalue(a).pointer);
+      continue;
+    }
+    if (p->dir == ParamDir::In) {
+      args.push_back(expr(a));
+      continue;
+    }
+    LValue place = lvalue(a);
+    uint32_t temp = b_.localVariable(ptr(spv::StorageClassFunction, typeId(p->type)));
+    if (p->dir == ParamDir::InOut) b_.op(spv::OpStore, {temp, convertValue(load(place), a->type, p->type)});
+    args.push_back(temp);
+    copies.push_back({place, temp, p->type, a->type});
+  }
+  std::vector<uint32_t> ops = {fn};
+  ops.insert(ops.end(), args.begin(), args.end());
+  uint32_t r = b_.value(spv::OpFunctionCall, typeId(f->type), ops);
+  for (const CopyBack& c : copies)
+    store(c.place, convertValue(b_.value(spv::OpLoad, typeId(c.paramType), {c.temp}), c.paramType, c.argType));
+  return r;
+}
+
+uint32_t Lowerer::expr(const Expr* e) {
+  switch (e->kind) {
+    case ExprKind::IntLit: return constant(e->type, static_cast<double>(e->intValue));
+    case ExprKind::FloatLit: return constant(e->type, e->floatValue);
+    case ExprKind::BoolLit: return constant(e->type, e->boolValue ? 1 : 0);
+    case ExprKind::Name: return load(lvalue(e));
+    case ExprKind::Unary: return unary(e);
+    case ExprKind::PreIncDec:
+    case ExprKind::PostIncDec: return incDec(e);
+    case ExprKind::Binary:
+      return binary(e->op, e->operands[0]->type, e->type, expr(e->operands[0].get()), expr(e->operands[1].get()));
+    case ExprKind::Assign: return assign(e);
+    case ExprKind::Conditional: return conditional(e);
+    case ExprKind::Comma:
+      expr(e->operands[0].get());
+      return expr(e->operands[1].get());
+    case ExprKind::Call: return call(e);
+    case ExprKind::Member: return member(e);
+    case ExprKind::Index: return index(e);
+    case ExprKind::Convert: return convertValue(expr(e->operands[0].get()), e->operands[0]->type, e->type);
+    case ExprKind::InitList: return initList(e, e->type);
+    case ExprKind::Cast: break;  // sema turns casts into Converts
+  }
+  diags_.internal(e->loc, "unexpected expression in lowering");
+  failed_ = true;
+  return constant(types_.scalar(ScalarKind::Float), 0);
+}
+
+}  // namespace cgvk

@@ -1,0 +1,122 @@
+// The lowering's shared state; split by area: lower_types.cpp (types,
+// constants, conversions), lower_expr.cpp (expressions and l-values),
+// lower_builtins.cpp (the standard library), lower_stmt.cpp (statements and
+// functions), lower_entry.cpp (the entry wrapper for each mode, reflection).
+//
+// Representation: a Cg floatRxC is a SPIR-V matrix of R columns, each a
+// vecC holding one Cg row, as glslang and DXC represent HLSL matrices. So
+// m[i] is column i, mul(M, v) is OpVectorTimesMatrix(v, M), and in the
+// uniform block (ColMajor, MatrixStride 16) each Cg row is contiguous.
+#pragma once
+
+#include <deque>
+#include <functional>
+#include <map>
+#include <unordered_map>
+
+#include "sema/builtins.h"
+#include "sema/layout.h"
+#include "spirv/builder.h"
+#include "spirv/lower.h"
+
+namespace cgvk {
+
+// A place that can be read or written: a pointer plus a final swizzle.
+struct LValue {
+  uint32_t pointer = 0;              // pointer to `type` (after the access chain)
+  const Type* type = nullptr;        // the type at `pointer`
+  spv::StorageClass storage = spv::StorageClassFunction;
+  bool block = false;                // in the uniform block: layout types, read-only
+  std::vector<uint32_t> swizzle;     // component selection on a vector (empty: whole value)
+  std::vector<uint32_t> matrixElems; // matrix swizzle: row*4+col per element
+  const Type* resultType = nullptr;  // the type of the selected value
+};
+
+class Lowerer {
+ public:
+  Lowerer(const TranslationUnit& tu, const EntryInterface& iface, TypeTable& types, const LowerOptions& options,
+          DiagList& diags)
+      : tu_(tu), iface_(iface), types_(types), opts_(options), diags_(diags), b_(options.spirvVersion) {}
+  std::vector<uint32_t> run(Reflection* reflection);
+
+  // ---- lower_types.cpp
+  uint32_t typeId(const Type* t);        // value type (Function/Private storage, SSA values)
+  uint32_t blockTypeId(const Type* t);   // uniform-block layout type
+  uint32_t scalarTypeId(ScalarKind k);
+  uint32_t ptr(spv::StorageClass sc, uint32_t type) { return b_.typePointer(sc, type); }
+  uint32_t constant(const Type* t, double v);  // a scalar smeared over t's shape
+  uint32_t convertValue(uint32_t v, const Type* from, const Type* to);
+  uint32_t boolType(const Type* shape);  // bool of shape
+
+ private:
+  // ---- lower_expr.cpp
+  uint32_t expr(const Expr* e);
+  bool addressable(const Expr* e) const;
+  LValue lvalue(const Expr* e);
+  uint32_t load(const LValue& lv);
+  void store(const LValue& lv, uint32_t value);
+  uint32_t loadBlock(uint32_t pointer, const Type* t);
+  uint32_t binary(Tok op, const Type* operandType, const Type* resultType, uint32_t a, uint32_t b);
+  uint32_t unary(const Expr* e);
+  uint32_t incDec(const Expr* e);
+  uint32_t assign(const Expr* e);
+  uint32_t conditional(const Expr* e);
+  uint32_t member(const Expr* e);
+  uint32_t index(const Expr* e);
+  uint32_t constructor(const Expr* e);
+  uint32_t call(const Expr* e);
+  uint32_t initList(const Expr* e, const Type* t);
+  uint32_t perRow(const Type* t, const std::function<uint32_t(const Type* rowType, uint32_t row)>& f);
+  uint32_t componentwise(spv::Op op, const Type* t, uint32_t a, uint32_t b);
+
+  // ---- lower_builtins.cpp
+  uint32_t builtin(const Expr* e);
+  uint32_t glsl(const Type* t, uint32_t inst, const std::vector<uint32_t>& args,
+                const std::vector<const Type*>& argTypes);
+  uint32_t mul(const Expr* e);
+
+  // ---- lower_stmt.cpp
+  void stmt(const Stmt* s);
+  void ifStmt(const Stmt* s);
+  void loop(const Stmt* s);
+  uint32_t function(const FunctionDecl* f);  // the function's id (lowered on first use)
+  void lowerFunction(const FunctionDecl* f, uint32_t id);
+  void declareLocal(const VarDecl* v);
+  void deadBlock();
+
+  // ---- lower_entry.cpp
+  void buildBlock();
+  void buildSamplers();
+  void entryWrapper(Reflection* refl);
+  void graphicsWrapper(Reflection* refl);
+  void computeWrapper(Reflection* refl);
+  void initStatics();
+  uint32_t callEntry(const std::vector<uint32_t>& inValues, std::vector<uint32_t>* outVars);
+  uint32_t assembleInput(const Type* t, int param, std::vector<int>& path,
+                         const std::map<std::vector<int>, uint32_t>& leaves);
+
+  const TranslationUnit& tu_;
+  const EntryInterface& iface_;
+  TypeTable& types_;
+  const LowerOptions& opts_;
+  DiagList& diags_;
+  ModuleBuilder b_;
+
+  std::unordered_map<const Type*, uint32_t> typeIds_, blockTypeIds_;
+  std::unordered_map<const VarDecl*, LValue> vars_;           // variables in scope: their places
+  std::unordered_map<const FunctionDecl*, uint32_t> fnIds_;
+  std::deque<const FunctionDecl*> pendingFns_;
+  uint32_t blockVar_ = 0;                                      // the uniform block variable
+  std::unordered_map<const VarDecl*, uint32_t> blockMember_;   // uniform -> member index
+  std::unordered_map<const VarDecl*, uint32_t> samplerVars_;
+  std::vector<uint32_t> interfaceIds_;                         // entry point interface (Input/Output)
+  const FunctionDecl* currentFn_ = nullptr;
+  uint32_t returnPointer_ = 0;
+  struct LoopLabels {
+    uint32_t merge, cont;
+  };
+  std::vector<LoopLabels> loops_;
+  bool failed_ = false;
+};
+
+}  // namespace cgvk

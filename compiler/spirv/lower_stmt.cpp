@@ -1,0 +1,168 @@
+// Statements as structured control flow, and functions.
+#include "spirv/lower_impl.h"
+
+namespace cgvk {
+
+void Lowerer::deadBlock() {
+  // Code after return, break, continue or discard still needs a block.
+  if (!b_.blockOpen()) b_.label(b_.id());
+}
+
+void Lowerer::declareLocal(const VarDecl* v) {
+  LValue lv;
+  lv.type = lv.resultType = v->type;
+  lv.storage = spv::StorageClassFunction;
+  lv.pointer = b_.localVariable(ptr(spv::StorageClassFunction, typeId(v->type)));
+  b_.name(lv.pointer, v->name);
+  vars_[v] = lv;
+  if (v->init) {
+    b_.op(spv::OpStore, {lv.pointer, initList(v->init.get(), v->type)});
+  } else if (v->type->kind != TypeKind::Sampler) {
+    // Cg leaves uninitialised locals undefined; zero makes runs reproducible.
+    b_.op(spv::OpStore, {lv.pointer, b_.constNull(typeId(v->type))});
+  }
+}
+
+void Lowerer::ifStmt(const Stmt* s) {
+  uint32_t c = expr(s->expr.get());
+  uint32_t lt = b_.id(), merge = b_.id();
+  uint32_t lf = s->otherwise ? b_.id() : merge;
+  b_.op(spv::OpSelectionMerge, {merge, 0});
+  b_.op(spv::OpBranchConditional, {c, lt, lf});
+  b_.label(lt);
+  stmt(s->then.get());
+  if (b_.blockOpen()) b_.op(spv::OpBranch, {merge});
+  if (s->otherwise) {
+    b_.label(lf);
+    stmt(s->otherwise.get());
+    if (b_.blockOpen()) b_.op(spv::OpBranch, {merge});
+  }
+  b_.label(merge);
+}
+
+void Lowerer::loop(const Stmt* s) {
+  // header: OpLoopMerge; check: the condition; body; continue: the step.
+  if (s->kind == StmtKind::For && s->init) stmt(s->init.get());
+  uint32_t header = b_.id(), check = b_.id(), body = b_.id(), cont = b_.id(), merge = b_.id();
+  b_.op(spv::OpBranch, {header});
+  b_.label(header);
+  b_.op(spv::OpLoopMerge, {merge, cont, 0});
+  b_.op(spv::OpBranch, {s->kind == StmtKind::DoWhile ? body : check});
+  b_.label(check);
+  if (s->kind != StmtKind::DoWhile && s->expr) {
+    uint32_t c = expr(s->expr.get());
+    b_.op(spv::OpBranchConditional, {c, body, merge});
+  } else {
+    b_.op(spv::OpBranch, {body});
+  }
+  b_.label(body);
+  loops_.push_back({merge, cont});
+  stmt(s->then.get());
+  loops_.pop_back();
+  if (b_.blockOpen()) b_.op(spv::OpBranch, {cont});
+  b_.label(cont);
+  if (s->kind == StmtKind::DoWhile) {
+    uint32_t c = expr(s->expr.get());
+    b_.op(spv::OpBranchConditional, {c, header, merge});
+  } else {
+    if (s->step) expr(s->step.get());
+    b_.op(spv::OpBranch, {header});
+  }
+  b_.label(merge);
+}
+
+void Lowerer::stmt(const Stmt* s) {
+  if (!s || failed_) return;
+  deadBlock();
+  switch (s->kind) {
+    case StmtKind::Block:
+      for (auto& b : s->body) stmt(b.get());
+      return;
+    case StmtKind::Decl:
+      for (auto& v : s->decls) declareLocal(v.get());
+      return;
+    case StmtKind::Expr:
+      expr(s->expr.get());
+      return;
+    case StmtKind::If:
+      return ifStmt(s);
+    case StmtKind::For:
+    case StmtKind::While:
+    case StmtKind::DoWhile:
+      return loop(s);
+    case StmtKind::Break:
+      b_.op(spv::OpBranch, {loops_.back().merge});
+      return;
+    case StmtKind::Continue:
+      b_.op(spv::OpBranch, {loops_.back().cont});
+      return;
+    case StmtKind::Return:
+      if (s->expr) {
+        uint32_t v = expr(s->expr.get());
+        b_.op(spv::OpReturnValue, {v});
+      } else {
+        b_.op(spv::OpReturn);
+      }
+      return;
+    case StmtKind::Discard:
+      b_.op(spv::OpKill);
+      return;
+    case StmtKind::Empty:
+      return;
+  }
+}
+
+uint32_t Lowerer::function(const FunctionDecl* f) {
+  auto it = fnIds_.find(f);
+  if (it != fnIds_.end()) return it->second;
+  uint32_t id = b_.id();
+  fnIds_[f] = id;
+  pendingFns_.push_back(f);
+  return id;
+}
+
+void Lowerer::lowerFunction(const FunctionDecl* f, uint32_t id) {
+  currentFn_ = f;
+  std::vector<uint32_t> paramTypes;
+  for (auto& p : f->params) {
+    if (p->type->kind == TypeKind::Sampler)
+      paramTypes.push_back(ptr(spv::StorageClassUniformConstant, typeId(p->type)));
+    else if (p->dir == ParamDir::In)
+      paramTypes.push_back(typeId(p->type));
+    else
+      paramTypes.push_back(ptr(spv::StorageClassFunction, typeId(p->type)));
+  }
+  uint32_t ret = typeId(f->type);
+  b_.beginFunction(id, ret, b_.typeFunction(ret, paramTypes));
+  b_.name(id, f->name);
+  std::vector<uint32_t> paramIds;
+  for (uint32_t t : paramTypes) paramIds.push_back(b_.functionParameter(t));
+  b_.label(b_.id());
+  for (size_t i = 0; i < f->params.size(); ++i) {
+    const VarDecl* p = f->params[i].get();
+    LValue lv;
+    lv.type = lv.resultType = p->type;
+    if (p->type->kind == TypeKind::Sampler) {
+      lv.storage = spv::StorageClassUniformConstant;
+      lv.pointer = paramIds[i];
+    } else if (p->dir == ParamDir::In) {
+      // Parameters are the function's own variables: copy the value in.
+      lv.pointer = b_.localVariable(ptr(spv::StorageClassFunction, typeId(p->type)));
+      b_.op(spv::OpStore, {lv.pointer, paramIds[i]});
+    } else {
+      lv.pointer = paramIds[i];
+      if (p->dir == ParamDir::Out) b_.op(spv::OpStore, {lv.pointer, b_.constNull(typeId(p->type))});
+    }
+    b_.name(paramIds[i], p->name);
+    vars_[p] = lv;
+  }
+  stmt(f->body.get());
+  if (b_.blockOpen()) {
+    if (f->type->kind == TypeKind::Void) b_.op(spv::OpReturn);
+    else b_.op(spv::OpReturnValue, {b_.constNull(ret)});  // a path without return: sema warned or it is dead
+  }
+  b_.endFunction();
+  currentFn_ = nullptr;
+}
+
+}  // namespace cgvk

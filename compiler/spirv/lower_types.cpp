@@ -1,0 +1,185 @@
+// Types, constants and conversions in SPIR-V.
+#include "spirv/lower_impl.h"
+
+namespace cgvk {
+
+uint32_t Lowerer::scalarTypeId(ScalarKind k) {
+  switch (k) {
+    case ScalarKind::Bool: return b_.typeBool();
+    case ScalarKind::Int: return b_.typeInt(true);
+    case ScalarKind::UInt: return b_.typeInt(false);
+    default: return b_.typeFloat();  // half and fixed lower to 32-bit float (docs/language.md)
+  }
+}
+
+uint32_t Lowerer::typeId(const Type* t) {
+  auto it = typeIds_.find(t);
+  if (it != typeIds_.end()) return it->second;
+  uint32_t id = 0;
+  switch (t->kind) {
+    case TypeKind::Void: id = b_.typeVoid(); break;
+    case TypeKind::Scalar: id = scalarTypeId(t->scalar); break;
+    case TypeKind::Vector: id = t->cols == 1 ? scalarTypeId(t->scalar) : b_.typeVector(scalarTypeId(t->scalar), t->cols); break;
+    case TypeKind::Matrix:
+      if (t->rows < 2 || t->cols < 2 || !t->isFloatLike()) {
+        if (!failed_)
+          diags_.report(DiagId::UnsupportedFeature, Loc{},
+                        "matrix type '" + t->name + "' is not supported: matrices need float elements and at least 2 rows and 2 columns");
+        failed_ = true;
+        id = b_.typeFloat();
+        break;
+      }
+      id = b_.typeMatrix(b_.typeVector(b_.typeFloat(), t->cols), t->rows);
+      break;
+    case TypeKind::Array: id = b_.typeArray(typeId(t->element), t->arraySize); break;
+    case TypeKind::Struct: {
+      std::vector<uint32_t> members;
+      for (const Type* f : t->fields) {
+        if (f->kind == TypeKind::Sampler) {
+          if (!failed_)
+            diags_.report(DiagId::UnsupportedFeature, t->decl ? t->decl->loc : Loc{},
+                          "struct '" + t->name + "' holds a sampler; samplers in structs are only allowed in uniform inputs");
+          failed_ = true;
+          members.push_back(b_.typeFloat());
+          continue;
+        }
+        members.push_back(typeId(f));
+      }
+      id = b_.typeStruct(members);
+      b_.name(id, t->name);
+      for (size_t i = 0; i < t->fieldNames.size(); ++i) b_.memberName(id, static_cast<uint32_t>(i), t->fieldNames[i]);
+      break;
+    }
+    case TypeKind::Sampler: {
+      static const spv::Dim dims[] = {spv::Dim1D, spv::Dim2D, spv::Dim3D, spv::DimCube, spv::DimRect};
+      id = b_.typeSampledImage(b_.typeImage(dims[static_cast<int>(t->dim)], false, false));
+      break;
+    }
+    default:
+      id = b_.typeFloat();
+      break;
+  }
+  typeIds_[t] = id;
+  return id;
+}
+
+uint32_t Lowerer::blockTypeId(const Type* t) {
+  auto it = blockTypeIds_.find(t);
+  if (it != blockTypeIds_.end()) return it->second;
+  uint32_t id = 0;
+  Std140 l = std140Layout(t);
+  switch (t->kind) {
+    case TypeKind::Scalar:
+    case TypeKind::Vector:
+      // Booleans have no size in memory: the block holds them as 32-bit uints.
+      id = t->scalar == ScalarKind::Bool ? typeId(types_.withScalar(t, ScalarKind::UInt)) : typeId(t);
+      break;
+    case TypeKind::Matrix:
+      id = typeId(t);
+      break;
+    case TypeKind::Array:
+      id = b_.typeArray(blockTypeId(t->element), t->arraySize, true);
+      b_.decorate(id, spv::DecorationArrayStride, {l.arrayStride});
+      break;
+    case TypeKind::Struct: {
+      std::vector<uint32_t> members;
+      for (const Type* f : t->fields) members.push_back(blockTypeId(f));
+      id = b_.typeStruct(members);
+      b_.name(id, t->name + "_std140");
+      for (size_t i = 0; i < t->fields.size(); ++i) {
+        uint32_t m = static_cast<uint32_t>(i);
+        b_.memberName(id, m, t->fieldNames[i]);
+        b_.memberDecorate(id, m, spv::DecorationOffset, {l.fieldOffsets[i]});
+        const Type* f = t->fields[i];
+        while (f->kind == TypeKind::Array) f = f->element;
+        if (f->kind == TypeKind::Matrix) {
+          b_.memberDecorate(id, m, spv::DecorationColMajor);
+          b_.memberDecorate(id, m, spv::DecorationMatrixStride, {16});
+        }
+      }
+      break;
+    }
+    default:
+      id = typeId(t);
+      break;
+  }
+  blockTypeIds_[t] = id;
+  return id;
+}
+
+uint32_t Lowerer::boolType(const Type* shape) { return typeId(types_.withScalar(shape, ScalarKind::Bool)); }
+
+uint32_t Lowerer::constant(const Type* t, double v) {
+  uint32_t scalar = 0;
+  switch (t->scalar) {
+    case ScalarKind::Bool: scalar = b_.constBool(v != 0); break;
+    case ScalarKind::Int: scalar = b_.constInt(static_cast<int32_t>(v)); break;
+    case ScalarKind::UInt: scalar = b_.constUint(static_cast<uint32_t>(v)); break;
+    default: scalar = b_.constFloat(static_cast<float>(v)); break;
+  }
+  if (t->components() == 1 && t->kind != TypeKind::Matrix) return scalar;
+  if (t->kind == TypeKind::Vector) return b_.constComposite(typeId(t), std::vector<uint32_t>(t->cols, scalar));
+  const Type* row = types_.vector(t->scalar, t->cols);
+  uint32_t r = constant(row, v);
+  return b_.constComposite(typeId(t), std::vector<uint32_t>(t->rows, r));
+}
+
+uint32_t Lowerer::convertValue(uint32_t v, const Type* from, const Type* to) {
+  if (from == to || !from->isNumeric() || !to->isNumeric()) return v;
+  // Scalar kind first, on the source's shape.
+  const Type* mid = types_.withScalar(from, to->scalar);
+  bool fromFloat = from->isFloatLike(), toFloat = to->isFloatLike();
+  if (from->scalar != to->scalar && !(fromFloat && toFloat)) {
+    if (from->kind == TypeKind::Matrix || mid->kind == TypeKind::Matrix) {
+      v = perRow(mid, [&](const Type* rowType, uint32_t row) {
+        const Type* fromRow = types_.vector(from->scalar, from->cols);
+        uint32_t r = b_.value(spv::OpCompositeExtract, typeId(fromRow), {v, row});
+        return convertValue(r, fromRow, rowType);
+      });
+    } else {
+      uint32_t mt = typeId(mid);
+      auto sk = from->scalar, tk = to->scalar;
+      bool fromInt = sk == ScalarKind::Int, fromUint = sk == ScalarKind::UInt;
+      if (tk == ScalarKind::Bool) {
+        spv::Op ne = fromFloat ? spv::OpFUnordNotEqual : spv::OpINotEqual;
+        v = b_.value(ne, mt, {v, constant(from, 0)});
+      } else if (sk == ScalarKind::Bool) {
+        v = b_.value(spv::OpSelect, mt, {v, constant(mid, 1), constant(mid, 0)});
+      } else if (fromFloat) {
+        v = b_.value(tk == ScalarKind::UInt ? spv::OpConvertFToU : spv::OpConvertFToS, mt, {v});
+      } else if (toFloat) {
+        v = b_.value(fromUint ? spv::OpConvertUToF : spv::OpConvertSToF, mt, {v});
+      } else if (fromInt || fromUint) {
+        v = b_.value(spv::OpBitcast, mt, {v});
+      }
+    }
+  }
+  // Then the shape: smear a scalar, or truncate a vector or matrix.
+  if (mid->isScalarLike() && !to->isScalarLike()) {
+    if (to->kind == TypeKind::Vector) return b_.value(spv::OpCompositeConstruct, typeId(to), std::vector<uint32_t>(to->cols, v));
+    const Type* row = types_.vector(to->scalar, to->cols);
+    uint32_t r = b_.value(spv::OpCompositeConstruct, typeId(row), std::vector<uint32_t>(to->cols, v));
+    return b_.value(spv::OpCompositeConstruct, typeId(to), std::vector<uint32_t>(to->rows, r));
+  }
+  if (mid->kind == TypeKind::Vector && !mid->isScalarLike()) {
+    if (to->isScalarLike()) return b_.value(spv::OpCompositeExtract, typeId(to), {v, 0});
+    if (to->cols < mid->cols) {
+      std::vector<uint32_t> ops = {v, v};
+      for (uint32_t i = 0; i < to->cols; ++i) ops.push_back(i);
+      return b_.value(spv::OpVectorShuffle, typeId(to), ops);
+    }
+  }
+  if (mid->kind == TypeKind::Matrix && to->kind == TypeKind::Matrix && (to->rows < mid->rows || to->cols < mid->cols)) {
+    std::vector<uint32_t> rows;
+    const Type* midRow = types_.vector(mid->scalar, mid->cols);
+    const Type* toRow = types_.vector(to->scalar, to->cols);
+    for (uint32_t r = 0; r < to->rows; ++r) {
+      uint32_t row = b_.value(spv::OpCompositeExtract, typeId(midRow), {v, r});
+      rows.push_back(convertValue(row, midRow, toRow));
+    }
+    return b_.value(spv::OpCompositeConstruct, typeId(to), rows);
+  }
+  return v;
+}
+
+}  // namespace cgvk
