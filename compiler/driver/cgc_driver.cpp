@@ -1,0 +1,251 @@
+// cgc's command, start to finish: parse the command line, read the input,
+// then preprocess only (-E, -M) or compile, check, and write the program,
+// listing, reflection and dependency files the options ask for.
+#include "driver/cgc_driver.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "backends/backends.h"
+#include "cgvk/compiler.h"
+#include "driver/cgc_listing.h"
+#include "driver/cgc_options.h"
+#include "driver/cgc_preprocess.h"
+
+namespace cgvk::cgc {
+
+namespace {
+
+// The warnings -strict makes errors: implicit conversions that change a value.
+constexpr const char* kStrictCodes[] = {"C7011", "C7012"};
+
+void commandError(std::ostream& err, const std::string& message) { err << "cgc: error: " << message << "\n"; }
+
+bool readInput(const Options& o, std::istream& in, std::string* text, std::string* error) {
+  std::stringstream ss;
+  if (o.input == "-") {
+    ss << in.rdbuf();
+  } else {
+    // An ifstream opens a folder and reads nothing; say what it is instead.
+    std::error_code ec;
+    if (std::filesystem::is_directory(o.input, ec)) {
+      *error = "cannot read input file '" + o.input + "': it is a directory";
+      return false;
+    }
+    std::ifstream f(o.input, std::ios::binary);
+    if (!f) {
+      *error = "cannot read input file '" + o.input + "': " + std::strerror(errno);
+      return false;
+    }
+    ss << f.rdbuf();
+    if (f.bad()) {
+      *error = "cannot read input file '" + o.input + "'";
+      return false;
+    }
+  }
+  *text = ss.str();
+  return true;
+}
+
+// The name diagnostics and #line markers give the input.
+std::string displayName(const Options& o) { return o.input == "-" ? "<stdin>" : o.input; }
+
+bool writeFile(const std::string& path, const std::string& bytes, std::string* error) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  if (f) f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!f) {
+    *error = "cannot write '" + path + "': " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+// Applies -nowarn=, -nowarn, -strict and -Werror, in that order, so that a
+// warning switched off stays off under -Werror.
+void filterDiagnostics(const Options& o, std::vector<Diagnostic>& diags) {
+  std::erase_if(diags, [&](const Diagnostic& d) {
+    if (d.severity != Severity::Warning) return false;
+    return o.noWarnings || std::find(o.noWarnCodes.begin(), o.noWarnCodes.end(), d.code) != o.noWarnCodes.end();
+  });
+  for (auto& d : diags) {
+    if (d.severity != Severity::Warning) continue;
+    bool strict = o.strict && std::find(std::begin(kStrictCodes), std::end(kStrictCodes), d.code) != std::end(kStrictCodes);
+    if (strict || o.warningsAsErrors) d.severity = Severity::Error;
+  }
+}
+
+Diagnostic driverError(const Options& o, const char* code, std::string message, bool internal) {
+  Diagnostic d;
+  d.code = code;
+  d.location.file = displayName(o);
+  d.message = std::move(message);
+  d.internal = internal;
+  return d;
+}
+
+// The listing file: header (when the program compiled) and every message.
+bool writeListing(const Options& o, const Reflection* r, const std::vector<Diagnostic>& diags, std::string* error) {
+  if (o.listing.empty()) return true;
+  std::string text = r ? listingHeader(*r, o, "#") : "";
+  text += renderDiagnostics(diags, DiagnosticFormat::Cgc);
+  return writeFile(o.listing, text, error);
+}
+
+class Run {
+ public:
+  Run(const Options& o, const Target& t, std::ostream& out, std::ostream& err) : o_(o), t_(t), out_(out), err_(err) {}
+
+  int preprocessOnly(const std::string& source) {
+    PreprocessOutput pp = preprocessSource(source, displayName(o_), o_, !o_.noLineMarkers);
+    filterDiagnostics(o_, pp.diagnostics);
+    if (!report(pp.diagnostics)) return kExitProgramError;
+    if (o_.deps.only) return writeDependencies(pp.includedFiles, true) ? kExitSuccess : kExitUsage;
+    if (o_.deps.alongside && !writeDependencies(pp.includedFiles, false)) return kExitUsage;
+    std::string why;
+    if (o_.output.empty()) out_ << pp.text;
+    else if (!writeFile(o_.output, pp.text, &why)) return fail(why);
+    return kExitSuccess;
+  }
+
+  int compile(const std::string& source) {
+    CompileResult r = cgvk::compile(source, displayName(o_), compileOptions(o_, t_));
+    filterDiagnostics(o_, r.diagnostics);
+    std::string why;
+    if (o_.noEntry) return checkOnly(r);
+    if (!r.ok() || hasErrors(r.diagnostics)) {
+      report(r.diagnostics);
+      if (!writeListing(o_, nullptr, r.diagnostics, &why)) return fail(why);
+      return kExitProgramError;
+    }
+    // Every module is validated for the chosen target before it is written
+    // (issue 5, item 5); a failure is our bug, not the program's.
+    if (!backends::validate(r.spirv, t_.env, &why)) {
+      r.diagnostics.push_back(driverError(o_, "CV900",
+                                          std::string("internal compiler error: the module fails validation for ") +
+                                              backends::targetEnvName(t_.env) + ": " + why,
+                                          true));
+      report(r.diagnostics);
+      return kExitProgramError;
+    }
+    std::string program;
+    if (!o_.noCode && !emitProgram(r, &program, &why)) {
+      r.diagnostics.push_back(driverError(o_, "C3007", why, false));
+      report(r.diagnostics);
+      return kExitProgramError;
+    }
+    report(r.diagnostics);
+    if (!writeListing(o_, &r.reflection, r.diagnostics, &why)) return fail(why);
+    if (!o_.reflect.empty() && !writeFile(o_.reflect, reflectionJson(r.reflection, o_, t_), &why)) return fail(why);
+    if (o_.deps.alongside) {
+      PreprocessOutput pp = preprocessSource(source, displayName(o_), o_, false);
+      if (!writeDependencies(pp.includedFiles, false)) return kExitUsage;
+    }
+    if (o_.noCode) return kExitSuccess;
+    if (o_.output.empty()) out_ << program;
+    else if (!writeFile(o_.output, program, &why)) return fail(why);
+    return kExitSuccess;
+  }
+
+ private:
+  // -noentry: the file is checked without an entry point, so the library's
+  // "entry point not found" is expected; nothing is written but the listing.
+  int checkOnly(CompileResult& r) {
+    std::erase_if(r.diagnostics, [](const Diagnostic& d) { return d.code == "C3001"; });
+    bool ok = report(r.diagnostics);
+    std::string why;
+    if (!writeListing(o_, nullptr, r.diagnostics, &why)) return fail(why);
+    return ok ? kExitSuccess : kExitProgramError;
+  }
+
+  // The program as the profile writes it: a SPIR-V binary for -o, else text
+  // headed by the listing header in the language's comment syntax.
+  bool emitProgram(const CompileResult& r, std::string* program, std::string* why) {
+    if (t_.profile->language == Language::Spirv) {
+      if (!o_.output.empty()) {
+        program->assign(reinterpret_cast<const char*>(r.spirv.data()), r.spirv.size() * sizeof(uint32_t));
+        return true;
+      }
+      std::string text = backends::disassemble(r.spirv, why);
+      if (text.empty()) return false;
+      *program = listingHeader(r.reflection, o_, ";") + text;
+      return true;
+    }
+    std::string text;
+    if (!backends::crossCompile(r.spirv, t_.cross, &r.reflection, &text, why)) {
+      *why = "the program cannot be written for profile " + o_.profileName + ": " + *why;
+      return false;
+    }
+    *program = listingHeader(r.reflection, o_, "//") + text;
+    return true;
+  }
+
+  // Diagnostics on standard error; JSON always prints its array so tools can parse it.
+  bool report(const std::vector<Diagnostic>& diags) {
+    if (!diags.empty() || o_.diagnosticFormat == DiagnosticFormat::Json)
+      err_ << renderDiagnostics(diags, o_.diagnosticFormat);
+    return !hasErrors(diags);
+  }
+
+  bool writeDependencies(const std::vector<std::string>& included, bool toStdoutByDefault) {
+    std::string rule = dependencyRule(o_, t_, o_.input, included);
+    if (toStdoutByDefault && o_.deps.file.empty()) {
+      out_ << rule;
+      return true;
+    }
+    std::string why;
+    if (writeFile(dependencyFilePath(o_), rule, &why)) return true;
+    commandError(err_, why);
+    return false;
+  }
+
+  int fail(const std::string& why) {
+    commandError(err_, why);
+    return kExitUsage;
+  }
+
+  const Options& o_;
+  const Target& t_;
+  std::ostream& out_;
+  std::ostream& err_;
+};
+
+}  // namespace
+
+int runCgc(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+  std::string error;
+  std::optional<Options> options = parseCommandLine(args, &error);
+  if (!options) {
+    commandError(err, error);
+    return kExitUsage;
+  }
+  const Options& o = *options;
+  if (o.help) {
+    out << helpText();
+    return kExitSuccess;
+  }
+  if (o.version) {
+    out << "cgc version " << versionString() << " (cgvk: Cg to SPIR-V, GLSL, HLSL and MSL)\n";
+    if (o.input.empty()) return kExitSuccess;
+  }
+  Target target;
+  switch (resolveTarget(o, &target, &error)) {
+    case TargetError::None: break;
+    case TargetError::UnknownProfile: commandError(err, error); return kExitProgramError;
+    case TargetError::BadProfileOption: commandError(err, error); return kExitUsage;
+  }
+  std::string source;
+  if (!readInput(o, in, &source, &error)) {
+    commandError(err, error);
+    return kExitUsage;
+  }
+  Run run(o, target, out, err);
+  if (o.preprocessOnly || o.deps.only) return run.preprocessOnly(source);
+  return run.compile(source);
+}
+
+}  // namespace cgvk::cgc
