@@ -337,7 +337,7 @@ std::unique_ptr<EntryInterface> Checker::run() {
     for (auto& [name, fs] : functions_)
       for (FunctionDecl* f : fs)
         if (f->body) defined += (defined.empty() ? "" : ", ") + name;
-    diags_.report(DiagId::NoEntry, Loc{}, "entry point '" + opts_.entry + "' not found" +
+    diags_.report(DiagId::NoEntry, Loc{1, 0}, "entry point '" + opts_.entry + "' not found" +
                                               (defined.empty() ? "" : "; the file defines: " + defined));
     return nullptr;
   }

@@ -76,6 +76,9 @@ void Parser::error(const Token& t, const std::string& message) {
 void Parser::syntaxError(const char* expected) {
   if (depth_ > kMaxNestingDepth) return;  // already reported as a limit
   const Token& t = peek();
+  // One error per token: recovery often meets the same bad token again.
+  if (lastErrorPos_ == pos_) return;
+  lastErrorPos_ = pos_;
   std::string near = t.kind == Tok::Eof ? "end of file" : "token \"" + std::string(t.text) + "\"";
   std::string msg = "syntax error at " + near;
   if (expected) msg += ", expected " + std::string(expected);

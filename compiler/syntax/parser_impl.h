@@ -2,6 +2,7 @@
 // parser_stmt.cpp and parser_expr.cpp, split by grammar area.
 #pragma once
 
+#include <cstdint>
 #include <set>
 #include <string>
 
@@ -86,6 +87,7 @@ class Parser {
   std::vector<Token> toks_;  // keywords classified
   DiagList& diags_;
   size_t pos_ = 0;
+  size_t lastErrorPos_ = SIZE_MAX;
   int depth_ = 0;
   bool depthReported_ = false;
   std::unique_ptr<TranslationUnit> tu_;
