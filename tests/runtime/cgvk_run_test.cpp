@@ -1,6 +1,8 @@
 // cgvk-run's command line: usage errors exit 2 with the usage text, a
-// compile error exits 1 with cgc-style diagnostics. (Runs through real
-// programs live in tests/e2e.)
+// compile error exits 1 with cgc-style diagnostics, -D/-U/-I reach the
+// compiler, device failures exit 3. (The seed programs live in tests/e2e.)
+#include <nlohmann/json.hpp>
+
 #include "runtime/support.h"
 
 namespace cgvk {
@@ -34,9 +36,81 @@ TEST(CgvkRun, CompileErrorExitsOneWithDiagnostics) {
   writeFile(dir + "/job.json", R"({"inputs": {"POSITION": [[0, 0, 0, 1]]}})");
   std::string out;
   EXPECT_EQ(runCommand(kRun + " " + dir + "/bad.cg --job " + dir + "/job.json", &out), 1);
-  EXPECT_NE(out.find("bad.cg"), std::string::npos) << out;
-  EXPECT_NE(out.find(": error C"), std::string::npos) << out;  // cgc's "FILE(LINE) : error CNNNN: message"
+  EXPECT_NE(out.find("bad.cg(1) : error C0000: "), std::string::npos) << out;  // cgc's "FILE(LINE) : error CNNNN: message"
   runCommand("rm -rf " + dir);
+}
+
+// A scratch directory with a program, an include and a job.
+class CgvkRunFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = tempDir();
+    ASSERT_FALSE(dir.empty());
+    runCommand("mkdir -p " + dir + "/include");
+    writeFile(dir + "/include/factor.h", "#ifndef FACTOR\n#define FACTOR 1\n#endif\n");
+    writeFile(dir + "/scale.cg", R"(#include "factor.h"
+void main(float2 p : POSITION, out float4 o : POSITION, uniform float4 bias) {
+#ifdef NEGATE
+  o = -float4(p * FACTOR, 0, 1) + bias;
+#else
+  o = float4(p * FACTOR, 0, 1) + bias;
+#endif
+}
+)");
+    writeFile(dir + "/job.json", R"({"uniforms": {"bias": [0, 0, 0.5, 0]}, "inputs": {"POSITION": [[1, 2], [3, 4]]}})");
+    writeFile(dir + "/constant.cg", "void main(out float4 o : POSITION, uniform float4 v) { o = v; }\n");
+    writeFile(dir + "/constant.json", R"({"uniforms": {"v": [1, 2, 3, 4]}, "vertexCount": 3})");
+  }
+  void TearDown() override { runCommand("rm -rf " + dir); }
+
+  // Runs cgvk-run with `args`; returns the exit status, stdout in `out`
+  // and stderr in `err`.
+  int run(const std::string& args, std::string* out, std::string* err) {
+    int status = runCommand("(" + kRun + " " + args + " > " + dir + "/out.txt 2> " + dir + "/err.txt)");
+    *out = readFile(dir + "/out.txt");
+    *err = readFile(dir + "/err.txt");
+    return status;
+  }
+  // The first output's values.
+  static nlohmann::json values(const std::string& out) {
+    nlohmann::json doc = nlohmann::json::parse(out, nullptr, false);
+    if (!doc.is_object()) return "not JSON: " + out;
+    return doc["outputs"][0]["values"];
+  }
+
+  std::string dir;
+};
+
+TEST_F(CgvkRunFiles, DefinesAndIncludesReachTheCompiler) {
+  std::string out, err;
+  const std::string common = dir + "/scale.cg -I" + dir + "/include --validation --job " + dir + "/job.json";
+  ASSERT_EQ(run(common, &out, &err), 0) << err;
+  EXPECT_EQ(values(out), nlohmann::json::parse("[[1, 2, 0.5, 1], [3, 4, 0.5, 1]]"));
+  ASSERT_EQ(run(common + " -DFACTOR=3 -DNEGATE", &out, &err), 0) << err;
+  EXPECT_EQ(values(out), nlohmann::json::parse("[[-3, -6, 0.5, -1], [-9, -12, 0.5, -1]]"));
+  ASSERT_EQ(run(common + " -DNEGATE -UNEGATE", &out, &err), 0) << err;
+  EXPECT_EQ(values(out), nlohmann::json::parse("[[1, 2, 0.5, 1], [3, 4, 0.5, 1]]"));
+  EXPECT_EQ(run(dir + "/scale.cg --job " + dir + "/job.json", &out, &err), 1) << "the include is not found without -I";
+  EXPECT_NE(err.find("scale.cg(1) : error"), std::string::npos) << err;
+}
+
+TEST_F(CgvkRunFiles, ProgramsWithoutInputsTakeVertexCount) {
+  std::string out, err;
+  ASSERT_EQ(run(dir + "/constant.cg --validation --job " + dir + "/constant.json", &out, &err), 0) << err;
+  EXPECT_EQ(values(out), nlohmann::json::parse("[[1, 2, 3, 4], [1, 2, 3, 4], [1, 2, 3, 4]]"));
+}
+
+TEST_F(CgvkRunFiles, DeviceAndJobFileFailuresAreNamed) {
+  std::string out, err;
+  const std::string program = dir + "/constant.cg --job " + dir + "/constant.json";
+  EXPECT_EQ(run(program + " --device NoSuchGpu", &out, &err), 3);
+  EXPECT_NE(err.find("cgvk-run: no Vulkan device matches 'NoSuchGpu'; devices present: 0: llvmpipe"), std::string::npos)
+      << err;
+  EXPECT_TRUE(out.empty()) << out;
+  EXPECT_EQ(runCommand("CGVK_DEVICE=9 " + kRun + " " + program, &out), 3);
+  EXPECT_NE(out.find("no Vulkan device with index 9"), std::string::npos) << out;
+  EXPECT_EQ(run(dir + "/constant.cg --job " + dir + "/missing.json", &out, &err), 2);
+  EXPECT_EQ(err, "cgvk-run: " + dir + "/missing.json: cannot read the file: No such file or directory\n");
 }
 
 }  // namespace
