@@ -22,3 +22,6 @@ target_compile_definitions(cgvk_runtime_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT
 add_dependencies(cgvk_runtime_tests cgc cgvk-run)
 set(CGVK_TEST_ENV "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" "LP_NUM_THREADS=2")
 gtest_discover_tests(cgvk_runtime_tests PROPERTIES LABELS runtime ENVIRONMENT "${CGVK_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# The conformance suite: lit over tests/conformance (ctest -L conformance).
+add_subdirectory(conformance)

@@ -1,0 +1,52 @@
+# lit configuration of the conformance suite (tests/conformance, docs/testing.md).
+#
+#   python3 /usr/lib/llvm-14/build/utils/lit/lit.py -sv tests/conformance \
+#     --param bin=build/bin --param out=build/conformance
+#
+# Tests listed in known-failures.txt run as XFAIL: a failure is expected and
+# reported as such, an unexpected pass (XPASS) fails the suite so the entry
+# gets removed once the compiler is fixed.
+import os
+
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, 'tools'))
+from conformance_format import ConformanceTest, read_known_failures  # noqa: E402
+
+
+known = read_known_failures(os.path.join(here, 'known-failures.txt'))
+config.name = 'conformance'
+config.test_format = ConformanceTest(known)
+config.suffixes = ['.cg']
+config.excludes = ['Inputs', 'tools']
+config.test_source_root = here
+
+bindir = os.path.abspath(lit_config.params.get('bin', os.environ.get('CGVK_BIN', '')))
+cgc = os.path.join(bindir, 'cgc')
+cgvk_run = os.path.join(bindir, 'cgvk-run')
+for tool in (cgc, cgvk_run):
+    if not os.path.exists(tool):
+        lit_config.fatal('pass --param bin=DIR holding cgc and cgvk-run (or set CGVK_BIN); no %r' % tool)
+out = os.path.abspath(lit_config.params.get('out', os.path.join(bindir, '..', 'conformance')))
+config.test_exec_root = os.path.join(out, 'lit')
+
+llvm_bin = '/usr/lib/llvm-14/bin'
+py = 'python3 '
+config.substitutions += [
+    ('%exec', py + os.path.join(here, 'run_exec.py') + ' --cgvk-run ' + cgvk_run),
+    ('%diag', py + os.path.join(here, 'run_diag.py') + ' --cgc ' + cgc),
+    ('%roundtrip', py + os.path.join(here, 'run_peer.py') + ' roundtrip --cgc ' + cgc + ' --cgvk-run ' + cgvk_run),
+    ('%differential', py + os.path.join(here, 'run_peer.py') + ' differential --cgc ' + cgc + ' --cgvk-run ' + cgvk_run),
+    ('%exit', py + os.path.join(here, 'tools', 'exit_status.py')),
+    ('%cgvk-run', cgvk_run),
+    ('%cgc', cgc),
+    ('%inputs', os.path.join(here, 'Inputs')),
+    ('FileCheck', os.path.join(llvm_bin, 'FileCheck')),
+]
+config.environment['PATH'] = llvm_bin + os.pathsep + os.environ.get('PATH', '')
+config.environment['VK_DRIVER_FILES'] = os.environ.get('VK_DRIVER_FILES', '/usr/share/vulkan/icd.d/lvp_icd.x86_64.json')
+config.environment['LP_NUM_THREADS'] = '1'
+config.environment['CGVK_CONF_RECORDS'] = os.path.join(out, 'precision')
+if 'CGVK_DEVICE' in os.environ:
+    config.environment['CGVK_DEVICE'] = os.environ['CGVK_DEVICE']
