@@ -113,5 +113,45 @@ VertexOut main(float4 position : POSITION, float3 color : DIFFUSE, uniform float
   EXPECT_EQ(program->reflection().outputs.size(), 3u);
 }
 
+// Skinning-style data: an array of row-major float3x4 matrices, a half
+// vector (32-bit float in memory), a bool vector and an int vector array.
+TEST(Contract, MatrixArraysAndSmallTypes) {
+  const char* source = R"(
+void main(float4 p : POSITION, float2 w : BLENDWEIGHT, out float4 o : POSITION, out float3 n : TEXCOORD0,
+          uniform float3x4 bones[2], uniform half3 tint, uniform bool2 flags, uniform int3 ids[2])
+{
+  o = float4(mul(bones[0], p) * w.x + mul(bones[1], p) * w.y, 1);
+  n = tint * (flags.y ? 2 : 1) + ids[1];
+}
+)";
+  auto program = VertexProgram::fromSource(validatedDevice(), source, "bones.cg", CompileOptions{});
+  const float bones[2][3][4] = {{{1, 0, 0, 1}, {0, 2, 0, 0}, {0, 0, 1, -1}}, {{0, 1, 0, 0}, {-1, 0, 0, 3}, {0.5f, 0, 0, 0}}};
+  const std::vector<float> p = {1, 2, 3, 1, -2, 0.5f, 4, 1}, w = {0.25f, 0.75f, 1, 0};
+  program->setUniform("bones", std::vector<float>(&bones[0][0][0], &bones[0][0][0] + 24));
+  program->setUniform("tint", {0.5f, 1, 1.5f});
+  program->setUniform("flags", std::vector<int32_t>{0, 1});
+  program->setUniform("ids[1]", std::vector<int32_t>{10, 20, -30});
+  program->setInput("POSITION", p, 4);
+  program->setInput("w", w, 2);
+  program->run(2);
+  const std::vector<float> o = program->output("o"), n = program->output("TEXCOORD0");
+  for (int v = 0; v < 2; ++v) {
+    SCOPED_TRACE("vertex " + std::to_string(v));
+    for (int r = 0; r < 3; ++r) {
+      double want = 0;
+      for (int b = 0; b < 2; ++b) {
+        double row = 0;
+        for (int c = 0; c < 4; ++c) row += double(bones[b][r][c]) * p[v * 4 + c];
+        want += row * w[v * 2 + b];
+      }
+      EXPECT_NEAR(o[v * 4 + r], want, 1e-6 * std::max(1.0, std::fabs(want))) << "row " << r;
+    }
+    EXPECT_EQ(o[v * 4 + 3], 1);
+    EXPECT_EQ(n[v * 3 + 0], 0.5f * 2 + 10);
+    EXPECT_EQ(n[v * 3 + 1], 1.0f * 2 + 20);
+    EXPECT_EQ(n[v * 3 + 2], 1.5f * 2 - 30);
+  }
+}
+
 }  // namespace
 }  // namespace cgvk
