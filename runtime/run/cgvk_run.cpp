@@ -24,11 +24,16 @@ constexpr const char* kUsage =
     "  -entry NAME       the vertex program's entry function (default main)\n"
     "  -DNAME[=VALUE]    define a preprocessor macro; -UNAME undefines one\n"
     "  -IDIR             add an include directory\n"
-    "  --job JOB.json    uniforms and inputs (see docs/runtime.md)\n"
-    "  --device SEL      Vulkan device: index or name substring (default: lavapipe; also CGVK_DEVICE)\n"
+    "  --job JOB.json    the uniforms and inputs, for example\n"
+    "                    {\"uniforms\": {\"keyFrameBlend\": 0.53, \"modelViewProj\": [[1,0,0,0], ...rows],\n"
+    "                                  \"light\": {\"eyePosition\": [0,0,5], ...}},\n"
+    "                     \"inputs\": {\"POSITION\": [[x,y,z], ...], \"positionB\": [[x,y,z], ...]}}\n"
+    "                    (inputs by semantic or parameter name; uniforms left out keep their\n"
+    "                    initializer or 0; \"vertexCount\": N for programs without inputs)\n"
+    "  --device SEL      Vulkan device: index or name substring (default lavapipe; also CGVK_DEVICE)\n"
     "  --validation      enable the Vulkan validation layer; any message fails the run\n"
-    "Prints {\"device\": ..., \"outputs\": [...]} on stdout. Exit status: 0 success, 1 compile error,\n"
-    "2 bad command line or job, 3 device or run failure.\n";
+    "Prints {\"device\": ..., \"outputs\": [{\"name\", \"semantic\", \"type\", \"values\"}, ...]} on stdout.\n"
+    "Exit status: 0 success, 1 compile error, 2 bad command line or job, 3 device or run failure.\n";
 
 struct Options {
   std::string file;
