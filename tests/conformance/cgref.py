@@ -374,7 +374,9 @@ LIBRARY = {
     'isinf': _unary(lambda x: float(math.isinf(x))), 'isnan': _unary(lambda x: float(math.isnan(x))),
     'ldexp': _binary(_ldexp), 'length': length, 'lerp': lerp, 'lit': lit, 'log': _unary(_log(math.log)),
     'log10': _unary(_log(math.log10)), 'log2': _unary(_log(math.log2)),
-    'max': _binary(lambda a, b: max(a, b)), 'min': _binary(lambda a, b: min(a, b)), 'modf': modf, 'mul': mul,
+    # Cg's max and min; with one iterable argument, Python's (for tolerance expressions).
+    'max': lambda *a: max(*a) if len(a) == 1 else _cw(lambda x, y: max(x, y), *a),
+    'min': lambda *a: min(*a) if len(a) == 1 else _cw(lambda x, y: min(x, y), *a), 'modf': modf, 'mul': mul,
     'normalize': normalize, 'pow': _binary(_pow), 'radians': _unary(math.radians), 'reflect': reflect,
     'refract': refract, 'round': _unary(_round), 'rsqrt': _unary(_rsqrt),
     'saturate': _unary(lambda x: min(max(x, 0.0), 1.0)), 'sign': _unary(_sign), 'sin': _unary(math.sin),
