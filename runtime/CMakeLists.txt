@@ -22,3 +22,4 @@ target_link_libraries(cgvk_runtime PUBLIC cgvk_compiler
 add_executable(cgvk-run ${CMAKE_CURRENT_SOURCE_DIR}/run/cgvk_run.cpp)
 target_include_directories(cgvk-run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgvk-run PRIVATE cgvk_runtime cgvk_warnings nlohmann_json::nlohmann_json)
+add_subdirectory(capi)
