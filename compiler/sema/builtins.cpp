@@ -15,6 +15,7 @@ const BuiltinInfo kTable[] = {
 #include "stdlib.def"
 #undef BUILTIN
     {BuiltinFn::Mul, "mul", "", NONE, 0, 0},
+    {BuiltinFn::Texture, "", "", NONE, 0, 0},
 };
 }  // namespace
 

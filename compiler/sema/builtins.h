@@ -12,9 +12,13 @@ enum class BuiltinFn : uint16_t {
 #define BUILTIN(id, name, sig, flags, fop, iop) id,
 #include "stdlib.def"
 #undef BUILTIN
-  Mul,  // resolved by hand: every vector/matrix shape pairing
+  Mul,      // resolved by hand: every vector/matrix shape pairing
+  Texture,  // tex1D..texRECT with proj/lod/bias/grad and shadow forms (sema/check_texture.cpp)
   Count
 };
+
+// The texture functions' forms (Cg 3.1 standard library, "Texture map functions").
+enum class TexForm : uint8_t { Plain, Proj, Lod, Bias, Grad };
 
 enum BuiltinFlags : uint8_t { NONE = 0, INT = 1, FRAG = 2 };
 

@@ -314,6 +314,7 @@ void Checker::checkCall(ExprPtr& ep) {
   }
   auto it = functions_.find(e->name);
   if (it != functions_.end() && !it->second.empty()) return resolveUserCall(e, it->second);
+  if (resolveTexture(e)) return;
   if (resolveBuiltin(e)) return;
   if (lookup(e->name))
     diags_.report(DiagId::UndefinedFunction, e->loc, "'" + e->name + "' is a variable, not a function", e->length);

@@ -10,7 +10,26 @@ namespace cgvk {
 
 // Largest array the compiler accepts, in elements: far beyond what the
 // profiles' register files held, small enough that layouts fit in 32 bits.
+// It bounds every type when flattened too (Type::elements: float4 a[256][256]
+// is at the limit, a struct array's fields count each), so that nested
+// arrays cannot overflow a layout or make one uniform millions of leaves.
 constexpr uint32_t kMaxArrayElements = 1u << 16;
+// Most members of a struct and most parameters of a function: SPIR-V's
+// universal limits (SPIR-V 2.17), 16,383 struct members and 255 parameters.
+constexpr size_t kMaxStructMembers = 16383;
+constexpr size_t kMaxFunctionParameters = 255;
+
+namespace {
+
+bool withinElementLimit(DiagList& diags, const Type* t, Loc loc) {
+  if (t->elements <= kMaxArrayElements) return true;
+  diags.report(DiagId::LimitExceeded, loc,
+               "type '" + t->name + "' has " + std::to_string(t->elements) + " elements, more than the limit of " +
+                   std::to_string(kMaxArrayElements));
+  return false;
+}
+
+}  // namespace
 
 bool Checker::declare(VarDecl* v) {
   auto& scope = scopes_.back();
@@ -79,6 +98,7 @@ const Type* Checker::resolveType(TypeSpec& spec, std::vector<ExprPtr>* dims, Loc
     uint32_t n = 0;
     if (!evalArraySize(d->get(), &n)) return types_.error();
     base = types_.array(base, n);
+    if (!withinElementLimit(diags_, base, (*d)->loc)) return types_.error();
   }
   (void)loc;
   return base;
@@ -97,7 +117,11 @@ const Type* Checker::resolveStruct(StructDecl* s) {
     names.push_back(f->name);
   }
   std::string name = s->name.empty() ? "<anonymous struct>" : s->name;
+  if (s->fields.size() > kMaxStructMembers)
+    diags_.report(DiagId::LimitExceeded, s->loc,
+                  "struct '" + name + "' has more than the limit of " + std::to_string(kMaxStructMembers) + " members");
   s->type = types_.structType(s, name, std::move(fields), std::move(names));
+  if (!withinElementLimit(diags_, s->type, s->loc)) s->type = types_.error();
   if (!s->name.empty()) {
     if (typeNames_.count(s->name))
       diags_.report(DiagId::Redefinition, s->loc, "redefinition of type '" + s->name + "'",
@@ -121,6 +145,7 @@ void Checker::checkVarDecl(VarDecl* v) {
   v->id = nextId_++;
   v->type = resolveType(v->typeSpec, &v->arrayDims, v->loc);
   v->type = sizeFromInit(types_, v->type, v->init.get());
+  if (!withinElementLimit(diags_, v->type, v->loc)) v->type = types_.error();
   if (v->type->kind == TypeKind::Array && v->type->arraySize == 0) {
     diags_.report(DiagId::NonConstantSize, v->loc, "array '" + v->name + "' has no size and no initializer list",
                   static_cast<uint32_t>(v->name.size()));
@@ -215,6 +240,11 @@ std::string Checker::signatureText(const FunctionDecl* f) const {
 void Checker::declareFunction(FunctionDecl* f) {
   f->id = nextId_++;
   f->type = resolveType(f->returnType, nullptr, f->loc);
+  if (f->params.size() > kMaxFunctionParameters)
+    diags_.report(DiagId::LimitExceeded, f->loc,
+                  "function '" + f->name + "' has " + std::to_string(f->params.size()) +
+                      " parameters, more than the limit of " + std::to_string(kMaxFunctionParameters),
+                  static_cast<uint32_t>(f->name.size()));
   for (auto& p : f->params) {
     p->isParam = true;
     p->id = nextId_++;

@@ -48,6 +48,14 @@ bool constantComponents(const Expr* e, std::vector<double>* out) {
   }
 }
 
+// Uniforms of one program: each is a member of the uniform block's struct,
+// and SPIR-V allows 16,383 members (SPIR-V 2.17).
+constexpr size_t kMaxUniforms = 16383;
+// Bytes of the uniform block: Vulkan's maxUniformBufferRange is 65,536 on
+// lavapipe and desktop drivers (the specification's minimum is 16,384). The
+// bound also keeps the block's leaves few and its offsets far from overflow.
+constexpr uint32_t kMaxUniformBlockBytes = 65536;
+
 void addLeaves(const Type* t, const std::string& path, uint32_t offset, bool referenced,
                std::vector<UniformMember>* out) {
   Std140 l = std140Layout(t);
@@ -193,11 +201,24 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
                   "vertex program '" + entry->name + "' writes no POSITION output", static_cast<uint32_t>(entry->name.size()));
 
   // The uniform block: std140, members in the order above.
+  if (iface->uniforms.size() > kMaxUniforms) {
+    diags_.report(DiagId::LimitExceeded, iface->uniforms[kMaxUniforms].var->loc,
+                  "the program has " + std::to_string(iface->uniforms.size()) + " uniforms, more than the limit of " +
+                      std::to_string(kMaxUniforms));
+    return nullptr;
+  }
   uint32_t offset = 0;
   for (size_t i = 0; i < iface->uniforms.size(); ++i) {
     UniformRoot& r = iface->uniforms[i];
     Std140 l = std140Layout(r.var->type);
     offset = (offset + l.align - 1) / l.align * l.align;
+    if (offset + l.size > kMaxUniformBlockBytes) {
+      diags_.report(DiagId::LimitExceeded, r.var->loc,
+                    "uniform '" + r.var->name + "' ends at byte " + std::to_string(offset + l.size) +
+                        " of the uniform block, past the limit of " + std::to_string(kMaxUniformBlockBytes) + " bytes",
+                    static_cast<uint32_t>(r.var->name.size()));
+      return nullptr;
+    }
     r.member = static_cast<uint32_t>(i);
     r.offset = offset;
     size_t first = iface->uniformLeaves.size();

@@ -68,6 +68,7 @@ class Checker {
   void checkConstructor(Expr* e, const Type* t);
   bool resolveBuiltin(Expr* e);
   bool resolveMul(Expr* e);
+  bool resolveTexture(Expr* e);
   bool instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*>* params, const Type** result, int* cost);
   void resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates);
   void applyArguments(Expr* e, const std::vector<const Type*>& params, const std::vector<bool>& outParams);

@@ -95,6 +95,7 @@ const Type* TypeTable::array(const Type* element, uint32_t size) {
   t.kind = TypeKind::Array;
   t.element = element;
   t.arraySize = size;
+  t.elements = element->elements * size;
   t.name = element->name + "[" + std::to_string(size) + "]";
   return intern(t);
 }
@@ -115,6 +116,8 @@ const Type* TypeTable::structType(const StructDecl* decl, std::string name, std:
   t->name = std::move(name);
   t->fields = std::move(fields);
   t->fieldNames = std::move(names);
+  t->elements = 0;
+  for (const Type* f : t->fields) t->elements += f->elements;
   structs_.push_back(std::move(t));
   return structs_.back().get();
 }

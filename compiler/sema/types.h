@@ -27,6 +27,10 @@ struct Type {
   std::vector<std::string> fieldNames;
   SamplerDim dim = SamplerDim::Dim2D;     // Sampler
   std::string name;                       // as Cg spells it: "float3", "Light", "float[4]"
+  // Numeric values (scalars, vectors, matrices) when flattened: arrays
+  // multiply, structs add. Kept so limits need no walk of the type tree,
+  // which a struct of two of the previous struct, 40 deep, makes 2^40 long.
+  uint64_t elements = 1;
 
   bool isNumeric() const { return kind == TypeKind::Scalar || kind == TypeKind::Vector || kind == TypeKind::Matrix; }
   bool isScalarLike() const { return kind == TypeKind::Scalar || (kind == TypeKind::Vector && cols == 1); }

@@ -49,6 +49,7 @@ uint32_t Lowerer::mul(const Expr* e) {
 uint32_t Lowerer::builtin(const Expr* e) {
   auto fn = static_cast<BuiltinFn>(e->builtin);
   if (fn == BuiltinFn::Mul) return mul(e);
+  if (fn == BuiltinFn::Texture) return texture(e);
   const BuiltinInfo& info = builtinInfo(fn);
   const Type* t = e->type;
   std::vector<uint32_t> args;

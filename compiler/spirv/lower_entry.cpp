@@ -56,7 +56,7 @@ void Lowerer::buildBlock() {
 
 void Lowerer::buildSamplers() {
   for (const SamplerBinding& s : iface_.samplers) {
-    uint32_t v = b_.globalVariable(ptr(spv::StorageClassUniformConstant, typeId(s.type)),
+    uint32_t v = b_.globalVariable(ptr(spv::StorageClassUniformConstant, samplerTypeId(s.type, s.var->shadowSampler)),
                                    spv::StorageClassUniformConstant);
     b_.name(v, varName(s.path));
     b_.decorate(v, spv::DecorationDescriptorSet, {0});
@@ -417,6 +417,7 @@ std::vector<uint32_t> Lowerer::run(Reflection* refl) {
     Sampler r;
     r.path = s.path;
     r.dim = s.type->dim;
+    r.shadow = s.var->shadowSampler;
     r.set = 0;
     r.binding = s.binding;
     refl->samplers.push_back(r);

@@ -74,6 +74,8 @@ class Lowerer {
   uint32_t glsl(const Type* t, uint32_t inst, const std::vector<uint32_t>& args,
                 const std::vector<const Type*>& argTypes);
   uint32_t mul(const Expr* e);
+  uint32_t texture(const Expr* e);
+  uint32_t samplerTypeId(const Type* t, bool shadow);
 
   // ---- lower_stmt.cpp
   void stmt(const Stmt* s);

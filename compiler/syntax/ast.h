@@ -89,6 +89,8 @@ struct Expr {
   MemberKind memberKind = MemberKind::Unresolved;
   int fieldIndex = -1;               // Member of a struct
   std::vector<uint32_t> swizzle;     // Swizzle: component indices; MatrixSwizzle: row*4+col
+  uint8_t texForm = 0;               // Texture calls: TexForm
+  bool texShadow = false;            // Texture calls: a depth-compare form
   bool constant = false;             // a compile-time constant (for array sizes)
   double constValue = 0;
 
@@ -152,6 +154,7 @@ struct VarDecl {
   bool referenced = false;
   bool written = false;
   bool isConstant = false;  // a const with a constant initializer
+  bool shadowSampler = false;  // a sampler used with depth-compare lookups
   double constValue = 0;
   uint32_t id = 0;  // unique per compile, for lowering maps
 };

@@ -1,0 +1,115 @@
+// The texture functions: tex1D, tex2D, tex3D, texCUBE, texRECT, each with
+// proj, lod, bias and grad forms, and the shadow forms whose coordinate
+// carries the depth reference (Cg 3.1 standard library, "Texture map
+// functions"). Each returns a float4.
+#include <cstring>
+
+#include "sema/sema_impl.h"
+
+namespace cgvk {
+
+namespace {
+
+struct TexDim {
+  const char* name;
+  SamplerDim dim;
+  uint32_t coords;  // coordinate components of a plain lookup
+};
+
+const TexDim kDims[] = {{"1D", SamplerDim::Dim1D, 1}, {"2D", SamplerDim::Dim2D, 2}, {"3D", SamplerDim::Dim3D, 3},
+                        {"CUBE", SamplerDim::Cube, 3}, {"RECT", SamplerDim::Rect, 2}};
+
+struct TexSuffix {
+  const char* name;
+  TexForm form;
+};
+
+const TexSuffix kSuffixes[] = {{"", TexForm::Plain},   {"proj", TexForm::Proj}, {"lod", TexForm::Lod},
+                               {"bias", TexForm::Bias}, {"grad", TexForm::Grad}};
+
+}  // namespace
+
+bool Checker::resolveTexture(Expr* e) {
+  const std::string& n = e->name;
+  if (n.compare(0, 3, "tex") != 0) return false;
+  const TexDim* dim = nullptr;
+  const TexSuffix* suffix = nullptr;
+  for (const TexDim& d : kDims) {
+    size_t len = std::strlen(d.name);
+    if (n.compare(3, len, d.name) != 0) continue;
+    for (const TexSuffix& s : kSuffixes)
+      if (n.substr(3 + len) == s.name) dim = &d, suffix = &s;
+  }
+  if (!dim) return false;
+
+  auto fail = [&](const std::string& why) {
+    diags_.report(DiagId::NoOverload, e->loc, "no compatible overloaded function for '" + n + "': " + why, e->length);
+    e->type = types_.error();
+    return true;
+  };
+  size_t argc = e->operands.size();
+  if (argc < 2) return fail("it takes a sampler and a coordinate");
+  const Type* st = e->operands[0]->type;
+  if (st->kind != TypeKind::Sampler || st->dim != dim->dim)
+    return fail("the first argument must be a 'sampler" + std::string(dim->name) + "', not '" + st->name + "'");
+  for (size_t i = 1; i < argc; ++i)
+    if (!e->operands[i]->type->isNumeric() || e->operands[i]->type->kind == TypeKind::Matrix)
+      return fail("coordinates must be float scalars or vectors");
+
+  uint32_t c = e->operands[1]->type->components();
+  uint32_t want = dim->coords;
+  bool shadow = false;
+  TexForm form = suffix->form;
+  switch (form) {
+    case TexForm::Plain:
+      if (argc == 4) {  // tex2D(s, uv, dx, dy): explicit derivatives
+        form = TexForm::Grad;
+        if (c != want) return fail("the coordinate needs " + std::to_string(want) + " components");
+        break;
+      }
+      if (argc != 2) return fail("it takes (sampler, coordinate) or (sampler, coordinate, ddx, ddy)");
+      if (c == want + 1 && dim->dim != SamplerDim::Dim3D) shadow = true;
+      else if (c != want) return fail("the coordinate needs " + std::to_string(want) + " components");
+      break;
+    case TexForm::Proj:
+      if (argc != 2) return fail("it takes (sampler, coordinate)");
+      // (s, t, r, q) on a 2D sampler: a depth compare if the sampler is a shadow
+      // map (used with a plain compare lookup too), else a projective colour
+      // lookup of (s, t, q) as OpenGL did for colour textures. Lowering decides.
+      if (c == want + 2 && dim->dim != SamplerDim::Dim3D && dim->dim != SamplerDim::Cube) break;
+      if (c != want + 1) return fail("the coordinate needs " + std::to_string(want + 1) + " components");
+      break;
+    case TexForm::Lod:
+    case TexForm::Bias:
+      if (argc != 2 || c != 4) return fail("it takes (sampler, float4) with the level in w");
+      break;
+    case TexForm::Grad:
+      if (argc != 4 || c != want) return fail("it takes (sampler, coordinate, ddx, ddy)");
+      break;
+  }
+  if (form == TexForm::Grad)
+    for (size_t i = 2; i < 4; ++i)
+      if (e->operands[i]->type->components() != (dim->dim == SamplerDim::Cube ? 3u : want))
+        return fail("the derivatives need " + std::to_string(want) + " components");
+  if (form == TexForm::Bias && opts_.stage != Stage::Fragment)
+    return fail("a bias needs implicit derivatives, which only fragment programs have");
+
+  // The sampler must be a variable: depth-compare use changes its type.
+  const Expr* s = e->operands[0].get();
+  if (shadow) {
+    if (s->kind != ExprKind::Name || !s->var)
+      return fail("a depth-compare lookup needs a sampler variable");
+    s->var->shadowSampler = true;
+  }
+  for (size_t i = 1; i < argc; ++i)
+    e->operands[i] = convert(std::move(e->operands[i]),
+                             types_.withScalar(e->operands[i]->type, ScalarKind::Float), "a texture coordinate");
+  e->callKind = CallKind::Builtin;
+  e->builtin = static_cast<uint16_t>(BuiltinFn::Texture);
+  e->texForm = static_cast<uint8_t>(form);
+  e->texShadow = shadow;
+  e->type = types_.vector(ScalarKind::Float, 4);
+  return true;
+}
+
+}  // namespace cgvk
