@@ -320,11 +320,10 @@ void Preprocessor::extraTokens(const Token* begin, const Token* end, std::string
 }
 
 PTokens Preprocessor::expandLine(const Token* begin, const Token* end, bool ifExpr, bool* failed) {
-  PTokens raw;
-  for (const Token* t = begin; t < end; ++t) raw.push_back(PTok{*t});
-  ListSource src(raw, begin < end ? end[-1].loc : Loc{});
+  SpanSource src(begin, end, begin < end ? end[-1].loc : Loc{});
   Expander expander(st_, src, ifExpr);
   PTokens out;
+  out.reserve(static_cast<size_t>(end - begin));
   for (PTok t = expander.next(); !t.tok.is(Tok::Eof); t = expander.next()) out.push_back(t);
   if (failed) *failed = expander.failed();
   return out;

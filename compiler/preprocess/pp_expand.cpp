@@ -20,11 +20,11 @@ PTok Expander::eofToken() const {
   return t;
 }
 
-void Expander::paint(PTok& t) const {
-  if (t.tok.is(Tok::Identifier) && !t.noExpand) {
-    Macro* m = st_.find(t.tok.text);
-    if (m && m->disabled) t.noExpand = true;
-  }
+Macro* Expander::paint(PTok& t) const {
+  if (!t.tok.is(Tok::Identifier) || t.noExpand) return nullptr;
+  Macro* m = st_.find(t.tok.text);
+  if (m && m->disabled) t.noExpand = true;
+  return m;
 }
 
 void Expander::popContext() {
@@ -33,19 +33,16 @@ void Expander::popContext() {
   --st_.depth;
 }
 
-PTok Expander::rawNext() {
-  if (st_.fatal) return eofToken();
-  while (!stack_.empty()) {
-    Context& c = stack_.back();
-    if (c.pos < c.toks.size()) {
-      PTok t = c.toks[c.pos++];
-      paint(t);
-      return t;
-    }
-    popContext();
+// The next token before replacement; `macro` gets the macro it names.
+PTok Expander::rawNext(Macro** macro) {
+  Macro* m = nullptr;
+  PTok t = eofToken();
+  if (!st_.fatal) {
+    while (!stack_.empty() && stack_.back().pos == stack_.back().toks.size()) popContext();
+    t = stack_.empty() ? base_.next() : stack_.back().toks[stack_.back().pos++];
+    m = paint(t);
   }
-  PTok t = base_.next();
-  paint(t);
+  if (macro) *macro = m;
   return t;
 }
 
@@ -57,11 +54,12 @@ bool Expander::peekLParen() {
 
 PTok Expander::next() {
   for (;;) {
-    PTok t = rawNext();
+    Macro* m = nullptr;
+    PTok t = rawNext(&m);
     if (t.tok.is(Tok::Identifier) && !t.noExpand) {
       if (ifExpr_ && t.tok.text == "defined") {
         t = definedOperator(t);
-      } else if (Macro* m = st_.find(t.tok.text)) {
+      } else if (m) {
         if (m->builtin != Builtin::None) {
           t = builtinToken(*m, t);
         } else if (!m->functionLike || peekLParen()) {
@@ -135,6 +133,10 @@ bool Expander::collectArgs(Macro& m, const PTok& use, std::vector<PTokens>& args
       args.emplace_back();
       continue;
     }
+    if (++st_.expandedTokens > kMaxExpandedTokens) {
+      st_.limit(use.tok.where(), "macro expansion produced more than " + std::to_string(kMaxExpandedTokens) + " tokens");
+      return false;
+    }
     // A new line inside an argument is white space (6.10.3p10).
     if (t.tok.atLineStart) {
       t.tok.atLineStart = false;
@@ -163,10 +165,7 @@ PTokens Expander::preExpand(const PTokens& arg, Loc where) {
   bool anyName = false;
   for (const PTok& t : arg) anyName |= t.tok.is(Tok::Identifier) && !t.noExpand;
   if (!anyName) return arg;
-  if (st_.depth >= kMaxMacroDepth) {
-    st_.limit(where, "macro arguments nested more than " + std::to_string(kMaxMacroDepth) + " deep");
-    return {};
-  }
+  // Counted with the open expansions: expand() checks the limit before each level.
   ++st_.depth;
   ListSource src(arg, where);
   Expander sub(st_, src, ifExpr_, outerUse_.valid() ? outerUse_ : where);
@@ -206,8 +205,13 @@ void Expander::paste(PTokens& out, const PTokens& right, Loc where) {
     if (left.placemarker) left = right.front();
   } else {
     std::string text = std::string(left.tok.text) + std::string(right.front().tok.text);
-    std::optional<Tok> kind = lexOneToken(text);
-    if (!kind) {
+    if (st_.madeBytes + text.size() > kMaxMadeTextBytes) {
+      st_.make(std::move(text), where);  // reports the limit
+      return;
+    }
+    Relexed relexed = lexOneToken(text);
+    if (relexed.error) st_.diags.report(*relexed.error, where, relexed.message);
+    if (!relexed.kind) {
       st_.diags.report(DiagId::PreprocessorError, where,
                        "pasting '" + std::string(left.tok.text) + "' and '" + std::string(right.front().tok.text) +
                            "' does not give a valid token");
@@ -215,7 +219,7 @@ void Expander::paste(PTokens& out, const PTokens& right, Loc where) {
     } else {
       std::optional<std::string_view> spelled = st_.make(std::move(text), where);
       if (!spelled) return;
-      left.tok = madeToken(left.tok, *kind, *spelled);
+      left.tok = madeToken(left.tok, *relexed.kind, *spelled);
       left.noExpand = false;  // a new token: it may name a macro (6.10.3.3p3)
     }
   }
@@ -228,40 +232,44 @@ PTokens Expander::substitute(const Macro& m, const std::vector<PTokens>& args, c
   const std::vector<Token>& body = m.body;
   size_t n = body.size();
   PTokens out;
+  PTokens one(1);            // a piece of one token, without an allocation each time
   bool pasteBefore = false;  // the previous piece is the left operand of ##
   for (size_t i = 0; i < n && !st_.fatal;) {
-    PTokens piece;
+    const PTokens* piece = &one;
     const Token& b = body[i];
+    bool fromParam = false;
     if (m.functionLike && b.is(Tok::Hash) && i + 1 < n && m.paramOf[i + 1] >= 0) {
-      piece.push_back(stringize(args[m.paramOf[i + 1]], b, where));
+      one[0] = stringize(args[m.paramOf[i + 1]], b, where);
       i += 2;
     } else if (m.paramOf[i] >= 0) {
       // An operand of # or ## is the argument as written; otherwise the
       // argument with its macros replaced (6.10.3.1p1).
       int p = m.paramOf[i];
-      bool operand = pasteBefore || (i + 1 < n && body[i + 1].is(Tok::HashHash));
-      if (operand) {
-        piece = args[p];
+      if (pasteBefore || (i + 1 < n && body[i + 1].is(Tok::HashHash))) {
+        piece = &args[p];
       } else {
         if (!expanded[p]) expanded[p] = preExpand(args[p], where);
-        piece = *expanded[p];
+        piece = &*expanded[p];
       }
-      if (!piece.empty()) piece.front().tok.leadingSpace = b.leadingSpace;
+      fromParam = true;
       i += 1;
     } else {
-      piece.push_back(PTok{b});
+      one[0] = PTok{b};
       i += 1;
     }
     bool pasteAfter = i < n && body[i].is(Tok::HashHash);
-    if (piece.empty() && (pasteBefore || pasteAfter)) {
-      PTok mark;
-      mark.placemarker = true;
-      piece.push_back(mark);
+    if (piece->empty() && (pasteBefore || pasteAfter)) {
+      one[0] = PTok{};
+      one[0].placemarker = true;
+      piece = &one;
     }
+    size_t first = out.size();
     if (pasteBefore) {
-      paste(out, piece, where);
+      paste(out, *piece, where);
     } else {
-      out.insert(out.end(), piece.begin(), piece.end());
+      out.insert(out.end(), piece->begin(), piece->end());
+      // An argument takes the white space before its parameter.
+      if (fromParam && first < out.size()) out[first].tok.leadingSpace = b.leadingSpace;
     }
     pasteBefore = pasteAfter;
     if (pasteAfter) ++i;
@@ -271,11 +279,15 @@ PTokens Expander::substitute(const Macro& m, const std::vector<PTokens>& args, c
 }
 
 void Expander::expand(Macro& m, const PTok& use) {
+  Loc where = use.tok.where();
+  if (st_.depth >= kMaxMacroDepth) {
+    st_.limit(where, "macro expansions nested more than " + std::to_string(kMaxMacroDepth) + " deep");
+    return;
+  }
   std::vector<PTokens> args;
   if (m.functionLike && !collectArgs(m, use, args)) return;
   PTokens out = substitute(m, args, use);
   if (st_.fatal) return;
-  Loc where = use.tok.where();
   for (PTok& t : out) {
     t.tok.expansion = where;
     t.tok.atLineStart = false;
@@ -290,10 +302,6 @@ void Expander::expand(Macro& m, const PTok& use) {
   st_.expandedTokens += out.size();
   if (st_.expandedTokens > kMaxExpandedTokens) {
     st_.limit(where, "macro expansion produced more than " + std::to_string(kMaxExpandedTokens) + " tokens");
-    return;
-  }
-  if (st_.depth >= kMaxMacroDepth) {
-    st_.limit(where, "macro expansions nested more than " + std::to_string(kMaxMacroDepth) + " deep");
     return;
   }
   ++st_.depth;

@@ -35,16 +35,19 @@ constexpr size_t kMaxIncludeCount = 10000;
 // conditional stack that 10,000 nested #ifs would build.
 constexpr size_t kMaxConditionalDepth = 1024;
 // Macro expansions open at once plus argument pre-expansions nested in one
-// another (f(f(f(...)))): bounds the C++ recursion of argument expansion.
-constexpr size_t kMaxMacroDepth = 256;
-// Tokens produced by macro replacement in one run: `#define` doubling 40 times
-// asks for 2^40 tokens; 4M tokens is far beyond any real program.
-constexpr size_t kMaxExpandedTokens = size_t{4} << 20;
+// another (f(f(f(...)))): bounds the C++ recursion of argument expansion, and
+// the copies of nested arguments alive at once. Real programs nest a dozen.
+constexpr size_t kMaxMacroDepth = 128;
+// Tokens produced by macro replacement, or collected as macro arguments, in
+// one run: `#define` doubling 40 times asks for 2^40 tokens; 1M tokens is far
+// beyond any real program (Cg programs are a few thousand tokens).
+constexpr size_t kMaxExpandedTokens = size_t{1} << 20;
 // Bytes of text made by # and ## in one run: repeated pasting can double a
 // token's length at each level of nesting.
-constexpr size_t kMaxMadeTextBytes = size_t{64} << 20;
-// Tokens in the preprocessor's output (files included over and over).
-constexpr size_t kMaxOutputTokens = size_t{8} << 20;
+constexpr size_t kMaxMadeTextBytes = size_t{8} << 20;
+// Tokens in the preprocessor's output (a file included over and over, a huge
+// file): 1M tokens are about 50 MiB, from some 5 MiB of dense source.
+constexpr size_t kMaxOutputTokens = size_t{1} << 20;
 // Nesting of parentheses and operators in one #if expression: the evaluator
 // recurses once per level.
 constexpr int kMaxExpressionDepth = 256;
@@ -105,8 +108,14 @@ struct State {
 void defineMacro(State& st, const Token* begin, const Token* end, Loc directive);
 // A token that spells `text`, made by the preprocessor at `like`'s place.
 Token madeToken(const Token& like, Tok kind, std::string_view text);
-// Re-lexes pasted text: its kind when it is exactly one token (C99 6.10.3.3p3).
-std::optional<Tok> lexOneToken(std::string_view text);
+// Re-lexes pasted text (C99 6.10.3.3p3): its kind when it is exactly one
+// token, and the lexer's complaint about that token, if any (a limit).
+struct Relexed {
+  std::optional<Tok> kind;
+  std::optional<DiagId> error;
+  std::string message;
+};
+Relexed lexOneToken(std::string_view text);
 // The spelling of a string literal with `text` inside: " and \ escaped.
 std::string quote(std::string_view text);
 
@@ -117,6 +126,19 @@ class TokenSource {
   virtual ~TokenSource() = default;
   virtual PTok next() = 0;          // Tok::Eof at the end, again and again
   virtual bool nextIsLParen() = 0;  // without consuming anything
+};
+
+// A directive's line, straight from its file's tokens.
+class SpanSource final : public TokenSource {
+ public:
+  SpanSource(const Token* begin, const Token* end, Loc endLoc) : pos_(begin), end_(end) { eof_.tok.loc = endLoc; }
+  PTok next() override { return pos_ < end_ ? PTok{*pos_++} : eof_; }
+  bool nextIsLParen() override { return pos_ < end_ && pos_->is(Tok::LParen); }
+
+ private:
+  const Token* pos_;
+  const Token* end_;
+  PTok eof_;
 };
 
 class ListSource final : public TokenSource {
@@ -157,9 +179,9 @@ class Expander {
     size_t pos = 0;
   };
 
-  PTok rawNext();
+  PTok rawNext(Macro** macro = nullptr);
   bool peekLParen();
-  void paint(PTok& t) const;
+  Macro* paint(PTok& t) const;
   void popContext();
   void expand(Macro& m, const PTok& use);
   bool collectArgs(Macro& m, const PTok& use, std::vector<PTokens>& args);

@@ -30,15 +30,26 @@ Token madeToken(const Token& like, Tok kind, std::string_view text) {
   return t;
 }
 
-std::optional<Tok> lexOneToken(std::string_view text) {
+Relexed lexOneToken(std::string_view text) {
   // The lexer is the one authority on what a token is; a scratch source
   // manager keeps the attempt out of the program's files and diagnostics.
   SourceManager scratch;
   uint32_t id = scratch.add("<paste>", std::string(text));
-  DiagList quiet(scratch);
-  std::vector<Token> toks = lex(scratch, id, quiet);
-  if (quiet.hasErrors() || toks.size() != 2 || toks[0].text.size() != text.size()) return std::nullopt;
-  return toks[0].kind;
+  DiagList held(scratch);
+  std::vector<Token> toks = lex(scratch, id, held);
+  Relexed r;
+  if (toks.size() != 2 || toks[0].text.size() != text.size()) return r;
+  r.kind = toks[0].kind;
+  // One token the lexer still complains about (an identifier over its length limit).
+  if (!held.all().empty()) {
+    size_t count = 0;
+    const DiagInfo* table = diagTable(&count);
+    for (size_t k = 0; k < count; ++k)
+      if (held.all()[0].code == table[k].code) r.error = static_cast<DiagId>(k);
+    r.message = held.all()[0].message;
+    if (!r.error) r.kind.reset();
+  }
+  return r;
 }
 
 std::string quote(std::string_view text) {

@@ -49,6 +49,19 @@ PreprocessResult Preprocessor::run(uint32_t mainFile) {
     st_.macros[m.name] = &st_.storage.back();
   }
 
+  // The built-in definitions, then those of the command line, each a little
+  // file of directives read before the main file (every line is a directive,
+  // so no token comes out of them).
+  std::string commandLine = predefines();
+  for (auto [name, text] : {std::pair{"<built-in>", std::string(kBuiltinText)}, std::pair{"<command line>", commandLine}}) {
+    if (text.empty()) continue;
+    unnamed_.push_back(lexFile(st_.sm.add(name, text)));
+    enterFile(unnamed_.back().get(), {});
+    while (!next().tok.is(Tok::Eof)) {
+    }
+    endOfFile();
+  }
+
   // The main file is known by its path too, so that it can include itself
   // under #pragma once or a guard.
   std::unique_ptr<SourceFile> owned = lexFile(mainFile);
@@ -57,15 +70,6 @@ PreprocessResult Preprocessor::run(uint32_t mainFile) {
   fs::path mainPath = fs::weakly_canonical(fs::path(st_.sm.name(mainFile)), ec);
   byPath_[ec ? st_.sm.name(mainFile) : mainPath.string()] = std::move(owned);
   enterFile(main, {});
-
-  // Definitions from the command line, then the built-in ones, each as a
-  // little file of directives on top of the main file (so it is read first).
-  std::string commandLine = predefines();
-  for (auto [name, text] : {std::pair{"<command line>", commandLine}, std::pair{"<built-in>", std::string(kBuiltinText)}}) {
-    if (text.empty()) continue;
-    unnamed_.push_back(lexFile(st_.sm.add(name, text)));
-    enterFile(unnamed_.back().get(), {});
-  }
 
   Expander expander(st_, *this);
   Token eof = main->toks.back();
@@ -152,7 +156,12 @@ PTok Preprocessor::next() {
   for (;;) {
     if (st_.diags.full()) st_.fatal = true;  // past 100 errors nothing more is said: stop
     const Token& t = current();
-    if (st_.fatal || t.is(Tok::Eof)) return PTok{t};
+    if (st_.fatal) {
+      PTok end;
+      end.tok.loc = Loc{top().src->id, static_cast<uint32_t>(st_.sm.text(top().src->id).size())};
+      return end;
+    }
+    if (t.is(Tok::Eof)) return PTok{t};
     if (t.is(Tok::Hash) && t.atLineStart) {
       directive();
       continue;
