@@ -82,6 +82,17 @@ std::string applyHlslSemantics(const std::string& hlsl, const Reflection& r) {
   return out;
 }
 
+// Gives the SPIR-V entry point the Cg entry's name, so that HLSL and Metal
+// functions are called what the program called them (the SPIR-V module may
+// name its entry "main", which Metal reserves).
+void useCgEntryName(spirv_cross::Compiler& c, const Reflection* r) {
+  if (!r || r->entry.empty()) return;
+  auto entries = c.get_entry_points_and_stages();
+  if (entries.size() != 1 || entries[0].name == r->entry) return;
+  c.rename_entry_point(entries[0].name, r->entry, entries[0].execution_model);
+  c.set_entry_point(r->entry, entries[0].execution_model);
+}
+
 std::string compileGlsl(std::vector<uint32_t> spirv, const CrossOptions& o, const Reflection* r) {
   spirv_cross::CompilerGLSL c(std::move(spirv));
   auto opts = c.get_common_options();
@@ -101,20 +112,22 @@ std::string compileHlsl(std::vector<uint32_t> spirv, const CrossOptions& o, cons
   hopts.shader_model = o.hlslShaderModel;
   hopts.use_entry_point_name = true;  // keep the Cg entry's name, as cgc's HLSL profiles did
   c.set_hlsl_options(hopts);
+  useCgEntryName(c, r);
   if (r) {
     // Vertex inputs: POSITION, NORMAL, TEXCOORD1... instead of TEXCOORD<location>.
     if (r->stage == Stage::Vertex)
       for (const auto& in : r->inputs)
         if (in.location >= 0 && !in.semantic.empty())
           c.add_vertex_attribute_remap({static_cast<uint32_t>(in.location), in.semantic});
-    nameVaryingsBySemantic(c, *r);
+    // HLSL links stages by semantic, so varyings keep the program's names.
     return applyHlslSemantics(c.compile(), *r);
   }
   return c.compile();
 }
 
-std::string compileMsl(std::vector<uint32_t> spirv, const CrossOptions& o) {
+std::string compileMsl(std::vector<uint32_t> spirv, const CrossOptions& o, const Reflection* r) {
   spirv_cross::CompilerMSL c(std::move(spirv));
+  useCgEntryName(c, r);
   auto mopts = c.get_msl_options();
   mopts.msl_version = spirv_cross::CompilerMSL::Options::make_msl_version(o.mslMajor, o.mslMinor);
   c.set_msl_options(mopts);
@@ -136,7 +149,7 @@ bool crossCompile(const std::vector<uint32_t>& spirv, const CrossOptions& option
     switch (options.target) {
       case CrossTarget::Glsl: out = compileGlsl(spirv, options, reflection); break;
       case CrossTarget::Hlsl: out = compileHlsl(spirv, options, reflection); break;
-      case CrossTarget::Msl: out = compileMsl(spirv, options); break;
+      case CrossTarget::Msl: out = compileMsl(spirv, options, reflection); break;
     }
     if (text) *text = std::move(out);
     return true;

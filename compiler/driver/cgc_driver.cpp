@@ -180,7 +180,11 @@ class Run {
       *why = "the program cannot be written for profile " + o_.profileName + ": " + *why;
       return false;
     }
-    *program = listingHeader(r.reflection, o_, "//") + text;
+    // GLSL's #version must come first (glslang insists for ES), so the header follows it.
+    size_t afterVersion = 0;
+    if (t_.profile->language == Language::Glsl && text.rfind("#version", 0) == 0)
+      afterVersion = text.find('\n') == std::string::npos ? text.size() : text.find('\n') + 1;
+    *program = text.substr(0, afterVersion) + listingHeader(r.reflection, o_, "//") + text.substr(afterVersion);
     return true;
   }
 

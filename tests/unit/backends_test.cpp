@@ -351,8 +351,8 @@ TEST(BackendsCross, HlslCarriesCgSemantics) {
   EXPECT_NE(text.find("positionB : TEXCOORD1;"), std::string::npos) << text;
   EXPECT_NE(text.find("color : COLOR0;"), std::string::npos) << text;
   EXPECT_NE(text.find(" : SV_Position;"), std::string::npos) << text;
-  EXPECT_NE(text.find("cg_COLOR0 : COLOR0;"), std::string::npos) << text;
-  EXPECT_NE(text.find("cg_TEXCOORD0 : TEXCOORD0;"), std::string::npos) << text;
+  EXPECT_NE(text.find("oColor : COLOR0;"), std::string::npos) << text;
+  EXPECT_NE(text.find("oTexCoord : TEXCOORD0;"), std::string::npos) << text;
   EXPECT_EQ(text.find("TEXCOORD8"), std::string::npos) << text;
   expectGlslangAccepts(text, "vert", "-V -D -e main -o /dev/null");
 }

@@ -26,13 +26,14 @@ outputs = {o['semantic']: o for o in r['outputs']}
 expect('POSITION output builtin', outputs.get('POSITION', {}).get('builtin'), 'Position')
 expect('POSITION output location', outputs.get('POSITION', {}).get('location'), None)
 uniforms = {u['path']: u for u in r['uniforms']}
-# std140: keyFrameBlend at 0; the Light struct starts at 16: eyePosition 16,
-# lightPosition 32, lightColor 48, specularExponent 64, ambient 68; the
-# float4x4 after the struct (size 80, so it ends at 96) at 96.
+# std140 (GL 4.5 spec 7.6.2.2): keyFrameBlend at 0; the Light struct aligns
+# to 16: eyePosition 16, lightPosition 32, lightColor 48, specularExponent 64,
+# ambient 68; its members end at 72 of its 16..80 (size rounded up to 64), so
+# the float4x4 follows at 80 and the block is 144 bytes.
 for path, ty, off in [('keyFrameBlend', 'float', 0), ('light.eyePosition', 'float3', 16),
                       ('light.lightPosition', 'float3', 32), ('light.lightColor', 'float4', 48),
                       ('light.specularExponent', 'float', 64), ('light.ambient', 'float', 68),
-                      ('modelViewProj', 'float4x4', 96)]:
+                      ('modelViewProj', 'float4x4', 80)]:
     u = uniforms.get(path, {})
     expect(path + '.type', u.get('type'), ty)
     expect(path + '.offset', u.get('offset'), off)
@@ -41,7 +42,7 @@ m = uniforms.get('modelViewProj', {})
 expect('modelViewProj.size', m.get('size'), 64)
 expect('modelViewProj.matrixStride', m.get('matrixStride'), 16)
 expect('modelViewProj.rowMajor', m.get('rowMajor'), True)
-expect('uniformBlock.size', (r.get('uniformBlock') or {}).get('size'), 160)
+expect('uniformBlock.size', (r.get('uniformBlock') or {}).get('size'), 144)
 expect('samplers', r['samplers'], [])
 if fail:
     sys.exit('\n'.join(fail))
