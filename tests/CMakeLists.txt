@@ -25,3 +25,4 @@ gtest_discover_tests(cgvk_runtime_tests PROPERTIES LABELS runtime ENVIRONMENT "$
 
 # The conformance suite: lit over tests/conformance (ctest -L conformance).
 add_subdirectory(conformance)
+add_subdirectory(capi)  # the Cg C API and the installed package (ctest -L capi, -L package)

@@ -1,0 +1,18 @@
+# The Cg C API's tests: every function and its error paths (gtest), the
+# seed's key-frame loop in C, and the installed package used out of tree.
+add_executable(cgvk_capi_tests capi_program_test.cpp capi_run_test.cpp)
+target_include_directories(cgvk_capi_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(cgvk_capi_tests PRIVATE cgvk_cg cgvk_warnings GTest::gtest_main)
+target_compile_definitions(cgvk_capi_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(cgvk_capi_tests PROPERTIES LABELS "capi;runtime" ENVIRONMENT "${CGVK_TEST_ENV}"
+  DISCOVERY_TIMEOUT 60)
+
+# A C99 program: the header must compile as C, and the API must serve one.
+add_executable(cgvk_capi_keyframe_loop keyframe_loop_test.c)
+set_target_properties(cgvk_capi_keyframe_loop PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+  LINKER_LANGUAGE CXX)
+target_compile_options(cgvk_capi_keyframe_loop PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(cgvk_capi_keyframe_loop PRIVATE cgvk_cg m)
+add_test(NAME capi.keyframe_loop
+  COMMAND cgvk_capi_keyframe_loop ${PROJECT_SOURCE_DIR}/samples/keyframe/C6E3v_keyFrame.cg)
+set_tests_properties(capi.keyframe_loop PROPERTIES LABELS "capi;runtime" ENVIRONMENT "${CGVK_TEST_ENV}")

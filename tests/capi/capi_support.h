@@ -1,0 +1,77 @@
+// Helpers shared by the C API tests: seed files, error checks, and the CPU
+// formulas the outputs are checked against.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "Cg/cg.h"
+#include "Cg/cgVK.h"
+
+namespace capi_test {
+
+inline std::string seedPath(const char* name) { return std::string(CGVK_SOURCE_DIR) + "/samples/keyframe/" + name; }
+
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Expects the calling thread's error to be `expected`, and clears it.
+#define EXPECT_CG_ERROR(expected) EXPECT_EQ(cgGetError(), (expected)) << cgGetErrorString(expected)
+#define EXPECT_NO_CG_ERROR()                                                   \
+  do {                                                                         \
+    CGerror e_ = CG_NO_ERROR;                                                  \
+    const char* s_ = cgGetLastErrorString(&e_);                                \
+    EXPECT_EQ(e_, CG_NO_ERROR) << s_;                                          \
+  } while (0)
+
+// A context per test; lavapipe with the validation layer, whose messages fail the call.
+class CgTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    cgGetError();
+    ctx = cgCreateContext();
+    cgVKSetValidation(ctx, CG_TRUE);
+  }
+  void TearDown() override {
+    if (cgIsContext(ctx)) cgDestroyContext(ctx);
+    cgGetError();
+  }
+  CGprogram seed(const char* file, const char* entry) {
+    CGprogram p = cgCreateProgramFromFile(ctx, CG_SOURCE, seedPath(file).c_str(), CG_PROFILE_SPIRVV, entry, nullptr);
+    if (!p) ADD_FAILURE() << cgGetLastErrorString(nullptr) << "\n" << (cgGetLastListing(ctx) ? cgGetLastListing(ctx) : "");
+    return p;
+  }
+  CGparameter named(CGprogram p, const char* name) {
+    CGparameter q = cgGetNamedParameter(p, name);
+    if (!q) ADD_FAILURE() << "no parameter " << name;
+    return q;
+  }
+  CGcontext ctx = nullptr;
+};
+
+// A row-major 4x4 matrix that is not symmetric, so a transposed upload shows.
+constexpr float kMatrix[16] = {0.5f, 1.0f, 0.0f, 2.0f,   //
+                               -1.0f, 0.25f, 3.0f, 0.0f,  //
+                               0.0f, 2.0f, 1.0f, -0.5f,   //
+                               1.5f, 0.0f, -2.0f, 1.0f};
+
+// mul(M, float4(p, 1)) with M row-major: each component a row times the column.
+inline std::array<double, 4> transform(const float* m, const float* p3) {
+  std::array<double, 4> out{};
+  for (int r = 0; r < 4; ++r)
+    out[r] = double(m[r * 4]) * p3[0] + double(m[r * 4 + 1]) * p3[1] + double(m[r * 4 + 2]) * p3[2] + m[r * 4 + 3];
+  return out;
+}
+
+inline bool near(double a, double b, double tol = 1e-5) { return std::fabs(a - b) <= tol * (1.0 + std::fabs(b)); }
+
+}  // namespace capi_test
