@@ -77,6 +77,7 @@ class Preprocessor final : public TokenSource {
   void include(const Line& line);
   std::optional<std::string> findInclude(const std::string& name, bool angled, uint32_t includer) const;
   void enterInclude(const std::string& path, Loc at);
+  void pragmaOperator(Expander& expander, const PTok& use);
 
   // Directives and conditionals (pp_directives.cpp).
   Line readLine();

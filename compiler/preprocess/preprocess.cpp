@@ -82,6 +82,10 @@ PreprocessResult Preprocessor::run(uint32_t mainFile) {
       if (last) break;
       continue;
     }
+    if (t.tok.is(Tok::Identifier) && t.tok.text == "_Pragma" && !t.noExpand) {
+      pragmaOperator(expander, t);
+      continue;
+    }
     if (result_.tokens.size() >= kMaxOutputTokens) {
       st_.limit(t.tok.where(), "the preprocessed program has more than " + std::to_string(kMaxOutputTokens) + " tokens");
       break;
@@ -91,6 +95,46 @@ PreprocessResult Preprocessor::run(uint32_t mainFile) {
   result_.tokens.push_back(eof);
   result_.arena = st_.arena;
   return std::move(result_);
+}
+
+void Preprocessor::pragmaOperator(Expander& expander, const PTok& use) {
+  // C99 6.10.9: _Pragma ( string-literal ) is the #pragma its destringized
+  // literal spells. Seen in the output, so it works from macro expansions too.
+  PTok open = expander.next();
+  PTok str = open.tok.is(Tok::LParen) ? expander.next() : open;
+  PTok close = str.tok.is(Tok::StringLiteral) ? expander.next() : str;
+  if (!open.tok.is(Tok::LParen) || !str.tok.is(Tok::StringLiteral) || !close.tok.is(Tok::RParen) ||
+      str.tok.text.size() < 2) {
+    st_.diags.report(DiagId::PreprocessorError, use.tok.where(), "_Pragma takes a parenthesized string literal");
+    // Drop the rest of a parenthesized operand too.
+    for (PTok t = close; open.tok.is(Tok::LParen) && !t.tok.is(Tok::RParen) && !t.tok.is(Tok::Eof);) t = expander.next();
+    return;
+  }
+  std::string text;
+  std::string_view s = str.tok.text.substr(1, str.tok.text.size() - 2);
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '\\' && i + 1 < s.size() && (s[i + 1] == '"' || s[i + 1] == '\\')) ++i;
+    text += s[i];
+  }
+  SourceManager scratch;
+  DiagList held(scratch);
+  std::vector<Token> toks = lex(scratch, scratch.add("<_Pragma>", text), held);
+  Pragma p;
+  p.loc = use.tok.where();
+  for (const Token& t : toks) {
+    if (t.is(Tok::Eof)) break;
+    std::optional<std::string_view> spelled = st_.make(std::string(t.text), p.loc);
+    if (!spelled) return;
+    Token k = madeToken(str.tok, t.kind, *spelled);
+    k.leadingSpace = t.leadingSpace;
+    k.atLineStart = false;
+    p.tokens.push_back(k);
+  }
+  if (p.tokens.size() == 1 && p.tokens[0].text == "once") {
+    top().src->once = true;
+    return;
+  }
+  result_.pragmas.push_back(std::move(p));
 }
 
 std::unique_ptr<Preprocessor::SourceFile> Preprocessor::lexFile(uint32_t id) {

@@ -238,6 +238,23 @@ TEST(PreprocessDirective, PragmasAreKeptForLaterPhases) {
   EXPECT_TRUE(r.clean());
 }
 
+TEST(PreprocessDirective, PragmaOperator) {
+  // C99 6.10.9, also from a macro's replacement.
+  Prep r;
+  r.text("#define P(x) _Pragma(#x)\na _Pragma(\"parameter g \\\"G\\\" 1\") b P(message(hi)) c\n_Pragma(1 2) d\n");
+  ASSERT_EQ(r.result.pragmas.size(), 2u);
+  std::vector<std::string_view> first, second;
+  for (const Token& t : r.result.pragmas[0].tokens) first.push_back(t.text);
+  for (const Token& t : r.result.pragmas[1].tokens) second.push_back(t.text);
+  EXPECT_EQ(first, (std::vector<std::string_view>{"parameter", "g", "\"G\"", "1"}));
+  EXPECT_EQ(second, (std::vector<std::string_view>{"message", "(", "hi", ")"}));
+  EXPECT_EQ(r.result.pragmas[0].tokens[2].kind, Tok::StringLiteral);
+  EXPECT_EQ(r.sm.resolve(r.result.pragmas[1].loc).column, 36u);  // the use of P
+  EXPECT_EQ(r.codes(), std::vector<std::string>{"C0100"});
+  EXPECT_EQ(r.message(), "_Pragma takes a parenthesized string literal");
+  EXPECT_EQ(r.spelled(), "a b c d");
+}
+
 TEST(PreprocessDirective, PragmaIsNotMacroReplaced) {
   Prep r;
   r.text("#define P parameter\n#pragma P x\n");

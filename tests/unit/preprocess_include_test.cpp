@@ -87,16 +87,17 @@ TEST(PreprocessInclude, PragmaOnceAndIncludeGuards) {
   TempDir dir("pp-once");
   std::string main = dir.write("main.cg",
                                "#include \"once.h\"\n#include \"once.h\"\n#include \"guard.h\"\n#include \"./guard.h\"\n"
-                               "#include \"notguard.h\"\n#include \"notguard.h\"\n");
+                               "#include \"notguard.h\"\n#include \"notguard.h\"\n#include \"op.h\"\n#include \"op.h\"\n");
   dir.write("once.h", "#pragma once\nonce\n");
+  dir.write("op.h", "_Pragma(\"once\") op\n");
   dir.write("guard.h", "// a comment before is fine\n#ifndef GUARD_H\n#define GUARD_H\nguard\n#endif\n");
   dir.write("notguard.h", "#ifndef NG\n#define NG\n#endif\nafter\n");
   Prep r;
   r.file(main);
-  EXPECT_EQ(r.spelled(), "once guard after after");
+  EXPECT_EQ(r.spelled(), "once guard after after op");
   EXPECT_TRUE(r.clean());
   // Each file once, however often it is included.
-  EXPECT_EQ(r.result.includedFiles.size(), 3u);
+  EXPECT_EQ(r.result.includedFiles.size(), 4u);
 }
 
 TEST(PreprocessInclude, SelfIncludeIsACycleError) {
