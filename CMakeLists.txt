@@ -40,3 +40,4 @@ if(CGVK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+include(cmake/Install.cmake)  # cmake --install: headers, libraries, tools, find_package(cgvk), cgvk.pc

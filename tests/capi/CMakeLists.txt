@@ -16,3 +16,12 @@ target_link_libraries(cgvk_capi_keyframe_loop PRIVATE cgvk_cg m)
 add_test(NAME capi.keyframe_loop
   COMMAND cgvk_capi_keyframe_loop ${PROJECT_SOURCE_DIR}/samples/keyframe/C6E3v_keyFrame.cg)
 set_tests_properties(capi.keyframe_loop PROPERTIES LABELS "capi;runtime" ENVIRONMENT "${CGVK_TEST_ENV}")
+
+# The installed package: install into a temporary prefix, then build and run
+# a C program against it out of tree (find_package and pkg-config). It needs
+# every installed target built, cgc and cgvk-run included.
+add_test(NAME capi.package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_test -DC_COMPILER=${CMAKE_C_COMPILER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/package_test.cmake)
+set_tests_properties(capi.package PROPERTIES LABELS "package;capi" ENVIRONMENT "${CGVK_TEST_ENV}" TIMEOUT 120)

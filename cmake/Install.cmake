@@ -1,0 +1,57 @@
+# What `cmake --install` puts under the prefix:
+#   bin/                  cgc, cgvk-run
+#   include/cgvk/         compiler.h, reflection.h, diagnostics.h, runtime.h (C++)
+#   include/Cg/           cg.h, cgVK.h (the Cg runtime's C API)
+#   lib/                  libcgvk-compiler.a, libcgvk-runtime.a, libcgvk-cg.a
+#   lib/cmake/cgvk/       find_package(cgvk): cgvk::compiler, cgvk::runtime, cgvk::cg
+#   lib/pkgconfig/cgvk.pc pkg-config cgvk
+#   share/cgvk/samples/   the seed programs
+#
+# The libraries are static, so the exported targets carry their link
+# dependencies (SPIRV-Tools, SPIRV-Cross, ...) and cgvkConfig.cmake finds
+# those packages again in the consumer; cgvk.pc lists them on its Libs line.
+include(CMakePackageConfigHelpers)
+
+set(CGVK_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/cgvk)
+
+# cgvk_warnings travels only as a link-only dependency of the libraries; it
+# adds no flags to consumers.
+set_target_properties(cgvk_warnings PROPERTIES EXPORT_NAME warnings)
+install(TARGETS cgvk_compiler cgvk_runtime cgvk_cg cgvk_warnings EXPORT cgvkTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS cgc cgvk-run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/compiler/include/cgvk ${PROJECT_SOURCE_DIR}/runtime/include/cgvk
+                  ${PROJECT_SOURCE_DIR}/runtime/include/Cg
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/samples/keyframe DESTINATION ${CMAKE_INSTALL_DATADIR}/cgvk/samples
+  FILES_MATCHING PATTERN "*.cg")
+
+install(EXPORT cgvkTargets NAMESPACE cgvk:: DESTINATION ${CGVK_INSTALL_CMAKEDIR})
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/cgvkConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/cgvkConfig.cmake INSTALL_DESTINATION ${CGVK_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cgvkConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cgvkConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cgvkConfigVersion.cmake
+  DESTINATION ${CGVK_INSTALL_CMAKEDIR})
+
+# pkg-config: the prefix is found from the .pc file's own place, so the
+# package may be installed under any --prefix. Static libraries need their
+# dependencies on the Libs line; they are named by the archives this build
+# linked, as Debian's SPIRV-Cross has no .pc for its static libraries.
+# (compiler/ imports SPIRV-Cross in its own scope; import it here as well.)
+foreach(pkg spirv_cross_core spirv_cross_glsl spirv_cross_hlsl spirv_cross_msl)
+  find_package(${pkg} REQUIRED)
+endforeach()
+file(RELATIVE_PATH CGVK_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" CGVK_PC_TO_PREFIX "${CGVK_PC_TO_PREFIX}")
+set(CGVK_PC_DEPENDENCIES)
+foreach(dep SPIRV-Tools-opt SPIRV-Tools-static spirv-cross-msl spirv-cross-hlsl spirv-cross-glsl spirv-cross-core)
+  string(APPEND CGVK_PC_DEPENDENCIES " $<TARGET_LINKER_FILE:${dep}>")
+endforeach()
+foreach(lib ${CMAKE_DL_LIBS})
+  string(APPEND CGVK_PC_DEPENDENCIES " -l${lib}")
+endforeach()
+configure_file(${CMAKE_CURRENT_LIST_DIR}/cgvk.pc.in ${CMAKE_CURRENT_BINARY_DIR}/cgvk.pc.gen @ONLY)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/cgvk.pc INPUT ${CMAKE_CURRENT_BINARY_DIR}/cgvk.pc.gen)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cgvk.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
