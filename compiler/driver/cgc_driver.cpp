@@ -15,7 +15,6 @@
 #include "cgvk/compiler.h"
 #include "driver/cgc_listing.h"
 #include "driver/cgc_options.h"
-#include "driver/cgc_preprocess.h"
 
 namespace cgvk::cgc {
 
@@ -100,8 +99,8 @@ class Run {
  public:
   Run(const Options& o, const Target& t, std::ostream& out, std::ostream& err) : o_(o), t_(t), out_(out), err_(err) {}
 
-  int preprocessOnly(const std::string& source) {
-    PreprocessOutput pp = preprocessSource(source, displayName(o_), o_, !o_.noLineMarkers);
+  int preprocess(const std::string& source) {
+    cgvk::PreprocessOutput pp = cgvk::preprocessOnly(source, displayName(o_), compileOptions(o_, t_), !o_.noLineMarkers);
     filterDiagnostics(o_, pp.diagnostics);
     if (!report(pp.diagnostics)) return kExitProgramError;
     if (o_.deps.only) return writeDependencies(pp.includedFiles, true) ? kExitSuccess : kExitUsage;
@@ -141,10 +140,7 @@ class Run {
     report(r.diagnostics);
     if (!writeListing(o_, &r.reflection, r.diagnostics, &why)) return fail(why);
     if (!o_.reflect.empty() && !writeFile(o_.reflect, reflectionJson(r.reflection, o_, t_), &why)) return fail(why);
-    if (o_.deps.alongside) {
-      PreprocessOutput pp = preprocessSource(source, displayName(o_), o_, false);
-      if (!writeDependencies(pp.includedFiles, false)) return kExitUsage;
-    }
+    if (o_.deps.alongside && !writeDependencies(r.includedFiles, false)) return kExitUsage;
     if (o_.noCode) return kExitSuccess;
     if (o_.output.empty()) out_ << program;
     else if (!writeFile(o_.output, program, &why)) return fail(why);
@@ -152,13 +148,13 @@ class Run {
   }
 
  private:
-  // -noentry: the file is checked without an entry point, so the library's
-  // "entry point not found" is expected; nothing is written but the listing.
-  int checkOnly(CompileResult& r) {
-    std::erase_if(r.diagnostics, [](const Diagnostic& d) { return d.code == "C3001"; });
+  // -noentry: the library checks every function and makes no module;
+  // nothing is written but the listing and the dependency rule.
+  int checkOnly(const CompileResult& r) {
     bool ok = report(r.diagnostics);
     std::string why;
     if (!writeListing(o_, nullptr, r.diagnostics, &why)) return fail(why);
+    if (ok && o_.deps.alongside && !writeDependencies(r.includedFiles, false)) return kExitUsage;
     return ok ? kExitSuccess : kExitProgramError;
   }
 
@@ -248,7 +244,7 @@ int runCgc(const std::vector<std::string>& args, std::istream& in, std::ostream&
     return kExitUsage;
   }
   Run run(o, target, out, err);
-  if (o.preprocessOnly || o.deps.only) return run.preprocessOnly(source);
+  if (o.preprocessOnly || o.deps.only) return run.preprocess(source);
   return run.compile(source);
 }
 

@@ -209,6 +209,8 @@ CompileOptions compileOptions(const Options& options, const Target& target) {
   // warning switched off by number stays off (cgc_driver.cpp).
   c.warningsAsErrors = false;
   c.noWarnings = options.noWarnings;
+  c.targetEnv = backends::targetEnvName(target.env);
+  c.noEntry = options.noEntry;
   return c;
 }
 

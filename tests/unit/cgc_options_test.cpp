@@ -285,6 +285,13 @@ TEST(CgcProfiles, CompileOptionsCarryTheCommandLine) {
   EXPECT_EQ(c.optimizationLevel, 3);
   EXPECT_TRUE(c.noWarnings);
   EXPECT_FALSE(c.warningsAsErrors);  // the driver applies -Werror after -nowarn=
+  EXPECT_EQ(c.targetEnv, "vulkan1.0");
+  EXPECT_FALSE(c.noEntry);
+  Options env = parse({"-noentry", "-po", "target-env=vulkan1.2", "f.cg"});
+  ASSERT_EQ(resolveTarget(env, &t, &e), TargetError::None);
+  CompileOptions ce = compileOptions(env, t);
+  EXPECT_EQ(ce.targetEnv, "vulkan1.2");
+  EXPECT_TRUE(ce.noEntry);
 }
 
 }  // namespace
