@@ -31,6 +31,15 @@ for tool in (cgc, cgvk_run):
 out = os.path.abspath(lit_config.params.get('out', os.path.join(bindir, '..', 'conformance')))
 config.test_exec_root = os.path.join(out, 'lit')
 
+# cgvk-run --spirv runs a module cgvk did not compile (the peer tests' --run half).
+import subprocess  # noqa: E402
+try:
+    run_help = subprocess.run([cgvk_run, '--help'], capture_output=True, text=True, timeout=30).stdout
+except (OSError, subprocess.SubprocessError):
+    run_help = ''
+if '--spirv' in run_help:
+    config.available_features.add('cgvk-run-spirv')
+
 llvm_bin = '/usr/lib/llvm-14/bin'
 py = 'python3 '
 config.substitutions += [

@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""run_peer.py: the conformance suite's peer checks, against glslang.
+
+    run_peer.py roundtrip    --cgc CGC --cgvk-run RUN [--run] TEST.cg [-entry NAME]
+    run_peer.py differential --cgc CGC --cgvk-run RUN [--run] TEST.cg [-entry NAME]
+
+roundtrip: the GLSL that `cgc -profile glslv` writes must compile back to
+  SPIR-V with glslangValidator and pass spirv-val; with --run, that module,
+  run on the device with cgc's reflection of the program, must give the
+  outputs of cgvk's own module for the test's JOB.
+differential: the test's source, read as HLSL by
+  `glslangValidator -D --hlsl-dx9-compatible -V -S vert -e ENTRY`, must compile
+  and pass spirv-val; with --run, glslang's module run on the device must give
+  cgvk's outputs (matched by semantic) for the test's JOB.
+
+--run needs `cgvk-run --spirv FILE.spv [--reflect FILE.json]`, running a module
+cgvk did not compile (lit feature `cgvk-run-spirv`; docs/testing.md). Outputs
+are compared within 4 ULP or 2^-20 absolute: the two modules may contract
+multiplies and adds differently (the round-trip GLSL uses fma for lerp).
+"""
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cgref  # noqa: E402
+import run_exec  # noqa: E402
+
+
+def sh(cmd, what):
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        sys.stderr.write('%s failed (exit %d): %s\n%s%s' % (what, proc.returncode, ' '.join(cmd), proc.stdout, proc.stderr))
+        raise SystemExit(1)
+    return proc.stdout
+
+
+def run_outputs(cmd, job):
+    with tempfile.NamedTemporaryFile('w', suffix='.json', delete=False) as jf:
+        json.dump(job, jf)
+    try:
+        out = sh(cmd + ['--job', jf.name], 'cgvk-run')
+    finally:
+        os.unlink(jf.name)
+    return json.loads(out)['outputs']
+
+
+def same(a, b):
+    a, b = run_exec.number(a), run_exec.number(b)
+    if isinstance(a, float) and a != a:
+        return isinstance(b, float) and b != b
+    if a == b:
+        return True
+    return abs(a - b) <= max(4 * cgref.ulp(a), 2.0 ** -20)
+
+
+def compare(mine, theirs):
+    status = 0
+    for o in mine:
+        peer = [p for p in theirs if p['semantic'].upper() == o['semantic'].upper()]
+        if not peer:
+            sys.stderr.write('the peer module has no output with semantic %s\n' % o['semantic'])
+            status = 1
+            continue
+        for vid, (x, y) in enumerate(zip(o['values'], peer[0]['values'])):
+            fx, fy = run_exec.flatten(x), run_exec.flatten(y)
+            if len(fx) != len(fy) or not all(same(p, q) for p, q in zip(fx, fy)):
+                sys.stderr.write('%s vertex %d: cgvk %r, peer %r\n' % (o['semantic'], vid, x, y))
+                status = 1
+    return status
+
+
+def main(argv):
+    mode, argv = argv[0], argv[1:]
+    opts = {'--cgc': None, '--cgvk-run': None}
+    run = False
+    rest = []
+    i = 0
+    while i < len(argv):
+        if argv[i] in opts:
+            opts[argv[i]] = argv[i + 1]
+            i += 2
+        elif argv[i] == '--run':
+            run = True
+            i += 1
+        else:
+            rest.append(argv[i])
+            i += 1
+    test, extra = rest[0], rest[1:]
+    entry = 'main'
+    if '-entry' in extra:
+        entry = extra[extra.index('-entry') + 1]
+    work = tempfile.mkdtemp()
+    spv = os.path.join(work, 'peer.spv')
+    if mode == 'roundtrip':
+        vert = os.path.join(work, 'roundtrip.vert')
+        sh([opts['--cgc'], '-profile', 'glslv', '-o', vert] + extra + [test], 'cgc -profile glslv')
+        sh(['glslangValidator', '-V', '-S', 'vert', vert, '-o', spv], 'glslangValidator (round trip)')
+    elif mode == 'differential':
+        sh(['glslangValidator', '-D', '--hlsl-dx9-compatible', '-V', '-S', 'vert', '-e', entry, test, '-o', spv],
+           'glslangValidator -D (HLSL)')
+    else:
+        sys.stderr.write('unknown mode %r\n' % mode)
+        return 2
+    sh(['spirv-val', '--target-env', 'vulkan1.0', spv], 'spirv-val of the peer module')
+    if not run:
+        print('%s: the peer module compiles and validates' % mode)
+        return 0
+    job, _, _, _ = run_exec.parse(test)
+    mine = run_outputs([opts['--cgvk-run'], test] + extra, job)
+    peer_cmd = [opts['--cgvk-run'], '--spirv', spv]
+    if mode == 'roundtrip':
+        refl = os.path.join(work, 'reflect.json')
+        sh([opts['--cgc'], '-nocode', '-reflect', refl] + extra + [test], 'cgc -reflect')
+        peer_cmd += ['--reflect', refl]
+    theirs = run_outputs(peer_cmd, job)
+    status = compare(mine, theirs)
+    if status == 0:
+        print('%s: cgvk and the peer agree on %d outputs' % (mode, len(mine)))
+    return status
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv[1:]))
