@@ -12,7 +12,7 @@ config.name = 'cgc'
 # bash, so RUN lines may use pipes, redirections and $(...).
 config.test_format = lit.formats.ShTest(execute_external=True)
 config.suffixes = ['.cg', '.test']
-config.excludes = ['Inputs', 'lit.cfg.py', 'exit_status.py']
+config.excludes = ['Inputs', 'Golden', 'lit.cfg.py', 'exit_status.py']
 config.test_source_root = os.path.dirname(__file__)
 
 cgc = lit_config.params.get('cgc', os.environ.get('CGVK_CGC', ''))
