@@ -46,8 +46,9 @@ constexpr size_t kMaxExpandedTokens = size_t{1} << 20;
 // token's length at each level of nesting.
 constexpr size_t kMaxMadeTextBytes = size_t{8} << 20;
 // Tokens in the preprocessor's output (a file included over and over, a huge
-// file): 1M tokens are about 50 MiB, from some 5 MiB of dense source.
-constexpr size_t kMaxOutputTokens = size_t{1} << 20;
+// file): 2M tokens are about 100 MiB, from some 10 MiB of dense source, and
+// leave room for the parser's own hostile tests (200,000-deep expressions).
+constexpr size_t kMaxOutputTokens = size_t{2} << 20;
 // Nesting of parentheses and operators in one #if expression: the evaluator
 // recurses once per level.
 constexpr int kMaxExpressionDepth = 256;

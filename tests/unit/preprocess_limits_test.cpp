@@ -120,14 +120,14 @@ TEST(PreprocessLimits, IncludeCountLimit) {
 }
 
 TEST(PreprocessLimits, OutputTokenLimit) {
-  // 1,100 entries of a header of 1,000 tokens is over the 1M tokens of output.
+  // 2,100 entries of a header of 1,000 tokens is over the 2M tokens of output.
   TempDir dir("pp-output");
   dir.write("big.h", repeat("a ", 1000) + "\n");
-  std::string main = dir.write("main.cg", repeat("#include \"big.h\"\n", 1100));
+  std::string main = dir.write("main.cg", repeat("#include \"big.h\"\n", 2100));
   Prep r;
   r.file(main);
   ASSERT_EQ(r.codes(), std::vector<std::string>{"C0108"});
-  EXPECT_EQ(r.message(), "the preprocessed program has more than 1048576 tokens");
+  EXPECT_EQ(r.message(), "the preprocessed program has more than 2097152 tokens");
 }
 
 TEST(PreprocessHostile, UnguardedRecursionThatChangesMacrosStopsAtTheDepthLimit) {
