@@ -308,6 +308,7 @@ void Checker::checkRecursion() {
   std::function<bool(FunctionDecl*)> visit = [&](FunctionDecl* f) -> bool {
     state[f] = 1;
     for (FunctionDecl* g : calls_[f]) {
+      if (g->definition) g = g->definition;  // calls made through a prototype
       if (state[g] == 1) {
         diags_.report(DiagId::Recursion, g->loc,
                       "recursive call: '" + g->name + "' calls itself through '" + f->name + "'",
@@ -321,6 +322,15 @@ void Checker::checkRecursion() {
   };
   for (auto& [f, _] : calls_)
     if (state[f] == 0 && visit(f)) return;
+}
+
+void Checker::checkDefinitions() {
+  std::set<FunctionDecl*> reported;
+  for (auto& [f, callees] : calls_)
+    for (FunctionDecl* g : callees)
+      if (!g->body && !g->definition && reported.insert(g).second)
+        diags_.report(DiagId::UndefinedFunction, g->loc, "function '" + g->mangled + "' is called but never defined",
+                      static_cast<uint32_t>(g->name.size()));
 }
 
 std::unique_ptr<EntryInterface> Checker::run() {
@@ -347,6 +357,7 @@ std::unique_ptr<EntryInterface> Checker::run() {
     }
   }
   checkRecursion();
+  checkDefinitions();
   if (diags_.hasErrors()) return nullptr;
   if (!opts_.checkEntry) return std::make_unique<EntryInterface>();
 

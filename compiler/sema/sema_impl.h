@@ -40,6 +40,7 @@ class Checker {
   void checkVarDecl(VarDecl* v);
   void checkInit(ExprPtr& init, const Type* t);
   void checkRecursion();
+  void checkDefinitions();
   bool evalArraySize(Expr* e, uint32_t* out);
   std::string signatureText(const FunctionDecl* f) const;
 

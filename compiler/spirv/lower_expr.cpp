@@ -404,7 +404,7 @@ uint32_t Lowerer::initList(const Expr* e, const Type* t) {
 uint32_t Lowerer::call(const Expr* e) {
   if (e->callKind == CallKind::Constructor) return constructor(e);
   if (e->callKind == CallKind::Builtin) return builtin(e);
-  const FunctionDecl* f = e->callee;
+  const FunctionDecl* f = e->callee->definition ? e->callee->definition : e->callee;
   uint32_t fn = function(f);
   std::vector<uint32_t> args;
   struct CopyBack {

@@ -71,6 +71,13 @@ StmtPtr Parser::statement() {
       break;
   }
   if (startsDeclaration()) return declarationStmt();
+  if (t.kind == Tok::Identifier && kind(1) == Tok::Identifier) {
+    // `Name x;` where Name is no type: a declaration with an undefined type.
+    diags_.report(DiagId::UndefinedType, t.where(), "undefined type '" + std::string(t.text) + "'",
+                  static_cast<uint32_t>(t.text.size()));
+    syncToStatementEnd();
+    return nullptr;
+  }
   auto s = std::make_unique<Stmt>(StmtKind::Expr, t.where());
   s->expr = expression();
   if (!s->expr) {
