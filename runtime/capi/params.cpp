@@ -406,7 +406,9 @@ CGparameterclass cgGetParameterClass(CGparameter param) {
   if (q->shape == Param::Shape::Array) return CG_PARAMETERCLASS_ARRAY;
   if (q->role == Param::Role::Sampler) return CG_PARAMETERCLASS_SAMPLER;
   if (q->type.matrix) return CG_PARAMETERCLASS_MATRIX;
-  return q->type.columns > 1 || q->type.name.back() == '1' ? CG_PARAMETERCLASS_VECTOR : CG_PARAMETERCLASS_SCALAR;
+  // float1 is a vector of one, float a scalar.
+  bool oneVector = !q->type.name.empty() && q->type.name.back() == '1';
+  return q->type.columns > 1 || oneVector ? CG_PARAMETERCLASS_VECTOR : CG_PARAMETERCLASS_SCALAR;
 }
 
 int cgGetParameterRows(CGparameter param) {

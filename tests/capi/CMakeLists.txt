@@ -4,8 +4,13 @@ add_executable(cgvk_capi_tests capi_program_test.cpp capi_run_test.cpp)
 target_include_directories(cgvk_capi_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(cgvk_capi_tests PRIVATE cgvk_cg cgvk_warnings GTest::gtest_main)
 target_compile_definitions(cgvk_capi_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(cgvk_capi_tests PROPERTIES LABELS "capi;runtime" ENVIRONMENT "${CGVK_TEST_ENV}"
-  DISCOVERY_TIMEOUT 60)
+# gtest_discover_tests flattens list-valued PROPERTIES (two environment
+# variables, two labels), so they are set on the discovered tests by a CTest
+# include file that runs after the discovery's own.
+gtest_discover_tests(cgvk_capi_tests TEST_LIST CGVK_CAPI_TESTS DISCOVERY_TIMEOUT 60)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/capi_test_properties.cmake
+  "set_tests_properties(\${CGVK_CAPI_TESTS} PROPERTIES LABELS [[capi;runtime]] ENVIRONMENT [[${CGVK_TEST_ENV}]])\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/capi_test_properties.cmake)
 
 # A C99 program: the header must compile as C, and the API must serve one.
 add_executable(cgvk_capi_keyframe_loop keyframe_loop_test.c)
