@@ -3,8 +3,10 @@
 
 #include <dlfcn.h>
 
+#include <cstdlib>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "cgvk/runtime.h"
 
@@ -18,19 +20,28 @@ PFN_vkGetInstanceProcAddr openLoader() {
   static PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
   static std::string failure;
   std::call_once(once, [] {
+    // CGVK_VULKAN_LOADER names the loader library when it is not installed
+    // where the dynamic linker looks (a loader unpacked beside the program).
+    std::vector<std::string> names = {"libvulkan.so.1", "libvulkan.so"};
+    if (const char* path = std::getenv("CGVK_VULKAN_LOADER"); path && *path) names = {path};
     void* lib = nullptr;
-    for (const char* name : {"libvulkan.so.1", "libvulkan.so"}) {
-      lib = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    std::string why;
+    for (const std::string& name : names) {
+      lib = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
       if (lib) break;
+      if (why.empty()) {
+        const char* error = dlerror();
+        why = error ? error : "unknown reason";
+      }
     }
     if (!lib) {
-      const char* why = dlerror();
-      failure = std::string("no Vulkan loader: cannot open libvulkan.so.1 (") + (why ? why : "unknown reason") +
-                "); install the Vulkan loader (Debian: apt-get install libvulkan1 mesa-vulkan-drivers)";
+      failure = "no Vulkan loader: cannot open " + names.front() + " (" + why +
+                "); install the Vulkan loader (Debian: apt-get install libvulkan1 mesa-vulkan-drivers) or name it "
+                "with CGVK_VULKAN_LOADER";
       return;
     }
     getInstanceProcAddr = reinterpret_cast<PFN_vkGetInstanceProcAddr>(dlsym(lib, "vkGetInstanceProcAddr"));
-    if (!getInstanceProcAddr) failure = "the Vulkan loader libvulkan.so.1 has no vkGetInstanceProcAddr";
+    if (!getInstanceProcAddr) failure = "the Vulkan loader " + names.front() + " has no vkGetInstanceProcAddr";
   });
   if (!getInstanceProcAddr) throw Error(failure);
   return getInstanceProcAddr;

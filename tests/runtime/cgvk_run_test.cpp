@@ -109,6 +109,8 @@ TEST_F(CgvkRunFiles, DeviceAndJobFileFailuresAreNamed) {
   EXPECT_TRUE(out.empty()) << out;
   EXPECT_EQ(runCommand("CGVK_DEVICE=9 " + kRun + " " + program, &out), 3);
   EXPECT_NE(out.find("no Vulkan device with index 9"), std::string::npos) << out;
+  EXPECT_EQ(runCommand("CGVK_VULKAN_LOADER=/nonexistent/libvulkan.so.1 " + kRun + " " + program, &out), 3);
+  EXPECT_NE(out.find("cgvk-run: no Vulkan loader: cannot open /nonexistent/libvulkan.so.1 ("), std::string::npos) << out;
   EXPECT_EQ(run(dir + "/constant.cg --job " + dir + "/missing.json", &out, &err), 2);
   EXPECT_EQ(err, "cgvk-run: " + dir + "/missing.json: cannot read the file: No such file or directory\n");
 }

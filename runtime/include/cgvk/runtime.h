@@ -37,6 +37,9 @@ class CompileError : public Error {
   std::vector<Diagnostic> diagnostics;
 };
 
+// The runtime opens the Vulkan loader (libvulkan.so.1, or the file that
+// $CGVK_VULKAN_LOADER names) when the first device is created, so a
+// machine without one gets an Error rather than a program that cannot start.
 struct DeviceOptions {
   // Which device: "" picks lavapipe (llvmpipe) if present, else the first
   // device; otherwise a device index ("1") or a name substring ("H100").
