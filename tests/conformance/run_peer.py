@@ -59,8 +59,11 @@ def same(a, b):
 
 def compare(mine, theirs):
     status = 0
-    for o in mine:
-        peer = [p for p in theirs if p['semantic'].upper() == o['semantic'].upper()]
+    for index, o in enumerate(mine):
+        peer = [p for p in theirs if p.get('semantic', '').upper() == o['semantic'].upper()]
+        if not peer and index < len(theirs) and not theirs[index].get('semantic'):
+            # glslang's HLSL module keeps no semantics: its outputs come in declaration order.
+            peer = [theirs[index]]
         if not peer:
             sys.stderr.write('the peer module has no output with semantic %s\n' % o['semantic'])
             status = 1

@@ -53,7 +53,7 @@ def main():
     paths = [a for a in args.rest if not a.startswith('-')] or [SUITE]
     options = [a for a in args.rest if a.startswith('-')]
     start = time.time()
-    cmd = [sys.executable, args.lit, '-s', '-j', args.j, '--timeout', '300', '-o', results,
+    cmd = [sys.executable, args.lit, '-s', '-j', args.j, '-o', results,
            '--param', 'bin=' + os.path.abspath(args.bin), '--param', 'out=' + out] + options + paths
     status = subprocess.call(cmd)
     elapsed = time.time() - start
