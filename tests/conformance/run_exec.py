@@ -123,13 +123,14 @@ def evaluate(expr, ns, where):
 
 
 def tolerance_ok(tol, got, e, k, ns, where):
+    """Whether got passes; and the largest error the tolerance allows (0 for exact)."""
     if tol is None or tol.strip() == '' or tol.strip() == 'exact':
-        return got == cgref.f32(e)
+        return got == cgref.f32(e), 0.0
+    ok, allowed = False, 0.0
     for crit in tol.split(';'):
         crit = crit.strip()
         if crit == 'exact':
-            if got == cgref.f32(e):
-                return True
+            ok = ok or got == cgref.f32(e)
             continue
         kind, sep, x = crit.partition('=')
         if not sep or kind not in ('abs', 'rel', 'ulp'):
@@ -138,14 +139,13 @@ def tolerance_ok(tol, got, e, k, ns, where):
         local['e'] = e
         local['k'] = k
         bound = evaluate(x, local, where)
-        err = abs(got - e)
-        if kind == 'abs' and err <= bound:
-            return True
-        if kind == 'rel' and err <= bound * abs(e):
-            return True
-        if kind == 'ulp' and err <= bound * cgref.ulp(e):
-            return True
-    return False
+        if kind == 'rel':
+            bound = bound * abs(e)
+        elif kind == 'ulp':
+            bound = bound * cgref.ulp(e)
+        allowed = max(allowed, bound)
+        ok = ok or abs(got - e) <= bound
+    return ok, allowed
 
 
 def compare(exp_item, out, job, nverts, stats):
@@ -185,9 +185,13 @@ def compare(exp_item, out, job, nverts, stats):
             elif isinstance(g, float) and (math.isnan(g) or math.isinf(g)):
                 ok = False
             else:
-                ok = tolerance_ok(exp_item['tol'], g, e, k, ns, where)
+                ok, allowed = tolerance_ok(exp_item['tol'], g, e, k, ns, where)
                 err = abs(g - e)
                 u = err / cgref.ulp(e)
+                # the error as a fraction of what the bound allows (exact: of half an ULP)
+                ratio = err / (allowed if allowed > 0 else cgref.ulp(e) / 2)
+                if ratio > stats['ratio'][0]:
+                    stats['ratio'] = (ratio, vid, k, e, g)
                 if err > stats['abs'][0]:
                     stats['abs'] = (err, vid, k, e, g)
                 if u > stats['ulp'][0]:
@@ -240,7 +244,7 @@ def main(argv):
     nverts = len(outputs[0]['values']) if outputs else 0
     status = 0
     checked = set()
-    stats = {'abs': (0.0, None, None, None, None), 'ulp': (0.0, None, None, None, None)}
+    stats = {key: (0.0, None, None, None, None) for key in ('abs', 'ulp', 'ratio')}
     try:
         for item in expects:
             out = find_output(outputs, item['name'])
@@ -276,7 +280,8 @@ def main(argv):
     if precision:
         record = {'function': precision, 'test': os.path.basename(test), 'passed': status == 0,
                   'worst_abs': stats['abs'][0], 'worst_ulp': stats['ulp'][0],
-                  'worst_ulp_at': stats['ulp'][3], 'worst_ulp_got': stats['ulp'][4], 'vertices': nverts}
+                  'worst_ulp_at': stats['ulp'][3], 'worst_ulp_got': stats['ulp'][4],
+                  'worst_of_bound': stats['ratio'][0], 'vertices': nverts}
         sys.stdout.write('PRECISION %s\n' % json.dumps(record))
         folder = os.environ.get('CGVK_CONF_RECORDS')
         if folder:

@@ -106,12 +106,15 @@ def write_summary(out, results, records, elapsed):
     if recs:
         lines += ['', '## Standard library precision', '',
                   'Worst error of each function over its sweep, against double-precision references; every '
-                  'test checks each component against the Vulkan bound of its function.', '',
-                  '| function | test | vertices | within bound | worst error (ULP) | at expected | got | worst absolute error |',
-                  '|---|---|---:|---|---:|---:|---:|---:|']
+                  'test checks each component against the Vulkan bound of its function. \"of bound\" is the '
+                  'largest error as a fraction of what the bound allows there (for exact functions, of half an '
+                  'ULP); absolute errors are large where the values are.', '',
+                  '| function | test | vertices | within bound | worst of bound | worst error (ULP) | at expected | got | worst absolute error |',
+                  '|---|---|---:|---|---:|---:|---:|---:|---:|']
         for r in sorted(recs, key=lambda r: (r['function'], r['test'])):
-            lines.append('| %s | %s | %d | %s | %.3g | %s | %s | %.3g |' % (
-                r['function'], r['test'], r['vertices'], 'yes' if r['passed'] else '**no**', r['worst_ulp'],
+            lines.append('| %s | %s | %d | %s | %.3g | %.3g | %s | %s | %.3g |' % (
+                r['function'], r['test'], r['vertices'], 'yes' if r['passed'] else '**no**',
+                r.get('worst_of_bound', 0.0), r['worst_ulp'],
                 '%.9g' % r['worst_ulp_at'] if r['worst_ulp_at'] is not None else '-',
                 '%.9g' % r['worst_ulp_got'] if r['worst_ulp_got'] is not None else '-', r['worst_abs']))
     with open(os.path.join(out, 'summary.md'), 'w', encoding='utf-8') as f:
