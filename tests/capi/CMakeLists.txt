@@ -1,6 +1,6 @@
 # The Cg C API's tests: every function and its error paths (gtest), the
 # seed's key-frame loop in C, and the installed package used out of tree.
-add_executable(cgvk_capi_tests capi_program_test.cpp capi_run_test.cpp)
+add_executable(cgvk_capi_tests capi_program_test.cpp capi_run_test.cpp capi_misuse_test.cpp)
 target_include_directories(cgvk_capi_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(cgvk_capi_tests PRIVATE cgvk_cg cgvk_warnings GTest::gtest_main)
 target_compile_definitions(cgvk_capi_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
