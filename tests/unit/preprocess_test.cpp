@@ -323,6 +323,14 @@ TEST(PreprocessMacro, CommandLineValueCannotInjectDirectives) {
   EXPECT_EQ(r.spelled(), "1 # define B 2 B");
 }
 
+TEST(PreprocessMacro, DirectivesInsideArgumentsAreCarriedOut) {
+  // Undefined in C99 (6.10.3p11); GCC and Clang carry them out, and so do we.
+  Prep r;
+  r.text("#define f(x) [x]\nf(1\n#ifdef NOPE\n2\n#else\n3\n#endif\n)\n");
+  EXPECT_EQ(r.spelled(), "[ 1 3 ]");
+  EXPECT_TRUE(r.clean());
+}
+
 TEST(PreprocessMacro, EmptyExpansionPassesItsSpacingOn) {
   Prep r;
   r.text("#define E\na E+b\n");
