@@ -3,11 +3,12 @@
 // output compared with the article's formulas evaluated on the CPU in
 // double precision.
 //
-// Tolerances: positions and pass-through values within 1e-5 relative (a
-// handful of correctly rounded float operations); the lit colour within
-// 1e-4 relative, since normalize and pow carry several ULP each and pow
-// scales its argument's error by the specular exponent (Vulkan spec,
-// "Precision and Operation of SPIR-V Instructions").
+// Tolerance: 1e-5 relative (absolute below 1) for computed outputs, 1e-6
+// for pass-through ones (only the inputs' rounding to float). The float
+// arithmetic is a handful of correctly rounded operations plus normalize and
+// pow, which carry a few ULP each (Vulkan spec, "Precision and Operation of
+// SPIR-V Instructions"); pow scales its argument's error by the specular
+// exponent, 16 here. Measured: at most 6e-7 on lavapipe and on an H100.
 #include <array>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -176,7 +177,7 @@ TEST(Seed, LitKeyFrameMatchesTheArticle) {
   }
   expectValues(output(r.output, "oPosition", "POSITION", "float4"), position, 1e-5, "oPosition");
   expectValues(output(r.output, "oTexCoord", "TEXCOORD0", "float2"), tex, 1e-6, "oTexCoord");
-  expectValues(output(r.output, "color", "COLOR0", "float4"), color, 1e-4, "color");
+  expectValues(output(r.output, "color", "COLOR0", "float4"), color, 1e-5, "color");
 }
 
 TEST(Seed, BadJobsGetOneMessageAndExitTwo) {
