@@ -11,6 +11,7 @@
 //   backends::crossCompile(words, {backends::CrossTarget::Glsl}, nullptr, &glsl, &msg);
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -34,6 +35,11 @@ bool validate(const std::vector<uint32_t>& spirv, TargetEnv env, std::string* me
 
 // Highest level optimize() accepts.
 constexpr int kMaxOptimizationLevel = 3;
+
+// -O3 unrolls every loop whose trip count is a constant, however long; a
+// loop of 10,000 iterations would multiply the module by as much. When the
+// result is more than this many times its input's size, -O3 gives -O2's.
+constexpr size_t kMaxUnrollGrowth = 8;
 
 // Runs the spirv-opt pipeline of `level` (0..3, see backends/optimize.cpp) in
 // place. The input is validated first and the result afterwards; on failure

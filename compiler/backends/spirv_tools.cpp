@@ -142,13 +142,58 @@ bool validate(const std::vector<uint32_t>& spirv, TargetEnv env, std::string* me
   return false;
 }
 
+namespace {
+
+// Runs the passes `registerPasses` adds over a valid module.
+bool runPasses(const std::vector<uint32_t>& in, void (*registerPasses)(spvtools::Optimizer&), TargetEnv env,
+               std::vector<uint32_t>* out, std::string* message) {
+  spvtools::Optimizer opt(toSpv(env));
+  Messages msgs;
+  opt.SetMessageConsumer(msgs.consumer());
+  registerPasses(opt);
+  spvtools::OptimizerOptions options;
+  options.set_run_validator(false);  // the caller validated, with our options
+  out->clear();
+  if (opt.Run(in.data(), in.size(), out, options)) return true;
+  setMessage(message, "spirv-opt failed: " + msgs.first("no message"));
+  return false;
+}
+
+void registerPerformancePasses(spvtools::Optimizer& opt) { opt.RegisterPerformancePasses(); }
+
+// The light passes bring loops into the form the unroller needs (SSA
+// induction variables), cheaply enough to measure the unrolled size before
+// the expensive passes see it.
+void registerLightAndUnroll(spvtools::Optimizer& opt) {
+  registerLightPasses(opt);
+  opt.RegisterPass(spvtools::CreateLoopUnrollPass(true));
+}
+
+// -O3: unroll every loop the unroller can prove safe, then -O. A module that
+// unrolling grows past kMaxUnrollGrowth gets -O2 instead, before -O spends
+// minutes on it.
+bool optimizeWithUnrolling(const std::vector<uint32_t>& spirv, TargetEnv env, std::vector<uint32_t>* out,
+                           std::string* message) {
+  std::vector<uint32_t> hinted = spirv;
+  bool programHints = setUnrollHints(hinted, true);
+  std::vector<uint32_t> unrolled;
+  if (!runPasses(hinted, registerLightAndUnroll, env, &unrolled, message)) return false;
+  if (unrolled.size() > kMaxUnrollGrowth * spirv.size())
+    return runPasses(spirv, registerPerformancePasses, env, out, message);
+  // -O unrolls hinted loops too; the loops left now stay loops.
+  if (!programHints) setUnrollHints(unrolled, false);
+  return runPasses(unrolled, registerPerformancePasses, env, out, message);
+}
+
+}  // namespace
+
 // Levels (docs/cgc.md, "Optimization"):
 //   0  nothing: the module exactly as the front end emitted it
 //   1  registerLightPasses: inlining, SSA, constant folding, dead code
 //   2  spirv-opt -O (RegisterPerformancePasses)
-//   3  -O, then full unrolling of every loop whose trip count spirv-opt can
-//      compute (see setUnrollHints), then -O again to fold what the unrolled
-//      bodies expose; modules with long constant loops grow accordingly
+//   3  full unrolling of every loop whose trip count spirv-opt can compute
+//      (see setUnrollHints), then -O to fold what the unrolled bodies expose;
+//      -O2 when unrolling grows the module past kMaxUnrollGrowth
 bool optimize(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message) {
   if (level < 0 || level > kMaxOptimizationLevel) {
     setMessage(message, "optimization level " + std::to_string(level) + " is not one of 0..3");
@@ -161,29 +206,11 @@ bool optimize(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::strin
     return false;
   }
   if (level == 0) return true;
-
-  spvtools::Optimizer opt(toSpv(env));
-  Messages msgs;
-  opt.SetMessageConsumer(msgs.consumer());
-  if (level == 1) {
-    registerLightPasses(opt);
-  } else {
-    opt.RegisterPerformancePasses();
-    if (level == 3) {
-      opt.RegisterPass(spvtools::CreateLoopUnrollPass(true));
-      opt.RegisterPerformancePasses();
-    }
-  }
-  std::vector<uint32_t> in = spirv;
-  bool programHints = level == 3 && setUnrollHints(in, true);
   std::vector<uint32_t> out;
-  spvtools::OptimizerOptions options;
-  options.set_run_validator(false);  // validated above, with our options
-  if (!opt.Run(in.data(), in.size(), &out, options)) {
-    setMessage(message, "spirv-opt failed: " + msgs.first("no message"));
-    return false;
-  }
-  if (level == 3 && !programHints) setUnrollHints(out, false);
+  bool ran = level == 1   ? runPasses(spirv, registerLightPasses, env, &out, message)
+             : level == 2 ? runPasses(spirv, registerPerformancePasses, env, &out, message)
+                          : optimizeWithUnrolling(spirv, env, &out, message);
+  if (!ran) return false;
   if (!validate(out, env, &why)) {
     setMessage(message, "module is invalid after optimization at -O" + std::to_string(level) + ": " + why);
     return false;

@@ -262,6 +262,25 @@ TEST(BackendsOptimize, LevelsDoWhatTheyPromise) {
   EXPECT_EQ(count(disassemble(o2), "OpLoopMerge"), 1u);
 }
 
+TEST(BackendsOptimize, UnrollingStopsAtTheGrowthLimit) {
+  // 4096 iterations of a body of a few instructions: unrolled, hundreds of times the input.
+  auto loop = glslang(R"(#version 450
+layout(location = 0) in vec4 v;
+layout(location = 0) out float o;
+void main() { float acc = 0.0; for (int i = 0; i < 4096; ++i) acc = acc * v.x + float(i); o = acc; }
+)", "vert");
+  ASSERT_FALSE(loop.empty());
+  auto o2 = loop, o3 = loop;
+  std::string msg;
+  ASSERT_TRUE(optimize(o2, 2, TargetEnv::Vulkan1_0, &msg)) << msg;
+  ASSERT_TRUE(optimize(o3, 3, TargetEnv::Vulkan1_0, &msg)) << msg;
+  EXPECT_LE(o3.size(), kMaxUnrollGrowth * loop.size());
+  EXPECT_EQ(o3, o2);
+  EXPECT_EQ(count(disassemble(o3), "OpLoopMerge"), 1u);
+  // The hint -O3 sets for the unroller does not stay behind.
+  EXPECT_EQ(count(disassemble(o3), "Unroll"), 0u) << disassemble(o3);
+}
+
 TEST(BackendsOptimize, RefusesBadLevelsAndInvalidModules) {
   auto words = glslang(kVertex, "vert");
   std::string msg;
@@ -335,7 +354,7 @@ TEST(BackendsCross, HlslThatGlslangAccepts) {
     for (auto [words, stage] : {std::pair{&vert, "vert"}, {&frag, "frag"}}) {
       std::string text, msg;
       ASSERT_TRUE(crossCompile(*words, o, nullptr, &text, &msg)) << sm << " " << stage << ": " << msg;
-      if (sm >= 40) expectGlslangAccepts(text, stage, "-V -D -e main -o /dev/null");
+      expectGlslangAccepts(text, stage, "-V -D -e main -o /dev/null");
     }
   }
 }
