@@ -111,6 +111,9 @@ std::string compileHlsl(std::vector<uint32_t> spirv, const CrossOptions& o, cons
   auto hopts = c.get_hlsl_options();
   hopts.shader_model = o.hlslShaderModel;
   hopts.use_entry_point_name = true;  // keep the Cg entry's name, as cgc's HLSL profiles did
+  // Cg's PSIZE output: Direct3D 10 and later have no point size, so SPIRV-Cross
+  // refuses the built-in unless told to drop it (shader model 3.0 keeps PSIZE).
+  hopts.point_size_compat = true;
   c.set_hlsl_options(hopts);
   useCgEntryName(c, r);
   if (r) {
