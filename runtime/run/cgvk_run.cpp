@@ -138,6 +138,9 @@ int main(int argc, char** argv) {
   } catch (const cgvk::run::JobError& e) {
     std::cerr << "cgvk-run: " << options.job << ": " << e.what() << "\n";
     return kExitUsage;
+  } catch (const std::exception& e) {  // out of memory on a huge job, say
+    std::cerr << "cgvk-run: " << options.job << ": cannot load the job: " << e.what() << "\n";
+    return kExitUsage;
   }
 
   try {

@@ -218,7 +218,9 @@ Job parseJob(std::string_view text, const Reflection& reflection) {
   json doc;
   try {
     doc = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error for syntax, out_of_range for numbers too large for a
+    // double ("1e999").
     std::string msg = e.what();
     size_t cut = msg.find("] ");  // drop nlohmann's "[json.exception.parse_error.101] "
     throw JobError("malformed JSON: " + (cut == std::string::npos ? msg : msg.substr(cut + 2)));

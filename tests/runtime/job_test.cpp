@@ -132,6 +132,7 @@ TEST(Job, BadInputsAreNamed) {
 
 TEST(Job, BadDocumentsAreNamed) {
   EXPECT_EQ(jobError("{\"uniforms\": {").substr(0, 38), "malformed JSON: parse error at line 1,");
+  EXPECT_EQ(jobError(R"({"uniforms": {"keyFrameBlend": 4E444}})"), "malformed JSON: number overflow parsing '4E444'");
   EXPECT_EQ(jobError("[1, 2]"), "a job is a JSON object, got a list");
   EXPECT_EQ(jobError(R"({"unifroms": {}})"), "unknown key 'unifroms'; a job has 'uniforms', 'inputs' and 'vertexCount'");
   EXPECT_EQ(jobError(R"({"uniforms": [1]})"), "'uniforms' expects an object, got a list");
