@@ -76,7 +76,9 @@ std::string renderDiagnostics(const std::vector<Diagnostic>& diags, DiagnosticFo
       j["notes"] = notes;
       arr.push_back(j);
     }
-    return arr.dump(2) + "\n";
+    // Messages quote the source, which may hold invalid UTF-8; dump() would
+    // throw on it, so bad bytes become U+FFFD instead.
+    return arr.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   }
   for (const auto& d : diags) (format == DiagnosticFormat::Cgc ? renderCgc : renderClang)(d, out);
   return out;
