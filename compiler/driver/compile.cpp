@@ -1,8 +1,5 @@
 // The whole compile, as one short function: preprocess -> parse -> check ->
 // lower -> validate -> optimize. Each phase lives in its own folder.
-#include <fstream>
-#include <sstream>
-
 #include "backends/backends.h"
 #include "cgvk/compiler.h"
 #include "diag/diag.h"
@@ -17,7 +14,7 @@ namespace {
 
 // Limits a source file to what a shader could plausibly be; a larger input
 // is refused before any phase allocates per byte.
-constexpr size_t kMaxSourceBytes = 64u << 20;
+constexpr size_t kMaxSourceBytes = SourceManager::kMaxFileBytes;
 
 struct Session {
   SourceManager sm;
@@ -27,8 +24,10 @@ struct Session {
   Session(std::string_view source, std::string_view fileName, const CompileOptions& o) {
     diags.noWarnings = o.noWarnings;
     diags.warningsAsErrors = o.warningsAsErrors;
-    file = sm.add(std::string(fileName), std::string(source));
-    if (source.size() > kMaxSourceBytes)
+    // A refused source is not kept: its line table alone would be large.
+    bool tooLarge = source.size() > kMaxSourceBytes;
+    file = sm.add(std::string(fileName), tooLarge ? std::string() : std::string(source));
+    if (tooLarge)
       diags.report(DiagId::LimitExceeded, Loc{},
                    "source file is larger than the limit of " + std::to_string(kMaxSourceBytes >> 20) + " MiB");
   }
@@ -95,10 +94,10 @@ CompileResult compile(std::string_view source, std::string_view fileName, const 
 }
 
 CompileResult compileFile(const std::string& path, const CompileOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  if (in) text << in.rdbuf();
-  if (!in || in.bad()) {
+  // Reads one byte past the limit at most, so that compile() reports it and
+  // a file that never ends (/dev/zero) does not exhaust memory.
+  std::string text;
+  if (readFile(path, kMaxSourceBytes, &text) == ReadStatus::Unreadable) {
     CompileResult r;
     Diagnostic d;
     d.code = "CV001";
@@ -107,7 +106,7 @@ CompileResult compileFile(const std::string& path, const CompileOptions& options
     r.diagnostics.push_back(d);
     return r;
   }
-  return compile(text.str(), path, options);
+  return compile(text, path, options);
 }
 
 PreprocessOutput preprocessOnly(std::string_view source, std::string_view fileName, const CompileOptions& options,

@@ -1,8 +1,8 @@
 #include "source/source.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace cgvk {
 
@@ -17,13 +17,28 @@ uint32_t SourceManager::add(std::string name, std::string text) {
   return static_cast<uint32_t>(files_.size());
 }
 
-std::optional<uint32_t> SourceManager::load(const std::string& path) {
+ReadStatus readFile(const std::string& path, size_t maxBytes, std::string* text) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return ReadStatus::Unreadable;  // opens, but reads nothing
   std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  return add(path, ss.str());
+  if (!in) return ReadStatus::Unreadable;
+  text->clear();
+  char chunk[1 << 16];
+  while (text->size() <= maxBytes) {
+    in.read(chunk, sizeof chunk);
+    text->append(chunk, static_cast<size_t>(in.gcount()));
+    if (!in) break;
+  }
+  if (in.bad()) return ReadStatus::Unreadable;
+  if (text->size() <= maxBytes) return ReadStatus::Ok;
+  text->resize(maxBytes + 1);
+  return ReadStatus::TooLarge;
+}
+
+std::optional<uint32_t> SourceManager::load(const std::string& path) {
+  std::string text;
+  if (readFile(path, kMaxFileBytes, &text) != ReadStatus::Ok) return std::nullopt;
+  return add(path, std::move(text));
 }
 
 void SourceManager::addLineDirective(uint32_t file, uint32_t offset, uint32_t line, std::string name) {

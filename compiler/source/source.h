@@ -21,12 +21,22 @@ struct Loc {
   bool valid() const { return file != 0; }
 };
 
+enum class ReadStatus : uint8_t { Ok, Unreadable, TooLarge };
+
+// Reads a whole file into `text`; a file larger than `maxBytes` (or a device
+// that never ends) stops after maxBytes + 1 bytes with TooLarge. A folder is
+// Unreadable.
+ReadStatus readFile(const std::string& path, size_t maxBytes, std::string* text);
+
 class SourceManager {
  public:
   // Adds a file's text; returns its id (>= 1).
   uint32_t add(std::string name, std::string text);
-  // Reads and adds a file; nullopt when it cannot be read.
+  // Reads and adds a file; nullopt when it cannot be read or is larger than
+  // kMaxFileBytes (an #include of /dev/zero would otherwise never end).
   std::optional<uint32_t> load(const std::string& path);
+  // Largest file load() reads: the same bound compile() sets on its source.
+  static constexpr size_t kMaxFileBytes = size_t{64} << 20;
 
   const std::string& name(uint32_t file) const { return files_[file - 1]->name; }
   std::string_view text(uint32_t file) const { return files_[file - 1]->text; }
