@@ -62,6 +62,16 @@ Tok keywordKind(std::string_view text) {
   return it == table.end() ? Tok::Identifier : it->second;
 }
 
+// Longest identifier accepted (glslang's limit too). Names reach SPIR-V as
+// OpName strings, whose instruction length is at most 65,535 words (SPIR-V
+// 2.17 universal limits); a bound far below that keeps listings readable.
+// Identifiers made by ## are lexed here as well, so this covers them.
+constexpr size_t kMaxIdentifierLength = 1024;
+// Most tokens one file may hold: 64 MiB of `;` would otherwise be 64 million
+// tokens (some 2.5 GiB) before the preprocessor's output limit is reached.
+// Above pp::kMaxOutputTokens, so that skipped #if groups still have room.
+constexpr size_t kMaxFileTokens = size_t{4} << 20;
+
 std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags) {
   static const std::vector<Punct> puncts = punctsLongestFirst();
   std::string_view src = sm.text(file);
@@ -74,6 +84,11 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags) 
   auto loc = [&](size_t off) { return Loc{file, static_cast<uint32_t>(off)}; };
 
   while (i < src.size()) {
+    if (out.size() >= kMaxFileTokens) {
+      diags.report(DiagId::LimitExceeded, loc(i),
+                   "the file has more than the limit of " + std::to_string(kMaxFileTokens) + " tokens");
+      break;
+    }
     char c = src[i];
     if (c == '\n') { lineStart = true; space = false; ++i; continue; }
     if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') { space = true; ++i; continue; }
@@ -113,6 +128,10 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags) 
     if (isIdentStart(c)) {
       while (i < src.size() && isIdentChar(src[i])) ++i;
       t.kind = Tok::Identifier;
+      if (i - start > kMaxIdentifierLength)
+        diags.report(DiagId::LimitExceeded, t.loc,
+                     "identifier is longer than the limit of " + std::to_string(kMaxIdentifierLength) + " characters",
+                     static_cast<uint32_t>(kMaxIdentifierLength));
     } else if (isDigit(c) || (c == '.' && i + 1 < src.size() && isDigit(src[i + 1]))) {
       // A preprocessing number: digits, letters, dots, and signed exponents.
       bool isFloat = false;
