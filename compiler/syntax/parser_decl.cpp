@@ -40,6 +40,9 @@ DepthGuard::DepthGuard(Parser& parser, const Token& at) : p(parser) {
     p.depthReported_ = true;
     p.diags_.report(DiagId::LimitExceeded, at.where(),
                     "nesting is deeper than the limit of " + std::to_string(kMaxNestingDepth) + " levels");
+    // The limit ends the parse: recovering at each of the levels unwound
+    // would scan the rest of the input once per level.
+    p.pos_ = p.toks_.size() - 1;
   }
 }
 
@@ -74,7 +77,7 @@ void Parser::error(const Token& t, const std::string& message) {
 
 // cgc's wording: "syntax error at token X"; we add what was expected.
 void Parser::syntaxError(const char* expected) {
-  if (depth_ > kMaxNestingDepth) return;  // already reported as a limit
+  if (depthReported_) return;  // the nesting limit ended the parse
   const Token& t = peek();
   // One error per token: recovery often meets the same bad token again.
   if (lastErrorPos_ == pos_) return;
@@ -190,6 +193,9 @@ void Parser::topLevel() {
 
 // struct_decl = "struct" [ identifier ] "{" { field_decl } "}" ... ;
 StructDecl* Parser::structDecl() {
+  // A struct declared inside a member's type nests: `struct A { struct B { ...`.
+  DepthGuard guard(*this, peek());
+  if (guard.tooDeep()) return nullptr;
   auto s = std::make_unique<StructDecl>();
   s->loc = advance().where();  // 'struct'
   if (at(Tok::Identifier)) {

@@ -39,6 +39,14 @@ bool isAssignOp(Tok k) {
 
 }  // namespace
 
+bool ChainGuard::link(const Token& at) {
+  DepthGuard level(p, at);  // counts and reports as any level does
+  bool deep = level.tooDeep();
+  ++links;
+  ++p.depth_;  // kept past `level`, until the chain's end
+  return !deep;
+}
+
 ExprPtr Parser::make(ExprKind k, const Token& t) {
   auto e = std::make_unique<Expr>(k, t.where());
   e->length = static_cast<uint32_t>(std::max<size_t>(1, t.text.size()));
@@ -48,7 +56,9 @@ ExprPtr Parser::make(ExprKind k, const Token& t) {
 // expression = assignment_expr { "," assignment_expr } ;
 ExprPtr Parser::expression() {
   ExprPtr e = assignmentExpr();
+  ChainGuard chain(*this);
   while (e && at(Tok::Comma)) {
+    if (!chain.link(peek())) return nullptr;
     auto comma = make(ExprKind::Comma, advance());
     comma->operands.push_back(std::move(e));
     ExprPtr rhs = assignmentExpr();
@@ -93,7 +103,9 @@ ExprPtr Parser::conditionalExpr() {
 ExprPtr Parser::binaryExpr(int precedence) {
   if (precedence > kTightestBinary) return unaryExpr();
   ExprPtr lhs = binaryExpr(precedence + 1);
+  ChainGuard chain(*this);
   while (lhs && binaryPrecedence(kind()) == precedence) {
+    if (!chain.link(peek())) return nullptr;
     auto b = make(ExprKind::Binary, peek());
     b->op = advance().kind;
     ExprPtr rhs = binaryExpr(precedence + 1);
@@ -147,7 +159,11 @@ ExprPtr Parser::unaryExpr() {
 // postfix_expr = primary_expr { "[" expression "]" | "." identifier | "(" [ arguments ] ")" | "++" | "--" } ;
 ExprPtr Parser::postfixExpr() {
   ExprPtr e = primaryExpr();
+  ChainGuard chain(*this);
   while (e) {
+    if ((at(Tok::LBracket) || at(Tok::Dot) || at(Tok::LParen) || at(Tok::PlusPlus) || at(Tok::MinusMinus)) &&
+        !chain.link(peek()))
+      return nullptr;
     if (at(Tok::LBracket)) {
       auto ix = make(ExprKind::Index, advance());
       ExprPtr index = expression();

@@ -22,6 +22,7 @@ class Parser {
 
  private:
   friend struct DepthGuard;
+  friend struct ChainGuard;
   // ---- token stream
   const Token& peek(size_t ahead = 0) const;
   Tok kind(size_t ahead = 0) const { return peek(ahead).kind; }
@@ -100,6 +101,19 @@ struct DepthGuard {
   ~DepthGuard() { --p.depth_; }
   bool tooDeep() const { return p.depth_ > kMaxNestingDepth; }
   Parser& p;
+};
+
+// Counts the levels a loop adds to the tree it builds: `a + b + c` is two
+// Binary nodes deep, `f().x[0]` three. Later phases recurse on such a chain
+// as on parentheses (a million `+ 1` would overflow their stack), so each
+// link is one level of nesting too, until the loop's rule returns.
+struct ChainGuard {
+  explicit ChainGuard(Parser& parser) : p(parser) {}
+  ~ChainGuard() { p.depth_ -= links; }
+  // Adds a level; false once past kMaxNestingDepth (reported once).
+  bool link(const Token& at);
+  Parser& p;
+  int links = 0;
 };
 
 }  // namespace cgvk
