@@ -187,6 +187,32 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
   }
   if (entry->type->kind != TypeKind::Void) add(entry->type, "return", entry->semantic, -1, {}, true, entry->loc);
 
+  // Locations: inputs of one type at one location (TANGENT and TEXCOORD6
+  // alias) share a variable; anything else overlapping, a matrix's rows
+  // included, would be two variables at one location, which SPIR-V forbids.
+  auto checkLocations = [&](const std::vector<InterfaceVar>& vars, bool output) {
+    std::map<int32_t, const InterfaceVar*> at;
+    for (const InterfaceVar& v : vars) {
+      if (!v.builtin.empty() || v.location < 0) continue;
+      int32_t span = v.type->kind == TypeKind::Matrix ? static_cast<int32_t>(v.type->rows) : 1;
+      for (int32_t l = v.location; l < v.location + span; ++l) {
+        auto [it, inserted] = at.emplace(l, &v);
+        const InterfaceVar& w = *it->second;
+        if (inserted || (!output && w.location == v.location && w.type == v.type)) continue;
+        if (output && w.semantic == v.semantic) break;  // reported below as one semantic twice
+        size_t d = diags_.report(DiagId::DuplicateSemantic, v.loc,
+                                 std::string(output ? "outputs '" : "inputs '") + w.path + "' (" + w.semantic +
+                                     ") and '" + v.path + "' (" + v.semantic + ") overlap at location " +
+                                     std::to_string(l),
+                                 1);
+        diags_.note(d, w.loc, "'" + w.path + "' is declared here");
+        break;
+      }
+    }
+  };
+  checkLocations(iface->inputs, false);
+  checkLocations(iface->outputs, true);
+
   for (const InterfaceVar& o : iface->outputs) {
     auto [it, inserted] = outputBySemantic.emplace(o.semantic, &o);
     if (!inserted) {

@@ -119,6 +119,7 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
 
   // Inputs.
   std::map<int, std::map<std::vector<int>, uint32_t>> leaves;  // param -> field path -> value
+  std::map<int32_t, uint32_t> inputAt;  // location -> variable: aliasing inputs of one type share it (sema checks)
   for (const InterfaceVar& v : iface_.inputs) {
     Varying r;
     r.name = v.path;
@@ -131,15 +132,21 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
     const Type* storeType = vt;
     if (v.builtin == "FragCoord") storeType = types_.vector(ScalarKind::Float, 4);
     if (v.builtin == "FrontFacing") storeType = types_.scalar(ScalarKind::Bool);
-    uint32_t var = b_.globalVariable(ptr(spv::StorageClassInput, typeId(storeType)), spv::StorageClassInput);
-    b_.name(var, "in_" + varName(v.path));
-    if (v.builtin.empty()) {
-      b_.decorate(var, spv::DecorationLocation, {static_cast<uint32_t>(v.location)});
-      if (!vertex && !vt->isFloatLike()) b_.decorate(var, spv::DecorationFlat);
+    uint32_t var = 0;
+    if (auto shared = inputAt.find(v.location); v.builtin.empty() && shared != inputAt.end()) {
+      var = shared->second;
     } else {
-      b_.decorate(var, spv::DecorationBuiltIn, {static_cast<uint32_t>(builtinOf(v.builtin))});
+      var = b_.globalVariable(ptr(spv::StorageClassInput, typeId(storeType)), spv::StorageClassInput);
+      b_.name(var, "in_" + varName(v.path));
+      if (v.builtin.empty()) {
+        b_.decorate(var, spv::DecorationLocation, {static_cast<uint32_t>(v.location)});
+        if (!vertex && !vt->isFloatLike()) b_.decorate(var, spv::DecorationFlat);
+        inputAt[v.location] = var;
+      } else {
+        b_.decorate(var, spv::DecorationBuiltIn, {static_cast<uint32_t>(builtinOf(v.builtin))});
+      }
+      interfaceIds_.push_back(var);
     }
-    interfaceIds_.push_back(var);
     uint32_t value = b_.value(spv::OpLoad, typeId(storeType), {var});
     if (v.builtin == "FrontFacing" && vt->scalar != ScalarKind::Bool) {
       // Cg's FACE is +1 for front faces and -1 for back faces.
