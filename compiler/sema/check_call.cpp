@@ -295,7 +295,12 @@ void Checker::checkConstructor(Expr* e, const Type* t) {
     e->type = types_.error();
     return;
   }
-  for (auto& a : e->operands) a = convert(std::move(a), types_.withScalar(a->type, t->scalar), "a constructor");
+  for (auto& a : e->operands) {
+    // The target first: the moved-from `a` may be read after the move otherwise
+    // (argument order is unspecified; clang moves first).
+    const Type* to = types_.withScalar(a->type, t->scalar);
+    a = convert(std::move(a), to, "a constructor");
+  }
   if (e->operands.size() == 1 && e->operands[0]->constant) {
     e->constant = t->components() == 1;
     e->constValue = e->operands[0]->constValue;

@@ -205,7 +205,8 @@ void Checker::checkInit(ExprPtr& init, const Type* t) {
         checkExpr(e);
         if (e->type->isError()) continue;
         count += e->type->components();
-        e = convert(std::move(e), types_.withScalar(e->type, t->scalar), "an initializer");
+        const Type* to = types_.withScalar(e->type, t->scalar);  // before `e` is moved
+        e = convert(std::move(e), to, "an initializer");
       }
       if (count != t->components())
         wrong("needs " + std::to_string(t->components()) + " components, got " + std::to_string(count));
