@@ -17,6 +17,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(CGVK_BUILD_TESTS "Build the tests" ON)
 option(CGVK_BUILD_SAMPLES "Build the samples" ON)
+include(cmake/Sanitizers.cmake)  # CGVK_SANITIZE, CGVK_FUZZ: docs/robustness.md
 
 # Every dependency is a Debian 12 package (scripts/install-deps.sh).
 find_package(Threads REQUIRED)  # before glslang: its config names Threads::Threads

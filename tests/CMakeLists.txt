@@ -23,6 +23,8 @@ add_dependencies(cgvk_runtime_tests cgc cgvk-run)
 set(CGVK_TEST_ENV "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" "LP_NUM_THREADS=2")
 gtest_discover_tests(cgvk_runtime_tests PROPERTIES LABELS runtime ENVIRONMENT "${CGVK_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
+add_subdirectory(fuzz)  # libFuzzer targets and their smoke runs, with -DCGVK_FUZZ=ON
+
 # The conformance suite: lit over tests/conformance (ctest -L conformance).
 add_subdirectory(conformance)
 add_subdirectory(capi)  # the Cg C API and the installed package (ctest -L capi, -L package)

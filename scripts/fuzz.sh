@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer targets for a long while (docs/robustness.md).
+#
+#   scripts/fuzz.sh [SECONDS] [TARGET...]
+#
+# SECONDS per target (default 3600); TARGETs among preprocess_parse, compile,
+# job (default all, one after another). Builds them in build-fuzz with
+# clang-14 (CGVK_FUZZ_BUILD names another folder, e.g. build-asan). Each
+# target keeps its corpus in build-fuzz/fuzz/corpus/TARGET between runs,
+# seeded from the project's own programs; crashes land in
+# build-fuzz/fuzz/artifacts/TARGET. Every run appends its time and libFuzzer's
+# final figures to build-fuzz/fuzz/log.txt, the record robustness.md totals.
+# Two runs of this script at once may share the corpus folders (libFuzzer
+# reloads them), which is how to use more than one core.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-3600}
+[[ $# -gt 0 ]] && shift
+targets=("$@")
+[[ ${#targets[@]} -eq 0 ]] && targets=(preprocess_parse compile job)
+build=${CGVK_FUZZ_BUILD:-build-fuzz}
+
+CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCGVK_FUZZ=ON \
+  -DCGVK_BUILD_SAMPLES=OFF >/dev/null
+cmake --build "$build" -j2 --target "${targets[@]/#/fuzz_}"
+
+out=$build/fuzz
+log=$out/log.txt
+status=0
+for t in "${targets[@]}"; do
+  corpus=$out/corpus/$t artifacts=$out/artifacts/$t
+  mkdir -p "$corpus" "$artifacts"
+  echo "== fuzz_$t for ${seconds}s; corpus $corpus"
+  start=$(date +%s)
+  set +e
+  "$build/bin/fuzz_$t" -max_total_time="$seconds" -dict="$out/cg.dict" -timeout=10 -rss_limit_mb=2048 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" \
+    "$corpus" "$out/seeds/$t" 2>&1 | tee "$out/last-$t.txt" | grep -E '^#[0-9]+ +(DONE|INITED)|ERROR|SUMMARY|stat::'
+  rc=${PIPESTATUS[0]}
+  set -e
+  end=$(date +%s)
+  execs=$(awk '/stat::number_of_executed_units/ {print $2}' "$out/last-$t.txt")
+  crashes=$(find "$artifacts" -type f | wc -l)
+  [[ $rc -ne 0 ]] && status=1
+  echo "$(date -u +%FT%TZ) fuzz_$t seconds=$((end - start)) execs=$execs artifacts=$crashes" | tee -a "$log"
+done
+echo "== totals from $log"
+awk '{split($3, s, "="); split($4, e, "="); secs[$2] += s[2]; execs[$2] += e[2]}
+     END {for (t in secs) printf "%s: %d s, %d executions\n", t, secs[t], execs[t]}' "$log"
+exit $status

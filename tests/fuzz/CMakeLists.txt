@@ -1,0 +1,124 @@
+# libFuzzer targets (docs/robustness.md). Built only with -DCGVK_FUZZ=ON, in a
+# build of their own configured with clang (scripts/fuzz.sh, scripts/sanitize.sh):
+#
+#   fuzz_preprocess_parse  raw bytes -> preprocessor -> parser -> renderers
+#   fuzz_compile           raw bytes -> the whole compile; spirv-val is the oracle
+#   fuzz_job               raw bytes -> cgvk-run's job reader
+#
+# Each gets a seed corpus and the Cg dictionary, both made here at configure
+# time from the project's own files, and a smoke run in the test suite
+# (label `fuzz`). scripts/fuzz.sh runs them for as long as one likes.
+if(NOT CGVK_FUZZ)
+  return()
+endif()
+
+set(CGVK_FUZZ_DIR ${CMAKE_CURRENT_BINARY_DIR})
+# Seconds each smoke run fuzzes for in the test suite.
+set(CGVK_FUZZ_SMOKE_SECONDS 30 CACHE STRING "Seconds of fuzzing per target in the test suite")
+
+# ---- The dictionary: every keyword, operator, semantic and standard-library
+# name from grammar/*.def, and the preprocessor's words.
+# Built as text, not as a CMake list: "[" and ";" are words too.
+set(dict "# Cg words, generated from grammar/*.def by tests/fuzz/CMakeLists.txt\n")
+function(cgvk_dict_add word)
+  string(REPLACE "\\" "\\\\" word "${word}")
+  string(REPLACE "\"" "\\\"" word "${word}")
+  string(FIND "${dict}" "\n\"${word}\"\n" seen)
+  if(seen EQUAL -1)
+    set(dict "${dict}\"${word}\"\n" PARENT_SCOPE)
+  endif()
+endfunction()
+foreach(def tokens semantics stdlib)
+  set(file ${PROJECT_SOURCE_DIR}/grammar/${def}.def)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(READ ${file} text)
+  # List separators and brackets stand in as placeholders until the word is out.
+  string(REPLACE ";" "@SEMI@" text "${text}")
+  string(REPLACE "[" "@LBRACKET@" text "${text}")
+  string(REPLACE "]" "@RBRACKET@" text "${text}")
+  string(REGEX MATCHALL "\n(KEYWORD|PUNCT|SEMANTIC|BUILTIN)\\([^\"\n]*\"[^\"\n]+\"" entries "${text}")
+  foreach(entry IN LISTS entries)
+    string(REGEX MATCH "\"([^\"]+)\"$" _ "${entry}")
+    cgvk_dict_add("${CMAKE_MATCH_1}")
+  endforeach()
+endforeach()
+foreach(word "#define" "#undef" "#include" "#if" "#ifdef" "#ifndef" "#elif" "#else" "#endif"
+    "#line" "#pragma" "#error" "defined" "__LINE__" "__FILE__" "__VA_ARGS__" "#pragma once"
+    "float" "float2" "float3" "float4" "float4x4" "float3x3" "half4" "fixed4" "int" "int2" "bool" "void"
+    "sampler2D" "samplerCUBE" "main" ": POSITION" "1.0f" "0x1F" "1e38" "/*" "*/" "//")
+  cgvk_dict_add("${word}")
+endforeach()
+string(REPLACE "@SEMI@" ";" dict "${dict}")
+string(REPLACE "@LBRACKET@" "[" dict "${dict}")
+string(REPLACE "@RBRACKET@" "]" dict "${dict}")
+file(WRITE ${CGVK_FUZZ_DIR}/cg.dict "${dict}")
+
+# ---- Seed corpora. Every .cg file of the project, its entry point renamed to
+# `main` (fuzz_compile's entry) by a first line `#define ENTRY main`: the entry
+# is the name after `-entry` in the file's RUN lines, else the file's stem.
+file(GLOB_RECURSE cg_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/samples/*.cg ${PROJECT_SOURCE_DIR}/tests/*.cg)
+file(REMOVE_RECURSE ${CGVK_FUZZ_DIR}/seeds)
+foreach(cg IN LISTS cg_files)
+  file(READ ${cg} text)
+  get_filename_component(stem ${cg} NAME_WE)
+  set(entry ${stem})
+  if(text MATCHES "-entry[ \t]+([A-Za-z_][A-Za-z0-9_]*)")
+    set(entry ${CMAKE_MATCH_1})
+  elseif(text MATCHES "(^|\n)[A-Za-z0-9_ \t]+[ \t]([A-Za-z_][A-Za-z0-9_]*)[ \t]*\\([^;{]*:[ \t]*COLOR")
+    set(entry ${CMAKE_MATCH_2})  # a fragment program: first function returning : COLOR
+  endif()
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${cg})
+  string(REPLACE "/" "_" name ${rel})
+  set(prefix "#define ${entry} main\n")
+  # A fragment program: fuzz_compile compiles inputs whose first line is
+  # `//fragment` as fragment programs.
+  if(text MATCHES "fragment program" OR rel MATCHES "fragment")
+    set(prefix "//fragment\n${prefix}")
+  endif()
+  file(WRITE ${CGVK_FUZZ_DIR}/seeds/compile/${name} "${prefix}${text}")
+  file(WRITE ${CGVK_FUZZ_DIR}/seeds/preprocess_parse/${name} "${text}")
+endforeach()
+file(GLOB extra_seeds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/*.cg)
+foreach(seed IN LISTS extra_seeds)
+  file(COPY ${seed} DESTINATION ${CGVK_FUZZ_DIR}/seeds/compile)
+  file(COPY ${seed} DESTINATION ${CGVK_FUZZ_DIR}/seeds/preprocess_parse)
+endforeach()
+file(GLOB_RECURSE job_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/samples/*.json ${PROJECT_SOURCE_DIR}/tests/*.job.json
+  ${CMAKE_CURRENT_SOURCE_DIR}/seeds/*.json)
+foreach(job IN LISTS job_files)
+  file(COPY ${job} DESTINATION ${CGVK_FUZZ_DIR}/seeds/job)
+endforeach()
+
+# ---- The targets.
+function(cgvk_fuzz_target name)
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/compiler ${PROJECT_SOURCE_DIR}/grammar
+    ${PROJECT_SOURCE_DIR}/runtime)
+  target_link_libraries(${name} PRIVATE cgvk_warnings ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name} PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+cgvk_fuzz_target(fuzz_preprocess_parse cgvk_compiler)
+cgvk_fuzz_target(fuzz_compile cgvk_compiler SPIRV-Tools-static)
+cgvk_fuzz_target(fuzz_job cgvk_runtime)
+# The C API's name lookup (cgGetNamedParameter and friends) gets its target
+# when runtime/capi lands; see docs/robustness.md.
+
+# ---- Tests. Each target replays the inputs that once crashed it
+# (tests/fuzz/regressions/<target>/; the normal build replays them too, through
+# tests/unit/robustness_test.cpp), then fuzzes for a short while from its
+# seeds: a crash, a leak, a timeout (10 s an input) or 2 GiB of memory fails.
+set(common_flags -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1)
+foreach(target preprocess_parse compile job)
+  file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}/*)
+  if(regressions)
+    # Given files rather than folders, libFuzzer runs each once and stops.
+    add_test(NAME fuzz_regressions_${target} COMMAND fuzz_${target} -timeout=10 -rss_limit_mb=2048 ${regressions})
+    set_tests_properties(fuzz_regressions_${target} PROPERTIES LABELS fuzz TIMEOUT 300)
+  endif()
+  add_test(NAME fuzz_smoke_${target}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh $<TARGET_FILE:fuzz_${target}> ${CGVK_FUZZ_DIR}/work/${target}
+      ${CGVK_FUZZ_DIR}/seeds/${target} -dict=${CGVK_FUZZ_DIR}/cg.dict -max_total_time=${CGVK_FUZZ_SMOKE_SECONDS}
+      ${common_flags})
+  set_tests_properties(fuzz_smoke_${target} PROPERTIES LABELS fuzz TIMEOUT 600)
+endforeach()
