@@ -99,6 +99,13 @@ def write_summary(out, results, records, elapsed):
                                                                 tot['XPASS'], tot['other']))
     if failed:
         lines += ['', '## Failed', ''] + ['- ' + f for f in sorted(failed)]
+    sys.path.insert(0, HERE)
+    from conformance_format import read_known_failures
+    known = read_known_failures(os.path.join(SUITE, 'known-failures.txt'))
+    if known:
+        lines += ['', '## Known failures (known-failures.txt: compiler and runtime bugs)', '']
+        lines += ['- `%s`: %s%s' % (name, reason, '' if os.path.exists(os.path.join(SUITE, name)) else
+                                  ' **(stale: no such test)**') for name, reason in sorted(known.items())]
     recs = []
     for path in sorted(glob.glob(os.path.join(records, '*.json'))):
         with open(path, encoding='utf-8') as f:
