@@ -99,9 +99,13 @@ def write_summary(out, results, records, elapsed):
                                                                 tot['XPASS'], tot['other']))
     if failed:
         lines += ['', '## Failed', ''] + ['- ' + f for f in sorted(failed)]
-    sys.path.insert(0, HERE)
-    from conformance_format import read_known_failures
-    known = read_known_failures(os.path.join(SUITE, 'known-failures.txt'))
+    known = {}
+    with open(os.path.join(SUITE, 'known-failures.txt'), encoding='utf-8') as f:
+        for line in f:
+            line = line.strip()
+            if line and not line.startswith('#'):
+                name, _, reason = line.partition(' ')
+                known[name] = reason.strip()
     if known:
         lines += ['', '## Known failures (known-failures.txt: compiler and runtime bugs)', '']
         lines += ['- `%s`: %s%s' % (name, reason, '' if os.path.exists(os.path.join(SUITE, name)) else
