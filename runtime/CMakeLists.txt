@@ -23,3 +23,4 @@ add_executable(cgvk-run ${CMAKE_CURRENT_SOURCE_DIR}/run/cgvk_run.cpp)
 target_include_directories(cgvk-run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgvk-run PRIVATE cgvk_runtime cgvk_warnings nlohmann_json::nlohmann_json)
 add_subdirectory(capi)
+add_subdirectory(render)  # vertex+fragment rendering: runtime/render, cgvk/render.h

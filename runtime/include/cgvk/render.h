@@ -1,0 +1,124 @@
+// Rendering with a vertex+fragment pair of Cg programs, offscreen.
+//
+//   auto device = cgvk::Device::create();
+//   auto prog = cgvk::RenderProgram::fromFiles(device, "litKeyFrame.cg", "C6E4v_litKeyFrame",
+//                                              "textured.cg", "texturedColor");
+//   prog->setUniform("keyFrameBlend", {0.25f});
+//   prog->setInput("POSITION", positionsA, 3);
+//   prog->setTexture("decal", cgvk::Image::load("skin.bmp"));
+//   prog->setIndices(indices);
+//   cgvk::Image picture = prog->draw(cgvk::Primitive::Triangles, indexCount, 256, 256);
+//   picture.savePng("frame.png");
+//
+// By default the picture is what OpenGL would show for the same programs
+// (docs/samples.md, "Conventions"): clip-space y = +1 is the image's top
+// row and clip z from -w to w maps to depth 0..1. Errors throw cgvk::Error.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cgvk/runtime.h"
+
+namespace cgvk {
+
+// An RGBA picture, top row first, 4 floats per pixel (0..1 for 8-bit
+// sources and targets; float targets keep whatever the program wrote).
+class Image {
+ public:
+  Image() = default;
+  Image(uint32_t width, uint32_t height, std::array<float, 4> fill = {0, 0, 0, 0});
+
+  // Reads a PNG or BMP file (any bit depth stb_image reads; grey and RGB
+  // gain alpha 1). Throws cgvk::Error naming the file.
+  static Image load(const std::string& path);
+
+  uint32_t width() const { return width_; }
+  uint32_t height() const { return height_; }
+  std::array<float, 4> pixel(uint32_t x, uint32_t y) const;
+  void setPixel(uint32_t x, uint32_t y, std::array<float, 4> rgba);
+  // The pixel as 8-bit values, rounded as a UNORM8 target stores them.
+  std::array<uint8_t, 4> pixel8(uint32_t x, uint32_t y) const;
+  // Copies `src` with its top-left corner at (x, y), clipped to this image.
+  void blit(const Image& src, uint32_t x, uint32_t y);
+  std::vector<float>& data() { return rgba_; }
+  const std::vector<float>& data() const { return rgba_; }
+
+  // Writes an 8-bit RGBA PNG (values clamped to 0..1).
+  void savePng(const std::string& path) const;
+
+ private:
+  uint32_t width_ = 0, height_ = 0;
+  std::vector<float> rgba_;
+};
+
+// Writes `frames` (all the same size) as an animated PNG that loops
+// forever, each frame shown for `delayMs`. Viewers without APNG support
+// show the first frame.
+void saveAnimatedPng(const std::string& path, const std::vector<Image>& frames, uint32_t delayMs);
+
+enum class Primitive : uint8_t { Triangles, Points, Lines };
+enum class ColorFormat : uint8_t { RGBA8, RGBA32F };
+// OpenGL: y = +1 at the top row, z in -w..w. Vulkan: y = +1 at the bottom
+// row, z in 0..w, the module left as compiled.
+enum class ClipConvention : uint8_t { OpenGL, Vulkan };
+enum class Blend : uint8_t { None, Alpha, Additive };
+
+struct RenderOptions {
+  CompileOptions vertex;    // entry and stage are set by fromFiles/fromSource
+  CompileOptions fragment;
+  ColorFormat color = ColorFormat::RGBA8;
+  bool depthTest = true;    // a D32 depth target, cleared to 1, LESS
+  ClipConvention convention = ClipConvention::OpenGL;
+  Blend blend = Blend::None;
+};
+
+// A linked vertex+fragment pair with its pipelines, uniforms, inputs and
+// textures. Not thread-safe: use one per thread.
+class RenderProgram {
+ public:
+  static std::shared_ptr<RenderProgram> fromFiles(std::shared_ptr<Device> device, const std::string& vertexPath,
+                                                  const std::string& vertexEntry, const std::string& fragmentPath,
+                                                  const std::string& fragmentEntry, RenderOptions options = {});
+  // From modules compiled separately: the vertex one with
+  // VertexOutputMode::Graphics, the fragment one with Stage::Fragment.
+  // Their varyings must link by location (every fragment input needs a
+  // vertex output at its semantic's location), else an Error names the
+  // semantic.
+  static std::shared_ptr<RenderProgram> fromCompiled(std::shared_ptr<Device> device, CompileResult vertex,
+                                                     CompileResult fragment, RenderOptions options = {});
+  virtual ~RenderProgram() = default;
+
+  virtual const Reflection& vertexReflection() const = 0;
+  virtual const Reflection& fragmentReflection() const = 0;
+
+  // Sets a uniform in whichever programs declare `path` (both, if both
+  // do); paths and value order as VertexProgram::setUniform.
+  virtual void setUniform(std::string_view path, std::span<const float> values) = 0;
+  virtual void setUniform(std::string_view path, std::span<const int32_t> values) = 0;
+  void setUniform(std::string_view path, std::initializer_list<float> values) {
+    setUniform(path, std::span<const float>(values.begin(), values.size()));
+  }
+  // Binds a vertex input by semantic or parameter name, as
+  // VertexProgram::setInput; missing components read (0, 0, 0, 1).
+  virtual void setInput(std::string_view semanticOrName, std::span<const float> data, uint32_t componentsPerVertex) = 0;
+  // Draws indexed from now on (an empty span goes back to non-indexed).
+  virtual void setIndices(std::span<const uint32_t> indices) = 0;
+  // Binds a sampler of either program (sampler2D or samplerRECT) to a copy
+  // of `image`, sampled with linear filtering and repeat wrapping.
+  virtual void setTexture(std::string_view samplerPath, const Image& image) = 0;
+
+  // Draws `count` vertices (or indices, after setIndices) into a fresh
+  // width x height target cleared to `clear`, and reads it back.
+  virtual Image draw(Primitive primitive, uint32_t count, uint32_t width, uint32_t height,
+                     std::array<float, 4> clear = {0, 0, 0, 0}) = 0;
+
+  virtual std::shared_ptr<Device> device() const = 0;
+};
+
+}  // namespace cgvk

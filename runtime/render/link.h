@@ -1,0 +1,15 @@
+// Linking a vertex program's outputs to a fragment program's inputs.
+#pragma once
+
+#include "cgvk/reflection.h"
+
+namespace cgvk::render {
+
+// Both programs were compiled separately; the compiler gives every varying
+// a location fixed by its semantic (grammar/semantics.def), so they link
+// when every fragment input finds a vertex output at its location with at
+// least as many components of the same scalar kind. Throws cgvk::Error
+// naming the first fragment input that does not.
+void checkLink(const Reflection& vertex, const Reflection& fragment);
+
+}  // namespace cgvk::render

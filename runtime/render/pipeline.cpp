@@ -1,0 +1,309 @@
+// Render pipelines; see pipeline.h.
+#include "render/pipeline.h"
+
+namespace cgvk::render {
+namespace {
+
+VkShaderModule makeModule(const vk::Api& vk, VkDevice dev, const std::vector<uint32_t>& spirv) {
+  VkShaderModuleCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
+  info.codeSize = spirv.size() * sizeof(uint32_t);
+  info.pCode = spirv.data();
+  VkShaderModule module = VK_NULL_HANDLE;
+  vk::check(vk.vkCreateShaderModule(dev, &info, nullptr, &module), "vkCreateShaderModule");
+  return module;
+}
+
+VkPrimitiveTopology topology(Primitive p) {
+  switch (p) {
+    case Primitive::Points: return VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+    case Primitive::Lines: return VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+    default: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  }
+}
+
+const VkFormat kFloatFormats[] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT,
+                                  VK_FORMAT_R32G32B32A32_SFLOAT};
+
+}  // namespace
+
+RenderPipelines::RenderPipelines(vk::VulkanDevice& device, const RenderApi& api, PipelineDesc desc)
+    : device_(device), api_(api), desc_(std::move(desc)) {
+  const vk::Api& vk = device_.api();
+  VkDevice dev = device_.handle();
+  try {
+    uint32_t uniforms = 0, samplers = 0;
+    for (const SetDesc& s : desc_.sets) {
+      std::vector<VkDescriptorSetLayoutBinding> bindings;
+      if (s.uniformBinding >= 0) {
+        bindings.push_back({uint32_t(s.uniformBinding), VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, s.stage, nullptr});
+        ++uniforms;
+      }
+      for (uint32_t b : s.samplerBindings) {
+        bindings.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, s.stage, nullptr});
+        ++samplers;
+      }
+      VkDescriptorSetLayoutCreateInfo info{};
+      info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
+      info.bindingCount = uint32_t(bindings.size());
+      info.pBindings = bindings.data();
+      VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+      vk::check(vk.vkCreateDescriptorSetLayout(dev, &info, nullptr, &layout), "vkCreateDescriptorSetLayout");
+      setLayouts_.push_back(layout);
+    }
+    std::vector<VkDescriptorPoolSize> sizes;
+    if (uniforms) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms});
+    if (samplers) sizes.push_back({VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, samplers});
+    VkDescriptorPoolCreateInfo poolInfo{};
+    poolInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+    poolInfo.maxSets = uint32_t(setLayouts_.size());
+    poolInfo.poolSizeCount = uint32_t(sizes.size());
+    poolInfo.pPoolSizes = sizes.data();
+    vk::check(vk.vkCreateDescriptorPool(dev, &poolInfo, nullptr, &pool_), "vkCreateDescriptorPool");
+    sets_.resize(setLayouts_.size());
+    VkDescriptorSetAllocateInfo alloc{};
+    alloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+    alloc.descriptorPool = pool_;
+    alloc.descriptorSetCount = uint32_t(setLayouts_.size());
+    alloc.pSetLayouts = setLayouts_.data();
+    vk::check(vk.vkAllocateDescriptorSets(dev, &alloc, sets_.data()), "vkAllocateDescriptorSets");
+
+    VkPipelineLayoutCreateInfo layoutInfo{};
+    layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
+    layoutInfo.setLayoutCount = uint32_t(setLayouts_.size());
+    layoutInfo.pSetLayouts = setLayouts_.data();
+    vk::check(vk.vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
+    vertexModule_ = makeModule(vk, dev, *desc_.vertexSpirv);
+    fragmentModule_ = makeModule(vk, dev, *desc_.fragmentSpirv);
+  } catch (...) {
+    destroy();
+    throw;
+  }
+}
+
+void RenderPipelines::destroy() noexcept {
+  const vk::Api& vk = device_.api();
+  VkDevice dev = device_.handle();
+  for (VkPipeline& p : pipelines_) {
+    if (p) vk.vkDestroyPipeline(dev, p, nullptr);
+    p = VK_NULL_HANDLE;
+  }
+  if (vertexModule_) vk.vkDestroyShaderModule(dev, vertexModule_, nullptr);
+  if (fragmentModule_) vk.vkDestroyShaderModule(dev, fragmentModule_, nullptr);
+  if (layout_) vk.vkDestroyPipelineLayout(dev, layout_, nullptr);
+  if (pool_) vk.vkDestroyDescriptorPool(dev, pool_, nullptr);
+  for (VkDescriptorSetLayout l : setLayouts_) vk.vkDestroyDescriptorSetLayout(dev, l, nullptr);
+  vertexModule_ = fragmentModule_ = VK_NULL_HANDLE;
+  layout_ = VK_NULL_HANDLE;
+  pool_ = VK_NULL_HANDLE;
+  setLayouts_.clear();
+}
+
+void RenderPipelines::bindUniformBuffer(uint32_t set, uint32_t binding, VkBuffer buffer, VkDeviceSize size) {
+  VkDescriptorBufferInfo info{buffer, 0, size};
+  VkWriteDescriptorSet write{};
+  write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+  write.dstSet = sets_[set];
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  write.pBufferInfo = &info;
+  device_.api().vkUpdateDescriptorSets(device_.handle(), 1, &write, 0, nullptr);
+}
+
+void RenderPipelines::bindTexture(uint32_t set, uint32_t binding, VkImageView view, VkSampler sampler) {
+  VkDescriptorImageInfo info{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet write{};
+  write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+  write.dstSet = sets_[set];
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  write.pImageInfo = &info;
+  device_.api().vkUpdateDescriptorSets(device_.handle(), 1, &write, 0, nullptr);
+}
+
+VkPipeline RenderPipelines::pipeline(Primitive primitive) {
+  VkPipeline& slot = pipelines_[size_t(primitive)];
+  if (slot) return slot;
+  VkPipelineShaderStageCreateInfo stages[2]{};
+  stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = vertexModule_;
+  stages[0].pName = desc_.vertexEntry.c_str();
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = fragmentModule_;
+  stages[1].pName = desc_.fragmentEntry.c_str();
+
+  std::vector<VkVertexInputBindingDescription> bindings;
+  std::vector<VkVertexInputAttributeDescription> attributes;
+  for (uint32_t i = 0; i < desc_.attributes.size(); ++i) {
+    const AttributeDesc& a = desc_.attributes[i];
+    bindings.push_back({i, a.components * 4, VK_VERTEX_INPUT_RATE_VERTEX});
+    attributes.push_back({a.location, i, kFloatFormats[a.components - 1], 0});
+  }
+  VkPipelineVertexInputStateCreateInfo vertexInput{};
+  vertexInput.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
+  vertexInput.vertexBindingDescriptionCount = uint32_t(bindings.size());
+  vertexInput.pVertexBindingDescriptions = bindings.data();
+  vertexInput.vertexAttributeDescriptionCount = uint32_t(attributes.size());
+  vertexInput.pVertexAttributeDescriptions = attributes.data();
+
+  VkPipelineInputAssemblyStateCreateInfo assembly{};
+  assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
+  assembly.topology = topology(primitive);
+
+  VkPipelineViewportStateCreateInfo viewport{};
+  viewport.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+
+  VkPipelineRasterizationStateCreateInfo raster{};
+  raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = VK_CULL_MODE_NONE;
+  // With the y flip the winding seen on screen is OpenGL's, so its default
+  // (counter-clockwise front faces) gives FACE the same sign as in OpenGL.
+  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  raster.lineWidth = 1.0f;
+
+  VkPipelineMultisampleStateCreateInfo multisample{};
+  multisample.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
+  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+
+  VkPipelineDepthStencilStateCreateInfo depth{};
+  depth.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
+  depth.depthTestEnable = desc_.depthTest;
+  depth.depthWriteEnable = desc_.depthTest && desc_.blend == Blend::None;  // translucent layers do not occlude
+  depth.depthCompareOp = VK_COMPARE_OP_LESS;
+
+  VkPipelineColorBlendAttachmentState attachment{};
+  attachment.colorWriteMask =
+      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  if (desc_.blend != Blend::None) {
+    attachment.blendEnable = VK_TRUE;
+    attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    attachment.dstColorBlendFactor =
+        desc_.blend == Blend::Additive ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    attachment.colorBlendOp = VK_BLEND_OP_ADD;
+    attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    attachment.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
+  VkPipelineColorBlendStateCreateInfo blend{};
+  blend.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
+  blend.attachmentCount = 1;
+  blend.pAttachments = &attachment;
+
+  VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dynamicState{};
+  dynamicState.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO;
+  dynamicState.dynamicStateCount = 2;
+  dynamicState.pDynamicStates = dynamic;
+
+  VkPipelineRenderingCreateInfo rendering{};
+  rendering.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachmentFormats = &desc_.colorFormat;
+  rendering.depthAttachmentFormat = desc_.depthTest ? VK_FORMAT_D32_SFLOAT : VK_FORMAT_UNDEFINED;
+
+  VkGraphicsPipelineCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
+  info.pNext = &rendering;
+  info.stageCount = 2;
+  info.pStages = stages;
+  info.pVertexInputState = &vertexInput;
+  info.pInputAssemblyState = &assembly;
+  info.pViewportState = &viewport;
+  info.pRasterizationState = &raster;
+  info.pMultisampleState = &multisample;
+  info.pDepthStencilState = &depth;
+  info.pColorBlendState = &blend;
+  info.pDynamicState = &dynamicState;
+  info.layout = layout_;
+  vk::check(device_.api().vkCreateGraphicsPipelines(device_.handle(), VK_NULL_HANDLE, 1, &info, nullptr, &slot),
+            "vkCreateGraphicsPipelines");
+  return slot;
+}
+
+void RenderPipelines::record(VkCommandBuffer cmd, Primitive primitive, const DrawTargets& t,
+                             const std::vector<VkBuffer>& vertexBuffers, VkBuffer indices, uint32_t count) {
+  const vk::Api& vk = device_.api();
+  VkPipeline pipe = pipeline(primitive);
+  const uint32_t w = t.color->width(), h = t.color->height();
+  t.color->transition(vk, cmd, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                      VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+                      VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
+  if (t.depth)
+    t.depth->transition(vk, cmd, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                        VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                        VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+                        VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+  VkRenderingAttachmentInfo color{};
+  color.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+  color.imageView = t.color->view();
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  for (int i = 0; i < 4; ++i) color.clearValue.color.float32[i] = t.clear[size_t(i)];
+  VkRenderingAttachmentInfo depth{};
+  depth.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+  depth.imageView = t.depth ? t.depth->view() : VK_NULL_HANDLE;
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo rendering{};
+  rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
+  rendering.renderArea = {{0, 0}, {w, h}};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &color;
+  rendering.pDepthAttachment = t.depth ? &depth : nullptr;
+  vk.vkCmdBeginRendering(cmd, &rendering);
+
+  vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe);
+  vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, uint32_t(sets_.size()), sets_.data(), 0,
+                             nullptr);
+  // OpenGL's picture: a viewport of negative height starting at the bottom
+  // row puts clip y = +1 on row 0 (Vulkan 1.3, 24.9 "Controlling the
+  // Viewport"; negative heights are core since 1.1).
+  VkViewport viewport{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
+  if (desc_.flipY) {
+    viewport.y = float(h);
+    viewport.height = -float(h);
+  }
+  api_.vkCmdSetViewport(cmd, 0, 1, &viewport);
+  VkRect2D scissor{{0, 0}, {w, h}};
+  api_.vkCmdSetScissor(cmd, 0, 1, &scissor);
+  if (!vertexBuffers.empty()) {
+    std::vector<VkDeviceSize> offsets(vertexBuffers.size(), 0);
+    vk.vkCmdBindVertexBuffers(cmd, 0, uint32_t(vertexBuffers.size()), vertexBuffers.data(), offsets.data());
+  }
+  if (indices) {
+    api_.vkCmdBindIndexBuffer(cmd, indices, 0, VK_INDEX_TYPE_UINT32);
+    api_.vkCmdDrawIndexed(cmd, count, 1, 0, 0, 0);
+  } else {
+    vk.vkCmdDraw(cmd, count, 1, 0, 0);
+  }
+  vk.vkCmdEndRendering(cmd);
+
+  t.color->transition(vk, cmd, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                      VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                      VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {w, h, 1};
+  api_.vkCmdCopyImageToBuffer(cmd, t.color->image(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.readback, 1, &region);
+  VkBufferMemoryBarrier barrier{};
+  barrier.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
+  barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.buffer = t.readback;
+  barrier.size = VK_WHOLE_SIZE;
+  vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &barrier,
+                          0, nullptr);
+}
+
+}  // namespace cgvk::render

@@ -1,0 +1,77 @@
+// The graphics pipelines of a render pair (one per primitive topology, made
+// when first drawn), their layout and descriptor sets, and the commands of
+// one draw into offscreen targets.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cgvk/render.h"
+#include "render/gpu_image.h"
+#include "render/render_api.h"
+
+namespace cgvk::render {
+
+struct SetDesc {
+  VkShaderStageFlags stage = 0;
+  int32_t uniformBinding = -1;  // -1: no uniform block
+  std::vector<uint32_t> samplerBindings;
+};
+
+struct AttributeDesc {
+  uint32_t location = 0;
+  uint32_t components = 0;  // float32 components per vertex, tightly packed
+};
+
+struct PipelineDesc {
+  const std::vector<uint32_t>* vertexSpirv = nullptr;
+  const std::vector<uint32_t>* fragmentSpirv = nullptr;
+  std::string vertexEntry, fragmentEntry;
+  std::vector<SetDesc> sets;  // set 0: vertex, set 1: fragment
+  std::vector<AttributeDesc> attributes;  // attribute i reads vertex buffer binding i
+  VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+  bool depthTest = true;
+  Blend blend = Blend::None;
+  bool flipY = true;  // negative-height viewport: clip y = +1 at the top row
+};
+
+struct DrawTargets {
+  const GpuImage* color = nullptr;
+  const GpuImage* depth = nullptr;  // null without a depth test
+  VkBuffer readback = VK_NULL_HANDLE;
+  std::array<float, 4> clear{};
+};
+
+class RenderPipelines {
+ public:
+  RenderPipelines(vk::VulkanDevice& device, const RenderApi& api, PipelineDesc desc);
+  ~RenderPipelines() { destroy(); }
+  RenderPipelines(const RenderPipelines&) = delete;
+  RenderPipelines& operator=(const RenderPipelines&) = delete;
+
+  void bindUniformBuffer(uint32_t set, uint32_t binding, VkBuffer buffer, VkDeviceSize size);
+  void bindTexture(uint32_t set, uint32_t binding, VkImageView view, VkSampler sampler);
+
+  // Records: targets to attachment layouts, clear, draw (indexed when
+  // `indices` is set), colour to the readback buffer, visible to the host.
+  void record(VkCommandBuffer cmd, Primitive primitive, const DrawTargets& targets,
+              const std::vector<VkBuffer>& vertexBuffers, VkBuffer indices, uint32_t count);
+
+ private:
+  VkPipeline pipeline(Primitive primitive);
+  void destroy() noexcept;
+
+  vk::VulkanDevice& device_;
+  const RenderApi& api_;
+  PipelineDesc desc_;
+  std::vector<VkDescriptorSetLayout> setLayouts_;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  std::vector<VkDescriptorSet> sets_;
+  VkShaderModule vertexModule_ = VK_NULL_HANDLE, fragmentModule_ = VK_NULL_HANDLE;
+  std::array<VkPipeline, 3> pipelines_{};  // by Primitive
+};
+
+}  // namespace cgvk::render

@@ -1,0 +1,332 @@
+// RenderProgram over Vulkan: a vertex and a fragment module linked by
+// varying location, drawn with dynamic rendering into offscreen targets and
+// read back. The vertex program's descriptors stay in set 0; the fragment
+// program's move to set 1 (both are compiled to set 0).
+#include <cstring>
+#include <map>
+#include <set>
+
+#include "cgvk/render.h"
+#include "program/uniform_block.h"
+#include "program/varyings.h"
+#include "render/gpu_image.h"
+#include "render/link.h"
+#include "render/pipeline.h"
+#include "render/spirv_patch.h"
+
+namespace cgvk {
+namespace {
+
+using program::describeVarying;
+using program::describeVaryings;
+
+constexpr uint32_t kFragmentSet = 1;
+
+// One vertex attribute location and its buffer (full input width, missing
+// components filled with 0, 0, 0, 1).
+struct InputSlot {
+  uint32_t location = 0;
+  uint32_t components = 0;
+  vk::Buffer buffer;
+  uint32_t vertices = 0;
+  bool bound = false;
+  std::string what;  // for messages
+};
+
+// One stage's uniforms and samplers.
+struct StageState {
+  CompileResult module;
+  program::UniformBlock uniforms;
+  vk::Buffer uniformBuffer;
+  std::vector<std::shared_ptr<render::Texture>> textures;  // by reflection.samplers index
+};
+
+class VulkanRenderProgram final : public RenderProgram {
+ public:
+  VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult vertex, CompileResult fragment,
+                      RenderOptions options);
+  ~VulkanRenderProgram() override { device_->api().vkDeviceWaitIdle(device_->handle()); }
+
+  const Reflection& vertexReflection() const override { return stages_[0].module.reflection; }
+  const Reflection& fragmentReflection() const override { return stages_[1].module.reflection; }
+  void setUniform(std::string_view path, std::span<const float> values) override { setUniformAny(path, values); }
+  void setUniform(std::string_view path, std::span<const int32_t> values) override { setUniformAny(path, values); }
+  void setInput(std::string_view key, std::span<const float> data, uint32_t components) override;
+  void setIndices(std::span<const uint32_t> indices) override;
+  void setTexture(std::string_view samplerPath, const Image& image) override;
+  Image draw(Primitive primitive, uint32_t count, uint32_t width, uint32_t height,
+             std::array<float, 4> clear) override;
+  std::shared_ptr<Device> device() const override { return device_; }
+
+ private:
+  template <typename T>
+  void setUniformAny(std::string_view path, std::span<const T> values);
+  void checkReady(Primitive primitive, uint32_t count) const;
+  void resizeTargets(uint32_t width, uint32_t height);
+
+  // Declared first so that it is destroyed last.
+  std::shared_ptr<vk::VulkanDevice> device_;
+  render::RenderApi api_;
+  RenderOptions options_;
+  StageState stages_[2];
+  std::vector<InputSlot> slots_;
+  vk::Buffer indexBuffer_;
+  uint32_t indexCount_ = 0;
+  uint32_t maxIndex_ = 0;
+  std::unique_ptr<render::RenderPipelines> pipelines_;
+  render::GpuImage color_, depth_;
+  vk::Buffer readback_;
+};
+
+VkFormat colorFormat(ColorFormat f) {
+  return f == ColorFormat::RGBA32F ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R8G8B8A8_UNORM;
+}
+
+VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult vertex,
+                                         CompileResult fragment, RenderOptions options)
+    : device_(std::move(device)), api_(*device_), options_(std::move(options)) {
+  device_->checkValidation("a previous call");
+  render::checkLink(vertex.reflection, fragment.reflection);
+  if (options_.convention == ClipConvention::OpenGL) vertex.spirv = render::remapClipDepth(vertex.spirv);
+  std::set<uint32_t> consumed;
+  for (const Varying& in : fragment.reflection.inputs)
+    if (in.location >= 0) consumed.insert(uint32_t(in.location));
+  vertex.spirv = render::privatizeOutputs(vertex.spirv, consumed);
+  fragment.spirv = render::moveDescriptorSet(fragment.spirv, 0, kFragmentSet);
+  stages_[0].module = std::move(vertex);
+  stages_[1].module = std::move(fragment);
+
+  render::PipelineDesc desc;
+  desc.vertexSpirv = &stages_[0].module.spirv;
+  desc.fragmentSpirv = &stages_[1].module.spirv;
+  desc.vertexEntry = render::entryPointName(stages_[0].module.spirv);
+  desc.fragmentEntry = render::entryPointName(stages_[1].module.spirv);
+  desc.colorFormat = colorFormat(options_.color);
+  desc.depthTest = options_.depthTest;
+  desc.blend = options_.blend;
+  desc.flipY = options_.convention == ClipConvention::OpenGL;
+  for (int s = 0; s < 2; ++s) {
+    const Reflection& r = stages_[s].module.reflection;
+    render::SetDesc set;
+    set.stage = s == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
+    if (r.uniformBlockSize > 0) set.uniformBinding = int32_t(r.uniformBinding);
+    for (const Sampler& smp : r.samplers) {
+      if (smp.dim != SamplerDim::Dim2D && smp.dim != SamplerDim::Rect)
+        throw Error("sampler '" + smp.path + "': only sampler2D and samplerRECT can be bound to images yet");
+      if (smp.shadow) throw Error("sampler '" + smp.path + "': shadow (depth-compare) textures are not supported yet");
+      set.samplerBindings.push_back(smp.binding);
+    }
+    desc.sets.push_back(set);
+    stages_[s].uniforms = program::UniformBlock(r);
+    stages_[s].textures.resize(r.samplers.size());
+  }
+
+  // Vertex inputs: one slot per location (aliasing semantics share one).
+  std::map<uint32_t, size_t> byLocation;
+  for (const Varying& v : vertexReflection().inputs) {
+    if (v.location < 0) continue;
+    if (v.type.scalar != ScalarKind::Float && v.type.scalar != ScalarKind::Half && v.type.scalar != ScalarKind::Fixed)
+      throw Error("varying input " + describeVarying(v) + ": only float inputs can be rendered yet");
+    auto [it, fresh] = byLocation.emplace(uint32_t(v.location), slots_.size());
+    if (fresh) {
+      slots_.emplace_back();
+      slots_.back().location = uint32_t(v.location);
+      slots_.back().what = describeVarying(v);
+    }
+    slots_[it->second].components = std::max(slots_[it->second].components, v.type.components());
+  }
+  for (const InputSlot& s : slots_) desc.attributes.push_back({s.location, s.components});
+  pipelines_ = std::make_unique<render::RenderPipelines>(*device_, api_, desc);
+
+  for (int s = 0; s < 2; ++s) {
+    const Reflection& r = stages_[s].module.reflection;
+    if (r.uniformBlockSize == 0) continue;
+    VkDeviceSize size = (VkDeviceSize(r.uniformBlockSize) + 15) / 16 * 16;
+    stages_[s].uniformBuffer =
+        vk::Buffer(*device_, size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::Buffer::Access::Upload);
+    pipelines_->bindUniformBuffer(uint32_t(s), r.uniformBinding, stages_[s].uniformBuffer.handle(), size);
+  }
+  device_->checkValidation("pipeline creation");
+}
+
+template <typename T>
+void VulkanRenderProgram::setUniformAny(std::string_view path, std::span<const T> values) {
+  device_->checkValidation("a previous call");
+  bool found = false;
+  for (StageState& s : stages_) {
+    bool names = true;
+    try {
+      program::locateUniform(s.uniforms.members(), path);
+    } catch (const Error&) {
+      names = false;
+    }
+    if (!names) continue;
+    s.uniforms.set(path, values);  // a size error here is the caller's, and is thrown
+    found = true;
+  }
+  if (found) return;
+  std::vector<UniformMember> all = stages_[0].uniforms.members();
+  all.insert(all.end(), stages_[1].uniforms.members().begin(), stages_[1].uniforms.members().end());
+  throw Error("unknown uniform '" + std::string(path) + "' in either program; " +
+              program::nearbyUniformNames(all, path));
+}
+
+void VulkanRenderProgram::setInput(std::string_view key, std::span<const float> data, uint32_t components) {
+  device_->checkValidation("a previous call");
+  const Reflection& r = vertexReflection();
+  std::vector<size_t> found = program::findVaryings(r.inputs, key);
+  if (found.empty())
+    throw Error("unknown varying input '" + std::string(key) + "'; the inputs are " + describeVaryings(r.inputs));
+  const Varying& v = r.inputs[found[0]];
+  InputSlot* slot = nullptr;
+  for (InputSlot& s : slots_) slot = s.location == uint32_t(v.location) ? &s : slot;
+  if (!slot) throw Error("varying input " + describeVarying(v) + " is a built-in and takes no data");
+  const std::string what = "varying input " + describeVarying(v);
+  if (components == 0 || components > v.type.components())
+    throw Error(what + " takes 1 to " + std::to_string(v.type.components()) + " components per vertex, got " +
+                std::to_string(components));
+  if (data.size() % components != 0)
+    throw Error(what + ": " + std::to_string(data.size()) + " values are not a whole number of vertices of " +
+                std::to_string(components) + " components");
+  const size_t vertices = data.size() / components;
+  if (vertices == 0) throw Error(what + ": no vertices");
+  VkDeviceSize bytes = VkDeviceSize(vertices) * slot->components * 4;
+  if (bytes > slot->buffer.size())  // the device is idle between draws, so a buffer is reused in place
+    slot->buffer = vk::Buffer(*device_, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vk::Buffer::Access::Upload);
+  static constexpr float kDefaults[4] = {0, 0, 0, 1};  // as Vulkan and OpenGL fill missing components
+  auto* out = reinterpret_cast<float*>(slot->buffer.data());
+  for (size_t i = 0; i < vertices; ++i)
+    for (uint32_t k = 0; k < slot->components; ++k)
+      *out++ = k < components ? data[i * components + k] : kDefaults[k];
+  slot->vertices = uint32_t(vertices);
+  slot->bound = true;
+}
+
+void VulkanRenderProgram::setIndices(std::span<const uint32_t> indices) {
+  device_->checkValidation("a previous call");
+  indexCount_ = uint32_t(indices.size());
+  maxIndex_ = 0;
+  for (uint32_t i : indices) maxIndex_ = std::max(maxIndex_, i);
+  if (indices.empty()) return;
+  VkDeviceSize bytes = indices.size_bytes();
+  if (bytes > indexBuffer_.size())
+    indexBuffer_ = vk::Buffer(*device_, bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, vk::Buffer::Access::Upload);
+  std::memcpy(indexBuffer_.data(), indices.data(), bytes);
+}
+
+void VulkanRenderProgram::setTexture(std::string_view path, const Image& image) {
+  device_->checkValidation("a previous call");
+  bool found = false;
+  std::shared_ptr<render::Texture> texture;
+  for (uint32_t s = 0; s < 2; ++s) {
+    const auto& samplers = stages_[s].module.reflection.samplers;
+    for (size_t i = 0; i < samplers.size(); ++i) {
+      if (samplers[i].path != path) continue;
+      if (!texture) texture = std::make_shared<render::Texture>(*device_, api_, image);
+      stages_[s].textures[i] = texture;
+      pipelines_->bindTexture(s, samplers[i].binding, texture->view(), texture->sampler());
+      found = true;
+    }
+  }
+  if (!found) {
+    std::string names;
+    for (const StageState& s : stages_)
+      for (const Sampler& smp : s.module.reflection.samplers) names += (names.empty() ? "'" : ", '") + smp.path + "'";
+    throw Error("unknown sampler '" + std::string(path) + "'; the samplers are " +
+                (names.empty() ? std::string("none") : names));
+  }
+  device_->checkValidation("texture upload");
+}
+
+void VulkanRenderProgram::checkReady(Primitive primitive, uint32_t count) const {
+  if (count == 0) throw Error("draw of 0 vertices");
+  const uint32_t needed = indexCount_ ? maxIndex_ + 1 : count;
+  if (indexCount_ && count > indexCount_)
+    throw Error("draw of " + std::to_string(count) + " indices; only " + std::to_string(indexCount_) + " are set");
+  for (const InputSlot& s : slots_) {
+    if (!s.bound) throw Error("varying input " + s.what + " is not bound (setInput)");
+    if (s.vertices < needed)
+      throw Error("varying input " + s.what + " has " + std::to_string(s.vertices) + " vertices; the draw reads " +
+                  std::to_string(needed));
+  }
+  for (const StageState& st : stages_)
+    for (size_t i = 0; i < st.textures.size(); ++i)
+      if (!st.textures[i]) throw Error("sampler '" + st.module.reflection.samplers[i].path + "' has no texture (setTexture)");
+  if (primitive == Primitive::Points) {
+    bool size = false;
+    for (const Varying& o : vertexReflection().outputs) size = size || o.builtin == "PointSize";
+    if (!size) throw Error("drawing points needs a vertex program that writes PSIZE (Vulkan has no default point size)");
+  }
+}
+
+void VulkanRenderProgram::resizeTargets(uint32_t width, uint32_t height) {
+  if (color_ && color_.width() == width && color_.height() == height) return;
+  color_ = render::GpuImage(*device_, api_, colorFormat(options_.color), width, height,
+                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                            VK_IMAGE_ASPECT_COLOR_BIT);
+  if (options_.depthTest)
+    depth_ = render::GpuImage(*device_, api_, VK_FORMAT_D32_SFLOAT, width, height,
+                              VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+  VkDeviceSize texel = options_.color == ColorFormat::RGBA32F ? 16 : 4;
+  readback_ = vk::Buffer(*device_, VkDeviceSize(width) * height * texel, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                         vk::Buffer::Access::Readback);
+}
+
+Image VulkanRenderProgram::draw(Primitive primitive, uint32_t count, uint32_t width, uint32_t height,
+                                std::array<float, 4> clear) {
+  device_->checkValidation("a previous call");
+  checkReady(primitive, count);
+  resizeTargets(width, height);
+  for (StageState& s : stages_) {
+    if (!s.uniformBuffer || !s.uniforms.dirty()) continue;
+    std::memcpy(s.uniformBuffer.data(), s.uniforms.bytes().data(), s.uniforms.bytes().size());
+    s.uniforms.clearDirty();
+  }
+  std::vector<VkBuffer> vertexBuffers;
+  for (const InputSlot& s : slots_) vertexBuffers.push_back(s.buffer.handle());
+  render::DrawTargets targets{&color_, options_.depthTest ? &depth_ : nullptr, readback_.handle(), clear};
+  device_->submitAndWait([&](VkCommandBuffer cmd) {
+    pipelines_->record(cmd, primitive, targets, vertexBuffers, indexCount_ ? indexBuffer_.handle() : VK_NULL_HANDLE,
+                       count);
+  });
+  device_->checkValidation("drawing");
+
+  Image image(width, height);
+  const size_t n = size_t(width) * height * 4;
+  if (options_.color == ColorFormat::RGBA32F) {
+    std::memcpy(image.data().data(), readback_.data(), n * sizeof(float));
+  } else {
+    const auto* bytes = reinterpret_cast<const uint8_t*>(readback_.data());
+    for (size_t i = 0; i < n; ++i) image.data()[i] = bytes[i] / 255.0f;
+  }
+  return image;
+}
+
+}  // namespace
+
+std::shared_ptr<RenderProgram> RenderProgram::fromCompiled(std::shared_ptr<Device> device, CompileResult vertex,
+                                                           CompileResult fragment, RenderOptions options) {
+  auto vkDevice = std::dynamic_pointer_cast<vk::VulkanDevice>(device);
+  if (!vkDevice) throw Error("internal error: the device is not a cgvk Vulkan device");
+  return std::make_shared<VulkanRenderProgram>(std::move(vkDevice), std::move(vertex), std::move(fragment),
+                                               std::move(options));
+}
+
+std::shared_ptr<RenderProgram> RenderProgram::fromFiles(std::shared_ptr<Device> device, const std::string& vertexPath,
+                                                        const std::string& vertexEntry,
+                                                        const std::string& fragmentPath,
+                                                        const std::string& fragmentEntry, RenderOptions options) {
+  CompileOptions vo = options.vertex, fo = options.fragment;
+  vo.entry = vertexEntry;
+  vo.stage = Stage::Vertex;
+  vo.vertexMode = VertexOutputMode::Graphics;
+  fo.entry = fragmentEntry;
+  fo.stage = Stage::Fragment;
+  CompileResult v = compileFile(vertexPath, vo);
+  if (!v.ok()) throw CompileError("cannot compile vertex program '" + vertexPath + "'", v.diagnostics);
+  CompileResult f = compileFile(fragmentPath, fo);
+  if (!f.ok()) throw CompileError("cannot compile fragment program '" + fragmentPath + "'", f.diagnostics);
+  return fromCompiled(std::move(device), std::move(v), std::move(f), std::move(options));
+}
+
+}  // namespace cgvk

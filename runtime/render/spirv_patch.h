@@ -1,0 +1,37 @@
+// Small rewrites of compiled modules that rendering needs and the compiler
+// does not do: the OpenGL depth convention, and moving a program's
+// descriptors to another set so that a vertex and a fragment program
+// (both compiled to set 0) can share one pipeline layout.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cgvk::render {
+
+// Before every store to the Position built-in, replaces z by (z + w) / 2,
+// which maps OpenGL's clip volume -w <= z <= w onto Vulkan's 0 <= z <= w
+// (Vulkan 1.3, 27.1 "Primitive Clipping"; OpenGL 4.6, 13.7). Throws
+// cgvk::Error if Position is written any other way than one whole store.
+std::vector<uint32_t> remapClipDepth(const std::vector<uint32_t>& words);
+
+// Rewrites every DescriptorSet decoration from `from` to `to`.
+std::vector<uint32_t> moveDescriptorSet(const std::vector<uint32_t>& words, uint32_t from, uint32_t to);
+
+}  // namespace cgvk::render
+
+namespace cgvk::render {
+// The name of the module's first entry point (OpEntryPoint).
+std::string entryPointName(const std::vector<uint32_t>& words);
+}  // namespace cgvk::render
+
+#include <set>
+
+namespace cgvk::render {
+// Turns vertex outputs at locations not in `consumed` into private
+// variables, so that a program writing more varyings than its fragment
+// partner reads links without the validation layer's OutputNotConsumed
+// warning. An output reached through an access chain is left alone.
+std::vector<uint32_t> privatizeOutputs(const std::vector<uint32_t>& words, const std::set<uint32_t>& consumed);
+}  // namespace cgvk::render
