@@ -33,6 +33,23 @@ struct Session {
   }
 };
 
+// Pragmas cgc and its users' tools knew; others are ignored with C0106.
+// `parameter` declares a runtime parameter (libretro's shaders).
+const char* const kKnownPragmas[] = {"parameter", "pack_matrix", "optionNV", "option", "warning",
+                                     "message",   "debug",       "optimize", "profile", "def"};
+
+void warnUnknownPragmas(const PreprocessResult& pp, DiagList& diags) {
+  for (const Pragma& p : pp.pragmas) {
+    if (p.tokens.empty()) continue;
+    std::string_view name = p.tokens[0].text;
+    bool known = false;
+    for (const char* k : kKnownPragmas) known |= name == k;
+    if (!known)
+      diags.report(DiagId::UnknownPragma, p.tokens[0].where(), "unknown pragma '" + std::string(name) + "' ignored",
+                   static_cast<uint32_t>(name.size()));
+  }
+}
+
 PreprocessOptions ppOptions(const CompileOptions& o) {
   PreprocessOptions p;
   p.defines = o.defines;
@@ -56,13 +73,17 @@ CompileResult compile(std::string_view source, std::string_view fileName, const 
   result.includedFiles = pp.includedFiles;
   if (s.diags.hasErrors()) return done();
 
+  warnUnknownPragmas(pp, s.diags);
+
+  // After syntax errors the rest of the program is still checked, for more
+  // errors in one run; the entry point is then not required (it may be what failed).
   std::unique_ptr<TranslationUnit> tu = parse(pp.tokens, s.diags);
-  if (s.diags.hasErrors()) return done();
+  bool syntaxErrors = s.diags.hasErrors();
 
   TypeTable types;
-  SemaOptions sema{options.entry, options.stage, !options.noEntry};
+  SemaOptions sema{options.entry, options.stage, !options.noEntry && !syntaxErrors};
   std::unique_ptr<EntryInterface> iface = check(*tu, types, sema, s.diags);
-  if (!iface || s.diags.hasErrors() || options.noEntry) return done();
+  if (!iface || s.diags.hasErrors() || options.noEntry || syntaxErrors) return done();
   if (options.stage == Stage::Fragment && options.vertexMode != VertexOutputMode::Graphics) {
     s.diags.report(DiagId::UnsupportedFeature, Loc{}, "transform feedback and compute batch modes are for vertex programs");
     return done();

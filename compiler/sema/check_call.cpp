@@ -82,6 +82,8 @@ bool Checker::instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*
     if (p == "4") return types_.vector(ScalarKind::Float, 4);
     if (p == "Q") return shape && shape->kind == TypeKind::Matrix && shape->rows == shape->cols ? shape : nullptr;
     if (p == "M") return shape && shape->kind == TypeKind::Matrix ? shape : nullptr;
+    if (p == "Mt")
+      return shape && shape->kind == TypeKind::Matrix ? types_.matrix(shape->scalar, shape->cols, shape->rows) : nullptr;
     (void)argIndex;
     return nullptr;
   };
@@ -256,7 +258,7 @@ void Checker::resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates) {
   e->callKind = CallKind::Function;
   e->callee = target;
   e->type = target->type;
-  if (current_) calls_[current_].push_back(target);
+  if (current_) calls_[current_].push_back({target, e->loc});
   std::vector<const Type*> params;
   std::vector<bool> outs;
   for (auto& p : best->params) {

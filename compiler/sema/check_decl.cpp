@@ -297,7 +297,8 @@ void Checker::checkFunctionBody(FunctionDecl* f) {
   }
   checkStmt(f->body.get());
   pop();
-  if (f->type->kind != TypeKind::Void && !f->type->isError() && !sawReturnValue_)
+  if (!f->hasSyntaxErrors) checkOutputsWritten(f);
+  if (f->type->kind != TypeKind::Void && !f->type->isError() && !sawReturnValue_ && !f->hasSyntaxErrors)
     diags_.report(DiagId::NoReturn, f->loc, "function '" + f->name + "' has no return statement",
                   static_cast<uint32_t>(f->name.size()));
   current_ = nullptr;
@@ -306,14 +307,18 @@ void Checker::checkFunctionBody(FunctionDecl* f) {
 void Checker::checkRecursion() {
   // Cg has no recursion (no call stack on the profiles): find any cycle.
   std::map<FunctionDecl*, int> state;  // 0 new, 1 on the path, 2 done
+  // Functions are visited in source order; the error points at the call
+  // that closes the cycle.
   std::function<bool(FunctionDecl*)> visit = [&](FunctionDecl* f) -> bool {
     state[f] = 1;
-    for (FunctionDecl* g : calls_[f]) {
-      if (g->definition) g = g->definition;  // calls made through a prototype
+    for (const Call& c : calls_[f]) {
+      FunctionDecl* g = c.callee->definition ? c.callee->definition : c.callee;  // through a prototype
       if (state[g] == 1) {
-        diags_.report(DiagId::Recursion, g->loc,
-                      "recursive call: '" + g->name + "' calls itself through '" + f->name + "'",
-                      static_cast<uint32_t>(g->name.size()));
+        std::string how = g == f ? "'" + f->name + "' calls itself"
+                                 : "'" + g->name + "' calls itself through '" + f->name + "'";
+        size_t d = diags_.report(DiagId::Recursion, c.loc, "recursive call: " + how + "; Cg has no recursion",
+                                 static_cast<uint32_t>(g->name.size()));
+        diags_.note(d, g->loc, "'" + g->name + "' is defined here");
         return true;
       }
       if (state[g] == 0 && visit(g)) return true;
@@ -321,15 +326,15 @@ void Checker::checkRecursion() {
     state[f] = 2;
     return false;
   };
-  for (auto& [f, _] : calls_)
-    if (state[f] == 0 && visit(f)) return;
+  for (auto& f : tu_.functions)
+    if (f->body && state[f.get()] == 0 && visit(f.get())) return;
 }
 
 void Checker::checkDefinitions() {
   std::set<FunctionDecl*> reported;
   for (auto& [f, callees] : calls_)
-    for (FunctionDecl* g : callees)
-      if (!g->body && !g->definition && reported.insert(g).second)
+    for (const Call& c : callees)
+      if (FunctionDecl* g = c.callee; !g->body && !g->definition && reported.insert(g).second)
         diags_.report(DiagId::UndefinedFunction, g->loc, "function '" + g->mangled + "' is called but never defined",
                       static_cast<uint32_t>(g->name.size()));
 }

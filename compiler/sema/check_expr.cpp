@@ -275,6 +275,11 @@ void Checker::checkConditional(ExprPtr& ep) {
       return;
     }
   }
+  // A vector condition with scalar branches selects per component: the
+  // branches smear to the condition's size, as scalars do everywhere.
+  if (c->isNumeric() && c->components() > 1 && result->isNumeric() && result->isScalarLike() &&
+      c->kind == TypeKind::Vector)
+    result = types_.vector(result->scalar, c->components());
   e->type = result;
   if (!c->isNumeric()) {
     diags_.report(DiagId::BadCondition, e->operands[0]->loc, "the condition of '?:' must be numeric", 1);

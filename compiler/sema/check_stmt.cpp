@@ -1,4 +1,6 @@
 // Statements: scopes, conditions, loops, returns, discard.
+#include <algorithm>
+
 #include "sema/sema_impl.h"
 
 namespace cgvk {
@@ -14,12 +16,23 @@ void Checker::checkCondition(ExprPtr& e, const char* what) {
   e = convert(std::move(e), types_.scalar(ScalarKind::Bool), what);
 }
 
+void Checker::warnUnused() {
+  std::vector<VarDecl*> unused;
+  for (auto& [name, v] : scopes_.back())
+    if (!v->isParam && !v->isGlobal && !v->referenced) unused.push_back(v);
+  std::sort(unused.begin(), unused.end(), [](VarDecl* a, VarDecl* b) { return a->loc.offset < b->loc.offset; });
+  for (VarDecl* v : unused)
+    diags_.report(DiagId::UnusedVariable, v->loc, "variable '" + v->name + "' is never used",
+                  static_cast<uint32_t>(v->name.size()));
+}
+
 void Checker::checkStmt(Stmt* s) {
   if (!s) return;
   switch (s->kind) {
     case StmtKind::Block:
       push();
       for (auto& b : s->body) checkStmt(b.get());
+      warnUnused();
       pop();
       return;
     case StmtKind::Decl:

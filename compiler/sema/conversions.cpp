@@ -70,6 +70,13 @@ ExprPtr Checker::convert(ExprPtr e, const Type* to, const char* what) {
   if (truncates)
     diags_.report(DiagId::ImplicitTruncation, e->loc,
                   "implicit cast from '" + e->type->name + "' to '" + to->name + "' truncates in " + what, e->length);
+  bool narrows = e->type->isFloatLike() && (to->scalar == ScalarKind::Int || to->scalar == ScalarKind::UInt) &&
+                 !(e->constant && e->constValue == static_cast<double>(static_cast<int64_t>(e->constValue)));
+  if (narrows)
+    diags_.report(DiagId::ImplicitNarrowing, e->loc,
+                  "implicit conversion from '" + e->type->name + "' to '" + to->name + "' in " + what +
+                      " loses precision; write a cast if it is meant",
+                  e->length);
   auto c = std::make_unique<Expr>(ExprKind::Convert, e->loc);
   c->length = e->length;
   c->type = to;

@@ -127,9 +127,16 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
                           static_cast<uint32_t>(sem.text.size()));
           return;
         }
-        if (!t->isNumeric() || t->kind == TypeKind::Matrix || t->components() > 4) {
+        // A float matrix varying spans one location per row (a float4x4 at
+        // TEXCOORD4 takes TEXCOORD4..7), as on NVIDIA's profiles.
+        bool matrixOk = t->kind == TypeKind::Matrix && t->isFloatLike() && info->builtin.empty() && t->rows >= 2 &&
+                        t->cols >= 2;
+        if (!t->isNumeric() || (t->kind == TypeKind::Matrix && !matrixOk) ||
+            (t->kind != TypeKind::Matrix && t->components() > 4)) {
           diags_.report(DiagId::UnsupportedFeature, loc,
-                        "varying '" + path + "' of type '" + t->name + "' is not supported; use a scalar or vector", 1);
+                        "varying '" + path + "' of type '" + t->name +
+                            "' is not supported; use a scalar, a vector or a float matrix with a located semantic",
+                        1);
           return;
         }
         if (t->scalar == ScalarKind::Bool && info->builtin != "FrontFacing") {

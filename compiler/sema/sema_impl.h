@@ -47,6 +47,8 @@ class Checker {
   // ---- check_stmt.cpp
   void checkStmt(Stmt* s);
   void checkCondition(ExprPtr& e, const char* what);
+  void warnUnused();
+  void checkOutputsWritten(FunctionDecl* f);
 
   // ---- check_expr.cpp
   // Checks an expression in place (it may be replaced by a converted node).
@@ -94,7 +96,11 @@ class Checker {
   int loopDepth_ = 0;
   bool sawReturnValue_ = false;
   uint32_t nextId_ = 1;
-  std::map<FunctionDecl*, std::vector<FunctionDecl*>> calls_;  // call graph, for recursion
+  struct Call {
+    FunctionDecl* callee;
+    Loc loc;
+  };
+  std::map<FunctionDecl*, std::vector<Call>> calls_;  // call graph, for recursion
 };
 
 }  // namespace cgvk

@@ -188,6 +188,7 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
   uint32_t captureOffset = 0;
   std::vector<uint32_t> captured;
   uint32_t clipVar = 0;
+  uint32_t clipBase = 0;  // capture offset of ClipDistance[0]
   uint32_t clipCount = 0;
   for (const InterfaceVar& v : iface_.outputs)
     if (v.builtin == "ClipDistance") clipCount = std::max(clipCount, static_cast<uint32_t>(v.semantic.back() - '0') + 1);
@@ -224,10 +225,11 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
           b_.decorate(clipVar, spv::DecorationOffset, {captureOffset});
           captured.push_back(clipVar);
         }
-        r.captureOffset = captureOffset;
+        clipBase = captureOffset;
         captureOffset += 4 * clipCount;
       }
       uint32_t index = static_cast<uint32_t>(v.semantic.back() - '0');
+      r.captureOffset = clipBase + 4 * index;
       uint32_t p = b_.value(spv::OpAccessChain, ptr(spv::StorageClassOutput, typeId(ft)), {clipVar, b_.constInt(static_cast<int32_t>(index))});
       b_.op(spv::OpStore, {p, stored});
       refl->outputs.push_back(r);

@@ -84,7 +84,7 @@ class Lowerer {
   uint32_t function(const FunctionDecl* f);  // the function's id (lowered on first use)
   void lowerFunction(const FunctionDecl* f, uint32_t id);
   void declareLocal(const VarDecl* v);
-  void deadBlock();
+  void unreachableMerge(uint32_t merge);
 
   // ---- lower_entry.cpp
   void buildBlock();
@@ -116,6 +116,7 @@ class Lowerer {
   uint32_t returnPointer_ = 0;
   struct LoopLabels {
     uint32_t merge, cont;
+    bool broke;  // a break reaches the merge block
   };
   std::vector<LoopLabels> loops_;
   bool failed_ = false;

@@ -3,9 +3,12 @@
 
 namespace cgvk {
 
-void Lowerer::deadBlock() {
-  // Code after return, break, continue or discard still needs a block.
-  if (!b_.blockOpen()) b_.label(b_.id());
+// Code after return, break, continue or discard is never emitted: SPIR-V
+// would need unreachable blocks for it, which spirv-opt's merge-return
+// refuses. A merge block no branch reaches holds only OpUnreachable.
+void Lowerer::unreachableMerge(uint32_t merge) {
+  b_.label(merge);
+  b_.op(spv::OpUnreachable);
 }
 
 void Lowerer::declareLocal(const VarDecl* v) {
@@ -31,13 +34,15 @@ void Lowerer::ifStmt(const Stmt* s) {
   b_.op(spv::OpBranchConditional, {c, lt, lf});
   b_.label(lt);
   stmt(s->then.get());
-  if (b_.blockOpen()) b_.op(spv::OpBranch, {merge});
+  bool reached = !s->otherwise;  // the false edge goes straight to the merge
+  if (b_.blockOpen()) b_.op(spv::OpBranch, {merge}), reached = true;
   if (s->otherwise) {
     b_.label(lf);
     stmt(s->otherwise.get());
-    if (b_.blockOpen()) b_.op(spv::OpBranch, {merge});
+    if (b_.blockOpen()) b_.op(spv::OpBranch, {merge}), reached = true;
   }
-  b_.label(merge);
+  if (reached) b_.label(merge);
+  else unreachableMerge(merge);
 }
 
 void Lowerer::loop(const Stmt* s) {
@@ -56,8 +61,9 @@ void Lowerer::loop(const Stmt* s) {
     b_.op(spv::OpBranch, {body});
   }
   b_.label(body);
-  loops_.push_back({merge, cont});
+  loops_.push_back({merge, cont, false});
   stmt(s->then.get());
+  bool broke = loops_.back().broke;
   loops_.pop_back();
   if (b_.blockOpen()) b_.op(spv::OpBranch, {cont});
   b_.label(cont);
@@ -68,12 +74,13 @@ void Lowerer::loop(const Stmt* s) {
     if (s->step) expr(s->step.get());
     b_.op(spv::OpBranch, {header});
   }
-  b_.label(merge);
+  bool reached = broke || s->kind == StmtKind::DoWhile || (s->kind != StmtKind::DoWhile && s->expr);
+  if (reached) b_.label(merge);
+  else unreachableMerge(merge);
 }
 
 void Lowerer::stmt(const Stmt* s) {
-  if (!s || failed_) return;
-  deadBlock();
+  if (!s || failed_ || !b_.blockOpen()) return;  // no code after a terminator
   switch (s->kind) {
     case StmtKind::Block:
       for (auto& b : s->body) stmt(b.get());
@@ -91,6 +98,7 @@ void Lowerer::stmt(const Stmt* s) {
     case StmtKind::DoWhile:
       return loop(s);
     case StmtKind::Break:
+      loops_.back().broke = true;
       b_.op(spv::OpBranch, {loops_.back().merge});
       return;
     case StmtKind::Continue:

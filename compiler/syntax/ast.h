@@ -174,6 +174,7 @@ struct FunctionDecl {
   std::vector<std::unique_ptr<VarDecl>> params;
   StmtPtr body;           // null for a prototype
   bool isInline = false;
+  bool hasSyntaxErrors = false;  // its body lost statements to syntax errors
 
   // sema
   const Type* type = nullptr;  // return type

@@ -463,7 +463,9 @@ void Parser::functionOrVariable() {
     }
     semantic(f->semantic);
     if (at(Tok::LBrace)) {
+      size_t errorsBefore = diags_.errorCount();
       f->body = block();
+      f->hasSyntaxErrors = diags_.errorCount() > errorsBefore;
     } else if (!accept(Tok::Semicolon)) {
       syntaxError("a function body or ';'");
       return syncToTopLevel();

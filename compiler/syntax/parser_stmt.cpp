@@ -58,7 +58,10 @@ StmtPtr Parser::statement() {
     }
     case Tok::KwReturn: {
       auto s = std::make_unique<Stmt>(StmtKind::Return, advance().where());
-      if (!at(Tok::Semicolon)) s->expr = expression();
+      if (!at(Tok::Semicolon)) {
+        s->expr = expression();
+        if (!s->expr) return syncToStatementEnd(), nullptr;
+      }
       if (!expect(Tok::Semicolon, "after the return value")) syncToStatementEnd();
       return s;
     }

@@ -57,7 +57,7 @@ const Case kCases[] = {
     {"C1116", "float f(int a, float b) { return 1; }\nfloat f(float a, int b) { return 2; }\n" ENTRY
               "  return f(1, 1);\n}\n", 4, "ambiguous"},
     {"C1120", "float g(float x);\nfloat f(float x) { return g(x); }\nfloat g(float x) { return f(x); }\n" ENTRY
-              "  return p * f(1);\n}\n", 2, "recursive"},
+              "  return p * f(1);\n}\n", 3, "recursive"},
     {"C1121", ENTRY "  break;\n  return p;\n}\n", 2, "outside a loop"},
     {"C1122", ENTRY "  discard;\n  return p;\n}\n", 2, "fragment programs"},
     {"C3001", "float4 other(float4 p : POSITION) : POSITION { return p; }\n", 1, "entry point 'main' not found"},
