@@ -101,9 +101,10 @@ bool Checker::resolveTexture(Expr* e) {
       return fail("a depth-compare lookup needs a sampler variable");
     s->var->shadowSampler = true;
   }
-  for (size_t i = 1; i < argc; ++i)
-    e->operands[i] = convert(std::move(e->operands[i]),
-                             types_.withScalar(e->operands[i]->type, ScalarKind::Float), "a texture coordinate");
+  for (size_t i = 1; i < argc; ++i) {
+    const Type* to = types_.withScalar(e->operands[i]->type, ScalarKind::Float);  // before the move
+    e->operands[i] = convert(std::move(e->operands[i]), to, "a texture coordinate");
+  }
   e->callKind = CallKind::Builtin;
   e->builtin = static_cast<uint16_t>(BuiltinFn::Texture);
   e->texForm = static_cast<uint8_t>(form);
