@@ -1,1 +1,2 @@
 # Samples: each folder is one program that uses the runtime.
+add_subdirectory(keyframe)

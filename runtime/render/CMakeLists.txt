@@ -13,3 +13,7 @@ target_compile_definitions(cgvk_render PRIVATE VK_NO_PROTOTYPES)
 target_link_libraries(cgvk_render PUBLIC cgvk_runtime PRIVATE cgvk_warnings Vulkan::Headers ZLIB::ZLIB)
 # stb_image is third-party code: built once, without our warning flags.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/stb_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
+
+# cgvk-run's --fragment path (runtime/run/render_job.cpp) renders through this library.
+target_sources(cgvk-run PRIVATE ${PROJECT_SOURCE_DIR}/runtime/run/render_job.cpp)
+target_link_libraries(cgvk-run PRIVATE cgvk_render)

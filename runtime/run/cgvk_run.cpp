@@ -11,6 +11,7 @@
 
 #include "cgvk/runtime.h"
 #include "run/job.h"
+#include "run/render_job.h"  // --fragment: draw a vertex+fragment pair to a PNG
 
 namespace {
 
@@ -21,6 +22,9 @@ constexpr int kExitRuntime = 3;
 constexpr const char* kUsage =
     "usage: cgvk-run FILE.cg [-entry NAME] [-DNAME[=VALUE]] [-UNAME] [-IDIR] --job JOB.json\n"
     "                [--device SELECTION] [--validation]\n"
+    "       cgvk-run V.cg -entry V --fragment F.cg -fentry F --job JOB.json --png OUT.png [--size WxH]\n"
+    "                (draws the pair into a PNG; the job gains primitive, indices, textures, clear:\n"
+    "                docs/samples.md)\n"
     "  -entry NAME       the vertex program's entry function (default main)\n"
     "  -DNAME[=VALUE]    define a preprocessor macro; -UNAME undefines one\n"
     "  -IDIR             add an include directory\n"
@@ -114,6 +118,7 @@ int main(int argc, char** argv) {
       return 0;
     }
   }
+  if (cgvk::run::wantsRender(args)) return cgvk::run::renderMain(args);  // runtime/run/render_job.cpp
   Options options;
   try {
     options = parseCommandLine(args);

@@ -1,0 +1,24 @@
+// cgvk-run's rendering path: with --fragment it compiles a vertex+fragment
+// pair, draws the job and writes a PNG instead of printing outputs.
+//
+//   cgvk-run V.cg -entry VNAME --fragment F.cg -fentry FNAME --job JOB.json --png OUT.png --size WxH
+//
+// The job is cgvk-run's (uniforms of either program, inputs, vertexCount)
+// plus "primitive" ("triangles", "points", "lines"; default triangles),
+// "indices" (a list of vertex indices), "textures" (sampler name -> image
+// file, PNG or BMP, relative to the job's folder) and "clear" (RGBA,
+// default transparent black).
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+namespace cgvk::run {
+
+// Whether the command line asks for rendering (it names --fragment).
+bool wantsRender(const std::vector<std::string_view>& args);
+
+// Runs the rendering path; returns cgvk-run's exit status.
+int renderMain(const std::vector<std::string_view>& args);
+
+}  // namespace cgvk::run
