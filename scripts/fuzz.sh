@@ -20,8 +20,7 @@ targets=("$@")
 [[ ${#targets[@]} -eq 0 ]] && targets=(preprocess_parse compile job)
 build=${CGVK_FUZZ_BUILD:-build-fuzz}
 
-CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCGVK_FUZZ=ON \
-  -DCGVK_BUILD_SAMPLES=OFF >/dev/null
+CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCGVK_FUZZ=ON >/dev/null
 cmake --build "$build" -j2 --target "${targets[@]/#/fuzz_}"
 
 out=$build/fuzz
@@ -33,7 +32,7 @@ for t in "${targets[@]}"; do
   echo "== fuzz_$t for ${seconds}s; corpus $corpus"
   start=$(date +%s)
   set +e
-  "$build/bin/fuzz_$t" -max_total_time="$seconds" -dict="$out/cg.dict" -timeout=10 -rss_limit_mb=2048 \
+  "$build/bin/fuzz_$t" -max_total_time="$seconds" -dict="$out/cg.dict" -timeout=30 -rss_limit_mb=2048 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" \
     "$corpus" "$out/seeds/$t" 2>&1 | tee "$out/last-$t.txt" | grep -E '^#[0-9]+ +(DONE|INITED)|ERROR|SUMMARY|stat::'
   rc=${PIPESTATUS[0]}

@@ -27,8 +27,7 @@ if command -v clang++-14 >/dev/null; then
   fuzz=ON
   [[ ${#targets[@]} -gt 0 ]] && targets+=(fuzz_preprocess_parse fuzz_compile fuzz_job)
 fi
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCGVK_SANITIZE=ON -DCGVK_FUZZ=$fuzz \
-  -DCGVK_BUILD_SAMPLES=OFF >/dev/null
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCGVK_SANITIZE=ON -DCGVK_FUZZ=$fuzz >/dev/null
 cmake --build "$build" -j2 "${targets[@]}"
 
 # Leaks in third-party libraries the runtime loads (the Vulkan loader, Mesa,

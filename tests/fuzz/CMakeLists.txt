@@ -107,13 +107,15 @@ cgvk_fuzz_target(fuzz_job cgvk_runtime)
 # ---- Tests. Each target replays the inputs that once crashed it
 # (tests/fuzz/regressions/<target>/; the normal build replays them too, through
 # tests/unit/robustness_test.cpp), then fuzzes for a short while from its
-# seeds: a crash, a leak, a timeout (10 s an input) or 2 GiB of memory fails.
-set(common_flags -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1)
+# seeds: a crash, a leak, a timeout (30 s an input: the seed that reaches the
+# macro-expansion limit takes some 10 s under ASan on a loaded machine) or
+# 2 GiB of memory fails.
+set(common_flags -timeout=30 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1)
 foreach(target preprocess_parse compile job)
   file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}/*)
   if(regressions)
     # Given files rather than folders, libFuzzer runs each once and stops.
-    add_test(NAME fuzz_regressions_${target} COMMAND fuzz_${target} -timeout=10 -rss_limit_mb=2048 ${regressions})
+    add_test(NAME fuzz_regressions_${target} COMMAND fuzz_${target} -timeout=30 -rss_limit_mb=2048 ${regressions})
     set_tests_properties(fuzz_regressions_${target} PROPERTIES LABELS fuzz TIMEOUT 300)
   endif()
   add_test(NAME fuzz_smoke_${target}
