@@ -8,7 +8,7 @@ packages=(
   glslang-dev glslang-tools spirv-tools spirv-headers libspirv-cross-c-shared-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   libgtest-dev libbenchmark-dev llvm-14-tools clang-14 libclang-rt-14-dev
-  nlohmann-json3-dev libpng-dev libassimp-dev assimp-testmodels
+  nlohmann-json3-dev libpng-dev libassimp-dev assimp-testmodels libstb-dev zlib1g-dev
 )
 
 missing=()

@@ -7,4 +7,7 @@ target_link_libraries(cgvk_render_tests PRIVATE cgvk_render cgvk_warnings GTest:
 target_compile_definitions(cgvk_render_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGVK_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 gtest_discover_tests(cgvk_render_tests PROPERTIES LABELS render ENVIRONMENT "${CGVK_TEST_ENV}" DISCOVERY_TIMEOUT 60)
-add_dependencies(cgvk_render_tests cgvk-run cgvk_keyframe)
+add_dependencies(cgvk_render_tests cgvk-run)
+if(TARGET cgvk_keyframe)  # absent with -DCGVK_BUILD_SAMPLES=OFF; its test then skips
+  add_dependencies(cgvk_render_tests cgvk_keyframe)
+endif()

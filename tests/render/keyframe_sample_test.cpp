@@ -12,6 +12,8 @@ namespace {
 TEST(KeyframeSample, RunsFaerieHeadless) {
   const std::string model = "/usr/share/assimp/models/MD2/faerie.md2";
   if (!std::filesystem::exists(model)) GTEST_SKIP() << "assimp-testmodels is not installed";
+  if (!std::filesystem::exists(std::string(CGVK_BIN_DIR) + "/cgvk_keyframe"))
+    GTEST_SKIP() << "the samples are not built (CGVK_BUILD_SAMPLES=OFF)";
   std::string out = testing::TempDir() + "cgvk_keyframe";
   std::string cmd = std::string(CGVK_BIN_DIR) + "/cgvk_keyframe --model " + model + " --out " + out +
                     " --size 48 --steps 2 --validation > /dev/null";
