@@ -9,12 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "backends/backends.h"
 #include "cgvk/compiler.h"
 #include "driver/cgc_listing.h"
 #include "driver/cgc_options.h"
+#include "source/source.h"
 
 namespace cgvk::cgc {
 
@@ -25,30 +25,35 @@ constexpr const char* kStrictCodes[] = {"C7011", "C7012"};
 
 void commandError(std::ostream& err, const std::string& message) { err << "cgc: error: " << message << "\n"; }
 
+bool fail(std::string* error, std::string text) {
+  *error = std::move(text);
+  return false;
+}
+
+// Reads the program, at most SourceManager::kMaxFileBytes of it: /dev/zero
+// or an endless pipe must end in an error, not in memory exhaustion.
 bool readInput(const Options& o, std::istream& in, std::string* text, std::string* error) {
-  std::stringstream ss;
+  constexpr size_t kMax = SourceManager::kMaxFileBytes;
+  const std::string tooLarge = "input '" + o.input + "' is larger than the limit of " +
+                               std::to_string(kMax >> 20) + " MiB";
   if (o.input == "-") {
-    ss << in.rdbuf();
-  } else {
-    // An ifstream opens a folder and reads nothing; say what it is instead.
-    std::error_code ec;
-    if (std::filesystem::is_directory(o.input, ec)) {
-      *error = "cannot read input file '" + o.input + "': it is a directory";
-      return false;
-    }
-    std::ifstream f(o.input, std::ios::binary);
-    if (!f) {
-      *error = "cannot read input file '" + o.input + "': " + std::strerror(errno);
-      return false;
-    }
-    ss << f.rdbuf();
-    if (f.bad()) {
-      *error = "cannot read input file '" + o.input + "'";
-      return false;
-    }
+    text->clear();
+    char chunk[1 << 16];
+    while (text->size() <= kMax && in.read(chunk, sizeof chunk).gcount() > 0)
+      text->append(chunk, static_cast<size_t>(in.gcount()));
+    if (in.bad()) return fail(error, "cannot read standard input");
+    if (text->size() > kMax) return fail(error, tooLarge);
+    return true;
   }
-  *text = ss.str();
-  return true;
+  std::error_code ec;
+  if (std::filesystem::is_directory(o.input, ec))
+    return fail(error, "cannot read input file '" + o.input + "': it is a directory");
+  switch (readFile(o.input, kMax, text)) {
+    case ReadStatus::Ok: return true;
+    case ReadStatus::TooLarge: return fail(error, tooLarge);
+    case ReadStatus::Unreadable: break;
+  }
+  return fail(error, "cannot read input file '" + o.input + "': " + std::strerror(errno));
 }
 
 // The name diagnostics and #line markers give the input.

@@ -79,6 +79,15 @@ TEST_F(CgcDriver, UnreadableInputsExitTwo) {
   EXPECT_NE(folder.err.find("it is a directory"), std::string::npos) << folder.err;
 }
 
+TEST_F(CgcDriver, EndlessInputsStopAtTheSizeLimit) {
+  Result zero = cgc({"/dev/zero"});
+  EXPECT_EQ(zero.status, kExitUsage);
+  EXPECT_NE(zero.err.find("input '/dev/zero' is larger than the limit of 64 MiB"), std::string::npos) << zero.err;
+  Result big = cgc({"-"}, std::string((size_t{64} << 20) + 1, ' '));
+  EXPECT_EQ(big.status, kExitUsage);
+  EXPECT_NE(big.err.find("input '-' is larger than the limit"), std::string::npos) << big.err;
+}
+
 TEST_F(CgcDriver, UnknownProfilesExitOneBeforeReadingTheFile) {
   Result r = cgc({"-profile", "arbvp1", path("nope.cg")});
   EXPECT_EQ(r.status, kExitProgramError);
