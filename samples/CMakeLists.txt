@@ -1,2 +1,3 @@
 # Samples: each folder is one program that uses the runtime.
 add_subdirectory(keyframe)
+add_subdirectory(interpolation)

@@ -20,42 +20,11 @@
 
 #include "cgvk/render.h"
 #include "md2.h"
+#include "scene.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-using Mat4 = std::array<float, 16>;  // row-major, as setUniform takes it
-
-Mat4 mul(const Mat4& a, const Mat4& b) {
-  Mat4 r{};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j)
-      for (int k = 0; k < 4; ++k) r[size_t(4 * i + j)] += a[size_t(4 * i + k)] * b[size_t(4 * k + j)];
-  return r;
-}
-
-std::array<float, 3> apply(const Mat4& m, std::array<float, 3> p) {
-  std::array<float, 3> r{};
-  for (size_t i = 0; i < 3; ++i) r[i] = m[4 * i] * p[0] + m[4 * i + 1] * p[1] + m[4 * i + 2] * p[2] + m[4 * i + 3];
-  return r;
-}
-
-// The inverse of a rotation-plus-translation matrix: [R^T | -R^T t].
-Mat4 rigidInverse(const Mat4& m) {
-  Mat4 r{};
-  for (size_t i = 0; i < 3; ++i)
-    for (size_t j = 0; j < 3; ++j) r[4 * i + j] = m[4 * j + i];
-  for (size_t i = 0; i < 3; ++i) r[4 * i + 3] = -(r[4 * i] * m[3] + r[4 * i + 1] * m[7] + r[4 * i + 2] * m[11]);
-  r[15] = 1;
-  return r;
-}
-
-// gluPerspective: OpenGL's clip z from -w (near) to w (far).
-Mat4 perspective(float fovyDegrees, float aspect, float zNear, float zFar) {
-  float f = 1.0f / std::tan(fovyDegrees * 3.14159265f / 360.0f);
-  return {f / aspect, 0, 0, 0, 0, f, 0, 0, 0, 0, (zFar + zNear) / (zNear - zFar), 2 * zFar * zNear / (zNear - zFar),
-          0, 0, -1, 0};
-}
 
 struct Args {
   std::string model = "/usr/share/assimp/models/MD2/faerie.md2";
@@ -133,34 +102,10 @@ int main(int argc, char** argv) {
     program->setInput("TEXCOORD0", model.texCoords, 2);
     program->setIndices(model.indices);
 
-    // Frame the model by its first frame's bounds. MD2 is z-up: turn it to
-    // OpenGL's y-up, then about y by the yaw, and back off along z.
+    // Frame the model by its first frame's bounds (samples/common/scene.h).
     std::vector<float> posA, nrmA, posB, nrmB;
     keyframe::frameAttributes(model, seq[0], posA, nrmA);
-    float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
-    for (size_t i = 0; i < posA.size(); ++i) {
-      lo[i % 3] = std::min(lo[i % 3], posA[i]);
-      hi[i % 3] = std::max(hi[i % 3], posA[i]);
-    }
-    float radius = 0.5f * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                    (hi[2] - lo[2]) * (hi[2] - lo[2]));
-    const float yaw = args.yaw * 3.14159265f / 180.0f, c = std::cos(yaw), s = std::sin(yaw);
-    Mat4 centre{1, 0, 0, -(lo[0] + hi[0]) / 2, 0, 1, 0, -(lo[1] + hi[1]) / 2, 0, 0, 1, -(lo[2] + hi[2]) / 2, 0, 0, 0, 1};
-    Mat4 zUpToYUp{1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1};
-    Mat4 turn{c, 0, s, 0, 0, 1, 0, 0, -s, 0, c, 0, 0, 0, 0, 1};
-    Mat4 back{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, -2.2f * radius, 0, 0, 0, 1};
-    Mat4 modelView = mul(back, mul(turn, mul(zUpToYUp, centre)));
-    Mat4 mvp = mul(perspective(45, 1, 0.5f * radius, 6 * radius), modelView);
-    // The program lights in object space: the eye and the light go there.
-    Mat4 toObject = rigidInverse(modelView);
-    auto eye = apply(toObject, {0, 0, 0});
-    auto light = apply(toObject, {2 * radius, 3 * radius, 1 * radius});
-    program->setUniform("modelViewProj", std::span<const float>(mvp));
-    program->setUniform("light.eyePosition", std::span<const float>(eye));
-    program->setUniform("light.lightPosition", std::span<const float>(light));
-    program->setUniform("light.lightColor", {1.0f, 0.95f, 0.9f, 1.0f});
-    program->setUniform("light.specularExponent", {24.0f});
-    program->setUniform("light.ambient", {0.35f});
+    samples::frameModel(*program, posA, args.yaw);
 
     const uint32_t keys = uint32_t(seq.size()) * args.loops;
     std::vector<cgvk::Image> frames;

@@ -1,0 +1,78 @@
+// What the model samples share: 4x4 matrices (row-major, as setUniform
+// takes them), a camera that frames an MD2 model, and the lighting
+// uniforms of C6E4v_litKeyFrame's Light struct, which lights in object space.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "cgvk/render.h"
+
+namespace samples {
+
+using Mat4 = std::array<float, 16>;
+
+inline Mat4 mul(const Mat4& a, const Mat4& b) {
+  Mat4 r{};
+  for (size_t i = 0; i < 4; ++i)
+    for (size_t j = 0; j < 4; ++j)
+      for (size_t k = 0; k < 4; ++k) r[4 * i + j] += a[4 * i + k] * b[4 * k + j];
+  return r;
+}
+
+inline std::array<float, 3> apply(const Mat4& m, std::array<float, 3> p) {
+  std::array<float, 3> r{};
+  for (size_t i = 0; i < 3; ++i) r[i] = m[4 * i] * p[0] + m[4 * i + 1] * p[1] + m[4 * i + 2] * p[2] + m[4 * i + 3];
+  return r;
+}
+
+// The inverse of a rotation-plus-translation matrix: [R^T | -R^T t].
+inline Mat4 rigidInverse(const Mat4& m) {
+  Mat4 r{};
+  for (size_t i = 0; i < 3; ++i)
+    for (size_t j = 0; j < 3; ++j) r[4 * i + j] = m[4 * j + i];
+  for (size_t i = 0; i < 3; ++i) r[4 * i + 3] = -(r[4 * i] * m[3] + r[4 * i + 1] * m[7] + r[4 * i + 2] * m[11]);
+  r[15] = 1;
+  return r;
+}
+
+// gluPerspective: OpenGL's clip z from -w (near) to w (far).
+inline Mat4 perspective(float fovyDegrees, float aspect, float zNear, float zFar) {
+  float f = 1.0f / std::tan(fovyDegrees * 3.14159265f / 360.0f);
+  return {f / aspect, 0, 0, 0, 0, f, 0, 0, 0, 0, (zFar + zNear) / (zNear - zFar), 2 * zFar * zNear / (zNear - zFar),
+          0, 0, -1, 0};
+}
+
+// Frames a z-up model (MD2) whose positions are `positions` (3 per vertex):
+// turns it to OpenGL's y-up, about y by `yawDegrees`, and backs off so that
+// its bounding sphere fills most of a 45-degree view. Sets modelViewProj
+// and the Light struct (eye and light carried into object space).
+inline void frameModel(cgvk::RenderProgram& program, const std::vector<float>& positions, float yawDegrees) {
+  float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
+  for (size_t i = 0; i < positions.size(); ++i) {
+    lo[i % 3] = std::min(lo[i % 3], positions[i]);
+    hi[i % 3] = std::max(hi[i % 3], positions[i]);
+  }
+  const float radius = 0.5f * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                        (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const float yaw = yawDegrees * 3.14159265f / 180.0f, c = std::cos(yaw), s = std::sin(yaw);
+  Mat4 centre{1, 0, 0, -(lo[0] + hi[0]) / 2, 0, 1, 0, -(lo[1] + hi[1]) / 2, 0, 0, 1, -(lo[2] + hi[2]) / 2, 0, 0, 0, 1};
+  Mat4 zUpToYUp{1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1};
+  Mat4 turn{c, 0, s, 0, 0, 1, 0, 0, -s, 0, c, 0, 0, 0, 0, 1};
+  Mat4 back{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, -2.2f * radius, 0, 0, 0, 1};
+  Mat4 modelView = mul(back, mul(turn, mul(zUpToYUp, centre)));
+  Mat4 mvp = mul(perspective(45, 1, 0.5f * radius, 6 * radius), modelView);
+  Mat4 toObject = rigidInverse(modelView);
+  auto eye = apply(toObject, {0, 0, 0});
+  auto light = apply(toObject, {2 * radius, 3 * radius, 1 * radius});
+  program.setUniform("modelViewProj", std::span<const float>(mvp));
+  program.setUniform("light.eyePosition", std::span<const float>(eye));
+  program.setUniform("light.lightPosition", std::span<const float>(light));
+  program.setUniform("light.lightColor", {1.0f, 0.95f, 0.9f, 1.0f});
+  program.setUniform("light.specularExponent", {24.0f});
+  program.setUniform("light.ambient", {0.35f});
+}
+
+}  // namespace samples
