@@ -70,10 +70,41 @@ class Device {
   virtual std::vector<std::string> validationMessages() const = 0;
 };
 
+// How a VertexProgram evaluates its program (RunOptions::mode).
+enum class RunMode : uint8_t {
+  Auto,      // Compute for runs of at least RunOptions::computeThreshold vertices, else Graphics
+  Graphics,  // a vertex shader whose outputs transform feedback captures (the default)
+  Compute,   // the program's compute form (VertexOutputMode::Compute): every input and
+             // output a storage buffer, one invocation per vertex, all cores or SMs busy
+};
+
+struct RunOptions {
+  RunMode mode = RunMode::Graphics;
+  // Auto: runs of at least this many vertices go through compute. Auto
+  // compiles both forms and keeps each input in both, so prefer Compute for
+  // programs that only ever run large batches.
+  uint32_t computeThreshold = 4096;
+};
+
 // A vertex program ready to run: compiled, with its pipeline, its uniform
 // block and its vertex inputs. Not thread-safe: use one per thread.
+//
+// The contract is the same in every RunMode: results are the same values
+// (tests/runtime/compute_test.cpp compares them), pipelines and buffers are
+// made once and grown only when a larger run needs it, and only uniforms set
+// since the last run are uploaded.
 class VertexProgram {
  public:
+  // With a RunMode (RunOptions above); the overloads without one use Graphics.
+  static std::shared_ptr<VertexProgram> fromSource(std::shared_ptr<Device> device, std::string_view source,
+                                                   std::string_view fileName, const CompileOptions& options,
+                                                   const RunOptions& run);
+  static std::shared_ptr<VertexProgram> fromFile(std::shared_ptr<Device> device, const std::string& path,
+                                                 const CompileOptions& options, const RunOptions& run);
+  // From a module already compiled with VertexOutputMode::Compute.
+  static std::shared_ptr<VertexProgram> fromCompiledCompute(std::shared_ptr<Device> device,
+                                                            CompileResult computeModule);
+
   static std::shared_ptr<VertexProgram> fromSource(std::shared_ptr<Device> device, std::string_view source,
                                                    std::string_view fileName, const CompileOptions& options);
   static std::shared_ptr<VertexProgram> fromFile(std::shared_ptr<Device> device, const std::string& path,

@@ -1,0 +1,220 @@
+// Batch execution as compute (RunMode::Compute and Auto) on lavapipe with
+// the validation layer on: the seed's C6E3v_keyFrame and C6E4v_litKeyFrame
+// over a few thousand vertices give the graphics (transform feedback)
+// path's values, within 1 ulp, and the formula computed on the CPU.
+#include <cmath>
+#include <cstring>
+
+#include "runtime/support.h"
+
+namespace cgvk {
+namespace {
+
+using namespace cgvk::testing;
+
+constexpr uint32_t kVertices = 3001;  // not a multiple of the workgroup size
+
+const std::vector<float> kMatrix = {1.2f, 0.1f, 0.3f, 0.5f, 0.0f, 1.6f, -0.2f, 0.25f,
+                                    0.0f, 0.0f, -1.02f, -0.2f, 0.0f, 0.05f, -1.0f, 0.0f};
+
+// Deterministic values in [lo, hi), none of them zero by construction of the mix.
+std::vector<float> values(size_t n, uint32_t seed, float lo, float hi) {
+  std::vector<float> v(n);
+  uint32_t x = seed * 2654435761u + 12345u;
+  for (size_t i = 0; i < n; ++i) {
+    x = x * 1664525u + 1013904223u;
+    v[i] = lo + (hi - lo) * float(x >> 8) / float(1u << 24);
+  }
+  return v;
+}
+
+// Distance in units in the last place between two floats of the same sign.
+int64_t ulps(float a, float b) {
+  if (a == b) return 0;
+  int32_t ia, ib;
+  std::memcpy(&ia, &a, 4);
+  std::memcpy(&ib, &b, 4);
+  if ((ia < 0) != (ib < 0)) return std::fabs(a - b) < 1e-30f ? 0 : INT32_MAX;
+  return std::llabs(int64_t(ia) - int64_t(ib));
+}
+
+void expectWithinOneUlp(const std::vector<float>& graphics, const std::vector<float>& compute, const char* what) {
+  ASSERT_EQ(graphics.size(), compute.size()) << what;
+  size_t bad = 0;
+  for (size_t i = 0; i < graphics.size(); ++i) {
+    if (ulps(graphics[i], compute[i]) > 1) {
+      if (++bad <= 5) ADD_FAILURE() << what << "[" << i << "]: graphics " << graphics[i] << ", compute " << compute[i];
+    }
+  }
+  EXPECT_EQ(bad, 0u) << what;
+}
+
+std::string sample(const char* name) { return std::string(CGVK_SOURCE_DIR) + "/samples/keyframe/" + name; }
+
+struct KeyFrameData {
+  std::vector<float> a = values(kVertices * 3, 1, -2, 2), b = values(kVertices * 3, 2, -2, 2);
+  std::vector<float> na = values(kVertices * 3, 3, -1, 1), nb = values(kVertices * 3, 4, -1, 1);
+  std::vector<float> color = values(kVertices * 4, 5, 0, 1), uv = values(kVertices * 2, 6, 0, 1);
+};
+
+void bindKeyFrame(VertexProgram& p, const KeyFrameData& d, float blend) {
+  p.setInput("POSITION", d.a, 3);
+  p.setInput("positionB", d.b, 3);
+  p.setInput("COLOR", d.color, 4);
+  p.setInput("TEXCOORD0", d.uv, 2);
+  p.setUniform("keyFrameBlend", {blend});
+  p.setUniform("modelViewProj", kMatrix);
+}
+
+TEST(Compute, KeyFrameEqualsGraphicsAndFormula) {
+  auto device = validatedDevice();
+  CompileOptions options;
+  options.entry = "C6E3v_keyFrame";
+  auto graphics = VertexProgram::fromFile(device, sample("C6E3v_keyFrame.cg"), options);
+  auto compute = VertexProgram::fromFile(device, sample("C6E3v_keyFrame.cg"), options, {RunMode::Compute});
+  KeyFrameData d;
+  for (float blend : {0.25f, 0.8f}) {  // the second run rewrites only the uniform
+    bindKeyFrame(*graphics, d, blend);
+    if (blend == 0.25f) bindKeyFrame(*compute, d, blend);
+    else compute->setUniform("keyFrameBlend", {blend});
+    graphics->run(kVertices);
+    compute->run(kVertices);
+    ASSERT_EQ(compute->vertexCount(), kVertices);
+    for (const char* out : {"oPosition", "oTexCoord", "oColor"})
+      expectWithinOneUlp(graphics->output(out), compute->output(out), out);
+
+    std::vector<float> clip = compute->output("oPosition");
+    for (uint32_t v = 0; v < kVertices; ++v) {
+      float p[4] = {0, 0, 0, 1};
+      for (int k = 0; k < 3; ++k) p[k] = d.a[v * 3 + k] + blend * (d.b[v * 3 + k] - d.a[v * 3 + k]);
+      for (int r = 0; r < 4; ++r) {
+        float want = 0;
+        for (int k = 0; k < 4; ++k) want += kMatrix[r * 4 + k] * p[k];
+        ASSERT_NEAR(clip[v * 4 + r], want, 1e-5f) << "vertex " << v << " row " << r;
+      }
+    }
+    EXPECT_EQ(compute->output("oColor"), d.color);
+    EXPECT_EQ(compute->output("TEXCOORD0"), d.uv);
+  }
+  EXPECT_TRUE(device->validationMessages().empty());
+}
+
+TEST(Compute, LitKeyFrameEqualsGraphicsAndFormula) {
+  auto device = validatedDevice();
+  CompileOptions options;
+  options.entry = "C6E4v_litKeyFrame";
+  KeyFrameData d;
+  const float blend = 0.4f, eye[3] = {0, 0, 5}, light[3] = {3, 4, 2}, lightColor[4] = {1, 0.9f, 0.8f, 1};
+  const float shininess = 12, ambient = 0.1f;
+  std::vector<std::vector<float>> results[2];
+  for (RunMode mode : {RunMode::Graphics, RunMode::Compute}) {
+    auto p = VertexProgram::fromFile(device, sample("C6E4v_litKeyFrame.cg"), options, {mode});
+    p->setInput("POSITION", d.a, 3);
+    p->setInput("NORMAL", d.na, 3);
+    p->setInput("TEXCOORD1", d.b, 3);
+    p->setInput("TEXCOORD2", d.nb, 3);
+    p->setInput("TEXCOORD0", d.uv, 2);
+    p->setUniform("keyFrameBlend", {blend});
+    p->setUniform("modelViewProj", kMatrix);
+    p->setUniform("light.eyePosition", std::span<const float>(eye, 3));
+    p->setUniform("light.lightPosition", std::span<const float>(light, 3));
+    p->setUniform("light.lightColor", std::span<const float>(lightColor, 4));
+    p->setUniform("light.specularExponent", {shininess});
+    p->setUniform("light.ambient", {ambient});
+    p->run(kVertices);
+    for (const char* out : {"oPosition", "oTexCoord", "color"})
+      results[mode == RunMode::Compute].push_back(p->output(out));
+  }
+  expectWithinOneUlp(results[0][0], results[1][0], "oPosition");
+  expectWithinOneUlp(results[0][1], results[1][1], "oTexCoord");
+  expectWithinOneUlp(results[0][2], results[1][2], "color");
+
+  // The lighting formula in double precision; normalize and pow carry the
+  // Vulkan bounds, so compare relatively.
+  const std::vector<float>& color = results[1][2];
+  for (uint32_t v = 0; v < kVertices; ++v) {
+    double pos[3], n[3], len = 0;
+    for (int k = 0; k < 3; ++k) {
+      pos[k] = d.a[v * 3 + k] + double(blend) * (d.b[v * 3 + k] - d.a[v * 3 + k]);
+      n[k] = d.na[v * 3 + k] + double(blend) * (d.nb[v * 3 + k] - d.na[v * 3 + k]);
+      len += n[k] * n[k];
+    }
+    auto unit = [](double* x) {
+      double l = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+      for (int k = 0; k < 3; ++k) x[k] /= l;
+    };
+    if (len < 1e-6) continue;  // a nearly zero normal amplifies rounding without bound
+    unit(n);
+    double l[3], e[3], h[3];
+    for (int k = 0; k < 3; ++k) l[k] = light[k] - pos[k], e[k] = eye[k] - pos[k];
+    unit(l);
+    unit(e);
+    for (int k = 0; k < 3; ++k) h[k] = l[k] + e[k];
+    unit(h);
+    double diffuse = std::max(0.0, l[0] * n[0] + l[1] * n[1] + l[2] * n[2]);
+    double specular = std::pow(std::max(0.0, h[0] * n[0] + h[1] * n[1] + h[2] * n[2]), double(shininess));
+    for (int k = 0; k < 4; ++k) {
+      double want = lightColor[k] * (ambient + diffuse + specular);
+      ASSERT_NEAR(color[v * 4 + k], want, 1e-3 * std::max(1.0, std::fabs(want))) << "vertex " << v << " component " << k;
+    }
+  }
+  EXPECT_TRUE(device->validationMessages().empty());
+}
+
+TEST(Compute, AutoPicksComputeForLargeRunsAndGraphicsForSmallOnes) {
+  auto device = validatedDevice();
+  CompileOptions options;
+  options.entry = "C6E3v_keyFrame";
+  auto program = VertexProgram::fromFile(device, sample("C6E3v_keyFrame.cg"), options, {RunMode::Auto, 1000});
+  EXPECT_THROW(program->output("oPosition"), Error);  // no run yet
+  KeyFrameData d;
+  bindKeyFrame(*program, d, 0.5f);
+  program->run(10);
+  std::vector<float> small = program->output("oPosition");
+  program->run(kVertices);
+  std::vector<float> large = program->output("oPosition");
+  ASSERT_EQ(small.size(), 40u);
+  ASSERT_EQ(large.size(), size_t(kVertices) * 4);
+  expectWithinOneUlp(small, std::vector<float>(large.begin(), large.begin() + 40), "oPosition");
+  EXPECT_EQ(program->vertexCount(), kVertices);
+}
+
+TEST(Compute, GrowsBuffersAndDefaultsMissingComponents) {
+  auto device = validatedDevice();
+  CompileOptions options;
+  options.entry = "C6E3v_keyFrame";
+  auto program = VertexProgram::fromFile(device, sample("C6E3v_keyFrame.cg"), options, {RunMode::Compute});
+  KeyFrameData d;
+  std::vector<float> a2 = {1, 2, 3, 4};  // two vertices of 2 components: z reads 0
+  program->setInput("POSITION", a2, 2);
+  program->setInput("positionB", a2, 2);
+  program->setInput("COLOR", std::vector<float>{0.5f, 0.25f}, 1);  // (r, 0, 0, 1)
+  program->setInput("TEXCOORD0", a2, 2);
+  program->setUniform("modelViewProj", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
+  program->run(2);
+  EXPECT_EQ(program->output("oPosition"), (std::vector<float>{1, 2, 0, 1, 3, 4, 0, 1}));
+  EXPECT_EQ(program->output("oColor"), (std::vector<float>{0.5f, 0, 0, 1, 0.25f, 0, 0, 1}));
+  EXPECT_THROW(program->run(3), Error);  // inputs hold two vertices
+  bindKeyFrame(*program, d, 0);          // larger buffers now
+  program->run(kVertices);
+  EXPECT_EQ(program->output("oColor"), d.color);
+  program->run(0);
+  EXPECT_TRUE(program->output("oColor").empty());
+  EXPECT_TRUE(device->validationMessages().empty());
+}
+
+TEST(Compute, RejectsModulesNotCompiledForIt) {
+  auto device = validatedDevice();
+  CompileOptions options;
+  options.entry = "C6E3v_keyFrame";
+  options.vertexMode = VertexOutputMode::TransformFeedback;
+  try {
+    VertexProgram::fromCompiledCompute(device, compileFile(sample("C6E3v_keyFrame.cg"), options));
+    FAIL() << "a capture module was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("VertexOutputMode::Compute"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace cgvk
