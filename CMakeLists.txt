@@ -17,6 +17,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(CGVK_BUILD_TESTS "Build the tests" ON)
 option(CGVK_BUILD_SAMPLES "Build the samples" ON)
+option(CGVK_BUILD_BENCHMARKS "Build the benchmarks (needs libbenchmark-dev)" OFF)
 include(cmake/Sanitizers.cmake)  # CGVK_SANITIZE, CGVK_FUZZ: docs/robustness.md
 
 # Every dependency is a Debian 12 package (scripts/install-deps.sh).
@@ -40,5 +41,8 @@ endif()
 if(CGVK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CGVK_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)  # benchmarks/run.sh, docs/performance.md
 endif()
 include(cmake/Install.cmake)  # cmake --install: headers, libraries, tools, find_package(cgvk), cgvk.pc

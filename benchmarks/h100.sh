@@ -1,0 +1,20 @@
+#!/bin/sh
+# The H100 figures (docs/performance.md), run on the device machine from the
+# repository root with the binaries built here carried in .h100/ and the
+# Vulkan loader packages in .gl/ (see docs/performance.md, "The H100").
+set -u
+for f in .gl/*.deb; do dpkg -x "$f" /; done
+ldconfig
+export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
+export __EGL_VENDOR_LIBRARY_FILENAMES=/usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json
+export LD_LIBRARY_PATH=$PWD/.h100 CGVK_BENCH_SOURCE_DIR=$PWD CGVK_DEVICE=${CGVK_DEVICE:-NVIDIA}
+out=${OUT:-/tmp}
+nvidia-smi --query-gpu=name,memory.total,clocks.sm,clocks.mem --format=csv | tee "$out/gpu.txt"
+nproc
+for n in 16777216 67108864; do
+  filter='BM_Batch/./0|BM_Copy|BM_GeneratedCode'
+  [ "$n" = 16777216 ] && filter='BM_Batch|BM_Copy|BM_GeneratedCode|BM_Native|BM_Create|BM_SmallRun'
+  CGVK_BENCH_VERTICES=$n .h100/cgvk_throughput_bench --benchmark_filter="$filter" --benchmark_repetitions=3 \
+    --benchmark_report_aggregates_only=true --benchmark_out="$out/h100_$n.json" --benchmark_out_format=json 2>&1 |
+    tee "$out/h100_$n.txt"
+done

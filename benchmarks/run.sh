@@ -1,0 +1,67 @@
+#!/bin/sh
+# Every figure of issue 8 in one table: builds the benchmarks (Release, in
+# build-perf unless BUILD_DIR says otherwise), times cgc against
+# glslangValidator as whole processes, then runs the Google Benchmark
+# binaries on lavapipe. Usage: benchmarks/run.sh [REPEATS]   (default 5)
+#
+# CGVK_BENCH_VERTICES (default 1048576) sets the batch size; CGVK_DEVICE picks
+# another Vulkan device. Medians of REPEATS runs; note the machine's load.
+set -eu
+cd "$(dirname "$0")/.."
+root=$PWD
+build=${BUILD_DIR:-$root/build-perf}
+repeats=${1:-5}
+export VK_DRIVER_FILES=${VK_DRIVER_FILES:-/usr/share/vulkan/icd.d/lvp_icd.x86_64.json}
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCGVK_BUILD_BENCHMARKS=ON >/dev/null
+cmake --build "$build" --target cgc cgvk_compile_bench cgvk_throughput_bench >/dev/null
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# Whole process: wall time (median of REPEATS) and peak RSS, each writing a SPIR-V file.
+median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+measure() {  # name, command...
+  name=$1; shift
+  for i in $(seq "$repeats"); do
+    /usr/bin/time -f '%e %M' -o "$tmp/t" "$@" >/dev/null 2>&1
+    cat "$tmp/t" >>"$tmp/$name.times"
+  done
+  ms=$(awk '{print $1 * 1000}' "$tmp/$name.times" | median)
+  kb=$(awk '{print $2}' "$tmp/$name.times" | median)
+  echo "$name $ms $kb"
+}
+echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+printf '%-44s %12s %12s\n' "whole process (median of $repeats)" "ms" "peak MiB"
+for p in C6E3v_keyFrame C6E4v_litKeyFrame; do
+  f=$(ls samples/keyframe/$p.cg)
+  set -- $(measure cgc-$p "$build/bin/cgc" -profile spirvv -entry $p "$f" -o "$tmp/a.spv")
+  cgc_ms=$2
+  printf '%-44s %12s %12.1f\n' "cgc -profile spirvv $p" "$2" "$(echo "$3 / 1024" | bc -l)"
+  set -- $(measure glslang-$p glslangValidator -D -V -S vert -e $p "$f" -o "$tmp/b.spv")
+  printf '%-44s %12s %12.1f\n' "glslangValidator -D -V $p" "$2" "$(echo "$3 / 1024" | bc -l)"
+  printf '%-44s %12.3f\n' "  ratio cgc / glslang" "$(echo "$cgc_ms / $2" | bc -l)"
+done
+
+# In process, scaling, generated code, throughput, start-up and small runs.
+"$build/bin/cgvk_compile_bench" --benchmark_repetitions="$repeats" --benchmark_report_aggregates_only=true \
+  --benchmark_out="$tmp/compile.json" --benchmark_out_format=json >/dev/null 2>&1
+"$build/bin/cgvk_throughput_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+  --benchmark_out="$tmp/throughput.json" --benchmark_out_format=json >/dev/null 2>"$tmp/device"
+cat "$tmp/device"
+python3 - "$tmp/compile.json" "$tmp/throughput.json" <<'PY'
+import json, sys
+rows = []
+for f in sys.argv[1:]:
+    for b in json.load(open(f))["benchmarks"]:
+        if b.get("aggregate_name") != "median":
+            continue
+        name = b["run_name"].replace("/min_time:1.000", "").replace("/real_time", "")
+        extra = []
+        for k in ("vertices_per_s", "GB_per_s", "ns_per_line", "instructions", "function_instructions"):
+            if k in b and b[k]:
+                v = b[k]
+                extra.append(f"{k}={v/1e6:.1f}M" if k == "vertices_per_s" else f"{k}={v:.3g}")
+        rows.append((name, f"{b['real_time']:.3f} {b['time_unit']}", b.get("label", ""), " ".join(extra)))
+w = max(len(r[0]) for r in rows)
+for r in rows:
+    print(f"{r[0]:<{w}}  {r[1]:>12}  {r[3]}  {r[2]}")
+PY
