@@ -1,3 +1,4 @@
 # Samples: each folder is one program that uses the runtime.
 add_subdirectory(keyframe)
 add_subdirectory(interpolation)
+add_subdirectory(particles)
