@@ -18,7 +18,7 @@ enum class BuiltinFn : uint16_t {
 };
 
 // The texture functions' forms (Cg 3.1 standard library, "Texture map functions").
-enum class TexForm : uint8_t { Plain, Proj, Lod, Bias, Grad };
+enum class TexForm : uint8_t { Plain, Proj, Lod, Bias, Grad, Fetch };
 
 enum BuiltinFlags : uint8_t { NONE = 0, INT = 1, FRAG = 2 };
 

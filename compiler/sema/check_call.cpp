@@ -186,8 +186,8 @@ bool Checker::resolveBuiltin(Expr* e) {
     return true;
   }
   (void)tie;  // equal costs pick the earlier table entry, as the table orders them
-  if ((best->flags & FRAG) && opts_.stage != Stage::Fragment)
-    diags_.report(DiagId::SemanticStage, e->loc, "'" + e->name + "' is only available in fragment programs", e->length);
+  // Fragment-only functions (ddx, ddy, fwidth) are checked where lowering
+  // meets them: helpers a vertex entry never calls may use them.
   std::string res;
   std::vector<std::string> pats;
   splitSignature(best->signature, &res, &pats);

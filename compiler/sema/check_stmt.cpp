@@ -98,9 +98,7 @@ void Checker::checkStmt(Stmt* s) {
       }
       return;
     }
-    case StmtKind::Discard:
-      if (opts_.stage != Stage::Fragment)
-        diags_.report(DiagId::DiscardInVertex, s->loc, "'discard' is only allowed in fragment programs", 7);
+    case StmtKind::Discard:  // only in fragment programs: checked by lowering, which sees what the entry calls
       return;
     case StmtKind::Empty:
       return;

@@ -24,8 +24,8 @@ struct TexSuffix {
   TexForm form;
 };
 
-const TexSuffix kSuffixes[] = {{"", TexForm::Plain},   {"proj", TexForm::Proj}, {"lod", TexForm::Lod},
-                               {"bias", TexForm::Bias}, {"grad", TexForm::Grad}};
+const TexSuffix kSuffixes[] = {{"", TexForm::Plain},    {"proj", TexForm::Proj}, {"lod", TexForm::Lod},
+                               {"bias", TexForm::Bias},  {"grad", TexForm::Grad}, {"fetch", TexForm::Fetch}};
 
 }  // namespace
 
@@ -58,21 +58,30 @@ bool Checker::resolveTexture(Expr* e) {
 
   uint32_t c = e->operands[1]->type->components();
   uint32_t want = dim->coords;
-  bool shadow = false;
   TexForm form = suffix->form;
+  bool fetch = form == TexForm::Fetch;
+  // A trailing integer argument is a texel offset (Cg 2.2's offset forms).
+  size_t base = form == TexForm::Grad || (form == TexForm::Plain && argc >= 4) ? 4 : 2;
+  bool offset = argc == base + 1 && !e->operands[argc - 1]->type->isFloatLike();
+  if (offset && e->operands[argc - 1]->type->components() > (dim->dim == SamplerDim::Dim3D ? 3u : 2u))
+    return fail("the texel offset has too many components");
+  if (offset && dim->dim == SamplerDim::Cube) return fail("cube maps take no texel offset");
+  size_t lookupArgs = offset ? argc - 1 : argc;
+  bool shadow = false;
   switch (form) {
     case TexForm::Plain:
-      if (argc == 4) {  // tex2D(s, uv, dx, dy): explicit derivatives
+      if (lookupArgs == 4) {  // tex2D(s, uv, dx, dy): explicit derivatives
         form = TexForm::Grad;
-        if (c != want) return fail("the coordinate needs " + std::to_string(want) + " components");
+        if (c == want + 1 && dim->dim != SamplerDim::Dim3D) shadow = true;
+        else if (c != want) return fail("the coordinate needs " + std::to_string(want) + " components");
         break;
       }
-      if (argc != 2) return fail("it takes (sampler, coordinate) or (sampler, coordinate, ddx, ddy)");
+      if (lookupArgs != 2) return fail("it takes (sampler, coordinate[, ddx, ddy][, offset])");
       if (c == want + 1 && dim->dim != SamplerDim::Dim3D) shadow = true;
       else if (c != want) return fail("the coordinate needs " + std::to_string(want) + " components");
       break;
     case TexForm::Proj:
-      if (argc != 2) return fail("it takes (sampler, coordinate)");
+      if (lookupArgs != 2) return fail("it takes (sampler, coordinate[, offset])");
       // (s, t, r, q) on a 2D sampler: a depth compare if the sampler is a shadow
       // map (used with a plain compare lookup too), else a projective colour
       // lookup of (s, t, q) as OpenGL did for colour textures. Lowering decides.
@@ -81,18 +90,24 @@ bool Checker::resolveTexture(Expr* e) {
       break;
     case TexForm::Lod:
     case TexForm::Bias:
-      if (argc != 2 || c != 4) return fail("it takes (sampler, float4) with the level in w");
+      if (lookupArgs != 2 || c != 4) return fail("it takes (sampler, float4[, offset]) with the level in w");
       break;
     case TexForm::Grad:
-      if (argc != 4 || c != want) return fail("it takes (sampler, coordinate, ddx, ddy)");
+      if (lookupArgs != 4) return fail("it takes (sampler, coordinate, ddx, ddy[, offset])");
+      if (c == want + 1 && dim->dim != SamplerDim::Dim3D) shadow = true;
+      else if (c != want) return fail("the coordinate needs " + std::to_string(want) + " components");
+      break;
+    case TexForm::Fetch:
+      // texNDfetch(s, int4 xyzw): integer texel coordinates, the level in w.
+      if (lookupArgs != 2 || c != 4 || e->operands[1]->type->isFloatLike())
+        return fail("it takes (sampler, int4[, offset]) with the level in w");
+      if (dim->dim == SamplerDim::Cube) return fail("cube maps cannot be fetched by texel");
       break;
   }
   if (form == TexForm::Grad)
     for (size_t i = 2; i < 4; ++i)
-      if (e->operands[i]->type->components() != (dim->dim == SamplerDim::Cube ? 3u : want))
+      if (e->operands[i]->type->components() != want)
         return fail("the derivatives need " + std::to_string(want) + " components");
-  if (form == TexForm::Bias && opts_.stage != Stage::Fragment)
-    return fail("a bias needs implicit derivatives, which only fragment programs have");
 
   // The sampler must be a variable: depth-compare use changes its type.
   const Expr* s = e->operands[0].get();
@@ -101,10 +116,17 @@ bool Checker::resolveTexture(Expr* e) {
       return fail("a depth-compare lookup needs a sampler variable");
     s->var->shadowSampler = true;
   }
-  for (size_t i = 1; i < argc; ++i) {
-    const Type* to = types_.withScalar(e->operands[i]->type, ScalarKind::Float);  // before the move
+  for (size_t i = 1; i < lookupArgs; ++i) {
+    ScalarKind k = fetch && i == 1 ? ScalarKind::Int : ScalarKind::Float;
+    const Type* to = types_.withScalar(e->operands[i]->type, k);  // before the move
     e->operands[i] = convert(std::move(e->operands[i]), to, "a texture coordinate");
   }
+  if (offset) {
+    uint32_t n = dim->dim == SamplerDim::Dim3D ? 3 : dim->dim == SamplerDim::Dim1D ? 1 : 2;
+    const Type* ot = n == 1 ? types_.scalar(ScalarKind::Int) : types_.vector(ScalarKind::Int, n);
+    e->operands[argc - 1] = convert(std::move(e->operands[argc - 1]), ot, "a texel offset");
+  }
+  e->texOffset = offset;
   e->callKind = CallKind::Builtin;
   e->builtin = static_cast<uint16_t>(BuiltinFn::Texture);
   e->texForm = static_cast<uint8_t>(form);

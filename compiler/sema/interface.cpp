@@ -108,6 +108,11 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
           }
           return;
         }
+        if (!sem.present() && !output && param >= 0 && !entry->params[param]->referenced) {
+          // A varying input the program never reads needs no semantic (cgc
+          // accepted such placeholders, e.g. libretro's `in_vertex VIN`).
+          return;
+        }
         if (!sem.present()) {
           diags_.report(DiagId::MissingSemantic, loc,
                         std::string(output ? "output '" : "varying input '") + path + "' has no semantic", 1);

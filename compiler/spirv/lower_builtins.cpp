@@ -52,6 +52,12 @@ uint32_t Lowerer::builtin(const Expr* e) {
   if (fn == BuiltinFn::Texture) return texture(e);
   const BuiltinInfo& info = builtinInfo(fn);
   const Type* t = e->type;
+  if ((info.flags & FRAG) && iface_.stage != Stage::Fragment) {
+    diags_.report(DiagId::SemanticStage, e->loc, "'" + std::string(info.name) + "' is only available in fragment programs",
+                  e->length);
+    failed_ = true;
+    return constant(t, 0);
+  }
   std::vector<uint32_t> args;
   std::vector<const Type*> argTypes;
   for (auto& a : e->operands) {

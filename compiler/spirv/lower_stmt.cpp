@@ -113,6 +113,11 @@ void Lowerer::stmt(const Stmt* s) {
       }
       return;
     case StmtKind::Discard:
+      if (iface_.stage != Stage::Fragment) {
+        diags_.report(DiagId::DiscardInVertex, s->loc, "'discard' is only allowed in fragment programs", 7);
+        failed_ = true;
+        return;
+      }
       b_.op(spv::OpKill);
       return;
     case StmtKind::Empty:

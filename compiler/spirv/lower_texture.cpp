@@ -13,6 +13,31 @@ uint32_t Lowerer::samplerTypeId(const Type* t, bool shadow) {
   return b_.typeSampledImage(b_.typeImage(dims[static_cast<int>(t->dim)], true, false));
 }
 
+namespace {
+// The integer components of a constant expression (literals, constructors, conversions).
+bool intConstants(const Expr* e, std::vector<int32_t>* out) {
+  switch (e->kind) {
+    case ExprKind::IntLit: out->push_back(static_cast<int32_t>(e->intValue)); return true;
+    case ExprKind::Unary:
+      if (e->op != Tok::Minus || !e->constant) return false;
+      out->push_back(static_cast<int32_t>(e->constValue));
+      return true;
+    case ExprKind::Convert:
+      if (e->operands[0]->type->components() != e->type->components()) return false;
+      return intConstants(e->operands[0].get(), out);
+    case ExprKind::Call:
+      if (e->callKind != CallKind::Constructor) return false;
+      for (auto& o : e->operands)
+        if (!intConstants(o.get(), out)) return false;
+      return true;
+    default:
+      if (!e->constant || e->type->components() != 1) return false;
+      out->push_back(static_cast<int32_t>(e->constValue));
+      return true;
+  }
+}
+}  // namespace
+
 uint32_t Lowerer::texture(const Expr* e) {
   const Expr* se = e->operands[0].get();
   const Type* st = se->type;
@@ -62,11 +87,76 @@ uint32_t Lowerer::texture(const Expr* e) {
     c = vecOf(parts);
   }
   uint32_t zero = b_.constFloat(0);
+  // A texel offset: ConstOffset when constant, else Offset (needs ImageGatherExtended).
+  // Vulkan allows only constant offsets on sampling: a constant one becomes
+  // ConstOffset; any other is added to the coordinate in texels of level 0
+  // (fetches take Offset-free integer coordinates the same way).
+  uint32_t offsetId = 0, offsetMask = 0;
+  uint32_t dynamicOffset = 0;
+  if (e->texOffset) {
+    const Expr* oe = e->operands.back().get();
+    std::vector<int32_t> k;
+    if (intConstants(oe, &k) && k.size() == oe->type->components()) {
+      std::vector<uint32_t> ids;
+      for (int32_t v : k) ids.push_back(b_.constInt(v));
+      offsetId = ids.size() == 1 ? ids[0] : b_.constComposite(typeId(oe->type), ids);
+      offsetMask = spv::ImageOperandsConstOffsetMask;
+    } else {
+      dynamicOffset = expr(oe);
+    }
+  }
+  if (dynamicOffset && form != TexForm::Fetch && dim != SamplerDim::Cube) {
+    b_.capability(spv::CapabilityImageQuery);
+    static const spv::Dim qdims[] = {spv::Dim1D, spv::Dim2D, spv::Dim3D, spv::DimCube, spv::Dim2D};
+    uint32_t img = b_.value(spv::OpImage, b_.typeImage(qdims[static_cast<int>(dim)], shadowMap, false), {si});
+    uint32_t ii = b_.typeInt(true);
+    uint32_t sizeT = n == 1 ? ii : b_.typeVector(ii, n);
+    uint32_t fT = n == 1 ? f : b_.typeVector(f, n);
+    uint32_t size = b_.value(spv::OpConvertSToF, fT, {b_.value(spv::OpImageQuerySizeLod, sizeT, {img, b_.constInt(0)})});
+    uint32_t delta = b_.value(spv::OpFDiv, fT, {b_.value(spv::OpConvertSToF, fT, {dynamicOffset}), size});
+    if (form == TexForm::Proj) {  // the offset applies after the division by q
+      uint32_t q = b_.value(spv::OpCompositeExtract, f, {c, ct->components() - 1});
+      delta = n == 1 ? b_.value(spv::OpFMul, f, {delta, q}) : b_.value(spv::OpVectorTimesScalar, fT, {delta, q});
+    }
+    uint32_t moved = b_.value(spv::OpFAdd, fT, {part(c, ct, range(0, n)), delta});
+    std::vector<uint32_t> parts;
+    for (uint32_t i = 0; i < n; ++i) parts.push_back(n == 1 ? moved : b_.value(spv::OpCompositeExtract, f, {moved, i}));
+    for (uint32_t i = n; i < ct->components(); ++i) parts.push_back(b_.value(spv::OpCompositeExtract, f, {c, i}));
+    c = vecOf(parts);
+  }
+  if (form == TexForm::Bias && !frag) {
+    diags_.report(DiagId::SemanticStage, e->loc, "a texture bias needs implicit derivatives, which only fragment programs have",
+                  e->length);
+    failed_ = true;
+  }
+  if (form == TexForm::Fetch) {
+    const Type* it = e->operands[1]->type;
+    uint32_t ii = b_.typeInt(true);
+    std::vector<uint32_t> comps = range(0, n);
+    uint32_t coord = comps.size() == 1 ? b_.value(spv::OpCompositeExtract, ii, {c, 0})
+                                       : b_.value(spv::OpVectorShuffle, b_.typeVector(ii, n), [&] {
+                                           std::vector<uint32_t> ops = {c, c};
+                                           ops.insert(ops.end(), comps.begin(), comps.end());
+                                           return ops;
+                                         }());
+    (void)it;
+    if (dynamicOffset) coord = b_.value(spv::OpIAdd, n == 1 ? ii : b_.typeVector(ii, n), {coord, dynamicOffset});
+    uint32_t lod = b_.value(spv::OpCompositeExtract, ii, {c, 3});
+    static const spv::Dim dims[] = {spv::Dim1D, spv::Dim2D, spv::Dim3D, spv::DimCube, spv::Dim2D};
+    uint32_t img = b_.value(spv::OpImage, b_.typeImage(dims[static_cast<int>(dim)], shadowMap, false), {si});
+    std::vector<uint32_t> ops = {img, coord, spv::ImageOperandsLodMask | offsetMask, lod};
+    if (offsetId) ops.push_back(offsetId);
+    return b_.value(spv::OpImageFetch, v4, ops);
+  }
   auto sample = [&](bool proj, uint32_t coord, uint32_t dref, uint32_t mask, std::vector<uint32_t> extra) -> uint32_t {
     bool implicit = frag && !(mask & (spv::ImageOperandsLodMask | spv::ImageOperandsGradMask));
     if (!implicit && !(mask & (spv::ImageOperandsLodMask | spv::ImageOperandsGradMask))) {
       mask |= spv::ImageOperandsLodMask;
       extra = {zero};
+    }
+    if (offsetId) {
+      mask |= offsetMask;
+      extra.push_back(offsetId);
     }
     std::vector<uint32_t> ops = {si, coord};
     if (dref) ops.push_back(dref);
@@ -106,6 +196,8 @@ uint32_t Lowerer::texture(const Expr* e) {
         return sample(true, part(c, ct, comps), 0, 0, {});
       }
       return sample(true, c, 0, 0, {});
+    case TexForm::Fetch:
+      break;  // handled above
     case TexForm::Lod:
     case TexForm::Bias: {
       uint32_t coord = part(c, ct, range(0, n));
@@ -119,6 +211,7 @@ uint32_t Lowerer::texture(const Expr* e) {
         diags_.report(DiagId::UnsupportedFeature, e->loc, "texRECT with explicit derivatives is not supported", e->length);
         failed_ = true;
       }
+      if (shadow) return sample(false, part(c, ct, range(0, n)), part(c, ct, {n}), spv::ImageOperandsGradMask, {dx, dy});
       return sample(false, c, 0, spv::ImageOperandsGradMask, {dx, dy});
     }
   }

@@ -91,6 +91,7 @@ struct Expr {
   std::vector<uint32_t> swizzle;     // Swizzle: component indices; MatrixSwizzle: row*4+col
   uint8_t texForm = 0;               // Texture calls: TexForm
   bool texShadow = false;            // Texture calls: a depth-compare form
+  bool texOffset = false;            // Texture calls: the last argument is a texel offset
   bool constant = false;             // a compile-time constant (for array sizes)
   double constValue = 0;
 
