@@ -2,3 +2,4 @@
 add_subdirectory(keyframe)
 add_subdirectory(interpolation)
 add_subdirectory(particles)
+add_subdirectory(bulge)

@@ -1,0 +1,102 @@
+// samples/bulge: a sphere whose vertices pulse along their normals
+// (bulge.cg), drawn at --frames moments of one period. The mesh is a UV
+// sphere made here, indexed; only the time uniform changes per picture.
+// Writes OUT/strip.png and OUT/animation.png.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "cgvk/render.h"
+#include "scene.h"
+
+namespace {
+
+constexpr float kPi = 3.14159265f;
+
+// A unit sphere: (rings + 1) x (segments + 1) vertices, normals equal to
+// positions, two triangles per quad.
+void sphere(uint32_t rings, uint32_t segments, std::vector<float>& pos, std::vector<float>& nrm,
+            std::vector<uint32_t>& idx) {
+  for (uint32_t r = 0; r <= rings; ++r) {
+    float phi = kPi * float(r) / float(rings);
+    for (uint32_t s = 0; s <= segments; ++s) {
+      float theta = 2 * kPi * float(s) / float(segments);
+      float x = std::sin(phi) * std::cos(theta), y = std::cos(phi), z = std::sin(phi) * std::sin(theta);
+      pos.insert(pos.end(), {x, y, z});
+      nrm.insert(nrm.end(), {x, y, z});
+    }
+  }
+  for (uint32_t r = 0; r < rings; ++r)
+    for (uint32_t s = 0; s < segments; ++s) {
+      uint32_t a = r * (segments + 1) + s, b = a + segments + 1;
+      idx.insert(idx.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::string out = "bulge-out";
+    uint32_t size = 128, frames = 16, strip = 4;
+    bool validation = false;
+    for (int i = 1; i < argc; ++i) {
+      std::string k = argv[i];
+      if (k == "--validation") validation = true;
+      else if (i + 1 < argc && k == "--out") out = argv[++i];
+      else if (i + 1 < argc && k == "--size") size = uint32_t(std::stoul(argv[++i]));
+      else if (i + 1 < argc && k == "--frames") frames = uint32_t(std::stoul(argv[++i]));
+      else throw std::runtime_error("usage: cgvk_bulge [--out DIR] [--size N] [--frames N] [--validation]");
+    }
+    if (size < 16 || size > 2048 || frames < strip || frames > 1000)
+      throw std::runtime_error("--size 16..2048, --frames 4..1000");
+    std::filesystem::create_directories(out);
+    cgvk::DeviceOptions d;
+    d.validation = validation;
+    auto device = cgvk::Device::create(d);
+    const std::string dir = CGVK_SAMPLE_DIR;
+    auto program = cgvk::RenderProgram::fromFiles(device, dir + "/bulge.cg", "bulgeV", dir + "/bulge.cg", "colorF");
+    std::vector<float> pos, nrm;
+    std::vector<uint32_t> idx;
+    sphere(48, 64, pos, nrm, idx);
+    program->setInput("POSITION", pos, 3);
+    program->setInput("NORMAL", nrm, 3);
+    program->setIndices(idx);
+    samples::Mat4 view{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, -4.2f, 0, 0, 0, 1};
+    samples::Mat4 mvp = samples::mul(samples::perspective(40, 1, 1, 10), view);
+    program->setUniform("modelViewProj", std::span<const float>(mvp));
+    program->setUniform("frequency", {7.0f});
+    program->setUniform("scaleFactor", {0.4f});
+    program->setUniform("Kd", {0.9f, 0.45f, 0.2f, 1});
+    program->setUniform("shininess", {32.0f});
+    program->setUniform("eyePosition", {0, 0, 4.2f});  // the view is a translation, so object space is eye space shifted
+    program->setUniform("lightPosition", {3, 4, 5});
+    program->setUniform("lightColor", {1, 1, 1});
+
+    std::vector<cgvk::Image> pictures;
+    cgvk::Image stripImage(size * strip, size);
+    double ms = 0;
+    for (uint32_t f = 0; f < frames; ++f) {
+      program->setUniform("time", {2 * kPi * float(f) / float(frames)});
+      auto start = std::chrono::steady_clock::now();
+      cgvk::Image img = program->draw(cgvk::Primitive::Triangles, uint32_t(idx.size()), size, size, {0.05f, 0.05f, 0.08f, 1});
+      ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      if (f % (frames / strip) == 0 && f / (frames / strip) < strip) stripImage.blit(img, (f / (frames / strip)) * size, 0);
+      pictures.push_back(std::move(img));
+    }
+    stripImage.savePng(out + "/strip.png");
+    cgvk::saveAnimatedPng(out + "/animation.png", pictures, 60);
+    std::printf("rendered a bulging sphere (%zu triangles), %u pictures of %ux%u: %.2f ms per picture on %s\n",
+                idx.size() / 3, frames, size, size, ms / frames, device->info().name.c_str());
+    std::printf("wrote %s/strip.png and %s/animation.png\n", out.c_str(), out.c_str());
+    return 0;
+  } catch (const cgvk::CompileError& e) {
+    std::cerr << "bulge: " << e.what() << "\n" << cgvk::renderDiagnostics(e.diagnostics, cgvk::DiagnosticFormat::Cgc);
+  } catch (const std::exception& e) {
+    std::cerr << "bulge: " << e.what() << "\n";
+  }
+  return 1;
+}
