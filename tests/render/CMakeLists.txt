@@ -9,5 +9,5 @@ target_compile_definitions(cgvk_render_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_
 gtest_discover_tests(cgvk_render_tests PROPERTIES LABELS render ENVIRONMENT "${CGVK_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 add_dependencies(cgvk_render_tests cgvk-run)
 if(TARGET cgvk_keyframe)  # absent with -DCGVK_BUILD_SAMPLES=OFF; its test then skips
-  add_dependencies(cgvk_render_tests cgvk_keyframe cgvk_interpolation cgvk_particles cgvk_bulge)
+  add_dependencies(cgvk_render_tests cgvk_keyframe cgvk_interpolation cgvk_particles cgvk_bulge cgvk_skinning)
 endif()
