@@ -123,7 +123,9 @@ void Checker::checkName(Expr* e) {
   v->referenced = true;
   // Global uniforms and constants are read-only; parameters (uniform ones
   // too) are the function's own copies.
-  e->isLValue = !v->isConst && !(v->isGlobal && v->isUniform);
+  // Constants are read-only; uniforms (global ones too, as cgc allowed) can
+  // be written: the program then works on its own copy.
+  e->isLValue = !v->isConst;
   if (v->isConstant && e->type->components() == 1) {
     e->constant = true;
     e->constValue = v->constValue;

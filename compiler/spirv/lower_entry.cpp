@@ -66,6 +66,11 @@ void Lowerer::buildSamplers() {
 }
 
 void Lowerer::initStatics() {
+  for (const UniformRoot& r : uniformCopies_) {
+    uint32_t p = b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, blockTypeId(r.var->type)),
+                          {blockVar_, b_.constInt(static_cast<int32_t>(r.member))});
+    b_.op(spv::OpStore, {vars_[r.var].pointer, loadBlock(p, r.var->type)});
+  }
   for (const VarDecl* v : iface_.staticGlobals) {
     if (v->type->kind == TypeKind::Sampler) continue;
     if (v->init) b_.op(spv::OpStore, {vars_[v].pointer, initList(v->init.get(), v->type)});
@@ -211,6 +216,16 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
     if (v.builtin == "PointSize" || v.builtin == "FragDepth" || v.builtin == "ClipDistance")
       storeType = types_.scalar(ScalarKind::Float);
     uint32_t stored = convertValue(value, v.type, storeType);
+    if (v.builtin == "Position" && v.type->kind != TypeKind::Matrix && v.type->components() < 4) {
+      // A narrower position (float2 : POSITION) is padded as attributes are,
+      // z = 0 and w = 1: convertValue only smears or truncates.
+      uint32_t n = v.type->components();
+      const Type* ft = types_.scalar(ScalarKind::Float);
+      const Type* narrow = n == 1 ? ft : types_.vector(ScalarKind::Float, n);
+      std::vector<uint32_t> parts{convertValue(value, v.type, narrow)};
+      for (uint32_t c = n; c < 4; ++c) parts.push_back(constant(ft, c == 3 ? 1 : 0));
+      stored = b_.value(spv::OpCompositeConstruct, typeId(storeType), parts);
+    }
     if (v.builtin == "ClipDistance") {
       const Type* ft = types_.scalar(ScalarKind::Float);
       if (!clipVar) {
@@ -409,6 +424,18 @@ std::vector<uint32_t> Lowerer::run(Reflection* refl) {
                                    b_.constNull(typeId(v->type)));
     b_.name(lv.pointer, v->name);
     vars_[v] = lv;
+  }
+  // Global uniforms the program writes get a private copy, filled from the
+  // block at the start of main (initStatics).
+  for (const UniformRoot& r : iface_.uniforms) {
+    if (r.param >= 0 || !r.var->written) continue;
+    LValue lv;
+    lv.type = lv.resultType = r.var->type;
+    lv.storage = spv::StorageClassPrivate;
+    lv.pointer = b_.globalVariable(ptr(spv::StorageClassPrivate, typeId(r.var->type)), spv::StorageClassPrivate);
+    b_.name(lv.pointer, r.var->name + "_copy");
+    vars_[r.var] = lv;
+    uniformCopies_.push_back(r);
   }
   bool compute = iface_.stage == Stage::Vertex && opts_.vertexMode == VertexOutputMode::Compute;
   if (compute) computeWrapper(refl);

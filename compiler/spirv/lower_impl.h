@@ -111,6 +111,7 @@ class Lowerer {
   uint32_t blockVar_ = 0;                                      // the uniform block variable
   std::unordered_map<const VarDecl*, uint32_t> blockMember_;   // uniform -> member index
   std::unordered_map<const VarDecl*, uint32_t> samplerVars_;
+  std::vector<UniformRoot> uniformCopies_;                    // written global uniforms
   std::vector<uint32_t> interfaceIds_;                         // entry point interface (Input/Output)
   const FunctionDecl* currentFn_ = nullptr;
   uint32_t returnPointer_ = 0;
