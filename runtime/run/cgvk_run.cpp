@@ -21,7 +21,7 @@ constexpr int kExitRuntime = 3;
 
 constexpr const char* kUsage =
     "usage: cgvk-run FILE.cg [-entry NAME] [-DNAME[=VALUE]] [-UNAME] [-IDIR] --job JOB.json\n"
-    "                [--device SELECTION] [--validation]\n"
+    "                [--device SELECTION] [--validation] [--mode graphics|compute|auto]\n"
     "       cgvk-run V.cg -entry V --fragment F.cg -fentry F --job JOB.json --png OUT.png [--size WxH]\n"
     "                (draws the pair into a PNG; the job gains primitive, indices, textures, clear:\n"
     "                docs/samples.md)\n"
@@ -36,6 +36,8 @@ constexpr const char* kUsage =
     "                    initializer or 0; \"vertexCount\": N for programs without inputs)\n"
     "  --device SEL      Vulkan device: index or name substring (default lavapipe; also CGVK_DEVICE)\n"
     "  --validation      enable the Vulkan validation layer; any message fails the run\n"
+    "  --mode MODE       graphics (transform feedback, the default), compute (the batch path:\n"
+    "                    every core or SM), or auto (compute from 4096 vertices); same values\n"
     "Prints {\"device\": ..., \"outputs\": [{\"name\", \"semantic\", \"type\", \"values\"}, ...]} on stdout.\n"
     "Exit status: 0 success, 1 compile error, 2 bad command line or job, 3 device or run failure.\n";
 
@@ -44,6 +46,7 @@ struct Options {
   std::string job;
   std::string device;
   bool validation = false;
+  cgvk::RunMode mode = cgvk::RunMode::Graphics;
   cgvk::CompileOptions compile;
 };
 
@@ -73,6 +76,12 @@ Options parseCommandLine(const std::vector<std::string_view>& args) {
     } else if (a == "--device" || startsWith(a, "--device=")) {
       o.device = value(args, i, "--device");
       if (o.device.empty()) throw UsageError{"--device needs a value"};
+    } else if (a == "--mode" || startsWith(a, "--mode=")) {
+      std::string mode = value(args, i, "--mode");
+      if (mode == "graphics") o.mode = cgvk::RunMode::Graphics;
+      else if (mode == "compute") o.mode = cgvk::RunMode::Compute;
+      else if (mode == "auto") o.mode = cgvk::RunMode::Auto;
+      else throw UsageError{"--mode takes graphics, compute or auto, not '" + mode + "'"};
     } else if (a == "--validation") {
       o.validation = true;
     } else if (startsWith(a, "-D")) {
@@ -153,7 +162,11 @@ int main(int argc, char** argv) {
     deviceOptions.select = options.device;
     deviceOptions.validation = options.validation;
     auto device = cgvk::Device::create(deviceOptions);
-    auto program = cgvk::VertexProgram::fromCompiled(device, std::move(compiled));
+    // Other modes compile their own forms (runtime/program/compute_program.cpp);
+    // the interface, and so the job, is the same.
+    auto program = options.mode == cgvk::RunMode::Graphics
+                       ? cgvk::VertexProgram::fromCompiled(device, std::move(compiled))
+                       : cgvk::VertexProgram::fromFile(device, options.file, options.compile, {options.mode});
     cgvk::run::applyJob(job, *program);
     program->run(job.vertexCount);
     std::cout << cgvk::run::renderOutputs(*program);

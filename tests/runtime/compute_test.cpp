@@ -218,3 +218,24 @@ TEST(Compute, RejectsModulesNotCompiledForIt) {
 
 }  // namespace
 }  // namespace cgvk
+
+namespace cgvk {
+namespace {
+
+// cgvk-run --mode: every mode prints the same outputs for the seed's job.
+TEST(Compute, CgvkRunModesPrintTheSameOutputs) {
+  const std::string command = std::string(CGVK_BIN_DIR) + "/cgvk-run " + CGVK_SOURCE_DIR +
+                              "/samples/keyframe/C6E4v_litKeyFrame.cg -entry C6E4v_litKeyFrame --job " +
+                              CGVK_SOURCE_DIR + "/samples/keyframe/litKeyFrame.job.json --validation --mode ";
+  std::string graphics, compute, automatic, bad;
+  ASSERT_EQ(testing::runCommand(command + "graphics", &graphics), 0) << graphics;
+  ASSERT_EQ(testing::runCommand(command + "compute", &compute), 0) << compute;
+  ASSERT_EQ(testing::runCommand(command + "auto", &automatic), 0) << automatic;
+  EXPECT_EQ(graphics, compute);
+  EXPECT_EQ(graphics, automatic);
+  EXPECT_EQ(testing::runCommand(command + "fast", &bad), 2);
+  EXPECT_NE(bad.find("--mode takes graphics, compute or auto"), std::string::npos) << bad;
+}
+
+}  // namespace
+}  // namespace cgvk
