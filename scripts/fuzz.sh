@@ -15,9 +15,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-3600}
-[[ $# -gt 0 ]] && shift
+if [[ $# -gt 0 ]]; then shift; fi
 targets=("$@")
-[[ ${#targets[@]} -eq 0 ]] && targets=(preprocess_parse compile job)
+if [[ ${#targets[@]} -eq 0 ]]; then targets=(preprocess_parse compile job); fi
 build=${CGVK_FUZZ_BUILD:-build-fuzz}
 
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCGVK_FUZZ=ON >/dev/null
@@ -40,7 +40,7 @@ for t in "${targets[@]}"; do
   end=$(date +%s)
   execs=$(awk '/stat::number_of_executed_units/ {print $2}' "$out/last-$t.txt")
   crashes=$(find "$artifacts" -type f | wc -l)
-  [[ $rc -ne 0 ]] && status=1
+  if [[ $rc -ne 0 ]]; then status=1; fi
   echo "$(date -u +%FT%TZ) fuzz_$t seconds=$((end - start)) execs=$execs artifacts=$crashes" | tee -a "$log"
 done
 echo "== totals from $log"
