@@ -20,8 +20,15 @@ target_link_libraries(cgvk_runtime_tests PRIVATE cgvk_runtime cgvk_warnings GTes
 target_compile_definitions(cgvk_runtime_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGVK_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 add_dependencies(cgvk_runtime_tests cgc cgvk-run)
-set(CGVK_TEST_ENV "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" "LP_NUM_THREADS=2")
-gtest_discover_tests(cgvk_runtime_tests PROPERTIES LABELS runtime ENVIRONMENT "${CGVK_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+# One variable only: gtest_discover_tests splits a list-valued ENVIRONMENT.
+gtest_discover_tests(cgvk_runtime_tests PROPERTIES LABELS runtime
+  ENVIRONMENT "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" DISCOVERY_TIMEOUT 60)
+
+# cgc's lit tests: every option and profile (tests/cgc, docs/cgc.md).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cgc_lit COMMAND ${Python3_EXECUTABLE} /usr/lib/llvm-14/build/utils/lit/lit.py -sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/cgc --param cgc=$<TARGET_FILE:cgc> --param out=${CMAKE_BINARY_DIR}/tests-cgc)
+set_tests_properties(cgc_lit PROPERTIES LABELS cgc TIMEOUT 600)
 
 add_subdirectory(fuzz)  # libFuzzer targets and their smoke runs, with -DCGVK_FUZZ=ON
 
