@@ -45,4 +45,5 @@ endif()
 if(CGVK_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # benchmarks/run.sh, docs/performance.md
 endif()
+include(cmake/cgvkShaders.cmake)  # cgvk_add_shaders(): Cg programs compiled at build time
 include(cmake/Install.cmake)  # cmake --install: headers, libraries, tools, find_package(cgvk), cgvk.pc

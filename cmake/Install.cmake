@@ -33,7 +33,7 @@ configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/cgvkConfig.cmake.in
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cgvkConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cgvkConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cgvkConfigVersion.cmake
-  DESTINATION ${CGVK_INSTALL_CMAKEDIR})
+  ${CMAKE_CURRENT_LIST_DIR}/cgvkShaders.cmake DESTINATION ${CGVK_INSTALL_CMAKEDIR})
 
 # pkg-config: the prefix is found from the .pc file's own place, so the
 # package may be installed under any --prefix. Static libraries need their

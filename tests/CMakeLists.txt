@@ -29,6 +29,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME cgc_lit COMMAND ${Python3_EXECUTABLE} /usr/lib/llvm-14/build/utils/lit/lit.py -sv
   ${CMAKE_CURRENT_SOURCE_DIR}/cgc --param cgc=$<TARGET_FILE:cgc> --param out=${CMAKE_BINARY_DIR}/tests-cgc)
 set_tests_properties(cgc_lit PROPERTIES LABELS cgc TIMEOUT 600)
+add_subdirectory(shaders)  # cgvk_add_shaders and its depfiles
 
 add_subdirectory(fuzz)  # libFuzzer targets and their smoke runs, with -DCGVK_FUZZ=ON
 
