@@ -21,6 +21,16 @@ Shape shapeOf(const Type* t) {
 constexpr int kTruncationCost = 8;
 constexpr int kSmearCost = 4;
 
+// Where an expression starts: its leftmost operand (`p.x` starts at `p`).
+Loc startOf(const Expr* e) {
+  while (!e->operands.empty() &&
+         (e->kind == ExprKind::Member || e->kind == ExprKind::Index || e->kind == ExprKind::Binary ||
+          e->kind == ExprKind::Assign || e->kind == ExprKind::Conditional || e->kind == ExprKind::PostIncDec ||
+          e->kind == ExprKind::Comma || e->kind == ExprKind::Convert))
+    e = e->operands[0].get();
+  return e->loc;
+}
+
 }  // namespace
 
 // bool < int < fixed < half < float: the result of mixing two kinds is the higher.
@@ -68,12 +78,12 @@ ExprPtr Checker::convert(ExprPtr e, const Type* to, const char* what) {
   bool truncates = (f.kind != TypeKind::Scalar && t.kind == TypeKind::Scalar) ||
                    (f.kind == t.kind && (t.cols < f.cols || t.rows < f.rows));
   if (truncates)
-    diags_.report(DiagId::ImplicitTruncation, e->loc,
+    diags_.report(DiagId::ImplicitTruncation, startOf(e.get()),
                   "implicit cast from '" + e->type->name + "' to '" + to->name + "' truncates in " + what, e->length);
   bool narrows = e->type->isFloatLike() && (to->scalar == ScalarKind::Int || to->scalar == ScalarKind::UInt) &&
                  !(e->constant && e->constValue == static_cast<double>(static_cast<int64_t>(e->constValue)));
   if (narrows)
-    diags_.report(DiagId::ImplicitNarrowing, e->loc,
+    diags_.report(DiagId::ImplicitNarrowing, startOf(e.get()),
                   "implicit conversion from '" + e->type->name + "' to '" + to->name + "' in " + what +
                       " loses precision; write a cast if it is meant",
                   e->length);

@@ -139,7 +139,7 @@ void Lowerer::lowerFunction(const FunctionDecl* f, uint32_t id) {
   std::vector<uint32_t> paramTypes;
   for (auto& p : f->params) {
     if (p->type->kind == TypeKind::Sampler)
-      paramTypes.push_back(ptr(spv::StorageClassUniformConstant, typeId(p->type)));
+      paramTypes.push_back(ptr(spv::StorageClassUniformConstant, samplerTypeId(p->type, p->shadowSampler)));
     else if (p->dir == ParamDir::In)
       paramTypes.push_back(typeId(p->type));
     else
