@@ -1,6 +1,7 @@
 // The entry point's interface: varyings by semantic (parameters, connector
 // struct members, the result), the uniform block and its std140 layout, and
 // the samplers.
+#include <cctype>
 #include <functional>
 #include <map>
 
@@ -105,6 +106,22 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
             f.push_back(static_cast<int>(i));
             add(t->fields[i], path + "." + t->fieldNames[i], sd->fields[i]->semantic, param, f, output,
                 sd->fields[i]->loc);
+          }
+          return;
+        }
+        if (t->kind == TypeKind::Array && t->element->isNumeric() && sem.present()) {
+          // `out float2 t[2] : TEXCOORD0` occupies TEXCOORD0 and TEXCOORD1:
+          // element i takes the semantic's index plus i.
+          std::string text = sem.text;
+          size_t d = text.size();
+          while (d > 0 && std::isdigit(static_cast<unsigned char>(text[d - 1]))) --d;
+          uint32_t first = d < text.size() ? static_cast<uint32_t>(std::stoul(text.substr(d))) : 0;
+          for (uint32_t i = 0; i < t->arraySize; ++i) {
+            SemanticSpec es = sem;
+            es.text = text.substr(0, d) + std::to_string(first + i);
+            auto f = fields;
+            f.push_back(static_cast<int>(i));
+            add(t->element, path + "[" + std::to_string(i) + "]", es, param, f, output, loc);
           }
           return;
         }

@@ -79,11 +79,12 @@ void Lowerer::initStatics() {
 
 uint32_t Lowerer::assembleInput(const Type* t, int param, std::vector<int>& path,
                                 const std::map<std::vector<int>, uint32_t>& leaves) {
-  if (t->kind == TypeKind::Struct) {
+  if (t->kind == TypeKind::Struct || t->kind == TypeKind::Array) {
     std::vector<uint32_t> parts;
-    for (size_t i = 0; i < t->fields.size(); ++i) {
+    size_t n = t->kind == TypeKind::Struct ? t->fields.size() : t->arraySize;
+    for (size_t i = 0; i < n; ++i) {
       path.push_back(static_cast<int>(i));
-      parts.push_back(assembleInput(t->fields[i], param, path, leaves));
+      parts.push_back(assembleInput(t->kind == TypeKind::Struct ? t->fields[i] : t->element, param, path, leaves));
       path.pop_back();
     }
     return b_.value(spv::OpCompositeConstruct, typeId(t), parts);
@@ -202,7 +203,7 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
     const Type* top = v.param >= 0 ? entry->params[v.param]->type : entry->type;
     uint32_t value = v.param >= 0 ? b_.value(spv::OpLoad, typeId(top), {outVars[v.param]}) : result;
     for (int f : v.fieldPath) {
-      top = top->fields[f];
+      top = top->kind == TypeKind::Array ? top->element : top->fields[f];
       value = b_.value(spv::OpCompositeExtract, typeId(top), {value, static_cast<uint32_t>(f)});
     }
     Varying r;
@@ -384,7 +385,7 @@ void Lowerer::computeWrapper(Reflection* refl) {
     const Type* top = v.param >= 0 ? entry->params[v.param]->type : entry->type;
     uint32_t value = v.param >= 0 ? b_.value(spv::OpLoad, typeId(top), {outVars[v.param]}) : result;
     for (int f : v.fieldPath) {
-      top = top->fields[f];
+      top = top->kind == TypeKind::Array ? top->element : top->fields[f];
       value = b_.value(spv::OpCompositeExtract, typeId(top), {value, static_cast<uint32_t>(f)});
     }
     auto [var, et] = outStreams[k];
