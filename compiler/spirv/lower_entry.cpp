@@ -93,6 +93,34 @@ uint32_t Lowerer::assembleInput(const Type* t, int param, std::vector<int>& path
   return it != leaves.end() ? it->second : b_.constNull(typeId(t));
 }
 
+// The entry's in-arguments, one per parameter (0 for pure outputs):
+// varyings assembled from their leaves, uniforms read from the block,
+// samplers by pointer.
+std::vector<uint32_t> Lowerer::entryArguments(std::map<int, std::map<std::vector<int>, uint32_t>>& leaves) {
+  const FunctionDecl* entry = iface_.entry;
+  std::vector<uint32_t> inValues(entry->params.size(), 0);
+  for (size_t i = 0; i < entry->params.size(); ++i) {
+    const VarDecl* p = entry->params[i].get();
+    int pi = static_cast<int>(i);
+    if (p->type->kind == TypeKind::Sampler) {
+      inValues[i] = samplerVars_.count(p) ? samplerVars_[p] : 0;
+      continue;
+    }
+    if (p->isUniform) {
+      for (const UniformRoot& r : iface_.uniforms)
+        if (r.param == pi)
+          inValues[i] = loadBlock(b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, blockTypeId(p->type)),
+                                           {blockVar_, b_.constInt(static_cast<int32_t>(r.member))}),
+                                  p->type);
+      continue;
+    }
+    if (p->dir == ParamDir::Out) continue;
+    std::vector<int> path;
+    inValues[i] = assembleInput(p->type, pi, path, leaves[pi]);
+  }
+  return inValues;
+}
+
 // Calls the entry with `inValues` (one per parameter; 0 for pure outputs).
 // Out and inout parameters get temporaries, returned in `outVars`.
 uint32_t Lowerer::callEntry(const std::vector<uint32_t>& inValues, std::vector<uint32_t>* outVars) {
@@ -166,27 +194,7 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
   }
 
   // Parameters: varyings assembled, uniforms read from the block, samplers by pointer.
-  std::vector<uint32_t> inValues(entry->params.size(), 0);
-  for (size_t i = 0; i < entry->params.size(); ++i) {
-    const VarDecl* p = entry->params[i].get();
-    int pi = static_cast<int>(i);
-    if (p->type->kind == TypeKind::Sampler) {
-      inValues[i] = samplerVars_.count(p) ? samplerVars_[p] : 0;
-      continue;
-    }
-    if (p->isUniform) {
-      for (const UniformRoot& r : iface_.uniforms)
-        if (r.param == pi) {
-          uint32_t ptrId = b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, blockTypeId(p->type)),
-                                    {blockVar_, b_.constInt(static_cast<int32_t>(r.member))});
-          inValues[i] = loadBlock(ptrId, p->type);
-        }
-      continue;
-    }
-    if (p->dir == ParamDir::Out) continue;
-    std::vector<int> path;
-    inValues[i] = assembleInput(p->type, pi, path, leaves[pi]);
-  }
+  std::vector<uint32_t> inValues = entryArguments(leaves);
   std::vector<uint32_t> outVars;
   uint32_t result = callEntry(inValues, &outVars);
 
@@ -287,6 +295,14 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
 
 void Lowerer::computeWrapper(Reflection* refl) {
   const FunctionDecl* entry = iface_.entry;
+  for (const auto* list : {&iface_.inputs, &iface_.outputs})
+    for (const InterfaceVar& v : *list)
+      if (v.type->kind == TypeKind::Matrix) {
+        diags_.report(DiagId::UnsupportedFeature, v.loc,
+                      "matrix varying '" + v.path + "' is not supported in compute batch mode; use the graphics path", 1);
+        failed_ = true;
+        return;
+      }
   uint32_t uintT = b_.typeInt(false);
   uint32_t mainId = b_.id();
   uint32_t binding = 1;
@@ -358,26 +374,7 @@ void Lowerer::computeWrapper(Reflection* refl) {
     leaves[v.param][v.fieldPath] = convertValue(value, et, types_.withScalar(v.type, et->scalar));
     leaves[v.param][v.fieldPath] = convertValue(leaves[v.param][v.fieldPath], types_.withScalar(v.type, et->scalar), v.type);
   }
-  std::vector<uint32_t> inValues(entry->params.size(), 0);
-  for (size_t i = 0; i < entry->params.size(); ++i) {
-    const VarDecl* p = entry->params[i].get();
-    int pi = static_cast<int>(i);
-    if (p->type->kind == TypeKind::Sampler) {
-      inValues[i] = samplerVars_.count(p) ? samplerVars_[p] : 0;
-      continue;
-    }
-    if (p->isUniform) {
-      for (const UniformRoot& r : iface_.uniforms)
-        if (r.param == pi)
-          inValues[i] = loadBlock(b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, blockTypeId(p->type)),
-                                           {blockVar_, b_.constInt(static_cast<int32_t>(r.member))}),
-                                  p->type);
-      continue;
-    }
-    if (p->dir == ParamDir::Out) continue;
-    std::vector<int> path;
-    inValues[i] = assembleInput(p->type, pi, path, leaves[pi]);
-  }
+  std::vector<uint32_t> inValues = entryArguments(leaves);
   std::vector<uint32_t> outVars;
   uint32_t result = callEntry(inValues, &outVars);
   for (size_t k = 0; k < iface_.outputs.size(); ++k) {

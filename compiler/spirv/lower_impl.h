@@ -94,6 +94,7 @@ class Lowerer {
   void computeWrapper(Reflection* refl);
   void initStatics();
   uint32_t callEntry(const std::vector<uint32_t>& inValues, std::vector<uint32_t>* outVars);
+  std::vector<uint32_t> entryArguments(std::map<int, std::map<std::vector<int>, uint32_t>>& leaves);
   uint32_t assembleInput(const Type* t, int param, std::vector<int>& path,
                          const std::map<std::vector<int>, uint32_t>& leaves);
 
