@@ -10,25 +10,6 @@ namespace cgvk::cgc {
 
 namespace {
 
-// The entry parameter a path belongs to: "IN.position" -> "IN", "lights[1].color" -> "lights".
-std::string topName(const std::string& path) { return path.substr(0, path.find_first_of(".[")); }
-
-// cgc numbers an entry function's parameters in declaration order, globals
-// and the return value -1. The Reflection does not record declaration order
-// yet, so parameters are numbered in the order the reflection lists them
-// (inputs, outputs, uniforms, samplers); docs/cgc.md states the difference.
-class ParamNumbers {
- public:
-  int number(const std::string& path) {
-    std::string top = topName(path);
-    if (top == "return") return -1;
-    auto [it, added] = numbers_.emplace(top, static_cast<int>(numbers_.size()));
-    return it->second;
-  }
-
- private:
-  std::map<std::string, int> numbers_;
-};
 
 const char* dimName(SamplerDim d) {
   switch (d) {
@@ -86,19 +67,20 @@ std::string listingHeader(const Reflection& r, const Options& options, std::stri
   s += leader + "version " + versionString() + "\n";
   s += leader + "profile " + options.profileName + "\n";
   s += leader + "program " + r.entry + "\n";
-  ParamNumbers numbers;
+  // cgc numbers an entry function's parameters in declaration order, globals
+  // and the return value -1 (Reflection's `parameter`).
   auto var = [&](const std::string& type, const std::string& name, const std::string& binding,
                  const std::string& resource, int number, bool referenced) {
     s += leader + "var " + type + " " + name + " : " + binding + " : " + resource + " : " + std::to_string(number) +
          " : " + (referenced ? "1" : "0") + "\n";
   };
   for (const auto& v : r.inputs)
-    var(typeName(v.type), v.name, "$vin." + v.semantic, resourceOf(v), numbers.number(v.name), true);
+    var(typeName(v.type), v.name, "$vin." + v.semantic, resourceOf(v), v.parameter, true);
   for (const auto& v : r.outputs)
-    var(typeName(v.type), v.name, "$vout." + v.semantic, resourceOf(v), numbers.number(v.name), true);
+    var(typeName(v.type), v.name, "$vout." + v.semantic, resourceOf(v), v.parameter, true);
   const std::string block = "set " + std::to_string(r.uniformSet) + " binding " + std::to_string(r.uniformBinding);
   for (const auto& u : r.uniforms) {
-    int number = numbers.number(u.path);
+    int number = u.parameter;
     if (u.arraySize == 0) {
       var(typeName(u.type), u.path, "", block + " offset " + std::to_string(u.offset), number, u.referenced);
       continue;
@@ -110,7 +92,7 @@ std::string listingHeader(const Reflection& r, const Options& options, std::stri
   }
   for (const auto& smp : r.samplers)
     var(std::string("sampler") + dimName(smp.dim), smp.path, "",
-        "set " + std::to_string(smp.set) + " binding " + std::to_string(smp.binding), numbers.number(smp.path), true);
+        "set " + std::to_string(smp.set) + " binding " + std::to_string(smp.binding), smp.parameter, true);
   return s;
 }
 

@@ -278,6 +278,7 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
     r.offset = offset;
     size_t first = iface->uniformLeaves.size();
     addLeaves(r.var->type, r.var->name, offset, r.var->referenced, &iface->uniformLeaves);
+    for (size_t k = first; k < iface->uniformLeaves.size(); ++k) iface->uniformLeaves[k].parameter = r.param;
     std::vector<double> defaults;
     if (r.var->isGlobal && r.var->init && constantComponents(r.var->init.get(), &defaults) &&
         iface->uniformLeaves.size() == first + 1)

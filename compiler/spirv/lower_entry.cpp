@@ -161,6 +161,7 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
     r.type = v.type->valueType();
     r.location = v.location;
     r.builtin = v.builtin;
+    r.parameter = v.param;
     refl->inputs.push_back(r);
     const Type* vt = v.type;
     const Type* storeType = vt;
@@ -220,6 +221,7 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
     r.type = v.type->valueType();
     r.location = v.location;
     r.builtin = v.builtin;
+    r.parameter = v.param;
     const Type* storeType = v.type;
     if (v.builtin == "Position") storeType = types_.vector(ScalarKind::Float, 4);
     if (v.builtin == "PointSize" || v.builtin == "FragDepth" || v.builtin == "ClipDistance")
@@ -332,12 +334,14 @@ void Lowerer::computeWrapper(Reflection* refl) {
   for (const InterfaceVar& v : iface_.inputs) {
     Varying r;
     r.name = v.path, r.semantic = v.semantic, r.type = v.type->valueType(), r.location = v.location;
+    r.parameter = v.param;
     inStreams.push_back(makeStream(v, false, &r));
     refl->inputs.push_back(r);
   }
   for (const InterfaceVar& v : iface_.outputs) {
     Varying r;
     r.name = v.path, r.semantic = v.semantic, r.type = v.type->valueType(), r.location = v.location, r.builtin = v.builtin;
+    r.parameter = v.param;
     outStreams.push_back(makeStream(v, true, &r));
     refl->outputs.push_back(r);
   }
@@ -451,6 +455,7 @@ std::vector<uint32_t> Lowerer::run(Reflection* refl) {
     Sampler r;
     r.path = s.path;
     r.dim = s.type->dim;
+    r.parameter = s.param;
     r.shadow = s.var->shadowSampler;
     r.set = 0;
     r.binding = s.binding;

@@ -18,8 +18,10 @@ ValueType type(const char* name, uint32_t rows, uint32_t columns, bool matrix) {
   return t;
 }
 
-Varying varying(const char* name, const char* semantic, ValueType t, int32_t location, const char* builtin = "") {
+Varying varying(const char* name, const char* semantic, ValueType t, int32_t location, int32_t parameter,
+                const char* builtin = "") {
   Varying v;
+  v.parameter = parameter;
   v.name = name;
   v.semantic = semantic;
   v.type = std::move(t);
@@ -36,25 +38,27 @@ Reflection keyFrame() {
   Reflection r;
   r.stage = Stage::Vertex;
   r.entry = "C6E3v_keyFrame";
-  r.inputs = {varying("positionA", "POSITION", type("float3", 1, 3, false), 0),
-              varying("positionB", "TEXCOORD1", type("float3", 1, 3, false), 9),
-              varying("color", "COLOR0", type("float4", 1, 4, false), 3),
-              varying("texCoord", "TEXCOORD0", type("float2", 1, 2, false), 8)};
-  r.outputs = {varying("oPosition", "POSITION", type("float4", 1, 4, false), -1, "Position"),
-               varying("oColor", "COLOR0", type("float4", 1, 4, false), 0),
-               varying("oTexCoord", "TEXCOORD0", type("float2", 1, 2, false), 2)};
+  r.inputs = {varying("positionA", "POSITION", type("float3", 1, 3, false), 0, 0),
+              varying("positionB", "TEXCOORD1", type("float3", 1, 3, false), 9, 1),
+              varying("color", "COLOR0", type("float4", 1, 4, false), 3, 2),
+              varying("texCoord", "TEXCOORD0", type("float2", 1, 2, false), 8, 3)};
+  r.outputs = {varying("oPosition", "POSITION", type("float4", 1, 4, false), -1, 4, "Position"),
+               varying("oColor", "COLOR0", type("float4", 1, 4, false), 0, 5),
+               varying("oTexCoord", "TEXCOORD0", type("float2", 1, 2, false), 2, 6)};
   r.uniformBlockSize = 80;
   UniformMember blend;
   blend.path = "keyFrameBlend";
   blend.type = type("float", 1, 1, false);
   blend.offset = 0;
   blend.size = 4;
+  blend.parameter = 7;
   UniformMember mvp;
   mvp.path = "modelViewProj";
   mvp.type = type("float4x4", 4, 4, true);
   mvp.offset = 16;
   mvp.size = 64;
   mvp.matrixStride = 16;
+  mvp.parameter = 8;
   r.uniforms = {blend, mvp};
   return r;
 }
@@ -117,9 +121,9 @@ TEST(CgcListing, LeadersStructsArraysSamplersAndTheReturnValue) {
   Reflection r;
   r.stage = Stage::Fragment;
   r.entry = "main";
-  r.inputs = {varying("IN.color", "COLOR0", type("float4", 1, 4, false), 0),
-              varying("IN.uv", "TEXCOORD0", type("float2", 1, 2, false), 2)};
-  r.outputs = {varying("return", "COLOR0", type("float4", 1, 4, false), 0)};
+  r.inputs = {varying("IN.color", "COLOR0", type("float4", 1, 4, false), 0, 0),
+              varying("IN.uv", "TEXCOORD0", type("float2", 1, 2, false), 2, 0)};
+  r.outputs = {varying("return", "COLOR0", type("float4", 1, 4, false), 0, -1)};
   UniformMember w;
   w.path = "light.weights";
   w.type = type("float", 1, 1, false);
@@ -127,11 +131,13 @@ TEST(CgcListing, LeadersStructsArraysSamplersAndTheReturnValue) {
   w.arraySize = 3;
   w.arrayStride = 16;
   w.referenced = false;
+  w.parameter = 1;
   r.uniforms = {w};
   Sampler s;
   s.path = "decal";
   s.dim = SamplerDim::Cube;
   s.binding = 1;
+  s.parameter = 2;
   r.samplers = {s};
   auto l = lines(listingHeader(r, options({"-profile", "spirvf", "f.cg"}), "#"));
   ASSERT_EQ(l.size(), 14u);
@@ -177,6 +183,7 @@ TEST(CgcListing, ReflectionJsonWithoutUniformsAndWithSamplers) {
   s.dim = SamplerDim::Dim2D;
   s.shadow = true;
   s.binding = 1;
+  s.parameter = 2;
   r.samplers = {s};
   Options o = options({"-profile", "spirvf", "f.cg"});
   auto j = nlohmann::json::parse(reflectionJson(r, o, target(o)));

@@ -85,7 +85,9 @@ TEST(Diagnostics, EachCodeHasItsMessageAndLine) {
     EXPECT_EQ(found->location.line, c.line) << c.code << ": " << found->message;
     EXPECT_NE(found->message.find(c.words), std::string::npos) << c.code << ": " << found->message;
     EXPECT_FALSE(found->internal) << c.code;
-    if (found->severity == Severity::Error) EXPECT_TRUE(r.spirv.empty()) << c.code << " still produced a module";
+    if (found->severity == Severity::Error) {
+      EXPECT_TRUE(r.spirv.empty()) << c.code << " still produced a module";
+    }
   }
 }
 
@@ -104,7 +106,9 @@ TEST(Diagnostics, EveryCodeIsTestedAndDocumented) {
   for (size_t i = 0; i < n; ++i) {
     std::string code = table[i].code;
     EXPECT_NE(text.str().find("| " + code + " |"), std::string::npos) << code << " is not in docs/diagnostics.md";
-    if (!elsewhere.count(code)) EXPECT_TRUE(tested.count(code)) << code << " has no case in kCases";
+    if (!elsewhere.count(code)) {
+      EXPECT_TRUE(tested.count(code)) << code << " has no case in kCases";
+    }
     EXPECT_TRUE(tested.count(code) || elsewhere.count(code)) << code;
   }
 }

@@ -32,6 +32,7 @@ struct Varying {
   ValueType type;
   int32_t location = -1;  // Vulkan location; -1 for a built-in
   std::string builtin;    // "Position", "PointSize", "FragCoord", "FrontFacing", "FragDepth", "" if none
+  int32_t parameter = -1; // the entry parameter it belongs to, in declaration order; -1 for the result
   // Transform-feedback capture (VertexOutputMode::TransformFeedback): byte
   // offset of this output in each captured vertex record.
   uint32_t captureOffset = 0;
@@ -54,6 +55,7 @@ struct UniformMember {
   uint32_t matrixStride = 0; // bytes between matrix rows (rowMajor) or columns
   bool rowMajor = true;      // each matrix row is contiguous in memory
   bool referenced = true;    // the program reads it
+  int32_t parameter = -1;    // the entry parameter it belongs to; -1 for a global uniform
   std::vector<double> defaultValue;  // initializer of a global uniform, if any
 };
 
@@ -62,6 +64,7 @@ enum class SamplerDim : uint8_t { Dim1D, Dim2D, Dim3D, Cube, Rect };
 struct Sampler {
   std::string path;  // "decal", "IN.texture"
   SamplerDim dim = SamplerDim::Dim2D;
+  int32_t parameter = -1;  // the entry parameter it belongs to; -1 for a global sampler
   bool shadow = false;
   uint32_t set = 0;
   uint32_t binding = 0;
