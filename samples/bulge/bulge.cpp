@@ -40,20 +40,10 @@ void sphere(uint32_t rings, uint32_t segments, std::vector<float>& pos, std::vec
 
 int main(int argc, char** argv) {
   try {
-    std::string out = "bulge-out";
-    uint32_t size = 128, frames = 16, strip = 4;
-    bool validation = false;
-    for (int i = 1; i < argc; ++i) {
-      std::string k = argv[i];
-      if (k == "--validation") validation = true;
-      else if (i + 1 < argc && k == "--out") out = argv[++i];
-      else if (i + 1 < argc && k == "--size") size = uint32_t(std::stoul(argv[++i]));
-      else if (i + 1 < argc && k == "--frames") frames = uint32_t(std::stoul(argv[++i]));
-      else throw std::runtime_error("usage: cgvk_bulge [--out DIR] [--size N] [--frames N] [--validation]");
-    }
-    if (size < 16 || size > 2048 || frames < strip || frames > 1000)
-      throw std::runtime_error("--size 16..2048, --frames 4..1000");
-    std::filesystem::create_directories(out);
+    const samples::StripOptions opts = samples::parseStripOptions(argc, argv, "bulge");
+    const std::string& out = opts.out;
+    const uint32_t size = opts.size, frames = opts.frames, strip = opts.strip;
+    const bool validation = opts.validation;
     cgvk::DeviceOptions d;
     d.validation = validation;
     auto device = cgvk::Device::create(d);

@@ -6,11 +6,39 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "cgvk/render.h"
 
 namespace samples {
+
+// The command line of the samples that render an animation strip:
+// `NAME [--out DIR] [--size N] [--frames N] [--validation]`; creates DIR.
+struct StripOptions {
+  std::string out;
+  uint32_t size = 128, frames = 16, strip = 4;
+  bool validation = false;
+};
+
+inline StripOptions parseStripOptions(int argc, char** argv, const std::string& name) {
+  StripOptions o;
+  o.out = name + "-out";
+  for (int i = 1; i < argc; ++i) {
+    std::string k = argv[i];
+    if (k == "--validation") o.validation = true;
+    else if (i + 1 < argc && k == "--out") o.out = argv[++i];
+    else if (i + 1 < argc && k == "--size") o.size = uint32_t(std::stoul(argv[++i]));
+    else if (i + 1 < argc && k == "--frames") o.frames = uint32_t(std::stoul(argv[++i]));
+    else throw std::runtime_error("usage: cgvk_" + name + " [--out DIR] [--size N] [--frames N] [--validation]");
+  }
+  if (o.size < 16 || o.size > 2048 || o.frames < o.strip || o.frames > 1000)
+    throw std::runtime_error("--size 16..2048, --frames 4..1000");
+  std::filesystem::create_directories(o.out);
+  return o;
+}
 
 using Mat4 = std::array<float, 16>;
 
