@@ -495,19 +495,6 @@ class AutoProgram final : public VertexProgram {
   VertexProgram* last_ = nullptr;
 };
 
-std::shared_ptr<vk::VulkanDevice> vulkanDevice(const std::shared_ptr<Device>& device) {
-  if (!device) throw Error("no device: create one with cgvk::Device::create()");
-  auto vulkan = std::dynamic_pointer_cast<vk::VulkanDevice>(device);
-  if (!vulkan) throw Error("the device was not made by cgvk::Device::create()");
-  return vulkan;
-}
-
-[[noreturn]] void throwCompileError(CompileResult& result) {
-  std::string text = renderDiagnostics(result.diagnostics, DiagnosticFormat::Cgc);
-  if (text.empty()) text = "the compiler returned no code and no diagnostics\n";
-  throw CompileError("compile failed:\n" + text, std::move(result.diagnostics));
-}
-
 CompileOptions computeOptions(const CompileOptions& options) {
   CompileOptions o = options;
   o.vertexMode = VertexOutputMode::Compute;
@@ -527,6 +514,20 @@ std::shared_ptr<VertexProgram> create(std::shared_ptr<Device> device, const Comp
 }
 
 }  // namespace
+
+std::shared_ptr<vk::VulkanDevice> vulkanDevice(const std::shared_ptr<Device>& device) {
+  if (!device) throw Error("no device: create one with cgvk::Device::create()");
+  auto vulkan = std::dynamic_pointer_cast<vk::VulkanDevice>(device);
+  if (!vulkan) throw Error("the device was not made by cgvk::Device::create()");
+  return vulkan;
+}
+
+[[noreturn]] void throwCompileError(CompileResult& result) {
+  std::string text = renderDiagnostics(result.diagnostics, DiagnosticFormat::Cgc);
+  if (text.empty()) text = "the compiler returned no code and no diagnostics\n";
+  throw CompileError("compile failed:\n" + text, std::move(result.diagnostics));
+}
+
 
 std::shared_ptr<VertexProgram> makeComputeProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult module) {
   return std::make_shared<ComputeProgram>(std::move(device), std::move(module));

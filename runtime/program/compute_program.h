@@ -29,4 +29,9 @@ std::shared_ptr<VertexProgram> makeComputeProgram(std::shared_ptr<vk::VulkanDevi
 std::shared_ptr<VertexProgram> makeAutoProgram(std::shared_ptr<VertexProgram> graphics,
                                                std::shared_ptr<VertexProgram> compute, uint32_t threshold);
 
+// The Vulkan device behind a cgvk::Device; a clear Error for null or foreign ones.
+std::shared_ptr<vk::VulkanDevice> vulkanDevice(const std::shared_ptr<Device>& device);
+// Throws the compile's diagnostics as a CompileError.
+[[noreturn]] void throwCompileError(CompileResult& result);
+
 }  // namespace cgvk::program

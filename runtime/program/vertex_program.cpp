@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "cgvk/runtime.h"
+#include "program/compute_program.h"
 #include "program/spirv_scan.h"
 #include "program/uniform_block.h"
 #include "program/varyings.h"
@@ -302,24 +303,11 @@ std::vector<int32_t> VulkanVertexProgram::outputInts(std::string_view key) const
   return values;
 }
 
-std::shared_ptr<vk::VulkanDevice> vulkanDevice(const std::shared_ptr<Device>& device) {
-  if (!device) throw Error("no device: create one with cgvk::Device::create()");
-  auto vulkan = std::dynamic_pointer_cast<vk::VulkanDevice>(device);
-  if (!vulkan) throw Error("the device was not made by cgvk::Device::create()");
-  return vulkan;
-}
-
-[[noreturn]] void throwCompileError(CompileResult& result) {
-  std::string text = renderDiagnostics(result.diagnostics, DiagnosticFormat::Cgc);
-  if (text.empty()) text = "the compiler returned no code and no diagnostics\n";
-  throw CompileError("compile failed:\n" + text, std::move(result.diagnostics));
-}
-
 }  // namespace
 
 std::shared_ptr<VertexProgram> VertexProgram::fromCompiled(std::shared_ptr<Device> device, CompileResult captureModule) {
-  auto vulkan = vulkanDevice(device);
-  if (!captureModule.ok()) throwCompileError(captureModule);
+  auto vulkan = program::vulkanDevice(device);
+  if (!captureModule.ok()) program::throwCompileError(captureModule);
   return std::make_shared<VulkanVertexProgram>(std::move(vulkan), std::move(captureModule));
 }
 
