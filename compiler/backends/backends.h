@@ -51,6 +51,21 @@ bool optimize(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::strin
 // front end on a small program); the result is still validated.
 bool optimizeValidated(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message);
 
+// What compile() runs after lowering: validates the front end's module and
+// optimizes it at `level` (0..3). A straight-line module at -O1 (every
+// function one block, no calls, no local read back) gets cgvk's own passes
+// instead of spirv-opt's and is validated once, after them. On failure
+// `invalidInput` says whether the front end's module itself was invalid.
+bool validateAndOptimize(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message,
+                         bool* invalidInput);
+
+// -O1's passes for a straight-line module (backends/straight_line.cpp):
+// forwards members of composites the module constructs, fuses multiply-adds
+// into Fma as spirv-opt does, and removes dead values, stores to locals
+// nothing reads, and the declarations left unused. Returns false, leaving
+// the words as they were, when they do not parse as a module.
+bool simplifyStraightLine(std::vector<uint32_t>& spirv);
+
 // spirv-dis text with friendly names and indented operands, as spirv-dis
 // prints it by default. Empty, with `message` set, when the words are not a
 // module the disassembler can read.

@@ -205,6 +205,13 @@ void registerLightPasses(spvtools::Optimizer& opt, const std::vector<uint32_t>& 
   opt.RegisterPass(spvtools::CreateAggressiveDCEPass());
 }
 
+// What registerLightPasses would give only simplification and ADCE:
+// simplifyStraightLine does their work on such a module.
+bool straightLine(const ModuleShape& m) {
+  return !m.calls && !m.returns && !m.kills && !m.privates && !m.localLoads && !m.compositeLocals &&
+         !m.localChains && !m.branches;
+}
+
 // spirv-opt's loop unroller only unrolls loops that carry the Unroll hint
 // (optimizer.hpp, CreateLoopUnrollPass), and Cg has no way to write one. -O3
 // wants every loop the unroller can prove safe, so it sets the hint on each
@@ -313,16 +320,34 @@ bool optimizeWithUnrolling(const std::vector<uint32_t>& spirv, TargetEnv env, st
   return runPasses(unrolled, registerPerformancePasses, env, out, message);
 }
 
-}  // namespace
+// -O1 of a straight-line module through cgvk's own passes, into `out`;
+// false when the module is not one or has what only spirv-opt folds.
+bool ownPasses(const std::vector<uint32_t>& spirv, int level, std::vector<uint32_t>* out) {
+  if (level != 1 || !hasHeader(spirv, nullptr) || !straightLine(shapeOf(spirv))) return false;
+  *out = spirv;
+  return simplifyStraightLine(*out);
+}
+
+bool validOptimized(std::vector<uint32_t>& spirv, std::vector<uint32_t>& out, int level, TargetEnv env,
+                    std::string* message) {
+  std::string why;
+  if (!validate(out, env, &why)) {
+    setMessage(message, "module is invalid after optimization at -O" + std::to_string(level) + ": " + why);
+    return false;
+  }
+  spirv = std::move(out);
+  return true;
+}
 
 // Levels (docs/cgc.md, "Optimization"):
 //   0  nothing: the module exactly as the front end emitted it
 //   1  registerLightPasses: inlining, SSA, constant folding, dead code
+//      (simplifyStraightLine instead, where it does the same)
 //   2  spirv-opt -O (RegisterPerformancePasses)
 //   3  full unrolling of every loop whose trip count spirv-opt can compute
 //      (see setUnrollHints), then -O to fold what the unrolled bodies expose;
 //      -O2 when unrolling grows the module past kMaxUnrollGrowth
-bool optimizeValidated(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message) {
+bool spirvOpt(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message) {
   if (level < 0 || level > kMaxOptimizationLevel) {
     setMessage(message, "optimization level " + std::to_string(level) + " is not one of 0..3");
     return false;
@@ -335,14 +360,36 @@ bool optimizeValidated(std::vector<uint32_t>& spirv, int level, TargetEnv env, s
   bool ran = level == 1   ? runPasses(spirv, registerLightPasses, env, &out, message)
              : level == 2 ? runPasses(spirv, registerPerformancePasses, env, &out, message)
                           : optimizeWithUnrolling(spirv, env, &out, message);
-  if (!ran) return false;
+  return ran && validOptimized(spirv, out, level, env, message);
+}
+
+}  // namespace
+
+bool optimizeValidated(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message) {
+  std::vector<uint32_t> out;
+  if (ownPasses(spirv, level, &out)) return validOptimized(spirv, out, level, env, message);
+  return spirvOpt(spirv, level, env, message);
+}
+
+bool validateAndOptimize(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message,
+                         bool* invalidInput) {
+  *invalidInput = false;
+  // Where cgvk's own passes do -O1, the module is validated once, after
+  // them (a third of the whole compile saved); the front end's module is
+  // validated after all when the result fails, to say which is at fault.
+  std::vector<uint32_t> out;
   std::string why;
-  if (!validate(out, env, &why)) {
-    setMessage(message, "module is invalid after optimization at -O" + std::to_string(level) + ": " + why);
+  if (ownPasses(spirv, level, &out)) {
+    if (validOptimized(spirv, out, level, env, &why)) return true;
+    *invalidInput = !validate(spirv, env, message);
+    if (!*invalidInput) setMessage(message, why);
     return false;
   }
-  spirv = std::move(out);
-  return true;
+  if (!validate(spirv, env, message)) {
+    *invalidInput = true;
+    return false;
+  }
+  return spirvOpt(spirv, level, env, message);
 }
 
 bool optimize(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message) {

@@ -101,13 +101,9 @@ CompileResult compilePhases(std::string_view source, std::string_view fileName, 
     return done();
   }
   std::string message;
-  if (!backends::validate(spirv, *env, &message)) {
-    s.diags.internal(Loc{}, "the generated SPIR-V fails validation: " + message);
-    return done();
-  }
-  if (options.optimizationLevel > 0 &&
-      !backends::optimizeValidated(spirv, options.optimizationLevel, *env, &message)) {
-    s.diags.internal(Loc{}, "optimization failed: " + message);
+  bool invalid = false;
+  if (!backends::validateAndOptimize(spirv, options.optimizationLevel, *env, &message, &invalid)) {
+    s.diags.internal(Loc{}, (invalid ? "the generated SPIR-V fails validation: " : "optimization failed: ") + message);
     return done();
   }
   result.spirv = std::move(spirv);

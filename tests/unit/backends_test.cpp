@@ -9,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <sstream>
 
 #include "backends/backends.h"
@@ -409,6 +411,122 @@ TEST(BackendsOptimize, InliningStopsAtItsLimits) {
   std::string text = disassemble(in);
   EXPECT_EQ(count(text, "OpFunctionCall"), 0u) << text;
   EXPECT_EQ(count(text, "OpFMul"), 64u);
+}
+
+// The opcodes of a module's instructions, counted, names and the header left out.
+std::map<std::string, int> opcodeCounts(const std::vector<uint32_t>& words) {
+  std::map<std::string, int> n;
+  std::istringstream lines(disassemble(words));
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream in(line);
+    std::vector<std::string> t{std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
+    size_t op = 0;
+    while (op < t.size() && t[op].rfind("Op", 0) != 0) ++op;
+    if (op == t.size() || t[op] == "OpName" || t[op] == "OpMemberName") continue;
+    // OpExtInst %type %set Name ...: counted by the instruction's name.
+    ++n[t[op] == "OpExtInst" && op + 3 < t.size() ? t[op + 3] : t[op]];
+  }
+  return n;
+}
+
+// spirv-opt's simplification and aggressive dead-code passes, the two that
+// -O1 would run on a straight-line module, run by the spirv-opt program.
+std::vector<uint32_t> spirvOptSimplifyAndDce(const std::vector<uint32_t>& words) {
+  static std::atomic<int> n{0};
+  int id = n++;
+  fs::path in = scratch() / ("sl_in" + std::to_string(id) + ".spv"), out = scratch() / ("sl_out" + std::to_string(id) + ".spv");
+  spit(in, std::string(reinterpret_cast<const char*>(words.data()), words.size() * 4));
+  std::string log;
+  std::string cmd = "spirv-opt --target-env=vulkan1.0 --simplify-instructions --eliminate-dead-code-aggressive " +
+                    in.string() + " -o " + out.string();
+  EXPECT_EQ(run(cmd, &log), 0) << cmd << "\n" << log;
+  std::string bytes = slurp(out);
+  std::vector<uint32_t> result(bytes.size() / 4);
+  if (!result.empty()) std::memcpy(result.data(), bytes.data(), result.size() * 4);
+  return result;
+}
+
+// Where every function is one block and no local is read back, -O1 is
+// cgvk's own passes (backends/straight_line.cpp). Their result has the
+// instructions spirv-opt's passes make of the same module, opcode for
+// opcode: the seed programs, a struct of uniforms whose members are
+// forwarded, multiply-adds and both kinds of multiply-subtract fused into
+// Fma, an input and a uniform nothing reads.
+TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
+  std::string keyFrame = slurp(fs::path(CGVK_SOURCE_DIR) / "samples/keyframe/C6E3v_keyFrame.cg");
+  std::string litKeyFrame = slurp(fs::path(CGVK_SOURCE_DIR) / "samples/keyframe/C6E4v_litKeyFrame.cg");
+  const char* fused =
+      "struct L { float3 a; float k; float4 c; };\n"
+      "void vs(float4 p : POSITION, float4 q : TEXCOORD0, float unused : TEXCOORD1, uniform L l, uniform float u,\n"
+      "        out float4 o : POSITION, out float4 r : TEXCOORD0, out float3 s : TEXCOORD1) {\n"
+      "  float4 v = float4(p.xy, q.zw);\n"
+      "  o = p * q + l.c;\n"
+      "  r = float4(p.x * q.x - l.k, l.k - p.y * q.y, v.z, v.y);\n"
+      "  s = l.a * p.z;\n"
+      "}\n";
+  struct Case { const std::string source; const char* entry; };
+  for (const Case& c : {Case{keyFrame, "C6E3v_keyFrame"}, Case{litKeyFrame, "C6E4v_litKeyFrame"}, Case{fused, "vs"}}) {
+    SCOPED_TRACE(c.entry);
+    std::vector<uint32_t> in = lowered(c.source, c.entry, true);
+    ASSERT_FALSE(in.empty());
+    std::string why;
+    ASSERT_TRUE(validate(in, TargetEnv::Vulkan1_0, &why)) << why;
+    std::vector<uint32_t> own = in;
+    ASSERT_TRUE(simplifyStraightLine(own));
+    EXPECT_TRUE(validate(own, TargetEnv::Vulkan1_0, &why)) << why << "\n" << disassemble(own);
+    std::vector<uint32_t> peer = spirvOptSimplifyAndDce(in);
+    EXPECT_EQ(opcodeCounts(own), opcodeCounts(peer)) << disassemble(own) << "\nspirv-opt:\n" << disassemble(peer);
+    EXPECT_LT(own.size(), in.size());
+    // compile() at -O1 takes this way.
+    cgvk::CompileOptions options;
+    options.entry = c.entry;
+    cgvk::CompileResult r = cgvk::compile(c.source, "straight.cg", options);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r.spirv, own);
+  }
+  std::string text = disassemble(lowered(fused, "vs", true));
+  std::vector<uint32_t> own = lowered(fused, "vs", true);
+  ASSERT_TRUE(simplifyStraightLine(own));
+  std::string after = disassemble(own);
+  EXPECT_EQ(count(after, "Fma"), 3u) << after;
+  EXPECT_EQ(count(after, "OpFNegate"), 2u) << after;
+  EXPECT_EQ(count(after, "OpVariable %_ptr_Function"), 0u) << after;
+  EXPECT_EQ(count(after, "in_unused"), 0u) << after;
+  EXPECT_GT(count(text, "in_unused"), 0u) << text;
+}
+
+// Constants and identities spirv-opt's simplification folds are left to it:
+// the passes decline the module, and compile() gives spirv-opt's result.
+TEST(BackendsOptimize, StraightLinePassesLeaveFoldingToSpirvOpt) {
+  const char* sources[] = {
+      "float4 vs(float4 p : POSITION) : POSITION { return float4(2 * 3, p.y * 1, p.z + 0, 1); }\n",
+      "float4 vs(float4 p : POSITION) : POSITION { return p + 1 + 2; }\n",
+      "float4 vs(float4 p : POSITION) : POSITION { return -(-p); }\n",
+      "float4 vs(float4 p : POSITION) : POSITION { float4 v = p.wzyx; return v.wzyx; }\n",
+  };
+  for (const char* source : sources) {
+    SCOPED_TRACE(source);
+    std::vector<uint32_t> in = lowered(source, "vs", true);
+    ASSERT_FALSE(in.empty());
+    std::vector<uint32_t> own = in;
+    EXPECT_FALSE(simplifyStraightLine(own));
+    EXPECT_EQ(own, in);
+    cgvk::CompileOptions options;
+    options.entry = "vs";
+    cgvk::CompileResult r = cgvk::compile(source, "fold.cg", options);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(opcodeCounts(r.spirv), opcodeCounts(spirvOptSimplifyAndDce(in))) << disassemble(r.spirv);
+  }
+  // Not a module: nothing done.
+  std::vector<uint32_t> junk = {0x07230203u, 0x10000, 0, 100, 0, 0xffff0001u};
+  auto before = junk;
+  EXPECT_FALSE(simplifyStraightLine(junk));
+  EXPECT_EQ(junk, before);
+  std::vector<uint32_t> hugeBound = lowered(sources[0], "vs", true);
+  hugeBound[3] = 0xfffffff0u;
+  before = hugeBound;
+  EXPECT_FALSE(simplifyStraightLine(hugeBound));
+  EXPECT_EQ(hugeBound, before);
 }
 
 TEST(BackendsOptimize, UnrollingStopsAtTheGrowthLimit) {
