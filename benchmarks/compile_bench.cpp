@@ -57,7 +57,7 @@ size_t frontEnd(const std::string& source, const char* file, const char* entry) 
   cgvk::DiagList diags(sm);
   uint32_t id = sm.add(file, source);
   cgvk::PreprocessResult pp = cgvk::preprocess(sm, id, {}, diags);
-  std::unique_ptr<cgvk::TranslationUnit> tu = cgvk::parse(pp.tokens, diags);
+  std::unique_ptr<cgvk::TranslationUnit> tu = cgvk::parse(std::move(pp.tokens), diags);
   cgvk::TypeTable types;
   std::unique_ptr<cgvk::EntryInterface> iface = cgvk::check(*tu, types, {entry, cgvk::Stage::Vertex, true}, diags);
   cgvk::Reflection reflection;

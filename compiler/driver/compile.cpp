@@ -76,7 +76,7 @@ CompileResult compilePhases(std::string_view source, std::string_view fileName, 
 
   // After syntax errors the rest of the program is still checked, for more
   // errors in one run; the entry point is then not required (it may be what failed).
-  std::unique_ptr<TranslationUnit> tu = parse(pp.tokens, s.diags);
+  std::unique_ptr<TranslationUnit> tu = parse(std::move(pp.tokens), s.diags);
   bool syntaxErrors = s.diags.hasErrors();
 
   TypeTable types;

@@ -13,7 +13,10 @@
 
 namespace cgvk {
 
-std::unique_ptr<TranslationUnit> parse(const std::vector<Token>& tokens, DiagList& diags);
+// Takes the tokens by value: the parser classifies keywords in place, and a
+// caller done with them moves them in (a copy of a 100,000-line program's
+// tokens is some 60 MiB).
+std::unique_ptr<TranslationUnit> parse(std::vector<Token> tokens, DiagList& diags);
 
 // True for the names of Cg's built-in types: float, half4, int2x3, bool,
 // sampler2D, void, ... (these are not keywords but predefined type names).

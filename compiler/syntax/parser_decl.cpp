@@ -1,5 +1,6 @@
 // The parser's core (token stream, recovery) and its declaration rules.
 #include <cstring>
+#include <utility>
 
 #include "syntax/parser_impl.h"
 
@@ -54,7 +55,7 @@ std::string glslTypeName(std::string_view name) {
   return "";
 }
 
-Parser::Parser(const std::vector<Token>& tokens, DiagList& diags) : toks_(tokens), diags_(diags) {
+Parser::Parser(std::vector<Token> tokens, DiagList& diags) : toks_(std::move(tokens)), diags_(diags) {
   // The preprocessor sees keywords as identifiers; the parser does not.
   for (Token& t : toks_)
     if (t.kind == Tok::Identifier) t.kind = keywordKind(t.text);
@@ -515,8 +516,8 @@ void Parser::functionOrVariable() {
   }
 }
 
-std::unique_ptr<TranslationUnit> parse(const std::vector<Token>& tokens, DiagList& diags) {
-  return Parser(tokens, diags).run();
+std::unique_ptr<TranslationUnit> parse(std::vector<Token> tokens, DiagList& diags) {
+  return Parser(std::move(tokens), diags).run();
 }
 
 }  // namespace cgvk

@@ -17,7 +17,7 @@ constexpr int kMaxNestingDepth = 256;
 
 class Parser {
  public:
-  Parser(const std::vector<Token>& tokens, DiagList& diags);
+  Parser(std::vector<Token> tokens, DiagList& diags);
   std::unique_ptr<TranslationUnit> run();
 
  private:
