@@ -16,7 +16,9 @@ mkdir -p /opt/lvp && tar -xJf .lvp/lvp.tar.xz -C /opt/lvp
 sed "s#\"library_path\": \"#\"library_path\": \"/opt/lvp#" /opt/lvp/usr/share/vulkan/icd.d/lvp_icd.x86_64.json \
   >/opt/lvp/lvp_icd.json
 ldconfig
-export VK_DRIVER_FILES=/opt/lvp/lvp_icd.json LD_LIBRARY_PATH=$PWD/.h100:/opt/lvp/usr/lib/x86_64-linux-gnu
+export VK_DRIVER_FILES=/opt/lvp/lvp_icd.json
+# The tarball holds the ICD under /usr/lib and the libraries ldd found under /lib.
+export LD_LIBRARY_PATH=$PWD/.h100:/opt/lvp/usr/lib/x86_64-linux-gnu:/opt/lvp/lib/x86_64-linux-gnu
 export CGVK_BENCH_SOURCE_DIR=$PWD
 out=${OUT:-/tmp}
 echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
