@@ -173,8 +173,6 @@ class StraightLine {
     }
   }
 
-  // %r = OpCompositeExtract %t %c k... where %c = OpCompositeConstruct: %r is
-  // the constructor's operand (or a member of it).
   // %r = OpCompositeExtract %t %s k where %s = OpVectorShuffle %a %b c...:
   // component c[k] of %a, or of %b past %a's components.
   bool throughShuffle(Inst& i) {
@@ -191,6 +189,8 @@ class StraightLine {
     return true;
   }
 
+  // %r = OpCompositeExtract %t %c k... where %c = OpCompositeConstruct: %r is
+  // the constructor's operand (or a member of it).
   void forwardMember(Inst& i) {
     while (throughShuffle(i)) {
     }
@@ -213,7 +213,8 @@ class StraightLine {
       w.erase(w.begin() + 4);
       w[0] = (static_cast<uint32_t>(w.size()) << 16) | spv::OpCompositeExtract;
       w[3] = member;
-      replace(i, w, {2, 3});
+      replace(i, w, {1, 3});
+      forwardMember(i);
       return;
     }
     for (uint32_t k = 0, first = 0; k < operands; ++k) {

@@ -464,8 +464,16 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
       "  r = float4(p.x * q.x - l.k, l.k - p.y * q.y, v.z, v.y);\n"
       "  s = l.a * p.z;\n"
       "}\n";
+  const char* nested =
+      "struct S { float3 a; float b; };\n"
+      "struct T { S s; float4 c; };\n"
+      "void vs(float4 p : POSITION, float4 q : TEXCOORD0, out float4 o : POSITION) {\n"
+      "  T t = T(S(p.xyz, q.w), q);\n"
+      "  o = float4(t.s.a.y, t.s.b, t.c.x, t.s.a.z);\n"
+      "}\n";
   struct Case { const std::string source; const char* entry; };
-  for (const Case& c : {Case{keyFrame, "C6E3v_keyFrame"}, Case{litKeyFrame, "C6E4v_litKeyFrame"}, Case{fused, "vs"}}) {
+  for (const Case& c : {Case{keyFrame, "C6E3v_keyFrame"}, Case{litKeyFrame, "C6E4v_litKeyFrame"}, Case{fused, "vs"},
+                        Case{nested, "vs"}}) {
     SCOPED_TRACE(c.entry);
     std::vector<uint32_t> in = lowered(c.source, c.entry, true);
     ASSERT_FALSE(in.empty());
@@ -493,6 +501,51 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
   EXPECT_EQ(count(after, "OpVariable %_ptr_Function"), 0u) << after;
   EXPECT_EQ(count(after, "in_unused"), 0u) << after;
   EXPECT_GT(count(text, "in_unused"), 0u) << text;
+}
+
+// An extract with several indices (the front end emits chains of single
+// ones; other producers do not) goes into the member it names.
+TEST(BackendsOptimize, StraightLinePassesForwardThroughSeveralIndices) {
+  const char* text = R"(OpCapability Shader
+OpMemoryModel Logical GLSL450
+OpEntryPoint Vertex %main "main" %in %out
+OpName %v "v"
+OpDecorate %in Location 0
+OpDecorate %out Location 0
+%void = OpTypeVoid
+%fn = OpTypeFunction %void
+%float = OpTypeFloat 32
+%v3 = OpTypeVector %float 3
+%S = OpTypeStruct %v3 %float
+%pin = OpTypePointer Input %v3
+%pout = OpTypePointer Output %float
+%in = OpVariable %pin Input
+%out = OpVariable %pout Output
+%main = OpFunction %void None %fn
+%l = OpLabel
+%v = OpLoad %v3 %in
+%x = OpCompositeExtract %float %v 0
+%s = OpCompositeConstruct %S %v %x
+%y = OpCompositeExtract %float %s 0 2
+OpStore %out %y
+OpReturn
+OpFunctionEnd
+)";
+  fs::path src = scratch() / "several.spvasm", spv = scratch() / "several.spv";
+  spit(src, text);
+  std::string log;
+  ASSERT_EQ(run("spirv-as --target-env vulkan1.0 -o " + spv.string() + " " + src.string(), &log), 0) << log;
+  std::string bytes = slurp(spv);
+  std::vector<uint32_t> in(bytes.size() / 4);
+  std::memcpy(in.data(), bytes.data(), in.size() * 4);
+  std::vector<uint32_t> own = in;
+  ASSERT_TRUE(simplifyStraightLine(own));
+  std::string why;
+  EXPECT_TRUE(validate(own, TargetEnv::Vulkan1_0, &why)) << why << "\n" << disassemble(own);
+  std::string after = disassemble(own);
+  EXPECT_EQ(count(after, "OpCompositeConstruct"), 0u) << after;
+  EXPECT_EQ(count(after, "OpCompositeExtract %float %v 2"), 1u) << after;
+  EXPECT_EQ(opcodeCounts(own), opcodeCounts(spirvOptSimplifyAndDce(in))) << after;
 }
 
 // Constants and identities spirv-opt's simplification folds are left to it:
