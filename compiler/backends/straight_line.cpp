@@ -16,7 +16,9 @@
 #include <spirv/unified1/spirv.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <map>
 
 #include "backends/backends.h"
 
@@ -31,7 +33,8 @@ struct Inst {
   uint32_t type = 0, result = 0;
   uint32_t firstUse = 0, numUses = 0;  // positions (word offsets from begin) of id operands in Module::uses
   bool inFunction = false;
-  uint32_t word3 = 0;  // an OpExtInst's set
+  bool hoisted = false;  // a constant the passes made: emitted before the first function
+  uint32_t word3 = 0;    // an OpExtInst's set
 };
 
 struct Module {
@@ -98,8 +101,12 @@ bool describes(uint16_t op) {
 class StraightLine {
  public:
   explicit StraightLine(Module& m) : m_(m), def_(m.bound, -1), repl_(m.bound, 0) {
+    // New constants are appended: references into the list must stay valid.
+    m_.insts.reserve(m_.insts.size() * 2 + 64);
     for (size_t n = 0; n < m_.insts.size(); ++n) {
       const Inst& i = m_.insts[n];
+      if ((i.opcode == spv::OpConstant || i.opcode == spv::OpConstantComposite) && !i.inFunction)
+        constants_.emplace(constantKey(i.opcode, i.type, &m_.word(i, 3), i.count - 3u), i.result);
       if (i.result && i.result < m_.bound) def_[i.result] = static_cast<int32_t>(n);
       if (i.opcode == spv::OpExtInstImport && i.count >= 3 &&
           std::strncmp(reinterpret_cast<const char*>(&m_.word(i, 2)), "GLSL.std.450", (i.count - 2) * 4) == 0)
@@ -113,19 +120,22 @@ class StraightLine {
   // False when the module has what spirv-opt's simplification would fold
   // and these passes do not: the caller gives it to spirv-opt instead.
   bool run() {
-    // Before the rewrites too: a fused multiply by 1 hides the product.
+    // Before the rewrites too: a fused multiply by 1 hides the product
+    // (the operations on constants the passes fold themselves).
     for (const Inst& i : m_.insts)
-      if (i.inFunction && foldable(i)) return false;
+      if (i.inFunction && foldable(i, false)) return false;
     for (size_t n = 0; n < m_.insts.size(); ++n) {
       forwardUses(n);
       Inst& i = m_.insts[n];
       if (!i.inFunction) continue;
+      if (foldConstant(i)) continue;
+      moveNegation(i);
       if (i.opcode == spv::OpCompositeExtract) forwardMember(i);
       else if (i.opcode == spv::OpFAdd || i.opcode == spv::OpFSub) fuseMultiply(n);
     }
     markLive();
     for (size_t n = 0; n < m_.insts.size(); ++n)
-      if (live_[n] && m_.insts[n].inFunction && foldable(m_.insts[n])) return false;
+      if (live_[n] && m_.insts[n].inFunction && foldable(m_.insts[n], true)) return false;
     return true;
   }
 
@@ -134,9 +144,17 @@ class StraightLine {
     std::vector<uint32_t> out(m_.words.begin(), m_.words.begin() + 5);
     out[3] = m_.bound;
     out.reserve(m_.words.size());
-    bool importPlaced = !newGlsl_;
+    bool importPlaced = !newGlsl_, hoistedPlaced = false;
     for (size_t n = 0; n < m_.insts.size(); ++n) {
       const Inst& i = m_.insts[n];
+      if (i.hoisted) continue;
+      if (i.opcode == spv::OpFunction && !hoistedPlaced) {
+        for (size_t k = n; k < m_.insts.size(); ++k)
+          if (m_.insts[k].hoisted && live_[k])
+            out.insert(out.end(), m_.words.begin() + m_.insts[k].begin,
+                       m_.words.begin() + m_.insts[k].begin + m_.insts[k].count);
+        hoistedPlaced = true;
+      }
       if (!importPlaced && i.opcode != spv::OpCapability && i.opcode != spv::OpExtension &&
           i.opcode != spv::OpExtInstImport) {
         // OpExtInstImport "GLSL.std.450": 3 words of name, NUL-padded.
@@ -250,10 +268,14 @@ class StraightLine {
         replace(i, {(8u << 16) | spv::OpExtInst, type, result, set, GLSLstd450Fma, x, y, a}, {1, 3, 5, 6, 7});
         return;
       }
-      uint32_t neg = m_.bound++;
-      def_.push_back(-1);
-      repl_.push_back(0);
       bool negateAddend = k == 0;
+      // A constant is negated in place, as spirv-opt's folding leaves it.
+      if (uint32_t c = negatedConstant(negateAddend ? a : x)) {
+        uint32_t nx = negateAddend ? x : c, na = negateAddend ? c : a;
+        replace(i, {(8u << 16) | spv::OpExtInst, type, result, set, GLSLstd450Fma, nx, y, na}, {1, 3, 5, 6, 7});
+        return;
+      }
+      uint32_t neg = newId();
       uint32_t nx = negateAddend ? x : neg, na = negateAddend ? neg : a;
       replace(i,
               {(4u << 16) | spv::OpFNegate, type, neg, negateAddend ? a : x, (8u << 16) | spv::OpExtInst, type, result,
@@ -264,12 +286,200 @@ class StraightLine {
   }
 
   uint32_t glslSet() {
-    if (!glsl_) {
-      glsl_ = newGlsl_ = m_.bound++;
-      def_.push_back(-1);
-      repl_.push_back(0);
-    }
+    if (!glsl_) glsl_ = newGlsl_ = newId();
     return glsl_;
+  }
+
+  uint32_t newId() {
+    def_.push_back(-1);
+    repl_.push_back(0);
+    return m_.bound++;
+  }
+
+  // ---- Constants ----------------------------------------------------------
+
+  static std::vector<uint32_t> constantKey(uint32_t opcode, uint32_t type, const uint32_t* words, size_t n) {
+    std::vector<uint32_t> key = {opcode, type};
+    key.insert(key.end(), words, words + n);
+    return key;
+  }
+
+  // The id of OpConstant / OpConstantComposite `type` `words`: the module's,
+  // or a new one emitted before the first function. 0 when there is no room.
+  uint32_t constant(uint32_t opcode, uint32_t type, const std::vector<uint32_t>& words) {
+    std::vector<uint32_t> key = constantKey(opcode, type, words.data(), words.size());
+    if (auto it = constants_.find(key); it != constants_.end()) return it->second;
+    if (m_.insts.size() == m_.insts.capacity() || words.size() > 0xfff0u) return 0;
+    uint32_t id = newId();
+    Inst c;
+    c.begin = static_cast<uint32_t>(m_.words.size());
+    c.count = static_cast<uint16_t>(words.size() + 3);
+    c.opcode = static_cast<uint16_t>(opcode);
+    c.type = type;
+    c.result = id;
+    c.hoisted = true;
+    m_.words.insert(m_.words.end(), {(static_cast<uint32_t>(c.count) << 16) | opcode, type, id});
+    m_.words.insert(m_.words.end(), words.begin(), words.end());
+    c.firstUse = static_cast<uint32_t>(m_.uses.size());
+    m_.uses.push_back(1);
+    if (opcode == spv::OpConstantComposite)
+      for (uint16_t k = 0; k < words.size(); ++k) m_.uses.push_back(static_cast<uint16_t>(3 + k));
+    c.numUses = static_cast<uint32_t>(m_.uses.size()) - c.firstUse;
+    def_[id] = static_cast<int32_t>(m_.insts.size());
+    m_.insts.push_back(c);
+    constants_.emplace(std::move(key), id);
+    return id;
+  }
+
+  // A 32-bit float or int scalar type, or a vector of one: its component
+  // count and whether it is float. 0 components for anything else.
+  std::pair<uint32_t, bool> numericShape(uint32_t type) const {
+    const Inst* t = defOf(type);
+    uint32_t n = 1;
+    if (t && t->opcode == spv::OpTypeVector && t->count == 4) {
+      n = m_.words[t->begin + 3];
+      t = defOf(m_.words[t->begin + 2]);
+    }
+    if (!t || t->count < 3 || m_.words[t->begin + 2] != 32) return {0, false};
+    if (t->opcode == spv::OpTypeFloat) return {n, true};
+    if (t->opcode == spv::OpTypeInt) return {n, false};
+    return {0, false};
+  }
+
+  // The 32-bit words of a numeric constant's components; empty if `id` is none.
+  std::vector<uint32_t> componentBits(uint32_t id, uint32_t n) const {
+    const Inst* d = defOf(id);
+    if (!d || d->inFunction) return {};
+    if (d->opcode == spv::OpConstant && d->count == 4 && n == 1) return {m_.words[d->begin + 3]};
+    if (d->opcode != spv::OpConstantComposite || d->count != n + 3) return {};
+    std::vector<uint32_t> bits;
+    for (uint32_t k = 0; k < n; ++k) {
+      std::vector<uint32_t> b = componentBits(m_.words[d->begin + 3 + k], 1);
+      if (b.empty()) return {};
+      bits.push_back(b[0]);
+    }
+    return bits;
+  }
+
+  // The constant of `type` with these component words.
+  uint32_t numericConstant(uint32_t type, const std::vector<uint32_t>& bits) {
+    if (bits.size() == 1) return constant(spv::OpConstant, type, bits);
+    const Inst* t = defOf(type);
+    uint32_t scalar = m_.words[t->begin + 2];
+    std::vector<uint32_t> ids;
+    for (uint32_t b : bits) {
+      uint32_t c = constant(spv::OpConstant, scalar, {b});
+      if (!c) return 0;
+      ids.push_back(c);
+    }
+    return constant(spv::OpConstantComposite, type, ids);
+  }
+
+  static float asFloat(uint32_t bits) {
+    float f;
+    std::memcpy(&f, &bits, 4);
+    return f;
+  }
+  static uint32_t bitsOf(float f) {
+    uint32_t b;
+    std::memcpy(&b, &f, 4);
+    return b;
+  }
+
+  // op applied to 32-bit components; false where the result is not a
+  // finite normal float (or zero), which is left to spirv-opt.
+  static bool evaluate(uint16_t op, uint32_t a, uint32_t b, uint32_t* out) {
+    float x = asFloat(a), y = asFloat(b), r = 0;
+    switch (op) {
+      case spv::OpFAdd: r = x + y; break;
+      case spv::OpFSub: r = x - y; break;
+      case spv::OpFMul: r = x * y; break;
+      case spv::OpFDiv: r = x / y; break;
+      case spv::OpFNegate: *out = a ^ 0x80000000u; return std::isfinite(x);
+      case spv::OpIAdd: *out = a + b; return true;
+      case spv::OpISub: *out = a - b; return true;
+      case spv::OpIMul: *out = a * b; return true;
+      case spv::OpSNegate: *out = 0u - a; return true;
+      default: return false;
+    }
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(r) || (r != 0 && !std::isnormal(r))) return false;
+    *out = bitsOf(r);
+    return true;
+  }
+
+  uint32_t negatedConstant(uint32_t id) {
+    const Inst* d = defOf(id);
+    if (!d) return 0;
+    auto [n, isFloat] = numericShape(d->type);
+    std::vector<uint32_t> bits = n && isFloat ? componentBits(id, n) : std::vector<uint32_t>{};
+    if (bits.empty()) return 0;
+    for (uint32_t& b : bits)
+      if (!evaluate(spv::OpFNegate, b, 0, &b)) return 0;
+    return numericConstant(d->type, bits);
+  }
+
+  // -x * c and -x / c: x * -c and x / -c; c / -x: -c / x (spirv-opt's
+  // MergeNegateMulDivArithmetic).
+  void moveNegation(Inst& i) {
+    if ((i.opcode != spv::OpFMul && i.opcode != spv::OpFDiv) || i.count != 5) return;
+    for (uint32_t k = 0; k < 2; ++k) {
+      const Inst* neg = defOf(m_.word(i, 3 + k));
+      uint32_t other = m_.word(i, 3 + (1 - k));
+      if (!neg || !neg->inFunction || neg->opcode != spv::OpFNegate || neg->count != 4 || !isConstant(other)) continue;
+      uint32_t c = negatedConstant(other);
+      if (!c) return;
+      m_.word(i, 3 + k) = m_.words[neg->begin + 3];
+      m_.word(i, 3 + (1 - k)) = c;
+      return;
+    }
+  }
+
+  // Arithmetic on numeric constants, constructs of constants and extracts
+  // from them become constants, as spirv-opt's folding makes them.
+  bool foldConstant(Inst& i) {
+    uint16_t op = i.opcode;
+    uint32_t value = 0;
+    if (op == spv::OpCompositeConstruct && i.count > 3) {
+      const Inst* t = defOf(i.type);
+      if (!t) return false;
+      std::vector<uint32_t> parts;
+      for (uint32_t k = 3; k < i.count; ++k) {
+        uint32_t id = m_.word(i, k);
+        if (!isConstant(id) || defOf(id)->opcode == spv::OpConstantNull) return false;
+        // A vector is built from scalars: a vector operand gives its components.
+        const Inst* d = defOf(id);
+        if (t->opcode == spv::OpTypeVector && d->opcode == spv::OpConstantComposite)
+          parts.insert(parts.end(), m_.words.begin() + d->begin + 3, m_.words.begin() + d->begin + d->count);
+        else
+          parts.push_back(id);
+      }
+      value = constant(spv::OpConstantComposite, i.type, parts);
+    } else if (op == spv::OpCompositeExtract && i.count >= 5) {
+      uint32_t id = m_.word(i, 3);
+      for (uint32_t k = 4; k < i.count && id; ++k) {
+        const Inst* d = defOf(id);
+        uint32_t index = m_.word(i, k);
+        id = d && !d->inFunction && d->opcode == spv::OpConstantComposite && index < d->count - 3u
+                 ? m_.words[d->begin + 3 + index]
+                 : 0;
+      }
+      value = id;
+    } else if ((arithmetic(op) && op != spv::OpSDiv && op != spv::OpUDiv && i.count == 5) ||
+               ((op == spv::OpFNegate || op == spv::OpSNegate) && i.count == 4)) {
+      auto [n, isFloat] = numericShape(i.type);
+      bool floatOp = op == spv::OpFAdd || op == spv::OpFSub || op == spv::OpFMul || op == spv::OpFDiv ||
+                     op == spv::OpFNegate;
+      if (!n || isFloat != floatOp) return false;
+      std::vector<uint32_t> a = componentBits(m_.word(i, 3), n);
+      std::vector<uint32_t> b = i.count == 5 ? componentBits(m_.word(i, 4), n) : std::vector<uint32_t>(n, 0);
+      if (a.empty() || b.empty()) return false;
+      for (uint32_t k = 0; k < n; ++k)
+        if (!evaluate(op, a[k], b[k], &a[k])) return false;
+      value = numericConstant(i.type, a);
+    }
+    if (!value) return false;
+    repl_[i.result] = value;
+    return true;
   }
 
   // Gives `i` the words `w`, with id operands at `idPositions`.
@@ -316,6 +526,12 @@ class StraightLine {
     return d && d->inFunction ? d->opcode : 0;
   }
 
+  // Additions and subtractions merge with each other, products and quotients
+  // with each other.
+  static int family(uint16_t op) {
+    return op == spv::OpFAdd || op == spv::OpFSub || op == spv::OpIAdd || op == spv::OpISub ? 0 : 1;
+  }
+
   static bool arithmetic(uint16_t op) {
     return op == spv::OpFAdd || op == spv::OpFSub || op == spv::OpFMul || op == spv::OpFDiv || op == spv::OpIAdd ||
            op == spv::OpISub || op == spv::OpIMul || op == spv::OpSDiv || op == spv::OpUDiv;
@@ -327,7 +543,7 @@ class StraightLine {
   // selects on a constant, extracts through inserts and shuffles, and
   // composites rebuilt from their own members. The test is wider than
   // the rules (an extra spirv-opt run costs time, never code).
-  bool foldable(const Inst& i) const {
+  bool foldable(const Inst& i, bool onConstants) const {
     uint16_t op = i.opcode;
     if (i.count != 5 && (op == spv::OpFAdd || op == spv::OpFSub)) return false;  // fused into Fma already
     if (!i.result || !isPure(i, glsl_) || op == spv::OpLoad || op == spv::OpAccessChain ||
@@ -337,14 +553,15 @@ class StraightLine {
     uint32_t skip = op == spv::OpExtInst ? 2 : 1;
     bool allConstant = i.numUses > skip;
     for (uint32_t k = skip; k < i.numUses; ++k) allConstant &= isConstant(m_.words[i.begin + m_.uses[i.firstUse + k]]);
-    if (allConstant) return true;
+    if (allConstant) return onConstants;
     if (i.count < 4) return false;
     uint32_t a = m_.words[i.begin + 3], b = i.count > 4 ? m_.words[i.begin + 4] : 0;
     if (arithmetic(op) && i.count == 5) {
       bool ca = isConstant(a), cb = isConstant(b);
       if (ca || cb) {
         const Inst* other = defOf(ca ? b : a);
-        if (other && other->inFunction && arithmetic(other->opcode) && other->count == 5 &&
+        if (other && other->inFunction && arithmetic(other->opcode) && family(other->opcode) == family(op) &&
+            other->count == 5 &&
             (isConstant(m_.words[other->begin + 3]) || isConstant(m_.words[other->begin + 4])))
           return true;
       }
@@ -354,6 +571,7 @@ class StraightLine {
       if (sub && (isSplat(b, 0) || a == b)) return true;
       if (mul && (isSplat(a, 0) || isSplat(b, 0) || isSplat(a, 1) || isSplat(b, 1))) return true;
       if (!add && !sub && !mul && isSplat(b, 1)) return true;
+      if (op == spv::OpFDiv && cb) return true;  // x / c is x * (1 / c) where that is exact
     }
     if ((op == spv::OpVectorTimesScalar || op == spv::OpMatrixTimesScalar) && i.count == 5 &&
         (isSplat(b, 0) || isSplat(b, 1)))
@@ -365,6 +583,9 @@ class StraightLine {
                    opOf(b) == spv::OpSNegate;
     if (negated && i.count == 5 && (op == spv::OpFAdd || op == spv::OpFSub || op == spv::OpIAdd || op == spv::OpISub))
       return true;
+    if (negated && i.count == 5 && (op == spv::OpFMul || op == spv::OpFDiv || op == spv::OpIMul) &&
+        (isConstant(a) || isConstant(b)))
+      return onConstants;  // moveNegation's, or an integer one spirv-opt merges
     if (op == spv::OpSelect && isConstant(a)) return true;
     // (An extract of a construct or a shuffle is forwardMember's.)
     if (op == spv::OpCompositeExtract && opOf(a) == spv::OpCompositeInsert) return true;
@@ -477,6 +698,7 @@ class StraightLine {
   std::vector<uint32_t> repl_;   // a forwarded id's value
   std::vector<uint32_t> noContraction_;
   std::vector<bool> live_;
+  std::map<std::vector<uint32_t>, uint32_t> constants_;  // OpConstant(Composite) by opcode, type and operands
   uint32_t glsl_ = 0, newGlsl_ = 0;
 };
 

@@ -451,7 +451,9 @@ std::vector<uint32_t> spirvOptSimplifyAndDce(const std::vector<uint32_t>& words)
 // instructions spirv-opt's passes make of the same module, opcode for
 // opcode: the seed programs, a struct of uniforms whose members are
 // forwarded, multiply-adds and both kinds of multiply-subtract fused into
-// Fma, an input and a uniform nothing reads.
+// Fma, an input and a uniform nothing reads, nested structs, and
+// arithmetic on constant vectors folded (with a constant negated into an
+// Fma's addend).
 TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
   std::string keyFrame = slurp(fs::path(CGVK_SOURCE_DIR) / "samples/keyframe/C6E3v_keyFrame.cg");
   std::string litKeyFrame = slurp(fs::path(CGVK_SOURCE_DIR) / "samples/keyframe/C6E4v_litKeyFrame.cg");
@@ -471,9 +473,15 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
       "  T t = T(S(p.xyz, q.w), q);\n"
       "  o = float4(t.s.a.y, t.s.b, t.c.x, t.s.a.z);\n"
       "}\n";
+  const char* constants =
+      "void vs(float4 p : POSITION, out float4 o : POSITION, out float3 c : COLOR) {\n"
+      "  float3 young = float3(0.85, 0.95, 1), old = float3(0.1, 0.3, 0.9);\n"
+      "  c = lerp(young, old, p.x);\n"
+      "  o = float4(p.xy * 2 - 1, -p.z * 3, float2(2, 3).y - 1);\n"
+      "}\n";
   struct Case { const std::string source; const char* entry; };
   for (const Case& c : {Case{keyFrame, "C6E3v_keyFrame"}, Case{litKeyFrame, "C6E4v_litKeyFrame"}, Case{fused, "vs"},
-                        Case{nested, "vs"}}) {
+                        Case{nested, "vs"}, Case{constants, "vs"}}) {
     SCOPED_TRACE(c.entry);
     std::vector<uint32_t> in = lowered(c.source, c.entry, true);
     ASSERT_FALSE(in.empty());
