@@ -214,15 +214,28 @@ void Checker::resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates) {
         diags_.report(DiagId::TooManyArguments, e->loc, "too many parameters in call to '" + f->mangled + "'",
                       e->length);
       } else {
-        for (size_t i = 0; i < f->params.size(); ++i)
-          if (conversionCost(e->operands[i]->type, f->params[i]->type) >= kNoConversion) {
-            diags_.report(DiagId::IncompatibleArgument, e->operands[i]->loc,
-                          "incompatible type for parameter " + std::to_string(i + 1) + " of '" + f->mangled +
-                              "': cannot convert '" + e->operands[i]->type->name + "' to '" +
-                              f->params[i]->type->name + "'",
-                          e->operands[i]->length);
-            break;
-          }
+        // The first argument that does not convert, in either direction for
+        // an out or inout parameter (its value is copied back).
+        bool reported = false;
+        for (size_t i = 0; i < f->params.size() && !reported; ++i) {
+          const Type* arg = e->operands[i]->type;
+          const Type* param = f->params[i]->type;
+          bool in = conversionCost(arg, param) < kNoConversion;
+          bool back = f->params[i]->dir == ParamDir::In || conversionCost(param, arg) < kNoConversion;
+          if (in && back) continue;
+          std::string what = !in ? "cannot convert '" + arg->name + "' to '" + param->name + "'"
+                                 : "the " + std::string(f->params[i]->dir == ParamDir::Out ? "out" : "inout") +
+                                       " parameter's '" + param->name + "' cannot be converted back to '" +
+                                       arg->name + "'";
+          diags_.report(DiagId::IncompatibleArgument, e->operands[i]->loc,
+                        "incompatible type for parameter " + std::to_string(i + 1) + " of '" + f->mangled +
+                            "': " + what,
+                        e->operands[i]->length);
+          reported = true;
+        }
+        if (!reported)
+          diags_.report(DiagId::NoOverload, e->loc, "no compatible overloaded function for '" + argTypesText(e) + "'",
+                        e->length);
       }
     } else {
       size_t d = diags_.report(DiagId::NoOverload, e->loc,
