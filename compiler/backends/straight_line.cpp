@@ -4,13 +4,18 @@
 // "-O1"). The module is parsed once with SPIRV-Tools' binary parser, which
 // says which operands are ids; the passes then work on the words in place:
 //
-//   1. forward a member of a composite the module constructed or shuffled
+//   1. fold arithmetic on 32-bit constants, constructs of constants and
+//      extracts from them into constants (new ones go before the first
+//      function), and move a negation into a constant factor,
+//   2. forward a member of a composite the module constructed or shuffled
 //      (OpCompositeExtract of OpCompositeConstruct or OpVectorShuffle),
-//   2. fuse a multiply with the add or subtract that uses it into
+//   3. fuse a multiply with the add or subtract that uses it into
 //      GLSL.std.450 Fma, as spirv-opt's folding rules do,
-//   3. keep only what the entry point and the stores to its outputs need:
+//   4. keep only what the entry point and the stores to its outputs need:
 //      values nothing uses, locals only ever stored to, and the types,
 //      constants, names and decorations left without users go.
+// A module with anything else spirv-opt would fold is declined (foldable)
+// and goes to spirv-opt.
 #include <spirv-tools/libspirv.h>
 #include <spirv/unified1/GLSL.std.450.h>
 #include <spirv/unified1/spirv.hpp>
