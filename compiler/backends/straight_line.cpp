@@ -269,17 +269,11 @@ class StraightLine {
       uint32_t x = m_.words[mul->begin + 3], y = m_.words[mul->begin + 4];
       uint32_t a = m_.word(i, 3 + (1 - k));
       uint32_t type = i.type, result = i.result, set = glslSet();
-      if (i.opcode == spv::OpFAdd) {
-        replace(i, {(8u << 16) | spv::OpExtInst, type, result, set, GLSLstd450Fma, x, y, a}, {1, 3, 5, 6, 7});
-        return;
-      }
+      if (i.opcode == spv::OpFAdd) return replaceWithFma(i, x, y, a);
       bool negateAddend = k == 0;
       // A constant is negated in place, as spirv-opt's folding leaves it.
-      if (uint32_t c = negatedConstant(negateAddend ? a : x)) {
-        uint32_t nx = negateAddend ? x : c, na = negateAddend ? c : a;
-        replace(i, {(8u << 16) | spv::OpExtInst, type, result, set, GLSLstd450Fma, nx, y, na}, {1, 3, 5, 6, 7});
-        return;
-      }
+      if (uint32_t c = negatedConstant(negateAddend ? a : x))
+        return replaceWithFma(i, negateAddend ? x : c, y, negateAddend ? c : a);
       uint32_t neg = newId();
       uint32_t nx = negateAddend ? x : neg, na = negateAddend ? neg : a;
       replace(i,
@@ -288,6 +282,11 @@ class StraightLine {
               {1, 3, 5, 7, 9, 10, 11});
       return;
     }
+  }
+
+  // %r = OpExtInst %t GLSL.std.450 Fma x y a, in place of `i`.
+  void replaceWithFma(Inst& i, uint32_t x, uint32_t y, uint32_t a) {
+    replace(i, {(8u << 16) | spv::OpExtInst, i.type, i.result, glslSet(), GLSLstd450Fma, x, y, a}, {1, 3, 5, 6, 7});
   }
 
   uint32_t glslSet() {
