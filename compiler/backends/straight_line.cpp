@@ -110,8 +110,6 @@ class StraightLine {
     m_.insts.reserve(m_.insts.size() * 2 + 64);
     for (size_t n = 0; n < m_.insts.size(); ++n) {
       const Inst& i = m_.insts[n];
-      if ((i.opcode == spv::OpConstant || i.opcode == spv::OpConstantComposite) && !i.inFunction)
-        constants_.emplace(constantKey(i.opcode, i.type, &m_.word(i, 3), i.count - 3u), i.result);
       if (i.result && i.result < m_.bound) def_[i.result] = static_cast<int32_t>(n);
       if (i.opcode == spv::OpExtInstImport && i.count >= 3 &&
           std::strncmp(reinterpret_cast<const char*>(&m_.word(i, 2)), "GLSL.std.450", (i.count - 2) * 4) == 0)
@@ -311,6 +309,14 @@ class StraightLine {
   // The id of OpConstant / OpConstantComposite `type` `words`: the module's,
   // or a new one emitted before the first function. 0 when there is no room.
   uint32_t constant(uint32_t opcode, uint32_t type, const std::vector<uint32_t>& words) {
+    // The module's own constants, indexed on the first fold: most modules
+    // fold nothing and need no index.
+    if (!constantsIndexed_) {
+      constantsIndexed_ = true;
+      for (const Inst& i : m_.insts)
+        if ((i.opcode == spv::OpConstant || i.opcode == spv::OpConstantComposite) && !i.inFunction)
+          constants_.emplace(constantKey(i.opcode, i.type, &m_.word(i, 3), i.count - 3u), i.result);
+    }
     std::vector<uint32_t> key = constantKey(opcode, type, words.data(), words.size());
     if (auto it = constants_.find(key); it != constants_.end()) return it->second;
     if (m_.insts.size() == m_.insts.capacity() || words.size() > 0xfff0u) return 0;
@@ -702,7 +708,8 @@ class StraightLine {
   std::vector<uint32_t> repl_;   // a forwarded id's value
   std::vector<uint32_t> noContraction_;
   std::vector<bool> live_;
-  std::map<std::vector<uint32_t>, uint32_t> constants_;  // OpConstant(Composite) by opcode, type and operands
+  std::map<std::vector<uint32_t>, uint32_t> constants_;
+  bool constantsIndexed_ = false;  // OpConstant(Composite) by opcode, type and operands
   uint32_t glsl_ = 0, newGlsl_ = 0;
 };
 
