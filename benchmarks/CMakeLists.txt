@@ -7,8 +7,6 @@ add_executable(cgvk_compile_bench compile_bench.cpp)
 target_link_libraries(cgvk_compile_bench PRIVATE cgvk_compiler cgvk_warnings benchmark::benchmark
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 target_compile_definitions(cgvk_compile_bench PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# BM_CgvkFrontEnd calls the phases themselves (compiler/*/ headers).
-target_include_directories(cgvk_compile_bench PRIVATE ${PROJECT_SOURCE_DIR}/compiler ${PROJECT_SOURCE_DIR}/grammar)
 
 add_executable(cgvk_throughput_bench throughput_bench.cpp)
 target_link_libraries(cgvk_throughput_bench PRIVATE cgvk_runtime cgvk_warnings benchmark::benchmark Threads::Threads

@@ -10,12 +10,7 @@
 #include <string>
 
 #include "cgvk/compiler.h"
-#include "diag/diag.h"
 #include "glslang_peer.h"
-#include "preprocess/preprocess.h"
-#include "sema/sema.h"
-#include "spirv/lower.h"
-#include "syntax/parser.h"
 
 namespace {
 
@@ -36,50 +31,35 @@ std::string readFile(const std::string& path) {
   return s.str();
 }
 
-// Program index, optimization level (0: none; 1: cgvk's -O1 and glslang's optimizer).
+// Program index, optimization level (0: none; 1: cgvk's -O1 and glslang's
+// optimizer), validation (1: spirv-val, cgvk's default; 0: none, glslang's
+// library's default). Equal settings compare like with like.
+std::string label(const Program& p, const benchmark::State& state) {
+  return std::string(p.entry) + (state.range(1) ? " optimized" : " unoptimized") +
+         (state.range(2) ? ", validated" : ", not validated");
+}
+
 void BM_Cgvk(benchmark::State& state) {
   const Program& p = kPrograms[state.range(0)];
   const std::string source = readFile(p.file);
   cgvk::CompileOptions options;
   options.entry = p.entry;
   options.optimizationLevel = int(state.range(1));
+  options.validate = state.range(2) != 0;
   if (!cgvk::compile(source, p.file, options).ok()) state.SkipWithError("cgvk failed to compile");
   for (auto _ : state) benchmark::DoNotOptimize(cgvk::compile(source, p.file, options).spirv.size());
-  state.SetLabel(std::string(p.entry) + (state.range(1) ? " optimized" : " unoptimized"));
-}
-
-// The front end alone (preprocess, parse, check, lower to SPIR-V), the work
-// glslang's parse + GlslangToSpv does: neither validates. cgvk::compile adds
-// spirv-val on every module, which glslang's library leaves to the caller.
-// Returns the module's size in words, 0 after errors.
-size_t frontEnd(const std::string& source, const char* file, const char* entry) {
-  cgvk::SourceManager sm;
-  cgvk::DiagList diags(sm);
-  uint32_t id = sm.add(file, source);
-  cgvk::PreprocessResult pp = cgvk::preprocess(sm, id, {}, diags);
-  std::unique_ptr<cgvk::TranslationUnit> tu = cgvk::parse(std::move(pp.tokens), diags);
-  cgvk::TypeTable types;
-  std::unique_ptr<cgvk::EntryInterface> iface = cgvk::check(*tu, types, {entry, cgvk::Stage::Vertex, true}, diags);
-  cgvk::Reflection reflection;
-  return iface && !diags.hasErrors() ? cgvk::lower(*tu, *iface, types, {}, diags, &reflection).size() : 0;
-}
-
-void BM_CgvkFrontEnd(benchmark::State& state) {
-  const Program& p = kPrograms[state.range(0)];
-  const std::string source = readFile(p.file);
-  if (frontEnd(source, p.file, p.entry) == 0) state.SkipWithError("cgvk's front end failed");
-  for (auto _ : state) benchmark::DoNotOptimize(frontEnd(source, p.file, p.entry));
-  state.SetLabel(std::string(p.entry) + " front end, unoptimized, not validated");
+  state.SetLabel(label(p, state));
 }
 
 void BM_Glslang(benchmark::State& state) {
   static cgvk::bench::GlslangProcess process;
   const Program& p = kPrograms[state.range(0)];
   const std::string source = readFile(p.file);
-  const bool optimize = state.range(1) != 0;
-  cgvk::bench::glslangCompile(source, p.entry, optimize);  // warm-up: the first builds glslang's symbol tables
-  for (auto _ : state) benchmark::DoNotOptimize(cgvk::bench::glslangCompile(source, p.entry, optimize).size());
-  state.SetLabel(std::string(p.entry) + (optimize ? " optimized" : " unoptimized"));
+  const bool optimize = state.range(1) != 0, validate = state.range(2) != 0;
+  cgvk::bench::glslangCompile(source, p.entry, optimize, validate);  // warm-up: the first builds glslang's symbol tables
+  for (auto _ : state)
+    benchmark::DoNotOptimize(cgvk::bench::glslangCompile(source, p.entry, optimize, validate).size());
+  state.SetLabel(label(p, state));
 }
 
 // A generated program of about `lines` lines: many small functions, every
@@ -106,35 +86,27 @@ std::string generated(int lines) {
   return s;
 }
 
+// Per line, at -O0 (the front end and lowering; spirv-opt is glslang's
+// too), with spirv-val (1) and without (0): what of the growth is the
+// front end's.
 void BM_CgvkScaling(benchmark::State& state) {
   const std::string source = generated(int(state.range(0)));
   const auto lines = std::count(source.begin(), source.end(), '\n');
   cgvk::CompileOptions options;
-  options.optimizationLevel = 0;  // the front end and lowering; spirv-opt is glslang's too
+  options.optimizationLevel = 0;
+  options.validate = state.range(1) != 0;
   if (!cgvk::compile(source, "generated.cg", options).ok()) state.SkipWithError("generated program failed");
   for (auto _ : state) benchmark::DoNotOptimize(cgvk::compile(source, "generated.cg", options).spirv.size());
   state.counters["lines"] = double(lines);
   state.counters["ns_per_line"] =
       benchmark::Counter(double(lines) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-}
-
-// The same without spirv-val: what of the growth is the front end's.
-void BM_CgvkFrontEndScaling(benchmark::State& state) {
-  const std::string source = generated(int(state.range(0)));
-  const auto lines = std::count(source.begin(), source.end(), '\n');
-  if (frontEnd(source, "generated.cg", "main") == 0) state.SkipWithError("generated program failed");
-  for (auto _ : state) benchmark::DoNotOptimize(frontEnd(source, "generated.cg", "main"));
-  state.counters["lines"] = double(lines);
-  state.counters["ns_per_line"] =
-      benchmark::Counter(double(lines) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetLabel(options.validate ? "validated" : "not validated");
 }
 
 }  // namespace
 
-BENCHMARK(BM_Cgvk)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CgvkFrontEnd)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Glslang)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CgvkScaling)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CgvkFrontEndScaling)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cgvk)->ArgsProduct({{0, 1}, {0, 1}, {1, 0}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Glslang)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CgvkScaling)->ArgsProduct({{100, 1000, 10000, 100000}, {1, 0}})->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -28,7 +28,7 @@ for p in C6E3v_keyFrame C6E4v_litKeyFrame; do
     "$(per_run "$dev/glslangValidator" -D -V -S vert -e $p "$f" -o "$out/b.spv")"
 done | tee "$out/whole_process.txt"
 
-# In process: cgvk::compile, its front end alone, glslang's library; scaling.
+# In process: cgvk::compile and glslang's library, with and without validation; scaling.
 [ -x "$dev/cgvk_compile_bench" ] || exit 0
 "$dev/cgvk_compile_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_out="$out/compile.json" --benchmark_out_format=json 2>&1 | grep -E 'median|^Run|CPU' | tee "$out/compile.txt"

@@ -19,11 +19,12 @@ struct GlslangProcess {
 };
 
 // Compiles `source` (HLSL) for `stage` with entry `entry`; `optimize` runs
-// glslang's spirv-opt pipeline (glslangValidator without -Od).
+// glslang's spirv-opt pipeline (glslangValidator without -Od), `validate`
+// its spirv-val run (glslangValidator --spirv-val, SpvOptions::validate).
 // `entry` names the module's entry point, `sourceEntry` the HLSL function.
 inline std::vector<uint32_t> glslangCompileEntry(const std::string& source, const std::string& entry,
                                                  const std::string& sourceEntry, bool optimize,
-                                                 EShLanguage stage = EShLangCompute) {
+                                                 EShLanguage stage = EShLangCompute, bool validate = false) {
   glslang::TShader shader(stage);
   const char* text = source.c_str();
   shader.setStrings(&text, 1);
@@ -42,13 +43,14 @@ inline std::vector<uint32_t> glslangCompileEntry(const std::string& source, cons
   glslang::SpvOptions options;
   options.disableOptimizer = !optimize;
   options.optimizeSize = false;
-  options.validate = false;
+  options.validate = validate;
   glslang::GlslangToSpv(*program.getIntermediate(stage), spirv, &options);
   return spirv;
 }
 
-inline std::vector<uint32_t> glslangCompile(const std::string& source, const std::string& entry, bool optimize) {
-  return glslangCompileEntry(source, entry, entry, optimize, EShLangVertex);
+inline std::vector<uint32_t> glslangCompile(const std::string& source, const std::string& entry, bool optimize,
+                                            bool validate = false) {
+  return glslangCompileEntry(source, entry, entry, optimize, EShLangVertex, validate);
 }
 
 }  // namespace cgvk::bench

@@ -59,6 +59,10 @@ bool optimizeValidated(std::vector<uint32_t>& spirv, int level, TargetEnv env, s
 bool validateAndOptimize(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message,
                          bool* invalidInput);
 
+// validateAndOptimize() without spirv-val (CompileOptions::validate off):
+// the front end's module is trusted, and so is the optimizer's.
+bool optimizeUnvalidated(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message);
+
 // -O1's passes for a straight-line module (backends/straight_line.cpp):
 // forwards members of composites the module constructs, fuses multiply-adds
 // into Fma as spirv-opt does, and removes dead values, stores to locals

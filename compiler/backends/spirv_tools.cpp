@@ -347,7 +347,8 @@ bool validOptimized(std::vector<uint32_t>& spirv, std::vector<uint32_t>& out, in
 //   3  full unrolling of every loop whose trip count spirv-opt can compute
 //      (see setUnrollHints), then -O to fold what the unrolled bodies expose;
 //      -O2 when unrolling grows the module past kMaxUnrollGrowth
-bool spirvOpt(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message) {
+bool spirvOpt(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message,
+              bool validateResult = true) {
   if (level < 0 || level > kMaxOptimizationLevel) {
     setMessage(message, "optimization level " + std::to_string(level) + " is not one of 0..3");
     return false;
@@ -360,7 +361,8 @@ bool spirvOpt(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::strin
   bool ran = level == 1   ? runPasses(spirv, registerLightPasses, env, &out, message)
              : level == 2 ? runPasses(spirv, registerPerformancePasses, env, &out, message)
                           : optimizeWithUnrolling(spirv, env, &out, message);
-  return ran && validOptimized(spirv, out, level, env, message);
+  if (ran && !validateResult) spirv = std::move(out);
+  return ran && (!validateResult || validOptimized(spirv, out, level, env, message));
 }
 
 }  // namespace
@@ -390,6 +392,15 @@ bool validateAndOptimize(std::vector<uint32_t>& spirv, int level, TargetEnv env,
     return false;
   }
   return spirvOpt(spirv, level, env, message);
+}
+
+bool optimizeUnvalidated(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message) {
+  std::vector<uint32_t> out;
+  if (ownPasses(spirv, level, &out)) {
+    spirv = std::move(out);
+    return true;
+  }
+  return spirvOpt(spirv, level, env, message, false);
 }
 
 bool optimize(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message) {

@@ -102,7 +102,10 @@ CompileResult compilePhases(std::string_view source, std::string_view fileName, 
   }
   std::string message;
   bool invalid = false;
-  if (!backends::validateAndOptimize(spirv, options.optimizationLevel, *env, &message, &invalid)) {
+  bool ok = options.validate
+                ? backends::validateAndOptimize(spirv, options.optimizationLevel, *env, &message, &invalid)
+                : backends::optimizeUnvalidated(spirv, options.optimizationLevel, *env, &message);
+  if (!ok) {
     s.diags.internal(Loc{}, (invalid ? "the generated SPIR-V fails validation: " : "optimization failed: ") + message);
     return done();
   }

@@ -209,9 +209,8 @@ TEST(BackendsValidate, CorruptedModulesNeverCrash) {
   EXPECT_GT(rejected, (good.size() - 5) * 3 / 4);
 }
 
-TEST(BackendsValidate, ReportsTheBrokenRule) {
-  // Well-formed words, ill-typed instruction: integer add on floats.
-  const char* text = R"(OpCapability Shader
+// Well-formed words, ill-typed instruction: integer add on floats.
+const char* kIllTyped = R"(OpCapability Shader
 OpMemoryModel Logical GLSL450
 OpEntryPoint Vertex %main "main"
 %void = OpTypeVoid
@@ -224,9 +223,11 @@ OpEntryPoint Vertex %main "main"
 OpReturn
 OpFunctionEnd
 )";
+
+TEST(BackendsValidate, ReportsTheBrokenRule) {
   spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
   std::vector<uint32_t> words;
-  ASSERT_TRUE(tools.Assemble(text, &words));
+  ASSERT_TRUE(tools.Assemble(kIllTyped, &words));
   std::string msg;
   EXPECT_FALSE(validate(words, TargetEnv::Vulkan1_0, &msg));
   EXPECT_NE(msg.find("IAdd"), std::string::npos) << msg;
@@ -621,6 +622,44 @@ TEST(BackendsOptimize, RefusesBadLevelsAndInvalidModules) {
   EXPECT_FALSE(optimize(bad, 2, TargetEnv::Vulkan1_0, &msg));
   EXPECT_NE(msg.find("invalid before optimization"), std::string::npos) << msg;
   EXPECT_EQ(bad, before);
+}
+
+// CompileOptions::validate off: the module is not checked at all, and a
+// valid program gives the same words at every level as with validation.
+TEST(BackendsOptimize, WithoutValidationNothingIsChecked) {
+  spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_0);
+  std::vector<uint32_t> illTyped;
+  ASSERT_TRUE(tools.Assemble(kIllTyped, &illTyped));
+  auto words = illTyped;
+  std::string msg;
+  bool invalid = false;
+  EXPECT_FALSE(validateAndOptimize(words, 0, TargetEnv::Vulkan1_0, &msg, &invalid));
+  EXPECT_TRUE(invalid);
+  EXPECT_TRUE(optimizeUnvalidated(words, 0, TargetEnv::Vulkan1_0, &msg)) << msg;
+  EXPECT_EQ(words, illTyped);
+  EXPECT_FALSE(optimizeUnvalidated(words, kMaxOptimizationLevel + 1, TargetEnv::Vulkan1_0, &msg));
+  EXPECT_NE(msg.find("is not one of"), std::string::npos) << msg;
+
+  // The seed (straight-line: cgvk's own -O1) and a program with a loop and
+  // a call (spirv-opt at every level).
+  std::string keyFrame = slurp(fs::path(CGVK_SOURCE_DIR) / "samples/keyframe/C6E3v_keyFrame.cg");
+  const char* looping =
+      "float f(float x) { float s = 0; for (int i = 0; i < 4; i++) s += x * i; return s; }\n"
+      "float4 main(float4 p : POSITION, uniform float k) : POSITION {\n"
+      "  float a = p.x; if (k > 1) a = f(a); return float4(a, p.y, f(p.z), 1); }\n";
+  for (auto [source, entry] : {std::pair{keyFrame.c_str(), "C6E3v_keyFrame"}, {looping, "main"}}) {
+    for (int level = 0; level <= kMaxOptimizationLevel; ++level) {
+      cgvk::CompileOptions options;
+      options.entry = entry;
+      options.optimizationLevel = level;
+      cgvk::CompileResult checked = cgvk::compile(source, "p.cg", options);
+      options.validate = false;
+      cgvk::CompileResult trusted = cgvk::compile(source, "p.cg", options);
+      ASSERT_TRUE(checked.ok() && trusted.ok()) << entry << " -O" << level;
+      EXPECT_EQ(trusted.spirv, checked.spirv) << entry << " -O" << level;
+      EXPECT_TRUE(validate(trusted.spirv, TargetEnv::Vulkan1_0, &msg)) << msg;
+    }
+  }
 }
 
 TEST(BackendsDisassemble, FriendlyNamesAndIndentation) {

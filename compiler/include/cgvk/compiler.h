@@ -43,6 +43,14 @@ struct CompileOptions {
   std::string targetEnv = "vulkan1.0";
   // Check the whole file without an entry point and emit nothing (cgc -noentry).
   bool noEntry = false;
+  // Validate every module with spirv-val (SPIRV-Tools), before and after
+  // optimization. Off, the module goes out as the front end and the
+  // optimizer made it, the way glslang's library (SpvOptions::validate,
+  // off by default) and DXC -Vd work: for hosts that compile the same
+  // trusted programs again and again (hot reload), where validation is most
+  // of an unoptimized compile. A fault of cgvk's would then reach the driver
+  // instead of being reported as an internal error.
+  bool validate = true;
 };
 
 struct CompileResult {
