@@ -9,6 +9,7 @@
 
 #include "preprocess/pp_internal.h"
 #include "preprocess/preprocess.h"
+#include "syntax/lexer.h"
 
 namespace cgvk::pp {
 
@@ -40,6 +41,7 @@ class Preprocessor final : public TokenSource {
     std::vector<LexDiag> lexDiags;  // by offset
     bool once = false;              // #pragma once seen
     std::string_view guard;         // the include guard, when the whole file is one
+    ~SourceFile() { keepTokenBuffer(std::move(toks)); }
   };
   // The include guard pattern: the file is `#ifndef X` ... `#endif` and nothing else.
   enum class GuardScan { Start, Inside, After, None };

@@ -74,7 +74,7 @@ PreprocessResult Preprocessor::run(uint32_t mainFile) {
   Token eof = main->toks.back();
   // About the main file's tokens: a vector grown by doubling copies and
   // faults in each bigger block, the bulk of a large program's preprocessing.
-  result_.tokens.reserve(std::min(main->toks.size(), kMaxOutputTokens) + 1);
+  result_.tokens = tokenBuffer(std::min(main->toks.size(), kMaxOutputTokens) + 1);
   for (;;) {
     PTok t = expander.next();
     if (st_.fatal) break;

@@ -360,8 +360,8 @@ void Checker::checkCall(ExprPtr& ep) {
   for (auto& a : e->operands) checkExpr(a);
   for (auto& a : e->operands)
     if (a->type->isError()) { e->type = types_.error(); return; }
-  if (!e->castType.name.empty() || e->castType.inlineStruct) {
-    const Type* t = resolveType(e->castType, nullptr, e->loc);
+  if (e->castType && (!e->castType->name.empty() || e->castType->inlineStruct)) {
+    const Type* t = resolveType(*e->castType, nullptr, e->loc);
     if (t->isError()) { e->type = t; return; }
     if (e->arrayCtor) return checkArrayConstructor(e, t);
     return checkConstructor(e, t);

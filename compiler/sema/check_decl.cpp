@@ -197,11 +197,11 @@ void Checker::checkInit(ExprPtr& init, const Type* t) {
       // `float3 v[2] = {1, 2, 3, 4, 5, 6}`: scalars for every component, as cgc took them.
       if (list->operands.size() != t->arraySize && t->element->isNumeric() &&
           list->operands.size() == static_cast<size_t>(t->arraySize) * t->element->components()) {
-        std::vector<ExprPtr> flat = std::move(list->operands);
+        ExprList flat = std::move(list->operands);
         list->operands.clear();
         uint32_t per = t->element->components();
         for (uint32_t i = 0; i < t->arraySize; ++i) {
-          auto group = std::make_unique<Expr>(ExprKind::InitList, flat[i * per]->loc);
+          auto group = tu_.makeExpr(ExprKind::InitList, flat[i * per]->loc);
           for (uint32_t j = 0; j < per; ++j) group->operands.push_back(std::move(flat[i * per + j]));
           list->operands.push_back(std::move(group));
         }

@@ -367,10 +367,11 @@ void Checker::checkMember(Expr* e) {
       if (!zeroBased) { --r; --c; }
       if (r < 0 || c < 0 || static_cast<uint32_t>(r) >= t->rows || static_cast<uint32_t>(c) >= t->cols)
         return bad("element out of range");
+      if (e->swizzle.size() == 4) return bad("1 to 4 elements");
       e->swizzle.push_back(static_cast<uint32_t>(r * 4 + c));
       i = p + 2;
     }
-    if (e->swizzle.empty() || e->swizzle.size() > 4) return bad("1 to 4 elements");
+    if (e->swizzle.empty()) return bad("1 to 4 elements");
     e->memberKind = MemberKind::MatrixSwizzle;
     e->type = e->swizzle.size() == 1 ? types_.scalar(t->scalar) : types_.vector(t->scalar, e->swizzle.size());
     return;
@@ -410,7 +411,7 @@ void Checker::checkIndex(Expr* e) {
 
 void Checker::checkCast(ExprPtr& ep) {
   Expr* e = ep.get();
-  const Type* to = resolveType(e->castType, nullptr, e->loc);
+  const Type* to = resolveType(*e->castType, nullptr, e->loc);
   checkExpr(e->operands[0]);
   const Type* from = e->operands[0]->type;
   if (to->isError() || from->isError()) { ep->type = types_.error(); return; }
@@ -426,7 +427,7 @@ void Checker::checkCast(ExprPtr& ep) {
   // An explicit cast truncates silently: replace the Cast by a Convert.
   ExprPtr operand = std::move(e->operands[0]);
   if (from == to) { ep = std::move(operand); return; }
-  auto c = std::make_unique<Expr>(ExprKind::Convert, e->loc);
+  auto c = tu_.makeExpr(ExprKind::Convert, e->loc);
   c->type = to;
   c->constant = operand->constant && to->isNumeric() && to->components() == 1;
   c->constValue = to->scalar == ScalarKind::Int ? std::trunc(operand->constValue) : operand->constValue;

@@ -98,7 +98,7 @@ ExprPtr Checker::convert(ExprPtr e, const Type* to, const char* what) {
                   "implicit conversion from '" + e->type->name + "' to '" + to->name + "' in " + what +
                       " loses precision; write a cast if it is meant",
                   e->length);
-  auto c = std::make_unique<Expr>(ExprKind::Convert, e->loc);
+  auto c = tu_.makeExpr(ExprKind::Convert, e->loc);
   c->length = e->length;
   c->type = to;
   c->constant = e->constant;

@@ -73,7 +73,7 @@ LValue Lowerer::lvalue(const Expr* e) {
         return lv;
       }
       if (e->memberKind == MemberKind::MatrixSwizzle) {
-        base.matrixElems = e->swizzle;
+        base.matrixElems.assign(e->swizzle.begin(), e->swizzle.end());
         base.resultType = e->type;
         return base;
       }
@@ -82,7 +82,7 @@ LValue Lowerer::lvalue(const Expr* e) {
         for (uint32_t i : e->swizzle) composed.push_back(base.swizzle[i]);
         base.swizzle = composed;
       } else {
-        base.swizzle = e->swizzle;
+        base.swizzle.assign(e->swizzle.begin(), e->swizzle.end());
       }
       base.resultType = e->type;
       return base;
@@ -362,8 +362,8 @@ uint32_t Lowerer::member(const Expr* e) {
   lv.type = base->type;
   lv.resultType = e->type;
   lv.value = v;
-  if (e->memberKind == MemberKind::Swizzle) lv.swizzle = e->swizzle;
-  else lv.matrixElems = e->swizzle;
+  if (e->memberKind == MemberKind::Swizzle) lv.swizzle.assign(e->swizzle.begin(), e->swizzle.end());
+  else lv.matrixElems.assign(e->swizzle.begin(), e->swizzle.end());
   return load(lv);
 }
 

@@ -122,8 +122,15 @@ void Lowerer::resolveGlobalSamplers() {
       assignedBy[t] = site;
     }
   };
-  for (const auto& g : tu_.globals)
-    if (g->init && g->type && holdsSampler(g->type)) assign(SamplerKey{g.get(), {}}, g->init.get(), g->init.get());
+  bool samplerGlobals = false;
+  for (const auto& g : tu_.globals) {
+    if (!g->type || !holdsSampler(g->type)) continue;
+    samplerGlobals = true;
+    if (g->init) assign(SamplerKey{g.get(), {}}, g->init.get(), g->init.get());
+  }
+  // Only assignments to such globals are resolved here: without any, the
+  // functions are not walked (a whole pass over the program's expressions).
+  if (!samplerGlobals) return;
   for (const auto& fn : tu_.functions)
     forEachExpr(fn->body.get(), [&](const Expr* e) {
       if (e->kind != ExprKind::Assign || e->op != Tok::Assign) return true;

@@ -2,7 +2,8 @@
 //
 // The parser builds it; semantic analysis (sema/) fills in the fields marked
 // "sema" (types, resolved names and calls, implicit conversions) and lowering
-// (spirv/) reads them. Nodes are owned by unique_ptrs from their parents.
+// (spirv/) reads them. Nodes are owned by unique_ptrs from their parents;
+// expressions and statements live in the translation unit's NodeArena.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "source/source.h"
+#include "syntax/node_arena.h"
 #include "syntax/token.h"
 
 namespace cgvk {
@@ -23,7 +25,8 @@ struct StructDecl;
 // ---- Types as written -------------------------------------------------------
 
 struct Expr;
-using ExprPtr = std::unique_ptr<Expr>;
+using ExprPtr = std::unique_ptr<Expr, NodeDelete>;
+using ExprList = std::pmr::vector<ExprPtr>;  // in the node arena
 
 // A type as spelled: a name (float4, Light, sampler2D) or an inline struct.
 struct TypeSpec {
@@ -34,7 +37,21 @@ struct TypeSpec {
   const Type* resolved = nullptr;  // sema
 };
 
+using TypeSpecPtr = std::unique_ptr<TypeSpec, NodeDelete>;  // in the node arena
+
 // ---- Expressions ------------------------------------------------------------
+
+// The elements a swizzle selects, at most four (sema keeps to that).
+struct Swizzle {
+  uint8_t count = 0;
+  uint8_t at[4] = {};
+  size_t size() const { return count; }
+  bool empty() const { return count == 0; }
+  uint32_t operator[](size_t i) const { return at[i]; }
+  void push_back(uint32_t i) { at[count++] = static_cast<uint8_t>(i); }
+  const uint8_t* begin() const { return at; }
+  const uint8_t* end() const { return at + count; }
+};
 
 enum class ExprKind : uint8_t {
   IntLit, FloatLit, BoolLit,
@@ -62,26 +79,26 @@ enum class CallKind : uint8_t { Unresolved, Function, Builtin, Constructor };
 enum class MemberKind : uint8_t { Unresolved, Field, Swizzle, MatrixSwizzle };
 
 struct Expr {
-  // Small fields first, together: an Expr is made per node, so padding
-  // between them would cost memory in proportion to the program.
+  // Small fields first, packed into 32 bytes: an Expr is made per node, so
+  // padding between them would cost memory in proportion to the program.
   ExprKind kind;
   char suffix = 0;        // 'f', 'h', 'x' on a float literal, 0 if none
   bool boolValue = false;
   bool arrayCtor = false;  // Call: GLSL's `float[N](...)`, an array of castType
   Tok op = Tok::Eof;       // Unary, IncDec, Binary, Assign ops
+  bool isLValue = false;                          // sema
+  CallKind callKind = CallKind::Unresolved;       // sema
   Loc loc;
   uint32_t length = 1;  // characters covered on the first line, for carets
 
-  // sema (the small ones)
-  bool isLValue = false;
-  CallKind callKind = CallKind::Unresolved;
+  // sema (the other small ones)
+  int fieldIndex = -1;               // Member of a struct
   MemberKind memberKind = MemberKind::Unresolved;
   uint8_t texForm = 0;               // Texture calls: TexForm
   bool texShadow = false;            // Texture calls: a depth-compare form
   bool texOffset = false;            // Texture calls: the last argument is a texel offset
   bool constant = false;             // a compile-time constant (for array sizes)
   uint16_t builtin = 0;              // Call of a standard-library function (BuiltinFn)
-  int fieldIndex = -1;               // Member of a struct
 
   // Literals
   double floatValue = 0;
@@ -90,24 +107,24 @@ struct Expr {
   // Name, Member (field or swizzle text), Call (callee name)
   std::string name;
 
-  std::vector<ExprPtr> operands;  // children in source order
-  TypeSpec castType;              // Cast; Call of a constructor written as a type
+  ExprList operands;  // children in source order
+  TypeSpecPtr castType;           // Cast; Call of a constructor written as a type; else null
   ExprPtr arraySize;              // Call with arrayCtor: its N, null when written `float[](...)`
 
   // sema
   const Type* type = nullptr;
   VarDecl* var = nullptr;            // Name
   FunctionDecl* callee = nullptr;    // Call of a user function
-  std::vector<uint32_t> swizzle;     // Swizzle: component indices; MatrixSwizzle: row*4+col
+  Swizzle swizzle;                   // Swizzle: component indices; MatrixSwizzle: row*4+col
   double constValue = 0;             // with `constant`
 
-  Expr(ExprKind k, Loc l) : kind(k), loc(l) {}
+  Expr(ExprKind k, Loc l, NodeArena* arena) : kind(k), loc(l), operands(arena) {}
 };
 
 // ---- Statements -------------------------------------------------------------
 
 struct Stmt;
-using StmtPtr = std::unique_ptr<Stmt>;
+using StmtPtr = std::unique_ptr<Stmt, NodeDelete>;
 
 enum class StmtKind : uint8_t {
   Block, Decl, Expr, If, For, While, DoWhile, Break, Continue, Return, Discard, Empty,
@@ -212,6 +229,12 @@ struct TopLevel {
 };
 
 struct TranslationUnit {
+  // First, so that it is destroyed last: every node below lives in it.
+  NodeArena nodes;
+  ExprPtr makeExpr(ExprKind k, Loc l) { return ExprPtr(nodes.make<Expr>(k, l, &nodes)); }
+  StmtPtr makeStmt(StmtKind k, Loc l) { return StmtPtr(nodes.make<Stmt>(k, l)); }
+  TypeSpecPtr makeTypeSpec() { return TypeSpecPtr(nodes.make<TypeSpec>()); }
+
   std::vector<std::unique_ptr<VarDecl>> globals;
   std::vector<std::unique_ptr<FunctionDecl>> functions;
   std::vector<std::unique_ptr<StructDecl>> structs;

@@ -85,7 +85,7 @@ class Printer {
       case ExprKind::Assign:
         s += std::string(" ") + tokenDescription(e->op);
         break;
-      case ExprKind::Cast: s += " " + typeText(e->castType); break;
+      case ExprKind::Cast: s += " " + typeText(*e->castType); break;
       default: break;
     }
     if (e->type) s += " : " + e->type->name;

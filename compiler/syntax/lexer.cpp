@@ -97,14 +97,60 @@ constexpr size_t kMaxIdentifierLength = 1024;
 // Above pp::kMaxOutputTokens, so that skipped #if groups still have room.
 constexpr size_t kMaxFileTokens = size_t{4} << 20;
 
+// A program's token vectors are its largest blocks of memory. Freed at the
+// end of every compile, glibc maps and unmaps them (over its mmap
+// threshold) or returns them with the top of its heap, and on the virtual
+// machines we measured each of their pages then costs microseconds to fault
+// in again on the next compile, more than lexing the tokens in it. A thread
+// keeps two (the main file's and the preprocessed program's) of up to
+// kKeptTokens each; smaller vectors than kSmallTokens come from malloc.
+namespace {
+
+constexpr size_t kKeptTokens = size_t{1} << 19, kSmallTokens = 1024, kKeptBuffers = 2;
+
+std::vector<std::vector<Token>>& keptTokenBuffers() {
+  thread_local std::vector<std::vector<Token>> kept;
+  return kept;
+}
+
+}  // namespace
+
+std::vector<Token> tokenBuffer(size_t capacity) {
+  std::vector<std::vector<Token>>& kept = keptTokenBuffers();
+  std::vector<Token> out;
+  if (capacity >= kSmallTokens)
+    for (auto& k : kept)
+      if (k.capacity() >= capacity) {
+        out = std::move(k);
+        std::swap(k, kept.back());
+        kept.pop_back();
+        break;
+      }
+  out.reserve(capacity);
+  return out;
+}
+
+void keepTokenBuffer(std::vector<Token>&& tokens) {
+  if (tokens.capacity() < kSmallTokens || tokens.capacity() > kKeptTokens) return;
+  std::vector<std::vector<Token>>& kept = keptTokenBuffers();
+  tokens.clear();
+  if (kept.size() < kKeptBuffers) {
+    kept.push_back(std::move(tokens));
+    return;
+  }
+  // Full: keep the larger ones.
+  auto smallest = std::min_element(kept.begin(), kept.end(),
+                                   [](const auto& a, const auto& b) { return a.capacity() < b.capacity(); });
+  if (smallest->capacity() < tokens.capacity()) *smallest = std::move(tokens);
+}
+
 std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags) {
   static const PunctTable puncts;
   std::string_view src = sm.text(file);
-  std::vector<Token> out;
   // Dense code has a token per 2-3 bytes, commented code one per 6-8: a
   // vector grown by doubling from too small a start copies and faults in
   // each bigger block, which dominates lexing a large program.
-  out.reserve(std::min(src.size() / 3, kMaxFileTokens) + 16);
+  std::vector<Token> out = tokenBuffer(std::min(src.size() / 3, kMaxFileTokens) + 16);
   size_t i = 0;
   // A UTF-8 byte-order mark at the start is not part of the program.
   if (src.substr(0, 3) == "\xEF\xBB\xBF") i = 3;

@@ -14,4 +14,12 @@ namespace cgvk {
 // Lexes file `file` of `sm`; the result ends with one Tok::Eof.
 std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags);
 
+// Token vectors of a program's size, kept for the thread's next compile
+// (lexer.cpp says why): an empty vector with room for `capacity` tokens,
+// a kept one where one is large enough; and the giving back of one that is
+// no longer needed (the main file's tokens after preprocessing, the
+// program's after parsing).
+std::vector<Token> tokenBuffer(size_t capacity);
+void keepTokenBuffer(std::vector<Token>&& tokens);
+
 }  // namespace cgvk

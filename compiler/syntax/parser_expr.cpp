@@ -47,7 +47,7 @@ bool ChainGuard::link(const Token& at) {
 }
 
 ExprPtr Parser::make(ExprKind k, const Token& t) {
-  auto e = std::make_unique<Expr>(k, t.where());
+  auto e = tu_->makeExpr(k, t.where());
   e->length = static_cast<uint32_t>(std::max<size_t>(1, t.text.size()));
   return e;
 }
@@ -147,7 +147,8 @@ ExprPtr Parser::unaryExpr() {
       // A cast: "(" type_name ")" — a type name alone in parentheses.
       if (startsType(1) && kind(2) == Tok::RParen) {
         auto c = make(ExprKind::Cast, advance());
-        typeSpec(c->castType);
+        c->castType = tu_->makeTypeSpec();
+        typeSpec(*c->castType);
         advance();  // ')'
         ExprPtr operand = unaryExpr();
         if (!operand) return nullptr;
@@ -189,7 +190,7 @@ ExprPtr Parser::postfixExpr() {
       e = std::move(m);
     } else if (at(Tok::LParen) && e->kind == ExprKind::Name) {
       // A call of a named function: the Name becomes the callee.
-      auto call = std::make_unique<Expr>(ExprKind::Call, e->loc);
+      auto call = tu_->makeExpr(ExprKind::Call, e->loc);
       call->name = e->name;
       call->length = e->length;
       advance();
@@ -255,7 +256,8 @@ ExprPtr Parser::literal() {
 // GLSL's array constructor, accepted with warning CV100 (Cg writes `{...}`).
 ExprPtr Parser::arrayConstructor() {
   auto call = make(ExprKind::Call, peek());
-  typeSpec(call->castType);
+  call->castType = tu_->makeTypeSpec();
+  typeSpec(*call->castType);
   advance();  // '['
   call->arrayCtor = true;
   if (!at(Tok::RBracket)) {
@@ -263,12 +265,12 @@ ExprPtr Parser::arrayConstructor() {
     if (!call->arraySize) return nullptr;
   }
   if (!expect(Tok::RBracket, "closing the array size") || !expect(Tok::LParen, "after an array type")) return nullptr;
-  call->name = call->castType.name + "[]";
+  call->name = call->castType->name + "[]";
   arguments(call.get());
   if (!expect(Tok::RParen, "closing the array constructor")) return nullptr;
   diags_.report(DiagId::GlslSpelling, call->loc,
                 "'" + call->name + "(...)' is a GLSL array constructor; Cg initializes arrays with '{...}'",
-                static_cast<uint32_t>(call->castType.name.size()));
+                static_cast<uint32_t>(call->castType->name.size()));
   return call;
 }
 
@@ -296,8 +298,9 @@ ExprPtr Parser::primaryExpr() {
       if (kind(1) == Tok::LBracket && isTypeName(t)) return arrayConstructor();
       if (kind(1) == Tok::LParen && isTypeName(t)) {
         auto call = make(ExprKind::Call, t);
-        typeSpec(call->castType);
-        call->name = call->castType.name;
+        call->castType = tu_->makeTypeSpec();
+        typeSpec(*call->castType);
+        call->name = call->castType->name;
         advance();  // '('
         arguments(call.get());
         if (!expect(Tok::RParen, "closing the constructor")) return nullptr;

@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "syntax/lexer.h"
 #include "syntax/parser.h"
 
 namespace cgvk {
@@ -18,6 +19,7 @@ constexpr int kMaxNestingDepth = 256;
 class Parser {
  public:
   Parser(std::vector<Token> tokens, DiagList& diags);
+  ~Parser() { keepTokenBuffer(std::move(toks_)); }
   std::unique_ptr<TranslationUnit> run();
 
  private:

@@ -18,7 +18,7 @@ bool Parser::startsDeclaration() const {
 // block = "{" { statement } "}" ;
 StmtPtr Parser::block() {
   DepthGuard guard(*this, peek());
-  auto b = std::make_unique<Stmt>(StmtKind::Block, advance().where());
+  auto b = tu_->makeStmt(StmtKind::Block, advance().where());
   if (guard.tooDeep()) {
     syncToTopLevel();
     return b;
@@ -47,12 +47,12 @@ StmtPtr Parser::statement() {
     case Tok::KwFor: return forStmt();
     case Tok::KwWhile: return whileStmt();
     case Tok::KwDo: return doStmt();
-    case Tok::Semicolon: advance(); return std::make_unique<Stmt>(StmtKind::Empty, t.where());
+    case Tok::Semicolon: advance(); return tu_->makeStmt(StmtKind::Empty, t.where());
     case Tok::KwBreak:
     case Tok::KwContinue:
     case Tok::KwDiscard: {
       advance();
-      auto s = std::make_unique<Stmt>(t.kind == Tok::KwBreak      ? StmtKind::Break
+      auto s = tu_->makeStmt(t.kind == Tok::KwBreak      ? StmtKind::Break
                                       : t.kind == Tok::KwContinue ? StmtKind::Continue
                                                                   : StmtKind::Discard,
                                       t.where());
@@ -60,7 +60,7 @@ StmtPtr Parser::statement() {
       return s;
     }
     case Tok::KwReturn: {
-      auto s = std::make_unique<Stmt>(StmtKind::Return, advance().where());
+      auto s = tu_->makeStmt(StmtKind::Return, advance().where());
       if (!at(Tok::Semicolon)) {
         s->expr = expression();
         if (!s->expr) return syncToStatementEnd(), nullptr;
@@ -77,7 +77,7 @@ StmtPtr Parser::statement() {
       break;
   }
   if (startsDeclaration()) return declarationStmt();
-  auto s = std::make_unique<Stmt>(StmtKind::Expr, t.where());
+  auto s = tu_->makeStmt(StmtKind::Expr, t.where());
   s->expr = expression();
   if (!s->expr) {
     syncToStatementEnd();
@@ -92,7 +92,7 @@ StmtPtr Parser::statement() {
 
 // declaration_stmt = { qualifier } type_spec declarator_list ";" ;
 StmtPtr Parser::declarationStmt() {
-  auto s = std::make_unique<Stmt>(StmtKind::Decl, peek().where());
+  auto s = tu_->makeStmt(StmtKind::Decl, peek().where());
   Qualifiers q = qualifiers();
   TypeSpec spec;
   if (at(Tok::Identifier) && !startsType() && kind(1) == Tok::Identifier) {
@@ -109,7 +109,7 @@ StmtPtr Parser::declarationStmt() {
   }
   if (at(Tok::Semicolon) && spec.inlineStruct) {  // a local struct definition alone
     advance();
-    return std::make_unique<Stmt>(StmtKind::Empty, s->loc);
+    return tu_->makeStmt(StmtKind::Empty, s->loc);
   }
   do {
     auto v = declarator(q, spec);
@@ -133,7 +133,7 @@ StmtPtr Parser::declarationStmt() {
 
 // if_stmt = "if" "(" expression ")" statement [ "else" statement ] ;
 StmtPtr Parser::ifStmt() {
-  auto s = std::make_unique<Stmt>(StmtKind::If, advance().where());
+  auto s = tu_->makeStmt(StmtKind::If, advance().where());
   if (!expect(Tok::LParen, "after 'if'")) return syncToStatementEnd(), nullptr;
   s->expr = expression();
   if (!s->expr || !expect(Tok::RParen, "closing the condition")) return syncToStatementEnd(), nullptr;
@@ -144,13 +144,13 @@ StmtPtr Parser::ifStmt() {
 
 // for_stmt = "for" "(" ( declaration_stmt | [ expression ] ";" ) [ expression ] ";" [ expression ] ")" statement ;
 StmtPtr Parser::forStmt() {
-  auto s = std::make_unique<Stmt>(StmtKind::For, advance().where());
+  auto s = tu_->makeStmt(StmtKind::For, advance().where());
   if (!expect(Tok::LParen, "after 'for'")) return syncToStatementEnd(), nullptr;
   if (startsDeclaration()) {
     s->init = declarationStmt();
     if (!s->init) return nullptr;
   } else if (!accept(Tok::Semicolon)) {
-    auto init = std::make_unique<Stmt>(StmtKind::Expr, peek().where());
+    auto init = tu_->makeStmt(StmtKind::Expr, peek().where());
     init->expr = expression();
     if (!init->expr || !expect(Tok::Semicolon, "after the loop initializer")) return syncToStatementEnd(), nullptr;
     s->init = std::move(init);
@@ -171,7 +171,7 @@ StmtPtr Parser::forStmt() {
 
 // while_stmt = "while" "(" expression ")" statement ;
 StmtPtr Parser::whileStmt() {
-  auto s = std::make_unique<Stmt>(StmtKind::While, advance().where());
+  auto s = tu_->makeStmt(StmtKind::While, advance().where());
   if (!expect(Tok::LParen, "after 'while'")) return syncToStatementEnd(), nullptr;
   s->expr = expression();
   if (!s->expr || !expect(Tok::RParen, "closing the condition")) return syncToStatementEnd(), nullptr;
@@ -181,7 +181,7 @@ StmtPtr Parser::whileStmt() {
 
 // do_stmt = "do" statement "while" "(" expression ")" ";" ;
 StmtPtr Parser::doStmt() {
-  auto s = std::make_unique<Stmt>(StmtKind::DoWhile, advance().where());
+  auto s = tu_->makeStmt(StmtKind::DoWhile, advance().where());
   s->then = statement();
   if (!expect(Tok::KwWhile, "after the body of 'do'") || !expect(Tok::LParen, "after 'while'"))
     return syncToStatementEnd(), nullptr;

@@ -20,10 +20,12 @@ enum class Tok : uint16_t {
 };
 
 struct Token {
-  Tok kind = Tok::Eof;
+  // The spelling first and the small fields last: 40 bytes, not 48 (a
+  // program's tokens are held in vectors of a million and more).
   std::string_view text;  // spelling; points into the source or the preprocessor's arena
   Loc loc;                // where the spelling is
   Loc expansion;          // for tokens from a macro expansion: the macro use; else invalid
+  Tok kind = Tok::Eof;
   bool atLineStart = false;
   bool leadingSpace = false;
 
