@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <unordered_set>
 #include <unordered_map>
 
 #include "sema/builtins.h"
@@ -146,7 +147,8 @@ class Lowerer {
 
   std::unordered_map<const Type*, uint32_t> typeIds_, blockTypeIds_;
   std::unordered_map<const VarDecl*, LValue> vars_;           // variables in scope: their places
-  std::set<uint32_t> namedValues_;                              // values named after a variable
+  std::vector<const VarDecl*> functionVars_;                   // the parameters and locals of currentFn_ in vars_
+  std::unordered_set<uint32_t> namedValues_;                    // values named after a variable
   std::unordered_map<const FunctionDecl*, uint32_t> fnIds_;
   std::deque<const FunctionDecl*> pendingFns_;
   std::unordered_map<const FunctionDecl*, size_t> expanded_;  // expandedSize's memo

@@ -118,7 +118,10 @@ LValue Lowerer::paramPlace(const VarDecl* p, uint32_t arg) {
 }
 
 uint32_t Lowerer::inlineBody(const FunctionDecl* f, const std::vector<uint32_t>& args) {
-  for (size_t i = 0; i < f->params.size(); ++i) vars_[f->params[i].get()] = paramPlace(f->params[i].get(), args[i]);
+  for (size_t i = 0; i < f->params.size(); ++i) {
+    vars_[f->params[i].get()] = paramPlace(f->params[i].get(), args[i]);
+    functionVars_.push_back(f->params[i].get());
+  }
   const std::vector<StmtPtr>& body = f->body->body;
   bool finalReturn = endsWithReturn(f);
   for (size_t i = 0; i + (finalReturn ? 1 : 0) < body.size(); ++i) stmt(body[i].get());

@@ -47,12 +47,14 @@ void Lowerer::declareLocal(const VarDecl* v) {
     lv.value = initList(v->init.get(), v->type);
     if (!v->init->constant) nameValue(lv.value, v->name);
     vars_[v] = lv;
+    functionVars_.push_back(v);
     return;
   }
   lv.storage = spv::StorageClassFunction;
   lv.pointer = b_.localVariable(ptr(spv::StorageClassFunction, typeId(v->type)));
   b_.name(lv.pointer, v->name);
   vars_[v] = lv;
+  functionVars_.push_back(v);
   if (v->init) {
     b_.op(spv::OpStore, {lv.pointer, initList(v->init.get(), v->type)});
   } else {
@@ -202,8 +204,9 @@ void Lowerer::lowerFunction(const FunctionDecl* f, uint32_t id) {
   b_.label(b_.id());
   for (size_t i = 0; i < f->params.size(); ++i) {
     const VarDecl* p = f->params[i].get();
-    vars_[p] = paramPlace(p, paramIds[i]);
-    if (vars_[p].value) namedValues_.insert(paramIds[i]);
+    LValue& place = vars_[p] = paramPlace(p, paramIds[i]);
+    functionVars_.push_back(p);
+    if (place.value) namedValues_.insert(paramIds[i]);
     b_.name(paramIds[i], p->name);
   }
   stmt(f->body.get());
@@ -213,6 +216,9 @@ void Lowerer::lowerFunction(const FunctionDecl* f, uint32_t id) {
   }
   b_.endFunction();
   currentFn_ = nullptr;
+  // Out of scope now: the map stays the size of one function, not of the program.
+  for (const VarDecl* v : functionVars_) vars_.erase(v);
+  functionVars_.clear();
 }
 
 }  // namespace cgvk
