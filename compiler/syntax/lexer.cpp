@@ -108,22 +108,32 @@ namespace {
 
 constexpr size_t kKeptTokens = size_t{1} << 19, kSmallTokens = 1024, kKeptBuffers = 2;
 
-std::vector<std::vector<Token>>& keptTokenBuffers() {
-  thread_local std::vector<std::vector<Token>> kept;
-  return kept;
+// Set when the thread's kept vectors are destroyed (at its exit): a vector
+// given back after that is freed.
+thread_local bool keptTokensGone = false;
+
+struct KeptTokens {
+  std::vector<std::vector<Token>> buffers;
+  ~KeptTokens() { keptTokensGone = true; }
+};
+
+std::vector<std::vector<Token>>* keptTokenBuffers() {
+  if (keptTokensGone) return nullptr;
+  thread_local KeptTokens kept;
+  return &kept.buffers;
 }
 
 }  // namespace
 
 std::vector<Token> tokenBuffer(size_t capacity) {
-  std::vector<std::vector<Token>>& kept = keptTokenBuffers();
+  std::vector<std::vector<Token>>* kept = keptTokenBuffers();
   std::vector<Token> out;
-  if (capacity >= kSmallTokens)
-    for (auto& k : kept)
+  if (kept && capacity >= kSmallTokens)
+    for (auto& k : *kept)
       if (k.capacity() >= capacity) {
         out = std::move(k);
-        std::swap(k, kept.back());
-        kept.pop_back();
+        std::swap(k, kept->back());
+        kept->pop_back();
         break;
       }
   out.reserve(capacity);
@@ -131,15 +141,15 @@ std::vector<Token> tokenBuffer(size_t capacity) {
 }
 
 void keepTokenBuffer(std::vector<Token>&& tokens) {
-  if (tokens.capacity() < kSmallTokens || tokens.capacity() > kKeptTokens) return;
-  std::vector<std::vector<Token>>& kept = keptTokenBuffers();
+  std::vector<std::vector<Token>>* kept = keptTokenBuffers();
+  if (!kept || tokens.capacity() < kSmallTokens || tokens.capacity() > kKeptTokens) return;
   tokens.clear();
-  if (kept.size() < kKeptBuffers) {
-    kept.push_back(std::move(tokens));
+  if (kept->size() < kKeptBuffers) {
+    kept->push_back(std::move(tokens));
     return;
   }
   // Full: keep the larger ones.
-  auto smallest = std::min_element(kept.begin(), kept.end(),
+  auto smallest = std::min_element(kept->begin(), kept->end(),
                                    [](const auto& a, const auto& b) { return a.capacity() < b.capacity(); });
   if (smallest->capacity() < tokens.capacity()) *smallest = std::move(tokens);
 }

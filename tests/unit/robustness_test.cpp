@@ -11,6 +11,7 @@
 #include <sstream>
 #include <spirv-tools/libspirv.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cgvk/compiler.h"
@@ -341,6 +342,35 @@ TEST(Robustness, FuzzerRegressionsStayFixed) {
     }
   }
   EXPECT_GT(n, 0u) << "no regressions under " << dir;
+}
+
+// Each thread keeps its own AST blocks and token vectors for its next
+// compile (syntax/node_arena.cpp, syntax/lexer.cpp). Threads compiling at
+// once, each several times and then exiting, get the module one thread
+// alone gets: a program of a few lines and one of 3,000 (past the smallest
+// kept vectors and many arena blocks).
+TEST(Robustness, ThreadsCompilingAtOnceGetTheSameModules) {
+  std::string big = "float4 main(float4 p : POSITION) : POSITION {\n  float a = p.x;\n";
+  for (int i = 0; i < 3000; ++i) big += "  a = a * 0.5 + p.y * " + std::to_string(i % 7) + ";\n";
+  big += "  return float4(a, p.yzw);\n}\n";
+  const std::vector<std::string> sources = {kProgram, big};
+  std::vector<std::vector<uint32_t>> expected;
+  for (const std::string& s : sources) {
+    CompileResult r = compile(s, "t.cg", {});
+    ASSERT_TRUE(r.ok());
+    expected.push_back(r.spirv);
+  }
+  constexpr int kThreads = 4, kRounds = 3;
+  std::vector<int> mismatches(kThreads, 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      for (int round = 0; round < kRounds; ++round)
+        for (size_t i = 0; i < sources.size(); ++i)
+          mismatches[t] += compile(sources[i], "t.cg", {}).spirv != expected[i];
+    });
+  for (std::thread& th : threads) th.join();
+  for (int t = 0; t < kThreads; ++t) EXPECT_EQ(mismatches[t], 0) << "thread " << t;
 }
 
 }  // namespace
