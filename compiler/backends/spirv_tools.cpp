@@ -361,8 +361,10 @@ bool spirvOpt(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::strin
   bool ran = level == 1   ? runPasses(spirv, registerLightPasses, env, &out, message)
              : level == 2 ? runPasses(spirv, registerPerformancePasses, env, &out, message)
                           : optimizeWithUnrolling(spirv, env, &out, message);
-  if (ran && !validateResult) spirv = std::move(out);
-  return ran && (!validateResult || validOptimized(spirv, out, level, env, message));
+  if (!ran) return false;
+  if (validateResult) return validOptimized(spirv, out, level, env, message);
+  spirv = std::move(out);
+  return true;
 }
 
 }  // namespace
