@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "syntax/thread_kept.h"
+
 namespace cgvk {
 
 namespace {
@@ -108,25 +110,12 @@ namespace {
 
 constexpr size_t kKeptTokens = size_t{1} << 19, kSmallTokens = 1024, kKeptBuffers = 2;
 
-// Set when the thread's kept vectors are destroyed (at its exit): a vector
-// given back after that is freed.
-thread_local bool keptTokensGone = false;
-
-struct KeptTokens {
-  std::vector<std::vector<Token>> buffers;
-  ~KeptTokens() { keptTokensGone = true; }
-};
-
-std::vector<std::vector<Token>>* keptTokenBuffers() {
-  if (keptTokensGone) return nullptr;
-  thread_local KeptTokens kept;
-  return &kept.buffers;
-}
+using KeptTokenBuffers = ThreadKept<std::vector<std::vector<Token>>>;
 
 }  // namespace
 
 std::vector<Token> tokenBuffer(size_t capacity) {
-  std::vector<std::vector<Token>>* kept = keptTokenBuffers();
+  std::vector<std::vector<Token>>* kept = KeptTokenBuffers::get();
   std::vector<Token> out;
   if (kept && capacity >= kSmallTokens)
     for (auto& k : *kept)
@@ -141,7 +130,7 @@ std::vector<Token> tokenBuffer(size_t capacity) {
 }
 
 void keepTokenBuffer(std::vector<Token>&& tokens) {
-  std::vector<std::vector<Token>>* kept = keptTokenBuffers();
+  std::vector<std::vector<Token>>* kept = KeptTokenBuffers::get();
   if (!kept || tokens.capacity() < kSmallTokens || tokens.capacity() > kKeptTokens) return;
   tokens.clear();
   if (kept->size() < kKeptBuffers) {

@@ -10,26 +10,15 @@
 // them in twice.
 #include "syntax/node_arena.h"
 
+#include "syntax/thread_kept.h"
+
 namespace cgvk {
 
 namespace {
 
 constexpr size_t kKeptBytes = 32u << 20;
 
-// Set when the thread's kept blocks are destroyed (at its exit): an arena
-// destroyed after that, a static one say, frees its blocks instead.
-thread_local bool keptGone = false;
-
-struct KeptBlocks {
-  std::vector<std::unique_ptr<std::byte[]>> blocks;
-  ~KeptBlocks() { keptGone = true; }
-};
-
-KeptBlocks* kept() {
-  if (keptGone) return nullptr;
-  thread_local KeptBlocks k;
-  return &k;
-}
+using KeptBlocks = ThreadKept<std::vector<std::unique_ptr<std::byte[]>>>;
 
 }  // namespace
 
@@ -38,10 +27,10 @@ void* NodeArena::grow(size_t size) {
     large_.push_back(std::make_unique_for_overwrite<std::byte[]>(size));
     return large_.back().get();
   }
-  KeptBlocks* spare = kept();
-  if (spare && !spare->blocks.empty()) {
-    blocks_.push_back(std::move(spare->blocks.back()));
-    spare->blocks.pop_back();
+  auto* spare = KeptBlocks::get();
+  if (spare && !spare->empty()) {
+    blocks_.push_back(std::move(spare->back()));
+    spare->pop_back();
   } else {
     blocks_.push_back(std::make_unique_for_overwrite<std::byte[]>(kBlock));
   }
@@ -52,12 +41,12 @@ void* NodeArena::grow(size_t size) {
 }
 
 NodeArena::~NodeArena() {
-  KeptBlocks* spare = kept();
+  auto* spare = KeptBlocks::get();
   for (auto& b : blocks_) {
     CGVK_NODE_UNPOISON(b.get(), kBlock);  // for malloc, if it is freed
-    if (spare && spare->blocks.size() * kBlock < kKeptBytes) {
+    if (spare && spare->size() * kBlock < kKeptBytes) {
       CGVK_NODE_POISON(b.get(), kBlock);  // until it is given out again
-      spare->blocks.push_back(std::move(b));
+      spare->push_back(std::move(b));
     }
   }
 }
