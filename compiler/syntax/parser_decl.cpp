@@ -322,6 +322,12 @@ void Parser::applyQualifiers(VarDecl& v, const Qualifiers& q) {
 }
 
 // type_spec = [ "unsigned" ] type_name | "struct" [ identifier ] [ "{" { field_decl } "}" ] ;
+TypeSpecPtr Parser::castTypeSpec() {
+  TypeSpecPtr spec = tu_->makeTypeSpec();
+  typeSpec(*spec);
+  return spec;
+}
+
 bool Parser::typeSpec(TypeSpec& spec) {
   spec.loc = peek().where();
   if (at(Tok::KwStruct)) {

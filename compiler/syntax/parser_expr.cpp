@@ -147,8 +147,7 @@ ExprPtr Parser::unaryExpr() {
       // A cast: "(" type_name ")" — a type name alone in parentheses.
       if (startsType(1) && kind(2) == Tok::RParen) {
         auto c = make(ExprKind::Cast, advance());
-        c->castType = tu_->makeTypeSpec();
-        typeSpec(*c->castType);
+        c->castType = castTypeSpec();
         advance();  // ')'
         ExprPtr operand = unaryExpr();
         if (!operand) return nullptr;
@@ -256,8 +255,7 @@ ExprPtr Parser::literal() {
 // GLSL's array constructor, accepted with warning CV100 (Cg writes `{...}`).
 ExprPtr Parser::arrayConstructor() {
   auto call = make(ExprKind::Call, peek());
-  call->castType = tu_->makeTypeSpec();
-  typeSpec(*call->castType);
+  call->castType = castTypeSpec();
   advance();  // '['
   call->arrayCtor = true;
   if (!at(Tok::RBracket)) {
@@ -298,8 +296,7 @@ ExprPtr Parser::primaryExpr() {
       if (kind(1) == Tok::LBracket && isTypeName(t)) return arrayConstructor();
       if (kind(1) == Tok::LParen && isTypeName(t)) {
         auto call = make(ExprKind::Call, t);
-        call->castType = tu_->makeTypeSpec();
-        typeSpec(*call->castType);
+        call->castType = castTypeSpec();
         call->name = call->castType->name;
         advance();  // '('
         arguments(call.get());

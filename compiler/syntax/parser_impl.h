@@ -64,6 +64,8 @@ class Parser {
   };
   Qualifiers qualifiers();
   bool typeSpec(TypeSpec& spec);
+  // The type written in a cast or constructor, as a node of the arena.
+  TypeSpecPtr castTypeSpec();
   void arraySuffixes(std::vector<ExprPtr>& dims);
   void semantic(SemanticSpec& sem);
   void skipAnnotation();

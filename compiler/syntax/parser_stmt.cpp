@@ -53,9 +53,9 @@ StmtPtr Parser::statement() {
     case Tok::KwDiscard: {
       advance();
       auto s = tu_->makeStmt(t.kind == Tok::KwBreak      ? StmtKind::Break
-                                      : t.kind == Tok::KwContinue ? StmtKind::Continue
-                                                                  : StmtKind::Discard,
-                                      t.where());
+                             : t.kind == Tok::KwContinue ? StmtKind::Continue
+                                                         : StmtKind::Discard,
+                             t.where());
       if (!expect(Tok::Semicolon, "")) syncToStatementEnd();
       return s;
     }
