@@ -15,7 +15,8 @@ struct LowerOptions {
   uint32_t spirvVersion = 0x00010000;
   // Compute batch mode: invocations per workgroup.
   uint32_t computeLocalSize = 64;
-  // Lower calls of functions that qualify in place (lower_inline.cpp).
+  // Lower calls of user functions that qualify in place (lower_inline.cpp);
+  // the entry's body goes into the wrapper either way.
   bool inlineCalls = false;
 };
 

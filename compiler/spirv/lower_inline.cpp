@@ -1,6 +1,7 @@
-// Calls lowered in place (LowerOptions::inlineCalls, -O1 and up): the
-// entry's body goes into the wrapper and a user function's body to its call,
-// so spirv-opt's inliner and dead-function pass have nothing left to do.
+// Calls lowered in place: the entry's body goes into the wrapper (at every
+// level), and with LowerOptions::inlineCalls (-O1 and up) a user function's
+// body to its call, so spirv-opt's inliner and dead-function pass have
+// nothing left to do.
 // Only a function whose block cannot end early qualifies: its one return, if
 // any, is its last statement, and nothing before it can close the block
 // (a discard or an endless loop at the top, an if whose branches both end).
@@ -79,9 +80,14 @@ size_t Lowerer::expandedSize(const FunctionDecl* f) {
 }
 
 bool Lowerer::inlinable(const FunctionDecl* f) {
-  if (!opts_.inlineCalls || !f->body || f->body->kind != StmtKind::Block) return false;
-  // A callee too large once its own calls are inlined stays a function.
-  if (expandedSize(f) > kMaxInlinedNodes) return false;
+  if (!f->body || f->body->kind != StmtKind::Block) return false;
+  if (!opts_.inlineCalls) {
+    // -O0: only the entry's body moves into the wrapper, its one caller, so
+    // nothing is copied; user functions stay functions.
+    if (f != iface_.entry) return false;
+  } else if (expandedSize(f) > kMaxInlinedNodes) {
+    return false;  // a callee too large once its own calls are inlined stays a function
+  }
   // A user function's samplers arrive as extra pointer parameters (lowerFunction);
   // the entry's resolve to their bindings either way.
   if (f != iface_.entry)

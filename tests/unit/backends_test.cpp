@@ -331,7 +331,8 @@ std::vector<uint32_t> lowered(const std::string& source, const char* entry, bool
 // At -O1 the lowering puts the body of the entry and of each function whose
 // only return is its last statement where it is called; a function that
 // returns early stays a function (spirv-opt's merge-return and inliner take
-// it). Out and inout arguments still go back to their places.
+// it). Out and inout arguments still go back to their places. At -O0 only the
+// entry's body moves, into the wrapper, its one caller.
 TEST(BackendsOptimize, FrontEndInlinesFunctionsThatEndWithTheirOnlyReturn) {
   const char* source =
       "float twice(float x, inout float n) { n += 1; float y = x * 2; return y; }\n"
@@ -355,8 +356,22 @@ TEST(BackendsOptimize, FrontEndInlinesFunctionsThatEndWithTheirOnlyReturn) {
   std::vector<uint32_t> calls = lowered(source, "vs", false);
   ASSERT_FALSE(calls.empty());
   std::string callText = disassemble(calls);
-  EXPECT_EQ(count(callText, "OpFunction "), 4u) << callText;  // main, vs, twice, clampNeg
-  EXPECT_EQ(count(callText, "OpFunctionCall"), 4u) << callText;
+  EXPECT_EQ(count(callText, "OpFunction "), 3u) << callText;  // main, twice, clampNeg
+  EXPECT_EQ(count(callText, "%vs = OpFunction "), 0u) << callText;
+  EXPECT_EQ(count(callText, "OpFunctionCall"), 3u) << callText;
+  EXPECT_TRUE(validate(calls, TargetEnv::Vulkan1_0, &why)) << why;
+
+  // An entry that may return early stays a function the wrapper calls.
+  std::vector<uint32_t> early = lowered("float4 vs(float4 p : POSITION) : POSITION {\n"
+                                        "  if (p.x < 0) return float4(0, 0, 0, 1);\n"
+                                        "  return p;\n"
+                                        "}\n",
+                                        "vs", false);
+  ASSERT_FALSE(early.empty());
+  std::string earlyText = disassemble(early);
+  EXPECT_EQ(count(earlyText, "%vs = OpFunction "), 1u) << earlyText;
+  EXPECT_EQ(count(earlyText, "OpFunctionCall"), 1u) << earlyText;
+  EXPECT_TRUE(validate(early, TargetEnv::Vulkan1_0, &why)) << why;
 }
 
 // Within a block the front end forwards a local's stored value to its loads
