@@ -3,7 +3,8 @@
 // compute form (VertexOutputMode::Compute), so one runtime runs both modules
 // with the same reflection. Bindings follow cgvk's: inputs 1-4 in parameter
 // order (texel buffers), outputs 5-7 (storage buffers), the uniform block at
-// 0 with the same std140 offsets.
+// 0 with the same std140 offsets. Like cgvk's, an invocation past the end
+// computes the last vertex again and only the stores are behind the branch.
 cbuffer Globals : register(b0) { float keyFrameBlendU; row_major float4x4 modelViewProjU; };
 struct Batch { uint vertexCount; };
 [[vk::push_constant]] ConstantBuffer<Batch> batch;
@@ -16,14 +17,15 @@ struct Batch { uint vertexCount; };
 [[vk::binding(7)]] RWStructuredBuffer<float4> outColor;
 [numthreads(64, 1, 1)]
 void batchMain(uint3 id : SV_DispatchThreadID) {
-  uint i = id.x;
-  if (i >= batch.vertexCount) return;
+  uint i = min(id.x, batch.vertexCount - 1);
   float4 p;
   float2 t;
   float4 c;
   C6E3v_keyFrame(inPositionA[i].xyz, inPositionB[i].xyz, inColor[i], inTexCoord[i], p, t, c, keyFrameBlendU,
                  modelViewProjU);
-  outPosition[i] = p;
-  outTexCoord[i] = t;
-  outColor[i] = c;
+  if (id.x < batch.vertexCount) {
+    outPosition[i] = p;
+    outTexCoord[i] = t;
+    outColor[i] = c;
+  }
 }

@@ -379,13 +379,16 @@ void Lowerer::computeWrapper(Reflection* refl) {
   uint32_t gid = b_.value(spv::OpCompositeExtract, uintT, {b_.value(spv::OpLoad, uvec3, {gidVar}), 0});
   uint32_t count = b_.value(spv::OpLoad, uintT,
                             {b_.value(spv::OpAccessChain, ptr(spv::StorageClassPushConstant, uintT), {pc, b_.constInt(0)})});
+  // An invocation past the end (the last workgroup's) runs the last vertex
+  // again and stores nothing: only the stores are behind the branch.
+  // llvmpipe runs every instruction of a branch that may diverge under the
+  // lanes' mask, C6E3v's matrix product too (8 ms instead of 5.3 for 1M
+  // vertices); the run never dispatches for 0 vertices.
   uint32_t inRange = b_.value(spv::OpULessThan, b_.typeBool(), {gid, count});
-  uint32_t body = b_.id(), merge = b_.id();
-  b_.op(spv::OpSelectionMerge, {merge, 0});
-  b_.op(spv::OpBranchConditional, {inRange, body, merge});
-  b_.label(body);
+  uint32_t last = b_.value(spv::OpISub, uintT, {count, b_.constUint(1)});
+  uint32_t vertex = b_.value(spv::OpSelect, uintT, {inRange, gid, last});
   initStatics();
-  uint32_t gidInt = b_.value(spv::OpBitcast, b_.typeInt(true), {gid});
+  uint32_t vertexInt = b_.value(spv::OpBitcast, b_.typeInt(true), {vertex});
 
   std::map<int, std::map<std::vector<int>, uint32_t>> leaves;
   for (size_t k = 0; k < iface_.inputs.size(); ++k) {
@@ -394,7 +397,7 @@ void Lowerer::computeWrapper(Reflection* refl) {
     uint32_t scalarT = scalarTypeId(et->scalar);
     uint32_t image = b_.typeImage(spv::DimBuffer, false, false, scalarT);
     uint32_t texels = b_.value(spv::OpImage, image, {b_.value(spv::OpLoad, b_.typeSampledImage(image), {var})});
-    uint32_t value = b_.value(spv::OpImageFetch, b_.typeVector(scalarT, 4), {texels, gidInt});
+    uint32_t value = b_.value(spv::OpImageFetch, b_.typeVector(scalarT, 4), {texels, vertexInt});
     if (et->components() == 1) value = b_.value(spv::OpCompositeExtract, scalarT, {value, 0});
     else if (et->components() == 2) value = b_.value(spv::OpVectorShuffle, typeId(et), {value, value, 0, 1});
     leaves[v.param][v.fieldPath] = convertValue(value, et, types_.withScalar(v.type, et->scalar));
@@ -403,6 +406,7 @@ void Lowerer::computeWrapper(Reflection* refl) {
   std::vector<uint32_t> inValues = entryArguments(leaves);
   std::vector<uint32_t> outVars;
   uint32_t result = callEntry(inValues, &outVars);
+  std::vector<uint32_t> stored;  // each output stream's element
   for (size_t k = 0; k < iface_.outputs.size(); ++k) {
     const InterfaceVar& v = iface_.outputs[k];
     const Type* top = v.param >= 0 ? entry->params[v.param]->type : entry->type;
@@ -421,8 +425,16 @@ void Lowerer::computeWrapper(Reflection* refl) {
       parts.push_back(constant(types_.scalar(et->scalar), 0));
       value = b_.value(spv::OpCompositeConstruct, typeId(et), parts);
     }
+    stored.push_back(value);
+  }
+  uint32_t store = b_.id(), merge = b_.id();
+  b_.op(spv::OpSelectionMerge, {merge, 0});
+  b_.op(spv::OpBranchConditional, {inRange, store, merge});
+  b_.label(store);
+  for (size_t k = 0; k < outStreams.size(); ++k) {
+    auto [var, et] = outStreams[k];
     uint32_t p = b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, typeId(et)), {var, b_.constInt(0), gid});
-    b_.op(spv::OpStore, {p, value});
+    b_.op(spv::OpStore, {p, stored[k]});
   }
   b_.op(spv::OpBranch, {merge});
   b_.label(merge);

@@ -312,6 +312,36 @@ TEST(BackendsOptimize, FrontEndGivesPlacesOnlyToWrittenVariables) {
   EXPECT_EQ(count(f, "%y = OpFMul"), 1u) << f;  // y is x * 2 itself, named
 }
 
+// The compute batch wrapper computes every invocation's vertex, the last
+// workgroup's extra invocations the last vertex again, and only its stores
+// are behind the branch on the vertex count: llvmpipe runs everything in a
+// branch that may diverge under the lanes' mask (docs/performance.md).
+TEST(BackendsOptimize, ComputeWrapperBranchesAroundTheStoresOnly) {
+  const char* source =
+      "void vs(float3 a : POSITION, float4 c : COLOR, uniform float4x4 m, uniform float k,\n"
+      "        out float4 p : POSITION, out float4 oc : COLOR) {\n"
+      "  p = mul(m, float4(a * k, 1));\n"
+      "  oc = c;\n"
+      "}\n";
+  for (int level : {0, 1, 2}) {
+    cgvk::CompileOptions options;
+    options.entry = "vs";
+    options.optimizationLevel = level;
+    options.vertexMode = cgvk::VertexOutputMode::Compute;
+    cgvk::CompileResult r = cgvk::compile(source, "batch.cg", options);
+    ASSERT_TRUE(r.ok()) << level;
+    std::string text = disassemble(r.spirv);
+    size_t branch = text.find("OpBranchConditional");
+    ASSERT_NE(branch, std::string::npos) << text;
+    EXPECT_EQ(count(text, "OpBranchConditional"), 1u) << text;
+    EXPECT_LT(text.find("OpVectorTimesMatrix"), branch) << text;
+    EXPECT_LT(text.rfind("OpImageFetch"), branch) << text;
+    std::string guarded = text.substr(branch, text.find("OpReturn", branch) - branch);
+    EXPECT_EQ(count(guarded, "OpStore"), 2u) << guarded;
+    EXPECT_EQ(count(guarded, " = Op"), count(guarded, "OpAccessChain") + count(guarded, "OpLabel")) << guarded;
+  }
+}
+
 // The front end alone (no spirv-opt), with or without lowering calls in place.
 std::vector<uint32_t> lowered(const std::string& source, const char* entry, bool inlineCalls) {
   SourceManager sm;
