@@ -469,7 +469,7 @@ uint32_t Lowerer::call(const Expr* e) {
   if (e->callKind == CallKind::Constructor) return constructor(e);
   if (e->callKind == CallKind::Builtin) return builtin(e);
   const FunctionDecl* f = e->callee->definition ? e->callee->definition : e->callee;
-  bool inlined = inlinable(f);
+  bool inlined = opts_.inlineCalls && inlinable(f);  // at -O0 a call stays a call
   std::vector<uint32_t> args;
   struct CopyBack {
     LValue place;
