@@ -73,16 +73,16 @@ LValue Lowerer::lvalue(const Expr* e) {
         return lv;
       }
       if (e->memberKind == MemberKind::MatrixSwizzle) {
-        base.matrixElems.assign(e->swizzle.begin(), e->swizzle.end());
+        base.matrixElems = e->swizzle;
         base.resultType = e->type;
         return base;
       }
       if (!base.swizzle.empty()) {  // v.zyx.xy: compose the selections
-        std::vector<uint32_t> composed;
+        Swizzle composed;
         for (uint32_t i : e->swizzle) composed.push_back(base.swizzle[i]);
         base.swizzle = composed;
       } else {
-        base.swizzle.assign(e->swizzle.begin(), e->swizzle.end());
+        base.swizzle = e->swizzle;
       }
       base.resultType = e->type;
       return base;
@@ -185,7 +185,7 @@ void Lowerer::store(const LValue& lv, uint32_t value) {
     failed_ = true;
     return;
   }
-  auto storeParts = [&](const std::vector<uint32_t>& places, bool matrix) {
+  auto storeParts = [&](const Swizzle& places, bool matrix) {
     uint32_t st = scalarTypeId(lv.type->scalar);
     for (size_t i = 0; i < places.size(); ++i) {
       uint32_t part = places.size() == 1 ? value : b_.value(spv::OpCompositeExtract, st, {value, static_cast<uint32_t>(i)});
@@ -362,8 +362,8 @@ uint32_t Lowerer::member(const Expr* e) {
   lv.type = base->type;
   lv.resultType = e->type;
   lv.value = v;
-  if (e->memberKind == MemberKind::Swizzle) lv.swizzle.assign(e->swizzle.begin(), e->swizzle.end());
-  else lv.matrixElems.assign(e->swizzle.begin(), e->swizzle.end());
+  if (e->memberKind == MemberKind::Swizzle) lv.swizzle = e->swizzle;
+  else lv.matrixElems = e->swizzle;
   return load(lv);
 }
 

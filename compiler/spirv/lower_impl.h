@@ -31,8 +31,8 @@ struct LValue {
   const Type* type = nullptr;        // the type at `pointer`
   spv::StorageClass storage = spv::StorageClassFunction;
   bool block = false;                // in the uniform block: layout types, read-only
-  std::vector<uint32_t> swizzle;     // component selection on a vector (empty: whole value)
-  std::vector<uint32_t> matrixElems; // matrix swizzle: row*4+col per element
+  Swizzle swizzle;                   // component selection on a vector (empty: whole value)
+  Swizzle matrixElems;               // matrix swizzle: row*4+col per element
   const Type* resultType = nullptr;  // the type of the selected value
 };
 
