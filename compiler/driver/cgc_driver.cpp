@@ -112,7 +112,7 @@ class Run {
     if (o_.deps.alongside && !writeDependencies(pp.includedFiles, false)) return kExitUsage;
     std::string why;
     if (o_.output.empty()) out_ << pp.text;
-    else if (!writeFile(o_.output, pp.text, &why)) return fail(why);
+    else if (!writeOutput(pp.text, &why)) return fail(why);
     return kExitSuccess;
   }
 
@@ -141,11 +141,21 @@ class Run {
     if (o_.deps.alongside && !writeDependencies(r.includedFiles, false)) return kExitUsage;
     if (o_.noCode) return kExitSuccess;
     if (o_.output.empty()) out_ << program;
-    else if (!writeFile(o_.output, program, &why)) return fail(why);
+    else if (!writeOutput(program, &why)) return fail(why);
     return kExitSuccess;
   }
 
  private:
+  // -o FILE, where "-" is standard output with what the file would hold (a
+  // SPIR-V binary for spirvv and spirvf), as for spirv-as and spirv-opt.
+  bool writeOutput(const std::string& bytes, std::string* why) {
+    if (o_.output != "-") return writeFile(o_.output, bytes, why);
+    out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out_.flush();
+    if (!out_) *why = "cannot write the program to standard output";
+    return static_cast<bool>(out_);
+  }
+
   // -noentry: the library checks every function and makes no module;
   // nothing is written but the listing and the dependency rule.
   int checkOnly(const CompileResult& r) {

@@ -112,7 +112,7 @@ bool applyProfileOptions(Options& o, std::string_view v, std::string* error) {
 const OptionSpec kOptions[] = {
     {"-profile", Arg::Separate, "NAME", "profile to compile for (see the list below; default spirvv)", SET_STRING(profileName)},
     {"-entry", Arg::Separate, "NAME", "entry function (default main)", SET_STRING(entry)},
-    {"-o", Arg::Separate, "FILE", "write the program to FILE instead of standard output", SET_STRING(output)},
+    {"-o", Arg::Separate, "FILE", "write the program to FILE instead of standard output ('-': to standard output, as FILE would hold it)", SET_STRING(output)},
     {"-l", Arg::Separate, "FILE", "write a listing (the header and every message) to FILE", SET_STRING(listing)},
     {"-reflect", Arg::Separate, "FILE", "write the program's interface as JSON to FILE", SET_STRING(reflect)},
     {"-D", Arg::JoinedOrSeparate, "NAME[=VALUE]", "define a macro (VALUE defaults to 1)", applyDefine},
