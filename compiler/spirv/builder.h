@@ -21,10 +21,14 @@ class Operands {
   Operands() = default;
   // The list's array lives to the end of the call's full expression, which
   // is as long as an Operands parameter is used; GCC warns of the pattern.
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning, and warns of the unknown name
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Winit-list-lifetime"
+#endif
   Operands(std::initializer_list<uint32_t> list) : data_(list.begin()), size_(list.size()) {}
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
   Operands(const std::vector<uint32_t>& words) : data_(words.data()), size_(words.size()) {}
   const uint32_t* begin() const { return data_; }
   const uint32_t* end() const { return data_ + size_; }
