@@ -81,13 +81,10 @@ size_t Lowerer::expandedSize(const FunctionDecl* f) {
 
 bool Lowerer::inlinable(const FunctionDecl* f) {
   if (!f->body || f->body->kind != StmtKind::Block) return false;
-  if (!opts_.inlineCalls) {
-    // -O0: only the entry's body moves into the wrapper, its one caller, so
-    // nothing is copied; user functions stay functions.
-    if (f != iface_.entry) return false;
-  } else if (expandedSize(f) > kMaxInlinedNodes) {
-    return false;  // a callee too large once its own calls are inlined stays a function
-  }
+  // A callee too large once its own calls are inlined stays a function. At
+  // -O0 only the wrapper asks (call() lowers every call as a call), and the
+  // entry's body moves into its one caller without growing.
+  if (opts_.inlineCalls && expandedSize(f) > kMaxInlinedNodes) return false;
   // A user function's samplers arrive as extra pointer parameters (lowerFunction);
   // the entry's resolve to their bindings either way.
   if (f != iface_.entry)
