@@ -27,7 +27,7 @@ void ModuleBuilder::emitWithString(Words& w, spv::Op o, std::initializer_list<ui
 ModuleBuilder::ModuleBuilder(uint32_t version) : version_(version), slots_(256) {
   // Room for a small program's module, so the sections rarely grow.
   for (Words* w : {&debug_, &annotations_, &globals_, &functions_, &fnBody_}) w->reserve(512);
-  for (Words* w : {&entryPoints_, &fnHeader_, &fnLocals_, &cacheKeys_}) w->reserve(64);
+  for (Words* w : {&entryPoints_, &fnHeader_, &fnLocals_, &cacheKeys_, &maybeUnused_}) w->reserve(64);
 }
 
 size_t ModuleBuilder::hashWords(const uint32_t* w, size_t n) {
@@ -74,6 +74,7 @@ void ModuleBuilder::executionMode(uint32_t fn, spv::ExecutionMode mode, Operands
 }
 
 void ModuleBuilder::name(uint32_t target, std::string_view n) {
+  markUsed({target});  // a named local is the program's own, kept at every level
   emitWithString(debug_, spv::OpName, {target}, n);
 }
 
@@ -82,6 +83,7 @@ void ModuleBuilder::memberName(uint32_t type, uint32_t member, std::string_view 
 }
 
 void ModuleBuilder::decorate(uint32_t target, spv::Decoration d, Operands operands) {
+  markUsed({target});
   emit(annotations_, spv::OpDecorate, {target, static_cast<uint32_t>(d)}, operands);
 }
 
@@ -237,6 +239,11 @@ void ModuleBuilder::forget(uint32_t variable) {
     }
 }
 
+void ModuleBuilder::markUsed(Operands operands) {
+  for (uint32_t w : operands)
+    if (uint32_t v = rootOf(w)) roots_[v] |= kTouched;
+}
+
 void ModuleBuilder::forgetUsed(Operands operands) {
   if (known_.empty()) return;
   for (uint32_t w : operands)
@@ -247,9 +254,14 @@ void ModuleBuilder::op(spv::Op o, Operands operands) {
   if (o == spv::OpStore && operands.size() >= 2) {
     uint32_t pointer = *operands.begin(), stored = *(operands.begin() + 1), v = rootOf(pointer);
     if (v) forget(v);
-    if (v && v == pointer && operands.size() == 2) known_.push_back({v, stored});
+    if (v && v == pointer && operands.size() == 2)
+      known_.push_back({v, stored});
+    else if (v)
+      roots_[v] |= kTouched;  // through a chain, or with memory operands
+    markUsed({stored});
   } else {
     forgetUsed(operands);
+    markUsed(operands);
   }
   emit(fnBody_, o, {}, operands);
   switch (o) {
@@ -271,6 +283,7 @@ uint32_t ModuleBuilder::value(spv::Op o, uint32_t type, Operands operands) {
       if (variable == v) return known;
   bool chain = (o == spv::OpAccessChain || o == spv::OpInBoundsAccessChain) && v;
   if (o != spv::OpLoad && !chain) forgetUsed(operands);
+  markUsed(operands);
   uint32_t r = id();
   emit(fnBody_, o, {type, r}, operands);
   if (wholeLoad) known_.push_back({v, r});
@@ -280,13 +293,79 @@ uint32_t ModuleBuilder::value(spv::Op o, uint32_t type, Operands operands) {
 
 uint32_t ModuleBuilder::ext(uint32_t type, uint32_t instruction, Operands operands) {
   forgetUsed(operands);
+  markUsed(operands);
   uint32_t set = glslExt();
   uint32_t r = id();
   emit(fnBody_, spv::OpExtInst, {type, r, set, instruction}, operands);
   return r;
 }
 
+namespace {
+
+// Keeps in `w` the instructions `keep` is true of.
+template <typename Keep>
+void keepOnly(std::vector<uint32_t>& w, Keep keep) {
+  size_t out = 0;
+  for (size_t at = 0, n; at < w.size(); at += n) {
+    n = w[at] >> 16;
+    if (!keep(&w[at])) continue;
+    if (out != at) std::copy(w.begin() + at, w.begin() + at + n, w.begin() + out);
+    out += n;
+  }
+  w.resize(out);
+}
+
+}  // namespace
+
+// fnLocals_ holds only OpVariables (result type, id, storage, [initializer]);
+// a dead one's stores are whole stores, three words each.
+void ModuleBuilder::dropDeadLocals() {
+  bool any = false;
+  for (size_t at = 0; at < fnLocals_.size() && !any; at += fnLocals_[at] >> 16) any = dead(fnLocals_[at + 2]);
+  if (!any) return;
+  keepOnly(fnLocals_, [&](const uint32_t* i) {
+    if (!dead(i[2])) return true;
+    maybeUnused_.push_back(i[1]);  // the pointer type
+    if ((i[0] >> 16) > 4) maybeUnused_.push_back(i[4]);  // the initializer
+    return false;
+  });
+  keepOnly(fnBody_, [&](const uint32_t* i) {
+    if ((i[0] & 0xffff) != spv::OpStore || rootOf(i[1]) != i[1] || !dead(i[1])) return true;
+    maybeUnused_.push_back(i[2]);  // the value stored
+    return false;
+  });
+}
+
+// Drops the pointer types and constants in maybeUnused_ that nothing else
+// names. Only globals and functions refer to them, and names and
+// decorations by their first operand (the entry point's interface is
+// variables, execution modes are literals). Any other word equal to one,
+// a literal or an opcode that happens to match, keeps it.
+void ModuleBuilder::dropUnusedGlobals() {
+  if (maybeUnused_.empty()) return;
+  auto [lo, hi] = std::minmax_element(maybeUnused_.begin(), maybeUnused_.end());
+  uint32_t first = *lo, span = *hi - *lo;
+  std::vector<uint8_t> seen(span + 1, 0);  // 1: a candidate; 2: named once (its definition); 3: used
+  for (uint32_t c : maybeUnused_) seen[c - first] = 1;
+  auto count = [&](uint32_t x) {
+    if (uint32_t k = x - first; k <= span && seen[k] && seen[k] < 3) ++seen[k];
+  };
+  for (const Words* w : {&debug_, &annotations_})
+    for (size_t at = 0; at < w->size(); at += (*w)[at] >> 16) count((*w)[at + 1]);
+  for (const Words* w : {&globals_, &functions_})
+    for (uint32_t x : *w) count(x);
+  keepOnly(globals_, [&](const uint32_t* i) {
+    auto o = static_cast<spv::Op>(i[0] & 0xffff);
+    bool constant = o == spv::OpConstant || o == spv::OpConstantNull || o == spv::OpConstantComposite ||
+                    o == spv::OpConstantTrue || o == spv::OpConstantFalse;
+    uint32_t k = (o == spv::OpTypePointer ? i[1] : constant ? i[2] : first - 1) - first;
+    return k > span || seen[k] != 2;
+  });
+  maybeUnused_.clear();
+}
+
 void ModuleBuilder::endFunction() {
+  dropDeadLocals();
   functions_.insert(functions_.end(), fnHeader_.begin(), fnHeader_.end());
   functions_.insert(functions_.end(), fnLocals_.begin(), fnLocals_.end());
   functions_.insert(functions_.end(), fnBody_.begin(), fnBody_.end());
@@ -296,6 +375,7 @@ void ModuleBuilder::endFunction() {
 }
 
 std::vector<uint32_t> ModuleBuilder::finish() {
+  dropUnusedGlobals();
   Words out = {spv::MagicNumber, version_, 0 /* generator: unregistered */, next_, 0};
   capability(spv::CapabilityShader);
   size_t total = out.size() + 2 * caps_.size() + extImports_.size() + 3;

@@ -133,17 +133,32 @@ class ModuleBuilder {
 
   // Forwarding within a block: a load of a Function variable whose value the
   // block stored or loaded before is that value, with no OpLoad. Stores stay
-  // (spirv-opt's dead-code pass drops those nothing reads), so each load
-  // forwarded is one spirv-opt's load-store pass would have had to remove.
+  // (spirv-opt's dead-code pass drops those nothing reads, and a temporary
+  // nothing else touched goes below), so each load forwarded is one
+  // spirv-opt's load-store pass would have had to remove.
   // A store through an access chain into the variable, or any other use of
   // the variable or a chain into it (a call, Modf's pointer), forgets it.
-  uint32_t rootOf(uint32_t id) const { return id < roots_.size() ? roots_[id] : 0; }
+  // Each id's entry in roots_ is the variable it is or points into (0 for
+  // none); a variable's own entry also carries kTouched once the variable is
+  // used otherwise than by a whole store.
+  static constexpr uint32_t kTouched = 0x80000000u;
+  uint32_t rootOf(uint32_t id) const { return id < roots_.size() ? roots_[id] & ~kTouched : 0; }
   void setRoot(uint32_t id, uint32_t variable);
   void forget(uint32_t variable);
   void forgetUsed(Operands operands);  // forgets the variable under each operand
-  std::vector<uint32_t> roots_;  // by id: the Function variable it is or points into; 0 for none
+  std::vector<uint32_t> roots_;  // by id
   std::vector<std::pair<uint32_t, uint32_t>> known_;  // variable -> its value, in the open block
 
+  // Dead temporaries: a Function variable that nothing names and nothing
+  // but whole stores touched (every load of it was forwarded) goes at
+  // endFunction with its stores, as the entry's out parameters do once its
+  // body is lowered into the wrapper; the pointer types and constants only
+  // they used go at finish.
+  void markUsed(Operands operands);
+  bool dead(uint32_t variable) const { return !(roots_[variable] & kTouched); }
+  void dropDeadLocals();
+  void dropUnusedGlobals();
+  Words maybeUnused_;  // types and constants that dropped instructions used
 };
 
 }  // namespace cgvk

@@ -427,6 +427,45 @@ TEST(BackendsOptimize, FrontEndForwardsStoredLocalsWithinABlock) {
   }
 }
 
+// At -O0 the entry's out parameters are temporaries of the wrapper's own:
+// written, and read back only by loads the builder forwarded. Those go with
+// their stores, and so do the pointer types and constants only they used.
+// A temporary read in another block (after an if), and a local the program
+// names, stay.
+TEST(BackendsOptimize, FrontEndDropsTemporariesNothingReads) {
+  std::string keyFrame = slurp(fs::path(CGVK_SOURCE_DIR) / "samples/keyframe/C6E3v_keyFrame.cg");
+  std::vector<uint32_t> m = lowered(keyFrame, "C6E3v_keyFrame", false);
+  ASSERT_FALSE(m.empty());
+  std::string why;
+  EXPECT_TRUE(validate(m, TargetEnv::Vulkan1_0, &why)) << why;
+  std::string text = disassemble(m);
+  EXPECT_EQ(count(text, "OpVariable %_ptr_Function"), 0u) << text;
+  EXPECT_EQ(count(text, "OpTypePointer Function"), 0u) << text;
+  EXPECT_EQ(count(text, "OpConstantNull"), 0u) << text;
+  EXPECT_EQ(count(text, "OpStore"), 3u) << text;  // the three outputs
+
+  const char* source =
+      "void vs(float4 p : POSITION, out float4 o : POSITION, out float4 c : COLOR, out float4 t : TEXCOORD0) {\n"
+      "  float4 kept;\n"
+      "  t = p;\n"
+      "  if (p.x > 0) t = p * 2;\n"  // read after the if, in the merge block
+      "  kept = p * 3;\n"
+      "  o = p;\n"
+      "  c = o * 2;\n"  // read back in the block that wrote it: forwarded
+      "}\n";
+  for (bool inlineCalls : {false, true}) {
+    std::vector<uint32_t> b = lowered(source, "vs", inlineCalls);
+    ASSERT_FALSE(b.empty());
+    EXPECT_TRUE(validate(b, TargetEnv::Vulkan1_0, &why)) << why;
+    std::string bt = disassemble(b);
+    // t's temporary and the named local stay; o's and c's go.
+    EXPECT_EQ(count(bt, "OpVariable %_ptr_Function_v4float Function"), 2u) << bt;
+    EXPECT_EQ(count(bt, "%kept = OpVariable"), 1u) << bt;
+    EXPECT_EQ(count(bt, "OpStore %kept"), 2u) << bt;  // zero, then p * 3
+    EXPECT_EQ(count(bt, "OpConstantNull %v4float"), 1u) << bt;  // stored to t and kept, too
+  }
+}
+
 // Calls nested two to a level double the inlined code per level: 24 levels
 // would be 2^24 copies of f0. The lowering leaves a callee whose inlined
 // body passes its limit a function, and -O1 and -O2 leave calls whose
@@ -538,7 +577,9 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
     EXPECT_TRUE(validate(own, TargetEnv::Vulkan1_0, &why)) << why << "\n" << disassemble(own);
     std::vector<uint32_t> peer = spirvOptSimplifyAndDce(in);
     EXPECT_EQ(opcodeCounts(own), opcodeCounts(peer)) << disassemble(own) << "\nspirv-opt:\n" << disassemble(peer);
-    EXPECT_LT(own.size(), in.size());
+    // Each case has something to fold (C6E3v's lerp becomes an Fma, which
+    // brings the GLSL.std.450 import, so its module need not get smaller).
+    EXPECT_NE(opcodeCounts(own), opcodeCounts(in));
     // compile() at -O1 takes this way.
     cgvk::CompileOptions options;
     options.entry = c.entry;
