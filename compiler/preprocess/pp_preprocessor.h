@@ -72,6 +72,7 @@ class Preprocessor final : public TokenSource {
 
   // Files (preprocess.cpp).
   std::unique_ptr<SourceFile> lexFile(uint32_t id);
+  bool passesThrough(const SourceFile& f) const;
   void enterFile(SourceFile* f, Loc includedAt);
   void endOfFile();
   void flushLexDiags(uint32_t upTo, bool skipped);

@@ -70,6 +70,16 @@ PreprocessResult Preprocessor::run(uint32_t mainFile) {
   SourceFile* main = mainOwned_.get();
   enterFile(main, {});
 
+  // Most shaders use no directive and no macro: such a main file's tokens
+  // are the program's as they are, handed over instead of passed one by one
+  // through the expander into a second vector.
+  if (passesThrough(*main)) {
+    result_.tokens = std::move(main->toks);
+    endOfFile();
+    result_.arena = st_.arena;
+    return std::move(result_);
+  }
+
   Expander expander(st_, *this);
   Token eof = main->toks.back();
   // About the main file's tokens: a vector grown by doubling copies and
@@ -164,6 +174,17 @@ std::unique_ptr<Preprocessor::SourceFile> Preprocessor::lexFile(uint32_t id) {
   std::stable_sort(f->lexDiags.begin(), f->lexDiags.end(),
                    [](const LexDiag& a, const LexDiag& b) { return a.offset < b.offset; });
   return f;
+}
+
+// What the main loop would copy unchanged: no directive, no name of a macro
+// (nor _Pragma), no lexer diagnostic to place, within the output's limit.
+bool Preprocessor::passesThrough(const SourceFile& f) const {
+  if (st_.fatal || st_.diags.full() || !f.lexDiags.empty() || f.toks.size() > kMaxOutputTokens + 1) return false;
+  for (const Token& t : f.toks) {
+    if (t.is(Tok::Hash) && t.atLineStart) return false;
+    if (t.is(Tok::Identifier) && (st_.find(t.text) || t.text == "_Pragma")) return false;
+  }
+  return true;
 }
 
 void Preprocessor::enterFile(SourceFile* f, Loc includedAt) {

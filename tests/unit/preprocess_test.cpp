@@ -2,6 +2,8 @@
 // (6.10.3.5) with their results written out by hand, and each diagnostic.
 #include "preprocess_test.h"
 
+#include "syntax/lexer.h"
+
 namespace cgvk {
 namespace {
 
@@ -336,6 +338,45 @@ TEST(PreprocessMacro, EmptyExpansionPassesItsSpacingOn) {
   r.text("#define E\na E+b\n");
   ASSERT_EQ(r.result.tokens.size(), 4u);
   EXPECT_TRUE(r.result.tokens[1].leadingSpace);  // '+' took E's space
+}
+
+// A file with no directive and no macro name is its own output: the
+// lexer's tokens, every field the same. A macro's name (a -D one or
+// __LINE__), _Pragma or a directive anywhere sends the file through the
+// expander.
+TEST(PreprocessMacro, FileWithoutDirectivesOrMacrosIsItsTokens) {
+  std::ifstream in(std::string(CGVK_SOURCE_DIR) + "/samples/keyframe/C6E4v_litKeyFrame.cg");
+  std::string source((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_FALSE(source.empty());
+  Prep r;
+  r.text(source);
+  EXPECT_TRUE(r.clean());
+  SourceManager sm;
+  DiagList diags(sm);
+  std::vector<Token> lexed = lex(sm, sm.add("t.cg", source), diags);
+  ASSERT_EQ(r.result.tokens.size(), lexed.size());
+  for (size_t i = 0; i < lexed.size(); ++i) {
+    const Token &a = r.result.tokens[i], &b = lexed[i];
+    EXPECT_TRUE(a.kind == b.kind && a.text == b.text && a.loc.offset == b.loc.offset && a.leadingSpace == b.leadingSpace &&
+                a.atLineStart == b.atLineStart)
+        << i << ": " << a.text << " vs " << b.text;
+  }
+
+  PreprocessOptions o;
+  o.defines = {{"N", "2"}};
+  Prep d;
+  d.text("float x = N + 1;\n", o);
+  EXPECT_EQ(d.spelled(), "float x = 2 + 1 ;");
+  Prep line;
+  line.text("float x = 1;\nfloat y = __LINE__;\n");
+  EXPECT_EQ(line.spelled(), "float x = 1 ; float y = 2 ;");
+  Prep pragma;
+  pragma.text("float x = 1; _Pragma(\"pack_matrix(row_major)\") float y;\n");
+  EXPECT_EQ(pragma.spelled(), "float x = 1 ; float y ;");
+  EXPECT_EQ(pragma.result.pragmas.size(), 1u);
+  Prep late;
+  late.text("float x = A;\n#define A 3\nfloat y = A;\n");
+  EXPECT_EQ(late.spelled(), "float x = A ; float y = 3 ;");
 }
 
 }  // namespace
