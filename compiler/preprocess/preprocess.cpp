@@ -177,9 +177,14 @@ std::unique_ptr<Preprocessor::SourceFile> Preprocessor::lexFile(uint32_t id) {
 }
 
 // What the main loop would copy unchanged: no directive, no name of a macro
-// (nor _Pragma), no lexer diagnostic to place, within the output's limit.
+// (nor _Pragma), no lexer diagnostic to place. A file past what a thread
+// keeps (kKeptTokens) goes the long way, whose output vector is exactly its
+// size: handing over the lexer's, a third larger than most files fill, made
+// a 116,666-line program's lowering fault 7,000 pages in again on every
+// compile (glibc keeps freed memory mapped or not by the sizes of the
+// blocks freed before it; docs/performance.md).
 bool Preprocessor::passesThrough(const SourceFile& f) const {
-  if (st_.fatal || st_.diags.full() || !f.lexDiags.empty() || f.toks.size() > kMaxOutputTokens + 1) return false;
+  if (st_.fatal || st_.diags.full() || !f.lexDiags.empty() || f.toks.capacity() > kKeptTokens) return false;
   for (const Token& t : f.toks) {
     if (t.is(Tok::Hash) && t.atLineStart) return false;
     if (t.is(Tok::Identifier) && (st_.find(t.text) || t.text == "_Pragma")) return false;

@@ -108,7 +108,7 @@ constexpr size_t kMaxFileTokens = size_t{4} << 20;
 // kKeptTokens each; smaller vectors than kSmallTokens come from malloc.
 namespace {
 
-constexpr size_t kKeptTokens = size_t{1} << 19, kSmallTokens = 1024, kKeptBuffers = 2;
+constexpr size_t kSmallTokens = 1024, kKeptBuffers = 2;
 
 using KeptTokenBuffers = ThreadKept<std::vector<std::vector<Token>>>;
 

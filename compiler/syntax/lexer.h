@@ -21,5 +21,6 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags);
 // program's after parsing).
 std::vector<Token> tokenBuffer(size_t capacity);
 void keepTokenBuffer(std::vector<Token>&& tokens);
+constexpr size_t kKeptTokens = size_t{1} << 19;  // the most a kept vector holds
 
 }  // namespace cgvk
