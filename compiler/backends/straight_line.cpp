@@ -604,9 +604,12 @@ class StraightLine {
       return true;
     if (op == spv::OpCompositeConstruct && i.count > 3) {
       // Every operand an extract of the same composite at the same indices
-      // but the last, which counts up from 0.
+      // but the last, which counts up from 0, and that composite of the
+      // construct's type (a uniform struct rebuilt in its value type is not).
       const Inst* first = defOf(a);
       if (!first || first->opcode != spv::OpCompositeExtract || first->count < 5) return false;
+      const Inst* whole = defOf(m_.words[first->begin + 3]);
+      if (first->count == 5 && (!whole || whole->type != i.type)) return false;
       for (uint32_t k = 3; k < i.count; ++k) {
         const Inst* e = defOf(m_.words[i.begin + k]);
         if (!e || e->opcode != spv::OpCompositeExtract || e->count != first->count ||

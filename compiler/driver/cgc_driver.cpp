@@ -92,14 +92,6 @@ Diagnostic driverError(const Options& o, const char* code, std::string message, 
   return d;
 }
 
-// The listing file: header (when the program compiled) and every message.
-bool writeListing(const Options& o, const Reflection* r, const std::vector<Diagnostic>& diags, std::string* error) {
-  if (o.listing.empty()) return true;
-  std::string text = r ? listingHeader(*r, o, "#") : "";
-  text += renderDiagnostics(diags, DiagnosticFormat::Cgc);
-  return writeFile(o.listing, text, error);
-}
-
 class Run {
  public:
   Run(const Options& o, const Target& t, std::ostream& out, std::ostream& err) : o_(o), t_(t), out_(out), err_(err) {}
@@ -112,7 +104,7 @@ class Run {
     if (o_.deps.alongside && !writeDependencies(pp.includedFiles, false)) return kExitUsage;
     std::string why;
     if (o_.output.empty()) out_ << pp.text;
-    else if (!writeOutput(pp.text, &why)) return fail(why);
+    else if (!write(o_.output, pp.text, &why)) return fail(why);
     return kExitSuccess;
   }
 
@@ -123,7 +115,7 @@ class Run {
     if (o_.noEntry) return checkOnly(r);
     if (!r.ok() || hasErrors(r.diagnostics)) {
       report(r.diagnostics);
-      if (!writeListing(o_, nullptr, r.diagnostics, &why)) return fail(why);
+      if (!writeListing(nullptr, r.diagnostics, &why)) return fail(why);
       return kExitProgramError;
     }
     // Every module is validated for the chosen target before it is written
@@ -136,24 +128,33 @@ class Run {
       return kExitProgramError;
     }
     report(r.diagnostics);
-    if (!writeListing(o_, &r.reflection, r.diagnostics, &why)) return fail(why);
-    if (!o_.reflect.empty() && !writeFile(o_.reflect, reflectionJson(r.reflection, o_, t_), &why)) return fail(why);
+    if (!writeListing(&r.reflection, r.diagnostics, &why)) return fail(why);
+    if (!o_.reflect.empty() && !write(o_.reflect, reflectionJson(r.reflection, o_, t_), &why)) return fail(why);
     if (o_.deps.alongside && !writeDependencies(r.includedFiles, false)) return kExitUsage;
     if (o_.noCode) return kExitSuccess;
     if (o_.output.empty()) out_ << program;
-    else if (!writeOutput(program, &why)) return fail(why);
+    else if (!write(o_.output, program, &why)) return fail(why);
     return kExitSuccess;
   }
 
  private:
-  // -o FILE, where "-" is standard output with what the file would hold (a
-  // SPIR-V binary for spirvv and spirvf), as for spirv-as and spirv-opt.
-  bool writeOutput(const std::string& bytes, std::string* why) {
-    if (o_.output != "-") return writeFile(o_.output, bytes, why);
+  // A file an option names (-o, -l, -reflect, -MF), where "-" is standard
+  // output with what the file would hold (a SPIR-V binary for spirvv and
+  // spirvf), as for spirv-as, spirv-opt and gcc's -MF.
+  bool write(const std::string& path, const std::string& bytes, std::string* why) {
+    if (path != "-") return writeFile(path, bytes, why);
     out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out_.flush();
-    if (!out_) *why = "cannot write the program to standard output";
+    if (!out_) *why = "cannot write to standard output";
     return static_cast<bool>(out_);
+  }
+
+  // The listing file: header (when the program compiled) and every message.
+  bool writeListing(const Reflection* r, const std::vector<Diagnostic>& diags, std::string* why) {
+    if (o_.listing.empty()) return true;
+    std::string text = r ? listingHeader(*r, o_, "#") : "";
+    text += renderDiagnostics(diags, DiagnosticFormat::Cgc);
+    return write(o_.listing, text, why);
   }
 
   // -noentry: the library checks every function and makes no module;
@@ -161,7 +162,7 @@ class Run {
   int checkOnly(const CompileResult& r) {
     bool ok = report(r.diagnostics);
     std::string why;
-    if (!writeListing(o_, nullptr, r.diagnostics, &why)) return fail(why);
+    if (!writeListing(nullptr, r.diagnostics, &why)) return fail(why);
     if (ok && o_.deps.alongside && !writeDependencies(r.includedFiles, false)) return kExitUsage;
     return ok ? kExitSuccess : kExitProgramError;
   }
@@ -206,7 +207,7 @@ class Run {
       return true;
     }
     std::string why;
-    if (writeFile(dependencyFilePath(o_), rule, &why)) return true;
+    if (write(dependencyFilePath(o_), rule, &why)) return true;
     commandError(err_, why);
     return false;
   }

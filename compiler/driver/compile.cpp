@@ -61,15 +61,16 @@ PreprocessOptions ppOptions(const CompileOptions& o) {
 CompileResult compilePhases(std::string_view source, std::string_view fileName, const CompileOptions& options) {
   CompileResult result;
   Session s(source, fileName, options);
+  // Moved out, not copied: the result holds the module and the reflection.
   auto done = [&] {
     result.diagnostics = s.diags.take();
     if (hasErrors(result.diagnostics)) result.spirv.clear();
-    return result;
+    return std::move(result);
   };
   if (s.diags.hasErrors()) return done();
 
   PreprocessResult pp = preprocess(s.sm, s.file, ppOptions(options), s.diags);
-  result.includedFiles = pp.includedFiles;
+  result.includedFiles = std::move(pp.includedFiles);
   if (s.diags.hasErrors()) return done();
 
   warnUnknownPragmas(pp, s.diags);

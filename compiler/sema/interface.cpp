@@ -99,18 +99,25 @@ bool samplerInArray(const Type* t) {
   return false;
 }
 
-// The field paths of each variable that `body` reads: `IN.uv.x` reads IN's
-// path {uv}, a whole use of `IN` the empty path (every member).
+// The field paths of each parameter that `body` reads: `IN.uv.x` reads IN's
+// path {uv}, a whole use of `IN` the empty path (every member). A path
+// under one already there (or equal to it) adds nothing and is left out.
 void collectReads(const Stmt* body, std::map<const VarDecl*, std::vector<std::vector<int>>>* reads) {
   forEachExpr(body, [&](const Expr* e) {
-    std::vector<int> path;
     const Expr* b = e;
+    size_t depth = 0;
     while (b->kind == ExprKind::Member && b->memberKind == MemberKind::Field) {
-      path.insert(path.begin(), b->fieldIndex);
+      ++depth;
       b = b->operands[0].get();
     }
     if (b->kind != ExprKind::Name || !b->var) return true;
-    (*reads)[b->var].push_back(std::move(path));
+    if (!b->var->isParam) return false;
+    std::vector<int> path(depth);
+    for (const Expr* m = e; m != b; m = m->operands[0].get()) path[--depth] = m->fieldIndex;
+    std::vector<std::vector<int>>& known = (*reads)[b->var];
+    for (const std::vector<int>& r : known)
+      if (r.size() <= path.size() && std::equal(r.begin(), r.end(), path.begin())) return false;
+    known.push_back(std::move(path));
     return false;
   });
 }

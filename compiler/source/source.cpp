@@ -11,9 +11,10 @@ uint32_t SourceManager::add(std::string name, std::string text) {
   auto f = std::make_unique<File>();
   f->name = std::move(name);
   f->text = std::move(text);
-  f->lineStarts.push_back(0);
   const char* begin = f->text.data();
   const char* end = begin + f->text.size();
+  f->lineStarts.reserve(static_cast<size_t>(std::count(begin, end, '\n')) + 1);  // one block, not a doubling series
+  f->lineStarts.push_back(0);
   for (const char* p = begin; (p = static_cast<const char*>(std::memchr(p, '\n', end - p))) != nullptr;)
     f->lineStarts.push_back(static_cast<uint32_t>(++p - begin));
   files_.push_back(std::move(f));

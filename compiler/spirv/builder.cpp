@@ -122,8 +122,9 @@ uint32_t ModuleBuilder::typeBool() { return cached(spv::OpTypeBool, false, {}); 
 uint32_t ModuleBuilder::typeInt(bool s) { return cached(spv::OpTypeInt, false, {32, s ? 1u : 0u}); }
 uint32_t ModuleBuilder::typeFloat() { return cached(spv::OpTypeFloat, false, {32}); }
 uint32_t ModuleBuilder::typeVector(uint32_t c, uint32_t n) { return cached(spv::OpTypeVector, false, {c, n}); }
+// Matrix needs no OpCapability of its own: Shader, which every module
+// declares, implicitly declares it.
 uint32_t ModuleBuilder::typeMatrix(uint32_t col, uint32_t n) {
-  capability(spv::CapabilityMatrix);
   return cached(spv::OpTypeMatrix, false, {col, n});
 }
 uint32_t ModuleBuilder::typeArray(uint32_t e, uint32_t length, bool unique) {
@@ -194,6 +195,7 @@ void ModuleBuilder::beginFunction(uint32_t fn, uint32_t returnType, uint32_t fnT
   fnLocals_.clear();
   fnBody_.clear();
   known_.clear();
+  splats_.clear();
   emit(fnHeader_, spv::OpFunction, {returnType, fn, static_cast<uint32_t>(spv::FunctionControlMaskNone), fnType});
 }
 
@@ -223,6 +225,7 @@ void ModuleBuilder::label(uint32_t l) {
   }
   blockOpen_ = true;
   known_.clear();
+  splats_.clear();
 }
 
 void ModuleBuilder::setRoot(uint32_t id, uint32_t variable) {
@@ -281,12 +284,18 @@ uint32_t ModuleBuilder::value(spv::Op o, uint32_t type, Operands operands) {
   if (wholeLoad)
     for (const auto& [variable, known] : known_)
       if (variable == v) return known;
+  bool splat = o == spv::OpCompositeConstruct && operands.size() > 1 &&
+               std::all_of(operands.begin(), operands.end(), [&](uint32_t x) { return x == first; });
+  if (splat)
+    for (const auto& [t, scalar, made] : splats_)
+      if (t == type && scalar == first) return made;
   bool chain = (o == spv::OpAccessChain || o == spv::OpInBoundsAccessChain) && v;
   if (o != spv::OpLoad && !chain) forgetUsed(operands);
   markUsed(operands);
   uint32_t r = id();
   emit(fnBody_, o, {type, r}, operands);
   if (wholeLoad) known_.push_back({v, r});
+  if (splat) splats_.push_back({type, first, r});
   if (chain) setRoot(r, v);
   return r;
 }

@@ -5,6 +5,7 @@
 
 #include <spirv/unified1/spirv.hpp>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
@@ -148,6 +149,9 @@ class ModuleBuilder {
   void forgetUsed(Operands operands);  // forgets the variable under each operand
   std::vector<uint32_t> roots_;  // by id
   std::vector<std::pair<uint32_t, uint32_t>> known_;  // variable -> its value, in the open block
+  // (vector type, scalar, splat of it) made in the open block: a scalar widened
+  // twice, as lerp's weight is in each of two lerps, is constructed once.
+  std::vector<std::array<uint32_t, 3>> splats_;
 
   // Dead temporaries: a Function variable that nothing names and nothing
   // but whole stores touched (every load of it was forwarded) goes at

@@ -127,10 +127,15 @@ LValue Lowerer::lvalue(const Expr* e) {
 }
 
 uint32_t Lowerer::loadBlock(uint32_t pointer, const Type* t) {
+  return fromBlock(b_.value(spv::OpLoad, blockTypeId(t), {pointer}), t);
+}
+
+uint32_t Lowerer::fromBlock(uint32_t v, const Type* t) {
   bool rows = t->kind == TypeKind::Matrix && !nativeMatrix(t);
   if (t->kind == TypeKind::Struct || t->kind == TypeKind::Array || rows) {
-    // Layout and value types differ: rebuild the value member by member
-    // (a matrix held as an array: row by row).
+    // Layout and value types differ: the value is rebuilt from the loaded
+    // aggregate member by member (a matrix held as an array: row by row), one
+    // load for the whole rather than an access chain and a load per leaf.
     std::vector<uint32_t> parts;
     uint32_t n = t->kind == TypeKind::Struct ? static_cast<uint32_t>(t->fields.size()) : rows ? t->rows : t->arraySize;
     for (uint32_t i = 0; i < n; ++i) {
@@ -140,13 +145,10 @@ uint32_t Lowerer::loadBlock(uint32_t pointer, const Type* t) {
         continue;
       }
       uint32_t index = t->kind == TypeKind::Struct ? blockField(t, static_cast<int>(i)) : i;
-      uint32_t p = b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, blockTypeId(et)),
-                            {pointer, b_.constInt(static_cast<int32_t>(index))});
-      parts.push_back(loadBlock(p, et));
+      parts.push_back(fromBlock(b_.value(spv::OpCompositeExtract, blockTypeId(et), {v, index}), et));
     }
     return b_.value(spv::OpCompositeConstruct, typeId(t), parts);
   }
-  uint32_t v = b_.value(spv::OpLoad, blockTypeId(t), {pointer});
   if (t->scalar == ScalarKind::Bool) v = convertValue(v, types_.withScalar(t, ScalarKind::UInt), t);
   return v;
 }

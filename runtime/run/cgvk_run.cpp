@@ -6,6 +6,7 @@
 // 3 device or run failure.
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,7 +23,7 @@ constexpr int kExitUsage = 2;
 constexpr int kExitRuntime = 3;
 
 constexpr const char* kUsage =
-    "usage: cgvk-run FILE.cg [-entry NAME] [-DNAME[=VALUE]] [-UNAME] [-IDIR] --job JOB.json\n"
+    "usage: cgvk-run FILE.cg [-entry NAME] [-DNAME[=VALUE]] [-UNAME] [-IDIR] [-O0..-O3] --job JOB.json\n"
     "                [--device SELECTION] [--validation] [--mode graphics|compute|auto]\n"
     "       cgvk-run --spirv FILE.spv [--reflect FILE.json] --job JOB.json [--device SEL] [--validation]\n"
     "       cgvk-run V.cg -entry V --fragment F.cg -fentry F --job JOB.json --png OUT.png [--size WxH]\n"
@@ -35,6 +36,7 @@ constexpr const char* kUsage =
     "  -entry NAME       the vertex program's entry function (default main)\n"
     "  -DNAME[=VALUE]    define a preprocessor macro; -UNAME undefines one\n"
     "  -IDIR             add an include directory\n"
+    "  -O0 .. -O3        optimization level, as cgc's (default -O1); with --fragment for both programs\n"
     "  --spirv FILE.spv  run a vertex module another compiler made (glslang, say) instead of a Cg file;\n"
     "                    its interface comes from its decorations: inputs by OpName or HLSL semantic\n"
     "                    (glslang -fhlsl_functionality1), uniforms by block member name\n"
@@ -64,6 +66,7 @@ struct Options {
   bool validation = false;
   cgvk::RunMode mode = cgvk::RunMode::Graphics;
   cgvk::CompileOptions compile;
+  bool levelGiven = false;  // -O: compiles a source file, so not with --spirv
 };
 
 struct UsageError {
@@ -106,6 +109,9 @@ Options parseCommandLine(const std::vector<std::string_view>& args) {
       else throw UsageError{"--mode takes graphics, compute or auto, not '" + mode + "'"};
     } else if (a == "--validation") {
       o.validation = true;
+    } else if (std::optional<int> level = cgvk::run::optimizationLevel(a)) {
+      o.compile.optimizationLevel = *level;
+      o.levelGiven = true;
     } else if (startsWith(a, "-D")) {
       std::string def = a.size() > 2 ? std::string(a.substr(2)) : value(args, i, "-D");
       size_t eq = def.find('=');
@@ -134,8 +140,8 @@ Options parseCommandLine(const std::vector<std::string_view>& args) {
   }
   if (!o.spirv.empty()) {
     if (!o.file.empty()) throw UsageError{"--spirv runs a module instead of a source file; '" + o.file + "' is extra"};
-    if (!o.compile.defines.empty() || !o.compile.includeDirs.empty() || o.compile.entry != "main")
-      throw UsageError{"-entry, -D, -U and -I compile a source file; --spirv runs a module as it is"};
+    if (!o.compile.defines.empty() || !o.compile.includeDirs.empty() || o.compile.entry != "main" || o.levelGiven)
+      throw UsageError{"-entry, -D, -U, -I and -O compile a source file; --spirv runs a module as it is"};
     if (o.mode != cgvk::RunMode::Graphics) throw UsageError{"--spirv runs in graphics mode only"};
   } else if (!o.reflect.empty() || !o.rewritten.empty()) {
     throw UsageError{std::string(o.reflect.empty() ? "--rewritten" : "--reflect") + " goes with --spirv"};

@@ -28,6 +28,7 @@ struct RenderArgs {
   std::string fragmentSpirv, fragmentReflect, rewritten;  // --fragment-spirv, --fragment-reflect, --rewritten
   std::string vertexEntry = "main", fragmentEntry = "main";
   uint32_t width = 256, height = 256;
+  int level = 1;  // -O0 .. -O3, for both programs
   bool validation = false;
   std::vector<Define> defines;
   std::vector<std::string> includeDirs;
@@ -56,6 +57,7 @@ RenderArgs parse(const std::vector<std::string_view>& args) {
     else if (a == "--pixels") r.pixels = next(i);
     else if (a == "--device") r.device = next(i);
     else if (a == "--validation") r.validation = true;
+    else if (std::optional<int> level = optimizationLevel(a)) r.level = *level;
     else if (a == "--size") {
       std::string s = next(i);
       unsigned w = 0, h = 0;
@@ -135,6 +137,7 @@ int renderMain(const std::vector<std::string_view>& argv) {
   CompileOptions vo, fo;
   vo.entry = args.vertexEntry;
   fo.entry = args.fragmentEntry;
+  vo.optimizationLevel = fo.optimizationLevel = args.level;
   fo.stage = Stage::Fragment;
   vo.defines = fo.defines = args.defines;
   vo.includeDirs = fo.includeDirs = args.includeDirs;

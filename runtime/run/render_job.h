@@ -15,10 +15,17 @@
 // default transparent black).
 #pragma once
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
 namespace cgvk::run {
+
+// -O0 .. -O3 (cgc's spelling) as a level; nullopt for any other argument.
+inline std::optional<int> optimizationLevel(std::string_view a) {
+  if (a.size() == 3 && a[0] == '-' && a[1] == 'O' && a[2] >= '0' && a[2] <= '3') return a[2] - '0';
+  return std::nullopt;
+}
 
 // Whether the command line asks for rendering (it names --fragment).
 bool wantsRender(const std::vector<std::string_view>& args);

@@ -94,6 +94,23 @@ TEST_F(CgvkRunFiles, DefinesAndIncludesReachTheCompiler) {
   EXPECT_NE(err.find("scale.cg(1) : error"), std::string::npos) << err;
 }
 
+// -O0 .. -O3 set cgc's optimization levels: the program runs to the same
+// values at each. Other levels, and -O with --spirv (a module runs as it
+// is), are usage errors.
+TEST_F(CgvkRunFiles, OptimizationLevelsRunTheSameProgram) {
+  std::string out, err;
+  const std::string common = dir + "/scale.cg -I" + dir + "/include -DFACTOR=3 -DNEGATE --job " + dir + "/job.json";
+  for (const char* level : {"-O0", "-O1", "-O2", "-O3"}) {
+    SCOPED_TRACE(level);
+    ASSERT_EQ(run(common + " " + level, &out, &err), 0) << err;
+    EXPECT_EQ(values(out), nlohmann::json::parse("[[-3, -6, 0.5, -1], [-9, -12, 0.5, -1]]"));
+  }
+  EXPECT_EQ(run(common + " -O4", &out, &err), 2);
+  EXPECT_NE(err.find("unknown option '-O4'"), std::string::npos) << err;
+  EXPECT_EQ(run("--spirv " + dir + "/none.spv -O0 --job " + dir + "/job.json", &out, &err), 2);
+  EXPECT_NE(err.find("-I and -O compile a source file"), std::string::npos) << err;
+}
+
 TEST_F(CgvkRunFiles, ProgramsWithoutInputsTakeVertexCount) {
   std::string out, err;
   ASSERT_EQ(run(dir + "/constant.cg --validation --job " + dir + "/constant.json", &out, &err), 0) << err;

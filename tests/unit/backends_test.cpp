@@ -466,6 +466,41 @@ TEST(BackendsOptimize, FrontEndDropsTemporariesNothingReads) {
   }
 }
 
+// A uniform struct passed by value is loaded whole, in its block layout
+// type, and rebuilt in its value type from the loaded value; a scalar widened
+// twice in one block (each lerp's weight) is constructed once; and Matrix,
+// which Shader implies, is not declared. C6E4v at -O0, in numbers: three
+// chains into the block (the float, the struct, the matrix) instead of eight.
+TEST(BackendsOptimize, FrontEndLoadsUniformStructsWhole) {
+  std::string litKeyFrame = slurp(fs::path(CGVK_SOURCE_DIR) / "samples/keyframe/C6E4v_litKeyFrame.cg");
+  std::vector<uint32_t> m = lowered(litKeyFrame, "C6E4v_litKeyFrame", false);
+  ASSERT_FALSE(m.empty());
+  std::string why;
+  EXPECT_TRUE(validate(m, TargetEnv::Vulkan1_0, &why)) << why;
+  std::string text = disassemble(m);
+  EXPECT_EQ(count(text, "OpAccessChain"), 3u) << text;
+  EXPECT_EQ(count(text, "OpLoad %Light_std140"), 1u) << text;
+  EXPECT_EQ(count(text, "OpCompositeConstruct %Light "), 1u) << text;
+  EXPECT_EQ(count(text, "OpCapability Matrix"), 0u) << text;
+  EXPECT_EQ(count(text, "OpCapability Shader"), 1u) << text;
+  // keyFrameBlend widened to float3 for both lerps: one construct.
+  EXPECT_EQ(count(text, "= OpCompositeConstruct %v3float"), 1u) << text;
+
+  // In each of two branches the widening is made again: the one made in
+  // `then` does not dominate `else` (spirv-val would reject its reuse).
+  const char* twoBlocks =
+      "void vs(float4 p : POSITION, uniform float w, out float4 o : POSITION) {\n"
+      "  float3 a = p.xyz;\n"
+      "  if (p.x > 0) a = lerp(a, p.zyx, w); else a = lerp(p.zyx, a, w);\n"
+      "  o = float4(a, 1);\n"
+      "}\n";
+  std::vector<uint32_t> b = lowered(twoBlocks, "vs", false);
+  ASSERT_FALSE(b.empty());
+  EXPECT_TRUE(validate(b, TargetEnv::Vulkan1_0, &why)) << why;
+  std::string bt = disassemble(b);
+  EXPECT_EQ(count(bt, "= OpCompositeConstruct %v3float"), 2u) << bt;
+}
+
 // Calls nested two to a level double the inlined code per level: 24 levels
 // would be 2^24 copies of f0. The lowering leaves a callee whose inlined
 // body passes its limit a function, and -O1 and -O2 leave calls whose

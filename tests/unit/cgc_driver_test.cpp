@@ -135,5 +135,35 @@ TEST_F(CgcDriver, DependencyRules) {
   EXPECT_EQ(read("main.d"), "t: \\\n " + path("main.cg") + " \\\n " + inc + "\n");
 }
 
+// "-" names standard output for -l, -reflect and -MF as it does for -o; the
+// working directory gets no file called "-".
+TEST_F(CgcDriver, DashIsStandardOutputForEveryFileOption) {
+  fs::path cwd = fs::current_path();
+  fs::current_path(dir_);
+  std::vector<std::string> common = {"-DK=1", "-I", path("inc"), "-o", path("main.spv")};
+  auto with = [&](std::vector<std::string> more) {
+    more.insert(more.begin(), common.begin(), common.end());
+    more.push_back(path("main.cg"));
+    return cgc(more);
+  };
+  Result l = with({"-l", "-"});
+  Result j = with({"-reflect", "-"});
+  Result d = cgc({"-M", "-MF", "-", "-MT", "t", "-I", path("inc"), path("main.cg")});
+  Result bad = cgc({"-l", "-", "-DK=", path("main.cg")});  // a program error: the listing holds it
+  bool dashFile = fs::exists(dir_ / "-");
+  fs::current_path(cwd);
+  EXPECT_FALSE(dashFile);
+  EXPECT_EQ(l.status, kExitSuccess) << l.err;
+  EXPECT_EQ(l.out.rfind("# cgc version ", 0), 0u) << l.out;
+  EXPECT_EQ(j.status, kExitSuccess) << j.err;
+  EXPECT_EQ(j.out.rfind("{", 0), 0u) << j.out;
+  EXPECT_NE(j.out.find("\"entry\": \"main\""), std::string::npos) << j.out;
+  EXPECT_EQ(d.status, kExitSuccess) << d.err;
+  EXPECT_EQ(d.out, "t: \\\n " + path("main.cg") + " \\\n " + path("inc/scale.cgh") + "\n");
+  EXPECT_EQ(bad.status, kExitProgramError);
+  EXPECT_NE(bad.out.find("error"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.err.find("error"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace cgvk::cgc
