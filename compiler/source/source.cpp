@@ -1,9 +1,14 @@
 #include "source/source.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace cgvk {
 
@@ -19,6 +24,19 @@ uint32_t SourceManager::add(std::string name, std::string text) {
     f->lineStarts.push_back(static_cast<uint32_t>(++p - begin));
   files_.push_back(std::move(f));
   return static_cast<uint32_t>(files_.size());
+}
+
+void adviseHugePages(const void* block, size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr uintptr_t kHugePage = uintptr_t{2} << 20;
+  if (bytes < 2 * kHugePage) return;
+  uintptr_t begin = (reinterpret_cast<uintptr_t>(block) + kHugePage - 1) & ~(kHugePage - 1);
+  uintptr_t end = (reinterpret_cast<uintptr_t>(block) + bytes) & ~(kHugePage - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)block;
+  (void)bytes;
+#endif
 }
 
 ReadStatus readFile(const std::string& path, size_t maxBytes, std::string* text) {

@@ -23,6 +23,16 @@ struct Loc {
 
 enum class ReadStatus : uint8_t { Ok, Unreadable, TooLarge };
 
+// A block of a compile's memory larger than what is kept between compiles
+// (a large program's token vectors) is new memory every time,
+// and each 4 KiB page of it a fault: 16,500 faults of some 12 us each for a
+// 116,666-line program's tokens on the virtual machines we measured. Where
+// the system gives transparent huge pages to memory that asks for them
+// (Linux's "madvise" setting, Debian's default), this asks for the block's
+// 2 MiB-aligned middle, which is then faulted in 2 MiB at a time. A hint:
+// blocks under 4 MiB, other systems and a refusal are left as they are.
+void adviseHugePages(const void* block, size_t bytes);
+
 // Reads a whole file into `text`; a file larger than `maxBytes` (or a device
 // that never ends) stops after maxBytes + 1 bytes with TooLarge. A folder is
 // Unreadable.

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iterator>
 
+#include "source/source.h"
 #include "syntax/thread_kept.h"
 
 namespace cgvk {
@@ -125,7 +127,10 @@ std::vector<Token> tokenBuffer(size_t capacity) {
         kept->pop_back();
         break;
       }
-  out.reserve(capacity);
+  if (out.capacity() < capacity) {
+    out.reserve(capacity);
+    adviseHugePages(out.data(), out.capacity() * sizeof(Token));
+  }
   return out;
 }
 
@@ -191,6 +196,13 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags) 
       continue;
     }
 
+    if (out.size() == out.capacity() && out.capacity() > kKeptTokens) {
+      // A large file denser than a token per 3 bytes: grown here, so that
+      // the bigger block asks for huge pages too (tokenBuffer).
+      std::vector<Token> bigger = tokenBuffer(2 * out.capacity());
+      bigger.insert(bigger.end(), std::make_move_iterator(out.begin()), std::make_move_iterator(out.end()));
+      out = std::move(bigger);
+    }
     // Built in place: a token assembled aside and copied in costs a
     // store-forwarding stall per token.
     Token& t = out.emplace_back();

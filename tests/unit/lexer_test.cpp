@@ -22,6 +22,29 @@ TEST(Lexer, PunctuatorsAreLongestMatch) {
   EXPECT_FALSE(diags.hasErrors());
 }
 
+// A large file denser than the lexer's first guess (a token per 3 bytes)
+// grows its vector past what a thread keeps: "a+b;\n" is a token per 1.25
+// bytes. Every token survives the growth in order, with its place.
+TEST(Lexer, DenseLargeFileKeepsEveryToken) {
+  SourceManager sm;
+  DiagList diags(sm);
+  const size_t lines = 400000;  // 1.6M tokens in 2 MB: 667K guessed, grown twice
+  std::string text;
+  for (size_t i = 0; i < lines; ++i) text += "a+b;\n";
+  auto toks = lexString(sm, diags, text);
+  EXPECT_FALSE(diags.hasErrors());
+  ASSERT_EQ(toks.size(), 4 * lines + 1);
+  EXPECT_GT(toks.size(), kKeptTokens);
+  const Tok cycle[] = {Tok::Identifier, Tok::Plus, Tok::Identifier, Tok::Semicolon};
+  for (size_t i = 0; i < 4 * lines; ++i) {
+    ASSERT_EQ(toks[i].kind, cycle[i % 4]) << i;
+    ASSERT_EQ(toks[i].loc.offset, (i / 4) * 5 + i % 4) << i;
+    ASSERT_EQ(toks[i].atLineStart, i % 4 == 0) << i;
+  }
+  EXPECT_EQ(toks.back().kind, Tok::Eof);
+  EXPECT_EQ(toks[4 * lines - 2].text, "b");
+}
+
 TEST(Lexer, NumbersAndSuffixes) {
   SourceManager sm;
   DiagList diags(sm);
