@@ -99,6 +99,14 @@ bool samplerInArray(const Type* t) {
   return false;
 }
 
+// Whether one of `paths` is `path` or a path above it (a read of IN.uv
+// covers IN.uv.x; the empty path, a whole use, covers every member).
+bool covers(const std::vector<std::vector<int>>& paths, const std::vector<int>& path) {
+  for (const std::vector<int>& r : paths)
+    if (r.size() <= path.size() && std::equal(r.begin(), r.end(), path.begin())) return true;
+  return false;
+}
+
 // The field paths of each parameter that `body` reads: `IN.uv.x` reads IN's
 // path {uv}, a whole use of `IN` the empty path (every member). A path
 // under one already there (or equal to it) adds nothing and is left out.
@@ -115,9 +123,7 @@ void collectReads(const Stmt* body, std::map<const VarDecl*, std::vector<std::ve
     std::vector<int> path(depth);
     for (const Expr* m = e; m != b; m = m->operands[0].get()) path[--depth] = m->fieldIndex;
     std::vector<std::vector<int>>& known = (*reads)[b->var];
-    for (const std::vector<int>& r : known)
-      if (r.size() <= path.size() && std::equal(r.begin(), r.end(), path.begin())) return false;
-    known.push_back(std::move(path));
+    if (!covers(known, path)) known.push_back(std::move(path));
     return false;
   });
 }
@@ -175,11 +181,7 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
   // for ORIG.texture alone).
   std::map<const VarDecl*, std::vector<std::vector<int>>> reads;
   collectReads(entry->body.get(), &reads);
-  auto isRead = [&](int param, const std::vector<int>& fields) {
-    for (const std::vector<int>& r : reads[entry->params[param].get()])
-      if (r.size() <= fields.size() && std::equal(r.begin(), r.end(), fields.begin())) return true;
-    return false;
-  };
+  auto isRead = [&](int param, const std::vector<int>& fields) { return covers(reads[entry->params[param].get()], fields); };
   std::function<void(VarDecl*, int, std::vector<int>, const Type*, const std::string&)> addUniformValue;
   std::function<void(const Type*, const std::string&, const SemanticSpec&, int, std::vector<int>, bool, Loc)> add =
       [&](const Type* t, const std::string& path, const SemanticSpec& sem, int param, std::vector<int> fields,
