@@ -146,13 +146,14 @@ bool Checker::resolveBuiltin(Expr* e) {
   const Type* bestResult = nullptr;
   int bestCost = kNoConversion;
   bool tie = false;
+  std::vector<const Type*> params;  // each candidate's, in one buffer
   for (const BuiltinInfo* b : candidates) {
-    std::vector<const Type*> params;
     const Type* result = nullptr;
     int cost = 0;
     if (!instantiate(*b, e, &params, &result, &cost)) continue;
     if (cost < bestCost) {
-      best = b, bestParams = params, bestResult = result, bestCost = cost, tie = false;
+      best = b, bestResult = result, bestCost = cost, tie = false;
+      bestParams.swap(params);
     } else if (cost == bestCost) {
       tie = true;
     }
@@ -172,8 +173,9 @@ bool Checker::resolveBuiltin(Expr* e) {
   (void)tie;  // equal costs pick the earlier table entry, as the table orders them
   // Fragment-only functions (ddx, ddy, fwidth) are checked where lowering
   // meets them: helpers a vertex entry never calls may use them.
-  std::vector<bool> outs;
-  for (auto& p : builtinSignature(best->id).params) outs.push_back(p[0] == '&');
+  const std::vector<std::string>& pats = builtinSignature(best->id).params;
+  std::vector<bool> outs(pats.size());
+  for (size_t i = 0; i < pats.size(); ++i) outs[i] = pats[i][0] == '&';
   if (best->flags & GLSL)
     diags_.report(DiagId::GlslSpelling, e->loc,
                   "'" + e->name + "' is GLSL; " + glslSpellingNote(e->name), static_cast<uint32_t>(e->name.size()));
@@ -256,11 +258,11 @@ void Checker::resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates) {
   e->callee = target;
   e->type = target->type;
   if (current_) calls_[current_].push_back({target, e->loc});
-  std::vector<const Type*> params;
-  std::vector<bool> outs;
-  for (auto& p : best->params) {
-    params.push_back(p->type);
-    outs.push_back(p->dir != ParamDir::In);
+  std::vector<const Type*> params(best->params.size());
+  std::vector<bool> outs(best->params.size());
+  for (size_t i = 0; i < best->params.size(); ++i) {
+    params[i] = best->params[i]->type;
+    outs[i] = best->params[i]->dir != ParamDir::In;
   }
   applyArguments(e, params, outs);
 }

@@ -99,18 +99,26 @@ bool samplerInArray(const Type* t) {
   return false;
 }
 
-// Whether one of `paths` is `path` or a path above it (a read of IN.uv
-// covers IN.uv.x; the empty path, a whole use, covers every member).
-bool covers(const std::vector<std::vector<int>>& paths, const std::vector<int>& path) {
-  for (const std::vector<int>& r : paths)
-    if (r.size() <= path.size() && std::equal(r.begin(), r.end(), path.begin())) return true;
+// A field path that the entry reads of one of its parameters.
+struct Read {
+  const VarDecl* param;
+  std::vector<int> path;
+};
+
+// Whether `reads` holds, for `param`, `path` or a path above it (a read of
+// IN.uv covers IN.uv.x; the empty path, a whole use, covers every member).
+bool covers(const std::vector<Read>& reads, const VarDecl* param, const std::vector<int>& path) {
+  for (const Read& r : reads)
+    if (r.param == param && r.path.size() <= path.size() && std::equal(r.path.begin(), r.path.end(), path.begin()))
+      return true;
   return false;
 }
 
 // The field paths of each parameter that `body` reads: `IN.uv.x` reads IN's
 // path {uv}, a whole use of `IN` the empty path (every member). A path
-// under one already there (or equal to it) adds nothing and is left out.
-void collectReads(const Stmt* body, std::map<const VarDecl*, std::vector<std::vector<int>>>* reads) {
+// under one already there (or equal to it) adds nothing and is left out, so
+// the list holds at most each parameter's leaves however often they are read.
+void collectReads(const Stmt* body, std::vector<Read>* reads) {
   forEachExpr(body, [&](const Expr* e) {
     const Expr* b = e;
     size_t depth = 0;
@@ -122,8 +130,7 @@ void collectReads(const Stmt* body, std::map<const VarDecl*, std::vector<std::ve
     if (!b->var->isParam) return false;
     std::vector<int> path(depth);
     for (const Expr* m = e; m != b; m = m->operands[0].get()) path[--depth] = m->fieldIndex;
-    std::vector<std::vector<int>>& known = (*reads)[b->var];
-    if (!covers(known, path)) known.push_back(std::move(path));
+    if (!covers(*reads, b->var, path)) reads->push_back({b->var, std::move(path)});
     return false;
   });
 }
@@ -179,9 +186,12 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
   // What the entry reads of each parameter: connector members it never
   // reads need no semantic and no uniform place (libretro passes `orig ORIG`
   // for ORIG.texture alone).
-  std::map<const VarDecl*, std::vector<std::vector<int>>> reads;
+  std::vector<Read> reads;
+  reads.reserve(entry->params.size());
   collectReads(entry->body.get(), &reads);
-  auto isRead = [&](int param, const std::vector<int>& fields) { return covers(reads[entry->params[param].get()], fields); };
+  auto isRead = [&](int param, const std::vector<int>& fields) {
+    return covers(reads, entry->params[param].get(), fields);
+  };
   std::function<void(VarDecl*, int, std::vector<int>, const Type*, const std::string&)> addUniformValue;
   std::function<void(const Type*, const std::string&, const SemanticSpec&, int, std::vector<int>, bool, Loc)> add =
       [&](const Type* t, const std::string& path, const SemanticSpec& sem, int param, std::vector<int> fields,

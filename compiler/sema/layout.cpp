@@ -34,6 +34,7 @@ Std140 std140Layout(const Type* t) {
     case TypeKind::Struct: {
       uint32_t offset = 0;
       uint32_t align = 16;
+      l.fieldOffsets.reserve(t->fields.size());
       for (const Type* f : t->fields) {
         Std140 fl = std140Layout(f);
         offset = roundUp(offset, fl.align);

@@ -1,6 +1,6 @@
 #include "sema/semantics.h"
 
-#include <cctype>
+#include <string>
 
 namespace cgvk {
 
@@ -53,59 +53,83 @@ const char* semanticUseName(SemanticUse use) {
   return "";
 }
 
+namespace {
+
+// A written semantic, upper-cased and split into its base and index:
+// "texcoord12" is TEXCOORD and 12. Every semantic and alias is short; a
+// spelling longer than the buffer names none (`fits` is false).
+struct Spelling {
+  char upper[32];
+  std::string_view text, base;
+  uint32_t index = 0;
+  bool fits = false;
+
+  Spelling(const Spelling&) = delete;  // the views point into `upper`
+  Spelling& operator=(const Spelling&) = delete;
+  explicit Spelling(std::string_view written) {
+    if (written.size() > sizeof upper) return;
+    for (size_t i = 0; i < written.size(); ++i) {
+      char c = written[i];
+      upper[i] = c >= 'a' && c <= 'z' ? static_cast<char>(c - 'a' + 'A') : c;
+    }
+    text = std::string_view(upper, written.size());
+    fits = true;
+    split(text);
+  }
+
+  // Sets base and index from `t` (trailing digits are the index).
+  void split(std::string_view t) {
+    size_t d = t.size();
+    while (d > 0 && t[d - 1] >= '0' && t[d - 1] <= '9') --d;
+    base = t.substr(0, d);
+    index = 0;
+    if (t.size() - d > 3) return;  // more digits than any semantic has: no index parsed that could overflow
+    for (size_t i = d; i < t.size(); ++i) index = index * 10 + static_cast<uint32_t>(t[i] - '0');
+  }
+  uint32_t indexDigits() const { return static_cast<uint32_t>(text.size() - base.size()); }
+};
+
+}  // namespace
+
 std::optional<SemanticInfo> resolveSemantic(std::string_view written, SemanticUse use, bool* known) {
   *known = false;
-  std::string s;
-  for (char c : written) s += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  // Split BASE and index: TEXCOORD12 -> TEXCOORD, 12.
-  size_t d = s.size();
-  while (d > 0 && std::isdigit(static_cast<unsigned char>(s[d - 1]))) --d;
-  std::string base = s.substr(0, d);
-  bool hasIndex = d < s.size();
-  if (s.size() - d > 3) return std::nullopt;
-  uint32_t index = hasIndex ? static_cast<uint32_t>(std::stoul(s.substr(d))) : 0;
+  Spelling s(written);
+  if (!s.fits || s.indexDigits() > 3) return std::nullopt;
   for (const Alias& a : kAliases) {
-    if (!a.base && s == a.spelling) {
-      std::string t(a.target);
-      size_t td = t.size();
-      while (td > 0 && std::isdigit(static_cast<unsigned char>(t[td - 1]))) --td;
-      base = t.substr(0, td);
-      index = td < t.size() ? static_cast<uint32_t>(std::stoul(t.substr(td))) : 0;
-      hasIndex = true;
+    if (!a.base && s.text == a.spelling) {
+      s.split(a.target);
       break;
     }
-    if (a.base && base == a.spelling) {
-      base = a.target;
+    if (a.base && s.base == a.spelling) {
+      s.base = a.target;
       break;
     }
   }
   for (const Row& r : kRows) {
-    if (base != r.base) continue;
-    if (index < r.first || index > r.last) continue;
+    if (s.base != r.base) continue;
+    if (s.index < r.first || s.index > r.last) continue;
     *known = true;
     if (r.use != use) continue;
     SemanticInfo info;
     bool indexed = r.last > r.first;
-    info.canonical = indexed ? base + std::to_string(index) : base;
-    info.location = r.location < 0 ? -1 : r.location + static_cast<int32_t>(index - r.first);
+    info.canonical = std::string(s.base);
+    if (indexed) info.canonical += std::to_string(s.index);
+    info.location = r.location < 0 ? -1 : r.location + static_cast<int32_t>(s.index - r.first);
     info.builtin = r.builtin;
-    info.index = index;
+    info.index = s.index;
     return info;
   }
   return std::nullopt;
 }
 
 std::string semanticIndexRange(std::string_view written, SemanticUse use) {
-  std::string s;
-  for (char c : written) s += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  size_t d = s.size();
-  while (d > 0 && std::isdigit(static_cast<unsigned char>(s[d - 1]))) --d;
-  std::string base = s.substr(0, d);
+  Spelling s(written);
+  if (!s.fits) return "";
   for (const Alias& a : kAliases)
-    if (a.base && base == a.spelling) base = a.target;
+    if (a.base && s.base == a.spelling) s.base = a.target;
   for (const Row& r : kRows)
-    if (r.use == use && base == r.base && r.last > r.first)
-      return base + std::to_string(r.first) + "-" + std::to_string(r.last);
+    if (r.use == use && s.base == r.base && r.last > r.first)
+      return std::string(s.base) + std::to_string(r.first) + "-" + std::to_string(r.last);
   return "";
 }
 

@@ -1,12 +1,57 @@
 #include "sema/types.h"
 
 #include <cstring>
+#include <string>
 
 namespace cgvk {
 
 namespace {
 
 const char* const kSamplerNames[] = {"sampler1D", "sampler2D", "sampler3D", "samplerCUBE", "samplerRECT"};
+
+// Scalars, vectors and matrices of every scalar kind, up to four by four: one
+// immutable set built on first use and shared by every table and thread, so a
+// compile neither hashes nor allocates to name float3 or float4x4.
+constexpr uint32_t kScalarKinds = static_cast<uint32_t>(ScalarKind::Bool) + 1;
+constexpr uint32_t kMaxDim = 4;
+
+struct NumericTypes {
+  Type scalars[kScalarKinds];
+  Type vectors[kScalarKinds][kMaxDim];            // [kind][components - 1]
+  Type matrices[kScalarKinds][kMaxDim][kMaxDim];  // [kind][rows - 1][cols - 1]
+
+  NumericTypes() {
+    for (uint32_t k = 0; k < kScalarKinds; ++k) {
+      auto kind = static_cast<ScalarKind>(k);
+      std::string base = kind == ScalarKind::UInt ? "uint" : scalarName(kind);
+      scalars[k].kind = TypeKind::Scalar;
+      scalars[k].scalar = kind;
+      scalars[k].name = scalarName(kind);
+      for (uint32_t n = 1; n <= kMaxDim; ++n) {
+        Type& v = vectors[k][n - 1];
+        v.kind = TypeKind::Vector;
+        v.scalar = kind;
+        v.cols = n;
+        v.name = base + std::to_string(n);
+        for (uint32_t c = 1; c <= kMaxDim; ++c) {
+          Type& m = matrices[k][n - 1][c - 1];
+          m.kind = TypeKind::Matrix;
+          m.scalar = kind;
+          m.rows = n;
+          m.cols = c;
+          m.name = base + std::to_string(n) + "x" + std::to_string(c);
+        }
+      }
+    }
+  }
+};
+
+const NumericTypes& numericTypes() {
+  static const NumericTypes types;
+  return types;
+}
+
+bool inDim(uint32_t n) { return n >= 1 && n <= kMaxDim; }
 
 }  // namespace
 
@@ -56,16 +101,10 @@ const Type* TypeTable::intern(Type t) {
 }
 
 // Each constructor looks its key up first: the name is spelled only for a new type.
-const Type* TypeTable::scalar(ScalarKind k) {
-  if (const Type* t = find({TypeKind::Scalar, k, SamplerDim::Dim2D, 1, 1, 0, nullptr})) return t;
-  Type t;
-  t.kind = TypeKind::Scalar;
-  t.scalar = k;
-  t.name = scalarName(k);
-  return intern(std::move(t));
-}
+const Type* TypeTable::scalar(ScalarKind k) { return &numericTypes().scalars[static_cast<uint32_t>(k)]; }
 
 const Type* TypeTable::vector(ScalarKind k, uint32_t n) {
+  if (inDim(n)) return &numericTypes().vectors[static_cast<uint32_t>(k)][n - 1];
   if (const Type* t = find({TypeKind::Vector, k, SamplerDim::Dim2D, 1, n, 0, nullptr})) return t;
   Type t;
   t.kind = TypeKind::Vector;
@@ -76,6 +115,7 @@ const Type* TypeTable::vector(ScalarKind k, uint32_t n) {
 }
 
 const Type* TypeTable::matrix(ScalarKind k, uint32_t rows, uint32_t cols) {
+  if (inDim(rows) && inDim(cols)) return &numericTypes().matrices[static_cast<uint32_t>(k)][rows - 1][cols - 1];
   if (const Type* t = find({TypeKind::Matrix, k, SamplerDim::Dim2D, rows, cols, 0, nullptr})) return t;
   Type t;
   t.kind = TypeKind::Matrix;

@@ -18,10 +18,14 @@ uint32_t SourceManager::add(std::string name, std::string text) {
   f->text = std::move(text);
   const char* begin = f->text.data();
   const char* end = begin + f->text.size();
-  f->lineStarts.reserve(static_cast<size_t>(std::count(begin, end, '\n')) + 1);  // one block, not a doubling series
+  // Counted first for one block, not a doubling series; memchr both times,
+  // which scans a line at a time where std::count goes byte by byte.
+  auto nextLine = [end](const char* p) { return static_cast<const char*>(std::memchr(p, '\n', end - p)); };
+  size_t lines = 1;
+  for (const char* p = begin; (p = nextLine(p)) != nullptr; ++p) ++lines;
+  f->lineStarts.reserve(lines);
   f->lineStarts.push_back(0);
-  for (const char* p = begin; (p = static_cast<const char*>(std::memchr(p, '\n', end - p))) != nullptr;)
-    f->lineStarts.push_back(static_cast<uint32_t>(++p - begin));
+  for (const char* p = begin; (p = nextLine(p)) != nullptr;) f->lineStarts.push_back(static_cast<uint32_t>(++p - begin));
   files_.push_back(std::move(f));
   return static_cast<uint32_t>(files_.size());
 }

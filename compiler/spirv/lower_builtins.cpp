@@ -9,6 +9,21 @@
 
 namespace cgvk {
 
+namespace {
+
+// 'name', built by appending: GCC 12 at -O3 warns (-Wrestrict, falsely) of
+// "'" + std::string(name).
+std::string quoted(std::string_view name) {
+  std::string s;
+  s.reserve(name.size() + 2);
+  s += '\'';
+  s += name;
+  s += '\'';
+  return s;
+}
+
+}  // namespace
+
 uint32_t Lowerer::glsl(const Type* t, uint32_t inst, const std::vector<uint32_t>& args,
                        const std::vector<const Type*>& argTypes) {
   if (t->kind != TypeKind::Matrix) return b_.ext(typeId(t), inst, args);
@@ -77,13 +92,15 @@ uint32_t Lowerer::builtin(const Expr* e) {
   const BuiltinInfo& info = builtinInfo(fn);
   const Type* t = e->type;
   if ((info.flags & FRAG) && iface_.stage != Stage::Fragment) {
-    diags_.report(DiagId::SemanticStage, e->loc, "'" + std::string(info.name) + "' is only available in fragment programs",
+    diags_.report(DiagId::SemanticStage, e->loc, quoted(info.name) + " is only available in fragment programs",
                   e->length);
     failed_ = true;
     return constant(t, 0);
   }
   std::vector<uint32_t> args;
   std::vector<const Type*> argTypes;
+  args.reserve(e->operands.size());
+  argTypes.reserve(e->operands.size());
   for (auto& a : e->operands) {
     argTypes.push_back(a->type);
     // Out arguments are places, not values.
@@ -215,7 +232,7 @@ uint32_t Lowerer::builtin(const Expr* e) {
       break;
   }
   diags_.report(DiagId::UnsupportedFeature, e->loc,
-                "'" + std::string(info.name) + "' of '" + a0->name + "' is not supported", e->length);
+                quoted(info.name) + " of " + quoted(a0->name) + " is not supported", e->length);
   failed_ = true;
   return constant(t->isNumeric() ? t : types_.scalar(ScalarKind::Float), 0);
 }

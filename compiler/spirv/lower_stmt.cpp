@@ -174,6 +174,7 @@ uint32_t Lowerer::function(const FunctionDecl* f) {
 void Lowerer::lowerFunction(const FunctionDecl* f, uint32_t id) {
   currentFn_ = f;
   std::vector<uint32_t> paramTypes;
+  paramTypes.reserve(f->params.size());
   // A struct parameter holding samplers is followed by one pointer per
   // sampler; the entry's resolve to their bindings instead (lower_samplers.cpp).
   std::vector<std::vector<std::vector<int>>> samplerParams(f->params.size());
@@ -196,6 +197,8 @@ void Lowerer::lowerFunction(const FunctionDecl* f, uint32_t id) {
   b_.beginFunction(id, ret, b_.typeFunction(ret, paramTypes));
   b_.name(id, f->name);
   std::vector<uint32_t> allIds, paramIds;
+  allIds.reserve(paramTypes.size());
+  paramIds.reserve(f->params.size());
   for (uint32_t t : paramTypes) allIds.push_back(b_.functionParameter(t));
   for (size_t i = 0, k = 0; i < f->params.size(); ++i) {
     paramIds.push_back(allIds[k++]);

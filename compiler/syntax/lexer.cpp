@@ -1,6 +1,8 @@
 #include "syntax/lexer.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstring>
 #include <iterator>
 
@@ -46,9 +48,23 @@ struct PunctTable {
   }
 };
 
-bool isIdentStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
-bool isIdentChar(char c) { return isIdentStart(c) || isDigit(c); }
+// Character classes by byte, one load a character in the loops below.
+enum CharClass : uint8_t { kLetter = 1, kDigit = 2, kBlank = 4 };  // kBlank: whitespace but newline
+
+constexpr std::array<uint8_t, 256> kCharClasses = [] {
+  std::array<uint8_t, 256> t{};
+  for (int c = 'a'; c <= 'z'; ++c) t[c] = kLetter;
+  for (int c = 'A'; c <= 'Z'; ++c) t[c] = kLetter;
+  t['_'] = kLetter;
+  for (int c = '0'; c <= '9'; ++c) t[c] = kDigit;
+  for (char c : {' ', '\t', '\r', '\f', '\v'}) t[static_cast<unsigned char>(c)] = kBlank;
+  return t;
+}();
+
+uint8_t charClass(char c) { return kCharClasses[static_cast<unsigned char>(c)]; }
+bool isIdentStart(char c) { return charClass(c) & kLetter; }
+bool isDigit(char c) { return charClass(c) & kDigit; }
+bool isIdentChar(char c) { return charClass(c) & (kLetter | kDigit); }
 
 }  // namespace
 
@@ -170,7 +186,12 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags) 
     }
     char c = src[i];
     if (c == '\n') { lineStart = true; space = false; ++i; continue; }
-    if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') { space = true; ++i; continue; }
+    if (charClass(c) & kBlank) {
+      do ++i;
+      while (i < src.size() && (charClass(src[i]) & kBlank));
+      space = true;
+      continue;
+    }
     // A backslash before a newline joins lines (translation phase 2).
     if (c == '\\' && (i + 1 < src.size()) && (src[i + 1] == '\n' || src[i + 1] == '\r')) {
       i += (src[i + 1] == '\r' && i + 2 < src.size() && src[i + 2] == '\n') ? 3 : 2;
@@ -178,7 +199,8 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags) 
       continue;
     }
     if (c == '/' && i + 1 < src.size() && src[i + 1] == '/') {
-      while (i < src.size() && src[i] != '\n') ++i;
+      const void* newline = std::memchr(src.data() + i, '\n', src.size() - i);
+      i = newline ? static_cast<size_t>(static_cast<const char*>(newline) - src.data()) : src.size();
       space = true;
       continue;
     }
