@@ -74,7 +74,14 @@ PreprocessResult Preprocessor::run(uint32_t mainFile) {
   // are the program's as they are, handed over instead of passed one by one
   // through the expander into a second vector.
   if (passesThrough(*main)) {
-    result_.tokens = std::move(main->toks);
+    if (main->toks.capacity() <= kKeptTokens) {
+      result_.tokens = std::move(main->toks);
+    } else {
+      // Past what a thread keeps: copied whole into a vector of exactly
+      // its size, the block the long way would fill (see passesThrough).
+      result_.tokens = tokenBuffer(main->toks.size());
+      result_.tokens.insert(result_.tokens.end(), main->toks.begin(), main->toks.end());
+    }
     endOfFile();
     result_.arena = st_.arena;
     return std::move(result_);
@@ -177,14 +184,15 @@ std::unique_ptr<Preprocessor::SourceFile> Preprocessor::lexFile(uint32_t id) {
 }
 
 // What the main loop would copy unchanged: no directive, no name of a macro
-// (nor _Pragma), no lexer diagnostic to place. A file past what a thread
-// keeps (kKeptTokens) goes the long way, whose output vector is exactly its
-// size: handing over the lexer's, a third larger than most files fill, made
-// a 116,666-line program's lowering fault 7,000 pages in again on every
+// (nor _Pragma), no lexer diagnostic to place, no more tokens than the
+// output may hold. A file past what a thread keeps (kKeptTokens) is copied
+// into a vector of exactly its size, as the main loop's would be: handing
+// over the lexer's, a third larger than most files fill, made a
+// 116,666-line program's lowering fault 7,000 pages in again on every
 // compile (glibc keeps freed memory mapped or not by the sizes of the
 // blocks freed before it; docs/performance.md).
 bool Preprocessor::passesThrough(const SourceFile& f) const {
-  if (st_.fatal || st_.diags.full() || !f.lexDiags.empty() || f.toks.capacity() > kKeptTokens) return false;
+  if (st_.fatal || st_.diags.full() || !f.lexDiags.empty() || f.toks.size() > kMaxOutputTokens) return false;
   for (const Token& t : f.toks) {
     if (t.is(Tok::Hash) && t.atLineStart) return false;
     if (t.is(Tok::Identifier) && (st_.find(t.text) || t.text == "_Pragma")) return false;

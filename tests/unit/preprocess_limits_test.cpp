@@ -130,6 +130,37 @@ TEST(PreprocessLimits, OutputTokenLimit) {
   EXPECT_EQ(r.message(), "the preprocessed program has more than 2097152 tokens");
 }
 
+TEST(PreprocessLimits, AMainFileWithoutDirectivesOverTheOutputLimitIsRefused) {
+  // No directive and no macro, but more tokens than the output may hold:
+  // the main file is not passed through, it meets the same limit.
+  Prep r;
+  r.text(repeat("a ", (size_t{2} << 20) + 10));
+  ASSERT_EQ(r.codes(), std::vector<std::string>{"C0108"});
+  EXPECT_EQ(r.message(), "the preprocessed program has more than 2097152 tokens");
+}
+
+TEST(PreprocessLimits, ALargeMainFileWithoutDirectivesKeepsEveryToken) {
+  // 200,000 lines of `vN = N;` (800,000 tokens, past the 512K a thread
+  // keeps): the output is the file's tokens, spelled and placed as written.
+  constexpr size_t kLines = 200000;
+  std::string text;
+  for (size_t i = 0; i < kLines; ++i) text += "v" + std::to_string(i) + " = " + std::to_string(i) + ";\n";
+  Prep r;
+  r.text(text);
+  ASSERT_TRUE(r.clean()) << r.message();
+  ASSERT_EQ(r.result.tokens.size(), 4 * kLines + 1);
+  EXPECT_TRUE(r.result.tokens.back().is(Tok::Eof));
+  for (size_t line : {size_t{0}, size_t{1}, size_t{131071}, size_t{131072}, kLines - 1}) {
+    const Token* t = &r.result.tokens[4 * line];
+    EXPECT_EQ(t[0].text, "v" + std::to_string(line));
+    EXPECT_TRUE(t[0].atLineStart);
+    EXPECT_EQ(t[1].kind, Tok::Assign);
+    EXPECT_EQ(t[2].text, std::to_string(line));
+    EXPECT_EQ(t[3].kind, Tok::Semicolon);
+    EXPECT_EQ(r.sm.resolve(t[2].loc).line, line + 1);
+  }
+}
+
 TEST(PreprocessHostile, UnguardedRecursionThatChangesMacrosStopsAtTheDepthLimit) {
   // Each entry defines a macro, so no two entries are alike: the depth limit ends it.
   TempDir dir("pp-recurse");
