@@ -100,7 +100,8 @@ const Type* TypeTable::intern(Type t) {
   return it->second.get();
 }
 
-// Each constructor looks its key up first: the name is spelled only for a new type.
+// Numeric types up to four by four come from the shared table; every other
+// constructor looks its key up first, and the name is spelled only for a new type.
 const Type* TypeTable::scalar(ScalarKind k) { return &numericTypes().scalars[static_cast<uint32_t>(k)]; }
 
 const Type* TypeTable::vector(ScalarKind k, uint32_t n) {
