@@ -10,7 +10,7 @@ namespace cgvk {
 namespace {
 
 std::string argTypesText(const Expr* e) {
-  std::string s = e->name + "(";
+  std::string s = std::string(e->name) + "(";
   for (size_t i = 0; i < e->operands.size(); ++i) s += (i ? ", " : "") + e->operands[i]->type->name;
   return s + ")";
 }
@@ -163,8 +163,8 @@ bool Checker::resolveBuiltin(Expr* e) {
     DiagId id = DiagId::NoOverload;
     if (candidates.size() == 1 && e->operands.size() < pats.size()) id = DiagId::TooFewArguments;
     if (candidates.size() == 1 && e->operands.size() > pats.size()) id = DiagId::TooManyArguments;
-    std::string msg = id == DiagId::TooFewArguments    ? "too few parameters in call to '" + e->name + "'"
-                      : id == DiagId::TooManyArguments ? "too many parameters in call to '" + e->name + "'"
+    std::string msg = id == DiagId::TooFewArguments    ? "too few parameters in call to '" + std::string(e->name) + "'"
+                      : id == DiagId::TooManyArguments ? "too many parameters in call to '" + std::string(e->name) + "'"
                                                        : "no compatible overloaded function for '" + argTypesText(e) + "'";
     diags_.report(id, e->loc, msg, e->length);
     e->type = types_.error();
@@ -178,7 +178,7 @@ bool Checker::resolveBuiltin(Expr* e) {
   for (size_t i = 0; i < pats.size(); ++i) outs[i] = pats[i][0] == '&';
   if (best->flags & GLSL)
     diags_.report(DiagId::GlslSpelling, e->loc,
-                  "'" + e->name + "' is GLSL; " + glslSpellingNote(e->name), static_cast<uint32_t>(e->name.size()));
+                  "'" + std::string(e->name) + "' is GLSL; " + glslSpellingNote(e->name), static_cast<uint32_t>(e->name.size()));
   e->callKind = CallKind::Builtin;
   e->builtin = static_cast<uint16_t>(best->id);
   e->type = bestResult;
@@ -373,9 +373,9 @@ void Checker::checkCall(ExprPtr& ep) {
   if (resolveTexture(e)) return;
   if (resolveBuiltin(e)) return;
   if (lookup(e->name))
-    diags_.report(DiagId::UndefinedFunction, e->loc, "'" + e->name + "' is a variable, not a function", e->length);
+    diags_.report(DiagId::UndefinedFunction, e->loc, "'" + std::string(e->name) + "' is a variable, not a function", e->length);
   else
-    diags_.report(DiagId::UndefinedFunction, e->loc, "call to undefined function '" + e->name + "'", e->length);
+    diags_.report(DiagId::UndefinedFunction, e->loc, "call to undefined function '" + std::string(e->name) + "'", e->length);
   e->type = types_.error();
 }
 

@@ -83,7 +83,7 @@ const Type* Checker::resolveType(TypeSpec& spec, std::vector<ExprPtr>* dims, Loc
   if (!base) {
     // Once per place: `Missing a, b;` resolves one spelling per declarator.
     if (undefinedTypesReported_.insert({spec.loc.file, spec.loc.offset}).second)
-      diags_.report(DiagId::UndefinedType, spec.loc, "undefined type '" + spec.name + "'",
+      diags_.report(DiagId::UndefinedType, spec.loc, "undefined type '" + std::string(spec.name) + "'",
                     static_cast<uint32_t>(std::max<size_t>(1, spec.name.size())));
     spec.resolved = types_.error();
     return types_.error();

@@ -119,7 +119,7 @@ void Checker::foldConstant(Expr* e) {
 void Checker::checkName(Expr* e) {
   VarDecl* v = lookup(e->name);
   if (!v) {
-    diags_.report(DiagId::UndefinedVariable, e->loc, "undefined variable '" + e->name + "'", e->length);
+    diags_.report(DiagId::UndefinedVariable, e->loc, "undefined variable '" + std::string(e->name) + "'", e->length);
     e->type = types_.error();
     return;
   }
@@ -324,11 +324,11 @@ void Checker::checkMember(Expr* e) {
         e->type = t->fields[i];
         return;
       }
-    diags_.report(DiagId::NotAMember, e->loc, "'" + e->name + "' is not a member of '" + t->name + "'", e->length);
+    diags_.report(DiagId::NotAMember, e->loc, "'" + std::string(e->name) + "' is not a member of '" + t->name + "'", e->length);
     return;
   }
   auto bad = [&](const std::string& why) {
-    diags_.report(DiagId::BadSwizzle, e->loc, "invalid swizzle '" + e->name + "' of '" + t->name + "': " + why,
+    diags_.report(DiagId::BadSwizzle, e->loc, "invalid swizzle '" + std::string(e->name) + "' of '" + t->name + "': " + why,
                   e->length);
   };
   if (t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector) {
@@ -345,7 +345,7 @@ void Checker::checkMember(Expr* e) {
       std::string cg;
       for (uint32_t i : e->swizzle) cg += "xyzw"[i];
       diags_.report(DiagId::GlslSpelling, e->loc,
-                    "swizzle '" + e->name + "' uses GLSL's stpq set; Cg writes it '" + cg + "'", e->length);
+                    "swizzle '" + std::string(e->name) + "' uses GLSL's stpq set; Cg writes it '" + cg + "'", e->length);
     }
     for (size_t i = 0; i < e->swizzle.size(); ++i)
       for (size_t j = i + 1; j < e->swizzle.size(); ++j)
@@ -356,7 +356,7 @@ void Checker::checkMember(Expr* e) {
   }
   if (t->kind == TypeKind::Matrix) {
     // _m00 (zero-based) and _11 (one-based) element selectors, repeated.
-    const std::string& s = e->name;
+    std::string_view s = e->name;
     size_t i = 0;
     while (i < s.size()) {
       if (s[i] != '_') return bad("matrix swizzles are _mRC or _RC sequences");

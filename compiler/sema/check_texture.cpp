@@ -30,7 +30,7 @@ const TexSuffix kSuffixes[] = {{"", TexForm::Plain},    {"proj", TexForm::Proj},
 }  // namespace
 
 bool Checker::resolveTexture(Expr* e) {
-  const std::string& n = e->name;
+  std::string_view n = e->name;
   if (n.compare(0, 3, "tex") != 0) return false;
   const TexDim* dim = nullptr;
   const TexSuffix* suffix = nullptr;
@@ -43,7 +43,7 @@ bool Checker::resolveTexture(Expr* e) {
   if (!dim) return false;
 
   auto fail = [&](const std::string& why) {
-    diags_.report(DiagId::NoOverload, e->loc, "no compatible overloaded function for '" + n + "': " + why, e->length);
+    diags_.report(DiagId::NoOverload, e->loc, "no compatible overloaded function for '" + std::string(n) + "': " + why, e->length);
     e->type = types_.error();
     return true;
   };

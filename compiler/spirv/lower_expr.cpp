@@ -50,7 +50,7 @@ LValue Lowerer::lvalue(const Expr* e) {
         lv.pointer = sv->second;
         return lv;
       }
-      diags_.internal(e->loc, "variable '" + e->name + "' has no storage");
+      diags_.internal(e->loc, "variable '" + std::string(e->name) + "' has no storage");
       failed_ = true;
       LValue lv;
       lv.type = lv.resultType = e->type;

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "source/source.h"
@@ -31,12 +33,13 @@ using ExprList = std::pmr::vector<ExprPtr>;  // in the node arena
 // A type as spelled: a name (float4, Light, sampler2D) or an inline struct.
 struct TypeSpec {
   Loc loc;
-  std::string name;            // "float4", "Light"; empty for an inline struct
+  std::string_view name;       // "float4", "Light" (in the node arena); empty for an inline struct
   StructDecl* inlineStruct = nullptr;  // `struct { ... } x;` (owned by the translation unit)
   bool isUnsigned = false;     // `unsigned int`
   const Type* resolved = nullptr;  // sema
 };
 
+static_assert(std::is_trivially_destructible_v<TypeSpec>, "freed with the node arena");
 using TypeSpecPtr = std::unique_ptr<TypeSpec, NodeDelete>;  // in the node arena
 
 // ---- Expressions ------------------------------------------------------------
@@ -104,8 +107,8 @@ struct Expr {
   double floatValue = 0;
   int64_t intValue = 0;
 
-  // Name, Member (field or swizzle text), Call (callee name)
-  std::string name;
+  // Name, Member (field or swizzle text), Call (callee name); in the node arena
+  std::string_view name;
 
   ExprList operands;  // children in source order
   TypeSpecPtr castType;           // Cast; Call of a constructor written as a type; else null
@@ -119,6 +122,8 @@ struct Expr {
   double constValue = 0;             // with `constant`
 
   Expr(ExprKind k, Loc l, NodeArena* arena) : kind(k), loc(l), operands(arena) {}
+  // Everything it owns is in the arena (see NodeDelete).
+  static constexpr bool kFreedWithArena = true;
 };
 
 // ---- Statements -------------------------------------------------------------

@@ -80,7 +80,7 @@ class Printer {
         break;
       }
       case ExprKind::BoolLit: s += e->boolValue ? " true" : " false"; break;
-      case ExprKind::Name: case ExprKind::Member: case ExprKind::Call: s += " " + e->name; break;
+      case ExprKind::Name: case ExprKind::Member: case ExprKind::Call: s.append(" ").append(e->name); break;
       case ExprKind::Unary: case ExprKind::PreIncDec: case ExprKind::PostIncDec: case ExprKind::Binary:
       case ExprKind::Assign:
         s += std::string(" ") + tokenDescription(e->op);

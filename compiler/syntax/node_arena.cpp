@@ -27,6 +27,25 @@ void* NodeArena::grow(size_t size) {
     large_.push_back(std::make_unique_for_overwrite<std::byte[]>(size));
     return large_.back().get();
   }
+  std::byte* block = takeBlock();
+  next_ = block + size;
+  end_ = block + kBlock;
+  CGVK_NODE_UNPOISON(block, size);
+  return block;
+}
+
+void NodeArena::growText(size_t size) {
+  if (size > kBlock) {
+    large_.push_back(std::make_unique_for_overwrite<std::byte[]>(size));
+    textNext_ = reinterpret_cast<char*>(large_.back().get());
+    textEnd_ = textNext_ + size;
+    return;
+  }
+  textNext_ = reinterpret_cast<char*>(takeBlock());
+  textEnd_ = textNext_ + kBlock;
+}
+
+std::byte* NodeArena::takeBlock() {
   auto* spare = KeptBlocks::get();
   if (spare && !spare->empty()) {
     blocks_.push_back(std::move(spare->back()));
@@ -34,9 +53,6 @@ void* NodeArena::grow(size_t size) {
   } else {
     blocks_.push_back(std::make_unique_for_overwrite<std::byte[]>(kBlock));
   }
-  next_ = blocks_.back().get() + size;
-  end_ = blocks_.back().get() + kBlock;
-  CGVK_NODE_UNPOISON(blocks_.back().get(), size);
   return blocks_.back().get();
 }
 

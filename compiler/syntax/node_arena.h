@@ -7,16 +7,22 @@
 // a large compile. The translation unit's arena gives them out in blocks,
 // in the order they are made, with their operand lists (a memory resource
 // for std::pmr containers): the nodes of one function lie together.
-// ExprPtr and StmtPtr still own their node and run its destructor; the
+// Spellings (names, type names) are copied into it too, packed without
+// alignment. StmtPtr still owns its node and runs its destructor; a node
+// that owns nothing outside the arena (an expression, a type as written:
+// `kFreedWithArena`) is not destroyed one by one at all, since walking a
+// large tree only to free it cost a fifth of a 10,000-line compile. The
 // arena frees the memory, after the translation unit's nodes are gone,
 // and keeps some of its blocks for the thread's next program
 // (node_arena.cpp).
 #pragma once
 
 #include <cstddef>
+#include <cstring>
 #include <memory>
 #include <memory_resource>
 #include <new>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -53,6 +59,17 @@ class NodeArena final : public std::pmr::memory_resource {
     return new (allocate(sizeof(T))) T(std::forward<Args>(args)...);
   }
 
+  // A copy of `s` that lives as long as the arena.
+  std::string_view text(std::string_view s) {
+    if (s.empty()) return {};
+    if (static_cast<size_t>(textEnd_ - textNext_) < s.size()) growText(s.size());
+    char* p = textNext_;
+    textNext_ += s.size();
+    CGVK_NODE_UNPOISON(p, s.size());
+    std::memcpy(p, s.data(), s.size());
+    return {p, s.size()};
+  }
+
  private:
   void* do_allocate(size_t bytes, size_t align) override {
     return align <= kAlign ? allocate(bytes) : ::operator new(bytes, std::align_val_t(align));
@@ -81,18 +98,25 @@ class NodeArena final : public std::pmr::memory_resource {
   // `size` bytes of it; more than a block (a list of thousands of
   // operands) gets a block of its own.
   void* grow(size_t size);
+  // A block for text (its own for more than a block's worth).
+  void growText(size_t size);
+  std::byte* takeBlock();
 
   std::vector<std::unique_ptr<std::byte[]>> blocks_;  // each kBlock bytes
   std::vector<std::unique_ptr<std::byte[]>> large_;   // larger, not kept
   std::byte* next_ = nullptr;
   std::byte* end_ = nullptr;
+  char* textNext_ = nullptr;
+  char* textEnd_ = nullptr;
 };
 
-// Destroys a node made in a NodeArena, leaving its memory to the arena.
+// Destroys a node made in a NodeArena, leaving its memory to the arena;
+// one whose type says `kFreedWithArena` owns nothing the arena does not
+// and is left as it is.
 struct NodeDelete {
   template <class T>
   void operator()(T* node) const noexcept {
-    node->~T();
+    if constexpr (!requires { T::kFreedWithArena; }) node->~T();
     CGVK_NODE_POISON(node, sizeof(T));
   }
 };

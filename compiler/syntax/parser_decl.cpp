@@ -180,7 +180,7 @@ void Parser::topLevel() {
     // struct S { ... } a, b;  declares variables of the new type.
     TypeSpec spec;
     spec.loc = s->loc;
-    spec.name = s->name;
+    spec.name = keep(s->name);
     spec.inlineStruct = s;
     Qualifiers q;
     do {
@@ -334,29 +334,29 @@ bool Parser::typeSpec(TypeSpec& spec) {
     if (kind(1) == Tok::LBrace || (kind(1) == Tok::Identifier && kind(2) == Tok::LBrace)) {
       StructDecl* s = structDecl();
       if (!s) return false;
-      spec.name = s->name;
+      spec.name = keep(s->name);
       spec.inlineStruct = s;
       return true;
     }
     advance();
     if (!at(Tok::Identifier)) return false;
-    spec.name = std::string(advance().text);
+    spec.name = keep(advance().text);
     return true;
   }
   if (accept(Tok::KwUnsigned)) {
     spec.isUnsigned = true;
-    spec.name = atIdent("int") ? std::string(advance().text) : "int";
+    spec.name = atIdent("int") ? keep(advance().text) : "int";
     return true;
   }
   if (!startsType()) return false;
   const Token& t = advance();
-  spec.name = std::string(t.text);
+  spec.name = keep(t.text);
   if (!typeNames_.count(spec.name)) {
     std::string cg = glslTypeName(spec.name);
     if (!cg.empty()) {
-      diags_.report(DiagId::GlslSpelling, t.where(), "'" + spec.name + "' is GLSL; Cg calls it " + cg,
+      diags_.report(DiagId::GlslSpelling, t.where(), "'" + std::string(spec.name) + "' is GLSL; Cg calls it " + cg,
                     static_cast<uint32_t>(spec.name.size()));
-      spec.name = cg;
+      spec.name = keep(cg);
     }
   }
   return true;

@@ -184,7 +184,7 @@ ExprPtr Parser::postfixExpr() {
         return nullptr;
       }
       auto m = make(ExprKind::Member, peek());
-      m->name = std::string(advance().text);
+      m->name = keep(advance().text);
       m->operands.push_back(std::move(e));
       e = std::move(m);
     } else if (at(Tok::LParen) && e->kind == ExprKind::Name) {
@@ -263,11 +263,11 @@ ExprPtr Parser::arrayConstructor() {
     if (!call->arraySize) return nullptr;
   }
   if (!expect(Tok::RBracket, "closing the array size") || !expect(Tok::LParen, "after an array type")) return nullptr;
-  call->name = call->castType->name + "[]";
+  call->name = keep(std::string(call->castType->name) + "[]");
   arguments(call.get());
   if (!expect(Tok::RParen, "closing the array constructor")) return nullptr;
   diags_.report(DiagId::GlslSpelling, call->loc,
-                "'" + call->name + "(...)' is a GLSL array constructor; Cg initializes arrays with '{...}'",
+                "'" + std::string(call->name) + "(...)' is a GLSL array constructor; Cg initializes arrays with '{...}'",
                 static_cast<uint32_t>(call->castType->name.size()));
   return call;
 }
@@ -304,7 +304,7 @@ ExprPtr Parser::primaryExpr() {
         return call;
       }
       auto e = make(ExprKind::Name, advance());
-      e->name = std::string(t.text);
+      e->name = keep(t.text);
       return e;
     }
     default:

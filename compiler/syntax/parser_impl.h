@@ -96,6 +96,8 @@ class Parser {
   void arguments(Expr* call);
   ExprPtr literal();
   ExprPtr make(ExprKind k, const Token& t);
+  // A spelling kept in the node arena, as long as the tree.
+  std::string_view keep(std::string_view text) { return tu_->nodes.text(text); }
 
   std::vector<Token> toks_;  // keywords classified
   DiagList& diags_;

@@ -97,7 +97,7 @@ StmtPtr Parser::declarationStmt() {
   TypeSpec spec;
   if (at(Tok::Identifier) && !startsType() && kind(1) == Tok::Identifier) {
     spec.loc = peek().where();
-    spec.name = std::string(advance().text);  // undefined: sema reports C1010
+    spec.name = keep(advance().text);  // undefined: sema reports C1010
   } else if (!typeSpec(spec)) {
     if (at(Tok::Identifier))
       diags_.report(DiagId::UndefinedType, peek().where(), "undefined type '" + std::string(peek().text) + "'",

@@ -2,6 +2,9 @@
 // grammar (grammar/cg.ebnf), and syntax-error recovery.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <deque>
+
 #include "preprocess/preprocess.h"
 #include "syntax/lexer.h"
 #include "syntax/parser.h"
@@ -161,6 +164,54 @@ TEST(Parser, EveryPrefixOfTheSeedProgramFailsCleanly) {
     auto tu = parse(prefix, diags);
     EXPECT_TRUE(diags.hasErrors()) << "prefix of " << n << " tokens parsed without error";
   }
+}
+
+// The tree keeps its own copies of the spellings it names: tokens point
+// into text (a caller's buffer, the preprocessor's pasted spellings) that
+// may be gone by the time later phases read the tree.
+TEST(Parser, NamesOutliveTheTextTheyWereSpelledIn) {
+  const std::string longName(40, 'q');  // longer than a short-string buffer
+  const std::string src = "void f() { " + longName +
+                          " = (vec3)float3(a, b, c).xyz; float y[2] = float[](1, 2); Undeclared u; unsigned w; }";
+  SourceManager sm;
+  DiagList diags(sm);
+  std::vector<Token> tokens = lex(sm, sm.add("t.cg", src), diags);
+  std::deque<std::string> spellings;
+  for (Token& t : tokens) t.text = spellings.emplace_back(t.text);
+  auto tu = parse(tokens, diags);
+  for (std::string& s : spellings) s.assign(s.size(), '#');
+  tokens.clear();
+  const std::string tree = printAst(*tu, sm);
+  EXPECT_EQ(tree.find('#'), std::string::npos) << tree;
+  EXPECT_NE(tree.find("Name " + longName + " "), std::string::npos) << tree;
+  EXPECT_NE(tree.find("Cast float3 "), std::string::npos) << tree;  // GLSL's vec3, renamed
+  EXPECT_NE(tree.find("Member xyz "), std::string::npos) << tree;
+  EXPECT_NE(tree.find("Call float[] "), std::string::npos) << tree;  // the GLSL array constructor
+  EXPECT_NE(tree.find("Undeclared"), std::string::npos) << tree;
+  EXPECT_NE(tree.find("int"), std::string::npos) << tree;  // `unsigned` alone
+}
+
+TEST(NodeArena, TextIsCopiedWholeAcrossBlocks) {
+  NodeArena arena;
+  std::vector<std::pair<std::string_view, std::string>> kept;
+  for (int i = 0; i < 20000; ++i) {  // about 180 KB: several blocks
+    std::string s = "name" + std::to_string(i);
+    kept.emplace_back(arena.text(s), s);
+    if (i % 7 == 0) {
+      auto* node = arena.make<double>(i);  // nodes keep their alignment between texts
+      EXPECT_EQ(reinterpret_cast<uintptr_t>(node) % alignof(std::max_align_t), 0u);
+      EXPECT_EQ(*node, i);
+    }
+  }
+  std::string big(200000, 'x');  // past a block: a block of its own
+  big[123456] = 'y';
+  std::string_view bigCopy = arena.text(big);
+  EXPECT_TRUE(arena.text("").empty());
+  for (auto& [view, original] : kept) {
+    EXPECT_EQ(view, original);
+    EXPECT_NE(view.data(), original.data());
+  }
+  EXPECT_EQ(bigCopy, big);
 }
 
 }  // namespace
