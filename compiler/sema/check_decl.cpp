@@ -35,9 +35,9 @@ bool Checker::declare(VarDecl* v) {
   auto& scope = scopes_.back();
   auto [it, inserted] = scope.emplace(v->name, v);
   if (!inserted) {
-    size_t d = diags_.report(DiagId::Redefinition, v->loc, "redefinition of '" + v->name + "'",
+    size_t d = diags_.report(DiagId::Redefinition, v->loc, "redefinition of '" + std::string(v->name) + "'",
                              static_cast<uint32_t>(v->name.size()));
-    diags_.note(d, it->second->loc, "'" + v->name + "' was declared here");
+    diags_.note(d, it->second->loc, "'" + std::string(v->name) + "' was declared here");
     return false;
   }
   return true;
@@ -70,7 +70,7 @@ bool Checker::evalArraySize(Expr* e, uint32_t* out) {
   return true;
 }
 
-const Type* Checker::resolveType(TypeSpec& spec, std::vector<ExprPtr>* dims, Loc loc) {
+const Type* Checker::resolveType(TypeSpec& spec, ExprList* dims, Loc loc) {
   const Type* base = nullptr;
   if (spec.inlineStruct) {
     base = spec.inlineStruct->type ? spec.inlineStruct->type : resolveStruct(spec.inlineStruct);
@@ -116,15 +116,15 @@ const Type* Checker::resolveStruct(StructDecl* s) {
   for (auto& f : s->fields) {
     f->type = resolveType(f->typeSpec, &f->arrayDims, f->loc);
     if (f->type->kind == TypeKind::Void) {
-      diags_.report(DiagId::IncompatibleTypes, f->loc, "member '" + f->name + "' declared void",
+      diags_.report(DiagId::IncompatibleTypes, f->loc, "member '" + std::string(f->name) + "' declared void",
                     static_cast<uint32_t>(f->name.size()));
       f->type = types_.error();
     }
-    if (!seen.insert(f->name).second)
-      diags_.report(DiagId::Redefinition, f->loc, "duplicate member '" + f->name + "' in struct '" + s->name + "'",
+    if (!seen.emplace(f->name).second)
+      diags_.report(DiagId::Redefinition, f->loc, "duplicate member '" + std::string(f->name) + "' in struct '" + std::string(s->name) + "'",
                     static_cast<uint32_t>(f->name.size()));
     fields.push_back(f->type);
-    names.push_back(f->name);
+    names.emplace_back(f->name);
   }
   std::string name = s->name.empty() ? "<anonymous struct>" : s->name;
   if (s->fields.size() > kMaxStructMembers)
@@ -159,19 +159,19 @@ void Checker::checkVarDecl(VarDecl* v) {
   v->type = sizeFromInit(types_, v->type, v->init.get());
   if (!withinElementLimit(diags_, v->type, v->loc)) v->type = types_.error();
   if (v->type->kind == TypeKind::Array && v->type->arraySize == 0) {
-    diags_.report(DiagId::NonConstantSize, v->loc, "array '" + v->name + "' has no size and no initializer list",
+    diags_.report(DiagId::NonConstantSize, v->loc, "array '" + std::string(v->name) + "' has no size and no initializer list",
                   static_cast<uint32_t>(v->name.size()));
     v->type = types_.error();
   }
   if (v->type->kind == TypeKind::Void) {
-    diags_.report(DiagId::IncompatibleTypes, v->loc, "variable '" + v->name + "' declared void",
+    diags_.report(DiagId::IncompatibleTypes, v->loc, "variable '" + std::string(v->name) + "' declared void",
                   static_cast<uint32_t>(v->name.size()));
     v->type = types_.error();
   }
   if (v->init) {
     checkInit(v->init, v->type);
   } else if (v->isConst && !v->isParam && !v->isUniform && !v->isGlobal) {
-    diags_.report(DiagId::IncompatibleTypes, v->loc, "const variable '" + v->name + "' needs an initializer",
+    diags_.report(DiagId::IncompatibleTypes, v->loc, "const variable '" + std::string(v->name) + "' needs an initializer",
                   static_cast<uint32_t>(v->name.size()));
   }
   // A const with a constant initializer folds like a literal (array sizes, constant indices).
@@ -280,7 +280,7 @@ void Checker::declareFunction(FunctionDecl* f) {
     p->id = nextId_++;
     p->type = resolveType(p->typeSpec, &p->arrayDims, p->loc);
     if (p->type->kind == TypeKind::Void) {
-      diags_.report(DiagId::IncompatibleTypes, p->loc, "parameter '" + p->name + "' declared void",
+      diags_.report(DiagId::IncompatibleTypes, p->loc, "parameter '" + std::string(p->name) + "' declared void",
                     static_cast<uint32_t>(p->name.size()));
       p->type = types_.error();
     }

@@ -22,7 +22,7 @@ void Checker::warnUnused() {
     if (!v->isParam && !v->isGlobal && !v->referenced) unused.push_back(v);
   std::sort(unused.begin(), unused.end(), [](VarDecl* a, VarDecl* b) { return a->loc.offset < b->loc.offset; });
   for (VarDecl* v : unused)
-    diags_.report(DiagId::UnusedVariable, v->loc, "variable '" + v->name + "' is never used",
+    diags_.report(DiagId::UnusedVariable, v->loc, "variable '" + std::string(v->name) + "' is never used",
                   static_cast<uint32_t>(v->name.size()));
 }
 

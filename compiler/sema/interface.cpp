@@ -227,7 +227,7 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
         if (t->kind == TypeKind::Array && t->element->isNumeric() && sem.present()) {
           // `out float2 t[2] : TEXCOORD0` occupies TEXCOORD0 and TEXCOORD1:
           // element i takes the semantic's index plus i.
-          std::string text = sem.text;
+          std::string text(sem.text);
           size_t d = text.size();
           while (d > 0 && std::isdigit(static_cast<unsigned char>(text[d - 1]))) --d;
           // More digits than any semantic has: the first element reports the
@@ -238,8 +238,9 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
           }
           uint32_t first = d < text.size() ? static_cast<uint32_t>(std::stoul(text.substr(d))) : 0;
           for (uint32_t i = 0; i < t->arraySize; ++i) {
+            const std::string elementText = text.substr(0, d) + std::to_string(first + i);
             SemanticSpec es = sem;
-            es.text = text.substr(0, d) + std::to_string(first + i);
+            es.text = elementText;  // read only during the call below
             auto f = fields;
             f.push_back(static_cast<int>(i));
             add(t->element, path + "[" + std::to_string(i) + "]", es, param, f, output, loc);
@@ -266,14 +267,14 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
           if (!resolved) {
             if (known)
               diags_.report(DiagId::SemanticStage, sem.loc,
-                            "semantic '" + sem.text + "' is not available for " + semanticUseName(use),
+                            "semantic '" + std::string(sem.text) + "' is not available for " + semanticUseName(use),
                             static_cast<uint32_t>(sem.text.size()));
             else if (std::string range = semanticIndexRange(sem.text, use); !range.empty())
               diags_.report(DiagId::UnknownSemantic, sem.loc,
-                            "unknown semantic '" + sem.text + "': " + semanticUseName(use) + " has " + range,
+                            "unknown semantic '" + std::string(sem.text) + "': " + semanticUseName(use) + " has " + range,
                             static_cast<uint32_t>(sem.text.size()));
             else
-              diags_.report(DiagId::UnknownSemantic, sem.loc, "unknown semantic '" + sem.text + "'",
+              diags_.report(DiagId::UnknownSemantic, sem.loc, "unknown semantic '" + std::string(sem.text) + "'",
                             static_cast<uint32_t>(sem.text.size()));
             return;
           }
@@ -348,7 +349,7 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
         r.name = name;
         iface->uniforms.push_back(std::move(r));
       };
-  auto addUniform = [&](VarDecl* v, int param) { addUniformValue(v, param, {}, v->type, v->name); };
+  auto addUniform = [&](VarDecl* v, int param) { addUniformValue(v, param, {}, v->type, std::string(v->name)); };
 
   // Global uniforms come first, in declaration order, then uniform parameters.
   for (TopLevel& top : tu_.order) {
@@ -364,8 +365,8 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
       addUniform(p, pi);
       continue;
     }
-    if (p->dir != ParamDir::Out) add(p->type, p->name, p->semantic, pi, {}, false, p->loc);
-    if (p->dir != ParamDir::In) add(p->type, p->name, p->semantic, pi, {}, true, p->loc);
+    if (p->dir != ParamDir::Out) add(p->type, std::string(p->name), p->semantic, pi, {}, false, p->loc);
+    if (p->dir != ParamDir::In) add(p->type, std::string(p->name), p->semantic, pi, {}, true, p->loc);
   }
   if (entry->type->kind != TypeKind::Void) add(entry->type, "return", entry->semantic, -1, {}, true, entry->loc);
 

@@ -33,7 +33,7 @@ class Checker {
 
  private:
   // ---- check_decl.cpp
-  const Type* resolveType(TypeSpec& spec, std::vector<ExprPtr>* dims, Loc loc);
+  const Type* resolveType(TypeSpec& spec, ExprList* dims, Loc loc);
   const Type* resolveStruct(StructDecl* s);
   void declareGlobal(VarDecl* v);
   void declareFunction(FunctionDecl* f);

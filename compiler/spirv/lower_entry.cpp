@@ -470,7 +470,7 @@ std::vector<uint32_t> Lowerer::run(Reflection* refl) {
     lv.type = lv.resultType = r.var->type;
     lv.storage = spv::StorageClassPrivate;
     lv.pointer = b_.globalVariable(ptr(spv::StorageClassPrivate, typeId(r.var->type)), spv::StorageClassPrivate);
-    b_.name(lv.pointer, r.var->name + "_copy");
+    b_.name(lv.pointer, std::string(r.var->name) + "_copy");
     vars_[r.var] = lv;
     uniformCopies_.push_back(r);
   }

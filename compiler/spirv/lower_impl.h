@@ -107,7 +107,7 @@ class Lowerer {
   // Whether `v`, a parameter or local, can be its value alone: nothing
   // writes it, and no sampler or array in it needs a place.
   static bool valueOnly(const VarDecl* v);
-  void nameValue(uint32_t id, const std::string& name);
+  void nameValue(uint32_t id, std::string_view name);
   void unreachableMerge(uint32_t merge);
 
   // ---- lower_inline.cpp

@@ -45,7 +45,7 @@ bool mayClose(const Stmt* s) {
 }
 
 bool endsWithReturn(const FunctionDecl* f) {
-  const std::vector<StmtPtr>& body = f->body->body;
+  const auto& body = f->body->body;
   return !body.empty() && body.back()->kind == StmtKind::Return;
 }
 
@@ -90,7 +90,7 @@ bool Lowerer::inlinable(const FunctionDecl* f) {
   if (f != iface_.entry)
     for (const auto& p : f->params)
       if (holdsSampler(p->type)) return false;
-  const std::vector<StmtPtr>& body = f->body->body;
+  const auto& body = f->body->body;
   bool finalReturn = endsWithReturn(f);
   if (countReturns(f->body.get()) > (finalReturn ? 1u : 0u)) return false;
   for (size_t i = 0; i + (finalReturn ? 1 : 0) < body.size(); ++i)
@@ -125,7 +125,7 @@ uint32_t Lowerer::inlineBody(const FunctionDecl* f, const std::vector<uint32_t>&
     vars_[f->params[i].get()] = paramPlace(f->params[i].get(), args[i]);
     functionVars_.push_back(f->params[i].get());
   }
-  const std::vector<StmtPtr>& body = f->body->body;
+  const auto& body = f->body->body;
   bool finalReturn = endsWithReturn(f);
   for (size_t i = 0; i + (finalReturn ? 1 : 0) < body.size(); ++i) stmt(body[i].get());
   if (failed_ || f->type->kind == TypeKind::Void) return 0;

@@ -45,7 +45,7 @@ uint32_t Lowerer::resolveSampler(const SamplerKey& key, Loc loc) {
   if (auto it = bindingAt_.find(key); it != bindingAt_.end()) return it->second;
   if (!failed_)
     diags_.report(DiagId::UnsupportedFeature, loc,
-                  "sampler in '" + key.first->name +
+                  "sampler in '" + std::string(key.first->name) +
                       "' is not known at compile time; assign it a uniform sampler before using it");
   failed_ = true;
   return 0;
@@ -113,7 +113,7 @@ void Lowerer::resolveGlobalSamplers() {
       auto [prev, fresh] = samplerAt_.emplace(t, pointer);
       if (!fresh && prev->second != pointer) {
         size_t d = diags_.report(DiagId::UnsupportedFeature, site->loc,
-                                 "'" + to.first->name +
+                                 "'" + std::string(to.first->name) +
                                      "' is assigned two different samplers; cgvk resolves samplers at compile time",
                                  1);
         diags_.note(d, assignedBy[t]->loc, "the other assignment is here");

@@ -30,7 +30,7 @@ bool Lowerer::valueOnly(const VarDecl* v) {
 
 // A value may stand for several variables (float3 b = a;) or be a constant;
 // it takes the first name only.
-void Lowerer::nameValue(uint32_t id, const std::string& name) {
+void Lowerer::nameValue(uint32_t id, std::string_view name) {
   if (namedValues_.insert(id).second) b_.name(id, name);
 }
 

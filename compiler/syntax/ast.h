@@ -135,18 +135,22 @@ enum class StmtKind : uint8_t {
   Block, Decl, Expr, If, For, While, DoWhile, Break, Continue, Return, Discard, Empty,
 };
 
+using VarDeclPtr = std::unique_ptr<VarDecl, NodeDelete>;  // in the node arena
+
 struct Stmt {
   StmtKind kind;
   Loc loc;
-  std::vector<StmtPtr> body;        // Block statements; For: [init]
-  std::vector<std::unique_ptr<VarDecl>> decls;  // Decl
+  std::pmr::vector<StmtPtr> body;     // Block statements; For: [init] (in the node arena)
+  std::pmr::vector<VarDeclPtr> decls;  // Decl (in the node arena)
   ExprPtr expr;                     // Expr, Return value, If/While/DoWhile/For condition
   ExprPtr step;                     // For increment
   StmtPtr then;                     // If then; loops: body
   StmtPtr otherwise;                // If else
   StmtPtr init;                     // For init (a Decl or Expr statement)
 
-  Stmt(StmtKind k, Loc l) : kind(k), loc(l) {}
+  Stmt(StmtKind k, Loc l, NodeArena* arena) : kind(k), loc(l), body(arena), decls(arena) {}
+  // Everything it owns is in the arena (see NodeDelete).
+  static constexpr bool kFreedWithArena = true;
 };
 
 // ---- Declarations -----------------------------------------------------------
@@ -156,15 +160,15 @@ enum class ParamDir : uint8_t { In, Out, InOut };
 // A semantic as written after ':' (POSITION, TEXCOORD1, COLOR, register(...)).
 struct SemanticSpec {
   Loc loc;
-  std::string text;  // as written; canonicalised by sema
+  std::string_view text;  // as written (in the node arena); canonicalised by sema
   bool present() const { return !text.empty(); }
 };
 
 struct VarDecl {
   Loc loc;
-  std::string name;
+  std::string_view name;  // in the node arena
   TypeSpec typeSpec;
-  std::vector<ExprPtr> arrayDims;  // `float a[3][2]`: sizes outermost first
+  ExprList arrayDims;  // `float a[3][2]`: sizes outermost first
   SemanticSpec semantic;
   ExprPtr init;
   bool isUniform = false;
@@ -190,12 +194,16 @@ struct VarDecl {
   bool shadowSampler = false;  // a sampler used with depth-compare lookups
   double constValue = 0;
   uint32_t id = 0;  // unique per compile, for lowering maps
+
+  explicit VarDecl(NodeArena* arena) : arrayDims(arena) {}
+  // Everything it owns is in the arena (see NodeDelete).
+  static constexpr bool kFreedWithArena = true;
 };
 
 struct StructDecl {
   Loc loc;
   std::string name;  // empty for an anonymous struct
-  std::vector<std::unique_ptr<VarDecl>> fields;
+  std::vector<VarDeclPtr> fields;
   const Type* type = nullptr;  // sema
 };
 
@@ -204,7 +212,7 @@ struct FunctionDecl {
   std::string name;
   TypeSpec returnType;
   SemanticSpec semantic;  // on the result: `float4 f(...) : POSITION`
-  std::vector<std::unique_ptr<VarDecl>> params;
+  std::vector<VarDeclPtr> params;
   StmtPtr body;           // null for a prototype
   bool isInline = false;
   bool hasSyntaxErrors = false;  // its body lost statements to syntax errors
@@ -220,8 +228,10 @@ struct TypedefDecl {
   Loc loc;
   std::string name;
   TypeSpec typeSpec;
-  std::vector<ExprPtr> arrayDims;
+  ExprList arrayDims;
   const Type* type = nullptr;  // sema
+
+  explicit TypedefDecl(NodeArena* arena) : arrayDims(arena) {}
 };
 
 // A top-level declaration, in source order.
@@ -237,10 +247,11 @@ struct TranslationUnit {
   // First, so that it is destroyed last: every node below lives in it.
   NodeArena nodes;
   ExprPtr makeExpr(ExprKind k, Loc l) { return ExprPtr(nodes.make<Expr>(k, l, &nodes)); }
-  StmtPtr makeStmt(StmtKind k, Loc l) { return StmtPtr(nodes.make<Stmt>(k, l)); }
+  StmtPtr makeStmt(StmtKind k, Loc l) { return StmtPtr(nodes.make<Stmt>(k, l, &nodes)); }
   TypeSpecPtr makeTypeSpec() { return TypeSpecPtr(nodes.make<TypeSpec>()); }
+  VarDeclPtr makeVarDecl() { return VarDeclPtr(nodes.make<VarDecl>(&nodes)); }
 
-  std::vector<std::unique_ptr<VarDecl>> globals;
+  std::vector<VarDeclPtr> globals;
   std::vector<std::unique_ptr<FunctionDecl>> functions;
   std::vector<std::unique_ptr<StructDecl>> structs;
   std::vector<std::unique_ptr<TypedefDecl>> typedefs;

@@ -95,13 +95,13 @@ class Printer {
   }
 
   void var(const VarDecl* v, int d, const char* what) {
-    std::string s = std::string(what) + " " + v->name + " : ";
+    std::string s = std::string(what) + " " + std::string(v->name) + " : ";
     if (v->isUniform) s += "uniform ";
     if (v->isStatic) s += "static ";
     if (v->isConst) s += "const ";
     if (v->dirWritten) s += v->dir == ParamDir::In ? "in " : v->dir == ParamDir::Out ? "out " : "inout ";
     s += typeText(v->typeSpec);
-    if (v->semantic.present()) s += " semantic " + v->semantic.text;
+    if (v->semantic.present()) s += " semantic " + std::string(v->semantic.text);
     line(d, s, v->loc);
     for (auto& dim : v->arrayDims) {
       line(d + 1, "ArraySize", v->loc);
@@ -140,7 +140,7 @@ class Printer {
         case TopLevel::Kind::Function: {
           const FunctionDecl* f = t.function;
           std::string s = "Function " + f->name + " : " + typeText(f->returnType);
-          if (f->semantic.present()) s += " semantic " + f->semantic.text;
+          if (f->semantic.present()) s += " semantic " + std::string(f->semantic.text);
           if (!f->body) s += " (prototype)";
           line(0, s, f->loc);
           for (auto& p : f->params) var(p.get(), 1, "Param");

@@ -255,9 +255,9 @@ void Parser::fieldDecl(StructDecl* s) {
       syncToStatementEnd();
       return;
     }
-    auto v = std::make_unique<VarDecl>();
+    auto v = tu_->makeVarDecl();
     v->loc = peek().where();
-    v->name = std::string(advance().text);
+    v->name = keep(advance().text);
     v->typeSpec = spec;
     v->isField = true;
     applyQualifiers(*v, q);
@@ -273,7 +273,7 @@ void Parser::fieldDecl(StructDecl* s) {
 
 // typedef_decl = "typedef" type_spec identifier { array_suffix } ";" ;
 void Parser::typedefDecl() {
-  auto t = std::make_unique<TypedefDecl>();
+  auto t = std::make_unique<TypedefDecl>(&tu_->nodes);
   t->loc = advance().where();
   if (!typeSpec(t->typeSpec) || !at(Tok::Identifier)) {
     syntaxError("a type and a name after 'typedef'");
@@ -363,7 +363,7 @@ bool Parser::typeSpec(TypeSpec& spec) {
 }
 
 // array_suffix = "[" [ conditional_expr ] "]" ;
-void Parser::arraySuffixes(std::vector<ExprPtr>& dims) {
+void Parser::arraySuffixes(ExprList& dims) {
   while (at(Tok::LBracket)) {
     const Token& open = advance();
     if (at(Tok::RBracket)) {
@@ -388,13 +388,15 @@ void Parser::semantic(SemanticSpec& sem) {
     return;
   }
   sem.loc = peek().where();
-  sem.text = std::string(advance().text);
+  sem.text = keep(advance().text);
   // register(c0), TEXUNIT0 and friends: the resource form is kept whole.
   if (at(Tok::LParen)) {
-    sem.text += "(";
+    std::string text(sem.text);
+    text += "(";
     advance();
-    while (!at(Tok::RParen) && !at(Tok::Eof) && !at(Tok::Semicolon)) sem.text += std::string(advance().text);
-    sem.text += ")";
+    while (!at(Tok::RParen) && !at(Tok::Eof) && !at(Tok::Semicolon)) text += advance().text;
+    text += ")";
+    sem.text = keep(text);
     if (!accept(Tok::RParen)) syntaxError("')'");
   }
 }
@@ -427,14 +429,14 @@ ExprPtr Parser::initializer() {
 }
 
 // declarator = identifier { array_suffix } [ semantic ] [ annotation ] [ "=" initializer ] ;
-std::unique_ptr<VarDecl> Parser::declarator(const Qualifiers& q, const TypeSpec& spec) {
+VarDeclPtr Parser::declarator(const Qualifiers& q, const TypeSpec& spec) {
   if (!at(Tok::Identifier)) {
     syntaxError("a name");
     return nullptr;
   }
-  auto v = std::make_unique<VarDecl>();
+  auto v = tu_->makeVarDecl();
   v->loc = peek().where();
-  v->name = std::string(advance().text);
+  v->name = keep(advance().text);
   v->typeSpec = spec;
   applyQualifiers(*v, q);
   arraySuffixes(v->arrayDims);

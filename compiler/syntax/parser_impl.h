@@ -66,12 +66,12 @@ class Parser {
   bool typeSpec(TypeSpec& spec);
   // The type written in a cast or constructor, as a node of the arena.
   TypeSpecPtr castTypeSpec();
-  void arraySuffixes(std::vector<ExprPtr>& dims);
+  void arraySuffixes(ExprList& dims);
   void semantic(SemanticSpec& sem);
   void skipAnnotation();
   ExprPtr initializer();
   void param(FunctionDecl* f);
-  std::unique_ptr<VarDecl> declarator(const Qualifiers& q, const TypeSpec& spec);
+  VarDeclPtr declarator(const Qualifiers& q, const TypeSpec& spec);
   void applyQualifiers(VarDecl& v, const Qualifiers& q);
 
   // ---- statements (parser_stmt.cpp)

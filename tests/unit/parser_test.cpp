@@ -171,7 +171,8 @@ TEST(Parser, EveryPrefixOfTheSeedProgramFailsCleanly) {
 // may be gone by the time later phases read the tree.
 TEST(Parser, NamesOutliveTheTextTheyWereSpelledIn) {
   const std::string longName(40, 'q');  // longer than a short-string buffer
-  const std::string src = "void f() { " + longName +
+  const std::string src = "void f(float4 p : POSITION, uniform sampler2D s : register(s3)) { float " + longName +
+                          "[2]; " + longName +
                           " = (vec3)float3(a, b, c).xyz; float y[2] = float[](1, 2); Undeclared u; unsigned w; }";
   SourceManager sm;
   DiagList diags(sm);
@@ -189,6 +190,9 @@ TEST(Parser, NamesOutliveTheTextTheyWereSpelledIn) {
   EXPECT_NE(tree.find("Call float[] "), std::string::npos) << tree;  // the GLSL array constructor
   EXPECT_NE(tree.find("Undeclared"), std::string::npos) << tree;
   EXPECT_NE(tree.find("int"), std::string::npos) << tree;  // `unsigned` alone
+  EXPECT_NE(tree.find("Var " + longName + " : float"), std::string::npos) << tree;
+  EXPECT_NE(tree.find("Param p : float4 semantic POSITION"), std::string::npos) << tree;
+  EXPECT_NE(tree.find("semantic register(s3)"), std::string::npos) << tree;  // rebuilt from three tokens
 }
 
 TEST(NodeArena, TextIsCopiedWholeAcrossBlocks) {
