@@ -121,7 +121,7 @@ const Type* Checker::resolveStruct(StructDecl* s) {
       f->type = types_.error();
     }
     if (!seen.emplace(f->name).second)
-      diags_.report(DiagId::Redefinition, f->loc, "duplicate member '" + std::string(f->name) + "' in struct '" + std::string(s->name) + "'",
+      diags_.report(DiagId::Redefinition, f->loc, "duplicate member '" + std::string(f->name) + "' in struct '" + s->name + "'",
                     static_cast<uint32_t>(f->name.size()));
     fields.push_back(f->type);
     names.emplace_back(f->name);

@@ -127,7 +127,7 @@ void Checker::checkOutputsWritten(FunctionDecl* f) {
   for (const VarDecl* v : outs)
     if (flow.missed.count(v))
       diags_.report(DiagId::UninitializedOut, v->loc,
-                    "output parameter '" + std::string(v->name) + "' is not written on every path through '" + std::string(f->name) + "'",
+                    "output parameter '" + std::string(v->name) + "' is not written on every path through '" + f->name + "'",
                     static_cast<uint32_t>(v->name.size()));
 }
 
