@@ -7,14 +7,14 @@
 // a large compile. The translation unit's arena gives them out in blocks,
 // in the order they are made, with their operand lists (a memory resource
 // for std::pmr containers): the nodes of one function lie together.
-// Spellings (names, type names) are copied into it too, packed without
-// alignment. StmtPtr still owns its node and runs its destructor; a node
-// that owns nothing outside the arena (an expression, a type as written:
-// `kFreedWithArena`) is not destroyed one by one at all, since walking a
-// large tree only to free it cost a fifth of a 10,000-line compile. The
-// arena frees the memory, after the translation unit's nodes are gone,
-// and keeps some of its blocks for the thread's next program
-// (node_arena.cpp).
+// Spellings (names, semantics) are copied into it too, packed without
+// alignment. Expressions, types as written, statements and variable
+// declarations own nothing outside the arena (`kFreedWithArena`, or
+// trivially destructible), so NodeDelete does not destroy them one by one:
+// walking a large tree only to free it cost a fifth of a 10,000-line
+// compile. The arena frees the memory, after the translation unit's
+// declarations are gone, and keeps some of its blocks for the thread's
+// next program (node_arena.cpp).
 #pragma once
 
 #include <cstddef>
