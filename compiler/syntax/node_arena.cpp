@@ -23,10 +23,7 @@ using KeptBlocks = ThreadKept<std::vector<std::unique_ptr<std::byte[]>>>;
 }  // namespace
 
 void* NodeArena::grow(size_t size) {
-  if (size > kBlock) {
-    large_.push_back(std::make_unique_for_overwrite<std::byte[]>(size));
-    return large_.back().get();
-  }
+  if (size > kBlock) return takeLarge(size);
   std::byte* block = takeBlock();
   next_ = block + size;
   end_ = block + kBlock;
@@ -35,14 +32,14 @@ void* NodeArena::grow(size_t size) {
 }
 
 void NodeArena::growText(size_t size) {
-  if (size > kBlock) {
-    large_.push_back(std::make_unique_for_overwrite<std::byte[]>(size));
-    textNext_ = reinterpret_cast<char*>(large_.back().get());
-    textEnd_ = textNext_ + size;
-    return;
-  }
-  textNext_ = reinterpret_cast<char*>(takeBlock());
-  textEnd_ = textNext_ + kBlock;
+  const bool large = size > kBlock;
+  textNext_ = reinterpret_cast<char*>(large ? takeLarge(size) : takeBlock());
+  textEnd_ = textNext_ + (large ? size : kBlock);
+}
+
+std::byte* NodeArena::takeLarge(size_t size) {
+  large_.push_back(std::make_unique_for_overwrite<std::byte[]>(size));
+  return large_.back().get();
 }
 
 std::byte* NodeArena::takeBlock() {

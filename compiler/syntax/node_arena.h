@@ -101,6 +101,7 @@ class NodeArena final : public std::pmr::memory_resource {
   // A block for text (its own for more than a block's worth).
   void growText(size_t size);
   std::byte* takeBlock();
+  std::byte* takeLarge(size_t size);  // not kept
 
   std::vector<std::unique_ptr<std::byte[]>> blocks_;  // each kBlock bytes
   std::vector<std::unique_ptr<std::byte[]>> large_;   // larger, not kept
