@@ -388,17 +388,19 @@ void Parser::semantic(SemanticSpec& sem) {
     return;
   }
   sem.loc = peek().where();
-  sem.text = keep(advance().text);
-  // register(c0), TEXUNIT0 and friends: the resource form is kept whole.
-  if (at(Tok::LParen)) {
-    std::string text(sem.text);
-    text += "(";
-    advance();
-    while (!at(Tok::RParen) && !at(Tok::Eof) && !at(Tok::Semicolon)) text += advance().text;
-    text += ")";
-    sem.text = keep(text);
-    if (!accept(Tok::RParen)) syntaxError("')'");
+  std::string_view name = advance().text;
+  if (!at(Tok::LParen)) {
+    sem.text = keep(name);
+    return;
   }
+  // register(c0), TEXUNIT0 and friends: the resource form is kept whole.
+  std::string text(name);
+  text += "(";
+  advance();
+  while (!at(Tok::RParen) && !at(Tok::Eof) && !at(Tok::Semicolon)) text += advance().text;
+  text += ")";
+  sem.text = keep(text);
+  if (!accept(Tok::RParen)) syntaxError("')'");
 }
 
 // annotation = "<" { any_token } ">" ;  CgFX annotations carry no meaning for a program.
