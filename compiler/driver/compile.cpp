@@ -1,5 +1,8 @@
 // The whole compile, as one short function: preprocess -> parse -> check ->
 // lower -> validate -> optimize. Each phase lives in its own folder.
+#include <algorithm>
+#include <string>
+
 #include "backends/backends.h"
 #include "cgvk/compiler.h"
 #include "diag/diag.h"
@@ -89,8 +92,17 @@ CompileResult compilePhases(std::string_view source, std::string_view fileName, 
     return done();
   }
 
+  if (options.computeVertices > 4 || options.computeVertices == 3) {
+    s.diags.report(DiagId::UnsupportedFeature, Loc{},
+                   "computeVertices is " + std::to_string(options.computeVertices) +
+                       "; an invocation runs 1, 2 or 4 vertices (0 takes 1)");
+    return done();
+  }
+
   LowerOptions lowering;
   lowering.vertexMode = options.vertexMode;
+  lowering.computeVertices = std::max(1u, options.computeVertices);
+  lowering.computeWideStores = options.computeWideStores;
   lowering.inlineCalls = options.optimizationLevel > 0;
   std::vector<uint32_t> spirv = lower(*tu, *iface, types, lowering, s.diags, &result.reflection);
   if (s.diags.hasErrors() || spirv.empty()) return done();

@@ -120,6 +120,7 @@ uint32_t ModuleBuilder::cached(spv::Op o, bool hasType, Operands head, Operands 
 uint32_t ModuleBuilder::typeVoid() { return cached(spv::OpTypeVoid, false, {}); }
 uint32_t ModuleBuilder::typeBool() { return cached(spv::OpTypeBool, false, {}); }
 uint32_t ModuleBuilder::typeInt(bool s) { return cached(spv::OpTypeInt, false, {32, s ? 1u : 0u}); }
+uint32_t ModuleBuilder::typeUint64() { return cached(spv::OpTypeInt, false, {64, 0}); }
 uint32_t ModuleBuilder::typeFloat() { return cached(spv::OpTypeFloat, false, {32}); }
 uint32_t ModuleBuilder::typeVector(uint32_t c, uint32_t n) { return cached(spv::OpTypeVector, false, {c, n}); }
 // Matrix needs no OpCapability of its own: Shader, which every module

@@ -59,6 +59,7 @@ class ModuleBuilder {
   uint32_t typeVoid();
   uint32_t typeBool();
   uint32_t typeInt(bool isSigned);
+  uint32_t typeUint64();  // needs OpCapability Int64
   uint32_t typeFloat();
   uint32_t typeVector(uint32_t component, uint32_t n);
   uint32_t typeMatrix(uint32_t column, uint32_t n);

@@ -1,13 +1,11 @@
 // The entry wrapper: a `main` that reads the varyings, calls the Cg entry
 // function (lowered like any other function) and writes its outputs, in one
 // of three forms: a graphics shader, the same with transform-feedback
-// capture, or a compute shader over storage buffers (batch mode).
+// capture, or a compute shader over buffers (batch mode, lower_compute.cpp).
 #include "sema/opaque.h"
 #include "spirv/lower_impl.h"
 
 namespace cgvk {
-
-namespace {
 
 std::string varName(const std::string& path) {
   std::string s = path;
@@ -15,6 +13,8 @@ std::string varName(const std::string& path) {
     if (c == '.' || c == '[' || c == ']') c = '_';
   return s;
 }
+
+namespace {
 
 spv::BuiltIn builtinOf(const std::string& name) {
   if (name == "Position") return spv::BuiltInPosition;
@@ -24,10 +24,6 @@ spv::BuiltIn builtinOf(const std::string& name) {
   if (name == "FrontFacing") return spv::BuiltInFrontFacing;
   return spv::BuiltInFragDepth;
 }
-
-// Compute batch mode streams: scalars and 2-vectors tightly, 3- and
-// 4-vectors as 16-byte elements (vec4 loads are what memory systems serve best).
-uint32_t streamComponents(const Type* t) { return t->components() == 3 ? 4 : t->components(); }
 
 }  // namespace
 
@@ -296,154 +292,6 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
   }
   b_.entryPoint(vertex ? spv::ExecutionModelVertex : spv::ExecutionModelFragment, mainId, "main", interfaceIds_);
   if (!vertex) b_.executionMode(mainId, spv::ExecutionModeOriginUpperLeft);
-}
-
-void Lowerer::computeWrapper(Reflection* refl) {
-  const FunctionDecl* entry = iface_.entry;
-  for (const auto* list : {&iface_.inputs, &iface_.outputs})
-    for (const InterfaceVar& v : *list)
-      if (v.type->kind == TypeKind::Matrix) {
-        diags_.report(DiagId::UnsupportedFeature, v.loc,
-                      "matrix varying '" + v.path + "' is not supported in compute batch mode; use the graphics path", 1);
-        failed_ = true;
-        return;
-      }
-  uint32_t uintT = b_.typeInt(false);
-  uint32_t mainId = b_.id();
-  uint32_t binding = 1;
-  auto makeStream = [&](const InterfaceVar& v, bool output, Varying* r) {
-    uint32_t comps = streamComponents(v.type);
-    const Type* et = comps == 1 ? types_.scalar(v.type->isFloatLike() ? ScalarKind::Float : v.type->scalar)
-                                : types_.vector(v.type->isFloatLike() ? ScalarKind::Float : v.type->scalar, comps);
-    uint32_t elem = typeId(et);
-    if (!output) {
-      // Inputs are uniform texel buffers (R32[G32[B32A32]] of the stream's
-      // scalar): drivers fetch texels with vector gathers, where a storage
-      // buffer read can cost a loop over the lanes (lavapipe).
-      uint32_t image = b_.typeImage(spv::DimBuffer, false, false, scalarTypeId(et->scalar));
-      uint32_t var = b_.globalVariable(ptr(spv::StorageClassUniformConstant, b_.typeSampledImage(image)),
-                                       spv::StorageClassUniformConstant);
-      b_.name(var, "in_" + varName(v.path));
-      b_.decorate(var, spv::DecorationDescriptorSet, {0});
-      b_.decorate(var, spv::DecorationBinding, {binding});
-      r->computeBinding = static_cast<int32_t>(binding++);
-      r->computeStride = 4 * comps;
-      return std::make_pair(var, et);
-    }
-    uint32_t arr = b_.typeRuntimeArray(elem);
-    b_.decorate(arr, spv::DecorationArrayStride, {4 * comps});
-    uint32_t st = b_.typeStruct({arr});
-    // SPIR-V 1.0 storage buffers: Uniform storage with BufferBlock.
-    b_.decorate(st, spv::DecorationBufferBlock);
-    b_.memberDecorate(st, 0, spv::DecorationOffset, {0});
-    if (!output) b_.memberDecorate(st, 0, spv::DecorationNonWritable);
-    uint32_t var = b_.globalVariable(ptr(spv::StorageClassUniform, st), spv::StorageClassUniform);
-    b_.name(var, std::string(output ? "out_" : "in_") + varName(v.path));
-    b_.decorate(var, spv::DecorationDescriptorSet, {0});
-    b_.decorate(var, spv::DecorationBinding, {binding});
-    r->computeBinding = static_cast<int32_t>(binding++);
-    r->computeStride = 4 * comps;
-    return std::make_pair(var, et);
-  };
-
-  // Declare the streams before the function body (module-scope variables).
-  std::vector<std::pair<uint32_t, const Type*>> inStreams, outStreams;
-  for (const InterfaceVar& v : iface_.inputs) {
-    Varying r;
-    r.name = v.path, r.semantic = v.semantic, r.type = v.type->valueType(), r.location = v.location;
-    r.parameter = v.param;
-    inStreams.push_back(makeStream(v, false, &r));
-    refl->inputs.push_back(r);
-  }
-  for (const InterfaceVar& v : iface_.outputs) {
-    Varying r;
-    r.name = v.path, r.semantic = v.semantic, r.type = v.type->valueType(), r.location = v.location, r.builtin = v.builtin;
-    r.parameter = v.param;
-    outStreams.push_back(makeStream(v, true, &r));
-    refl->outputs.push_back(r);
-  }
-  uint32_t pcStruct = b_.typeStruct({uintT});
-  b_.name(pcStruct, "Batch");
-  b_.memberName(pcStruct, 0, "vertexCount");
-  b_.decorate(pcStruct, spv::DecorationBlock);
-  b_.memberDecorate(pcStruct, 0, spv::DecorationOffset, {0});
-  uint32_t pc = b_.globalVariable(ptr(spv::StorageClassPushConstant, pcStruct), spv::StorageClassPushConstant);
-  uint32_t uvec3 = b_.typeVector(uintT, 3);
-  uint32_t gidVar = b_.globalVariable(ptr(spv::StorageClassInput, uvec3), spv::StorageClassInput);
-  b_.decorate(gidVar, spv::DecorationBuiltIn, {static_cast<uint32_t>(spv::BuiltInGlobalInvocationId)});
-  interfaceIds_.push_back(gidVar);
-
-  b_.beginFunction(mainId, b_.typeVoid(), b_.typeFunction(b_.typeVoid(), {}));
-  b_.name(mainId, "main");
-  b_.label(b_.id());
-  uint32_t gid = b_.value(spv::OpCompositeExtract, uintT, {b_.value(spv::OpLoad, uvec3, {gidVar}), 0});
-  uint32_t count = b_.value(spv::OpLoad, uintT,
-                            {b_.value(spv::OpAccessChain, ptr(spv::StorageClassPushConstant, uintT), {pc, b_.constInt(0)})});
-  // An invocation past the end (the last workgroup's) runs the last vertex
-  // again and stores nothing: only the stores are behind the branch.
-  // llvmpipe runs every instruction of a branch that may diverge under the
-  // lanes' mask, C6E3v's matrix product too (8 ms instead of 5.3 for 1M
-  // vertices); the run never dispatches for 0 vertices.
-  uint32_t inRange = b_.value(spv::OpULessThan, b_.typeBool(), {gid, count});
-  uint32_t last = b_.value(spv::OpISub, uintT, {count, b_.constUint(1)});
-  uint32_t vertex = b_.value(spv::OpSelect, uintT, {inRange, gid, last});
-  initStatics();
-  uint32_t vertexInt = b_.value(spv::OpBitcast, b_.typeInt(true), {vertex});
-
-  std::map<int, std::map<std::vector<int>, uint32_t>> leaves;
-  for (size_t k = 0; k < iface_.inputs.size(); ++k) {
-    const InterfaceVar& v = iface_.inputs[k];
-    auto [var, et] = inStreams[k];
-    uint32_t scalarT = scalarTypeId(et->scalar);
-    uint32_t image = b_.typeImage(spv::DimBuffer, false, false, scalarT);
-    uint32_t texels = b_.value(spv::OpImage, image, {b_.value(spv::OpLoad, b_.typeSampledImage(image), {var})});
-    uint32_t value = b_.value(spv::OpImageFetch, b_.typeVector(scalarT, 4), {texels, vertexInt});
-    if (et->components() == 1) value = b_.value(spv::OpCompositeExtract, scalarT, {value, 0});
-    else if (et->components() == 2) value = b_.value(spv::OpVectorShuffle, typeId(et), {value, value, 0, 1});
-    leaves[v.param][v.fieldPath] = convertValue(value, et, types_.withScalar(v.type, et->scalar));
-    leaves[v.param][v.fieldPath] = convertValue(leaves[v.param][v.fieldPath], types_.withScalar(v.type, et->scalar), v.type);
-  }
-  std::vector<uint32_t> inValues = entryArguments(leaves);
-  std::vector<uint32_t> outVars;
-  uint32_t result = callEntry(inValues, &outVars);
-  std::vector<uint32_t> stored;  // each output stream's element
-  for (size_t k = 0; k < iface_.outputs.size(); ++k) {
-    const InterfaceVar& v = iface_.outputs[k];
-    const Type* top = v.param >= 0 ? entry->params[v.param]->type : entry->type;
-    uint32_t value = v.param >= 0 ? b_.value(spv::OpLoad, typeId(top), {outVars[v.param]}) : result;
-    for (int f : v.fieldPath) {
-      top = top->kind == TypeKind::Array ? top->element : top->fields[f];
-      value = b_.value(spv::OpCompositeExtract, typeId(top), {value, static_cast<uint32_t>(f)});
-    }
-    auto [var, et] = outStreams[k];
-    const Type* same = types_.withScalar(v.type, et->scalar);
-    value = convertValue(value, v.type, same);
-    if (et->components() != v.type->components()) {  // a float3 goes out as (x, y, z, 0)
-      std::vector<uint32_t> parts;
-      for (uint32_t c = 0; c < v.type->components(); ++c)
-        parts.push_back(b_.value(spv::OpCompositeExtract, scalarTypeId(et->scalar), {value, c}));
-      parts.push_back(constant(types_.scalar(et->scalar), 0));
-      value = b_.value(spv::OpCompositeConstruct, typeId(et), parts);
-    }
-    stored.push_back(value);
-  }
-  uint32_t store = b_.id(), merge = b_.id();
-  b_.op(spv::OpSelectionMerge, {merge, 0});
-  b_.op(spv::OpBranchConditional, {inRange, store, merge});
-  b_.label(store);
-  for (size_t k = 0; k < outStreams.size(); ++k) {
-    auto [var, et] = outStreams[k];
-    uint32_t p = b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, typeId(et)), {var, b_.constInt(0), gid});
-    b_.op(spv::OpStore, {p, stored[k]});
-  }
-  b_.op(spv::OpBranch, {merge});
-  b_.label(merge);
-  b_.op(spv::OpReturn);
-  b_.endFunction();
-  b_.entryPoint(spv::ExecutionModelGLCompute, mainId, "main", interfaceIds_);
-  b_.executionMode(mainId, spv::ExecutionModeLocalSize, {opts_.computeLocalSize, 1, 1});
-  refl->computeLocalSize = opts_.computeLocalSize;
-  refl->computeCountOffset = 0;
 }
 
 std::vector<uint32_t> Lowerer::run(Reflection* refl) {

@@ -1,7 +1,8 @@
 // The lowering's shared state; split by area: lower_types.cpp (types,
 // constants, conversions), lower_expr.cpp (expressions and l-values),
 // lower_builtins.cpp (the standard library), lower_stmt.cpp (statements and
-// functions), lower_entry.cpp (the entry wrapper for each mode, reflection).
+// functions), lower_entry.cpp (the entry wrapper for each mode, reflection),
+// lower_compute.cpp (the compute batch wrapper).
 //
 // Representation: a Cg floatRxC is a SPIR-V matrix of R columns, each a
 // vecC holding one Cg row, as glslang and DXC represent HLSL matrices. So
@@ -38,6 +39,9 @@ struct LValue {
 
 // A sampler known at compile time: a variable and the field path down to it.
 using SamplerKey = std::pair<const VarDecl*, std::vector<int>>;
+
+// An interface path as a SPIR-V name: "IN.position" -> "IN_position".
+std::string varName(const std::string& path);
 
 class Lowerer {
  public:
@@ -132,12 +136,20 @@ class Lowerer {
   void buildSamplers();
   void entryWrapper(Reflection* refl);
   void graphicsWrapper(Reflection* refl);
-  void computeWrapper(Reflection* refl);
   void initStatics();
   uint32_t callEntry(const std::vector<uint32_t>& inValues, std::vector<uint32_t>* outVars);
   std::vector<uint32_t> entryArguments(std::map<int, std::map<std::vector<int>, uint32_t>>& leaves);
   uint32_t assembleInput(const Type* t, int param, std::vector<int>& path,
                          const std::map<std::vector<int>, uint32_t>& leaves);
+
+  // ---- lower_compute.cpp
+  struct Stream;
+  void computeWrapper(Reflection* refl);
+  const Type* streamElement(const Type* t);
+  Stream inputStream(const InterfaceVar& v, uint32_t binding);
+  Stream outputStream(const InterfaceVar& v, uint32_t binding);
+  std::vector<uint32_t> computeVertex(const std::vector<Stream>& in, const std::vector<Stream>& out, uint32_t vertex);
+  std::vector<uint32_t> packOutput(const Stream& s, const std::vector<uint32_t>& values);
 
   const TranslationUnit& tu_;
   const EntryInterface& iface_;

@@ -16,8 +16,10 @@ namespace cgvk::program {
 namespace {
 
 // One buffer: an input's or an output's values, computeStride bytes a
-// vertex. Outputs are storage buffers; inputs are uniform texel buffers read
-// through one view a dispatch (the compute form fetches them as texels).
+// vertex. Outputs are storage buffers, with room for the vertex count
+// rounded up to whole invocations (Reflection::computeVertices); inputs are
+// uniform texel buffers read through one view a dispatch (the compute form
+// fetches them as texels).
 struct Stream {
   size_t varying = 0;       // index into reflection.inputs or .outputs
   uint32_t binding = 0;
@@ -31,15 +33,15 @@ struct Stream {
 
 ScalarKind storedKind(ScalarKind k) { return k == ScalarKind::Half || k == ScalarKind::Fixed ? ScalarKind::Float : k; }
 
-// The texel format of an input stream: 1, 2 or 4 32-bit words of its kind.
-// Uniform texel buffers of all nine are mandatory in Vulkan 1.0.
-VkFormat texelFormat(const Stream& s) {
-  static constexpr VkFormat kFormats[3][3] = {
-      {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT},
-      {VK_FORMAT_R32_SINT, VK_FORMAT_R32G32_SINT, VK_FORMAT_R32G32B32A32_SINT},
-      {VK_FORMAT_R32_UINT, VK_FORMAT_R32G32_UINT, VK_FORMAT_R32G32B32A32_UINT}};
-  const int kind = s.kind == ScalarKind::Int ? 1 : s.kind == ScalarKind::UInt ? 2 : 0;
-  return kFormats[kind][s.components == 4 ? 2 : s.components - 1];
+// The texel format of an input stream: 1 to 4 32-bit words of its kind.
+// Uniform texel buffers of 1, 2 and 4 words are mandatory in Vulkan 1.0; of
+// 3, optional (a 3-vector takes 4 words where the device lacks them).
+VkFormat texelFormat(ScalarKind kind, uint32_t components) {
+  static constexpr VkFormat kFormats[3][4] = {
+      {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT},
+      {VK_FORMAT_R32_SINT, VK_FORMAT_R32G32_SINT, VK_FORMAT_R32G32B32_SINT, VK_FORMAT_R32G32B32A32_SINT},
+      {VK_FORMAT_R32_UINT, VK_FORMAT_R32G32_UINT, VK_FORMAT_R32G32B32_UINT, VK_FORMAT_R32G32B32A32_UINT}};
+  return kFormats[kind == ScalarKind::Int ? 1 : kind == ScalarKind::UInt ? 2 : 0][components - 1];
 }
 
 class ComputeProgram final : public VertexProgram {
@@ -94,6 +96,11 @@ class ComputeProgram final : public VertexProgram {
   void updateDescriptors(uint32_t chunks, uint32_t vertexCount);
   void destroyViews() noexcept;
   const Stream& findOutput(std::string_view key) const;
+  // `vertices` rounded up to whole invocations: what the outputs hold.
+  VkDeviceSize padded(VkDeviceSize vertices) const {
+    const uint32_t v = module_.reflection.computeVertices;
+    return (vertices + v - 1) / v * v;
+  }
   void destroy() noexcept;
 
   // Declared first so that it is destroyed last: every Vulkan object below
@@ -138,6 +145,11 @@ void ComputeProgram::checkInterface() {
   if (r.stage != Stage::Vertex) throw Error("the program is a fragment program; VertexProgram runs vertex programs");
   if (r.computeLocalSize == 0)
     throw Error("the program was not compiled for batch runs: compile it with VertexOutputMode::Compute");
+  if (r.computeVertices != 1 && r.computeVertices != 2 && r.computeVertices != 4)
+    throw Error("reflection gives " + std::to_string(r.computeVertices) + " vertices an invocation; expected 1, 2 or 4");
+  if (r.computeInt64 && !device_->int64())
+    throw Error("the program stores 64-bit words (CompileOptions::computeWideStores) and Vulkan device '" +
+                device_->info().name + "' lacks shaderInt64; compile it without computeWideStores");
   if (!r.samplers.empty())
     throw Error("the program uses sampler '" + r.samplers[0].path + "'; textures are not supported by vertex runs yet");
   if (r.outputs.empty()) throw Error("the program has no outputs");
@@ -173,6 +185,12 @@ void ComputeProgram::checkInterface() {
     s.components = words;
     // Bools are written as 32-bit integers (0 or 1).
     s.kind = v.type.scalar == ScalarKind::Bool ? ScalarKind::UInt : storedKind(v.type.scalar);
+    // A 3-vector input travels as 3 words where the device reads such
+    // texels (the fetch gives the same vec4 either way): a quarter less to
+    // read, and packed data is copied as it is.
+    if (&list == &inputs_ && v.type.components() == 3 &&
+        (device_->bufferFeatures(texelFormat(s.kind, 3)) & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
+      s.components = 3;
     list.push_back(std::move(s));
     widest = std::max(widest, v.computeStride);
   };
@@ -188,10 +206,11 @@ void ComputeProgram::checkInterface() {
   // One dispatch covers at most what its group count and the widest stream's
   // descriptor range allow; a longer run takes several, each with its own
   // descriptor set starting at an offset aligned for the device.
-  uint64_t byGroups = uint64_t(limits.maxComputeWorkGroupCount[0]) * r.computeLocalSize;
+  const uint64_t perGroup = uint64_t(r.computeLocalSize) * r.computeVertices;
+  uint64_t byGroups = uint64_t(limits.maxComputeWorkGroupCount[0]) * perGroup;
   uint64_t byRange = std::min<uint64_t>(limits.maxStorageBufferRange / widest, limits.maxTexelBufferElements);
   uint64_t align = std::max<uint64_t>(
-      {r.computeLocalSize, limits.minStorageBufferOffsetAlignment, limits.minTexelBufferOffsetAlignment, 1});
+      {perGroup, limits.minStorageBufferOffsetAlignment, limits.minTexelBufferOffsetAlignment, 1});
   uint64_t chunk = std::min<uint64_t>({byGroups, byRange, std::numeric_limits<uint32_t>::max()}) / align * align;
   if (chunk == 0) throw Error("the device's compute limits leave no room for a dispatch");
   chunkVertices_ = static_cast<uint32_t>(chunk);
@@ -378,7 +397,7 @@ void ComputeProgram::updateDescriptors(uint32_t chunks, uint32_t vertexCount) {
       VkBufferViewCreateInfo info{};
       info.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO;
       info.buffer = s.buffer.handle();
-      info.format = texelFormat(s);
+      info.format = texelFormat(s.kind, s.components);
       info.offset = first * s.components * 4;
       info.range = count * s.components * 4;
       VkBufferView view = VK_NULL_HANDLE;
@@ -416,7 +435,7 @@ void ComputeProgram::updateDescriptors(uint32_t chunks, uint32_t vertexCount) {
     }
     for (const Stream& s : outputs_)
       add(s.binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, s.buffer.handle(), first * s.components * 4,
-          count * s.components * 4);
+          padded(count) * s.components * 4);
   }
   api.vkUpdateDescriptorSets(dev, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
   descriptorsStale_ = false;
@@ -438,7 +457,7 @@ void ComputeProgram::run(uint32_t vertexCount) {
   if (vertexCount == 0) return;
 
   for (Stream& s : outputs_) {
-    VkDeviceSize bytes = VkDeviceSize(vertexCount) * s.components * 4;
+    VkDeviceSize bytes = padded(vertexCount) * s.components * 4;
     if (bytes > s.buffer.size()) {
       s.buffer = vk::Buffer(*device_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::Buffer::Access::Upload);
       descriptorsStale_ = true;
@@ -458,7 +477,8 @@ void ComputeProgram::run(uint32_t vertexCount) {
       const uint32_t count = std::min(chunkVertices_, vertexCount - c * chunkVertices_);
       api.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &sets_[c], 0, nullptr);
       api.vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, r.computeCountOffset, 4, &count);
-      api.vkCmdDispatch(cmd, (count + r.computeLocalSize - 1) / r.computeLocalSize, 1, 1);
+      const uint64_t perGroup = uint64_t(r.computeLocalSize) * r.computeVertices;
+      api.vkCmdDispatch(cmd, uint32_t((count + perGroup - 1) / perGroup), 1, 1);
     }
     // The outputs must be visible to the host before readback.
     VkMemoryBarrier barrier{};
@@ -574,25 +594,32 @@ class AutoProgram final : public VertexProgram {
   VertexProgram* last_ = nullptr;
 };
 
-CompileOptions computeOptions(const CompileOptions& options) {
-  CompileOptions o = options;
-  o.vertexMode = VertexOutputMode::Compute;
-  o.stage = Stage::Vertex;
-  return o;
-}
-
 // Graphics and Compute programs from a compile function of the options;
 // Auto compiles both.
 template <typename Compile>
 std::shared_ptr<VertexProgram> create(std::shared_ptr<Device> device, const CompileOptions& options,
                                       const RunOptions& run, Compile compile, auto graphics) {
   if (run.mode == RunMode::Graphics) return graphics();
-  auto computed = VertexProgram::fromCompiledCompute(device, compile(computeOptions(options)));
+  auto computed = VertexProgram::fromCompiledCompute(device, compile(computeOptions(options, *vulkanDevice(device))));
   if (run.mode == RunMode::Compute) return computed;
   return makeAutoProgram(graphics(), std::move(computed), run.computeThreshold);
 }
 
 }  // namespace
+
+CompileOptions computeOptions(const CompileOptions& options, const vk::VulkanDevice& device) {
+  CompileOptions o = options;
+  o.vertexMode = VertexOutputMode::Compute;
+  o.stage = Stage::Vertex;
+  if (o.computeVertices == 0 && device.info().type == "cpu") {
+    // llvmpipe stores each lane's words one at a time and reads the
+    // uniforms again for each group of lanes: four vertices a lane and
+    // 64-bit words take C6E3v from 216 to 122 instructions a vertex.
+    o.computeVertices = 4;
+    o.computeWideStores = device.int64();
+  }
+  return o;
+}
 
 std::shared_ptr<vk::VulkanDevice> vulkanDevice(const std::shared_ptr<Device>& device) {
   if (!device) throw Error("no device: create one with cgvk::Device::create()");

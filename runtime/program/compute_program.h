@@ -4,7 +4,8 @@
 //
 // Each varying input is its own uniform texel buffer and each output its own
 // storage buffer (set 0, binding Varying::computeBinding,
-// Varying::computeStride bytes a vertex), the uniform block sits at set 0
+// Varying::computeStride bytes a vertex; a 3-vector input 12 where the
+// device reads R32G32B32 texels), the uniform block sits at set 0
 // binding 0, and a push constant holds the vertex count. Inputs are texels
 // because drivers fetch those with vector gathers, where a storage-buffer
 // read may loop over the lanes (lavapipe: 1.6x faster for C6E3v's inputs).
@@ -26,6 +27,13 @@ namespace cgvk::program {
 // A program from a module compiled with VertexOutputMode::Compute. Throws
 // cgvk::Error when the module is not one or the device cannot run it.
 std::shared_ptr<VertexProgram> makeComputeProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult module);
+
+// The options a vertex program's compute form compiles with on `device`:
+// the caller's, in VertexOutputMode::Compute, with the device's batch shape
+// where the caller left CompileOptions::computeVertices at 0: on a CPU
+// device four vertices an invocation, stored as 64-bit words where the
+// device has shaderInt64; on a GPU one vertex an invocation.
+CompileOptions computeOptions(const CompileOptions& options, const vk::VulkanDevice& device);
 
 // RunMode::Auto: `graphics` for runs under `threshold` vertices, `compute`
 // from there on. Uniforms and inputs go to both.

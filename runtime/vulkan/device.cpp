@@ -207,6 +207,7 @@ void VulkanDevice::choosePhysicalDevice() {
     throw Error(who + " lacks transform feedback (VK_EXT_transform_feedback), which cgvk needs to read vertex "
                 "outputs back");
   if (!v13.dynamicRendering) throw Error(who + " lacks dynamicRendering");
+  int64_ = features.features.shaderInt64 == VK_TRUE;
 
   uint32_t familyCount = 0;
   api_.vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
@@ -220,6 +221,12 @@ void VulkanDevice::choosePhysicalDevice() {
     }
   }
   if (!found) throw Error(who + " has no graphics queue");
+}
+
+VkFormatFeatureFlags VulkanDevice::bufferFeatures(VkFormat format) const {
+  VkFormatProperties props{};
+  api_.vkGetPhysicalDeviceFormatProperties(physical_, format, &props);
+  return props.bufferFeatures;
 }
 
 void VulkanDevice::createDevice() {
@@ -240,6 +247,7 @@ void VulkanDevice::createDevice() {
   VkPhysicalDeviceFeatures2 features{};
   features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
   features.pNext = &v13;
+  features.features.shaderInt64 = int64_ ? VK_TRUE : VK_FALSE;
 
   const char* extensions[] = {VK_EXT_TRANSFORM_FEEDBACK_EXTENSION_NAME};
   VkDeviceCreateInfo info{};

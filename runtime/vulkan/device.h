@@ -40,6 +40,10 @@ class VulkanDevice final : public Device {
   VkDevice handle() const { return device_; }
   const VkPhysicalDeviceLimits& limits() const { return limits_; }
   const VkPhysicalDeviceTransformFeedbackPropertiesEXT& captureLimits() const { return xfb_; }
+  // shaderInt64, enabled when the device has it (compute batches' 64-bit stores).
+  bool int64() const { return int64_; }
+  // What buffers of `format` may be used for (vkGetPhysicalDeviceFormatProperties).
+  VkFormatFeatureFlags bufferFeatures(VkFormat format) const;
 
   // A memory type among `typeBits` with all `required` flags, preferring one
   // that also has `preferred`; throws when there is none.
@@ -66,6 +70,7 @@ class VulkanDevice final : public Device {
   VkPhysicalDeviceTransformFeedbackPropertiesEXT xfb_{};
   VkPhysicalDeviceMemoryProperties memory_{};
   uint32_t queueFamily_ = 0;
+  bool int64_ = false;
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
   VkCommandPool pool_ = VK_NULL_HANDLE;

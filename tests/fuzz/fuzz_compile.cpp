@@ -64,6 +64,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     compileAndCheck(source, o, "vertex transform feedback -O0");
     o.vertexMode = cgvk::VertexOutputMode::Compute;
     compileAndCheck(source, o, "vertex compute -O0");
+    o.computeVertices = 4;  // the shape the runtime takes on CPU devices
+    o.computeWideStores = true;
+    compileAndCheck(source, o, "vertex compute, 4 vertices with 64-bit stores, -O0");
   } else {
     o.stage = cgvk::Stage::Fragment;
     compileAndCheck(source, o, "fragment -O1");

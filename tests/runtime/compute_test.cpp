@@ -264,6 +264,74 @@ TEST(Compute, UnsignedValuesAboveTwoToThe31) {
   EXPECT_TRUE(device->validationMessages().empty());
 }
 
+// Every batch shape (vertices an invocation, 32- or 64-bit stores) gives the
+// values worked by hand, for outputs of 1 to 4 words of each kind, for
+// counts that leave the last invocation part full; a static global starts
+// afresh for each vertex, as it does in a draw. The runtime's own pick for
+// lavapipe, a CPU device, is four vertices with 64-bit stores.
+TEST(Compute, EveryBatchShapeGivesTheFormulasValues) {
+  auto device = validatedDevice();
+  const char* source =
+      "static float counter = 1;\n"
+      "void main(float4 p : POSITION, float3 n : NORMAL, int i : TEXCOORD0, uint u : TEXCOORD1,\n"
+      "          out float4 oPos : POSITION, out float3 oN : TEXCOORD0, out float2 o2 : TEXCOORD1,\n"
+      "          out float f : TEXCOORD2, out int oi : TEXCOORD3, out uint ou : TEXCOORD4, out int2 oi2 : TEXCOORD5) {\n"
+      "  counter += p.x;\n"
+      "  oPos = p * counter;\n"
+      "  oN = n;\n"
+      "  o2 = p.yz;\n"
+      "  f = counter;\n"
+      "  oi = i * 2;\n"
+      "  ou = u + 1;\n"
+      "  oi2 = int2(i, -i);\n"
+      "}\n";
+  constexpr uint32_t kMost = 1031;
+  const std::vector<float> p = values(kMost * 4, 7, -3, 3), n = values(kMost * 3, 8, -1, 1);
+  std::vector<int32_t> i(kMost);
+  std::vector<uint32_t> u(kMost);
+  for (uint32_t v = 0; v < kMost; ++v) i[v] = int32_t(v * 7919 % 20011) - 10000, u[v] = 4000000000u + v;
+  CompileOptions options;
+  options.vertexMode = VertexOutputMode::Compute;
+  for (uint32_t vertices : {1u, 2u, 4u})
+    for (bool wide : {false, true}) {
+      options.computeVertices = vertices;
+      options.computeWideStores = wide;
+      auto program = VertexProgram::fromCompiledCompute(device, compile(source, "shapes.cg", options));
+      program->setInput("POSITION", p, 4);
+      program->setInput("NORMAL", n, 3);
+      program->setInput("TEXCOORD0", i, 1);
+      program->setInput("TEXCOORD1", u, 1);
+      for (uint32_t count : {1u, 2u, 3u, 5u, 258u, kMost}) {
+        const std::string what = std::to_string(vertices) + (wide ? " wide, " : ", ") + std::to_string(count);
+        program->run(count);
+        std::vector<float> oPos = program->output("oPos"), oN = program->output("oN"), o2 = program->output("o2"),
+                           f = program->output("f");
+        std::vector<int32_t> oi = program->outputInts("oi"), ou = program->outputInts("ou"),
+                             oi2 = program->outputInts("oi2");
+        ASSERT_EQ(oPos.size(), count * 4u) << what;
+        ASSERT_EQ(ou.size(), count) << what;
+        for (uint32_t v = 0; v < count; ++v) {
+          const float counter = 1.0f + p[v * 4];
+          for (int k = 0; k < 4; ++k) ASSERT_EQ(oPos[v * 4 + k], p[v * 4 + k] * counter) << what << ", vertex " << v;
+          for (int k = 0; k < 3; ++k) ASSERT_EQ(oN[v * 3 + k], n[v * 3 + k]) << what;
+          ASSERT_EQ(o2[v * 2], p[v * 4 + 1]) << what;
+          ASSERT_EQ(o2[v * 2 + 1], p[v * 4 + 2]) << what;
+          ASSERT_EQ(f[v], counter) << what;
+          ASSERT_EQ(oi[v], 2 * i[v]) << what;
+          ASSERT_EQ(uint32_t(ou[v]), u[v] + 1) << what;
+          ASSERT_EQ(oi2[v * 2], i[v]) << what;
+          ASSERT_EQ(oi2[v * 2 + 1], -i[v]) << what;
+        }
+      }
+    }
+  options.computeVertices = 0;
+  options.entry = "C6E3v_keyFrame";
+  auto picked = VertexProgram::fromFile(device, sample("C6E3v_keyFrame.cg"), options, {RunMode::Compute});
+  EXPECT_EQ(picked->reflection().computeVertices, 4u);
+  EXPECT_TRUE(picked->reflection().computeInt64);
+  EXPECT_TRUE(device->validationMessages().empty());
+}
+
 TEST(Compute, RejectsModulesNotCompiledForIt) {
   auto device = validatedDevice();
   CompileOptions options;
@@ -274,6 +342,15 @@ TEST(Compute, RejectsModulesNotCompiledForIt) {
     FAIL() << "a capture module was accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("VertexOutputMode::Compute"), std::string::npos) << e.what();
+  }
+  options.vertexMode = VertexOutputMode::Compute;
+  CompileResult odd = compileFile(sample("C6E3v_keyFrame.cg"), options);
+  odd.reflection.computeVertices = 3;
+  try {
+    VertexProgram::fromCompiledCompute(device, odd);
+    FAIL() << "3 vertices an invocation were accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("expected 1, 2 or 4"), std::string::npos) << e.what();
   }
 }
 

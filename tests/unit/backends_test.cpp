@@ -342,6 +342,63 @@ TEST(BackendsOptimize, ComputeWrapperBranchesAroundTheStoresOnly) {
   }
 }
 
+// Several vertices an invocation and 64-bit stores: each output's words go
+// out together, in as few stores as the packing allows, and only the stores
+// and their addresses are behind the branch. By hand: V vertices of a float4
+// are 4V words, of a float V words; 64-bit units pair them where their count
+// is even; a store writes a vector of up to four units.
+TEST(BackendsOptimize, ComputeShapesStoreEachOutputsWordsTogether) {
+  const char* source =
+      "void vs(float3 a : POSITION, float4 c : COLOR, uniform float4x4 m, uniform float k,\n"
+      "        out float4 p : POSITION, out float4 oc : COLOR, out float f : FOG) {\n"
+      "  p = mul(m, float4(a * k, 1));\n"
+      "  oc = c;\n"
+      "  f = a.x;\n"
+      "}\n";
+  struct Shape {
+    uint32_t vertices;
+    bool wide;
+    size_t stores;  // p, oc and f together
+    bool int64;
+  };
+  const Shape shapes[] = {{1, false, 1 + 1 + 1, false}, {1, true, 1 + 1 + 1, true},  {2, false, 2 + 2 + 1, false},
+                          {2, true, 1 + 1 + 1, true},   {4, false, 4 + 4 + 1, false}, {4, true, 2 + 2 + 1, true}};
+  for (const Shape& shape : shapes)
+    for (int level : {0, 1}) {
+      cgvk::CompileOptions options;
+      options.entry = "vs";
+      options.optimizationLevel = level;
+      options.vertexMode = cgvk::VertexOutputMode::Compute;
+      options.computeVertices = shape.vertices;
+      options.computeWideStores = shape.wide;
+      cgvk::CompileResult r = cgvk::compile(source, "batch.cg", options);
+      const std::string what = std::to_string(shape.vertices) + (shape.wide ? " wide" : "") + " -O" +
+                               std::to_string(level);
+      ASSERT_TRUE(r.ok()) << what;
+      EXPECT_EQ(r.reflection.computeVertices, shape.vertices) << what;
+      EXPECT_EQ(r.reflection.computeInt64, shape.int64) << what;
+      std::string text = disassemble(r.spirv);
+      EXPECT_EQ(text.find("OpCapability Int64") != std::string::npos, shape.int64) << what;
+      EXPECT_EQ(count(text, "OpImageFetch"), 2 * shape.vertices) << what;
+      size_t branch = text.find("OpBranchConditional");
+      ASSERT_NE(branch, std::string::npos) << text;
+      EXPECT_EQ(count(text, "OpBranchConditional"), 1u) << text;
+      std::string guarded = text.substr(branch, text.find("OpReturn", branch) - branch);
+      EXPECT_EQ(count(guarded, "OpStore"), shape.stores) << what << "\n" << guarded;
+      EXPECT_EQ(count(guarded, " = Op"), count(guarded, "OpAccessChain") + count(guarded, "OpLabel") +
+                                             count(guarded, "OpIMul") + count(guarded, "OpIAdd"))
+          << guarded;
+    }
+  cgvk::CompileOptions options;
+  options.entry = "vs";
+  options.vertexMode = cgvk::VertexOutputMode::Compute;
+  options.computeVertices = 3;
+  cgvk::CompileResult r = cgvk::compile(source, "batch.cg", options);
+  EXPECT_FALSE(r.ok());
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_NE(r.diagnostics[0].message.find("1, 2 or 4"), std::string::npos) << r.diagnostics[0].message;
+}
+
 // The front end alone (no spirv-opt), with or without lowering calls in place.
 std::vector<uint32_t> lowered(const std::string& source, const char* entry, bool inlineCalls) {
   SourceManager sm;

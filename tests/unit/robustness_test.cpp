@@ -336,6 +336,12 @@ TEST(Robustness, FuzzerRegressionsStayFixed) {
           for (VertexOutputMode m : {VertexOutputMode::TransformFeedback, VertexOutputMode::Compute}) {
             o.vertexMode = m;
             checkResult(compile(text, "/nonexistent/fuzz.cg", o), what);
+            if (m != VertexOutputMode::Compute) continue;
+            o.computeVertices = 4;  // the runtime's shape on CPU devices
+            o.computeWideStores = true;
+            checkResult(compile(text, "/nonexistent/fuzz.cg", o), what);
+            o.computeVertices = 0;
+            o.computeWideStores = false;
           }
       }
       ++n;

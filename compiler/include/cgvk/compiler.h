@@ -51,6 +51,16 @@ struct CompileOptions {
   // of an unoptimized compile. A fault of cgvk's would then reach the driver
   // instead of being reported as an internal error.
   bool validate = true;
+  // Compute batch mode (VertexOutputMode::Compute): the vertices each
+  // invocation runs (1, 2 or 4; 0 takes 1, or lets the runtime pick for its
+  // device), and whether outputs are stored as 64-bit words where their
+  // words pair up (the module then declares Int64: the device needs
+  // shaderInt64). The runtime runs four vertices an invocation with 64-bit
+  // stores on CPU devices, where lavapipe stores each lane's words one at a
+  // time, and one vertex with 32-bit stores on GPUs, whose lanes' stores
+  // combine.
+  uint32_t computeVertices = 0;
+  bool computeWideStores = false;
 };
 
 struct CompileResult {

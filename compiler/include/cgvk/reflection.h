@@ -39,7 +39,9 @@ struct Varying {
   // Compute batch mode (VertexOutputMode::Compute): the binding of this
   // input's uniform texel buffer (R32, R32G32 or R32G32B32A32 of its scalar
   // kind) or this output's storage buffer; each element occupies
-  // computeStride bytes.
+  // computeStride bytes. The texel fetch gives a vec4 whatever the view's
+  // format, so a 3-vector input may also be read through an R32G32B32 view
+  // (12 bytes a vertex), as the runtime does where the device allows it.
   int32_t computeBinding = -1;
   uint32_t computeStride = 0;
 };
@@ -92,6 +94,13 @@ struct Reflection {
   // the vertex count (a uint).
   uint32_t computeLocalSize = 0;
   uint32_t computeCountOffset = 0;
+  // Compute batch mode: vertices an invocation runs (invocation i runs
+  // vertices i * computeVertices and on), and whether some output is stored
+  // as 64-bit words (the device needs shaderInt64). Each output buffer holds
+  // the vertex count rounded up to a multiple of computeVertices: the last
+  // invocation stores its vertices past the count too (copies of the last).
+  uint32_t computeVertices = 1;
+  bool computeInt64 = false;
 };
 
 const char* stageName(Stage stage);
