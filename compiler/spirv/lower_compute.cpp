@@ -104,7 +104,9 @@ void Lowerer::computeWrapper(Reflection* refl) {
       r.parameter = v.param;
       if (output) r.builtin = v.builtin;
       r.computeBinding = static_cast<int32_t>(binding);
-      r.computeStride = 4 * streamComponents(v.type);
+      // An input's texels may be 3 words (what a device lacking such texel
+      // buffers reads through 4-word views); an output's float3 takes 4.
+      r.computeStride = 4 * (output ? streamComponents(v.type) : v.type->components());
       (output ? out : in).push_back(output ? outputStream(v, binding) : inputStream(v, binding));
       (output ? refl->outputs : refl->inputs).push_back(r);
       ++binding;

@@ -23,7 +23,7 @@ namespace {
 struct Stream {
   size_t varying = 0;       // index into reflection.inputs or .outputs
   uint32_t binding = 0;
-  uint32_t components = 0;  // 32-bit words a vertex (1, 2 or 4: a float3 travels as 4)
+  uint32_t components = 0;  // 32-bit words a vertex (an output float3 travels as 4, an input one as 3 or 4)
   ScalarKind kind = ScalarKind::Float;  // Float, Int or UInt as stored
   vk::Buffer buffer;
   std::vector<VkBufferView> views;  // inputs: one a dispatch
@@ -172,7 +172,8 @@ void ComputeProgram::checkInterface() {
       throw Error(std::string(what) + " " + describeVarying(v) + ": bool inputs are not allowed");
     if (v.type.matrix || v.type.components() == 0 || v.type.components() > 4)
       throw Error(std::string(what) + " " + describeVarying(v) + ": only scalar and vector varyings are supported");
-    const uint32_t words = v.type.components() == 3 ? 4 : v.type.components();
+    const bool input = &list == &inputs_;
+    const uint32_t words = v.type.components() == 3 && !input ? 4 : v.type.components();
     if (v.computeBinding < 0 || v.computeStride != 4 * words)
       throw Error("reflection gives " + std::string(what) + " " + describeVarying(v) + " binding " +
                   std::to_string(v.computeBinding) + " and stride " + std::to_string(v.computeStride) +
@@ -185,12 +186,10 @@ void ComputeProgram::checkInterface() {
     s.components = words;
     // Bools are written as 32-bit integers (0 or 1).
     s.kind = v.type.scalar == ScalarKind::Bool ? ScalarKind::UInt : storedKind(v.type.scalar);
-    // A 3-vector input travels as 3 words where the device reads such
-    // texels (the fetch gives the same vec4 either way): a quarter less to
-    // read, and packed data is copied as it is.
-    if (&list == &inputs_ && v.type.components() == 3 &&
-        (device_->bufferFeatures(texelFormat(s.kind, 3)) & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
-      s.components = 3;
+    // A 3-vector input travels as 4 words where the device cannot read
+    // 3-word texels (the fetch gives the same vec4 either way).
+    if (words == 3 && !(device_->bufferFeatures(texelFormat(s.kind, 3)) & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
+      s.components = 4;
     list.push_back(std::move(s));
     widest = std::max(widest, v.computeStride);
   };
