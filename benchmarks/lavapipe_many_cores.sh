@@ -22,7 +22,11 @@ export LD_LIBRARY_PATH=$PWD/.h100:/opt/lvp/usr/lib/x86_64-linux-gnu:/opt/lvp/lib
 export CGVK_BENCH_SOURCE_DIR=$PWD
 out=${OUT:-/tmp}
 echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+# TWO_CORES=1: llvmpipe's two threads and the loops on two of the cores, as
+# on a 2-core machine (LP_NUM_THREADS, taskset).
+pin=
+[ "${TWO_CORES:-0}" = 1 ] && export LP_NUM_THREADS=2 && pin="taskset -c 2,3"
 for n in 1048576 16777216; do
-  CGVK_BENCH_VERTICES=$n .h100/cgvk_throughput_bench --benchmark_filter='BM_Batch/./0|BM_Native|BM_Copy|BM_GeneratedCode' \
+  CGVK_BENCH_VERTICES=$n $pin .h100/cgvk_throughput_bench --benchmark_filter='BM_Batch/./0|BM_Native|BM_Copy|BM_GeneratedCode' \
     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>&1 | tee "$out/lavapipe_$n.txt"
 done
