@@ -155,11 +155,9 @@ void Lowerer::computeWrapper(Reflection* refl) {
   for (size_t k = 0; k < out.size() && !failed_; ++k) {
     const Stream& s = out[k];
     const uint32_t elementType = s.length == 1 ? s.unitType : b_.typeVector(s.unitType, s.length);
+    const uint32_t firstElement = s.stores == 1 ? gid : b_.value(spv::OpIMul, uintT, {gid, b_.constUint(s.stores)});
     for (uint32_t m = 0; m < s.stores; ++m) {
-      uint32_t index = s.stores == 1 ? gid
-                                     : b_.value(spv::OpIAdd, uintT,
-                                                {b_.value(spv::OpIMul, uintT, {gid, b_.constUint(s.stores)}),
-                                                 b_.constUint(m)});
+      uint32_t index = m == 0 ? firstElement : b_.value(spv::OpIAdd, uintT, {firstElement, b_.constUint(m)});
       uint32_t p = b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, elementType),
                             {s.variable, b_.constInt(0), index});
       b_.op(spv::OpStore, {p, elements[k][m]});

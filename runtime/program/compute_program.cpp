@@ -101,6 +101,10 @@ class ComputeProgram final : public VertexProgram {
     const uint32_t v = module_.reflection.computeVertices;
     return (vertices + v - 1) / v * v;
   }
+  // The vertices one workgroup runs.
+  uint64_t groupVertices() const {
+    return uint64_t(module_.reflection.computeLocalSize) * module_.reflection.computeVertices;
+  }
   void destroy() noexcept;
 
   // Declared first so that it is destroyed last: every Vulkan object below
@@ -205,11 +209,10 @@ void ComputeProgram::checkInterface() {
   // One dispatch covers at most what its group count and the widest stream's
   // descriptor range allow; a longer run takes several, each with its own
   // descriptor set starting at an offset aligned for the device.
-  const uint64_t perGroup = uint64_t(r.computeLocalSize) * r.computeVertices;
-  uint64_t byGroups = uint64_t(limits.maxComputeWorkGroupCount[0]) * perGroup;
+  uint64_t byGroups = uint64_t(limits.maxComputeWorkGroupCount[0]) * groupVertices();
   uint64_t byRange = std::min<uint64_t>(limits.maxStorageBufferRange / widest, limits.maxTexelBufferElements);
   uint64_t align = std::max<uint64_t>(
-      {perGroup, limits.minStorageBufferOffsetAlignment, limits.minTexelBufferOffsetAlignment, 1});
+      {groupVertices(), limits.minStorageBufferOffsetAlignment, limits.minTexelBufferOffsetAlignment, 1});
   uint64_t chunk = std::min<uint64_t>({byGroups, byRange, std::numeric_limits<uint32_t>::max()}) / align * align;
   if (chunk == 0) throw Error("the device's compute limits leave no room for a dispatch");
   chunkVertices_ = static_cast<uint32_t>(chunk);
@@ -476,8 +479,7 @@ void ComputeProgram::run(uint32_t vertexCount) {
       const uint32_t count = std::min(chunkVertices_, vertexCount - c * chunkVertices_);
       api.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &sets_[c], 0, nullptr);
       api.vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, r.computeCountOffset, 4, &count);
-      const uint64_t perGroup = uint64_t(r.computeLocalSize) * r.computeVertices;
-      api.vkCmdDispatch(cmd, uint32_t((count + perGroup - 1) / perGroup), 1, 1);
+      api.vkCmdDispatch(cmd, uint32_t((count + groupVertices() - 1) / groupVertices()), 1, 1);
     }
     // The outputs must be visible to the host before readback.
     VkMemoryBarrier barrier{};
