@@ -3,6 +3,12 @@
 // (LowerOptions::computeVertices), reading each input from a uniform texel
 // buffer and writing each output to a storage buffer.
 //
+// An input whose words for the invocation's vertices fill whole 4-word
+// texels (a float2 with 2 or 4 vertices, a float3 with 4, a float4 always)
+// is read as R32G32B32A32 texels of its packed words, the invocation's
+// texels at once: lavapipe's fetch of a 3-word texel costs it twice one of
+// 4 words, so four float3 vertices take 3 fetches instead of 4 slower ones.
+//
 // Outputs are stored together for the invocation's vertices: their words in
 // order, as 32-bit words or, with computeWideStores, as 64-bit words where
 // they pair up, in vectors of up to four. lavapipe stores each lane's words
@@ -35,6 +41,9 @@ const Type* Lowerer::streamElement(const Type* t) {
 struct Lowerer::Stream {
   uint32_t variable = 0;
   const Type* element = nullptr;  // a vertex's value as stored (a float3 as a float4, a half as a float)
+  // Inputs: the 4-word texels an invocation fetches for its vertices' packed
+  // words, or 0 where each vertex fetches its own texel.
+  uint32_t texels = 0;
   // Outputs: each invocation stores `stores` elements of `length` units; a
   // unit is a word of the element's scalar, or a 64-bit word (`wide`).
   bool wide = false;
@@ -46,6 +55,8 @@ struct Lowerer::Stream {
 Lowerer::Stream Lowerer::inputStream(const InterfaceVar& v, uint32_t binding) {
   Stream s;
   s.element = streamElement(v.type);
+  const uint32_t words = v.type->components() * opts_.computeVertices;
+  if (words % 4 == 0) s.texels = words / 4;
   // Uniform texel buffers (R32[G32[B32A32]] of the stream's scalar): drivers
   // fetch texels with vector gathers, where a storage buffer read can cost a
   // loop over the lanes (lavapipe).
@@ -108,6 +119,7 @@ void Lowerer::computeWrapper(Reflection* refl) {
       // buffers reads through 4-word views); an output's float3 takes 4.
       r.computeStride = 4 * (output ? streamComponents(v.type) : v.type->components());
       (output ? out : in).push_back(output ? outputStream(v, binding) : inputStream(v, binding));
+      if (!output) r.computeTexelWords = in.back().texels ? 4 : v.type->components();
       (output ? refl->outputs : refl->inputs).push_back(r);
       ++binding;
     }
@@ -139,11 +151,32 @@ void Lowerer::computeWrapper(Reflection* refl) {
   uint32_t first = perInvocation == 1 ? gid : b_.value(spv::OpIMul, uintT, {gid, b_.constUint(perInvocation)});
   uint32_t inRange = b_.value(spv::OpULessThan, b_.typeBool(), {first, count});
   uint32_t last = b_.value(spv::OpISub, uintT, {count, b_.constUint(1)});
+  // The packed inputs' words for all the invocation's vertices (the runtime
+  // pads those buffers to whole invocations); an invocation past the end
+  // reads the last one's.
+  std::vector<std::vector<uint32_t>> words(in.size());
+  uint32_t reads = 0;
+  for (size_t k = 0; k < in.size(); ++k) {
+    const uint32_t n = in[k].texels;
+    if (n == 0) continue;
+    if (!reads) {
+      uint32_t lastInvocation =
+          perInvocation == 1 ? last : b_.value(spv::OpUDiv, uintT, {last, b_.constUint(perInvocation)});
+      reads = b_.value(spv::OpSelect, uintT, {inRange, gid, lastInvocation});
+    }
+    const uint32_t base = n == 1 ? reads : b_.value(spv::OpIMul, uintT, {reads, b_.constUint(n)});
+    const uint32_t scalarT = scalarTypeId(in[k].element->scalar);
+    for (uint32_t t = 0; t < n; ++t) {
+      uint32_t texel = fetchTexel(in[k], t == 0 ? base : b_.value(spv::OpIAdd, uintT, {base, b_.constUint(t)}));
+      for (uint32_t c = 0; c < 4; ++c) words[k].push_back(b_.value(spv::OpCompositeExtract, scalarT, {texel, c}));
+    }
+  }
   std::vector<std::vector<uint32_t>> values(out.size());  // each output's value for each vertex
   for (uint32_t j = 0; j < perInvocation && !failed_; ++j) {
     uint32_t index = j == 0 ? first : b_.value(spv::OpIAdd, uintT, {first, b_.constUint(j)});
     uint32_t valid = j == 0 ? inRange : b_.value(spv::OpULessThan, b_.typeBool(), {index, count});
-    std::vector<uint32_t> vertex = computeVertex(in, out, b_.value(spv::OpSelect, uintT, {valid, index, last}));
+    std::vector<uint32_t> vertex =
+        computeVertex(in, out, b_.value(spv::OpSelect, uintT, {valid, index, last}), words, j);
     for (size_t k = 0; k < out.size(); ++k) values[k].push_back(vertex[k]);
   }
   std::vector<std::vector<uint32_t>> elements(out.size());  // what each output's stores write
@@ -180,20 +213,26 @@ void Lowerer::computeWrapper(Reflection* refl) {
 // afresh, as each vertex of a draw sees them), and each output's value as
 // its stream stores it.
 std::vector<uint32_t> Lowerer::computeVertex(const std::vector<Stream>& in, const std::vector<Stream>& out,
-                                             uint32_t vertex) {
+                                             uint32_t vertex, const std::vector<std::vector<uint32_t>>& words,
+                                             uint32_t j) {
   const FunctionDecl* entry = iface_.entry;
   initStatics();
-  uint32_t vertexInt = b_.value(spv::OpBitcast, b_.typeInt(true), {vertex});
   std::map<int, std::map<std::vector<int>, uint32_t>> leaves;
   for (size_t k = 0; k < iface_.inputs.size(); ++k) {
     const InterfaceVar& v = iface_.inputs[k];
     const Type* et = in[k].element;
     uint32_t scalarT = scalarTypeId(et->scalar);
-    uint32_t image = b_.typeImage(spv::DimBuffer, false, false, scalarT);
-    uint32_t texels = b_.value(spv::OpImage, image, {b_.value(spv::OpLoad, b_.typeSampledImage(image), {in[k].variable})});
-    uint32_t value = b_.value(spv::OpImageFetch, b_.typeVector(scalarT, 4), {texels, vertexInt});
-    if (et->components() == 1) value = b_.value(spv::OpCompositeExtract, scalarT, {value, 0});
-    else if (et->components() == 2) value = b_.value(spv::OpVectorShuffle, typeId(et), {value, value, 0, 1});
+    uint32_t value;
+    if (in[k].texels) {  // the vertex's words of the invocation's packed ones
+      const uint32_t comps = v.type->components();
+      std::vector<uint32_t> parts(words[k].begin() + j * comps, words[k].begin() + (j + 1) * comps);
+      if (et->components() == 4 && comps == 3) parts.push_back(constant(types_.scalar(et->scalar), 1));
+      value = parts.size() == 1 ? parts[0] : b_.value(spv::OpCompositeConstruct, typeId(et), parts);
+    } else {
+      value = fetchTexel(in[k], vertex);
+      if (et->components() == 1) value = b_.value(spv::OpCompositeExtract, scalarT, {value, 0});
+      else if (et->components() == 2) value = b_.value(spv::OpVectorShuffle, typeId(et), {value, value, 0, 1});
+    }
     leaves[v.param][v.fieldPath] = convertValue(value, et, types_.withScalar(v.type, et->scalar));
     leaves[v.param][v.fieldPath] = convertValue(leaves[v.param][v.fieldPath], types_.withScalar(v.type, et->scalar), v.type);
   }
@@ -222,6 +261,15 @@ std::vector<uint32_t> Lowerer::computeVertex(const std::vector<Stream>& in, cons
     stored.push_back(value);
   }
   return stored;
+}
+
+// The 4-vector at texel `index` of an input's texel buffer.
+uint32_t Lowerer::fetchTexel(const Stream& s, uint32_t index) {
+  const uint32_t scalarT = scalarTypeId(s.element->scalar);
+  const uint32_t image = b_.typeImage(spv::DimBuffer, false, false, scalarT);
+  const uint32_t texels = b_.value(spv::OpImage, image, {b_.value(spv::OpLoad, b_.typeSampledImage(image), {s.variable})});
+  return b_.value(spv::OpImageFetch, b_.typeVector(scalarT, 4),
+                  {texels, b_.value(spv::OpBitcast, b_.typeInt(true), {index})});
 }
 
 // The elements an invocation stores for one output, from its vertices'

@@ -148,7 +148,11 @@ class Lowerer {
   const Type* streamElement(const Type* t);
   Stream inputStream(const InterfaceVar& v, uint32_t binding);
   Stream outputStream(const InterfaceVar& v, uint32_t binding);
-  std::vector<uint32_t> computeVertex(const std::vector<Stream>& in, const std::vector<Stream>& out, uint32_t vertex);
+  // Vertex `j` of the invocation, `vertex` its index (clamped to the
+  // count), `words` the packed inputs' words for all its vertices.
+  std::vector<uint32_t> computeVertex(const std::vector<Stream>& in, const std::vector<Stream>& out, uint32_t vertex,
+                                      const std::vector<std::vector<uint32_t>>& words, uint32_t j);
+  uint32_t fetchTexel(const Stream& s, uint32_t index);
   std::vector<uint32_t> packOutput(const Stream& s, const std::vector<uint32_t>& values);
 
   const TranslationUnit& tu_;

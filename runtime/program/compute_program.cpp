@@ -16,14 +16,15 @@ namespace cgvk::program {
 namespace {
 
 // One buffer: an input's or an output's values, computeStride bytes a
-// vertex. Outputs are storage buffers, with room for the vertex count
-// rounded up to whole invocations (Reflection::computeVertices); inputs are
+// vertex, with room for the vertex count rounded up to whole invocations
+// (Reflection::computeVertices). Outputs are storage buffers; inputs are
 // uniform texel buffers read through one view a dispatch (the compute form
-// fetches them as texels).
+// fetches them as texels of Varying::computeTexelWords words).
 struct Stream {
   size_t varying = 0;       // index into reflection.inputs or .outputs
   uint32_t binding = 0;
   uint32_t components = 0;  // 32-bit words a vertex (an output float3 travels as 4, an input one as 3 or 4)
+  uint32_t texelWords = 0;  // inputs: words a texel of the view (components, or 4 for packed words)
   ScalarKind kind = ScalarKind::Float;  // Float, Int or UInt as stored
   vk::Buffer buffer;
   std::vector<VkBufferView> views;  // inputs: one a dispatch
@@ -184,16 +185,23 @@ void ComputeProgram::checkInterface() {
                   "; expected a binding and " + std::to_string(4 * words) + " bytes a vertex");
     if (!bindings.insert(uint32_t(v.computeBinding)).second)
       throw Error("reflection gives binding " + std::to_string(v.computeBinding) + " twice");
+    // An input's texels: one a vertex, or 4 words of the packed stream
+    // where an invocation's vertices fill whole ones.
+    const uint32_t texelWords = !input ? 0 : words * r.computeVertices % 4 == 0 ? 4 : words;
+    if (v.computeTexelWords != texelWords)
+      throw Error("reflection gives " + std::string(what) + " " + describeVarying(v) + " texels of " +
+                  std::to_string(v.computeTexelWords) + " words; expected " + std::to_string(texelWords));
     Stream s;
     s.varying = index;
     s.binding = uint32_t(v.computeBinding);
     s.components = words;
+    s.texelWords = texelWords;
     // Bools are written as 32-bit integers (0 or 1).
     s.kind = v.type.scalar == ScalarKind::Bool ? ScalarKind::UInt : storedKind(v.type.scalar);
     // A 3-vector input travels as 4 words where the device cannot read
     // 3-word texels (the fetch gives the same vec4 either way).
-    if (words == 3 && !(device_->bufferFeatures(texelFormat(s.kind, 3)) & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
-      s.components = 4;
+    if (texelWords == 3 && !(device_->bufferFeatures(texelFormat(s.kind, 3)) & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
+      s.components = s.texelWords = 4;
     list.push_back(std::move(s));
     widest = std::max(widest, v.computeStride);
   };
@@ -310,7 +318,7 @@ void ComputeProgram::writeStream(Stream& s, const Varying& v, const float* float
   if (components > v.type.components())
     throw Error(what + " takes 1 to " + std::to_string(v.type.components()) + " components per vertex, got " +
                 std::to_string(components));
-  VkDeviceSize bytes = std::max<VkDeviceSize>(VkDeviceSize(vertices) * s.components * 4, 16);
+  VkDeviceSize bytes = std::max<VkDeviceSize>(padded(vertices) * s.components * 4, 16);
   if (bytes > s.buffer.size()) {  // grow only when needed; the device is idle between runs
     destroyViews();  // views of the old buffer go with it
     s.buffer = vk::Buffer(*device_, bytes, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, vk::Buffer::Access::Upload);
@@ -359,6 +367,8 @@ void ComputeProgram::writeStream(Stream& s, const Varying& v, const float* float
       }
     }
   }
+  // The last invocation's padding vertices: zeros, not what a larger bind left.
+  std::memset(out + vertices * s.components * 4, 0, (padded(vertices) - vertices) * s.components * 4);
   s.vertices = static_cast<uint32_t>(vertices);
   s.bound = true;
 }
@@ -399,9 +409,9 @@ void ComputeProgram::updateDescriptors(uint32_t chunks, uint32_t vertexCount) {
       VkBufferViewCreateInfo info{};
       info.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO;
       info.buffer = s.buffer.handle();
-      info.format = texelFormat(s.kind, s.components);
+      info.format = texelFormat(s.kind, s.texelWords);
       info.offset = first * s.components * 4;
-      info.range = count * s.components * 4;
+      info.range = padded(count) * s.components * 4;
       VkBufferView view = VK_NULL_HANDLE;
       vk::check(api.vkCreateBufferView(dev, &info, nullptr, &view), "vkCreateBufferView");
       s.views.push_back(view);

@@ -5,7 +5,9 @@
 // Each varying input is its own uniform texel buffer and each output its own
 // storage buffer (set 0, binding Varying::computeBinding,
 // Varying::computeStride bytes a vertex; a 3-vector input 16 where the
-// device cannot read R32G32B32 texels), the uniform block sits at set 0
+// device cannot read R32G32B32 texels; an input read as 4-word texels of
+// its packed words, Varying::computeTexelWords, and every buffer, hold the
+// count rounded up to whole invocations), the uniform block sits at set 0
 // binding 0, and a push constant holds the vertex count. Inputs are texels
 // because drivers fetch those with vector gathers, where a storage-buffer
 // read may loop over the lanes (lavapipe: 1.6x faster for C6E3v's inputs).

@@ -274,12 +274,15 @@ TEST(Compute, EveryBatchShapeGivesTheFormulasValues) {
   const char* source =
       "static float counter = 1;\n"
       "void main(float4 p : POSITION, float3 n : NORMAL, int i : TEXCOORD0, uint u : TEXCOORD1,\n"
+      "          float2 t : TEXCOORD2, int3 k : TEXCOORD3, float w : TEXCOORD4,\n"
       "          out float4 oPos : POSITION, out float3 oN : TEXCOORD0, out float2 o2 : TEXCOORD1,\n"
-      "          out float f : TEXCOORD2, out int oi : TEXCOORD3, out uint ou : TEXCOORD4, out int2 oi2 : TEXCOORD5) {\n"
+      "          out float f : TEXCOORD2, out int oi : TEXCOORD3, out uint ou : TEXCOORD4, out int2 oi2 : TEXCOORD5,\n"
+      "          out int3 ok : TEXCOORD6) {\n"
       "  counter += p.x;\n"
       "  oPos = p * counter;\n"
       "  oN = n;\n"
-      "  o2 = p.yz;\n"
+      "  o2 = p.yz + t * w;\n"
+      "  ok = k + int3(1, 2, 3);\n"
       "  f = counter;\n"
       "  oi = i * 2;\n"
       "  ou = u + 1;\n"
@@ -290,6 +293,14 @@ TEST(Compute, EveryBatchShapeGivesTheFormulasValues) {
   std::vector<int32_t> i(kMost);
   std::vector<uint32_t> u(kMost);
   for (uint32_t v = 0; v < kMost; ++v) i[v] = int32_t(v * 7919 % 20011) - 10000, u[v] = 4000000000u + v;
+  // t is bound with one component a vertex: its y reads 0. Powers of two
+  // keep t * w + p exact.
+  std::vector<float> t(kMost), w(kMost);
+  std::vector<int32_t> k(kMost * 3);
+  for (uint32_t v = 0; v < kMost; ++v) {
+    t[v] = float(int(v % 13) - 6), w[v] = v % 3 == 0 ? 0.5f : 2.0f;
+    for (int c = 0; c < 3; ++c) k[v * 3 + c] = int32_t(v * 31 + c * 1000) - 20000;
+  }
   CompileOptions options;
   options.vertexMode = VertexOutputMode::Compute;
   for (uint32_t vertices : {1u, 2u, 4u})
@@ -301,21 +312,29 @@ TEST(Compute, EveryBatchShapeGivesTheFormulasValues) {
       program->setInput("NORMAL", n, 3);
       program->setInput("TEXCOORD0", i, 1);
       program->setInput("TEXCOORD1", u, 1);
+      program->setInput("TEXCOORD2", t, 1);
+      program->setInput("TEXCOORD3", k, 3);
+      program->setInput("TEXCOORD4", w, 1);
+      // Packed 4-word texels wherever the invocation's words fill them.
+      for (const Varying& in : program->reflection().inputs)
+        ASSERT_EQ(in.computeTexelWords, in.type.components() * vertices % 4 == 0 ? 4u : in.type.components())
+            << in.name << ", " << vertices;
       for (uint32_t count : {1u, 2u, 3u, 5u, 258u, kMost}) {
         const std::string what = std::to_string(vertices) + (wide ? " wide, " : ", ") + std::to_string(count);
         program->run(count);
         std::vector<float> oPos = program->output("oPos"), oN = program->output("oN"), o2 = program->output("o2"),
                            f = program->output("f");
         std::vector<int32_t> oi = program->outputInts("oi"), ou = program->outputInts("ou"),
-                             oi2 = program->outputInts("oi2");
+                             oi2 = program->outputInts("oi2"), ok = program->outputInts("ok");
         ASSERT_EQ(oPos.size(), count * 4u) << what;
         ASSERT_EQ(ou.size(), count) << what;
         for (uint32_t v = 0; v < count; ++v) {
           const float counter = 1.0f + p[v * 4];
           for (int k = 0; k < 4; ++k) ASSERT_EQ(oPos[v * 4 + k], p[v * 4 + k] * counter) << what << ", vertex " << v;
           for (int k = 0; k < 3; ++k) ASSERT_EQ(oN[v * 3 + k], n[v * 3 + k]) << what;
-          ASSERT_EQ(o2[v * 2], p[v * 4 + 1]) << what;
+          ASSERT_EQ(o2[v * 2], p[v * 4 + 1] + t[v] * w[v]) << what;
           ASSERT_EQ(o2[v * 2 + 1], p[v * 4 + 2]) << what;
+          for (int c = 0; c < 3; ++c) ASSERT_EQ(ok[v * 3 + c], k[v * 3 + c] + c + 1) << what;
           ASSERT_EQ(f[v], counter) << what;
           ASSERT_EQ(oi[v], 2 * i[v]) << what;
           ASSERT_EQ(uint32_t(ou[v]), u[v] + 1) << what;

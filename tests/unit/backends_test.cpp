@@ -346,7 +346,10 @@ TEST(BackendsOptimize, ComputeWrapperBranchesAroundTheStoresOnly) {
 // out together, in as few stores as the packing allows, and only the stores
 // and their addresses are behind the branch. By hand: V vertices of a float4
 // are 4V words, of a float V words; 64-bit units pair them where their count
-// is even; a store writes a vector of up to four units.
+// is even; a store writes a vector of up to four units. An input is fetched
+// in 4-word texels of its packed words where its V vertices' words fill
+// them: the float3's 12 words for 4 vertices in 3 fetches, else a fetch a
+// vertex; the float4's always a texel a vertex.
 TEST(BackendsOptimize, ComputeShapesStoreEachOutputsWordsTogether) {
   const char* source =
       "void vs(float3 a : POSITION, float4 c : COLOR, uniform float4x4 m, uniform float k,\n"
@@ -360,9 +363,12 @@ TEST(BackendsOptimize, ComputeShapesStoreEachOutputsWordsTogether) {
     bool wide;
     size_t stores;  // p, oc and f together
     bool int64;
+    size_t fetches;  // a and c together
+    uint32_t texelWords;  // a's
   };
-  const Shape shapes[] = {{1, false, 1 + 1 + 1, false}, {1, true, 1 + 1 + 1, true},  {2, false, 2 + 2 + 1, false},
-                          {2, true, 1 + 1 + 1, true},   {4, false, 4 + 4 + 1, false}, {4, true, 2 + 2 + 1, true}};
+  const Shape shapes[] = {{1, false, 1 + 1 + 1, false, 1 + 1, 3}, {1, true, 1 + 1 + 1, true, 1 + 1, 3},
+                          {2, false, 2 + 2 + 1, false, 2 + 2, 3}, {2, true, 1 + 1 + 1, true, 2 + 2, 3},
+                          {4, false, 4 + 4 + 1, false, 3 + 4, 4}, {4, true, 2 + 2 + 1, true, 3 + 4, 4}};
   for (const Shape& shape : shapes)
     for (int level : {0, 1}) {
       cgvk::CompileOptions options;
@@ -379,7 +385,10 @@ TEST(BackendsOptimize, ComputeShapesStoreEachOutputsWordsTogether) {
       EXPECT_EQ(r.reflection.computeInt64, shape.int64) << what;
       std::string text = disassemble(r.spirv);
       EXPECT_EQ(text.find("OpCapability Int64") != std::string::npos, shape.int64) << what;
-      EXPECT_EQ(count(text, "OpImageFetch"), 2 * shape.vertices) << what;
+      EXPECT_EQ(count(text, "OpImageFetch"), shape.fetches) << what;
+      ASSERT_EQ(r.reflection.inputs.size(), 2u) << what;
+      EXPECT_EQ(r.reflection.inputs[0].computeTexelWords, shape.texelWords) << what;
+      EXPECT_EQ(r.reflection.inputs[1].computeTexelWords, 4u) << what;
       size_t branch = text.find("OpBranchConditional");
       ASSERT_NE(branch, std::string::npos) << text;
       EXPECT_EQ(count(text, "OpBranchConditional"), 1u) << text;

@@ -45,6 +45,12 @@ struct Varying {
   // output takes 16 bytes, (x, y, z, 0).
   int32_t computeBinding = -1;
   uint32_t computeStride = 0;
+  // Inputs: the words of one texel of the buffer's view. The input's
+  // components: a texel a vertex, as above. 4: the words of the
+  // invocation's computeVertices vertices, packed, make whole R32G32B32A32
+  // texels, which invocation i fetches from texel i * (its words / 4) on;
+  // the buffer then holds whole invocations (its last vertices padding).
+  uint32_t computeTexelWords = 0;
 };
 
 // One leaf of the uniform block (a scalar, vector, matrix, or array of those),
@@ -99,7 +105,8 @@ struct Reflection {
   // vertices i * computeVertices and on), and whether some output is stored
   // as 64-bit words (the device needs shaderInt64). Each output buffer holds
   // the vertex count rounded up to a multiple of computeVertices: the last
-  // invocation stores its vertices past the count too (copies of the last).
+  // invocation stores its vertices past the count too (values of no vertex
+  // of the run).
   uint32_t computeVertices = 1;
   bool computeInt64 = false;
 };
