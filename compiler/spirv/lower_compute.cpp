@@ -4,7 +4,8 @@
 // buffer and writing each output to a storage buffer.
 //
 // An input whose words for the invocation's vertices fill whole 4-word
-// texels (a float2 with 2 or 4 vertices, a float3 with 4, a float4 always)
+// texels (a float or a float3 with 4 vertices, a float2 with 2 or 4, a
+// float4 always)
 // is read as R32G32B32A32 texels of its packed words, the invocation's
 // texels at once: lavapipe's fetch of a 3-word texel costs it twice one of
 // 4 words, so four float3 vertices take 3 fetches instead of 4 slower ones.
@@ -171,12 +172,17 @@ void Lowerer::computeWrapper(Reflection* refl) {
       for (uint32_t c = 0; c < 4; ++c) words[k].push_back(b_.value(spv::OpCompositeExtract, scalarT, {texel, c}));
     }
   }
+  // The other inputs: a texel each vertex, at its index clamped to the count.
+  const bool perVertex = std::any_of(in.begin(), in.end(), [](const Stream& s) { return s.texels == 0; });
   std::vector<std::vector<uint32_t>> values(out.size());  // each output's value for each vertex
   for (uint32_t j = 0; j < perInvocation && !failed_; ++j) {
-    uint32_t index = j == 0 ? first : b_.value(spv::OpIAdd, uintT, {first, b_.constUint(j)});
-    uint32_t valid = j == 0 ? inRange : b_.value(spv::OpULessThan, b_.typeBool(), {index, count});
-    std::vector<uint32_t> vertex =
-        computeVertex(in, out, b_.value(spv::OpSelect, uintT, {valid, index, last}), words, j);
+    uint32_t vertexIndex = 0;
+    if (perVertex) {
+      uint32_t index = j == 0 ? first : b_.value(spv::OpIAdd, uintT, {first, b_.constUint(j)});
+      uint32_t valid = j == 0 ? inRange : b_.value(spv::OpULessThan, b_.typeBool(), {index, count});
+      vertexIndex = b_.value(spv::OpSelect, uintT, {valid, index, last});
+    }
+    std::vector<uint32_t> vertex = computeVertex(in, out, vertexIndex, words, j);
     for (size_t k = 0; k < out.size(); ++k) values[k].push_back(vertex[k]);
   }
   std::vector<std::vector<uint32_t>> elements(out.size());  // what each output's stores write
