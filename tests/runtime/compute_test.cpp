@@ -351,6 +351,34 @@ TEST(Compute, EveryBatchShapeGivesTheFormulasValues) {
   EXPECT_TRUE(device->validationMessages().empty());
 }
 
+// A run longer than one dispatch covers goes out in several, each with its
+// inputs' views and outputs' ranges at an offset. lavapipe allows 65,535
+// workgroups a dispatch: 65,535 * 64 invocations * 4 vertices = 16,776,960,
+// so this count takes two, the second 1,029 vertices (a last invocation
+// only partly full).
+TEST(Compute, RunsLongerThanOneDispatchTakesSeveral) {
+  auto device = validatedDevice();
+  CompileOptions options;
+  options.vertexMode = VertexOutputMode::Compute;
+  options.computeVertices = 4;
+  options.computeWideStores = true;
+  auto program = VertexProgram::fromCompiledCompute(
+      device, compile("void main(float x : TEXCOORD0, float2 n : NORMAL, out float f : TEXCOORD0) {\n"
+                      "  f = x * 2 + n.y;\n"
+                      "}\n",
+                      "long.cg", options));
+  constexpr uint32_t kCount = 65535u * 64u * 4u + 1029u;
+  std::vector<float> x(kCount), n(size_t(kCount) * 2);
+  for (uint32_t v = 0; v < kCount; ++v) x[v] = float(v % 65536), n[2 * v] = 0, n[2 * v + 1] = float(v >> 16);
+  program->setInput("TEXCOORD0", x, 1);
+  program->setInput("NORMAL", n, 2);
+  program->run(kCount);
+  std::vector<float> f = program->output("f");
+  ASSERT_EQ(f.size(), kCount);
+  for (uint32_t v = 0; v < kCount; ++v) ASSERT_EQ(f[v], float(v % 65536) * 2 + float(v >> 16)) << "vertex " << v;
+  EXPECT_TRUE(device->validationMessages().empty());
+}
+
 TEST(Compute, RejectsModulesNotCompiledForIt) {
   auto device = validatedDevice();
   CompileOptions options;
