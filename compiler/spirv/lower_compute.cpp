@@ -5,10 +5,10 @@
 //
 // An input whose words for the invocation's vertices fill whole 4-word
 // texels (a float or a float3 with 4 vertices, a float2 with 2 or 4, a
-// float4 always)
-// is read as R32G32B32A32 texels of its packed words, the invocation's
-// texels at once: lavapipe's fetch of a 3-word texel costs it twice one of
-// 4 words, so four float3 vertices take 3 fetches instead of 4 slower ones.
+// float4 always) is read as R32G32B32A32 texels of its packed words, the
+// invocation's texels at once: lavapipe's fetch of a 3-word texel costs it
+// twice one of 4 words, so four float3 vertices take 3 fetches instead of
+// 4 slower ones.
 //
 // Outputs are stored together for the invocation's vertices: their words in
 // order, as 32-bit words or, with computeWideStores, as 64-bit words where
@@ -157,14 +157,14 @@ void Lowerer::computeWrapper(Reflection* refl) {
   // reads the last one's.
   std::vector<std::vector<uint32_t>> words(in.size());
   uint32_t reads = 0;
+  if (std::any_of(in.begin(), in.end(), [](const Stream& s) { return s.texels != 0; })) {
+    uint32_t lastInvocation =
+        perInvocation == 1 ? last : b_.value(spv::OpUDiv, uintT, {last, b_.constUint(perInvocation)});
+    reads = b_.value(spv::OpSelect, uintT, {inRange, gid, lastInvocation});
+  }
   for (size_t k = 0; k < in.size(); ++k) {
     const uint32_t n = in[k].texels;
     if (n == 0) continue;
-    if (!reads) {
-      uint32_t lastInvocation =
-          perInvocation == 1 ? last : b_.value(spv::OpUDiv, uintT, {last, b_.constUint(perInvocation)});
-      reads = b_.value(spv::OpSelect, uintT, {inRange, gid, lastInvocation});
-    }
     const uint32_t base = n == 1 ? reads : b_.value(spv::OpIMul, uintT, {reads, b_.constUint(n)});
     const uint32_t scalarT = scalarTypeId(in[k].element->scalar);
     for (uint32_t t = 0; t < n; ++t) {
