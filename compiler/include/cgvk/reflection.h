@@ -39,10 +39,11 @@ struct Varying {
   // Compute batch mode (VertexOutputMode::Compute): the binding of this
   // input's uniform texel buffer (R32, R32G32 or R32G32B32A32 of its scalar
   // kind) or this output's storage buffer; each element occupies
-  // computeStride bytes. A 3-vector input is R32G32B32 texels (12 bytes a
-  // vertex) where the device reads such texel buffers; elsewhere it takes
-  // R32G32B32A32 (16), which the module reads the same way. A 3-vector
-  // output takes 16 bytes, (x, y, z, 0).
+  // computeStride bytes. A 3-vector input fetched a texel a vertex
+  // (computeTexelWords 3) is R32G32B32 texels (12 bytes a vertex) where the
+  // device reads such texel buffers; elsewhere it takes R32G32B32A32 (16),
+  // which the module reads the same way. A 3-vector output takes 16 bytes,
+  // (x, y, z, 0).
   int32_t computeBinding = -1;
   uint32_t computeStride = 0;
   // Inputs: the words of one texel of the buffer's view. The input's
