@@ -134,6 +134,25 @@ void BM_Batch(benchmark::State& state) {
                  device()->info().name + ", " + std::to_string(d.n) + " vertices");
 }
 
+// The compute form's shape set by hand instead of by the device: args
+// program, vertices an invocation (1, 2 or 4) and 64-bit stores (0 or 1).
+// The runtime's own choice (BM_Batch) is 4 and 64-bit on CPUs, 1 and 32-bit
+// on GPUs; this compares the others on the same device.
+void BM_BatchShape(benchmark::State& state) {
+  const Program which = Program(state.range(0));
+  const Data& d = data();
+  cgvk::CompileOptions o = options(which);
+  o.computeVertices = uint32_t(state.range(1));
+  o.computeWideStores = state.range(2) != 0;
+  auto p = cgvk::VertexProgram::fromFile(device(), path(file(which)), o, {cgvk::RunMode::Compute});
+  bind(*p, which, d);
+  p->run(d.n);
+  for (auto _ : state) p->run(d.n);
+  report(state, d.n, streamBytes(p->reflection()));
+  state.SetLabel(std::string(o.entry) + " compute, " + std::to_string(o.computeVertices) + " vertices an invocation, " +
+                 (o.computeWideStores ? "64" : "32") + "-bit stores, on " + device()->info().name);
+}
+
 // The same math in plain C++, over the packed arrays the caller holds.
 void keyFrameRange(const Data& d, float blend, float* pos, float* uv, float* color, size_t lo, size_t hi) {
   for (size_t v = lo; v < hi; ++v) {
@@ -299,6 +318,7 @@ void BM_SmallRun(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Batch)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_BatchShape)->ArgsProduct({{0, 1}, {1, 4}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_Native)->ArgsProduct({{0, 1}, {1, 0}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_GeneratedCode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_Copy)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
