@@ -9,9 +9,11 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -220,6 +222,37 @@ void BM_Native(benchmark::State& state) {
   state.SetLabel(std::string(options(which).entry) + " C++ -O3, " + std::to_string(threads) + " thread(s)");
 }
 
+// The machine's ceiling for C6E3v's bytes, with nothing computed: each
+// thread sums its share of the four input arrays (48 bytes a vertex) and
+// clears its share of the three output arrays with memset (40 bytes; glibc
+// uses streaming stores for blocks this large). Arg: threads (0 = all cores).
+void BM_NativeBandwidth(benchmark::State& state) {
+  const Data& d = data();
+  unsigned threads = state.range(0) ? unsigned(state.range(0)) : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<float> pos(d.n * 4ull), uv(d.n * 2ull), color(d.n * 4ull);
+  std::vector<uint32_t> sums(threads);
+  auto part = [&](unsigned t) {
+    const size_t lo = size_t(d.n) * t / threads, hi = size_t(d.n) * (t + 1) / threads;
+    uint32_t s = 0;  // integer sums of the bits, so the loop vectorizes
+    for (const auto& [in, k] : {std::pair{&d.a, 3}, {&d.b, 3}, {&d.color, 4}, {&d.uv, 2}})
+      for (size_t i = lo * k; i < hi * k; ++i) s += std::bit_cast<uint32_t>((*in)[i]);
+    sums[t] = s;
+    for (const auto& [out, k] : {std::pair{&pos, 4}, {&uv, 2}, {&color, 4}})
+      std::memset(out->data() + lo * k, 0, (hi - lo) * k * sizeof(float));
+  };
+  for (auto _ : state) {
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(part, t);
+    part(0);
+    for (auto& th : pool) th.join();
+    benchmark::DoNotOptimize(sums.data());
+    benchmark::DoNotOptimize(pos.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, d.n, 48 + 40);
+  state.SetLabel("C6E3v's bytes, read and cleared, " + std::to_string(threads) + " thread(s)");
+}
+
 // The instructions of a module and those inside its functions.
 std::pair<size_t, size_t> instructionCounts(const std::vector<uint32_t>& words) {
   size_t all = 0, body = 0;
@@ -320,6 +353,7 @@ void BM_SmallRun(benchmark::State& state) {
 BENCHMARK(BM_Batch)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_BatchShape)->ArgsProduct({{0, 1}, {1, 4}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_Native)->ArgsProduct({{0, 1}, {1, 0}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_NativeBandwidth)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_GeneratedCode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_Copy)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_CreateDevice)->Unit(benchmark::kMillisecond)->UseRealTime();
