@@ -177,7 +177,9 @@ void Lowerer::computeWrapper(Reflection* refl) {
   std::vector<std::vector<uint32_t>> values(out.size());  // each output's value for each vertex
   for (uint32_t j = 0; j < perInvocation && !failed_; ++j) {
     uint32_t vertexIndex = 0;
-    if (perVertex) {
+    if (perVertex && perInvocation == 1 && reads != 0) {
+      vertexIndex = reads;  // one vertex an invocation: the packed inputs' select is this one
+    } else if (perVertex) {
       uint32_t index = j == 0 ? first : b_.value(spv::OpIAdd, uintT, {first, b_.constUint(j)});
       uint32_t valid = j == 0 ? inRange : b_.value(spv::OpULessThan, b_.typeBool(), {index, count});
       vertexIndex = b_.value(spv::OpSelect, uintT, {valid, index, last});

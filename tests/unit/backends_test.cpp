@@ -365,10 +365,12 @@ TEST(BackendsOptimize, ComputeShapesStoreEachOutputsWordsTogether) {
     bool int64;
     size_t fetches;  // a and c together
     uint32_t texelWords;  // a's
+    size_t selects;  // clamped indices: one for the packed inputs, one a vertex for the others
   };
-  const Shape shapes[] = {{1, false, 1 + 1 + 1, false, 1 + 1, 3}, {1, true, 1 + 1 + 1, true, 1 + 1, 3},
-                          {2, false, 2 + 2 + 1, false, 2 + 2, 3}, {2, true, 1 + 1 + 1, true, 2 + 2, 3},
-                          {4, false, 4 + 4 + 1, false, 3 + 4, 4}, {4, true, 2 + 2 + 1, true, 3 + 4, 4}};
+  // With one vertex an invocation the packed c's index and a's are the same select.
+  const Shape shapes[] = {{1, false, 1 + 1 + 1, false, 1 + 1, 3, 1}, {1, true, 1 + 1 + 1, true, 1 + 1, 3, 1},
+                          {2, false, 2 + 2 + 1, false, 2 + 2, 3, 1 + 2}, {2, true, 1 + 1 + 1, true, 2 + 2, 3, 1 + 2},
+                          {4, false, 4 + 4 + 1, false, 3 + 4, 4, 1}, {4, true, 2 + 2 + 1, true, 3 + 4, 4, 1}};
   for (const Shape& shape : shapes)
     for (int level : {0, 1}) {
       cgvk::CompileOptions options;
@@ -386,6 +388,7 @@ TEST(BackendsOptimize, ComputeShapesStoreEachOutputsWordsTogether) {
       std::string text = disassemble(r.spirv);
       EXPECT_EQ(text.find("OpCapability Int64") != std::string::npos, shape.int64) << what;
       EXPECT_EQ(count(text, "OpImageFetch"), shape.fetches) << what;
+      EXPECT_EQ(count(text, "= OpSelect "), shape.selects) << what << "\n" << text;
       ASSERT_EQ(r.reflection.inputs.size(), 2u) << what;
       EXPECT_EQ(r.reflection.inputs[0].computeTexelWords, shape.texelWords) << what;
       EXPECT_EQ(r.reflection.inputs[1].computeTexelWords, 4u) << what;
