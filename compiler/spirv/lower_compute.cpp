@@ -41,6 +41,8 @@ const Type* Lowerer::streamElement(const Type* t) {
 // An input's texel buffer, or an output's storage buffer and its packing.
 struct Lowerer::Stream {
   uint32_t variable = 0;
+  uint32_t image = 0;  // inputs: the texel buffer's image type, and its handle loaded once in main
+  uint32_t handle = 0;
   const Type* element = nullptr;  // a vertex's value as stored (a float3 as a float4, a half as a float)
   // Inputs: the 4-word texels an invocation fetches for its vertices' packed
   // words, or 0 where each vertex fetches its own texel.
@@ -61,9 +63,8 @@ Lowerer::Stream Lowerer::inputStream(const InterfaceVar& v, uint32_t binding) {
   // Uniform texel buffers (R32[G32[B32A32]] of the stream's scalar): drivers
   // fetch texels with vector gathers, where a storage buffer read can cost a
   // loop over the lanes (lavapipe).
-  uint32_t image = b_.typeImage(spv::DimBuffer, false, false, scalarTypeId(s.element->scalar));
-  s.variable = b_.globalVariable(ptr(spv::StorageClassUniformConstant, b_.typeSampledImage(image)),
-                                 spv::StorageClassUniformConstant);
+  s.image = b_.typeImage(spv::DimBuffer, false, false, scalarTypeId(s.element->scalar));
+  s.variable = b_.globalVariable(ptr(spv::StorageClassUniformConstant, s.image), spv::StorageClassUniformConstant);
   b_.name(s.variable, "in_" + varName(v.path));
   b_.decorate(s.variable, spv::DecorationDescriptorSet, {0});
   b_.decorate(s.variable, spv::DecorationBinding, {binding});
@@ -139,6 +140,7 @@ void Lowerer::computeWrapper(Reflection* refl) {
   b_.name(mainId, "main");
   b_.label(b_.id());
   uint32_t gid = b_.value(spv::OpCompositeExtract, uintT, {b_.value(spv::OpLoad, uvec3, {gidVar}), 0});
+  for (Stream& s : in) s.handle = b_.value(spv::OpLoad, s.image, {s.variable});
   uint32_t count = b_.value(spv::OpLoad, uintT,
                             {b_.value(spv::OpAccessChain, ptr(spv::StorageClassPushConstant, uintT), {pc, b_.constInt(0)})});
   // A vertex past the end (in the last workgroup) runs the last vertex again;
@@ -273,11 +275,7 @@ std::vector<uint32_t> Lowerer::computeVertex(const std::vector<Stream>& in, cons
 
 // The 4-vector at texel `index` of an input's texel buffer.
 uint32_t Lowerer::fetchTexel(const Stream& s, uint32_t index) {
-  const uint32_t scalarT = scalarTypeId(s.element->scalar);
-  const uint32_t image = b_.typeImage(spv::DimBuffer, false, false, scalarT);
-  const uint32_t texels = b_.value(spv::OpImage, image, {b_.value(spv::OpLoad, b_.typeSampledImage(image), {s.variable})});
-  return b_.value(spv::OpImageFetch, b_.typeVector(scalarT, 4),
-                  {texels, b_.value(spv::OpBitcast, b_.typeInt(true), {index})});
+  return b_.value(spv::OpImageFetch, b_.typeVector(scalarTypeId(s.element->scalar), 4), {s.handle, index});
 }
 
 // The elements an invocation stores for one output, from its vertices'

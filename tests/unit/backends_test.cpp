@@ -389,6 +389,10 @@ TEST(BackendsOptimize, ComputeShapesStoreEachOutputsWordsTogether) {
       EXPECT_EQ(text.find("OpCapability Int64") != std::string::npos, shape.int64) << what;
       EXPECT_EQ(count(text, "OpImageFetch"), shape.fetches) << what;
       EXPECT_EQ(count(text, "= OpSelect "), shape.selects) << what << "\n" << text;
+      // Texel buffers are images (no sampler to take apart), fetched at the unsigned index.
+      EXPECT_EQ(count(text, "OpTypeSampledImage"), 0u) << what;
+      EXPECT_EQ(count(text, "= OpImage %"), 0u) << what;
+      EXPECT_EQ(count(text, "= OpBitcast %int"), 0u) << what;
       ASSERT_EQ(r.reflection.inputs.size(), 2u) << what;
       EXPECT_EQ(r.reflection.inputs[0].computeTexelWords, shape.texelWords) << what;
       EXPECT_EQ(r.reflection.inputs[1].computeTexelWords, 4u) << what;
