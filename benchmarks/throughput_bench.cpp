@@ -121,6 +121,13 @@ void report(benchmark::State& state, uint32_t n, double bytesPerVertex) {
   state.counters["bytes_per_vertex"] = bytesPerVertex;
 }
 
+// Binds the program's data, runs it once (its buffers and descriptors made), then times its runs.
+void timeRuns(benchmark::State& state, cgvk::VertexProgram& p, Program which, const Data& d) {
+  bind(p, which, d);
+  p.run(d.n);
+  for (auto _ : state) p.run(d.n);
+}
+
 // Arg 0: program; arg 1: 0 = Compute mode, 1 = Graphics (transform feedback).
 void BM_Batch(benchmark::State& state) {
   const Program which = Program(state.range(0));
@@ -128,9 +135,7 @@ void BM_Batch(benchmark::State& state) {
   const Data& d = data();
   auto p = cgvk::VertexProgram::fromFile(device(), path(file(which)), options(which),
                                          {graphics ? cgvk::RunMode::Graphics : cgvk::RunMode::Compute});
-  bind(*p, which, d);
-  p->run(d.n);  // warm-up: buffers and descriptors made
-  for (auto _ : state) p->run(d.n);
+  timeRuns(state, *p, which, d);
   report(state, d.n, graphics ? 0.0 : streamBytes(p->reflection()));
   state.SetLabel(std::string(options(which).entry) + (graphics ? " graphics" : " compute") + " on " +
                  device()->info().name + ", " + std::to_string(d.n) + " vertices");
@@ -147,9 +152,7 @@ void BM_BatchShape(benchmark::State& state) {
   o.computeVertices = uint32_t(state.range(1));
   o.computeWideStores = state.range(2) != 0;
   auto p = cgvk::VertexProgram::fromFile(device(), path(file(which)), o, {cgvk::RunMode::Compute});
-  bind(*p, which, d);
-  p->run(d.n);
-  for (auto _ : state) p->run(d.n);
+  timeRuns(state, *p, which, d);
   report(state, d.n, streamBytes(p->reflection()));
   state.SetLabel(std::string(o.entry) + " compute, " + std::to_string(o.computeVertices) + " vertices an invocation, " +
                  (o.computeWideStores ? "64" : "32") + "-bit stores, on " + device()->info().name);
@@ -196,24 +199,32 @@ void litKeyFrameRange(const Data& d, float blend, float* pos, float* uv, float* 
   }
 }
 
+// A thread count argument: 0 is all cores.
+unsigned threadsArg(const benchmark::State& state, int arg) {
+  return state.range(arg) ? unsigned(state.range(arg)) : std::max(1u, std::thread::hardware_concurrency());
+}
+
+// Runs part(t) for each of `threads` shares: on the caller's thread for one,
+// else on a thread each.
+template <typename Part>
+void onThreads(unsigned threads, Part part) {
+  if (threads == 1) return part(0u);
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(part, t);
+  for (auto& th : pool) th.join();
+}
+
 // Arg 0: program; arg 1: threads (0 = all cores).
 void BM_Native(benchmark::State& state) {
   const Program which = Program(state.range(0));
   const Data& d = data();
-  unsigned threads = state.range(1) ? unsigned(state.range(1)) : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = threadsArg(state, 1);
   std::vector<float> pos(d.n * 4ull), uv(d.n * 2ull), color(d.n * 4ull);
   auto kernel = which == kKeyFrame ? keyFrameRange : litKeyFrameRange;
   for (auto _ : state) {
-    if (threads == 1) {
-      kernel(d, 0.4f, pos.data(), uv.data(), color.data(), 0, d.n);
-    } else {
-      std::vector<std::thread> pool;
-      for (unsigned t = 0; t < threads; ++t)
-        pool.emplace_back([&, t] {
-          kernel(d, 0.4f, pos.data(), uv.data(), color.data(), size_t(d.n) * t / threads, size_t(d.n) * (t + 1) / threads);
-        });
-      for (auto& th : pool) th.join();
-    }
+    onThreads(threads, [&](unsigned t) {
+      kernel(d, 0.4f, pos.data(), uv.data(), color.data(), size_t(d.n) * t / threads, size_t(d.n) * (t + 1) / threads);
+    });
     benchmark::DoNotOptimize(pos.data());
     benchmark::ClobberMemory();
   }
@@ -228,7 +239,7 @@ void BM_Native(benchmark::State& state) {
 // uses streaming stores for blocks this large). Arg: threads (0 = all cores).
 void BM_NativeBandwidth(benchmark::State& state) {
   const Data& d = data();
-  unsigned threads = state.range(0) ? unsigned(state.range(0)) : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = threadsArg(state, 0);
   std::vector<float> pos(d.n * 4ull), uv(d.n * 2ull), color(d.n * 4ull);
   std::vector<uint32_t> sums(threads);
   auto part = [&](unsigned t) {
@@ -241,10 +252,7 @@ void BM_NativeBandwidth(benchmark::State& state) {
       std::memset(out->data() + lo * k, 0, (hi - lo) * k * sizeof(float));
   };
   for (auto _ : state) {
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(part, t);
-    part(0);
-    for (auto& th : pool) th.join();
+    onThreads(threads, part);
     benchmark::DoNotOptimize(sums.data());
     benchmark::DoNotOptimize(pos.data());
     benchmark::ClobberMemory();
