@@ -34,16 +34,17 @@ struct Stream {
 
 ScalarKind storedKind(ScalarKind k) { return k == ScalarKind::Half || k == ScalarKind::Fixed ? ScalarKind::Float : k; }
 
-// The texel format of an input stream: 1 to 4 32-bit words of its kind.
-// Uniform texel buffers of 1, 2 and 4 words are mandatory in Vulkan 1.0; of
-// 3, optional (a 3-vector takes 4 words where the device lacks them).
-VkFormat texelFormat(ScalarKind kind, uint32_t components) {
+}  // namespace
+
+VkFormat wordFormat(ScalarKind kind, uint32_t components) {
   static constexpr VkFormat kFormats[3][4] = {
       {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT},
       {VK_FORMAT_R32_SINT, VK_FORMAT_R32G32_SINT, VK_FORMAT_R32G32B32_SINT, VK_FORMAT_R32G32B32A32_SINT},
       {VK_FORMAT_R32_UINT, VK_FORMAT_R32G32_UINT, VK_FORMAT_R32G32B32_UINT, VK_FORMAT_R32G32B32A32_UINT}};
   return kFormats[kind == ScalarKind::Int ? 1 : kind == ScalarKind::UInt ? 2 : 0][components - 1];
 }
+
+namespace {
 
 class ComputeProgram final : public VertexProgram {
  public:
@@ -200,7 +201,7 @@ void ComputeProgram::checkInterface() {
     s.kind = v.type.scalar == ScalarKind::Bool ? ScalarKind::UInt : storedKind(v.type.scalar);
     // A 3-vector input travels as 4 words where the device cannot read
     // 3-word texels (the fetch gives the same vec4 either way).
-    if (texelWords == 3 && !(device_->bufferFeatures(texelFormat(s.kind, 3)) & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
+    if (texelWords == 3 && !(device_->bufferFeatures(wordFormat(s.kind, 3)) & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
       s.components = s.texelWords = 4;
     list.push_back(std::move(s));
     widest = std::max(widest, v.computeStride);
@@ -409,7 +410,7 @@ void ComputeProgram::updateDescriptors(uint32_t chunks, uint32_t vertexCount) {
       VkBufferViewCreateInfo info{};
       info.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO;
       info.buffer = s.buffer.handle();
-      info.format = texelFormat(s.kind, s.texelWords);
+      info.format = wordFormat(s.kind, s.texelWords);
       info.offset = first * s.components * 4;
       info.range = padded(count) * s.components * 4;
       VkBufferView view = VK_NULL_HANDLE;

@@ -16,6 +16,8 @@
 // where the shader reads them and outputs are read where it wrote them.
 #pragma once
 
+#include <vulkan/vulkan.h>
+
 #include <memory>
 
 #include "cgvk/runtime.h"
@@ -41,6 +43,13 @@ CompileOptions computeOptions(const CompileOptions& options, const vk::VulkanDev
 // from there on. Uniforms and inputs go to both.
 std::shared_ptr<VertexProgram> makeAutoProgram(std::shared_ptr<VertexProgram> graphics,
                                                std::shared_ptr<VertexProgram> compute, uint32_t threshold);
+
+// The format of `components` (1 to 4) 32-bit words of `kind` as stored
+// (ScalarKind::Float, Int or UInt): a vertex attribute's, and the compute
+// form's texels. Uniform texel buffers of 1, 2 and 4 words are mandatory in
+// Vulkan 1.0; of 3, optional (a 3-vector takes 4 words where the device
+// lacks them).
+VkFormat wordFormat(ScalarKind kind, uint32_t components);
 
 // The Vulkan device behind a cgvk::Device; a clear Error for null or foreign ones.
 std::shared_ptr<vk::VulkanDevice> vulkanDevice(const std::shared_ptr<Device>& device);

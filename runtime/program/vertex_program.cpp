@@ -21,6 +21,7 @@ namespace {
 using program::describeVarying;
 using program::describeVaryings;
 using program::isIntegerKind;
+using program::wordFormat;
 
 // One vertex attribute location. Inputs whose semantics alias (TANGENT and
 // TEXCOORD6) share a location, hence a slot may serve several varyings.
@@ -33,18 +34,6 @@ struct InputSlot {
   uint32_t vertices = 0;  // vertices bound so far
   bool bound = false;
 };
-
-VkFormat attributeFormat(ScalarKind kind, uint32_t components) {
-  static constexpr VkFormat kFloat[] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT,
-                                        VK_FORMAT_R32G32B32A32_SFLOAT};
-  static constexpr VkFormat kInt[] = {VK_FORMAT_R32_SINT, VK_FORMAT_R32G32_SINT, VK_FORMAT_R32G32B32_SINT,
-                                      VK_FORMAT_R32G32B32A32_SINT};
-  static constexpr VkFormat kUInt[] = {VK_FORMAT_R32_UINT, VK_FORMAT_R32G32_UINT, VK_FORMAT_R32G32B32_UINT,
-                                       VK_FORMAT_R32G32B32A32_UINT};
-  if (kind == ScalarKind::Int) return kInt[components - 1];
-  if (kind == ScalarKind::UInt) return kUInt[components - 1];
-  return kFloat[components - 1];
-}
 
 class VulkanVertexProgram final : public VertexProgram {
  public:
@@ -134,7 +123,7 @@ VulkanVertexProgram::VulkanVertexProgram(std::shared_ptr<vk::VulkanDevice> devic
     return false;
   };
   for (const InputSlot& s : slots_)
-    desc.attributes.push_back({s.location, attributeFormat(s.kind, s.components), s.components * 4, consumed(s)});
+    desc.attributes.push_back({s.location, wordFormat(s.kind, s.components), s.components * 4, consumed(s)});
   desc.hasUniforms = r.uniformBlockSize > 0;
   desc.uniformSet = r.uniformSet;
   desc.uniformBinding = r.uniformBinding;
