@@ -137,6 +137,20 @@ Param* findByName(Program& p, const std::string& name) {
   return nullptr;
 }
 
+// The first of `list` (the program's roots or its leaves) in `name_space`.
+// cgvk has no context-wide (shared) parameters: CG_GLOBAL holds none.
+CGparameter firstParameter(CGprogram program, CGenum name_space, std::vector<Param*> Program::*list) {
+  Guard g(apiMutex());
+  Program* p = findProgram(program);
+  if (!p) return nullptr;
+  if (name_space != CG_PROGRAM && name_space != CG_GLOBAL) {
+    setError(CG_INVALID_ENUMERANT_ERROR, "the name space must be CG_PROGRAM or CG_GLOBAL", p->context);
+    return nullptr;
+  }
+  if (name_space == CG_GLOBAL || !ensureCompiled(*p) || (p->*list).empty()) return nullptr;
+  return toHandle((p->*list).front());
+}
+
 }  // namespace
 
 void buildParams(Program& p) {
@@ -238,16 +252,7 @@ CGparameter cgGetNamedStructParameter(CGparameter param, const char* name) {
 }
 
 CGparameter cgGetFirstParameter(CGprogram program, CGenum name_space) {
-  Guard g(apiMutex());
-  Program* p = findProgram(program);
-  if (!p) return nullptr;
-  if (name_space != CG_PROGRAM && name_space != CG_GLOBAL) {
-    setError(CG_INVALID_ENUMERANT_ERROR, "the name space must be CG_PROGRAM or CG_GLOBAL", p->context);
-    return nullptr;
-  }
-  // cgvk has no context-wide (shared) parameters: CG_GLOBAL holds none.
-  if (name_space == CG_GLOBAL || !ensureCompiled(*p) || p->roots.empty()) return nullptr;
-  return toHandle(p->roots.front());
+  return firstParameter(program, name_space, &Program::roots);
 }
 
 CGparameter cgGetNextParameter(CGparameter current) {
@@ -261,15 +266,7 @@ CGparameter cgGetNextParameter(CGparameter current) {
 }
 
 CGparameter cgGetFirstLeafParameter(CGprogram program, CGenum name_space) {
-  Guard g(apiMutex());
-  Program* p = findProgram(program);
-  if (!p) return nullptr;
-  if (name_space != CG_PROGRAM && name_space != CG_GLOBAL) {
-    setError(CG_INVALID_ENUMERANT_ERROR, "the name space must be CG_PROGRAM or CG_GLOBAL", p->context);
-    return nullptr;
-  }
-  if (name_space == CG_GLOBAL || !ensureCompiled(*p) || p->leaves.empty()) return nullptr;
-  return toHandle(p->leaves.front());
+  return firstParameter(program, name_space, &Program::leaves);
 }
 
 CGparameter cgGetNextLeafParameter(CGparameter current) {
