@@ -76,19 +76,27 @@ size_t at(uint32_t r, uint32_t c, uint32_t rows, uint32_t cols, bool rowMajor) {
   return rowMajor ? size_t(r) * cols + c : size_t(c) * rows + r;
 }
 
-template <typename T>
-void setMatrix(CGparameter param, const T* m, bool rowMajor) {
-  Guard g(apiMutex());
+// The uniform matrix leaf `param` names, with `m` the caller's matrix;
+// null, with the error set, for anything else or a null `m`.
+Param* matrixLeaf(CGparameter param, const void* m) {
   Param* q = uniformLeaf(param, CG_INVALID_PARAMETER_ERROR);
-  if (!q) return;
+  if (!q) return nullptr;
   if (!q->type.matrix) {
     setError(CG_NOT_MATRIX_PARAM_ERROR, q->name + " is not a matrix", q->program->context);
-    return;
+    return nullptr;
   }
   if (!m) {
     setError(CG_INVALID_POINTER_ERROR, "the matrix is NULL", q->program->context);
-    return;
+    return nullptr;
   }
+  return q;
+}
+
+template <typename T>
+void setMatrix(CGparameter param, const T* m, bool rowMajor) {
+  Guard g(apiMutex());
+  Param* q = matrixLeaf(param, m);
+  if (!q) return;
   const uint32_t rows = q->type.rows, cols = q->type.columns;
   double* dst = slot(q);
   for (uint32_t r = 0; r < rows; ++r)
@@ -100,16 +108,8 @@ void setMatrix(CGparameter param, const T* m, bool rowMajor) {
 template <typename T>
 void getMatrix(CGparameter param, T* m, bool rowMajor) {
   Guard g(apiMutex());
-  Param* q = uniformLeaf(param, CG_INVALID_PARAMETER_ERROR);
+  Param* q = matrixLeaf(param, m);
   if (!q) return;
-  if (!q->type.matrix) {
-    setError(CG_NOT_MATRIX_PARAM_ERROR, q->name + " is not a matrix", q->program->context);
-    return;
-  }
-  if (!m) {
-    setError(CG_INVALID_POINTER_ERROR, "the matrix is NULL", q->program->context);
-    return;
-  }
   const uint32_t rows = q->type.rows, cols = q->type.columns;
   const double* src = slot(q);
   for (uint32_t r = 0; r < rows; ++r)
