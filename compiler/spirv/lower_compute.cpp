@@ -112,10 +112,8 @@ void Lowerer::computeWrapper(Reflection* refl) {
   for (const auto* list : {&iface_.inputs, &iface_.outputs})
     for (const InterfaceVar& v : *list) {
       const bool output = list == &iface_.outputs;
-      Varying r;
-      r.name = v.path, r.semantic = v.semantic, r.type = v.type->valueType(), r.location = v.location;
-      r.parameter = v.param;
-      if (output) r.builtin = v.builtin;
+      Varying r = reflectVarying(v);
+      if (!output) r.builtin.clear();
       r.computeBinding = static_cast<int32_t>(binding);
       // An input's texels may be 3 words (what a device lacking such texel
       // buffers reads through 4-word views); an output's float3 takes 4.

@@ -14,6 +14,17 @@ std::string varName(const std::string& path) {
   return s;
 }
 
+Varying reflectVarying(const InterfaceVar& v) {
+  Varying r;
+  r.name = v.path;
+  r.semantic = v.semantic;
+  r.type = v.type->valueType();
+  r.location = v.location;
+  r.builtin = v.builtin;
+  r.parameter = v.param;
+  return r;
+}
+
 namespace {
 
 spv::BuiltIn builtinOf(const std::string& name) {
@@ -154,13 +165,7 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
   std::map<int, std::map<std::vector<int>, uint32_t>> leaves;  // param -> field path -> value
   std::map<int32_t, uint32_t> inputAt;  // location -> variable: aliasing inputs of one type share it (sema checks)
   for (const InterfaceVar& v : iface_.inputs) {
-    Varying r;
-    r.name = v.path;
-    r.semantic = v.semantic;
-    r.type = v.type->valueType();
-    r.location = v.location;
-    r.builtin = v.builtin;
-    r.parameter = v.param;
+    Varying r = reflectVarying(v);
     refl->inputs.push_back(r);
     const Type* vt = v.type;
     const Type* storeType = vt;
@@ -214,13 +219,7 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
       top = top->kind == TypeKind::Array ? top->element : top->fields[f];
       value = b_.value(spv::OpCompositeExtract, typeId(top), {value, static_cast<uint32_t>(f)});
     }
-    Varying r;
-    r.name = v.path;
-    r.semantic = v.semantic;
-    r.type = v.type->valueType();
-    r.location = v.location;
-    r.builtin = v.builtin;
-    r.parameter = v.param;
+    Varying r = reflectVarying(v);
     const Type* storeType = v.type;
     if (v.builtin == "Position") storeType = types_.vector(ScalarKind::Float, 4);
     if (v.builtin == "PointSize" || v.builtin == "FragDepth" || v.builtin == "ClipDistance")

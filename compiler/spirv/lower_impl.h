@@ -43,6 +43,10 @@ using SamplerKey = std::pair<const VarDecl*, std::vector<int>>;
 // An interface path as a SPIR-V name: "IN.position" -> "IN_position".
 std::string varName(const std::string& path);
 
+// The reflection of an entry's varying: its name, semantic, type, location,
+// built-in and parameter (the compute form's fields left at their defaults).
+Varying reflectVarying(const InterfaceVar& v);
+
 class Lowerer {
  public:
   Lowerer(const TranslationUnit& tu, const EntryInterface& iface, TypeTable& types, const LowerOptions& options,
