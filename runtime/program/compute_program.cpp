@@ -28,6 +28,7 @@ struct Stream {
   ScalarKind kind = ScalarKind::Float;  // Float, Int or UInt as stored
   vk::Buffer buffer;
   std::vector<VkBufferView> views;  // inputs: one a dispatch
+  mutable vk::HostView host;         // outputs: what output() reads
   uint32_t vertices = 0;    // inputs: vertices bound
   bool bound = false;
 };
@@ -98,6 +99,8 @@ class ComputeProgram final : public VertexProgram {
   void updateDescriptors(uint32_t chunks, uint32_t vertexCount);
   void destroyViews() noexcept;
   const Stream& findOutput(std::string_view key) const;
+  // The last run's values of output `s`, readable by the host.
+  const std::byte* outputBytes(const Stream& s) const;
   // `vertices` rounded up to whole invocations: what the outputs hold.
   VkDeviceSize padded(VkDeviceSize vertices) const {
     const uint32_t v = module_.reflection.computeVertices;
@@ -472,7 +475,8 @@ void ComputeProgram::run(uint32_t vertexCount) {
   for (Stream& s : outputs_) {
     VkDeviceSize bytes = padded(vertexCount) * s.components * 4;
     if (bytes > s.buffer.size()) {
-      s.buffer = vk::Buffer(*device_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::Buffer::Access::Upload);
+      s.buffer = vk::Buffer(*device_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                            vk::Buffer::Access::Upload);
       descriptorsStale_ = true;
     }
   }
@@ -500,8 +504,13 @@ void ComputeProgram::run(uint32_t vertexCount) {
     api.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0,
                              nullptr, 0, nullptr);
   });
+  for (Stream& s : outputs_) s.host.stale();
   lastCount_ = vertexCount;
   device_->checkValidation("the run");
+}
+
+const std::byte* ComputeProgram::outputBytes(const Stream& s) const {
+  return s.host.read(*device_, s.buffer, VkDeviceSize(lastCount_) * s.components * 4);
 }
 
 const Stream& ComputeProgram::findOutput(std::string_view key) const {
@@ -519,7 +528,7 @@ std::vector<float> ComputeProgram::output(std::string_view key) const {
   const uint32_t comps = v.type.components();
   std::vector<float> values(size_t(lastCount_) * comps);
   if (lastCount_ == 0) return values;
-  const std::byte* in = s.buffer.data();
+  const std::byte* in = outputBytes(s);
   if (s.kind == ScalarKind::Float && comps == s.components) {
     std::memcpy(values.data(), in, values.size() * 4);
     return values;
@@ -544,9 +553,11 @@ std::vector<int32_t> ComputeProgram::outputInts(std::string_view key) const {
   if (!isIntegerKind(v.type.scalar)) throw Error("output " + describeVarying(v) + " holds floats; read it with output()");
   const uint32_t comps = v.type.components();
   std::vector<int32_t> values(size_t(lastCount_) * comps);
+  if (lastCount_ == 0) return values;
+  const std::byte* in = outputBytes(s);
   for (size_t vert = 0; vert < lastCount_; ++vert)
     for (uint32_t k = 0; k < comps; ++k)
-      std::memcpy(&values[vert * comps + k], s.buffer.data() + (vert * s.components + k) * 4, 4);
+      std::memcpy(&values[vert * comps + k], in + (vert * s.components + k) * 4, 4);
   return values;
 }
 

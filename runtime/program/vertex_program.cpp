@@ -86,8 +86,10 @@ class VulkanVertexProgram final : public VertexProgram {
   void fillSlot(InputSlot& slot, const Varying& v, const std::string& what, size_t vertices, uint32_t components,
                 Get get, bool intData);
   const Varying& findOutput(std::string_view key) const;
-  // Reads component k of vertex v of an output as raw 32 bits.
-  uint32_t captured(const Varying& out, uint32_t v, uint32_t k) const;
+  // The last run's capture, readable by the host.
+  const std::byte* capturedBytes() const;
+  // Component k of vertex v of an output in the capture at `base`, as raw 32 bits.
+  uint32_t captured(const std::byte* base, const Varying& out, uint32_t v, uint32_t k) const;
 
   // Declared first so that it is destroyed last: every Vulkan object below
   // belongs to it.
@@ -99,6 +101,7 @@ class VulkanVertexProgram final : public VertexProgram {
   std::vector<size_t> slotOf_;  // reflection.inputs index -> slots_ index
   vk::Buffer uniformBuffer_;
   vk::Buffer capture_;
+  mutable vk::HostView captureHost_;
   std::unique_ptr<vk::CapturePipeline> pipeline_;
   uint32_t lastCount_ = 0;
   bool ran_ = false;
@@ -286,8 +289,9 @@ void VulkanVertexProgram::run(uint32_t vertexCount) {
                 " bytes of capture; the device allows " +
                 std::to_string(device_->captureLimits().maxTransformFeedbackBufferSize) + " per run");
   if (captureBytes > capture_.size())
-    capture_ = vk::Buffer(*device_, captureBytes, VK_BUFFER_USAGE_TRANSFORM_FEEDBACK_BUFFER_BIT_EXT,
-                          vk::Buffer::Access::Readback);
+    capture_ = vk::Buffer(*device_, captureBytes,
+                          VK_BUFFER_USAGE_TRANSFORM_FEEDBACK_BUFFER_BIT_EXT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                          vk::Buffer::Access::Upload);
   if (uniformBuffer_ && uniforms_.dirty()) {
     std::memcpy(uniformBuffer_.data(), uniforms_.bytes().data(), uniforms_.bytes().size());
     uniforms_.clearDirty();
@@ -297,8 +301,13 @@ void VulkanVertexProgram::run(uint32_t vertexCount) {
   device_->submitAndWait([&](VkCommandBuffer cmd) {
     pipeline_->record(cmd, vertexBuffers, capture_.handle(), captureBytes, drawn);
   });
+  captureHost_.stale();
   lastCount_ = vertexCount;
   device_->checkValidation("the run");
+}
+
+const std::byte* VulkanVertexProgram::capturedBytes() const {
+  return captureHost_.read(*device_, capture_, VkDeviceSize(lastCount_) * module_.reflection.captureStride);
 }
 
 const Varying& VulkanVertexProgram::findOutput(std::string_view key) const {
@@ -310,9 +319,9 @@ const Varying& VulkanVertexProgram::findOutput(std::string_view key) const {
   return r.outputs[found[0]];
 }
 
-uint32_t VulkanVertexProgram::captured(const Varying& out, uint32_t v, uint32_t k) const {
+uint32_t VulkanVertexProgram::captured(const std::byte* base, const Varying& out, uint32_t v, uint32_t k) const {
   uint32_t bits;
-  std::memcpy(&bits, capture_.data() + size_t(v) * module_.reflection.captureStride + out.captureOffset + k * 4, 4);
+  std::memcpy(&bits, base + size_t(v) * module_.reflection.captureStride + out.captureOffset + k * 4, 4);
   return bits;
 }
 
@@ -320,9 +329,11 @@ std::vector<float> VulkanVertexProgram::output(std::string_view key) const {
   const Varying& out = findOutput(key);
   uint32_t comps = out.type.components();
   std::vector<float> values(size_t(lastCount_) * comps);
+  if (lastCount_ == 0) return values;
+  const std::byte* base = capturedBytes();
   for (uint32_t v = 0; v < lastCount_; ++v) {
     for (uint32_t k = 0; k < comps; ++k) {
-      uint32_t bits = captured(out, v, k);
+      uint32_t bits = captured(base, out, v, k);
       float f;
       if (out.type.scalar == ScalarKind::UInt) f = static_cast<float>(bits);
       else if (isIntegerKind(out.type.scalar)) f = static_cast<float>(static_cast<int32_t>(bits));
@@ -339,8 +350,11 @@ std::vector<int32_t> VulkanVertexProgram::outputInts(std::string_view key) const
     throw Error("output " + describeVarying(out) + " holds floats; read it with output()");
   uint32_t comps = out.type.components();
   std::vector<int32_t> values(size_t(lastCount_) * comps);
+  if (lastCount_ == 0) return values;
+  const std::byte* base = capturedBytes();
   for (uint32_t v = 0; v < lastCount_; ++v)
-    for (uint32_t k = 0; k < comps; ++k) values[size_t(v) * comps + k] = static_cast<int32_t>(captured(out, v, k));
+    for (uint32_t k = 0; k < comps; ++k)
+      values[size_t(v) * comps + k] = static_cast<int32_t>(captured(base, out, v, k));
   return values;
 }
 

@@ -23,6 +23,7 @@ Buffer::Buffer(VulkanDevice& device, VkDeviceSize size, VkBufferUsageFlags usage
     alloc.memoryTypeIndex = device.memoryType(
         req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
         access == Access::Upload ? VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT : VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
+    hostCached_ = device.memoryFlags(alloc.memoryTypeIndex) & VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
     VkResult r = api_->vkAllocateMemory(device_, &alloc, nullptr, &memory_);
     if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY)
       throw Error("out of memory allocating a " + std::to_string(size) + "-byte buffer on Vulkan device '" +
@@ -45,6 +46,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
     memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
     size_ = std::exchange(other.size_, 0);
     mapped_ = std::exchange(other.mapped_, nullptr);
+    hostCached_ = std::exchange(other.hostCached_, false);
   }
   return *this;
 }
@@ -57,6 +59,32 @@ void Buffer::release() noexcept {
   memory_ = VK_NULL_HANDLE;
   mapped_ = nullptr;
   size_ = 0;
+}
+
+const std::byte* HostView::read(VulkanDevice& device, const Buffer& source, VkDeviceSize size) {
+  if (source.hostCached() && !device.stagesReadback()) return source.data();
+  if (fresh_) return staging_.data();
+  if (size > staging_.size())
+    staging_ = Buffer(device, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, Buffer::Access::Readback);
+  device.submitAndWait([&](VkCommandBuffer cmd) {
+    const Api& api = device.api();
+    // Whatever wrote `source` in earlier submissions, then the copy, then the host.
+    VkMemoryBarrier barrier{};
+    barrier.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
+    barrier.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    api.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &barrier,
+                             0, nullptr, 0, nullptr);
+    const VkBufferCopy region{0, 0, size};
+    api.vkCmdCopyBuffer(cmd, source.handle(), staging_.handle(), 1, &region);
+    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    api.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0,
+                             nullptr, 0, nullptr);
+  });
+  device.checkValidation("reading the outputs back");
+  fresh_ = true;
+  return staging_.data();
 }
 
 }  // namespace cgvk::vk

@@ -48,6 +48,13 @@ class VulkanDevice final : public Device {
   // A memory type among `typeBits` with all `required` flags, preferring one
   // that also has `preferred`; throws when there is none.
   uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred) const;
+  VkMemoryPropertyFlags memoryFlags(uint32_t type) const { return memory_.memoryTypes[type].propertyFlags; }
+
+  // Whether HostView copies what the device wrote into host-cached memory
+  // even where it lies in host-cached memory already: off unless set, for
+  // tests of that path on devices whose memory is all host-cached.
+  bool stagesReadback() const { return stageReadback_; }
+  void setStagesReadback(bool on) { stageReadback_ = on; }
 
   // Records commands with `record`, submits them and waits for completion.
   // Serialized by a lock: the queue and the command buffer are shared.
@@ -71,6 +78,7 @@ class VulkanDevice final : public Device {
   VkPhysicalDeviceMemoryProperties memory_{};
   uint32_t queueFamily_ = 0;
   bool int64_ = false;
+  bool stageReadback_ = false;
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
   VkCommandPool pool_ = VK_NULL_HANDLE;

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "runtime/support.h"
+#include "vulkan/device.h"
 
 namespace cgvk {
 namespace {
@@ -230,6 +231,37 @@ TEST(Compute, IntegerInputsOfEveryWidth) {
     EXPECT_EQ(program->outputInts("oi"), (std::vector<int32_t>{3, -4, 1, 5, -21, -7, 65537, -53, 6442449, 200000,
                                                                2000000001, -107}));
     EXPECT_EQ(program->output("oPos"), (std::vector<float>{0.5f, -1.25f, 3, 1, 1e-3f, 2e6f, -0.0f, 1, 7, 8, 9, 1}));
+  }
+  EXPECT_TRUE(device->validationMessages().empty());
+}
+
+// Where the device's memory is not host-cached (a discrete GPU's), outputs
+// are copied into host-cached memory on the first read after a run. The
+// copy, forced here on lavapipe, gives each run's own values in both modes:
+// a second read of the same run, a run with new inputs, a shorter run.
+TEST(Compute, OutputsReadThroughAHostCopyAreEachRunsOwn) {
+  auto device = validatedDevice();
+  std::dynamic_pointer_cast<vk::VulkanDevice>(device)->setStagesReadback(true);
+  const char* source =
+      "void main(float3 p : POSITION, int k : TEXCOORD0, out float4 oPos : POSITION, out int2 oi : TEXCOORD0) {\n"
+      "  oPos = float4(p * 2, p.x - p.y);\n"
+      "  oi = int2(k + 1, -k);\n"
+      "}\n";
+  for (RunMode mode : {RunMode::Compute, RunMode::Graphics}) {
+    auto program = VertexProgram::fromSource(device, source, "staged.cg", CompileOptions{}, {mode});
+    program->setInput("POSITION", std::vector<float>{1, 2, 3, -4, 0.5f, 8, 10, 20, 30}, 3);
+    program->setInput("TEXCOORD0", std::vector<int32_t>{7, -3, 100}, 1);
+    program->run(3);
+    // By hand: (2p, px - py) and (k + 1, -k).
+    const std::vector<float> first = {2, 4, 6, -1, -8, 1, 16, -4.5f, 20, 40, 60, -10};
+    EXPECT_EQ(program->output("oPos"), first);
+    EXPECT_EQ(program->output("oPos"), first);  // the same run read again
+    EXPECT_EQ(program->outputInts("oi"), (std::vector<int32_t>{8, -7, -2, 3, 101, -100}));
+    program->setInput("POSITION", std::vector<float>{0.25f, 1, -2, 3, 3, 3}, 3);
+    program->setInput("TEXCOORD0", std::vector<int32_t>{0, 41}, 1);
+    program->run(2);
+    EXPECT_EQ(program->output("oPos"), (std::vector<float>{0.5f, 2, -4, -0.75f, 6, 6, 6, 0}));
+    EXPECT_EQ(program->outputInts("oi"), (std::vector<int32_t>{1, 0, 42, -41}));
   }
   EXPECT_TRUE(device->validationMessages().empty());
 }
