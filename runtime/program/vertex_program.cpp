@@ -35,6 +35,12 @@ struct InputSlot {
   bool bound = false;
 };
 
+// Copies N floats a vertex for `vertices` vertices `stride` bytes apart.
+template <size_t N>
+void gather(float* dst, const std::byte* src, size_t stride, size_t vertices) {
+  for (size_t v = 0; v < vertices; ++v) std::memcpy(dst + v * N, src + v * stride, N * 4);
+}
+
 class VulkanVertexProgram final : public VertexProgram {
  public:
   VulkanVertexProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult module);
@@ -331,14 +337,24 @@ std::vector<float> VulkanVertexProgram::output(std::string_view key) const {
   std::vector<float> values(size_t(lastCount_) * comps);
   if (lastCount_ == 0) return values;
   const std::byte* base = capturedBytes();
+  if (!isIntegerKind(out.type.scalar)) {  // the captured words are the floats: one copy a vertex
+    const size_t stride = module_.reflection.captureStride;
+    const std::byte* at = base + out.captureOffset;
+    switch (comps) {  // copies of a size known here: no call a vertex
+      case 1: gather<1>(values.data(), at, stride, lastCount_); break;
+      case 2: gather<2>(values.data(), at, stride, lastCount_); break;
+      case 3: gather<3>(values.data(), at, stride, lastCount_); break;
+      case 4: gather<4>(values.data(), at, stride, lastCount_); break;
+      default:
+        for (size_t v = 0; v < lastCount_; ++v) std::memcpy(&values[v * comps], at + v * stride, comps * 4);
+    }
+    return values;
+  }
   for (uint32_t v = 0; v < lastCount_; ++v) {
     for (uint32_t k = 0; k < comps; ++k) {
       uint32_t bits = captured(base, out, v, k);
-      float f;
-      if (out.type.scalar == ScalarKind::UInt) f = static_cast<float>(bits);
-      else if (isIntegerKind(out.type.scalar)) f = static_cast<float>(static_cast<int32_t>(bits));
-      else std::memcpy(&f, &bits, 4);
-      values[size_t(v) * comps + k] = f;
+      values[size_t(v) * comps + k] = out.type.scalar == ScalarKind::UInt ? static_cast<float>(bits)
+                                                                           : static_cast<float>(static_cast<int32_t>(bits));
     }
   }
   return values;
