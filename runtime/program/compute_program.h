@@ -13,7 +13,9 @@
 // read may loop over the lanes (lavapipe: 1.6x faster for C6E3v's inputs).
 // Buffers are host-visible and, where the device has such memory,
 // device-local too (on the H100: its whole heap), so inputs are written once
-// where the shader reads them and outputs are read where it wrote them.
+// where the shader reads them and outputs stay where it wrote them; the
+// first output() after a run copies an output into host-cached memory
+// where the host would otherwise read it uncached (vk::HostView).
 #pragma once
 
 #include <vulkan/vulkan.h>
