@@ -529,21 +529,9 @@ std::vector<float> ComputeProgram::output(std::string_view key) const {
   std::vector<float> values(size_t(lastCount_) * comps);
   if (lastCount_ == 0) return values;
   const std::byte* in = outputBytes(s);
-  if (s.kind == ScalarKind::Float && comps == s.components) {
-    std::memcpy(values.data(), in, values.size() * 4);
-    return values;
-  }
-  for (size_t vert = 0; vert < lastCount_; ++vert) {
-    for (uint32_t k = 0; k < comps; ++k) {
-      uint32_t bits;
-      std::memcpy(&bits, in + (vert * s.components + k) * 4, 4);
-      float f;
-      if (s.kind == ScalarKind::UInt) f = static_cast<float>(bits);
-      else if (s.kind == ScalarKind::Int) f = static_cast<float>(static_cast<int32_t>(bits));
-      else std::memcpy(&f, &bits, 4);
-      values[vert * comps + k] = f;
-    }
-  }
+  if (comps == s.components) std::memcpy(values.data(), in, values.size() * 4);
+  else gatherWords(values.data(), in, size_t(s.components) * 4, lastCount_, comps);  // a float3 takes 4 words
+  if (s.kind != ScalarKind::Float) integerWordsToFloats(values, s.kind);
   return values;
 }
 
@@ -554,10 +542,7 @@ std::vector<int32_t> ComputeProgram::outputInts(std::string_view key) const {
   const uint32_t comps = v.type.components();
   std::vector<int32_t> values(size_t(lastCount_) * comps);
   if (lastCount_ == 0) return values;
-  const std::byte* in = outputBytes(s);
-  for (size_t vert = 0; vert < lastCount_; ++vert)
-    for (uint32_t k = 0; k < comps; ++k)
-      std::memcpy(&values[vert * comps + k], in + (vert * s.components + k) * 4, 4);
+  gatherWords(values.data(), outputBytes(s), size_t(s.components) * 4, lastCount_, comps);
   return values;
 }
 

@@ -4,6 +4,7 @@
 #include "cgvk/runtime.h"
 
 #include <cctype>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -92,6 +93,35 @@ InputBinding checkInputBinding(const std::vector<Varying>& inputs, std::string_v
   b.vertices = count / components;
   if (b.vertices > std::numeric_limits<uint32_t>::max() / 16) throw Error(b.what + ": too many vertices");
   return b;
+}
+
+namespace {
+
+template <uint32_t N>
+void gatherFixed(std::byte* dst, const std::byte* src, size_t stride, size_t vertices) {
+  for (size_t v = 0; v < vertices; ++v) std::memcpy(dst + v * N * 4, src + v * stride, N * 4);
+}
+
+}  // namespace
+
+void gatherWords(void* dst, const std::byte* src, size_t stride, size_t vertices, uint32_t words) {
+  auto* out = static_cast<std::byte*>(dst);
+  switch (words) {  // copies of a size known here: no call a vertex
+    case 1: return gatherFixed<1>(out, src, stride, vertices);
+    case 2: return gatherFixed<2>(out, src, stride, vertices);
+    case 3: return gatherFixed<3>(out, src, stride, vertices);
+    case 4: return gatherFixed<4>(out, src, stride, vertices);
+    default:
+      for (size_t v = 0; v < vertices; ++v) std::memcpy(out + v * words * 4, src + v * stride, size_t(words) * 4);
+  }
+}
+
+void integerWordsToFloats(std::span<float> words, ScalarKind kind) {
+  for (float& f : words) {
+    uint32_t bits;
+    std::memcpy(&bits, &f, 4);
+    f = kind == ScalarKind::UInt ? static_cast<float>(bits) : static_cast<float>(static_cast<int32_t>(bits));
+  }
 }
 
 }  // namespace cgvk::program

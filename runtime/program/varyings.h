@@ -1,6 +1,9 @@
 // Looking up varying inputs and outputs by semantic or parameter name.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,6 +45,14 @@ struct InputBinding {
 };
 InputBinding checkInputBinding(const std::vector<Varying>& inputs, std::string_view key, size_t count,
                                uint32_t components);
+
+// Copies `words` 32-bit words a vertex for `vertices` vertices, their
+// first words `stride` bytes apart in `src`, packed into `dst`.
+void gatherWords(void* dst, const std::byte* src, size_t stride, size_t vertices, uint32_t words);
+
+// Words gathered from an integer output (`kind` Int or UInt), converted in
+// place to the floats output() gives.
+void integerWordsToFloats(std::span<float> words, ScalarKind kind);
 
 // "float3x4" when the reflection left the type's name empty.
 std::string typeName(const ValueType& type);

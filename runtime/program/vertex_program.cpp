@@ -21,6 +21,8 @@ namespace {
 using program::describeVarying;
 using program::describeVaryings;
 using program::isIntegerKind;
+using program::gatherWords;
+using program::integerWordsToFloats;
 using program::wordFormat;
 
 // One vertex attribute location. Inputs whose semantics alias (TANGENT and
@@ -34,12 +36,6 @@ struct InputSlot {
   uint32_t vertices = 0;  // vertices bound so far
   bool bound = false;
 };
-
-// Copies N floats a vertex for `vertices` vertices `stride` bytes apart.
-template <size_t N>
-void gather(float* dst, const std::byte* src, size_t stride, size_t vertices) {
-  for (size_t v = 0; v < vertices; ++v) std::memcpy(dst + v * N, src + v * stride, N * 4);
-}
 
 class VulkanVertexProgram final : public VertexProgram {
  public:
@@ -94,8 +90,6 @@ class VulkanVertexProgram final : public VertexProgram {
   const Varying& findOutput(std::string_view key) const;
   // The last run's capture, readable by the host.
   const std::byte* capturedBytes() const;
-  // Component k of vertex v of an output in the capture at `base`, as raw 32 bits.
-  uint32_t captured(const std::byte* base, const Varying& out, uint32_t v, uint32_t k) const;
 
   // Declared first so that it is destroyed last: every Vulkan object below
   // belongs to it.
@@ -325,38 +319,13 @@ const Varying& VulkanVertexProgram::findOutput(std::string_view key) const {
   return r.outputs[found[0]];
 }
 
-uint32_t VulkanVertexProgram::captured(const std::byte* base, const Varying& out, uint32_t v, uint32_t k) const {
-  uint32_t bits;
-  std::memcpy(&bits, base + size_t(v) * module_.reflection.captureStride + out.captureOffset + k * 4, 4);
-  return bits;
-}
-
 std::vector<float> VulkanVertexProgram::output(std::string_view key) const {
   const Varying& out = findOutput(key);
   uint32_t comps = out.type.components();
   std::vector<float> values(size_t(lastCount_) * comps);
   if (lastCount_ == 0) return values;
-  const std::byte* base = capturedBytes();
-  if (!isIntegerKind(out.type.scalar)) {  // the captured words are the floats: one copy a vertex
-    const size_t stride = module_.reflection.captureStride;
-    const std::byte* at = base + out.captureOffset;
-    switch (comps) {  // copies of a size known here: no call a vertex
-      case 1: gather<1>(values.data(), at, stride, lastCount_); break;
-      case 2: gather<2>(values.data(), at, stride, lastCount_); break;
-      case 3: gather<3>(values.data(), at, stride, lastCount_); break;
-      case 4: gather<4>(values.data(), at, stride, lastCount_); break;
-      default:
-        for (size_t v = 0; v < lastCount_; ++v) std::memcpy(&values[v * comps], at + v * stride, comps * 4);
-    }
-    return values;
-  }
-  for (uint32_t v = 0; v < lastCount_; ++v) {
-    for (uint32_t k = 0; k < comps; ++k) {
-      uint32_t bits = captured(base, out, v, k);
-      values[size_t(v) * comps + k] = out.type.scalar == ScalarKind::UInt ? static_cast<float>(bits)
-                                                                           : static_cast<float>(static_cast<int32_t>(bits));
-    }
-  }
+  gatherWords(values.data(), capturedBytes() + out.captureOffset, module_.reflection.captureStride, lastCount_, comps);
+  if (isIntegerKind(out.type.scalar)) integerWordsToFloats(values, out.type.scalar);
   return values;
 }
 
@@ -367,10 +336,7 @@ std::vector<int32_t> VulkanVertexProgram::outputInts(std::string_view key) const
   uint32_t comps = out.type.components();
   std::vector<int32_t> values(size_t(lastCount_) * comps);
   if (lastCount_ == 0) return values;
-  const std::byte* base = capturedBytes();
-  for (uint32_t v = 0; v < lastCount_; ++v)
-    for (uint32_t k = 0; k < comps; ++k)
-      values[size_t(v) * comps + k] = static_cast<int32_t>(captured(base, out, v, k));
+  gatherWords(values.data(), capturedBytes() + out.captureOffset, module_.reflection.captureStride, lastCount_, comps);
   return values;
 }
 
