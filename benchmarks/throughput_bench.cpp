@@ -141,26 +141,37 @@ void BM_Batch(benchmark::State& state) {
                  device()->info().name + ", " + std::to_string(d.n) + " vertices");
 }
 
-// A run with its outputs read back, as cgvk-run and the C API's users do:
-// args program and mode (0 = Compute, 1 = Graphics). GB_per_s counts the
-// output values delivered. On a discrete GPU the outputs lie in its memory
-// and each output() after a run copies them into host-cached memory first.
+// A run with its outputs read back: args program, mode (0 = Compute,
+// 1 = Graphics) and how (0: output(), a new vector each, as cgvk-run does;
+// 1: outputStrided() into arrays the caller keeps, as the C API does).
+// GB_per_s counts the output values delivered. On a discrete GPU the
+// outputs lie in its memory and the first read of each after a run copies
+// it into host-cached memory.
 void BM_RunAndRead(benchmark::State& state) {
   const Program which = Program(state.range(0));
-  const bool graphics = state.range(1) != 0;
+  const bool graphics = state.range(1) != 0, kept = state.range(2) != 0;
   const Data& d = data();
   auto p = cgvk::VertexProgram::fromFile(device(), path(file(which)), options(which),
                                          {graphics ? cgvk::RunMode::Graphics : cgvk::RunMode::Compute});
   bind(*p, which, d);
   double bytes = 0;
-  for (const cgvk::Varying& v : p->reflection().outputs) bytes += 4.0 * v.type.components();
+  std::vector<std::vector<float>> arrays;
+  for (const cgvk::Varying& v : p->reflection().outputs) {
+    bytes += 4.0 * v.type.components();
+    if (kept) arrays.emplace_back(size_t(d.n) * v.type.components());
+  }
   for (auto _ : state) {
     p->run(d.n);
-    for (const cgvk::Varying& v : p->reflection().outputs) benchmark::DoNotOptimize(p->output(v.name).data());
+    const auto& outputs = p->reflection().outputs;
+    for (size_t i = 0; i < outputs.size(); ++i) {
+      if (kept) p->outputStrided(outputs[i].name, arrays[i].data(), outputs[i].type.components(), 0);
+      else benchmark::DoNotOptimize(p->output(outputs[i].name).data());
+    }
+    benchmark::ClobberMemory();
   }
   report(state, d.n, bytes);
-  state.SetLabel(std::string(options(which).entry) + (graphics ? " graphics" : " compute") + ", run and read, on " +
-                 device()->info().name);
+  state.SetLabel(std::string(options(which).entry) + (graphics ? " graphics" : " compute") + ", run and read" +
+                 (kept ? " into kept arrays" : "") + ", on " + device()->info().name);
 }
 
 // The compute form's shape set by hand instead of by the device: args
@@ -381,7 +392,7 @@ void BM_SmallRun(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Batch)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
-BENCHMARK(BM_RunAndRead)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_RunAndRead)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_BatchShape)->ArgsProduct({{0, 1}, {1, 4}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_Native)->ArgsProduct({{0, 1}, {1, 0}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_NativeBandwidth)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);

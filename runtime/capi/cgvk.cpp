@@ -258,11 +258,8 @@ void cgVKGetParameterOutput(CGparameter param, int fsize, int stride, float* dat
   const uint32_t components = q->type.components();
   if (!checkLayout(q, fsize, stride, data, components)) return;
   guarded(p.context, [&] {
-    std::vector<float> values = p.last->program->output(p.reflection().outputs[size_t(q->output)].name);
-    const size_t step = stride ? size_t(stride) : size_t(fsize) * sizeof(float);
-    auto* out = reinterpret_cast<unsigned char*>(data);
-    for (int v = 0; v < p.vertexCount; ++v)
-      std::memcpy(out + size_t(v) * step, &values[size_t(v) * components], size_t(fsize) * sizeof(float));
+    p.last->program->outputStrided(p.reflection().outputs[size_t(q->output)].name, data, uint32_t(fsize),
+                                   size_t(stride));
   });
 }
 

@@ -83,6 +83,7 @@ class ComputeProgram final : public VertexProgram {
   void run(uint32_t vertexCount) override;
   std::vector<float> output(std::string_view key) const override;
   std::vector<int32_t> outputInts(std::string_view key) const override;
+  void outputStrided(std::string_view key, float* data, uint32_t floats, size_t stride) const override;
   uint32_t vertexCount() const override { return lastCount_; }
   std::shared_ptr<Device> device() const override { return device_; }
 
@@ -101,6 +102,8 @@ class ComputeProgram final : public VertexProgram {
   const Stream& findOutput(std::string_view key) const;
   // The last run's values of output `s`, readable by the host.
   const std::byte* outputBytes(const Stream& s) const;
+  // outputStrided() of output `s`.
+  void deliver(const Stream& s, float* data, uint32_t floats, size_t stride) const;
   // `vertices` rounded up to whole invocations: what the outputs hold.
   VkDeviceSize padded(VkDeviceSize vertices) const {
     const uint32_t v = module_.reflection.computeVertices;
@@ -522,17 +525,22 @@ const Stream& ComputeProgram::findOutput(std::string_view key) const {
   return outputs_[found[0]];
 }
 
+void ComputeProgram::deliver(const Stream& s, float* data, uint32_t floats, size_t stride) const {
+  const Varying& v = module_.reflection.outputs[s.varying];
+  deliverOutput(data, stride, lastCount_ ? outputBytes(s) : nullptr, size_t(s.components) * 4, lastCount_, floats,
+                v.type.components(), s.kind, "output " + describeVarying(v));
+}
+
 std::vector<float> ComputeProgram::output(std::string_view key) const {
   const Stream& s = findOutput(key);
-  const Varying& v = module_.reflection.outputs[s.varying];
-  const uint32_t comps = v.type.components();
+  const uint32_t comps = module_.reflection.outputs[s.varying].type.components();
   std::vector<float> values(size_t(lastCount_) * comps);
-  if (lastCount_ == 0) return values;
-  const std::byte* in = outputBytes(s);
-  if (comps == s.components) std::memcpy(values.data(), in, values.size() * 4);
-  else gatherWords(values.data(), in, size_t(s.components) * 4, lastCount_, comps);  // a float3 takes 4 words
-  if (s.kind != ScalarKind::Float) integerWordsToFloats(values, s.kind);
+  deliver(s, values.data(), comps, 0);
   return values;
+}
+
+void ComputeProgram::outputStrided(std::string_view key, float* data, uint32_t floats, size_t stride) const {
+  deliver(findOutput(key), data, floats, stride);
 }
 
 std::vector<int32_t> ComputeProgram::outputInts(std::string_view key) const {
@@ -542,7 +550,7 @@ std::vector<int32_t> ComputeProgram::outputInts(std::string_view key) const {
   const uint32_t comps = v.type.components();
   std::vector<int32_t> values(size_t(lastCount_) * comps);
   if (lastCount_ == 0) return values;
-  gatherWords(values.data(), outputBytes(s), size_t(s.components) * 4, lastCount_, comps);
+  gatherWords(values.data(), size_t(comps) * 4, outputBytes(s), size_t(s.components) * 4, lastCount_, comps);
   return values;
 }
 
@@ -590,6 +598,9 @@ class AutoProgram final : public VertexProgram {
   }
   std::vector<float> output(std::string_view key) const override { return last().output(key); }
   std::vector<int32_t> outputInts(std::string_view key) const override { return last().outputInts(key); }
+  void outputStrided(std::string_view key, float* data, uint32_t floats, size_t stride) const override {
+    last().outputStrided(key, data, floats, stride);
+  }
   uint32_t vertexCount() const override { return last_ ? last_->vertexCount() : 0; }
   std::shared_ptr<Device> device() const override { return graphics_->device(); }
 

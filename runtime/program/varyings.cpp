@@ -98,30 +98,50 @@ InputBinding checkInputBinding(const std::vector<Varying>& inputs, std::string_v
 namespace {
 
 template <uint32_t N>
-void gatherFixed(std::byte* dst, const std::byte* src, size_t stride, size_t vertices) {
-  for (size_t v = 0; v < vertices; ++v) std::memcpy(dst + v * N * 4, src + v * stride, N * 4);
+void gatherFixed(std::byte* dst, size_t dstStride, const std::byte* src, size_t srcStride, size_t vertices) {
+  for (size_t v = 0; v < vertices; ++v) std::memcpy(dst + v * dstStride, src + v * srcStride, N * 4);
 }
 
 }  // namespace
 
-void gatherWords(void* dst, const std::byte* src, size_t stride, size_t vertices, uint32_t words) {
+void gatherWords(void* dst, size_t dstStride, const std::byte* src, size_t srcStride, size_t vertices,
+                 uint32_t words) {
   auto* out = static_cast<std::byte*>(dst);
+  if (dstStride == srcStride && dstStride == size_t(words) * 4) {  // the same packed layout: one copy
+    std::memcpy(out, src, vertices * dstStride);
+    return;
+  }
   switch (words) {  // copies of a size known here: no call a vertex
-    case 1: return gatherFixed<1>(out, src, stride, vertices);
-    case 2: return gatherFixed<2>(out, src, stride, vertices);
-    case 3: return gatherFixed<3>(out, src, stride, vertices);
-    case 4: return gatherFixed<4>(out, src, stride, vertices);
+    case 1: return gatherFixed<1>(out, dstStride, src, srcStride, vertices);
+    case 2: return gatherFixed<2>(out, dstStride, src, srcStride, vertices);
+    case 3: return gatherFixed<3>(out, dstStride, src, srcStride, vertices);
+    case 4: return gatherFixed<4>(out, dstStride, src, srcStride, vertices);
     default:
-      for (size_t v = 0; v < vertices; ++v) std::memcpy(out + v * words * 4, src + v * stride, size_t(words) * 4);
+      for (size_t v = 0; v < vertices; ++v) std::memcpy(out + v * dstStride, src + v * srcStride, size_t(words) * 4);
   }
 }
 
-void integerWordsToFloats(std::span<float> words, ScalarKind kind) {
-  for (float& f : words) {
-    uint32_t bits;
-    std::memcpy(&bits, &f, 4);
-    f = kind == ScalarKind::UInt ? static_cast<float>(bits) : static_cast<float>(static_cast<int32_t>(bits));
-  }
+void deliverOutput(float* dst, size_t dstStride, const std::byte* src, size_t srcStride, size_t vertices,
+                   uint32_t floats, uint32_t components, ScalarKind kind, const std::string& what) {
+  if (floats < 1 || floats > components)
+    throw Error(what + " has " + std::to_string(components) + " components a vertex; " + std::to_string(floats) +
+                " cannot be read");
+  if (dstStride == 0) dstStride = size_t(floats) * 4;
+  if (dstStride < size_t(floats) * 4)
+    throw Error("stride " + std::to_string(dstStride) + " is less than " + std::to_string(floats) + " floats");
+  if (vertices == 0) return;
+  if (!dst) throw Error("no memory to write " + what + " to: the pointer is null");
+  gatherWords(dst, dstStride, src, srcStride, vertices, floats);
+  if (!isIntegerKind(kind)) return;
+  auto* base = reinterpret_cast<std::byte*>(dst);
+  for (size_t v = 0; v < vertices; ++v)
+    for (uint32_t k = 0; k < floats; ++k) {
+      std::byte* at = base + v * dstStride + k * 4;
+      uint32_t bits;
+      std::memcpy(&bits, at, 4);
+      const float f = kind == ScalarKind::UInt ? static_cast<float>(bits) : static_cast<float>(static_cast<int32_t>(bits));
+      std::memcpy(at, &f, 4);
+    }
 }
 
 }  // namespace cgvk::program

@@ -46,13 +46,18 @@ struct InputBinding {
 InputBinding checkInputBinding(const std::vector<Varying>& inputs, std::string_view key, size_t count,
                                uint32_t components);
 
-// Copies `words` 32-bit words a vertex for `vertices` vertices, their
-// first words `stride` bytes apart in `src`, packed into `dst`.
-void gatherWords(void* dst, const std::byte* src, size_t stride, size_t vertices, uint32_t words);
+// Copies `words` 32-bit words a vertex for `vertices` vertices, from
+// `src` (one vertex's first word `srcStride` bytes after the last's) to
+// `dst` (`dstStride` bytes apart).
+void gatherWords(void* dst, size_t dstStride, const std::byte* src, size_t srcStride, size_t vertices,
+                 uint32_t words);
 
-// Words gathered from an integer output (`kind` Int or UInt), converted in
-// place to the floats output() gives.
-void integerWordsToFloats(std::span<float> words, ScalarKind kind);
+// What output() and outputStrided() deliver: the first `floats` words of
+// each vertex gathered as above, as floats (the words of `kind` Int or UInt
+// converted, of Bool as Int). Throws cgvk::Error for a width of 0 or more
+// than `components`, a stride shorter than `floats` floats or a null `dst`.
+void deliverOutput(float* dst, size_t dstStride, const std::byte* src, size_t srcStride, size_t vertices,
+                   uint32_t floats, uint32_t components, ScalarKind kind, const std::string& what);
 
 // "float3x4" when the reflection left the type's name empty.
 std::string typeName(const ValueType& type);

@@ -21,8 +21,8 @@ namespace {
 using program::describeVarying;
 using program::describeVaryings;
 using program::isIntegerKind;
+using program::deliverOutput;
 using program::gatherWords;
-using program::integerWordsToFloats;
 using program::wordFormat;
 
 // One vertex attribute location. Inputs whose semantics alias (TANGENT and
@@ -76,6 +76,7 @@ class VulkanVertexProgram final : public VertexProgram {
   void run(uint32_t vertexCount) override;
   std::vector<float> output(std::string_view key) const override;
   std::vector<int32_t> outputInts(std::string_view key) const override;
+  void outputStrided(std::string_view key, float* data, uint32_t floats, size_t stride) const override;
   uint32_t vertexCount() const override { return lastCount_; }
   std::shared_ptr<Device> device() const override { return device_; }
 
@@ -319,13 +320,17 @@ const Varying& VulkanVertexProgram::findOutput(std::string_view key) const {
   return r.outputs[found[0]];
 }
 
-std::vector<float> VulkanVertexProgram::output(std::string_view key) const {
+void VulkanVertexProgram::outputStrided(std::string_view key, float* data, uint32_t floats, size_t stride) const {
   const Varying& out = findOutput(key);
-  uint32_t comps = out.type.components();
+  deliverOutput(data, stride, lastCount_ ? capturedBytes() + out.captureOffset : nullptr,
+                module_.reflection.captureStride, lastCount_, floats, out.type.components(), out.type.scalar,
+                "output " + describeVarying(out));
+}
+
+std::vector<float> VulkanVertexProgram::output(std::string_view key) const {
+  const uint32_t comps = findOutput(key).type.components();
   std::vector<float> values(size_t(lastCount_) * comps);
-  if (lastCount_ == 0) return values;
-  gatherWords(values.data(), capturedBytes() + out.captureOffset, module_.reflection.captureStride, lastCount_, comps);
-  if (isIntegerKind(out.type.scalar)) integerWordsToFloats(values, out.type.scalar);
+  outputStrided(key, values.data(), comps, 0);
   return values;
 }
 
@@ -333,10 +338,11 @@ std::vector<int32_t> VulkanVertexProgram::outputInts(std::string_view key) const
   const Varying& out = findOutput(key);
   if (!isIntegerKind(out.type.scalar))
     throw Error("output " + describeVarying(out) + " holds floats; read it with output()");
-  uint32_t comps = out.type.components();
+  const uint32_t comps = out.type.components();
   std::vector<int32_t> values(size_t(lastCount_) * comps);
   if (lastCount_ == 0) return values;
-  gatherWords(values.data(), capturedBytes() + out.captureOffset, module_.reflection.captureStride, lastCount_, comps);
+  gatherWords(values.data(), size_t(comps) * 4, capturedBytes() + out.captureOffset, module_.reflection.captureStride,
+              lastCount_, comps);
   return values;
 }
 

@@ -239,16 +239,17 @@ TEST(Compute, IntegerInputsOfEveryWidth) {
 // are copied into host-cached memory on the first read after a run. The
 // copy, forced here on lavapipe, gives each run's own values in both modes:
 // a second read of the same run, a run with new inputs, a shorter run.
+const char* const kTwoOutputs =
+    "void main(float3 p : POSITION, int k : TEXCOORD0, out float4 oPos : POSITION, out int2 oi : TEXCOORD0) {\n"
+    "  oPos = float4(p * 2, p.x - p.y);\n"
+    "  oi = int2(k + 1, -k);\n"
+    "}\n";
+
 TEST(Compute, OutputsReadThroughAHostCopyAreEachRunsOwn) {
   auto device = validatedDevice();
   std::dynamic_pointer_cast<vk::VulkanDevice>(device)->setStagesReadback(true);
-  const char* source =
-      "void main(float3 p : POSITION, int k : TEXCOORD0, out float4 oPos : POSITION, out int2 oi : TEXCOORD0) {\n"
-      "  oPos = float4(p * 2, p.x - p.y);\n"
-      "  oi = int2(k + 1, -k);\n"
-      "}\n";
   for (RunMode mode : {RunMode::Compute, RunMode::Graphics}) {
-    auto program = VertexProgram::fromSource(device, source, "staged.cg", CompileOptions{}, {mode});
+    auto program = VertexProgram::fromSource(device, kTwoOutputs, "staged.cg", CompileOptions{}, {mode});
     program->setInput("POSITION", std::vector<float>{1, 2, 3, -4, 0.5f, 8, 10, 20, 30}, 3);
     program->setInput("TEXCOORD0", std::vector<int32_t>{7, -3, 100}, 1);
     program->run(3);
@@ -262,6 +263,33 @@ TEST(Compute, OutputsReadThroughAHostCopyAreEachRunsOwn) {
     program->run(2);
     EXPECT_EQ(program->output("oPos"), (std::vector<float>{0.5f, 2, -4, -0.75f, 6, 6, 6, 0}));
     EXPECT_EQ(program->outputInts("oi"), (std::vector<int32_t>{1, 0, 42, -41}));
+  }
+  EXPECT_TRUE(device->validationMessages().empty());
+}
+
+// outputStrided() writes the first floats of each vertex into the caller's
+// interleaved array and nothing else; integers arrive converted, as from
+// output(); a width, stride or pointer it cannot use is an Error.
+TEST(Compute, OutputStridedWritesOnlyEachVertexsFloats) {
+  auto device = validatedDevice();
+  for (RunMode mode : {RunMode::Compute, RunMode::Graphics}) {
+    auto program = VertexProgram::fromSource(device, kTwoOutputs, "strided.cg", CompileOptions{}, {mode});
+    program->setInput("POSITION", std::vector<float>{1, 2, 3, -4, 0.5f, 8}, 3);
+    program->setInput("TEXCOORD0", std::vector<int32_t>{7, -3}, 1);
+    program->run(2);
+    std::vector<float> array(2 * 5, -99.0f);  // 5 floats a vertex: 3 of oPos, 2 of oi
+    program->outputStrided("oPos", array.data(), 3, 5 * sizeof(float));
+    program->outputStrided("TEXCOORD0", array.data() + 3, 2, 5 * sizeof(float));
+    // By hand: 2p, then (k + 1, -k).
+    EXPECT_EQ(array, (std::vector<float>{2, 4, 6, 8, -7, -8, 1, 16, -2, 3}));
+    std::vector<float> packed(2, -99.0f);
+    program->outputStrided("oPos", packed.data(), 1, 0);
+    EXPECT_EQ(packed, (std::vector<float>{2, -8}));
+    EXPECT_THROW(program->outputStrided("oPos", array.data(), 5, 0), Error);
+    EXPECT_THROW(program->outputStrided("oPos", array.data(), 0, 0), Error);
+    EXPECT_THROW(program->outputStrided("oPos", array.data(), 3, 8), Error);
+    EXPECT_THROW(program->outputStrided("oPos", nullptr, 3, 0), Error);
+    EXPECT_THROW(program->outputStrided("oNothing", array.data(), 1, 0), Error);
   }
   EXPECT_TRUE(device->validationMessages().empty());
 }

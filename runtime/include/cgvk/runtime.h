@@ -159,6 +159,14 @@ class VertexProgram {
   virtual std::vector<float> output(std::string_view nameOrSemantic) const = 0;
   // An int, unsigned or bool output of the last run, exactly.
   virtual std::vector<int32_t> outputInts(std::string_view nameOrSemantic) const = 0;
+  // The same floats as output(), written into the caller's memory with no
+  // vector in between (an interleaved vertex array): the first
+  // `floatsPerVertex` (1 to type.components()) of each of vertexCount()
+  // vertices, `strideBytes` apart (0: packed). Throws cgvk::Error for an
+  // unknown name, a width the output does not have, a stride shorter than a
+  // vertex's floats or null `data` with vertices to write.
+  virtual void outputStrided(std::string_view nameOrSemantic, float* data, uint32_t floatsPerVertex,
+                             size_t strideBytes) const = 0;
 
   // Vertices of the last run (0 before the first).
   virtual uint32_t vertexCount() const = 0;
