@@ -526,9 +526,8 @@ const Stream& ComputeProgram::findOutput(std::string_view key) const {
 }
 
 void ComputeProgram::deliver(const Stream& s, float* data, uint32_t floats, size_t stride) const {
-  const Varying& v = module_.reflection.outputs[s.varying];
   deliverOutput(data, stride, lastCount_ ? outputBytes(s) : nullptr, size_t(s.components) * 4, lastCount_, floats,
-                v.type.components(), s.kind, "output " + describeVarying(v));
+                module_.reflection.outputs[s.varying]);
 }
 
 std::vector<float> ComputeProgram::output(std::string_view key) const {

@@ -122,15 +122,17 @@ void gatherWords(void* dst, size_t dstStride, const std::byte* src, size_t srcSt
 }
 
 void deliverOutput(float* dst, size_t dstStride, const std::byte* src, size_t srcStride, size_t vertices,
-                   uint32_t floats, uint32_t components, ScalarKind kind, const std::string& what) {
+                   uint32_t floats, const Varying& out) {
+  const uint32_t components = out.type.components();
+  const ScalarKind kind = out.type.scalar;
   if (floats < 1 || floats > components)
-    throw Error(what + " has " + std::to_string(components) + " components a vertex; " + std::to_string(floats) +
-                " cannot be read");
+    throw Error("output " + describeVarying(out) + " has " + std::to_string(components) + " components a vertex; " +
+                std::to_string(floats) + " cannot be read");
   if (dstStride == 0) dstStride = size_t(floats) * 4;
   if (dstStride < size_t(floats) * 4)
     throw Error("stride " + std::to_string(dstStride) + " is less than " + std::to_string(floats) + " floats");
   if (vertices == 0) return;
-  if (!dst) throw Error("no memory to write " + what + " to: the pointer is null");
+  if (!dst) throw Error("no memory to write output " + describeVarying(out) + " to: the pointer is null");
   gatherWords(dst, dstStride, src, srcStride, vertices, floats);
   if (!isIntegerKind(kind)) return;
   auto* base = reinterpret_cast<std::byte*>(dst);

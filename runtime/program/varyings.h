@@ -52,12 +52,13 @@ InputBinding checkInputBinding(const std::vector<Varying>& inputs, std::string_v
 void gatherWords(void* dst, size_t dstStride, const std::byte* src, size_t srcStride, size_t vertices,
                  uint32_t words);
 
-// What output() and outputStrided() deliver: the first `floats` words of
-// each vertex gathered as above, as floats (the words of `kind` Int or UInt
-// converted, of Bool as Int). Throws cgvk::Error for a width of 0 or more
-// than `components`, a stride shorter than `floats` floats or a null `dst`.
+// What output() and outputStrided() deliver of output `out`: the first
+// `floats` words of each vertex gathered as above, as floats (the words of
+// an int, uint or bool output converted). Throws cgvk::Error for a width of
+// 0 or more than the output has, a stride shorter than `floats` floats or a
+// null `dst` with vertices to write.
 void deliverOutput(float* dst, size_t dstStride, const std::byte* src, size_t srcStride, size_t vertices,
-                   uint32_t floats, uint32_t components, ScalarKind kind, const std::string& what);
+                   uint32_t floats, const Varying& out);
 
 // "float3x4" when the reflection left the type's name empty.
 std::string typeName(const ValueType& type);

@@ -323,8 +323,7 @@ const Varying& VulkanVertexProgram::findOutput(std::string_view key) const {
 void VulkanVertexProgram::outputStrided(std::string_view key, float* data, uint32_t floats, size_t stride) const {
   const Varying& out = findOutput(key);
   deliverOutput(data, stride, lastCount_ ? capturedBytes() + out.captureOffset : nullptr,
-                module_.reflection.captureStride, lastCount_, floats, out.type.components(), out.type.scalar,
-                "output " + describeVarying(out));
+                module_.reflection.captureStride, lastCount_, floats, out);
 }
 
 std::vector<float> VulkanVertexProgram::output(std::string_view key) const {
