@@ -160,7 +160,7 @@ void BM_RunAndRead(benchmark::State& state) {
     bytes += 4.0 * v.type.components();
     if (kept) arrays.emplace_back(size_t(d.n) * v.type.components());
   }
-  for (auto _ : state) {
+  auto runAndRead = [&] {
     p->run(d.n);
     const auto& outputs = p->reflection().outputs;
     for (size_t i = 0; i < outputs.size(); ++i) {
@@ -168,7 +168,9 @@ void BM_RunAndRead(benchmark::State& state) {
       else benchmark::DoNotOptimize(p->output(outputs[i].name).data());
     }
     benchmark::ClobberMemory();
-  }
+  };
+  runAndRead();  // buffers, host copies and the kept arrays' pages made before timing
+  for (auto _ : state) runAndRead();
   report(state, d.n, bytes);
   state.SetLabel(std::string(options(which).entry) + (graphics ? " graphics" : " compute") + ", run and read" +
                  (kept ? " into kept arrays" : "") + ", on " + device()->info().name);
