@@ -7,7 +7,7 @@
 #include <limits>
 #include <set>
 
-#include "program/uniform_block.h"
+#include "program/device_program.h"
 #include "program/varyings.h"
 #include "vulkan/buffer.h"
 #include "vulkan/device.h"
@@ -47,26 +47,13 @@ VkFormat wordFormat(ScalarKind kind, uint32_t components) {
 
 namespace {
 
-class ComputeProgram final : public VertexProgram {
+class ComputeProgram final : public DeviceProgram {
  public:
   ComputeProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult module);
   ~ComputeProgram() override { destroy(); }
   ComputeProgram(const ComputeProgram&) = delete;
   ComputeProgram& operator=(const ComputeProgram&) = delete;
 
-  const Reflection& reflection() const override { return module_.reflection; }
-  void setUniform(std::string_view path, std::span<const float> values) override {
-    device_->checkValidation("a previous call");
-    uniforms_.set(path, values);
-  }
-  void setUniform(std::string_view path, std::span<const int32_t> values) override {
-    device_->checkValidation("a previous call");
-    uniforms_.set(path, values);
-  }
-  void setUniform(std::string_view path, std::span<const uint32_t> values) override {
-    device_->checkValidation("a previous call");
-    uniforms_.set(path, values);
-  }
   void setInput(std::string_view key, std::span<const float> data, uint32_t components) override {
     bind(key, data.data(), nullptr, data.size(), components);
   }
@@ -85,7 +72,6 @@ class ComputeProgram final : public VertexProgram {
   std::vector<int32_t> outputInts(std::string_view key) const override;
   void outputStrided(std::string_view key, float* data, uint32_t floats, size_t stride) const override;
   uint32_t vertexCount() const override { return lastCount_; }
-  std::shared_ptr<Device> device() const override { return device_; }
 
  private:
   void checkInterface();
@@ -115,11 +101,6 @@ class ComputeProgram final : public VertexProgram {
   }
   void destroy() noexcept;
 
-  // Declared first so that it is destroyed last: every Vulkan object below
-  // belongs to it.
-  std::shared_ptr<vk::VulkanDevice> device_;
-  CompileResult module_;
-  UniformBlock uniforms_;
   std::vector<Stream> inputs_;   // one per reflection.inputs entry, same order
   std::vector<Stream> outputs_;  // one per reflection.outputs entry, same order
   vk::Buffer uniformBuffer_;
@@ -137,8 +118,7 @@ class ComputeProgram final : public VertexProgram {
 };
 
 ComputeProgram::ComputeProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult module)
-    : device_(std::move(device)), module_(std::move(module)) {
-  device_->checkValidation("a previous call");
+    : DeviceProgram(std::move(device), std::move(module)) {
   checkInterface();
   uniforms_ = UniformBlock(module_.reflection);
   try {
@@ -483,10 +463,7 @@ void ComputeProgram::run(uint32_t vertexCount) {
       descriptorsStale_ = true;
     }
   }
-  if (uniformBuffer_ && uniforms_.dirty()) {
-    std::memcpy(uniformBuffer_.data(), uniforms_.bytes().data(), uniforms_.bytes().size());
-    uniforms_.clearDirty();
-  }
+  uploadUniforms(uniformBuffer_);
   const uint32_t chunks = (vertexCount - 1) / chunkVertices_ + 1;
   if (descriptorsStale_ || vertexCount != describedCount_) updateDescriptors(chunks, vertexCount);
 

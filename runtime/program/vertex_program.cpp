@@ -10,7 +10,7 @@
 #include "cgvk/runtime.h"
 #include "program/compute_program.h"
 #include "program/spirv_scan.h"
-#include "program/uniform_block.h"
+#include "program/device_program.h"
 #include "program/varyings.h"
 #include "vulkan/buffer.h"
 #include "vulkan/pipeline.h"
@@ -37,23 +37,10 @@ struct InputSlot {
   bool bound = false;
 };
 
-class VulkanVertexProgram final : public VertexProgram {
+class VulkanVertexProgram final : public program::DeviceProgram {
  public:
   VulkanVertexProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult module);
 
-  const Reflection& reflection() const override { return module_.reflection; }
-  void setUniform(std::string_view path, std::span<const float> values) override {
-    device_->checkValidation("a previous call");
-    uniforms_.set(path, values);
-  }
-  void setUniform(std::string_view path, std::span<const int32_t> values) override {
-    device_->checkValidation("a previous call");
-    uniforms_.set(path, values);
-  }
-  void setUniform(std::string_view path, std::span<const uint32_t> values) override {
-    device_->checkValidation("a previous call");
-    uniforms_.set(path, values);
-  }
   void setInput(std::string_view key, std::span<const float> data, uint32_t components) override {
     bind(key, data.size(), components, false, [&](size_t v, uint32_t k) { return double(data[v * components + k]); });
   }
@@ -78,7 +65,6 @@ class VulkanVertexProgram final : public VertexProgram {
   std::vector<int32_t> outputInts(std::string_view key) const override;
   void outputStrided(std::string_view key, float* data, uint32_t floats, size_t stride) const override;
   uint32_t vertexCount() const override { return lastCount_; }
-  std::shared_ptr<Device> device() const override { return device_; }
 
  private:
   void checkInterface();
@@ -92,12 +78,7 @@ class VulkanVertexProgram final : public VertexProgram {
   // The last run's capture, readable by the host.
   const std::byte* capturedBytes() const;
 
-  // Declared first so that it is destroyed last: every Vulkan object below
-  // belongs to it.
-  std::shared_ptr<vk::VulkanDevice> device_;
-  CompileResult module_;
   program::ModuleFacts facts_;
-  program::UniformBlock uniforms_;
   std::vector<InputSlot> slots_;
   std::vector<size_t> slotOf_;  // reflection.inputs index -> slots_ index
   vk::Buffer uniformBuffer_;
@@ -109,8 +90,7 @@ class VulkanVertexProgram final : public VertexProgram {
 };
 
 VulkanVertexProgram::VulkanVertexProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult module)
-    : device_(std::move(device)), module_(std::move(module)) {
-  device_->checkValidation("a previous call");
+    : DeviceProgram(std::move(device), std::move(module)) {
   facts_ = program::scanModule(module_.spirv);
   checkInterface();
   const Reflection& r = module_.reflection;
@@ -293,10 +273,7 @@ void VulkanVertexProgram::run(uint32_t vertexCount) {
     capture_ = vk::Buffer(*device_, captureBytes,
                           VK_BUFFER_USAGE_TRANSFORM_FEEDBACK_BUFFER_BIT_EXT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                           vk::Buffer::Access::Upload);
-  if (uniformBuffer_ && uniforms_.dirty()) {
-    std::memcpy(uniformBuffer_.data(), uniforms_.bytes().data(), uniforms_.bytes().size());
-    uniforms_.clearDirty();
-  }
+  uploadUniforms(uniformBuffer_);
   std::vector<VkBuffer> vertexBuffers;
   for (const InputSlot& slot : slots_) vertexBuffers.push_back(slot.buffer.handle());
   device_->submitAndWait([&](VkCommandBuffer cmd) {
