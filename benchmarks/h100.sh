@@ -13,8 +13,8 @@ nvidia-smi --query-gpu=name,memory.total,clocks.sm,clocks.mem --format=csv | tee
 nproc
 for n in 16777216 67108864; do
   # BM_BatchShape: the CPU shape (4 vertices an invocation, 64-bit stores) against the GPU's own.
-  filter='BM_Batch/./0|BM_BatchShape/./4/1'  # at 64M BM_GeneratedCode and BM_RunAndRead read GiBs back: seconds each
-  [ "$n" = 16777216 ] && filter='BM_Batch|BM_BatchShape|BM_RunAndRead|BM_Copy|BM_GeneratedCode|BM_Native|BM_Create|BM_SmallRun'
+  filter='BM_Batch/./0|BM_BatchShape/./4/1|BM_Copy'  # at 64M BM_GeneratedCode and BM_RunAndRead read GiBs back: seconds each
+  [ "$n" = 16777216 ] && filter='BM_Batch|BM_BatchShape|BM_RunAndRead|BM_Copy|BM_GeneratedCode|BM_Native|BM_Create|BM_SmallRun|BM_EmptyRun'
   CGVK_BENCH_VERTICES=$n .h100/cgvk_throughput_bench --benchmark_filter="$filter" --benchmark_repetitions=3 \
     --benchmark_report_aggregates_only=true --benchmark_out="$out/h100_$n.json" --benchmark_out_format=json 2>&1 |
     tee "$out/h100_$n.txt"

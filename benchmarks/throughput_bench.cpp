@@ -361,6 +361,21 @@ void BM_Copy(benchmark::State& state) {
   state.SetLabel("float4 copy, compute on " + device()->info().name);
 }
 
+// What a run costs beyond its vertices: the float4 copy over one workgroup's
+// 64 vertices, so the time is the command buffer's recording, its submit and
+// the wait for the device.
+void BM_EmptyRun(benchmark::State& state) {
+  cgvk::CompileOptions o;
+  o.entry = "copy";
+  auto p = cgvk::VertexProgram::fromSource(device(), "float4 copy(float4 p : POSITION) : POSITION { return p; }",
+                                           "copy.cg", o, {cgvk::RunMode::Compute});
+  std::vector<float> v = values(64 * 4, 7, 0, 1);
+  p->setInput("POSITION", v, 4);
+  p->run(64);
+  for (auto _ : state) p->run(64);
+  state.SetLabel("float4 copy of 64 vertices, compute on " + device()->info().name);
+}
+
 // Creating a device, then compiling a program and building its pipeline.
 void BM_CreateDevice(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(cgvk::Device::create().get());
@@ -400,6 +415,7 @@ BENCHMARK(BM_Native)->ArgsProduct({{0, 1}, {1, 0}})->Unit(benchmark::kMillisecon
 BENCHMARK(BM_NativeBandwidth)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_GeneratedCode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_Copy)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_EmptyRun)->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_CreateDevice)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CreateProgram)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SmallRun)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
