@@ -34,8 +34,8 @@ class DeviceProgram : public VertexProgram {
     uniforms_.clearDirty();
   }
 
-  // Declared first so that it is destroyed last: every Vulkan object of the
-  // derived programs belongs to it.
+  // Members of the base, so destroyed after every member of the derived
+  // programs: their Vulkan objects belong to the device.
   std::shared_ptr<vk::VulkanDevice> device_;
   CompileResult module_;
   UniformBlock uniforms_;
