@@ -346,14 +346,19 @@ void BM_GeneratedCode(benchmark::State& state) {
   state.SetLabel(std::string(peer ? "glslang" : "cgvk") + " SPIR-V, C6E3v compute on " + device()->info().name);
 }
 
-// The bandwidth ceiling through the same runtime: a program that copies one
-// float4 stream to another (16 bytes read, 16 written a vertex).
-void BM_Copy(benchmark::State& state) {
-  const Data& d = data();
+// A program that copies one float4 stream to another (16 bytes read, 16
+// written a vertex), in the compute form.
+std::shared_ptr<cgvk::VertexProgram> copyProgram() {
   cgvk::CompileOptions o;
   o.entry = "copy";
-  auto p = cgvk::VertexProgram::fromSource(device(), "float4 copy(float4 p : POSITION) : POSITION { return p; }",
-                                           "copy.cg", o, {cgvk::RunMode::Compute});
+  return cgvk::VertexProgram::fromSource(device(), "float4 copy(float4 p : POSITION) : POSITION { return p; }",
+                                         "copy.cg", o, {cgvk::RunMode::Compute});
+}
+
+// The bandwidth ceiling through the same runtime: the copy over the batch.
+void BM_Copy(benchmark::State& state) {
+  const Data& d = data();
+  auto p = copyProgram();
   p->setInput("POSITION", d.color, 4);
   p->run(d.n);
   for (auto _ : state) p->run(d.n);
@@ -365,10 +370,7 @@ void BM_Copy(benchmark::State& state) {
 // 64 vertices, so the time is the command buffer's recording, its submit and
 // the wait for the device.
 void BM_EmptyRun(benchmark::State& state) {
-  cgvk::CompileOptions o;
-  o.entry = "copy";
-  auto p = cgvk::VertexProgram::fromSource(device(), "float4 copy(float4 p : POSITION) : POSITION { return p; }",
-                                           "copy.cg", o, {cgvk::RunMode::Compute});
+  auto p = copyProgram();
   std::vector<float> v = values(64 * 4, 7, 0, 1);
   p->setInput("POSITION", v, 4);
   p->run(64);
