@@ -75,6 +75,8 @@ class VulkanVertexProgram final : public program::DeviceProgram {
   void fillSlot(InputSlot& slot, const Varying& v, const std::string& what, size_t vertices, uint32_t components,
                 Get get, bool intData);
   const Varying& findOutput(std::string_view key) const;
+  // outputStrided() of output `out`.
+  void deliver(const Varying& out, float* data, uint32_t floats, size_t stride) const;
   // The last run's capture, readable by the host.
   const std::byte* capturedBytes() const;
 
@@ -297,16 +299,20 @@ const Varying& VulkanVertexProgram::findOutput(std::string_view key) const {
   return r.outputs[found[0]];
 }
 
-void VulkanVertexProgram::outputStrided(std::string_view key, float* data, uint32_t floats, size_t stride) const {
-  const Varying& out = findOutput(key);
+void VulkanVertexProgram::deliver(const Varying& out, float* data, uint32_t floats, size_t stride) const {
   deliverOutput(data, stride, lastCount_ ? capturedBytes() + out.captureOffset : nullptr,
                 module_.reflection.captureStride, lastCount_, floats, out);
 }
 
+void VulkanVertexProgram::outputStrided(std::string_view key, float* data, uint32_t floats, size_t stride) const {
+  deliver(findOutput(key), data, floats, stride);
+}
+
 std::vector<float> VulkanVertexProgram::output(std::string_view key) const {
-  const uint32_t comps = findOutput(key).type.components();
+  const Varying& out = findOutput(key);
+  const uint32_t comps = out.type.components();
   std::vector<float> values(size_t(lastCount_) * comps);
-  outputStrided(key, values.data(), comps, 0);
+  deliver(out, values.data(), comps, 0);
   return values;
 }
 
