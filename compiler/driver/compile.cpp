@@ -103,6 +103,7 @@ CompileResult compilePhases(std::string_view source, std::string_view fileName, 
   lowering.vertexMode = options.vertexMode;
   lowering.computeVertices = std::max(1u, options.computeVertices);
   lowering.computeWideStores = options.computeWideStores;
+  if (options.computeLocalSize != 0) lowering.computeLocalSize = options.computeLocalSize;
   lowering.inlineCalls = options.optimizationLevel > 0;
   std::vector<uint32_t> spirv = lower(*tu, *iface, types, lowering, s.diags, &result.reflection);
   if (s.diags.hasErrors() || spirv.empty()) return done();

@@ -613,6 +613,11 @@ CompileOptions computeOptions(const CompileOptions& options, const vk::VulkanDev
     o.computeVertices = 4;
     o.computeWideStores = device.int64();
   }
+  // Each workgroup is one task of lavapipe's thread pool, which its threads
+  // take in turn: 256 invocations (1,024 vertices) take C6E3v on 2 cores
+  // from 5.0-6.5 ms to 4.5-5.6 ms (1M vertices), where the instructions a
+  // vertex are 2% fewer.
+  if (o.computeLocalSize == 0 && device.info().type == "cpu") o.computeLocalSize = 256;
   return o;
 }
 

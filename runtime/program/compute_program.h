@@ -38,7 +38,9 @@ std::shared_ptr<VertexProgram> makeComputeProgram(std::shared_ptr<vk::VulkanDevi
 // the caller's, in VertexOutputMode::Compute, with the device's batch shape
 // where the caller left CompileOptions::computeVertices at 0: on a CPU
 // device four vertices an invocation, stored as 64-bit words where the
-// device has shaderInt64; on a GPU one vertex an invocation.
+// device has shaderInt64; on a GPU one vertex an invocation. Where the
+// caller left CompileOptions::computeLocalSize at 0, a CPU device's
+// workgroups have 256 invocations, a GPU's 64.
 CompileOptions computeOptions(const CompileOptions& options, const vk::VulkanDevice& device);
 
 // RunMode::Auto: `graphics` for runs under `threshold` vertices, `compute`

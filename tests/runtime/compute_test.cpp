@@ -363,50 +363,61 @@ TEST(Compute, EveryBatchShapeGivesTheFormulasValues) {
   }
   CompileOptions options;
   options.vertexMode = VertexOutputMode::Compute;
-  for (uint32_t vertices : {1u, 2u, 4u})
-    for (bool wide : {false, true}) {
-      options.computeVertices = vertices;
-      options.computeWideStores = wide;
-      auto program = VertexProgram::fromCompiledCompute(device, compile(source, "shapes.cg", options));
-      program->setInput("POSITION", p, 4);
-      program->setInput("NORMAL", n, 3);
-      program->setInput("TEXCOORD0", i, 1);
-      program->setInput("TEXCOORD1", u, 1);
-      program->setInput("TEXCOORD2", t, 1);
-      program->setInput("TEXCOORD3", k, 3);
-      program->setInput("TEXCOORD4", w, 1);
-      // Packed 4-word texels wherever the invocation's words fill them.
-      for (const Varying& in : program->reflection().inputs)
-        ASSERT_EQ(in.computeTexelWords, in.type.components() * vertices % 4 == 0 ? 4u : in.type.components())
-            << in.name << ", " << vertices;
-      for (uint32_t count : {1u, 2u, 3u, 5u, 258u, kMost}) {
-        const std::string what = std::to_string(vertices) + (wide ? " wide, " : ", ") + std::to_string(count);
-        program->run(count);
-        std::vector<float> oPos = program->output("oPos"), oN = program->output("oN"), o2 = program->output("o2"),
-                           f = program->output("f");
-        std::vector<int32_t> oi = program->outputInts("oi"), ou = program->outputInts("ou"),
-                             oi2 = program->outputInts("oi2"), ok = program->outputInts("ok");
-        ASSERT_EQ(oPos.size(), count * 4u) << what;
-        ASSERT_EQ(ou.size(), count) << what;
-        for (uint32_t v = 0; v < count; ++v) {
-          const float counter = 1.0f + p[v * 4];
-          for (int k = 0; k < 4; ++k) ASSERT_EQ(oPos[v * 4 + k], p[v * 4 + k] * counter) << what << ", vertex " << v;
-          for (int k = 0; k < 3; ++k) ASSERT_EQ(oN[v * 3 + k], n[v * 3 + k]) << what;
-          ASSERT_EQ(o2[v * 2], p[v * 4 + 1] + t[v] * w[v]) << what;
-          ASSERT_EQ(o2[v * 2 + 1], p[v * 4 + 2]) << what;
-          for (int c = 0; c < 3; ++c) ASSERT_EQ(ok[v * 3 + c], k[v * 3 + c] + c + 1) << what;
-          ASSERT_EQ(f[v], counter) << what;
-          ASSERT_EQ(oi[v], 2 * i[v]) << what;
-          ASSERT_EQ(uint32_t(ou[v]), u[v] + 1) << what;
-          ASSERT_EQ(oi2[v * 2], i[v]) << what;
-          ASSERT_EQ(oi2[v * 2 + 1], -i[v]) << what;
-        }
+  struct Shape {
+    uint32_t vertices;
+    bool wide;
+    uint32_t localSize;  // 0: the compiler's 64
+  };
+  for (const Shape& shape : {Shape{1, false, 0}, Shape{1, true, 0}, Shape{2, false, 0}, Shape{2, true, 0},
+                             Shape{4, false, 0}, Shape{4, true, 0}, Shape{1, false, 256}, Shape{4, true, 256}}) {
+    const uint32_t vertices = shape.vertices;
+    const bool wide = shape.wide;
+    options.computeVertices = vertices;
+    options.computeWideStores = wide;
+    options.computeLocalSize = shape.localSize;
+    auto program = VertexProgram::fromCompiledCompute(device, compile(source, "shapes.cg", options));
+    program->setInput("POSITION", p, 4);
+    program->setInput("NORMAL", n, 3);
+    program->setInput("TEXCOORD0", i, 1);
+    program->setInput("TEXCOORD1", u, 1);
+    program->setInput("TEXCOORD2", t, 1);
+    program->setInput("TEXCOORD3", k, 3);
+    program->setInput("TEXCOORD4", w, 1);
+    // Packed 4-word texels wherever the invocation's words fill them.
+    for (const Varying& in : program->reflection().inputs)
+      ASSERT_EQ(in.computeTexelWords, in.type.components() * vertices % 4 == 0 ? 4u : in.type.components())
+          << in.name << ", " << vertices;
+    for (uint32_t count : {1u, 2u, 3u, 5u, 258u, kMost}) {
+      const std::string what = std::to_string(vertices) + (wide ? " wide, " : ", ") + "local " +
+                               std::to_string(shape.localSize) + ", " + std::to_string(count);
+      program->run(count);
+      std::vector<float> oPos = program->output("oPos"), oN = program->output("oN"), o2 = program->output("o2"),
+                         f = program->output("f");
+      std::vector<int32_t> oi = program->outputInts("oi"), ou = program->outputInts("ou"),
+                           oi2 = program->outputInts("oi2"), ok = program->outputInts("ok");
+      ASSERT_EQ(oPos.size(), count * 4u) << what;
+      ASSERT_EQ(ou.size(), count) << what;
+      for (uint32_t v = 0; v < count; ++v) {
+        const float counter = 1.0f + p[v * 4];
+        for (int k = 0; k < 4; ++k) ASSERT_EQ(oPos[v * 4 + k], p[v * 4 + k] * counter) << what << ", vertex " << v;
+        for (int k = 0; k < 3; ++k) ASSERT_EQ(oN[v * 3 + k], n[v * 3 + k]) << what;
+        ASSERT_EQ(o2[v * 2], p[v * 4 + 1] + t[v] * w[v]) << what;
+        ASSERT_EQ(o2[v * 2 + 1], p[v * 4 + 2]) << what;
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(ok[v * 3 + c], k[v * 3 + c] + c + 1) << what;
+        ASSERT_EQ(f[v], counter) << what;
+        ASSERT_EQ(oi[v], 2 * i[v]) << what;
+        ASSERT_EQ(uint32_t(ou[v]), u[v] + 1) << what;
+        ASSERT_EQ(oi2[v * 2], i[v]) << what;
+        ASSERT_EQ(oi2[v * 2 + 1], -i[v]) << what;
       }
     }
+  }
   options.computeVertices = 0;
+  options.computeLocalSize = 0;
   options.entry = "C6E3v_keyFrame";
   auto picked = VertexProgram::fromFile(device, sample("C6E3v_keyFrame.cg"), options, {RunMode::Compute});
   EXPECT_EQ(picked->reflection().computeVertices, 4u);
+  EXPECT_EQ(picked->reflection().computeLocalSize, 256u);
   EXPECT_TRUE(picked->reflection().computeInt64);
   EXPECT_TRUE(device->validationMessages().empty());
 }

@@ -405,6 +405,18 @@ TEST(BackendsOptimize, ComputeShapesStoreEachOutputsWordsTogether) {
                                              count(guarded, "OpIMul") + count(guarded, "OpIAdd"))
           << guarded;
     }
+  // The workgroup: 64 invocations unless asked for another size.
+  for (uint32_t local : {0u, 256u}) {
+    cgvk::CompileOptions options;
+    options.entry = "vs";
+    options.vertexMode = cgvk::VertexOutputMode::Compute;
+    options.computeLocalSize = local;
+    cgvk::CompileResult r = cgvk::compile(source, "batch.cg", options);
+    ASSERT_TRUE(r.ok());
+    const uint32_t expected = local == 0 ? 64 : local;
+    EXPECT_EQ(r.reflection.computeLocalSize, expected);
+    EXPECT_EQ(count(disassemble(r.spirv), "LocalSize " + std::to_string(expected) + " 1 1"), 1u);
+  }
   cgvk::CompileOptions options;
   options.entry = "vs";
   options.vertexMode = cgvk::VertexOutputMode::Compute;
