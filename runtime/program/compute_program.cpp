@@ -614,9 +614,10 @@ CompileOptions computeOptions(const CompileOptions& options, const vk::VulkanDev
     o.computeWideStores = device.int64();
   }
   // Each workgroup is one task of lavapipe's thread pool, which its threads
-  // take in turn: 256 invocations (1,024 vertices) take C6E3v on 2 cores
-  // from 5.0-6.5 ms to 4.5-5.6 ms (1M vertices), where the instructions a
-  // vertex are 2% fewer.
+  // take in turn: with 256 invocations (1,024 vertices) instead of 64, C6E3v
+  // and C6E4v over 1M vertices on 2 cores ran 10% to 20% faster while the
+  // host was busy and 2% to 6% in quiet rounds, for 2% fewer instructions a
+  // vertex (docs/performance.md).
   if (o.computeLocalSize == 0 && device.info().type == "cpu") o.computeLocalSize = 256;
   return o;
 }
