@@ -614,10 +614,10 @@ CompileOptions computeOptions(const CompileOptions& options, const vk::VulkanDev
     o.computeWideStores = device.int64();
   }
   // Each workgroup is one task of lavapipe's thread pool, which its threads
-  // take in turn: with 256 invocations (1,024 vertices) instead of 64, C6E3v
-  // and C6E4v over 1M vertices on 2 cores ran 10% to 20% faster while the
-  // host was busy and 2% to 6% in quiet rounds, for 2% fewer instructions a
-  // vertex (docs/performance.md).
+  // take in turn: with 256 invocations (1,024 vertices) instead of 64,
+  // C6E4v over 1M vertices on 2 cores runs 3% to 5% faster in quiet rounds
+  // and C6E3v the same within the noise, for 2% fewer instructions a vertex
+  // (docs/performance.md).
   if (o.computeLocalSize == 0 && device.info().type == "cpu") o.computeLocalSize = 256;
   return o;
 }
