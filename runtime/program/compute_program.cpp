@@ -617,8 +617,10 @@ CompileOptions computeOptions(const CompileOptions& options, const vk::VulkanDev
   // take in turn: with 256 invocations (1,024 vertices) instead of 64,
   // C6E4v over 1M vertices on 2 cores runs 3% to 5% faster in quiet rounds
   // and C6E3v the same within the noise, for 2% fewer instructions a vertex
-  // (docs/performance.md).
-  if (o.computeLocalSize == 0 && device.info().type == "cpu") o.computeLocalSize = 256;
+  // (docs/performance.md). Never more than the device allows.
+  if (o.computeLocalSize == 0 && device.info().type == "cpu")
+    o.computeLocalSize = std::min({256u, device.limits().maxComputeWorkGroupSize[0],
+                                   device.limits().maxComputeWorkGroupInvocations});
   return o;
 }
 

@@ -62,9 +62,9 @@ struct CompileOptions {
   uint32_t computeVertices = 0;
   bool computeWideStores = false;
   // Compute batch mode: the invocations a workgroup (0 takes 64, or lets
-  // the runtime pick for its device: 256 on CPU devices, where each
-  // workgroup is one task of lavapipe's thread pool, 64 on GPUs). The
-  // runtime checks it against the device's limits.
+  // the runtime pick for its device: 256 on CPU devices, at most their
+  // limit, where each workgroup is one task of lavapipe's thread pool; 64
+  // on GPUs). The runtime checks it against the device's limits.
   uint32_t computeLocalSize = 0;
 };
 
