@@ -470,6 +470,17 @@ TEST(Compute, RejectsModulesNotCompiledForIt) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("expected 1, 2 or 4"), std::string::npos) << e.what();
   }
+  // A workgroup past what any device allows (Vulkan devices give 1,024
+  // invocations or so) is refused before Vulkan sees it.
+  options.computeLocalSize = 1u << 20;
+  try {
+    VertexProgram::fromCompiledCompute(device, compileFile(sample("C6E3v_keyFrame.cg"), options));
+    FAIL() << "a workgroup of 1,048,576 invocations was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("the program's workgroup has 1048576 invocations; the device allows ", 0), 0u)
+        << e.what();
+  }
+  EXPECT_TRUE(device->validationMessages().empty());
 }
 
 }  // namespace
