@@ -66,7 +66,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     compileAndCheck(source, o, "vertex compute -O0");
     o.computeVertices = 4;  // the shape the runtime takes on CPU devices
     o.computeWideStores = true;
-    compileAndCheck(source, o, "vertex compute, 4 vertices with 64-bit stores, -O0");
+    o.computeLocalSize = 256;
+    compileAndCheck(source, o, "vertex compute, 4 vertices with 64-bit stores, workgroups of 256, -O0");
   } else {
     o.stage = cgvk::Stage::Fragment;
     compileAndCheck(source, o, "fragment -O1");

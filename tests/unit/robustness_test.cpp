@@ -339,9 +339,11 @@ TEST(Robustness, FuzzerRegressionsStayFixed) {
             if (m != VertexOutputMode::Compute) continue;
             o.computeVertices = 4;  // the runtime's shape on CPU devices
             o.computeWideStores = true;
+            o.computeLocalSize = 256;
             checkResult(compile(text, "/nonexistent/fuzz.cg", o), what);
             o.computeVertices = 0;
             o.computeWideStores = false;
+            o.computeLocalSize = 0;
           }
       }
       ++n;
