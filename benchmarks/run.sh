@@ -17,28 +17,25 @@ cmake --build "$build" --target cgc cgvk_compile_bench cgvk_throughput_bench >/d
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-# Whole process: wall time (median of REPEATS) and peak RSS, each writing a SPIR-V file.
-median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-measure() {  # name, command...
-  name=$1; shift
-  for i in $(seq "$repeats"); do
-    /usr/bin/time -f '%e %M' -o "$tmp/t" "$@" >/dev/null 2>&1
-    cat "$tmp/t" >>"$tmp/$name.times"
-  done
-  ms=$(awk '{print $1 * 1000}' "$tmp/$name.times" | median)
-  kb=$(awk '{print $2}' "$tmp/$name.times" | median)
-  echo "$name $ms $kb"
+# Whole process: wall and CPU time (medians, benchmarks/proc_time.py: /usr/bin/time
+# counts in 10 ms steps, coarser than a cgc run) and peak RSS (/usr/bin/time),
+# each writing a SPIR-V file.
+runs=$((repeats * 8))
+measure() {  # command... -> "wall_ms cpu_ms peak_kib"
+  set -- $(python3 benchmarks/proc_time.py "$runs" "$@") $(/usr/bin/time -f %M "$@" 2>&1 >/dev/null | tail -1)
+  echo "$@"
 }
 echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
-printf '%-44s %12s %12s\n' "whole process (median of $repeats)" "ms" "peak MiB"
+printf '%-44s %10s %10s %10s\n' "whole process (median of $runs)" "wall ms" "CPU ms" "peak MiB"
+row() { printf '%-44s %10.2f %10.2f %10.1f\n' "$1" "$2" "$3" "$(echo "$4 / 1024" | bc -l)"; }
 for p in C6E3v_keyFrame C6E4v_litKeyFrame; do
-  f=$(ls samples/keyframe/$p.cg)
-  set -- $(measure cgc-$p "$build/bin/cgc" -profile spirvv -entry $p "$f" -o "$tmp/a.spv")
-  cgc_ms=$2
-  printf '%-44s %12s %12.1f\n' "cgc -profile spirvv $p" "$2" "$(echo "$3 / 1024" | bc -l)"
-  set -- $(measure glslang-$p glslangValidator -D -V -S vert -e $p "$f" -o "$tmp/b.spv")
-  printf '%-44s %12s %12.1f\n' "glslangValidator -D -V $p" "$2" "$(echo "$3 / 1024" | bc -l)"
-  printf '%-44s %12.3f\n' "  ratio cgc / glslang" "$(echo "$cgc_ms / $2" | bc -l)"
+  f=samples/keyframe/$p.cg
+  set -- $(measure "$build/bin/cgc" -profile spirvv -entry $p "$f" -o "$tmp/a.spv")
+  row "cgc -profile spirvv $p" "$@"
+  cgc_wall=$1 cgc_cpu=$2
+  set -- $(measure "$(command -v glslangValidator)" -D -V -S vert -e $p "$f" -o "$tmp/b.spv")
+  row "glslangValidator -D -V $p" "$@"
+  printf '%-44s %10.3f %10.3f\n' "  ratio cgc / glslang" "$(echo "$cgc_wall / $1" | bc -l)" "$(echo "$cgc_cpu / $2" | bc -l)"
 done
 
 # In process, scaling, generated code, throughput, start-up and small runs.
