@@ -8,6 +8,8 @@ ldconfig
 export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
 export __EGL_VENDOR_LIBRARY_FILENAMES=/usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json
 export LD_LIBRARY_PATH=$PWD/.h100 CGVK_BENCH_SOURCE_DIR=$PWD CGVK_DEVICE=${CGVK_DEVICE:-NVIDIA}
+# The H100's HBM3 bandwidth (issue 8's bound): the benchmarks print of_peak, GB_per_s over it.
+export CGVK_BENCH_PEAK_GB_PER_S=${CGVK_BENCH_PEAK_GB_PER_S:-3350}
 out=${OUT:-/tmp}
 nvidia-smi --query-gpu=name,memory.total,clocks.sm,clocks.mem --format=csv | tee "$out/gpu.txt"
 nproc

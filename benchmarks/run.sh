@@ -53,7 +53,7 @@ for f in sys.argv[1:]:
             continue
         name = b["run_name"].replace("/min_time:1.000", "").replace("/real_time", "")
         extra = []
-        for k in ("vertices_per_s", "GB_per_s", "ns_per_line", "instructions", "function_instructions"):
+        for k in ("vertices_per_s", "GB_per_s", "of_peak", "ns_per_line", "instructions", "function_instructions"):
             if k in b and b[k]:
                 v = b[k]
                 extra.append(f"{k}={v/1e6:.1f}M" if k == "vertices_per_s" else f"{k}={v:.3g}")

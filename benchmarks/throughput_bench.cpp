@@ -5,7 +5,8 @@
 //
 // CGVK_BENCH_VERTICES=N (default 1048576) sets the batch size; CGVK_DEVICE
 // picks the device (lavapipe by default). Counters: vertices_per_s, and
-// GB_per_s counting the bytes each run reads and writes in the layout it uses.
+// GB_per_s counting the bytes each run reads and writes in the layout it uses;
+// with CGVK_BENCH_PEAK_GB_PER_S=P (3350 for the H100), of_peak: GB_per_s / P.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -115,9 +116,18 @@ double streamBytes(const cgvk::Reflection& r) {
   return bytes;
 }
 
+// The device's memory bandwidth in GB/s (CGVK_BENCH_PEAK_GB_PER_S), 0 when not given.
+double peakGBPerSecond() {
+  const char* env = std::getenv("CGVK_BENCH_PEAK_GB_PER_S");
+  return env && *env ? std::strtod(env, nullptr) : 0.0;
+}
+
 void report(benchmark::State& state, uint32_t n, double bytesPerVertex) {
+  const double gigabytes = double(n) * bytesPerVertex * 1e-9;
   state.counters["vertices_per_s"] = benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["GB_per_s"] = benchmark::Counter(double(n) * bytesPerVertex * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["GB_per_s"] = benchmark::Counter(gigabytes, benchmark::Counter::kIsIterationInvariantRate);
+  if (const double peak = peakGBPerSecond(); peak > 0 && bytesPerVertex > 0)
+    state.counters["of_peak"] = benchmark::Counter(gigabytes / peak, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["bytes_per_vertex"] = bytesPerVertex;
 }
 
