@@ -21,3 +21,10 @@ for n in 16777216 67108864; do
     --benchmark_report_aggregates_only=true --benchmark_out="$out/h100_$n.json" --benchmark_out_format=json 2>&1 |
     tee "$out/h100_$n.txt"
 done
+# At 16M: each run's time on the device alone (timestamps), and the runs with
+# their ends polled for instead of slept on: how much of a run is the submit
+# and the wake-up.
+for knob in CGVK_BENCH_DEVICE_TIME=1 CGVK_BENCH_SPIN_US=2000; do
+  env "$knob" CGVK_BENCH_VERTICES=16777216 .h100/cgvk_throughput_bench --benchmark_filter='BM_Batch/./0|BM_Copy|BM_EmptyRun' \
+    --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>&1 | tee "$out/h100_${knob%%=*}.txt"
+done

@@ -7,6 +7,12 @@
 // picks the device (lavapipe by default). Counters: vertices_per_s, and
 // GB_per_s counting the bytes each run reads and writes in the layout it uses;
 // with CGVK_BENCH_PEAK_GB_PER_S=P (3350 for the H100), of_peak: GB_per_s / P.
+// CGVK_BENCH_DEVICE_TIME=1 times each run on the device as well
+// (DeviceOptions::timestamps): device_ms, device_GB_per_s and device_of_peak
+// count the device's time alone, without submitting and waiting.
+// CGVK_BENCH_SPIN_US=N polls for each run's end for up to N us before
+// sleeping (DeviceOptions::spinMicroseconds); CGVK_BENCH_LOCAL_SIZE=N sets
+// the compute form's workgroup size (CompileOptions::computeLocalSize).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -42,9 +48,17 @@ std::string readFile(const std::string& file) {
   return s.str();
 }
 
+uint32_t envNumber(const char* name) {
+  const char* env = std::getenv(name);
+  return env && *env ? uint32_t(std::strtoul(env, nullptr, 10)) : 0;
+}
+
 std::shared_ptr<cgvk::Device> device() {
   static std::shared_ptr<cgvk::Device> d = [] {
-    auto made = cgvk::Device::create();
+    cgvk::DeviceOptions o;
+    o.timestamps = envNumber("CGVK_BENCH_DEVICE_TIME") != 0;
+    o.spinMicroseconds = envNumber("CGVK_BENCH_SPIN_US");
+    auto made = cgvk::Device::create(o);
     std::fprintf(stderr, "device: %s (%s, %s)\n", made->info().name.c_str(), made->info().driverName.c_str(),
                  made->info().type.c_str());
     return made;
@@ -102,6 +116,7 @@ void bind(cgvk::VertexProgram& p, Program which, const Data& d) {
 cgvk::CompileOptions options(Program which) {
   cgvk::CompileOptions o;
   o.entry = which == kKeyFrame ? "C6E3v_keyFrame" : "C6E4v_litKeyFrame";
+  o.computeLocalSize = envNumber("CGVK_BENCH_LOCAL_SIZE");
   return o;
 }
 const char* file(Program which) {
@@ -122,20 +137,38 @@ double peakGBPerSecond() {
   return env && *env ? std::strtod(env, nullptr) : 0.0;
 }
 
-void report(benchmark::State& state, uint32_t n, double bytesPerVertex) {
+// deviceSeconds: a run's mean time on the device (runs()), negative when not timed.
+void report(benchmark::State& state, uint32_t n, double bytesPerVertex, double deviceSeconds = -1) {
   const double gigabytes = double(n) * bytesPerVertex * 1e-9;
+  const double peak = peakGBPerSecond();
   state.counters["vertices_per_s"] = benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["GB_per_s"] = benchmark::Counter(gigabytes, benchmark::Counter::kIsIterationInvariantRate);
-  if (const double peak = peakGBPerSecond(); peak > 0 && bytesPerVertex > 0)
+  if (peak > 0 && bytesPerVertex > 0)
     state.counters["of_peak"] = benchmark::Counter(gigabytes / peak, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["bytes_per_vertex"] = bytesPerVertex;
+  if (deviceSeconds <= 0) return;
+  state.counters["device_ms"] = deviceSeconds * 1e3;
+  if (bytesPerVertex <= 0) return;
+  state.counters["device_GB_per_s"] = gigabytes / deviceSeconds;
+  if (peak > 0) state.counters["device_of_peak"] = gigabytes / deviceSeconds / peak;
+}
+
+// Times the state's runs of p over n vertices; returns a run's mean time on
+// the device (CGVK_BENCH_DEVICE_TIME), or a negative value when not timed.
+double runs(benchmark::State& state, cgvk::VertexProgram& p, uint32_t n) {
+  double deviceSeconds = 0;
+  for (auto _ : state) {
+    p.run(n);
+    deviceSeconds += device()->lastDeviceSeconds();
+  }
+  return state.iterations() > 0 ? deviceSeconds / double(state.iterations()) : -1;
 }
 
 // Binds the program's data, runs it once (its buffers and descriptors made), then times its runs.
-void timeRuns(benchmark::State& state, cgvk::VertexProgram& p, Program which, const Data& d) {
+double timeRuns(benchmark::State& state, cgvk::VertexProgram& p, Program which, const Data& d) {
   bind(p, which, d);
   p.run(d.n);
-  for (auto _ : state) p.run(d.n);
+  return runs(state, p, d.n);
 }
 
 // Arg 0: program; arg 1: 0 = Compute mode, 1 = Graphics (transform feedback).
@@ -145,8 +178,8 @@ void BM_Batch(benchmark::State& state) {
   const Data& d = data();
   auto p = cgvk::VertexProgram::fromFile(device(), path(file(which)), options(which),
                                          {graphics ? cgvk::RunMode::Graphics : cgvk::RunMode::Compute});
-  timeRuns(state, *p, which, d);
-  report(state, d.n, graphics ? 0.0 : streamBytes(p->reflection()));
+  const double deviceSeconds = timeRuns(state, *p, which, d);
+  report(state, d.n, graphics ? 0.0 : streamBytes(p->reflection()), deviceSeconds);
   state.SetLabel(std::string(options(which).entry) + (graphics ? " graphics" : " compute") + " on " +
                  device()->info().name + ", " + std::to_string(d.n) + " vertices");
 }
@@ -197,8 +230,8 @@ void BM_BatchShape(benchmark::State& state) {
   o.computeVertices = uint32_t(state.range(1));
   o.computeWideStores = state.range(2) != 0;
   auto p = cgvk::VertexProgram::fromFile(device(), path(file(which)), o, {cgvk::RunMode::Compute});
-  timeRuns(state, *p, which, d);
-  report(state, d.n, streamBytes(p->reflection()));
+  const double deviceSeconds = timeRuns(state, *p, which, d);
+  report(state, d.n, streamBytes(p->reflection()), deviceSeconds);
   state.SetLabel(std::string(o.entry) + " compute, " + std::to_string(o.computeVertices) + " vertices an invocation, " +
                  (o.computeWideStores ? "64" : "32") + "-bit stores, on " + device()->info().name);
 }
@@ -349,8 +382,8 @@ void BM_GeneratedCode(benchmark::State& state) {
       state.SkipWithError("cgvk's and glslang's modules disagree");
       return;
     }
-  for (auto _ : state) p->run(d.n);
-  report(state, d.n, streamBytes(p->reflection()));
+  const double deviceSeconds = runs(state, *p, d.n);
+  report(state, d.n, streamBytes(p->reflection()), deviceSeconds);
   state.counters["instructions"] = double(counts.first);
   state.counters["function_instructions"] = double(counts.second);
   state.SetLabel(std::string(peer ? "glslang" : "cgvk") + " SPIR-V, C6E3v compute on " + device()->info().name);
@@ -371,8 +404,8 @@ void BM_Copy(benchmark::State& state) {
   auto p = copyProgram();
   p->setInput("POSITION", d.color, 4);
   p->run(d.n);
-  for (auto _ : state) p->run(d.n);
-  report(state, d.n, streamBytes(p->reflection()));
+  const double deviceSeconds = runs(state, *p, d.n);
+  report(state, d.n, streamBytes(p->reflection()), deviceSeconds);
   state.SetLabel("float4 copy, compute on " + device()->info().name);
 }
 
@@ -384,7 +417,7 @@ void BM_EmptyRun(benchmark::State& state) {
   std::vector<float> v = values(64 * 4, 7, 0, 1);
   p->setInput("POSITION", v, 4);
   p->run(64);
-  for (auto _ : state) p->run(64);
+  if (const double deviceSeconds = runs(state, *p, 64); deviceSeconds > 0) state.counters["device_us"] = deviceSeconds * 1e6;
   state.SetLabel("float4 copy of 64 vertices, compute on " + device()->info().name);
 }
 

@@ -1,6 +1,7 @@
 // Instance, validation layer, device choice and logical device creation.
 #include "vulkan/device.h"
 
+#include <chrono>
 #include <cstring>
 #include <string_view>
 
@@ -70,6 +71,7 @@ VulkanDevice::~VulkanDevice() { destroy(); }
 void VulkanDevice::destroy() noexcept {
   if (device_) {
     api_.vkDeviceWaitIdle(device_);
+    if (timestamps_) api_.vkDestroyQueryPool(device_, timestamps_, nullptr);
     if (fence_) api_.vkDestroyFence(device_, fence_, nullptr);
     if (pool_) api_.vkDestroyCommandPool(device_, pool_, nullptr);
     api_.vkDestroyDevice(device_, nullptr);
@@ -217,6 +219,7 @@ void VulkanDevice::choosePhysicalDevice() {
   for (uint32_t i = 0; i < familyCount && !found; ++i) {
     if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
       queueFamily_ = i;
+      timestampBits_ = families[i].timestampValidBits;
       found = true;
     }
   }
@@ -278,6 +281,15 @@ void VulkanDevice::createDevice() {
   VkFenceCreateInfo fence{};
   fence.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
   check(api_.vkCreateFence(device_, &fence, nullptr, &fence_), "vkCreateFence");
+  if (options_.timestamps) {
+    if (timestampBits_ == 0)
+      throw Error("Vulkan device '" + info_.name + "' cannot time submits: its queue has no timestamps");
+    VkQueryPoolCreateInfo queries{};
+    queries.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
+    queries.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    queries.queryCount = 2;
+    check(api_.vkCreateQueryPool(device_, &queries, nullptr, &timestamps_), "vkCreateQueryPool");
+  }
 }
 
 std::vector<std::string> VulkanDevice::validationMessages() const {
@@ -312,17 +324,47 @@ void VulkanDevice::submitAndWait(const std::function<void(VkCommandBuffer)>& rec
   begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   check(api_.vkBeginCommandBuffer(commands_, &begin), "vkBeginCommandBuffer");
+  if (timestamps_) {
+    api_.vkCmdResetQueryPool(commands_, timestamps_, 0, 2);
+    api_.vkCmdWriteTimestamp(commands_, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, timestamps_, 0);
+  }
   record(commands_);
+  if (timestamps_) api_.vkCmdWriteTimestamp(commands_, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, timestamps_, 1);
   check(api_.vkEndCommandBuffer(commands_), "vkEndCommandBuffer");
   VkSubmitInfo submit{};
   submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &commands_;
   check(api_.vkQueueSubmit(queue_, 1, &submit, fence_), "vkQueueSubmit");
+  wait();
+  check(api_.vkResetFences(device_, 1, &fence_), "vkResetFences");
+  if (timestamps_) readTimestamps();
+}
+
+void VulkanDevice::wait() {
+  if (options_.spinMicroseconds > 0) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(options_.spinMicroseconds);
+    while (api_.vkGetFenceStatus(device_, fence_) == VK_NOT_READY && std::chrono::steady_clock::now() < until) {
+    }
+  }
   VkResult r = api_.vkWaitForFences(device_, 1, &fence_, VK_TRUE, kSubmitTimeoutNs);
   if (r == VK_TIMEOUT) throw Error("Vulkan device '" + info_.name + "' did not finish the run within 120 s");
   check(r, "vkWaitForFences");
-  check(api_.vkResetFences(device_, 1, &fence_), "vkResetFences");
+}
+
+void VulkanDevice::readTimestamps() {
+  uint64_t ticks[2] = {};
+  check(api_.vkGetQueryPoolResults(device_, timestamps_, 0, 2, sizeof ticks, ticks, sizeof ticks[0],
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+        "vkGetQueryPoolResults");
+  // Only the low timestampValidBits bits count; the counter may wrap between the two.
+  const uint64_t mask = timestampBits_ >= 64 ? ~0ull : (1ull << timestampBits_) - 1;
+  lastDeviceSeconds_ = double((ticks[1] - ticks[0]) & mask) * limits_.timestampPeriod * 1e-9;
+}
+
+double VulkanDevice::lastDeviceSeconds() const {
+  std::lock_guard<std::mutex> lock(submitMutex_);
+  return lastDeviceSeconds_;
 }
 
 }  // namespace cgvk::vk

@@ -31,6 +31,7 @@ class VulkanDevice final : public Device {
 
   const DeviceInfo& info() const override { return info_; }
   std::vector<std::string> validationMessages() const override;
+  double lastDeviceSeconds() const override;
 
   // With validation and failOnValidation: throws an Error holding every
   // message sent since the last throw. `during` names what was being done.
@@ -65,6 +66,8 @@ class VulkanDevice final : public Device {
   void choosePhysicalDevice();
   void createDevice();
   void destroy() noexcept;
+  void wait();
+  void readTimestamps();
 
   DeviceOptions options_;
   DeviceInfo info_;
@@ -84,7 +87,10 @@ class VulkanDevice final : public Device {
   VkCommandPool pool_ = VK_NULL_HANDLE;
   VkCommandBuffer commands_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
-  std::mutex submitMutex_;
+  VkQueryPool timestamps_ = VK_NULL_HANDLE;  // two queries, with DeviceOptions::timestamps
+  uint32_t timestampBits_ = 0;                // the queue's timestampValidBits
+  double lastDeviceSeconds_ = -1;             // guarded by submitMutex_
+  mutable std::mutex submitMutex_;
 };
 
 }  // namespace cgvk::vk

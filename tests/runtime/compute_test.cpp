@@ -2,6 +2,7 @@
 // the validation layer on: the seed's C6E3v_keyFrame and C6E4v_litKeyFrame
 // over a few thousand vertices give the graphics (transform feedback)
 // path's values, within 1 ulp, and the formula computed on the CPU.
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -202,6 +203,48 @@ TEST(Compute, GrowsBuffersAndDefaultsMissingComponents) {
   program->run(0);
   EXPECT_TRUE(program->output("oColor").empty());
   EXPECT_TRUE(device->validationMessages().empty());
+}
+
+// DeviceOptions::timestamps: each submit's time on the device, more than
+// nothing and at most the host's time around the run; without it, none.
+// DeviceOptions::spinMicroseconds: the run polls for its end first and
+// gives the same values.
+TEST(Compute, DeviceTimesEachSubmitAndWaitsBySpinningWhenAsked) {
+  DeviceOptions timed = validatedOptions();
+  timed.timestamps = true;
+  timed.spinMicroseconds = 2000;
+  auto device = Device::create(timed);
+  EXPECT_LT(device->lastDeviceSeconds(), 0);  // nothing submitted yet
+  CompileOptions options;
+  options.entry = "C6E3v_keyFrame";
+  auto program = VertexProgram::fromFile(device, sample("C6E3v_keyFrame.cg"), options, {RunMode::Compute});
+  KeyFrameData d;
+  bindKeyFrame(*program, d, 0);
+  constexpr int kRuns = 3;
+  for (int i = 0; i < kRuns; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    program->run(kVertices);
+    const double host = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double onDevice = device->lastDeviceSeconds();
+    EXPECT_GT(onDevice, 0) << "run " << i;
+    EXPECT_LE(onDevice, host) << "run " << i;
+  }
+  EXPECT_EQ(program->output("oColor"), d.color);  // the formula's: COLOR passes through
+  std::vector<float> clip = program->output("oPosition");
+  for (uint32_t v = 0; v < kVertices; ++v)  // blend 0: the matrix times (positionA, 1)
+    for (int r = 0; r < 4; ++r) {
+      float want = kMatrix[r * 4 + 3];
+      for (int k = 0; k < 3; ++k) want += kMatrix[r * 4 + k] * d.a[v * 3 + k];
+      ASSERT_NEAR(clip[v * 4 + r], want, 1e-5f) << "vertex " << v << " row " << r;
+    }
+  EXPECT_TRUE(device->validationMessages().empty());
+
+  auto untimed = validatedDevice();
+  auto plain = VertexProgram::fromFile(untimed, sample("C6E3v_keyFrame.cg"), options, {RunMode::Compute});
+  bindKeyFrame(*plain, d, 0);
+  plain->run(kVertices);
+  EXPECT_LT(untimed->lastDeviceSeconds(), 0);
+  EXPECT_EQ(plain->output("oPosition"), program->output("oPosition"));
 }
 
 // Inputs travel as texels of their own kind and width (R32_SINT, R32G32_SINT,

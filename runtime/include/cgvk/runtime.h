@@ -49,6 +49,17 @@ struct DeviceOptions {
   // (validationMessages()) and, with failOnValidation, thrown as an Error.
   bool validation = false;
   bool failOnValidation = true;
+  // Times each submit on the device with two timestamp queries, at the start
+  // and the end of its commands (Device::lastDeviceSeconds()), for profiling
+  // what a run costs the device apart from submitting and waiting for it.
+  // Creating the device fails if its queue has no timestamps.
+  bool timestamps = false;
+  // Polls for each submit's completion for up to this many microseconds
+  // before sleeping on its fence. A thread woken by a GPU's fence may resume
+  // tens of microseconds after the work ends, a part of short runs; polling
+  // keeps a core busy meanwhile (not for CPU devices such as lavapipe,
+  // whose own threads need the cores). 0: sleep at once.
+  uint32_t spinMicroseconds = 0;
 };
 
 struct DeviceInfo {
@@ -68,6 +79,10 @@ class Device {
   virtual const DeviceInfo& info() const = 0;
   // Messages the validation layer has sent so far.
   virtual std::vector<std::string> validationMessages() const = 0;
+  // With DeviceOptions::timestamps, the device's time from the start to the
+  // end of the last submit's commands (a run, or an upload or read-back copy
+  // of one), in seconds; otherwise, or before any submit, a negative value.
+  virtual double lastDeviceSeconds() const = 0;
 };
 
 // How a VertexProgram evaluates its program (RunOptions::mode).
