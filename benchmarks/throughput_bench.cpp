@@ -417,7 +417,8 @@ void BM_EmptyRun(benchmark::State& state) {
   std::vector<float> v = values(64 * 4, 7, 0, 1);
   p->setInput("POSITION", v, 4);
   p->run(64);
-  if (const double deviceSeconds = runs(state, *p, 64); deviceSeconds > 0) state.counters["device_us"] = deviceSeconds * 1e6;
+  const double deviceSeconds = runs(state, *p, 64);
+  if (deviceSeconds > 0) state.counters["device_us"] = deviceSeconds * 1e6;
   state.SetLabel("float4 copy of 64 vertices, compute on " + device()->info().name);
 }
 
