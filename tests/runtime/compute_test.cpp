@@ -68,6 +68,21 @@ void bindKeyFrame(VertexProgram& p, const KeyFrameData& d, float blend) {
   p.setUniform("modelViewProj", kMatrix);
 }
 
+// C6E3v's oPosition by the formula on the CPU: the matrix times
+// (lerp(positionA, positionB, blend), 1).
+void expectKeyFrameClip(const std::vector<float>& clip, const KeyFrameData& d, float blend) {
+  ASSERT_EQ(clip.size(), size_t(kVertices) * 4);
+  for (uint32_t v = 0; v < kVertices; ++v) {
+    float p[4] = {0, 0, 0, 1};
+    for (int k = 0; k < 3; ++k) p[k] = d.a[v * 3 + k] + blend * (d.b[v * 3 + k] - d.a[v * 3 + k]);
+    for (int r = 0; r < 4; ++r) {
+      float want = 0;
+      for (int k = 0; k < 4; ++k) want += kMatrix[r * 4 + k] * p[k];
+      ASSERT_NEAR(clip[v * 4 + r], want, 1e-5f) << "vertex " << v << " row " << r;
+    }
+  }
+}
+
 TEST(Compute, KeyFrameEqualsGraphicsAndFormula) {
   auto device = validatedDevice();
   CompileOptions options;
@@ -85,16 +100,7 @@ TEST(Compute, KeyFrameEqualsGraphicsAndFormula) {
     for (const char* out : {"oPosition", "oTexCoord", "oColor"})
       expectWithinOneUlp(graphics->output(out), compute->output(out), out);
 
-    std::vector<float> clip = compute->output("oPosition");
-    for (uint32_t v = 0; v < kVertices; ++v) {
-      float p[4] = {0, 0, 0, 1};
-      for (int k = 0; k < 3; ++k) p[k] = d.a[v * 3 + k] + blend * (d.b[v * 3 + k] - d.a[v * 3 + k]);
-      for (int r = 0; r < 4; ++r) {
-        float want = 0;
-        for (int k = 0; k < 4; ++k) want += kMatrix[r * 4 + k] * p[k];
-        ASSERT_NEAR(clip[v * 4 + r], want, 1e-5f) << "vertex " << v << " row " << r;
-      }
-    }
+    expectKeyFrameClip(compute->output("oPosition"), d, blend);
     EXPECT_EQ(compute->output("oColor"), d.color);
     EXPECT_EQ(compute->output("TEXCOORD0"), d.uv);
   }
@@ -230,13 +236,7 @@ TEST(Compute, DeviceTimesEachSubmitAndWaitsBySpinningWhenAsked) {
     EXPECT_LE(onDevice, host) << "run " << i;
   }
   EXPECT_EQ(program->output("oColor"), d.color);  // the formula's: COLOR passes through
-  std::vector<float> clip = program->output("oPosition");
-  for (uint32_t v = 0; v < kVertices; ++v)  // blend 0: the matrix times (positionA, 1)
-    for (int r = 0; r < 4; ++r) {
-      float want = kMatrix[r * 4 + 3];
-      for (int k = 0; k < 3; ++k) want += kMatrix[r * 4 + k] * d.a[v * 3 + k];
-      ASSERT_NEAR(clip[v * 4 + r], want, 1e-5f) << "vertex " << v << " row " << r;
-    }
+  expectKeyFrameClip(program->output("oPosition"), d, 0);
   EXPECT_TRUE(device->validationMessages().empty());
 
   auto untimed = validatedDevice();
