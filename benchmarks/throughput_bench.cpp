@@ -48,6 +48,14 @@ std::string readFile(const std::string& file) {
   return s.str();
 }
 
+// CGVK_BENCH_DUMP=DIR: BM_GeneratedCode writes both modules there to compare
+// (spirv-dis, benchmarks/jit_instructions.py).
+void writeModule(const std::string& file, const std::vector<uint32_t>& spirv) {
+  std::ofstream out(file, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(spirv.data()), std::streamsize(spirv.size() * sizeof(uint32_t)));
+  if (!out) std::fprintf(stderr, "cannot write %s\n", file.c_str());
+}
+
 uint32_t envNumber(const char* name) {
   const char* env = std::getenv(name);
   return env && *env ? uint32_t(std::strtoul(env, nullptr, 10)) : 0;
@@ -370,6 +378,7 @@ void BM_GeneratedCode(benchmark::State& state) {
     module.spirv = cgvk::bench::glslangCompileEntry(source, "main", "batchMain", true);
   }
   auto counts = instructionCounts(module.spirv);
+  if (const char* dir = std::getenv("CGVK_BENCH_DUMP")) writeModule(std::string(dir) + (peer ? "/glslang.spv" : "/cgvk.spv"), module.spirv);
   auto p = cgvk::VertexProgram::fromCompiledCompute(device(), module);
   bind(*p, kKeyFrame, d);
   p->run(d.n);

@@ -148,11 +148,15 @@ uint32_t Lowerer::builtin(const Expr* e) {
     case BuiltinFn::Lerp:
     case BuiltinFn::LerpScalar:
     case BuiltinFn::Mix:
-    case BuiltinFn::MixScalar: {  // a + w * (b - a); GLSL's mix is the same function
+    case BuiltinFn::MixScalar: {
+      // a + w * (b - a), which GLSL's mix and SPIR-V's FMix compute too; FMix
+      // as glslang and DXC emit HLSL's lerp: the driver picks its own best
+      // form (llvmpipe runs a vertex of C6E3v's batch in one instruction
+      // fewer than with FSub and Fma), and -O0 modules are two instructions
+      // shorter a lerp.
       bool scalarWeight = fn == BuiltinFn::LerpScalar || fn == BuiltinFn::MixScalar;
       uint32_t w = scalarWeight ? convertValue(args[2], argTypes[2], t) : args[2];
-      uint32_t d = binary(Tok::Minus, t, t, args[1], args[0]);
-      return binary(Tok::Plus, t, t, args[0], binary(Tok::Star, t, t, w, d));
+      return glsl(t, GLSLstd450FMix, {args[0], args[1], w}, {t, t, t});
     }
     case BuiltinFn::Saturate:
       return glsl(t, GLSLstd450FClamp, {args[0], zero(t), one(t)}, {t, t, t});

@@ -16,6 +16,8 @@
 // one at a time, so halving the stores and running four vertices a lane
 // (one uniform read and one store loop for four) saves it a third of C6E3v's
 // instructions; a GPU's lanes store one vertex's vec4 each, which combine.
+#include <spirv/unified1/GLSL.std.450.h>
+
 #include <algorithm>
 
 #include "spirv/lower_impl.h"
@@ -160,7 +162,7 @@ void Lowerer::computeWrapper(Reflection* refl) {
   if (std::any_of(in.begin(), in.end(), [](const Stream& s) { return s.texels != 0; })) {
     uint32_t lastInvocation =
         perInvocation == 1 ? last : b_.value(spv::OpUDiv, uintT, {last, b_.constUint(perInvocation)});
-    reads = b_.value(spv::OpSelect, uintT, {inRange, gid, lastInvocation});
+    reads = b_.ext(uintT, GLSLstd450UMin, {gid, lastInvocation});
   }
   for (size_t k = 0; k < in.size(); ++k) {
     const uint32_t n = in[k].texels;
@@ -178,11 +180,10 @@ void Lowerer::computeWrapper(Reflection* refl) {
   for (uint32_t j = 0; j < perInvocation && !failed_; ++j) {
     uint32_t vertexIndex = 0;
     if (perVertex && perInvocation == 1 && reads != 0) {
-      vertexIndex = reads;  // one vertex an invocation: the packed inputs' select is this one
+      vertexIndex = reads;  // one vertex an invocation: the packed inputs' clamp is this one
     } else if (perVertex) {
       uint32_t index = j == 0 ? first : b_.value(spv::OpIAdd, uintT, {first, b_.constUint(j)});
-      uint32_t valid = j == 0 ? inRange : b_.value(spv::OpULessThan, b_.typeBool(), {index, count});
-      vertexIndex = b_.value(spv::OpSelect, uintT, {valid, index, last});
+      vertexIndex = b_.ext(uintT, GLSLstd450UMin, {index, last});
     }
     std::vector<uint32_t> vertex = computeVertex(in, out, vertexIndex, words, j);
     for (size_t k = 0; k < out.size(); ++k) values[k].push_back(vertex[k]);

@@ -365,9 +365,9 @@ TEST(BackendsOptimize, ComputeShapesStoreEachOutputsWordsTogether) {
     bool int64;
     size_t fetches;  // a and c together
     uint32_t texelWords;  // a's
-    size_t selects;  // clamped indices: one for the packed inputs, one a vertex for the others
+    size_t clamps;  // indices clamped to the last vertex (UMin): one for the packed inputs, one a vertex for the others
   };
-  // With one vertex an invocation the packed c's index and a's are the same select.
+  // With one vertex an invocation the packed c's index and a's are the same clamp.
   const Shape shapes[] = {{1, false, 1 + 1 + 1, false, 1 + 1, 3, 1}, {1, true, 1 + 1 + 1, true, 1 + 1, 3, 1},
                           {2, false, 2 + 2 + 1, false, 2 + 2, 3, 1 + 2}, {2, true, 1 + 1 + 1, true, 2 + 2, 3, 1 + 2},
                           {4, false, 4 + 4 + 1, false, 3 + 4, 4, 1}, {4, true, 2 + 2 + 1, true, 3 + 4, 4, 1}};
@@ -388,7 +388,8 @@ TEST(BackendsOptimize, ComputeShapesStoreEachOutputsWordsTogether) {
       std::string text = disassemble(r.spirv);
       EXPECT_EQ(text.find("OpCapability Int64") != std::string::npos, shape.int64) << what;
       EXPECT_EQ(count(text, "OpImageFetch"), shape.fetches) << what;
-      EXPECT_EQ(count(text, "= OpSelect "), shape.selects) << what << "\n" << text;
+      EXPECT_EQ(count(text, " UMin "), shape.clamps) << what << "\n" << text;
+      EXPECT_EQ(count(text, "= OpSelect "), 0u) << what << "\n" << text;
       // Texel buffers are images (no sampler to take apart), fetched at the unsigned index.
       EXPECT_EQ(count(text, "OpTypeSampledImage"), 0u) << what;
       EXPECT_EQ(count(text, "= OpImage %"), 0u) << what;
@@ -684,9 +685,9 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
       "  c = lerp(young, old, p.x);\n"
       "  o = float4(p.xy * 2 - 1, -p.z * 3, float2(2, 3).y - 1);\n"
       "}\n";
-  struct Case { const std::string source; const char* entry; };
-  for (const Case& c : {Case{keyFrame, "C6E3v_keyFrame"}, Case{litKeyFrame, "C6E4v_litKeyFrame"}, Case{fused, "vs"},
-                        Case{nested, "vs"}, Case{constants, "vs"}}) {
+  struct Case { const std::string source; const char* entry; bool folds; };
+  for (const Case& c : {Case{keyFrame, "C6E3v_keyFrame", false}, Case{litKeyFrame, "C6E4v_litKeyFrame", true},
+                        Case{fused, "vs", true}, Case{nested, "vs", true}, Case{constants, "vs", true}}) {
     SCOPED_TRACE(c.entry);
     std::vector<uint32_t> in = lowered(c.source, c.entry, true);
     ASSERT_FALSE(in.empty());
@@ -697,9 +698,10 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
     EXPECT_TRUE(validate(own, TargetEnv::Vulkan1_0, &why)) << why << "\n" << disassemble(own);
     std::vector<uint32_t> peer = spirvOptSimplifyAndDce(in);
     EXPECT_EQ(opcodeCounts(own), opcodeCounts(peer)) << disassemble(own) << "\nspirv-opt:\n" << disassemble(peer);
-    // Each case has something to fold (C6E3v's lerp becomes an Fma, which
-    // brings the GLSL.std.450 import, so its module need not get smaller).
-    EXPECT_NE(opcodeCounts(own), opcodeCounts(in));
+    // Each case but C6E3v has something to fold; C6E3v's lerp is one FMix
+    // already, and its module goes through unchanged.
+    if (c.folds) EXPECT_NE(opcodeCounts(own), opcodeCounts(in));
+    else EXPECT_EQ(own, in);
     // compile() at -O1 takes this way.
     cgvk::CompileOptions options;
     options.entry = c.entry;

@@ -27,7 +27,7 @@ struct C6E3v_keyFrame_in
 vertex C6E3v_keyFrame_out C6E3v_keyFrame(C6E3v_keyFrame_in in [[stage_in]], constant Uniforms& uniforms [[buffer(0)]])
 {
     C6E3v_keyFrame_out out = {};
-    out.gl_Position = float4(fma(float3(uniforms.keyFrameBlend), in.in_positionB - in.in_positionA, in.in_positionA), 1.0) * uniforms.modelViewProj;
+    out.gl_Position = float4(mix(in.in_positionA, in.in_positionB, float3(uniforms.keyFrameBlend)), 1.0) * uniforms.modelViewProj;
     out.out_oTexCoord = in.in_texCoord;
     out.out_oColor = in.in_color;
     return out;
