@@ -162,6 +162,9 @@ void Lowerer::computeWrapper(Reflection* refl) {
   if (std::any_of(in.begin(), in.end(), [](const Stream& s) { return s.texels != 0; })) {
     uint32_t lastInvocation =
         perInvocation == 1 ? last : b_.value(spv::OpUDiv, uintT, {last, b_.constUint(perInvocation)});
+    // gid * V < count exactly when gid <= (count - 1) / V: the clamp is a
+    // UMin, as glslang emits HLSL's min (llvmpipe's code is a little shorter
+    // than for an OpSelect on inRange).
     reads = b_.ext(uintT, GLSLstd450UMin, {gid, lastInvocation});
   }
   for (size_t k = 0; k < in.size(); ++k) {
