@@ -62,3 +62,10 @@ w = max(len(r[0]) for r in rows)
 for r in rows:
     print(f"{r[0]:<{w}}  {r[1]:>12}  {r[3]}  {r[2]}")
 PY
+
+# Generated code, counted: llvmpipe's JIT instructions a vertex for cgvk's and
+# glslang's module (steady where the wall times above are not; needs valgrind).
+if command -v valgrind >/dev/null && command -v callgrind_annotate >/dev/null; then
+  echo "generated code, JIT instructions (benchmarks/jit_instructions.py):"
+  python3 benchmarks/jit_instructions.py "$build/bin/cgvk_throughput_bench"
+fi
