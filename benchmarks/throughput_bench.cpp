@@ -378,7 +378,8 @@ void BM_GeneratedCode(benchmark::State& state) {
     module.spirv = cgvk::bench::glslangCompileEntry(source, "main", "batchMain", true);
   }
   auto counts = instructionCounts(module.spirv);
-  if (const char* dir = std::getenv("CGVK_BENCH_DUMP")) writeModule(std::string(dir) + (peer ? "/glslang.spv" : "/cgvk.spv"), module.spirv);
+  if (const char* dir = std::getenv("CGVK_BENCH_DUMP"))
+    writeModule(std::string(dir) + (peer ? "/glslang.spv" : "/cgvk.spv"), module.spirv);
   auto p = cgvk::VertexProgram::fromCompiledCompute(device(), module);
   bind(*p, kKeyFrame, d);
   p->run(d.n);
