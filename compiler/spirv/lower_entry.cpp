@@ -82,7 +82,8 @@ void Lowerer::initStatics() {
   }
   for (const VarDecl* v : iface_.staticGlobals) {
     if (!holdsData(v->type)) continue;
-    if (v->init) b_.op(spv::OpStore, {vars_[v].pointer, initList(v->init.get(), v->type)});
+    if (v->init && !constantStatics_.count(v))
+      b_.op(spv::OpStore, {vars_[v].pointer, initList(v->init.get(), v->type)});
   }
 }
 
@@ -304,8 +305,19 @@ std::vector<uint32_t> Lowerer::run(Reflection* refl) {
     LValue lv;
     lv.type = lv.resultType = v->type;
     lv.storage = spv::StorageClassPrivate;
+    // A table (an array or struct) the program never writes starts with its
+    // initializer where that is a constant, named as the table: optimized,
+    // its loads become the constant (`const vec3 kTint[3]` in GLSL). The
+    // others are set at the start of main (initStatics), where spirv-opt's
+    // -O1 forwards a scalar's or vector's value into its uses.
+    const bool table = v->type->kind == TypeKind::Array || v->type->kind == TypeKind::Struct;
+    uint32_t init = table && v->init && !v->written ? constantInit(v->init.get(), v->type) : 0;
+    if (init) {
+      constantStatics_.insert(v);
+      b_.name(init, v->name);
+    }
     lv.pointer = b_.globalVariable(ptr(spv::StorageClassPrivate, typeId(v->type)), spv::StorageClassPrivate,
-                                   b_.constNull(typeId(v->type)));
+                                   init ? init : b_.constNull(typeId(v->type)));
     b_.name(lv.pointer, v->name);
     vars_[v] = lv;
   }

@@ -60,6 +60,7 @@ class Lowerer {
   uint32_t scalarTypeId(ScalarKind k);
   uint32_t ptr(spv::StorageClass sc, uint32_t type) { return b_.typePointer(sc, type); }
   uint32_t constant(const Type* t, double v);  // a scalar smeared over t's shape
+  uint32_t constantInit(const Expr* e, const Type* t);  // an initializer of literals alone, or 0
   uint32_t convertValue(uint32_t v, const Type* from, const Type* to);
   uint32_t boolType(const Type* shape);  // bool of shape
   // A float matrix of 2 to 4 rows and columns is a SPIR-V matrix; any other
@@ -180,6 +181,7 @@ class Lowerer {
   std::map<SamplerKey, uint32_t> samplerAt_;  // sampler leaves of parameters, locals and assigned globals
   std::set<const Expr*> unresolvedGlobalSamplers_;  // right-hand sides no uniform sampler stands for
   std::vector<UniformRoot> uniformCopies_;                    // written global uniforms
+  std::unordered_set<const VarDecl*> constantStatics_;        // statics their variable's initializer sets
   std::vector<uint32_t> interfaceIds_;                         // entry point interface (Input/Output)
   const FunctionDecl* currentFn_ = nullptr;
   uint32_t returnPointer_ = 0;

@@ -1,4 +1,7 @@
 // Types, constants and conversions in SPIR-V.
+#include <cmath>
+#include <limits>
+
 #include "sema/opaque.h"
 #include "spirv/lower_impl.h"
 
@@ -135,6 +138,97 @@ uint32_t Lowerer::constant(const Type* t, double v) {
   const Type* row = types_.vector(t->scalar, t->cols);
   uint32_t r = constant(row, v);
   return b_.constComposite(typeId(t), std::vector<uint32_t>(t->rows, r));
+}
+
+namespace {
+
+// `v` as a value of kind `k`, as the device converts it: integers truncate
+// toward zero, floats round to 32 bits. False where the device's result is
+// not defined (an integer out of its range, a NaN).
+bool convertLiteral(double& v, ScalarKind k) {
+  switch (k) {
+    case ScalarKind::Bool: v = v != 0 ? 1 : 0; return true;
+    case ScalarKind::Int: v = std::trunc(v); return v >= -2147483648.0 && v <= 2147483647.0;
+    case ScalarKind::UInt: v = std::trunc(v); return v >= 0 && v <= 4294967295.0;
+    default:
+      if (!(std::fabs(v) <= std::numeric_limits<float>::max())) return false;  // NaN or past float's range
+      v = static_cast<double>(static_cast<float>(v));
+      return true;
+  }
+}
+
+// The components of a scalar, vector or matrix written with literals alone
+// (through constructors, initializer lists, conversions and negation), each
+// converted as the device would; false where any part is computed.
+bool literalComponents(const Expr* e, std::vector<double>& out) {
+  const Type* t = e->type;
+  if (!t || !(t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector || t->kind == TypeKind::Matrix)) return false;
+  const size_t first = out.size();
+  bool smears = false;  // a scalar made into a vector: float3(1), or a converted scalar
+  switch (e->kind) {
+    case ExprKind::IntLit: out.push_back(static_cast<double>(e->intValue)); break;
+    case ExprKind::FloatLit: out.push_back(e->floatValue); break;
+    case ExprKind::BoolLit: out.push_back(e->boolValue ? 1 : 0); break;
+    case ExprKind::Unary:
+      if (e->op != Tok::Minus || !literalComponents(e->operands[0].get(), out)) return false;
+      for (size_t i = first; i < out.size(); ++i) out[i] = -out[i];
+      break;
+    case ExprKind::Call:
+      if (e->callKind != CallKind::Constructor) return false;
+      [[fallthrough]];
+    case ExprKind::Convert:
+      smears = t->kind == TypeKind::Vector;
+      [[fallthrough]];
+    case ExprKind::InitList:
+      for (auto& o : e->operands)
+        if (!literalComponents(o.get(), out)) return false;
+      break;
+    default: return false;
+  }
+  if (smears && out.size() - first == 1) out.insert(out.end(), t->components() - 1, out.back());
+  if (out.size() - first != t->components()) return false;
+  for (size_t i = first; i < out.size(); ++i)
+    if (!convertLiteral(out[i], t->scalar)) return false;
+  return true;
+}
+
+}  // namespace
+
+// A static's initializer as one constant of `t` where it is written with
+// literals alone (a lookup table), or 0. The variable then starts with it,
+// where a store at the start of main would leave drivers a table that each
+// invocation writes before it reads.
+uint32_t Lowerer::constantInit(const Expr* e, const Type* t) {
+  if (t->kind == TypeKind::Array || t->kind == TypeKind::Struct) {
+    const size_t n = t->kind == TypeKind::Array ? t->arraySize : t->fields.size();
+    if (e->kind != ExprKind::InitList || e->operands.size() != n) return 0;
+    std::vector<uint32_t> parts;
+    for (size_t i = 0; i < n; ++i) {
+      parts.push_back(constantInit(e->operands[i].get(), t->kind == TypeKind::Array ? t->element : t->fields[i]));
+      if (!parts.back()) return 0;
+    }
+    return b_.constComposite(typeId(t), parts);
+  }
+  std::vector<double> values;
+  const bool scalarToVector = e->kind != ExprKind::InitList && e->type && e->type->components() == 1 &&
+                              t->kind == TypeKind::Vector;  // float3 v = 1 (convertValue smears it)
+  if (!literalComponents(e, values)) return 0;
+  if (scalarToVector) values.assign(t->components(), values[0]);
+  if (values.size() != t->components()) return 0;
+  const Type* scalar = types_.scalar(t->scalar);
+  std::vector<uint32_t> ids;
+  for (double& v : values) {
+    if (!convertLiteral(v, t->scalar)) return 0;
+    ids.push_back(constant(scalar, v));
+  }
+  if (t->kind == TypeKind::Scalar || t->components() == 1) return t->kind == TypeKind::Matrix ? 0 : ids[0];
+  if (t->kind == TypeKind::Vector) return b_.constComposite(typeId(t), ids);
+  std::vector<uint32_t> rows;  // a SPIR-V matrix's columns or an array's elements (nativeMatrix)
+  for (uint32_t r = 0; r < t->rows; ++r) {
+    std::vector<uint32_t> row(ids.begin() + r * t->cols, ids.begin() + (r + 1) * t->cols);
+    rows.push_back(t->cols == 1 ? row[0] : b_.constComposite(typeId(rowType(t)), row));
+  }
+  return b_.constComposite(typeId(t), rows);
 }
 
 uint32_t Lowerer::convertValue(uint32_t v, const Type* from, const Type* to) {
