@@ -40,7 +40,7 @@ bool Checker::instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*
   const Type* shape = nullptr;
   bool allInt = true;
   for (size_t i = 0; i < pats.size(); ++i) {
-    if (!isGeneric(pats[i]) && pats[i] != "Q" && pats[i] != "M") continue;
+    if (!isGeneric(pats[i]) && pats[i] != "Q" && pats[i] != "M" && pats[i] != "I") continue;
     const Type* t = e->operands[i]->type;
     if (!t->isNumeric()) return false;
     if (t->isFloatLike() || t->scalar == ScalarKind::Bool) allInt = false;
@@ -61,8 +61,10 @@ bool Checker::instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*
     if (p == "V" || p == "N") return shape && shape->kind != TypeKind::Matrix ? shape : nullptr;
     if (p == "S") return types_.scalar(kind);
     if (p == "B") return shape ? types_.withScalar(shape, ScalarKind::Bool) : nullptr;
+    if (p == "I") return shape && shape->kind != TypeKind::Matrix ? types_.withScalar(shape, ScalarKind::Int) : nullptr;
     if (p == "b") return types_.scalar(ScalarKind::Bool);
     if (p == "v") return types_.voidType();
+    if (p == "2") return types_.vector(ScalarKind::Float, 2);
     if (p == "3") return types_.vector(ScalarKind::Float, 3);
     if (p == "4") return types_.vector(ScalarKind::Float, 4);
     if (p == "Q") return shape && shape->kind == TypeKind::Matrix && shape->rows == shape->cols ? shape : nullptr;

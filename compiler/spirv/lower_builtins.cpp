@@ -223,6 +223,62 @@ uint32_t Lowerer::builtin(const Expr* e) {
       return matrixFromComponents(t, out);
     }
 
+    case BuiltinFn::FloatToRawIntBits:
+    case BuiltinFn::IntBitsToFloat:
+      return b_.value(spv::OpBitcast, typeId(t), {args[0]});
+    case BuiltinFn::FloatToIntBits: {  // every NaN as 0x7fc00000 (Cg's reference page)
+      uint32_t bits = b_.value(spv::OpBitcast, typeId(t), {args[0]});
+      uint32_t nan = b_.value(spv::OpIsNan, typeId(types_.withScalar(a0, ScalarKind::Bool)), {args[0]});
+      return b_.value(spv::OpSelect, typeId(t), {nan, constant(t, 0x7fc00000), bits});
+    }
+    case BuiltinFn::Pack2Half:
+    case BuiltinFn::Pack2Ushort:
+    case BuiltinFn::Pack4Ubyte:
+    case BuiltinFn::Unpack2Half:
+    case BuiltinFn::Unpack2Ushort:
+    case BuiltinFn::Unpack4Ubyte: {
+      // GLSL.std.450's packing is NV_fragment_program's PK2H, PK2US and
+      // PK4UB: x in the low bits, unsigned values round(clamp(v, 0, 1) * max).
+      const uint32_t u = b_.typeInt(false);
+      const bool pack = fn == BuiltinFn::Pack2Half || fn == BuiltinFn::Pack2Ushort || fn == BuiltinFn::Pack4Ubyte;
+      const GLSLstd450 op = fn == BuiltinFn::Pack2Half     ? GLSLstd450PackHalf2x16
+                            : fn == BuiltinFn::Pack2Ushort   ? GLSLstd450PackUnorm2x16
+                            : fn == BuiltinFn::Pack4Ubyte    ? GLSLstd450PackUnorm4x8
+                            : fn == BuiltinFn::Unpack2Half   ? GLSLstd450UnpackHalf2x16
+                            : fn == BuiltinFn::Unpack2Ushort ? GLSLstd450UnpackUnorm2x16
+                                                             : GLSLstd450UnpackUnorm4x8;
+      if (pack) return b_.value(spv::OpBitcast, typeId(t), {b_.ext(u, op, {args[0]})});
+      return b_.ext(typeId(t), op, {b_.value(spv::OpBitcast, u, {args[0]})});
+    }
+    case BuiltinFn::Pack4Byte: {
+      // PK4B: each component clamped to [-128/127, 1] and stored biased,
+      // round(127 v + 128), x in the low byte; not GLSL's two's-complement
+      // packSnorm4x8.
+      const Type* ut = types_.vector(ScalarKind::UInt, 4);
+      uint32_t v = b_.ext(typeId(a0), GLSLstd450FClamp, {args[0], constant(a0, -128.0 / 127.0), constant(a0, 1)});
+      uint32_t biased = b_.ext(typeId(a0), GLSLstd450Fma, {v, constant(a0, 127), constant(a0, 128)});
+      uint32_t bytes = b_.value(spv::OpConvertFToU, typeId(ut), {b_.ext(typeId(a0), GLSLstd450Round, {biased})});
+      const uint32_t u = b_.typeInt(false);
+      uint32_t word = b_.value(spv::OpCompositeExtract, u, {bytes, 0});
+      for (uint32_t k = 1; k < 4; ++k) {
+        uint32_t byte = b_.value(spv::OpCompositeExtract, u, {bytes, k});
+        word = b_.value(spv::OpBitwiseOr, u, {word, b_.value(spv::OpShiftLeftLogical, u, {byte, b_.constUint(8 * k)})});
+      }
+      return b_.value(spv::OpBitcast, typeId(t), {word});
+    }
+    case BuiltinFn::Unpack4Byte: {  // UP4B: (byte - 128) / 127, x from the low byte
+      const uint32_t u = b_.typeInt(false), f = typeId(types_.scalar(ScalarKind::Float));
+      uint32_t word = b_.value(spv::OpBitcast, u, {args[0]});
+      std::vector<uint32_t> parts;
+      for (uint32_t k = 0; k < 4; ++k) {
+        uint32_t byte = b_.value(spv::OpBitwiseAnd, u,
+                                 {b_.value(spv::OpShiftRightLogical, u, {word, b_.constUint(8 * k)}), b_.constUint(0xff)});
+        uint32_t value = b_.value(spv::OpConvertUToF, f, {byte});
+        parts.push_back(b_.value(spv::OpFDiv, f, {b_.value(spv::OpFSub, f, {value, b_.constFloat(128)}), b_.constFloat(127)}));
+      }
+      return b_.value(spv::OpCompositeConstruct, typeId(t), parts);
+    }
+
     case BuiltinFn::Ddx:
     case BuiltinFn::Ddy:
     case BuiltinFn::Fwidth: {
