@@ -223,6 +223,18 @@ uint32_t Lowerer::builtin(const Expr* e) {
       return matrixFromComponents(t, out);
     }
 
+    case BuiltinFn::Clip: {  // discards the fragment when any component is below zero
+      const Type* bt = types_.withScalar(a0, ScalarKind::Bool);
+      uint32_t below = b_.value(spv::OpFOrdLessThan, typeId(bt), {args[0], zero(a0)});
+      if (a0->components() > 1) below = b_.value(spv::OpAny, typeId(types_.scalar(ScalarKind::Bool)), {below});
+      uint32_t kill = b_.id(), merge = b_.id();
+      b_.op(spv::OpSelectionMerge, {merge, 0});
+      b_.op(spv::OpBranchConditional, {below, kill, merge});
+      b_.label(kill);
+      b_.op(spv::OpKill);
+      b_.label(merge);
+      return 0;
+    }
     case BuiltinFn::FloatToRawIntBits:
     case BuiltinFn::IntBitsToFloat:
       return b_.value(spv::OpBitcast, typeId(t), {args[0]});
