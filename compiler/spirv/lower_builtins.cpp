@@ -223,6 +223,14 @@ uint32_t Lowerer::builtin(const Expr* e) {
       return matrixFromComponents(t, out);
     }
 
+    case BuiltinFn::Inverse: {
+      // Cg's matrices are SPIR-V's transposed, and the inverse of the
+      // transpose is the transpose of the inverse: MatrixInverse as it is.
+      if (nativeMatrix(a0)) return b_.ext(typeId(t), GLSLstd450MatrixInverse, {args[0]});
+      const Type* ft = types_.scalar(ScalarKind::Float);  // a float1x1: 1 / x
+      uint32_t x = components(args[0], a0)[0];
+      return matrixFromComponents(t, {b_.value(spv::OpFDiv, typeId(ft), {one(ft), x})});
+    }
     case BuiltinFn::Clip: {  // discards the fragment when any component is below zero
       const Type* bt = types_.withScalar(a0, ScalarKind::Bool);
       uint32_t below = b_.value(spv::OpFOrdLessThan, typeId(bt), {args[0], zero(a0)});
