@@ -3,7 +3,9 @@
 // instruction. Component-wise functions on matrices apply row by row.
 #include <spirv/unified1/GLSL.std.450.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "spirv/lower_impl.h"
 
@@ -259,16 +261,24 @@ uint32_t Lowerer::builtin(const Expr* e) {
     case BuiltinFn::Unpack4Ubyte: {
       // GLSL.std.450's packing is NV_fragment_program's PK2H, PK2US and
       // PK4UB: x in the low bits, unsigned values round(clamp(v, 0, 1) * max).
+      struct Packing {
+        BuiltinFn fn;
+        GLSLstd450 op;
+        bool pack;  // a float holding the bits (else the values from one)
+      };
+      static constexpr Packing kPackings[] = {
+          {BuiltinFn::Pack2Half, GLSLstd450PackHalf2x16, true},
+          {BuiltinFn::Pack2Ushort, GLSLstd450PackUnorm2x16, true},
+          {BuiltinFn::Pack4Ubyte, GLSLstd450PackUnorm4x8, true},
+          {BuiltinFn::Unpack2Half, GLSLstd450UnpackHalf2x16, false},
+          {BuiltinFn::Unpack2Ushort, GLSLstd450UnpackUnorm2x16, false},
+          {BuiltinFn::Unpack4Ubyte, GLSLstd450UnpackUnorm4x8, false},
+      };
+      const Packing& p = *std::find_if(std::begin(kPackings), std::end(kPackings),
+                                       [&](const Packing& k) { return k.fn == fn; });
       const uint32_t u = b_.typeInt(false);
-      const bool pack = fn == BuiltinFn::Pack2Half || fn == BuiltinFn::Pack2Ushort || fn == BuiltinFn::Pack4Ubyte;
-      const GLSLstd450 op = fn == BuiltinFn::Pack2Half     ? GLSLstd450PackHalf2x16
-                            : fn == BuiltinFn::Pack2Ushort   ? GLSLstd450PackUnorm2x16
-                            : fn == BuiltinFn::Pack4Ubyte    ? GLSLstd450PackUnorm4x8
-                            : fn == BuiltinFn::Unpack2Half   ? GLSLstd450UnpackHalf2x16
-                            : fn == BuiltinFn::Unpack2Ushort ? GLSLstd450UnpackUnorm2x16
-                                                             : GLSLstd450UnpackUnorm4x8;
-      if (pack) return b_.value(spv::OpBitcast, typeId(t), {b_.ext(u, op, {args[0]})});
-      return b_.ext(typeId(t), op, {b_.value(spv::OpBitcast, u, {args[0]})});
+      if (p.pack) return b_.value(spv::OpBitcast, typeId(t), {b_.ext(u, p.op, {args[0]})});
+      return b_.ext(typeId(t), p.op, {b_.value(spv::OpBitcast, u, {args[0]})});
     }
     case BuiltinFn::Pack4Byte: {
       // PK4B: each component clamped to [-128/127, 1] and stored biased,
