@@ -430,7 +430,7 @@ void Checker::checkCast(ExprPtr& ep) {
   auto c = tu_.makeExpr(ExprKind::Convert, e->loc);
   c->type = to;
   c->constant = operand->constant && to->isNumeric() && to->components() == 1;
-  c->constValue = to->scalar == ScalarKind::Int ? std::trunc(operand->constValue) : operand->constValue;
+  c->constValue = constantAs(operand->constValue, to->scalar);
   c->operands.push_back(std::move(operand));
   ep = std::move(c);
 }

@@ -102,7 +102,7 @@ ExprPtr Checker::convert(ExprPtr e, const Type* to, const char* what) {
   c->length = e->length;
   c->type = to;
   c->constant = e->constant;
-  c->constValue = e->constValue;
+  c->constValue = constantAs(e->constValue, to->scalar);
   c->operands.push_back(std::move(e));
   return c;
 }
