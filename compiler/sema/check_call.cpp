@@ -15,6 +15,20 @@ std::string argTypesText(const Expr* e) {
   return s + ")";
 }
 
+// Cg 3.1 standard-library functions cgvk does not implement, and where Cg
+// had them: a call names them as such rather than as undefined.
+const char* unsupportedStdlib(std::string_view name) {
+  static constexpr std::pair<std::string_view, const char*> kMissing[] = {
+      {"bitCount", "gp5 profiles"},         {"bitfieldExtract", "gp5 profiles"}, {"bitfieldInsert", "gp5 profiles"},
+      {"bitfieldReverse", "gp5 profiles"},  {"findLSB", "gp5 profiles"},         {"findMSB", "gp5 profiles"},
+      {"noise", "Perlin noise; SPIR-V has none"}, {"debug", "fragment profiles' debug output"},
+      {"tex1DARRAY", "array textures"},     {"tex2DARRAY", "array textures"},    {"texBUFFER", "buffer textures"},
+  };
+  for (const auto& [n, where] : kMissing)
+    if (n == name) return where;
+  return nullptr;
+}
+
 bool isGeneric(const std::string& p) { return p == "T" || p == "V" || p == "N" || p == "&T"; }
 
 }  // namespace
@@ -374,10 +388,16 @@ void Checker::checkCall(ExprPtr& ep) {
   if (it != functions_.end() && !it->second.empty()) return resolveUserCall(e, it->second);
   if (resolveTexture(e)) return;
   if (resolveBuiltin(e)) return;
-  if (lookup(e->name))
+  if (lookup(e->name)) {
     diags_.report(DiagId::UndefinedFunction, e->loc, "'" + std::string(e->name) + "' is a variable, not a function", e->length);
-  else
+  } else if (const char* where = unsupportedStdlib(e->name)) {
+    diags_.report(DiagId::UnsupportedFeature, e->loc,
+                  "'" + std::string(e->name) + "' is a Cg standard-library function (" + where +
+                      ") that cgvk does not support",
+                  e->length);
+  } else {
     diags_.report(DiagId::UndefinedFunction, e->loc, "call to undefined function '" + std::string(e->name) + "'", e->length);
+  }
   e->type = types_.error();
 }
 
