@@ -16,14 +16,6 @@
 
 namespace cgvk {
 
-// A compile-time constant's value converted to kind `k`, as the program's
-// conversion computes it: integers truncate toward zero, bools are 0 or 1.
-inline double constantAs(double v, ScalarKind k) {
-  if (k == ScalarKind::Int || k == ScalarKind::UInt) return std::trunc(v);
-  if (k == ScalarKind::Bool) return v != 0 ? 1 : 0;
-  return v;
-}
-
 // Cost of an implicit conversion, for overload ranking; kNoConversion if none.
 constexpr int kNoConversion = 1 << 20;
 

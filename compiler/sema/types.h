@@ -1,6 +1,7 @@
 // Cg's types as sema sees them, interned: two equal types are one pointer.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -12,6 +13,14 @@
 namespace cgvk {
 
 struct StructDecl;
+
+// A compile-time constant's value converted to kind `k`, as the program's
+// conversion computes it: integers truncate toward zero, bools are 0 or 1.
+inline double constantAs(double v, ScalarKind k) {
+  if (k == ScalarKind::Int || k == ScalarKind::UInt) return std::trunc(v);
+  if (k == ScalarKind::Bool) return v != 0 ? 1 : 0;
+  return v;
+}
 
 enum class TypeKind : uint8_t { Void, Scalar, Vector, Matrix, Array, Struct, Sampler, String, Error };
 

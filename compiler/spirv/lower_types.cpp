@@ -146,10 +146,11 @@ namespace {
 // toward zero, floats round to 32 bits. False where the device's result is
 // not defined (an integer out of its range, a NaN).
 bool convertLiteral(double& v, ScalarKind k) {
+  v = constantAs(v, k);
   switch (k) {
-    case ScalarKind::Bool: v = v != 0 ? 1 : 0; return true;
-    case ScalarKind::Int: v = std::trunc(v); return v >= -2147483648.0 && v <= 2147483647.0;
-    case ScalarKind::UInt: v = std::trunc(v); return v >= 0 && v <= 4294967295.0;
+    case ScalarKind::Bool: return true;
+    case ScalarKind::Int: return v >= -2147483648.0 && v <= 2147483647.0;
+    case ScalarKind::UInt: return v >= 0 && v <= 4294967295.0;
     default:
       if (!(std::fabs(v) <= std::numeric_limits<float>::max())) return false;  // NaN or past float's range
       v = static_cast<double>(static_cast<float>(v));
