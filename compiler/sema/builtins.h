@@ -21,7 +21,9 @@ enum class BuiltinFn : uint16_t {
 // The texture functions' forms (Cg 3.1 standard library, "Texture map functions").
 enum class TexForm : uint8_t { Plain, Proj, Lod, Bias, Grad, Fetch };
 
-enum BuiltinFlags : uint8_t { NONE = 0, INT = 1, FRAG = 2, GLSL = 4 };
+// INT: T may be int, picking intOp; BITS: T and V are int or uint only,
+// keeping the argument's signedness (the gp5 bit functions).
+enum BuiltinFlags : uint8_t { NONE = 0, INT = 1, FRAG = 2, GLSL = 4, BITS = 8 };
 
 struct BuiltinInfo {
   BuiltinFn id;

@@ -19,8 +19,6 @@ std::string argTypesText(const Expr* e) {
 // had them: a call names them as such rather than as undefined.
 const char* unsupportedStdlib(std::string_view name) {
   static constexpr std::pair<std::string_view, const char*> kMissing[] = {
-      {"bitCount", "gp5 profiles"},         {"bitfieldExtract", "gp5 profiles"}, {"bitfieldInsert", "gp5 profiles"},
-      {"bitfieldReverse", "gp5 profiles"},  {"findLSB", "gp5 profiles"},         {"findMSB", "gp5 profiles"},
       {"noise", "Perlin noise; SPIR-V has none"}, {"debug", "fragment profiles' debug output"},
       {"tex1DARRAY", "array textures"},     {"tex2DARRAY", "array textures"},    {"texBUFFER", "buffer textures"},
   };
@@ -53,18 +51,22 @@ bool Checker::instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*
   // scalars smearing; float unless the function takes ints and all are ints.
   const Type* shape = nullptr;
   bool allInt = true;
+  const bool bits = b.flags & BITS;
+  ScalarKind kindOfBits = ScalarKind::Int;  // the first bitfield's signedness
   for (size_t i = 0; i < pats.size(); ++i) {
     if (!isGeneric(pats[i]) && pats[i] != "Q" && pats[i] != "M" && pats[i] != "I") continue;
     const Type* t = e->operands[i]->type;
     if (!t->isNumeric()) return false;
     if (t->isFloatLike() || t->scalar == ScalarKind::Bool) allInt = false;
+    if (bits && t->scalar != ScalarKind::Int && t->scalar != ScalarKind::UInt) return false;
+    if (bits && !shape && t->scalar == ScalarKind::UInt) kindOfBits = ScalarKind::UInt;
     if (!shape || shape->isScalarLike()) {
       shape = t;
     } else if (!t->isScalarLike() && t->kind == shape->kind && t->components() < shape->components()) {
       shape = t;  // mixed sizes: the smaller, with a truncation warning at the conversion
     }
   }
-  ScalarKind kind = (b.flags & INT) && allInt && shape ? ScalarKind::Int : ScalarKind::Float;
+  ScalarKind kind = bits ? kindOfBits : (b.flags & INT) && allInt && shape ? ScalarKind::Int : ScalarKind::Float;
   if (shape) {
     if (shape->scalar == ScalarKind::Half || shape->scalar == ScalarKind::Fixed) kind = shape->scalar;
     shape = types_.withScalar(shape, kind);
@@ -77,6 +79,7 @@ bool Checker::instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*
     if (p == "B") return shape ? types_.withScalar(shape, ScalarKind::Bool) : nullptr;
     if (p == "I") return shape && shape->kind != TypeKind::Matrix ? types_.withScalar(shape, ScalarKind::Int) : nullptr;
     if (p == "b") return types_.scalar(ScalarKind::Bool);
+    if (p == "i") return types_.scalar(ScalarKind::Int);
     if (p == "v") return types_.voidType();
     if (p == "2") return types_.vector(ScalarKind::Float, 2);
     if (p == "3") return types_.vector(ScalarKind::Float, 3);
@@ -199,7 +202,23 @@ bool Checker::resolveBuiltin(Expr* e) {
   e->builtin = static_cast<uint16_t>(best->id);
   e->type = bestResult;
   applyArguments(e, bestParams, outs);
+  if (best->id == BuiltinFn::BitfieldExtract || best->id == BuiltinFn::BitfieldInsert) checkBitRange(e);
   return true;
+}
+
+// bitfieldExtract and bitfieldInsert with a constant offset and count: SPIR-V
+// leaves the result undefined where the bits run past the value's 32.
+void Checker::checkBitRange(const Expr* e) {
+  const Expr* offset = e->operands[e->operands.size() - 2].get();
+  const Expr* count = e->operands.back().get();
+  if (!offset->constant || !count->constant) return;
+  const double o = offset->constValue, c = count->constValue;
+  if (o >= 0 && c >= 0 && o + c <= 32) return;
+  diags_.report(DiagId::BitRange, offset->loc,
+                "offset " + std::to_string(int64_t(o)) + " and count " + std::to_string(int64_t(c)) + " of '" +
+                    std::string(e->name) + "' leave the value's 32 bits (both must be at least 0 and add up to "
+                    "at most 32); the result is undefined",
+                offset->length);
 }
 
 void Checker::resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates) {

@@ -74,6 +74,7 @@ class Checker {
   void checkArrayConstructor(Expr* e, const Type* element);
   bool resolveBuiltin(Expr* e);
   bool resolveMul(Expr* e);
+  void checkBitRange(const Expr* e);
   bool resolveTexture(Expr* e);
   bool instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*>* params, const Type** result, int* cost);
   void resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates);

@@ -253,6 +253,19 @@ uint32_t Lowerer::builtin(const Expr* e) {
       uint32_t nan = b_.value(spv::OpIsNan, typeId(types_.withScalar(a0, ScalarKind::Bool)), {args[0]});
       return b_.value(spv::OpSelect, typeId(t), {nan, constant(t, 0x7fc00000), bits});
     }
+    case BuiltinFn::BitCount:
+      return b_.value(spv::OpBitCount, typeId(t), {args[0]});
+    case BuiltinFn::BitfieldReverse:
+      return b_.value(spv::OpBitReverse, typeId(t), {args[0]});
+    case BuiltinFn::BitfieldExtract:  // sign-extended from an int, as ARB_gpu_shader5's
+      return b_.value(a0->scalar == ScalarKind::UInt ? spv::OpBitFieldUExtract : spv::OpBitFieldSExtract, typeId(t),
+                      {args[0], args[1], args[2]});
+    case BuiltinFn::BitfieldInsert:
+      return b_.value(spv::OpBitFieldInsert, typeId(t), {args[0], args[1], args[2], args[3]});
+    case BuiltinFn::FindLSB:
+      return b_.ext(typeId(t), GLSLstd450FindILsb, {args[0]});
+    case BuiltinFn::FindMSB:  // of a negative int, the highest zero bit
+      return b_.ext(typeId(t), a0->scalar == ScalarKind::UInt ? GLSLstd450FindUMsb : GLSLstd450FindSMsb, {args[0]});
     case BuiltinFn::Pack2Half:
     case BuiltinFn::Pack2Ushort:
     case BuiltinFn::Pack4Ubyte:

@@ -71,6 +71,7 @@ const Case kCases[] = {
     {"C3007", ENTRY "  switch (1) { }\n  return p;\n}\n", 2, "switch"},
     {"C7011", ENTRY "  float3 v = p;\n  return p;\n}\n", 2, "truncates"},
     {"CV100", ENTRY "  return fract(p);\n}\n", 2, "Cg calls it frac"},
+    {"CV101", ENTRY "  int i = (int)p.x;\n  return p * bitfieldExtract(i, 30, 4);\n}\n", 3, "offset 30 and count 4"},
 };
 
 TEST(Diagnostics, EachCodeHasItsMessageAndLine) {
