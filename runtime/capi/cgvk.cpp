@@ -84,7 +84,7 @@ Runner* computeRunner(Program& p) {
   if (r.program) return &r;
   if (!r.failure.empty()) return nullptr;
   const std::shared_ptr<Device>& device = contextDevice(*p.context);
-  CompileOptions options = program::computeOptions(p.compileOptions, *program::vulkanDevice(device));
+  CompileOptions options = program::computeOptions(p.compileOptions, program::vulkanDevice(device));
   CompileResult module = cgvk::compile(p.source, p.fileName, options);
   if (!module.ok() || hasErrors(module.diagnostics)) {
     r.failure = renderDiagnostics(module.diagnostics, DiagnosticFormat::Cgc);

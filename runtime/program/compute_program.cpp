@@ -595,33 +595,37 @@ template <typename Compile>
 std::shared_ptr<VertexProgram> create(std::shared_ptr<Device> device, const CompileOptions& options,
                                       const RunOptions& run, Compile compile, auto graphics) {
   if (run.mode == RunMode::Graphics) return graphics();
-  auto computed = VertexProgram::fromCompiledCompute(device, compile(computeOptions(options, *vulkanDevice(device))));
+  auto computed = VertexProgram::fromCompiledCompute(device, compile(computeOptions(options, vulkanDevice(device))));
   if (run.mode == RunMode::Compute) return computed;
   return makeAutoProgram(graphics(), std::move(computed), run.computeThreshold);
 }
 
 }  // namespace
 
-CompileOptions computeOptions(const CompileOptions& options, const vk::VulkanDevice& device) {
+CompileOptions computeOptions(const CompileOptions& options, const std::shared_ptr<vk::VulkanDevice>& device) {
   CompileOptions o = options;
   o.vertexMode = VertexOutputMode::Compute;
   o.stage = Stage::Vertex;
-  if (o.computeVertices == 0 && device.info().type == "cpu") {
+  const bool cpu = device->info().type == "cpu";
+  if (o.computeVertices == 0 && cpu) {
     // llvmpipe stores each lane's words one at a time and reads the
     // uniforms again for each group of lanes: four vertices a lane and
-    // 64-bit words take C6E3v from 216 to 122 instructions a vertex.
+    // 64-bit words take C6E3v from 216 to 122 instructions a vertex, though
+    // the 64-bit words are not faster on every processor (cpuWideStores).
     o.computeVertices = 4;
-    o.computeWideStores = device.int64();
+    o.computeWideStores = cpuWideStores(device);
   }
-  // Each workgroup is one task of lavapipe's thread pool, which its threads
-  // take in turn: with 256 invocations (1,024 vertices) instead of 64,
-  // C6E4v over 1M vertices on 2 cores runs 3% to 5% faster in quiet rounds
-  // and C6E3v the same within the noise, for 2% fewer instructions a vertex
-  // (docs/performance.md). Never more than the device allows.
-  if (o.computeLocalSize == 0 && device.info().type == "cpu")
-    o.computeLocalSize = std::min({256u, device.limits().maxComputeWorkGroupSize[0],
-                                   device.limits().maxComputeWorkGroupInvocations});
+  if (o.computeLocalSize == 0 && cpu) o.computeLocalSize = cpuLocalSize(*device);
   return o;
+}
+
+// Each workgroup is one task of lavapipe's thread pool, which its threads
+// take in turn: with 256 invocations (1,024 vertices) instead of 64,
+// C6E4v over 1M vertices on 2 cores runs 3% to 5% faster in quiet rounds
+// and C6E3v the same within the noise, for 2% fewer instructions a vertex
+// (docs/performance.md). Never more than the device allows.
+uint32_t cpuLocalSize(const vk::VulkanDevice& device) {
+  return std::min({256u, device.limits().maxComputeWorkGroupSize[0], device.limits().maxComputeWorkGroupInvocations});
 }
 
 std::shared_ptr<vk::VulkanDevice> vulkanDevice(const std::shared_ptr<Device>& device) {

@@ -37,11 +37,21 @@ std::shared_ptr<VertexProgram> makeComputeProgram(std::shared_ptr<vk::VulkanDevi
 // The options a vertex program's compute form compiles with on `device`:
 // the caller's, in VertexOutputMode::Compute, with the device's batch shape
 // where the caller left CompileOptions::computeVertices at 0: on a CPU
-// device four vertices an invocation, stored as 64-bit words where the
-// device has shaderInt64; on a GPU one vertex an invocation. Where the
+// device four vertices an invocation, stored as 64-bit words where
+// cpuWideStores says so; on a GPU one vertex an invocation. Where the
 // caller left CompileOptions::computeLocalSize at 0, a CPU device's
-// workgroups have 256 invocations, a GPU's 64.
-CompileOptions computeOptions(const CompileOptions& options, const vk::VulkanDevice& device);
+// workgroups have cpuLocalSize invocations, a GPU's 64.
+CompileOptions computeOptions(const CompileOptions& options, const std::shared_ptr<vk::VulkanDevice>& device);
+
+// A CPU device's workgroup: 256 invocations, at most the device's limits.
+uint32_t cpuLocalSize(const vk::VulkanDevice& device);
+
+// Whether a CPU device's compute forms store 64-bit words: never without
+// shaderInt64; CGVK_COMPUTE_STORE_BITS=32 or 64 where set; with
+// CGVK_COMPUTE_STORE_BITS=probe whichever width ran a probe faster on the
+// device, measured at its first compute program and kept; else 64 bits
+// except on Intel processors (program/store_width.cpp).
+bool cpuWideStores(const std::shared_ptr<vk::VulkanDevice>& device);
 
 // RunMode::Auto: `graphics` for runs under `threshold` vertices, `compute`
 // from there on. Uniforms and inputs go to both.

@@ -57,6 +57,14 @@ class VulkanDevice final : public Device {
   bool stagesReadback() const { return stageReadback_; }
   void setStagesReadback(bool on) { stageReadback_ = on; }
 
+  // The compute form's store width on this device, where the runtime
+  // picks it: `measure` runs at the first call only, and its answer stays
+  // (program::cpuWideStores).
+  bool wideStores(const std::function<bool()>& measure) const {
+    std::call_once(wideStoresOnce_, [&] { wideStores_ = measure(); });
+    return wideStores_;
+  }
+
   // Records commands with `record`, submits them and waits for completion.
   // Serialized by a lock: the queue and the command buffer are shared.
   void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
@@ -69,6 +77,8 @@ class VulkanDevice final : public Device {
   void wait();
   void readTimestamps();
 
+  mutable std::once_flag wideStoresOnce_;
+  mutable bool wideStores_ = true;
   DeviceOptions options_;
   DeviceInfo info_;
   Api api_;

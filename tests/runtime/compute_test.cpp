@@ -4,7 +4,10 @@
 // path's values, within 1 ulp, and the formula computed on the CPU.
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <string>
 
 #include "runtime/support.h"
 #include "vulkan/device.h"
@@ -371,7 +374,8 @@ TEST(Compute, UnsignedValuesAboveTwoToThe31) {
 // values worked by hand, for outputs of 1 to 4 words of each kind, for
 // counts that leave the last invocation part full; a static global starts
 // afresh for each vertex, as it does in a draw. The runtime's own pick for
-// lavapipe, a CPU device, is four vertices with 64-bit stores.
+// lavapipe, a CPU device, is four vertices, with the store width its probe
+// measured (StoreWidthComesFromTheEnvironmentOrTheProbe).
 TEST(Compute, EveryBatchShapeGivesTheFormulasValues) {
   auto device = validatedDevice();
   const char* source =
@@ -461,8 +465,57 @@ TEST(Compute, EveryBatchShapeGivesTheFormulasValues) {
   auto picked = VertexProgram::fromFile(device, sample("C6E3v_keyFrame.cg"), options, {RunMode::Compute});
   EXPECT_EQ(picked->reflection().computeVertices, 4u);
   EXPECT_EQ(picked->reflection().computeLocalSize, 256u);
-  EXPECT_TRUE(picked->reflection().computeInt64);
   EXPECT_TRUE(device->validationMessages().empty());
+}
+
+// CGVK_COMPUTE_STORE_BITS sets a CPU device's store width; "probe" times
+// both widths at the device's first compute program and decides once:
+// later programs on that device take the same width. Unset, the width
+// follows the processor (64 bits but on Intel's).
+TEST(Compute, StoreWidthComesFromTheEnvironmentOrTheProbe) {
+  CompileOptions options;
+  options.entry = "C6E3v_keyFrame";
+  auto wideOn = [&](const std::shared_ptr<Device>& device) {
+    return VertexProgram::fromFile(device, sample("C6E3v_keyFrame.cg"), options, {RunMode::Compute})
+        ->reflection()
+        .computeInt64;
+  };
+  struct Restore {
+    std::string saved;
+    bool had;
+    Restore() : had(std::getenv("CGVK_COMPUTE_STORE_BITS") != nullptr) {
+      if (had) saved = std::getenv("CGVK_COMPUTE_STORE_BITS");
+    }
+    ~Restore() {
+      if (had) setenv("CGVK_COMPUTE_STORE_BITS", saved.c_str(), 1);
+      else unsetenv("CGVK_COMPUTE_STORE_BITS");
+    }
+  } restore;
+  setenv("CGVK_COMPUTE_STORE_BITS", "32", 1);
+  EXPECT_FALSE(wideOn(validatedDevice()));
+  setenv("CGVK_COMPUTE_STORE_BITS", "64", 1);
+  EXPECT_TRUE(wideOn(validatedDevice()));
+  setenv("CGVK_COMPUTE_STORE_BITS", "48", 1);
+  try {
+    wideOn(validatedDevice());
+    ADD_FAILURE() << "CGVK_COMPUTE_STORE_BITS=48 was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("expected 32, 64 or probe"), std::string::npos) << e.what();
+  }
+  setenv("CGVK_COMPUTE_STORE_BITS", "probe", 1);
+  auto device = validatedDevice();
+  const bool measured = wideOn(device);
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(wideOn(device), measured) << "program " << i + 2;
+  EXPECT_TRUE(device->validationMessages().empty());
+  unsetenv("CGVK_COMPUTE_STORE_BITS");
+  std::string vendor;
+  for (std::ifstream cpuinfo("/proc/cpuinfo"); std::getline(cpuinfo, vendor);)
+    if (vendor.rfind("vendor_id", 0) == 0) break;
+  if (vendor.find("GenuineIntel") != std::string::npos) {
+    EXPECT_FALSE(wideOn(validatedDevice())) << vendor;
+  } else if (vendor.find("AuthenticAMD") != std::string::npos) {
+    EXPECT_TRUE(wideOn(validatedDevice())) << vendor;
+  }
 }
 
 // A run longer than one dispatch covers goes out in several, each with its
