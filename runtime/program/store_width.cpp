@@ -2,18 +2,21 @@
 // words one at a time, whatever their width, and which width is faster
 // depends on the processor: with the same Mesa 22.3 and LLVM 15, 64-bit
 // stores took C6E3v's batch 25% to 40% less time than 32-bit ones on an
-// AMD EPYC host and 40% to 50% more on an Intel Xeon host, C6E4v's alike
-// (docs/performance.md, "lavapipe compute, the store width"). So the
+// AMD EPYC host and a third to a half more on two Intel Xeon hosts, C6E4v's
+// alike (docs/performance.md, "lavapipe compute, the store width"). So the
 // default follows the processor's vendor, CGVK_COMPUTE_STORE_BITS=32 or 64
 // sets it, and CGVK_COMPUTE_STORE_BITS=probe times a probe with C6E3v's
 // outputs in both widths at the device's first compute program (two
 // pipelines and ten runs: 15 to 30 ms on two cores) and keeps the faster.
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <cpuid.h>
