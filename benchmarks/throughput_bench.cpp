@@ -11,7 +11,8 @@
 // (DeviceOptions::timestamps): device_ms, device_GB_per_s and device_of_peak
 // count the device's time alone, without submitting and waiting.
 // CGVK_BENCH_SPIN_US=N polls for each run's end for up to N us before
-// sleeping (DeviceOptions::spinMicroseconds); CGVK_BENCH_LOCAL_SIZE=N sets
+// sleeping (DeviceOptions::spinMicroseconds; unset, the device's default,
+// 2000 on GPUs and 0 on CPU devices; 0 sleeps at once); CGVK_BENCH_LOCAL_SIZE=N sets
 // the compute form's workgroup size (CompileOptions::computeLocalSize).
 #include <benchmark/benchmark.h>
 
@@ -65,7 +66,8 @@ std::shared_ptr<cgvk::Device> device() {
   static std::shared_ptr<cgvk::Device> d = [] {
     cgvk::DeviceOptions o;
     o.timestamps = envNumber("CGVK_BENCH_DEVICE_TIME") != 0;
-    o.spinMicroseconds = envNumber("CGVK_BENCH_SPIN_US");
+    if (const char* spin = std::getenv("CGVK_BENCH_SPIN_US"); spin && *spin)
+      o.spinMicroseconds = envNumber("CGVK_BENCH_SPIN_US");
     auto made = cgvk::Device::create(o);
     std::fprintf(stderr, "device: %s (%s, %s)\n", made->info().name.c_str(), made->info().driverName.c_str(),
                  made->info().type.c_str());

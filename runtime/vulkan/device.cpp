@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstring>
 #include <string_view>
+#include <thread>
 
 #include "vulkan/device_select.h"
 
@@ -181,6 +182,9 @@ void VulkanDevice::choosePhysicalDevice() {
   info_.name = names[index];
   info_.driverName = driver.driverName;
   info_.type = deviceTypeName(props.properties.deviceType);
+  spinMicroseconds_ = options_.spinMicroseconds != DeviceOptions::kSpinAuto ? options_.spinMicroseconds
+                      : info_.type != "cpu" && std::thread::hardware_concurrency() > 1 ? 2000
+                                                                                        : 0;
   info_.apiVersion = props.properties.apiVersion;
   info_.index = index;
 
@@ -342,8 +346,8 @@ void VulkanDevice::submitAndWait(const std::function<void(VkCommandBuffer)>& rec
 }
 
 void VulkanDevice::wait() {
-  if (options_.spinMicroseconds > 0) {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(options_.spinMicroseconds);
+  if (spinMicroseconds_ > 0) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(spinMicroseconds_);
     while (api_.vkGetFenceStatus(device_, fence_) == VK_NOT_READY && std::chrono::steady_clock::now() < until) {
     }
   }

@@ -55,6 +55,9 @@ class VulkanDevice final : public Device {
   // even where it lies in host-cached memory already: off unless set, for
   // tests of that path on devices whose memory is all host-cached.
   bool stagesReadback() const { return stageReadback_; }
+  // How long a run polls for its end before sleeping: DeviceOptions::
+  // spinMicroseconds, kSpinAuto resolved for this device.
+  uint32_t spinMicroseconds() const { return spinMicroseconds_; }
   void setStagesReadback(bool on) { stageReadback_ = on; }
 
   // The compute form's store width on this device, where the runtime
@@ -77,6 +80,7 @@ class VulkanDevice final : public Device {
   void wait();
   void readTimestamps();
 
+  uint32_t spinMicroseconds_ = 0;
   mutable std::once_flag wideStoresOnce_;
   mutable bool wideStores_ = true;
   DeviceOptions options_;

@@ -214,6 +214,18 @@ TEST(Compute, GrowsBuffersAndDefaultsMissingComponents) {
   EXPECT_TRUE(device->validationMessages().empty());
 }
 
+// DeviceOptions::spinMicroseconds: the default (kSpinAuto) polls on GPUs
+// only, so on lavapipe, a CPU device, it sleeps at once; a value set stays.
+TEST(Compute, DeviceSpinsByDefaultOnlyOnGpus) {
+  auto lavapipe = std::dynamic_pointer_cast<vk::VulkanDevice>(validatedDevice());
+  ASSERT_NE(lavapipe, nullptr);
+  ASSERT_EQ(lavapipe->info().type, "cpu");
+  EXPECT_EQ(lavapipe->spinMicroseconds(), 0u);
+  DeviceOptions set = validatedOptions();
+  set.spinMicroseconds = 150;
+  EXPECT_EQ(std::dynamic_pointer_cast<vk::VulkanDevice>(Device::create(set))->spinMicroseconds(), 150u);
+}
+
 // DeviceOptions::timestamps: each submit's time on the device, more than
 // nothing and at most the host's time around the run; without it, none.
 // DeviceOptions::spinMicroseconds: the run polls for its end first and

@@ -58,8 +58,11 @@ struct DeviceOptions {
   // before sleeping on its fence. A thread woken by a GPU's fence may resume
   // tens of microseconds after the work ends, a part of short runs; polling
   // keeps a core busy meanwhile (not for CPU devices such as lavapipe,
-  // whose own threads need the cores). 0: sleep at once.
-  uint32_t spinMicroseconds = 0;
+  // whose own threads need the cores). 0: sleep at once. kSpinAuto, the
+  // default: 2000 on a GPU where the host has more than one core, else 0,
+  // as CUDA's default schedule spins where cores outnumber contexts.
+  static constexpr uint32_t kSpinAuto = 0xffffffffu;
+  uint32_t spinMicroseconds = kSpinAuto;
 };
 
 struct DeviceInfo {
