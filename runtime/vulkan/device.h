@@ -55,10 +55,11 @@ class VulkanDevice final : public Device {
   // even where it lies in host-cached memory already: off unless set, for
   // tests of that path on devices whose memory is all host-cached.
   bool stagesReadback() const { return stageReadback_; }
+  void setStagesReadback(bool on) { stageReadback_ = on; }
+
   // How long a run polls for its end before sleeping: DeviceOptions::
   // spinMicroseconds, kSpinAuto resolved for this device.
   uint32_t spinMicroseconds() const { return spinMicroseconds_; }
-  void setStagesReadback(bool on) { stageReadback_ = on; }
 
   // The compute form's store width on this device, where the runtime
   // picks it: `measure` runs at the first call only, and its answer stays
