@@ -19,7 +19,7 @@ enum class BuiltinFn : uint16_t {
 };
 
 // The texture functions' forms (Cg 3.1 standard library, "Texture map functions").
-enum class TexForm : uint8_t { Plain, Proj, Lod, Bias, Grad, Fetch };
+enum class TexForm : uint8_t { Plain, Proj, Lod, Bias, Grad, Fetch, Size };
 
 // INT: T may be int, picking intOp; BITS: T and V are int or uint only,
 // keeping the argument's signedness (the gp5 bit functions).

@@ -1,7 +1,9 @@
 // The texture functions: tex1D, tex2D, tex3D, texCUBE, texRECT, each with
 // proj, lod, bias and grad forms, and the shadow forms whose coordinate
 // carries the depth reference (Cg 3.1 standard library, "Texture map
-// functions"). Each returns a float4.
+// functions"). Each returns a float4, but texNDsize(s, lod), which returns
+// the level's size as an int3 (width, height, depth; 0 where the sampler
+// has no such dimension).
 #include <cstring>
 
 #include "sema/sema_impl.h"
@@ -25,7 +27,8 @@ struct TexSuffix {
 };
 
 const TexSuffix kSuffixes[] = {{"", TexForm::Plain},    {"proj", TexForm::Proj}, {"lod", TexForm::Lod},
-                               {"bias", TexForm::Bias},  {"grad", TexForm::Grad}, {"fetch", TexForm::Fetch}};
+                               {"bias", TexForm::Bias},  {"grad", TexForm::Grad}, {"fetch", TexForm::Fetch},
+                               {"size", TexForm::Size}};
 
 }  // namespace
 
@@ -48,13 +51,22 @@ bool Checker::resolveTexture(Expr* e) {
     return true;
   };
   size_t argc = e->operands.size();
-  if (argc < 2) return fail("it takes a sampler and a coordinate");
+  if (argc < 2) return fail(suffix->form == TexForm::Size ? "it takes (sampler, int lod)" : "it takes a sampler and a coordinate");
   const Type* st = e->operands[0]->type;
   if (st->kind != TypeKind::Sampler || st->dim != dim->dim)
     return fail("the first argument must be a 'sampler" + std::string(dim->name) + "', not '" + st->name + "'");
   for (size_t i = 1; i < argc; ++i)
     if (!e->operands[i]->type->isNumeric() || e->operands[i]->type->kind == TypeKind::Matrix)
       return fail("coordinates must be float scalars or vectors");
+  if (suffix->form == TexForm::Size) {
+    if (argc != 2 || !e->operands[1]->type->isScalarLike()) return fail("it takes (sampler, int lod)");
+    e->operands[1] = convert(std::move(e->operands[1]), types_.scalar(ScalarKind::Int), "a level of detail");
+    e->callKind = CallKind::Builtin;
+    e->builtin = static_cast<uint16_t>(BuiltinFn::Texture);
+    e->texForm = static_cast<uint8_t>(TexForm::Size);
+    e->type = types_.vector(ScalarKind::Int, 3);
+    return true;
+  }
 
   uint32_t c = e->operands[1]->type->components();
   uint32_t want = dim->coords;
@@ -97,6 +109,8 @@ bool Checker::resolveTexture(Expr* e) {
       if (c == want + 1 && dim->dim != SamplerDim::Dim3D) shadow = true;
       else if (c != want) return fail("the coordinate needs " + std::to_string(want) + " components");
       break;
+    case TexForm::Size:
+      break;  // handled above
     case TexForm::Fetch:
       // texNDfetch(s, int4 xyzw): integer texel coordinates, the level in w.
       if (lookupArgs != 2 || c != 4 || e->operands[1]->type->isFloatLike())

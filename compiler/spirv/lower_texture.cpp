@@ -7,10 +7,14 @@
 
 namespace cgvk {
 
+namespace {
+// Each SamplerDim's image: RECT samplers are 2D images.
+constexpr spv::Dim kImageDims[] = {spv::Dim1D, spv::Dim2D, spv::Dim3D, spv::DimCube, spv::Dim2D};
+}  // namespace
+
 uint32_t Lowerer::samplerTypeId(const Type* t, bool shadow) {
   if (!shadow) return typeId(t);
-  static const spv::Dim dims[] = {spv::Dim1D, spv::Dim2D, spv::Dim3D, spv::DimCube, spv::Dim2D};
-  return b_.typeSampledImage(b_.typeImage(dims[static_cast<int>(t->dim)], true, false));
+  return b_.typeSampledImage(b_.typeImage(kImageDims[static_cast<int>(t->dim)], true, false));
 }
 
 namespace {
@@ -56,6 +60,16 @@ uint32_t Lowerer::texture(const Expr* e) {
   uint32_t c = expr(e->operands[1].get());
   uint32_t f = b_.typeFloat();
   uint32_t v4 = b_.typeVector(f, 4);
+  if (form == TexForm::Size) {  // (width, height, depth) of level c, 0 past the sampler's dimensions
+    b_.capability(spv::CapabilityImageQuery);
+    uint32_t img = b_.value(spv::OpImage, b_.typeImage(kImageDims[static_cast<int>(dim)], shadowMap, false), {si});
+    const uint32_t ii = b_.typeInt(true), dims = dim == SamplerDim::Dim1D ? 1 : dim == SamplerDim::Dim3D ? 3 : 2;
+    uint32_t size = b_.value(spv::OpImageQuerySizeLod, dims == 1 ? ii : b_.typeVector(ii, dims), {img, c});
+    std::vector<uint32_t> parts;
+    for (uint32_t i = 0; i < 3; ++i)
+      parts.push_back(i >= dims ? b_.constInt(0) : dims == 1 ? size : b_.value(spv::OpCompositeExtract, ii, {size, i}));
+    return b_.value(spv::OpCompositeConstruct, b_.typeVector(ii, 3), parts);
+  }
 
   // Components [first, first+count) of c (or of any float vector value).
   auto part = [&](uint32_t v, const Type* vt, std::vector<uint32_t> comps) -> uint32_t {
@@ -107,8 +121,7 @@ uint32_t Lowerer::texture(const Expr* e) {
   }
   if (dynamicOffset && form != TexForm::Fetch && dim != SamplerDim::Cube) {
     b_.capability(spv::CapabilityImageQuery);
-    static const spv::Dim qdims[] = {spv::Dim1D, spv::Dim2D, spv::Dim3D, spv::DimCube, spv::Dim2D};
-    uint32_t img = b_.value(spv::OpImage, b_.typeImage(qdims[static_cast<int>(dim)], shadowMap, false), {si});
+    uint32_t img = b_.value(spv::OpImage, b_.typeImage(kImageDims[static_cast<int>(dim)], shadowMap, false), {si});
     uint32_t ii = b_.typeInt(true);
     uint32_t sizeT = n == 1 ? ii : b_.typeVector(ii, n);
     uint32_t fT = n == 1 ? f : b_.typeVector(f, n);
@@ -142,8 +155,7 @@ uint32_t Lowerer::texture(const Expr* e) {
     (void)it;
     if (dynamicOffset) coord = b_.value(spv::OpIAdd, n == 1 ? ii : b_.typeVector(ii, n), {coord, dynamicOffset});
     uint32_t lod = b_.value(spv::OpCompositeExtract, ii, {c, 3});
-    static const spv::Dim dims[] = {spv::Dim1D, spv::Dim2D, spv::Dim3D, spv::DimCube, spv::Dim2D};
-    uint32_t img = b_.value(spv::OpImage, b_.typeImage(dims[static_cast<int>(dim)], shadowMap, false), {si});
+    uint32_t img = b_.value(spv::OpImage, b_.typeImage(kImageDims[static_cast<int>(dim)], shadowMap, false), {si});
     std::vector<uint32_t> ops = {img, coord, spv::ImageOperandsLodMask | offsetMask, lod};
     if (offsetId) ops.push_back(offsetId);
     return b_.value(spv::OpImageFetch, v4, ops);
@@ -197,6 +209,7 @@ uint32_t Lowerer::texture(const Expr* e) {
       }
       return sample(true, c, 0, 0, {});
     case TexForm::Fetch:
+    case TexForm::Size:
       break;  // handled above
     case TexForm::Lod:
     case TexForm::Bias: {
