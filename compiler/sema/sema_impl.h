@@ -4,7 +4,6 @@
 // conversions.cpp, interface.cpp (semantics and the uniform block).
 #pragma once
 
-#include <cmath>
 #include <map>
 #include <set>
 #include <string>

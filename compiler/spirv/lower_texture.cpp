@@ -56,13 +56,15 @@ uint32_t Lowerer::texture(const Expr* e) {
   uint32_t n = dim == SamplerDim::Dim1D ? 1 : (dim == SamplerDim::Dim2D || rect) ? 2 : 3;
 
   uint32_t si = b_.value(spv::OpLoad, samplerTypeId(st, shadowMap), {lvalue(se).pointer});
+  // The image of the sampler, for queries and fetches.
+  auto image = [&] { return b_.value(spv::OpImage, b_.typeImage(kImageDims[static_cast<int>(dim)], shadowMap, false), {si}); };
   const Type* ct = e->operands[1]->type;
   uint32_t c = expr(e->operands[1].get());
   uint32_t f = b_.typeFloat();
   uint32_t v4 = b_.typeVector(f, 4);
   if (form == TexForm::Size) {  // (width, height, depth) of level c, 0 past the sampler's dimensions
     b_.capability(spv::CapabilityImageQuery);
-    uint32_t img = b_.value(spv::OpImage, b_.typeImage(kImageDims[static_cast<int>(dim)], shadowMap, false), {si});
+    uint32_t img = image();
     const uint32_t ii = b_.typeInt(true), dims = dim == SamplerDim::Dim1D ? 1 : dim == SamplerDim::Dim3D ? 3 : 2;
     uint32_t size = b_.value(spv::OpImageQuerySizeLod, dims == 1 ? ii : b_.typeVector(ii, dims), {img, c});
     std::vector<uint32_t> parts;
@@ -91,7 +93,7 @@ uint32_t Lowerer::texture(const Expr* e) {
   // texRECT: texel coordinates to normalized ones (x and y only).
   if (rect) {
     b_.capability(spv::CapabilityImageQuery);
-    uint32_t img = b_.value(spv::OpImage, shadowMap ? b_.typeImage(spv::Dim2D, true, false) : b_.typeImage(spv::Dim2D, false, false), {si});
+    uint32_t img = image();  // RECT's image is 2D
     uint32_t iv2 = b_.typeVector(b_.typeInt(true), 2);
     uint32_t size = b_.value(spv::OpImageQuerySizeLod, iv2, {img, b_.constInt(0)});
     uint32_t fsize = b_.value(spv::OpConvertSToF, b_.typeVector(f, 2), {size});
@@ -121,7 +123,7 @@ uint32_t Lowerer::texture(const Expr* e) {
   }
   if (dynamicOffset && form != TexForm::Fetch && dim != SamplerDim::Cube) {
     b_.capability(spv::CapabilityImageQuery);
-    uint32_t img = b_.value(spv::OpImage, b_.typeImage(kImageDims[static_cast<int>(dim)], shadowMap, false), {si});
+    uint32_t img = image();
     uint32_t ii = b_.typeInt(true);
     uint32_t sizeT = n == 1 ? ii : b_.typeVector(ii, n);
     uint32_t fT = n == 1 ? f : b_.typeVector(f, n);
@@ -155,7 +157,7 @@ uint32_t Lowerer::texture(const Expr* e) {
     (void)it;
     if (dynamicOffset) coord = b_.value(spv::OpIAdd, n == 1 ? ii : b_.typeVector(ii, n), {coord, dynamicOffset});
     uint32_t lod = b_.value(spv::OpCompositeExtract, ii, {c, 3});
-    uint32_t img = b_.value(spv::OpImage, b_.typeImage(kImageDims[static_cast<int>(dim)], shadowMap, false), {si});
+    uint32_t img = image();
     std::vector<uint32_t> ops = {img, coord, spv::ImageOperandsLodMask | offsetMask, lod};
     if (offsetId) ops.push_back(offsetId);
     return b_.value(spv::OpImageFetch, v4, ops);
