@@ -19,6 +19,7 @@ option(CGVK_BUILD_TESTS "Build the tests" ON)
 option(CGVK_BUILD_SAMPLES "Build the samples" ON)
 option(CGVK_BUILD_BENCHMARKS "Build the benchmarks (needs libbenchmark-dev)" OFF)
 include(cmake/Sanitizers.cmake)  # CGVK_SANITIZE, CGVK_FUZZ: docs/robustness.md
+include(cmake/Layers.cmake)  # cgvk_layer(): one library a phase, includes checked by the build
 
 # Every dependency is a Debian 12 package (scripts/install-deps.sh).
 find_package(Threads REQUIRED)  # before glslang: its config names Threads::Threads
@@ -33,9 +34,13 @@ add_library(cgvk_warnings INTERFACE)
 target_compile_options(cgvk_warnings INTERFACE
   $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-Wall -Wextra -Wpedantic -Wno-unused-parameter>)
 
+# The tree reads as the pipeline: compiler/ (one folder a phase), runtime/,
+# tools/ (cgc, cgvk-run, cgvk-preset); docs/architecture.md.
+set(CGVK_COMPILER_INCLUDES ${PROJECT_SOURCE_DIR}/compiler/include ${PROJECT_SOURCE_DIR}/grammar)
+set(CGVK_RUNTIME_INCLUDES ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/compiler/include)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
-add_subdirectory(runtime/preset)  # cgvk-preset: libretro presets (docs/libretro.md)
+add_subdirectory(tools)
 if(CGVK_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()

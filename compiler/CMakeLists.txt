@@ -1,46 +1,45 @@
 # SPIRV-Cross (libspirv-cross-c-shared-dev ships its static C++ libraries);
-# only compiler/backends uses it.
+# only compiler/spirv_tools uses it.
 find_package(spirv_cross_core REQUIRED)
 find_package(spirv_cross_glsl REQUIRED)
 find_package(spirv_cross_hlsl REQUIRED)
 find_package(spirv_cross_msl REQUIRED)
 
-# The compiler library: one folder per phase (see docs/architecture.md).
-set(CGVK_COMPILER_PHASES source diag preprocess syntax sema spirv backends driver)
-set(CGVK_COMPILER_SOURCES)
-foreach(phase ${CGVK_COMPILER_PHASES})
-  file(GLOB phase_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${phase}/*.cpp)
-  list(FILTER phase_sources EXCLUDE REGEX "(_main|_test)\\.cpp$")
-  list(APPEND CGVK_COMPILER_SOURCES ${phase_sources})
-endforeach()
+# The compiler: one layer per phase, in pipeline order (docs/architecture.md).
+# A layer sees its own folder, the public headers of its DEPS, the grammar's
+# tables and the public API (include/cgvk); cmake/Layers.cmake says how.
+set(c ${CMAKE_CURRENT_SOURCE_DIR})
+cgvk_layer(source FOLDER ${c}/source PUBLIC source.h INCLUDES ${CGVK_COMPILER_INCLUDES})
+cgvk_layer(diag FOLDER ${c}/diag DEPS source PUBLIC diag.h INCLUDES ${CGVK_COMPILER_INCLUDES}
+  LINK nlohmann_json::nlohmann_json)
+cgvk_layer(lex FOLDER ${c}/lex DEPS diag PUBLIC lexer.h token.h thread_kept.h INCLUDES ${CGVK_COMPILER_INCLUDES})
+cgvk_layer(preprocess FOLDER ${c}/preprocess DEPS lex PUBLIC preprocess.h INCLUDES ${CGVK_COMPILER_INCLUDES})
+cgvk_layer(syntax FOLDER ${c}/syntax DEPS lex PUBLIC ast.h node_arena.h parser.h INCLUDES ${CGVK_COMPILER_INCLUDES})
+cgvk_layer(sema FOLDER ${c}/sema DEPS syntax PUBLIC sema.h types.h builtins.h layout.h opaque.h walk.h
+  INCLUDES ${CGVK_COMPILER_INCLUDES})
+cgvk_layer(lower FOLDER ${c}/lower DEPS sema PUBLIC lower.h INCLUDES ${CGVK_COMPILER_INCLUDES}
+  LINK SPIRV-Headers::SPIRV-Headers)
+cgvk_layer(spirv_tools FOLDER ${c}/spirv_tools PUBLIC spirv_tools.h INCLUDES ${CGVK_COMPILER_INCLUDES}
+  LINK SPIRV-Headers::SPIRV-Headers SPIRV-Tools-opt SPIRV-Tools-static
+       spirv-cross-msl spirv-cross-hlsl spirv-cross-glsl spirv-cross-core)
+# The compile function, at the compiler's root: the pipeline over the phases.
+cgvk_layer(compile FOLDER ${c} SOURCES ${c}/compile.cpp DEPS preprocess syntax sema lower spirv_tools
+  INCLUDES ${CGVK_COMPILER_INCLUDES})
+target_compile_definitions(cgvk_layer_compile PRIVATE CGVK_VERSION="${PROJECT_VERSION}")
+# cgc's command line (options, profiles, the listing), shared by cgc and by
+# the Cg runtime's cgCreateProgram arguments and CG_COMPILED_PROGRAM.
+cgvk_layer(cgc_args FOLDER ${c}/cgc_args DEPS spirv_tools PUBLIC cgc_options.h cgc_listing.h
+  INCLUDES ${CGVK_COMPILER_INCLUDES} LINK nlohmann_json::nlohmann_json)
+unset(c)
 
-add_library(cgvk_compiler STATIC ${CGVK_COMPILER_SOURCES})
+set(CGVK_COMPILER_LAYERS source diag lex preprocess syntax sema lower spirv_tools compile cgc_args)
+cgvk_layer_objects(CGVK_COMPILER_OBJECTS ${CGVK_COMPILER_LAYERS})
+add_library(cgvk_compiler STATIC ${CGVK_COMPILER_OBJECTS})
 add_library(cgvk::compiler ALIAS cgvk_compiler)
-set_target_properties(cgvk_compiler PROPERTIES EXPORT_NAME compiler OUTPUT_NAME cgvk-compiler)
+set_target_properties(cgvk_compiler PROPERTIES EXPORT_NAME compiler OUTPUT_NAME cgvk-compiler LINKER_LANGUAGE CXX)
 target_include_directories(cgvk_compiler
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/grammar)
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cgvk_compiler
   PRIVATE cgvk_warnings SPIRV-Headers::SPIRV-Headers SPIRV-Tools-opt SPIRV-Tools-static nlohmann_json::nlohmann_json
           spirv-cross-msl spirv-cross-hlsl spirv-cross-glsl spirv-cross-core)
-target_compile_definitions(cgvk_compiler PRIVATE CGVK_VERSION="${PROJECT_VERSION}")
 
-add_executable(cgc driver/cgc_main.cpp)
-target_include_directories(cgc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/grammar)
-target_link_libraries(cgc PRIVATE cgvk_compiler cgvk_warnings)
-
-# cgc is linked statically where the toolchain allows (libc6-dev and
-# libstdc++-12-dev ship the archives): dynamically linked, the loader's
-# relocations and page faults took 5 of the 13 ms of a whole compile of
-# C6E4v (docs/performance.md). Sanitized builds stay dynamic.
-option(CGVK_STATIC_CGC "Link cgc statically" ON)
-if(CGVK_STATIC_CGC AND NOT CGVK_SANITIZE AND NOT CGVK_FUZZ)
-  include(CheckCXXSourceCompiles)
-  set(CMAKE_REQUIRED_LINK_OPTIONS -static)
-  check_cxx_source_compiles("#include <string>\nint main() { return int(std::string(\"x\").size()) - 1; }"
-                            CGVK_CAN_LINK_STATIC)
-  unset(CMAKE_REQUIRED_LINK_OPTIONS)
-  if(CGVK_CAN_LINK_STATIC)
-    target_link_options(cgc PRIVATE -static)
-  endif()
-endif()

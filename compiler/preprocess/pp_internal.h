@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "diag/diag.h"
-#include "syntax/token.h"
+#include "lex/token.h"
 
 namespace cgvk::pp {
 

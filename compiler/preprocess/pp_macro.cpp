@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "preprocess/pp_internal.h"
-#include "syntax/lexer.h"
+#include "lex/lexer.h"
 
 namespace cgvk::pp {
 

@@ -9,7 +9,7 @@
 
 #include "preprocess/pp_internal.h"
 #include "preprocess/preprocess.h"
-#include "syntax/lexer.h"
+#include "lex/lexer.h"
 
 namespace cgvk::pp {
 

@@ -11,7 +11,7 @@
 #include <filesystem>
 
 #include "preprocess/pp_preprocessor.h"
-#include "syntax/lexer.h"
+#include "lex/lexer.h"
 
 namespace cgvk {
 

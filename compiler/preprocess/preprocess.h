@@ -10,7 +10,7 @@
 
 #include "cgvk/compiler.h"
 #include "diag/diag.h"
-#include "syntax/token.h"
+#include "lex/token.h"
 
 namespace cgvk {
 

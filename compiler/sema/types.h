@@ -54,6 +54,9 @@ struct Type {
   ValueType valueType() const;
 };
 
+// A type as the checked tree's printer shows it (printAst's TypeNamer).
+inline std::string printedTypeName(const Type& type) { return type.name; }
+
 class TypeTable {
  public:
   TypeTable();

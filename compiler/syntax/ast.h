@@ -2,7 +2,7 @@
 //
 // The parser builds it; semantic analysis (sema/) fills in the fields marked
 // "sema" (types, resolved names and calls, implicit conversions) and lowering
-// (spirv/) reads them. Nodes are owned by unique_ptrs from their parents;
+// (lower/) reads them. Nodes are owned by unique_ptrs from their parents;
 // expressions and statements live in the translation unit's NodeArena.
 #pragma once
 
@@ -15,7 +15,7 @@
 
 #include "source/source.h"
 #include "syntax/node_arena.h"
-#include "syntax/token.h"
+#include "lex/token.h"
 
 namespace cgvk {
 
@@ -258,7 +258,10 @@ struct TranslationUnit {
   std::vector<TopLevel> order;
 };
 
-// Prints the tree as indented text, one node a line (golden tests, -dump-ast).
-std::string printAst(const TranslationUnit& tu, const SourceManager& sm);
+// Prints the tree as indented text, one node a line (golden tests). A checked
+// tree's expression types are printed with `typeName` where it is given
+// (sema's printedTypeName): the syntax layer does not know sema's types.
+using TypeNamer = std::string (*)(const Type& type);
+std::string printAst(const TranslationUnit& tu, const SourceManager& sm, TypeNamer typeName = nullptr);
 
 }  // namespace cgvk

@@ -1,8 +1,7 @@
 // The AST as indented text: one node a line, children indented two spaces,
-// with the line:column of each node. Used by golden tests and `cgc -dump-ast`.
+// with the line:column of each node. Used by golden tests.
 #include <sstream>
 
-#include "sema/types.h"
 #include "syntax/ast.h"
 
 namespace cgvk {
@@ -52,7 +51,7 @@ const char* stmtKindName(StmtKind k) {
 
 class Printer {
  public:
-  explicit Printer(const SourceManager& sm) : sm_(sm) {}
+  Printer(const SourceManager& sm, TypeNamer typeName) : sm_(sm), typeName_(typeName) {}
 
   void line(int depth, const std::string& text, Loc loc) {
     out_ << std::string(depth * 2, ' ') << text;
@@ -88,7 +87,7 @@ class Printer {
       case ExprKind::Cast: s += " " + typeText(*e->castType); break;
       default: break;
     }
-    if (e->type) s += " : " + e->type->name;
+    if (e->type && typeName_) s += " : " + typeName_(*e->type);
     line(d, s, e->loc);
     if (e->arraySize) expr(e->arraySize.get(), d + 1);  // float[N](...): N first
     for (auto& o : e->operands) expr(o.get(), d + 1);
@@ -155,13 +154,14 @@ class Printer {
 
  private:
   const SourceManager& sm_;
+  TypeNamer typeName_;
   std::ostringstream out_;
 };
 
 }  // namespace
 
-std::string printAst(const TranslationUnit& tu, const SourceManager& sm) {
-  Printer p(sm);
+std::string printAst(const TranslationUnit& tu, const SourceManager& sm, TypeNamer typeName) {
+  Printer p(sm, typeName);
   p.unit(tu);
   return p.str();
 }

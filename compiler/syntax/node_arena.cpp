@@ -10,7 +10,7 @@
 // them in twice.
 #include "syntax/node_arena.h"
 
-#include "syntax/thread_kept.h"
+#include "lex/thread_kept.h"
 
 namespace cgvk {
 

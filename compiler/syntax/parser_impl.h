@@ -6,7 +6,7 @@
 #include <set>
 #include <string>
 
-#include "syntax/lexer.h"
+#include "lex/lexer.h"
 #include "syntax/parser.h"
 
 namespace cgvk {

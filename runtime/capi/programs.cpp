@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "capi/state.h"
-#include "driver/cgc_listing.h"
+#include "cgc_args/cgc_listing.h"
 
 namespace cgvk::capi {
 namespace {
@@ -106,7 +106,7 @@ bool compileProgram(Program& p) {
   cgc::Target target;
   if (cgc::resolveTarget(*options, &target, &why) != cgc::TargetError::None) return compileFailed(p, "args: " + why);
   CompileOptions copts = cgc::compileOptions(*options, target);
-  copts.targetEnv = backends::targetEnvName(target.env);
+  copts.targetEnv = spirv_tools::targetEnvName(target.env);
   // The runtime reads a vertex program's outputs through transform feedback.
   if (copts.stage == Stage::Vertex) copts.vertexMode = VertexOutputMode::TransformFeedback;
   CompileResult r = cgvk::compile(p.source, p.fileName, copts);
@@ -278,7 +278,7 @@ const char* cgGetProgramString(CGprogram program, CGenum pname) {
           std::string why;
           cgc::resolveTarget(p->options, &target, &why);
           CompileOptions copts = cgc::compileOptions(p->options, target);
-          copts.targetEnv = backends::targetEnvName(target.env);
+          copts.targetEnv = spirv_tools::targetEnvName(target.env);
           shown = cgvk::compile(p->source, p->fileName, copts);
           if (!shown.ok()) shown = p->result;
         }

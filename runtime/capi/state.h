@@ -20,7 +20,7 @@
 #include "Cg/cgVK.h"
 #include "cgvk/render.h"
 #include "cgvk/runtime.h"
-#include "driver/cgc_options.h"
+#include "cgc_args/cgc_options.h"
 
 namespace cgvk::capi {
 

@@ -107,7 +107,7 @@ function(cgvk_fuzz_target name)
 endfunction()
 cgvk_fuzz_target(fuzz_preprocess_parse cgvk_compiler)
 cgvk_fuzz_target(fuzz_compile cgvk_compiler SPIRV-Tools-static)
-cgvk_fuzz_target(fuzz_job cgvk_runtime)
+cgvk_fuzz_target(fuzz_job cgvk_job)
 cgvk_fuzz_target(fuzz_capi_names cgvk_cg)
 
 # ---- Tests. Each target replays the inputs that once crashed it

@@ -1,4 +1,4 @@
-// libFuzzer target: cgvk-run's job reader (runtime/run/job.h) on raw bytes,
+// libFuzzer target: cgvk-run's job reader (runtime/job/job.h) on raw bytes,
 // checked against the reflection of the seed programs. A job it cannot run
 // must end in JobError with a message; any other exception, a crash or a
 // hang is a bug.
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cgvk/compiler.h"
-#include "run/job.h"
+#include "job/job.h"
 
 namespace {
 

@@ -2,6 +2,7 @@
 # device, the project's own presets on lavapipe, and cgvk-preset's command
 # line (ctest -L preset).
 add_executable(cgvk_preset_tests ${CMAKE_CURRENT_SOURCE_DIR}/preset_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/run_test.cpp)
+target_include_directories(cgvk_preset_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(cgvk_preset_tests PRIVATE cgvk_preset cgvk_warnings GTest::gtest_main)
 target_compile_definitions(cgvk_preset_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGVK_BIN_DIR="${CMAKE_BINARY_DIR}/bin")

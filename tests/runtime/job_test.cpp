@@ -1,6 +1,6 @@
 // cgvk-run's job parsing: what a good job becomes, and the one message each
 // kind of bad job gets.
-#include "run/job.h"
+#include "job/job.h"
 #include "runtime/support.h"
 
 namespace cgvk {

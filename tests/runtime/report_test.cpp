@@ -3,7 +3,7 @@
 // floats as their shortest round-tripping decimal.
 #include <nlohmann/json.hpp>
 
-#include "run/job.h"
+#include "job/job.h"
 #include "runtime/support.h"
 
 namespace cgvk {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "driver/cgc_driver.h"
+#include "cgc_driver.h"
 
 namespace cgvk::cgc {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "driver/cgc_listing.h"
+#include "cgc_args/cgc_listing.h"
 
 namespace cgvk::cgc {
 namespace {

@@ -2,7 +2,7 @@
 // bad command lines, profiles and -po.
 #include <gtest/gtest.h>
 
-#include "driver/cgc_options.h"
+#include "cgc_args/cgc_options.h"
 
 namespace cgvk::cgc {
 namespace {
@@ -210,15 +210,15 @@ TEST(CgcProfiles, NvidiaProfilesAreRefusedWithTheList) {
 
 TEST(CgcProfiles, Defaults) {
   Target g = resolve({"-profile", "glslv"});
-  EXPECT_EQ(g.cross.target, backends::CrossTarget::Glsl);
+  EXPECT_EQ(g.cross.target, spirv_tools::CrossTarget::Glsl);
   EXPECT_EQ(g.cross.glslVersion, 450u);
   EXPECT_FALSE(g.cross.glslEs);
-  EXPECT_EQ(g.env, backends::TargetEnv::Vulkan1_0);
+  EXPECT_EQ(g.env, spirv_tools::TargetEnv::Vulkan1_0);
   Target h = resolve({"-profile", "hlslf"});
-  EXPECT_EQ(h.cross.target, backends::CrossTarget::Hlsl);
+  EXPECT_EQ(h.cross.target, spirv_tools::CrossTarget::Hlsl);
   EXPECT_EQ(h.cross.hlslShaderModel, 50u);
   Target m = resolve({"-profile", "mslv"});
-  EXPECT_EQ(m.cross.target, backends::CrossTarget::Msl);
+  EXPECT_EQ(m.cross.target, spirv_tools::CrossTarget::Msl);
   EXPECT_EQ(m.cross.mslMajor, 2u);
   EXPECT_EQ(m.cross.mslMinor, 0u);
 }
@@ -258,8 +258,8 @@ TEST(CgcProfiles, HlslShaderModelsAndMetalVersions) {
 }
 
 TEST(CgcProfiles, TargetEnvAndUnknownKeys) {
-  EXPECT_EQ(resolve({"-po", "target-env=vulkan1.2"}).env, backends::TargetEnv::Vulkan1_2);
-  EXPECT_EQ(resolve({"-profile", "glslv", "-po", "target-env=vulkan1.3,version=310es"}).env, backends::TargetEnv::Vulkan1_3);
+  EXPECT_EQ(resolve({"-po", "target-env=vulkan1.2"}).env, spirv_tools::TargetEnv::Vulkan1_2);
+  EXPECT_EQ(resolve({"-profile", "glslv", "-po", "target-env=vulkan1.3,version=310es"}).env, spirv_tools::TargetEnv::Vulkan1_3);
   std::string e;
   resolve({"-po", "target-env=opengl"}, TargetError::BadProfileOption, &e);
   EXPECT_NE(e.find("vulkan1.0"), std::string::npos) << e;

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "syntax/lexer.h"
+#include "lex/lexer.h"
 
 namespace cgvk {
 namespace {

@@ -6,7 +6,7 @@
 #include <deque>
 
 #include "preprocess/preprocess.h"
-#include "syntax/lexer.h"
+#include "lex/lexer.h"
 #include "syntax/parser.h"
 
 namespace cgvk {

@@ -2,7 +2,7 @@
 // (6.10.3.5) with their results written out by hand, and each diagnostic.
 #include "preprocess_test.h"
 
-#include "syntax/lexer.h"
+#include "lex/lexer.h"
 
 namespace cgvk {
 namespace {

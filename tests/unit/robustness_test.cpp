@@ -16,7 +16,7 @@
 
 #include "cgvk/compiler.h"
 #include "diag/diag.h"
-#include "syntax/lexer.h"
+#include "lex/lexer.h"
 
 namespace cgvk {
 namespace {

@@ -1,0 +1,166 @@
+// Listing header, reflection JSON and dependency rules from a Reflection.
+#include "cgc_args/cgc_listing.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <map>
+
+namespace cgvk::cgc {
+
+namespace {
+
+
+const char* dimName(SamplerDim d) {
+  switch (d) {
+    case SamplerDim::Dim1D: return "1D";
+    case SamplerDim::Dim2D: return "2D";
+    case SamplerDim::Dim3D: return "3D";
+    case SamplerDim::Cube: return "CUBE";
+    case SamplerDim::Rect: return "RECT";
+  }
+  return "2D";
+}
+
+std::string resourceOf(const Varying& v) {
+  if (!v.builtin.empty()) return "BuiltIn " + v.builtin;
+  return "location " + std::to_string(v.location);
+}
+
+nlohmann::json varyingJson(const Varying& v) {
+  nlohmann::json j = {{"name", v.name}, {"semantic", v.semantic}, {"type", typeName(v.type)}};
+  j["location"] = v.location >= 0 ? nlohmann::json(v.location) : nlohmann::json(nullptr);
+  j["builtin"] = v.builtin.empty() ? nlohmann::json(nullptr) : nlohmann::json(v.builtin);
+  return j;
+}
+
+const char* outputSuffix(const Target& target) {
+  switch (target.profile ? target.profile->language : Language::Spirv) {
+    case Language::Spirv: return ".spv";
+    case Language::Glsl: return target.profile->stage == Stage::Vertex ? ".vert" : ".frag";
+    case Language::Hlsl: return ".hlsl";
+    case Language::Msl: return ".metal";
+  }
+  return ".spv";
+}
+
+}  // namespace
+
+std::string typeName(const ValueType& type) {
+  if (!type.name.empty()) return type.name;
+  std::string s = scalarName(type.scalar);
+  if (type.matrix) return s + std::to_string(type.rows) + "x" + std::to_string(type.columns);
+  if (type.columns > 1) return s + std::to_string(type.columns);
+  return s;
+}
+
+std::string listingHeader(const Reflection& r, const Options& options, std::string_view leaderView) {
+  const std::string leader(leaderView);
+  // Lines with a blank after the leader are prose; the others are cgc's keyword lines.
+  std::string args;
+  for (const auto& a : options.args) args += (args.empty() ? "" : " ") + a;
+  std::string s;
+  s += leader + " cgc version " + versionString() + " (cgvk, Cg to SPIR-V)\n";
+  s += leader + " command line args: " + args + "\n";
+  s += leader + " source file: " + (options.input == "-" ? std::string("<stdin>") : options.input) + "\n";
+  s += leader + "vendor cgvk\n";
+  s += leader + "version " + versionString() + "\n";
+  s += leader + "profile " + options.profileName + "\n";
+  s += leader + "program " + r.entry + "\n";
+  // cgc numbers an entry function's parameters in declaration order, globals
+  // and the return value -1 (Reflection's `parameter`).
+  auto var = [&](const std::string& type, const std::string& name, const std::string& binding,
+                 const std::string& resource, int number, bool referenced) {
+    s += leader + "var " + type + " " + name + " : " + binding + " : " + resource + " : " + std::to_string(number) +
+         " : " + (referenced ? "1" : "0") + "\n";
+  };
+  for (const auto& v : r.inputs)
+    var(typeName(v.type), v.name, "$vin." + v.semantic, resourceOf(v), v.parameter, true);
+  for (const auto& v : r.outputs)
+    var(typeName(v.type), v.name, "$vout." + v.semantic, resourceOf(v), v.parameter, true);
+  const std::string block = "set " + std::to_string(r.uniformSet) + " binding " + std::to_string(r.uniformBinding);
+  for (const auto& u : r.uniforms) {
+    int number = u.parameter;
+    if (u.arraySize == 0) {
+      var(typeName(u.type), u.path, "", block + " offset " + std::to_string(u.offset), number, u.referenced);
+      continue;
+    }
+    // cgc lists each array element on its own line.
+    for (uint32_t i = 0; i < u.arraySize; ++i)
+      var(typeName(u.type), u.path + "[" + std::to_string(i) + "]", "",
+          block + " offset " + std::to_string(u.offset + i * u.arrayStride), number, u.referenced);
+  }
+  for (const auto& smp : r.samplers)
+    var(std::string("sampler") + dimName(smp.dim), smp.path, "",
+        "set " + std::to_string(smp.set) + " binding " + std::to_string(smp.binding), smp.parameter, true);
+  return s;
+}
+
+std::string reflectionJson(const Reflection& r, const Options& options, const Target& target) {
+  nlohmann::json j;
+  j["entry"] = r.entry;
+  j["stage"] = stageName(r.stage);
+  j["profile"] = options.profileName;
+  j["targetEnv"] = spirv_tools::targetEnvName(target.env);
+  j["inputs"] = nlohmann::json::array();
+  for (const auto& v : r.inputs) j["inputs"].push_back(varyingJson(v));
+  j["outputs"] = nlohmann::json::array();
+  for (const auto& v : r.outputs) j["outputs"].push_back(varyingJson(v));
+  j["uniformBlock"] = r.uniformBlockSize == 0 ? nlohmann::json(nullptr)
+                                              : nlohmann::json{{"set", r.uniformSet},
+                                                               {"binding", r.uniformBinding},
+                                                               {"size", r.uniformBlockSize}};
+  j["uniforms"] = nlohmann::json::array();
+  for (const auto& u : r.uniforms) {
+    nlohmann::json m = {{"path", u.path},           {"type", typeName(u.type)},   {"offset", u.offset},
+                        {"size", u.size},           {"arraySize", u.arraySize},   {"arrayStride", u.arrayStride},
+                        {"matrixStride", u.matrixStride}, {"rowMajor", u.rowMajor}, {"set", r.uniformSet},
+                        {"binding", r.uniformBinding},    {"referenced", u.referenced}};
+    if (!u.defaultValue.empty()) m["default"] = u.defaultValue;
+    j["uniforms"].push_back(m);
+  }
+  j["samplers"] = nlohmann::json::array();
+  for (const auto& smp : r.samplers)
+    j["samplers"].push_back(
+        {{"path", smp.path}, {"dimension", dimName(smp.dim)}, {"shadow", smp.shadow}, {"set", smp.set}, {"binding", smp.binding}});
+  return j.dump(2) + "\n";
+}
+
+bool isSystemPath(std::string_view path) {
+  for (std::string_view dir : {"/usr/include/", "/usr/local/include/", "/usr/lib/"})
+    if (path.substr(0, dir.size()) == dir) return true;
+  return false;
+}
+
+std::string dependencyRule(const Options& options, const Target& target, const std::string& mainFile,
+                           const std::vector<std::string>& includedFiles) {
+  std::string targets;
+  for (const auto& t : options.deps.targets) targets += (targets.empty() ? "" : " ") + t;
+  if (targets.empty()) {
+    // gcc's default target is the object file; cgc's is the program it writes.
+    targets = !options.output.empty()
+                  ? quoteForMake(options.output)
+                  : quoteForMake(std::filesystem::path(mainFile).stem().string() + outputSuffix(target));
+  }
+  std::vector<std::string> deps;
+  if (mainFile != "-") deps.push_back(mainFile);
+  for (const auto& f : includedFiles)
+    if (!(options.deps.skipSystem && isSystemPath(f)) && std::find(deps.begin(), deps.end(), f) == deps.end())
+      deps.push_back(f);
+  std::string s = targets + ":";
+  for (const auto& d : deps) s += " \\\n " + quoteForMake(d);
+  s += "\n";
+  if (options.deps.phonyTargets)
+    for (size_t i = mainFile != "-" ? 1 : 0; i < deps.size(); ++i) s += "\n" + quoteForMake(deps[i]) + ":\n";
+  return s;
+}
+
+std::string dependencyFilePath(const Options& options) {
+  if (!options.deps.file.empty()) return options.deps.file;
+  std::filesystem::path base = !options.output.empty() ? std::filesystem::path(options.output)
+                                                       : std::filesystem::path(options.input).filename();
+  if (options.input == "-" && options.output.empty()) base = "stdin";
+  return base.replace_extension(".d").string();
+}
+
+}  // namespace cgvk::cgc

@@ -1,0 +1,217 @@
+// cgc's profiles and profile options (-po): what each profile makes, NVIDIA's
+// hardware profiles that cgvk refuses, and the -po keys as a table.
+#include <charconv>
+
+#include "cgc_args/cgc_options.h"
+
+namespace cgvk::cgc {
+
+namespace {
+
+// NVIDIA's hardware and DirectX profiles (Cg 3.1 manual, "Profiles"). They
+// name instruction sets of GPUs that Vulkan does not expose, so cgvk cannot
+// generate them; the message names the profile that does the same job.
+enum class LegacyStage : uint8_t { Vertex, Fragment, Other };  // Other: geometry, tessellation
+
+struct LegacyProfile {
+  const char* name;
+  LegacyStage stage;
+};
+
+constexpr LegacyProfile kLegacyProfiles[] = {
+    {"arbvp1", LegacyStage::Vertex},   {"arbfp1", LegacyStage::Fragment}, {"vp20", LegacyStage::Vertex},
+    {"fp20", LegacyStage::Fragment},   {"vp30", LegacyStage::Vertex},     {"fp30", LegacyStage::Fragment},
+    {"vp40", LegacyStage::Vertex},     {"fp40", LegacyStage::Fragment},   {"gp4vp", LegacyStage::Vertex},
+    {"gp4fp", LegacyStage::Fragment},  {"gp5vp", LegacyStage::Vertex},    {"gp5fp", LegacyStage::Fragment},
+    {"vs_1_1", LegacyStage::Vertex},   {"vs_2_0", LegacyStage::Vertex},   {"vs_2_x", LegacyStage::Vertex},
+    {"vs_3_0", LegacyStage::Vertex},   {"vs_4_0", LegacyStage::Vertex},   {"vs_5_0", LegacyStage::Vertex},
+    {"ps_1_1", LegacyStage::Fragment}, {"ps_1_2", LegacyStage::Fragment}, {"ps_1_3", LegacyStage::Fragment},
+    {"ps_2_0", LegacyStage::Fragment}, {"ps_2_x", LegacyStage::Fragment}, {"ps_3_0", LegacyStage::Fragment},
+    {"ps_4_0", LegacyStage::Fragment}, {"ps_5_0", LegacyStage::Fragment}, {"gp4gp", LegacyStage::Other},
+    {"gp5gp", LegacyStage::Other},     {"gp5tcp", LegacyStage::Other},    {"gp5tep", LegacyStage::Other},
+    {"glslg", LegacyStage::Other},     {"hlslg", LegacyStage::Other},     {"gs_4_0", LegacyStage::Other},
+    {"gs_5_0", LegacyStage::Other},
+};
+
+bool fail(std::string* error, std::string text) {
+  *error = std::move(text);
+  return false;
+}
+
+std::optional<uint32_t> parseNumber(std::string_view s) {
+  uint32_t v = 0;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
+  return v;
+}
+
+// GLSL: 110..460 desktop; 100, 300es, 310es, 320es (ES 1.00 has no suffix, so "100" alone is ES).
+bool glslVersion(Target& t, std::string_view v, std::string* error) {
+  bool es = v.size() > 2 && v.substr(v.size() - 2) == "es";
+  auto n = parseNumber(es ? v.substr(0, v.size() - 2) : v);
+  constexpr uint32_t desktop[] = {110, 120, 130, 140, 150, 330, 400, 410, 420, 430, 440, 450, 460};
+  constexpr uint32_t mobile[] = {100, 300, 310, 320};
+  if (n && *n == 100) es = true;
+  bool ok = false;
+  if (n)
+    for (uint32_t x : es ? std::vector<uint32_t>(std::begin(mobile), std::end(mobile))
+                         : std::vector<uint32_t>(std::begin(desktop), std::end(desktop)))
+      ok |= x == *n;
+  if (!ok) return fail(error, "-po version=" + std::string(v) + ": GLSL versions are 110..460, 100, 300es, 310es, 320es");
+  t.cross.glslVersion = *n;
+  t.cross.glslEs = es;
+  return true;
+}
+
+// HLSL shader model: "50", "5.0" or "5_0".
+bool hlslModel(Target& t, std::string_view v, std::string* error) {
+  std::string digits;
+  for (char c : v)
+    if (c != '.' && c != '_') digits += c;
+  auto n = parseNumber(digits);
+  constexpr uint32_t models[] = {30, 40, 41, 50, 51, 60, 61, 62, 63, 64, 65, 66};
+  bool ok = false;
+  for (uint32_t m : models) ok |= n && *n == m;
+  if (!ok || digits.size() != 2)
+    return fail(error, "-po " + std::string(v) + ": HLSL shader models are 30, 40, 41, 50, 51, 60..66 (or 5.0, 5_0)");
+  t.cross.hlslShaderModel = *n;
+  return true;
+}
+
+// Metal: "2.1"; SPIRV-Cross 2021.01 knows 1.0..2.3.
+bool mslVersion(Target& t, std::string_view v, std::string* error) {
+  size_t dot = v.find('.');
+  auto major = parseNumber(v.substr(0, dot));
+  auto minor = dot == std::string_view::npos ? std::optional<uint32_t>(0) : parseNumber(v.substr(dot + 1));
+  bool ok = major && minor && ((*major == 1 && *minor <= 2) || (*major == 2 && *minor <= 3));
+  if (!ok) return fail(error, "-po version=" + std::string(v) + ": Metal versions are 1.0..1.2 and 2.0..2.3");
+  t.cross.mslMajor = *major;
+  t.cross.mslMinor = *minor;
+  return true;
+}
+
+bool applyVersion(Target& t, std::string_view v, std::string* error) {
+  switch (t.profile->language) {
+    case Language::Spirv:
+      return fail(error, "-po version= does not apply to " + std::string(t.profile->name) +
+                             "; the SPIR-V version follows -po target-env=");
+    case Language::Glsl: return glslVersion(t, v, error);
+    case Language::Hlsl: return hlslModel(t, v, error);
+    case Language::Msl: return mslVersion(t, v, error);
+  }
+  return false;
+}
+
+bool applyShaderModel(Target& t, std::string_view v, std::string* error) {
+  if (t.profile->language != Language::Hlsl)
+    return fail(error, "-po sm= applies only to hlslv and hlslf");
+  return hlslModel(t, v, error);
+}
+
+bool applyTargetEnv(Target& t, std::string_view v, std::string* error) {
+  auto env = spirv_tools::parseTargetEnv(v);
+  if (!env) return fail(error, "-po target-env=" + std::string(v) + ": one of vulkan1.0, vulkan1.1, vulkan1.2, vulkan1.3");
+  t.env = *env;
+  return true;
+}
+
+struct ProfileOption {
+  const char* key;
+  bool (*apply)(Target&, std::string_view, std::string*);
+};
+
+constexpr ProfileOption kProfileOptions[] = {
+    {"version", applyVersion},
+    {"sm", applyShaderModel},
+    {"shadermodel", applyShaderModel},
+    {"target-env", applyTargetEnv},
+};
+
+}  // namespace
+
+const std::vector<Profile>& profiles() {
+  static const std::vector<Profile> table = {
+      {"spirvv", Language::Spirv, Stage::Vertex, "vertex program as SPIR-V (binary with -o, disassembly without)"},
+      {"spirvf", Language::Spirv, Stage::Fragment, "fragment program as SPIR-V"},
+      {"glslv", Language::Glsl, Stage::Vertex, "vertex program as GLSL or GLSL ES (-po version=)"},
+      {"glslf", Language::Glsl, Stage::Fragment, "fragment program as GLSL or GLSL ES"},
+      {"hlslv", Language::Hlsl, Stage::Vertex, "vertex program as HLSL with Cg semantics (-po sm=)"},
+      {"hlslf", Language::Hlsl, Stage::Fragment, "fragment program as HLSL"},
+      {"mslv", Language::Msl, Stage::Vertex, "vertex program as Metal Shading Language"},
+      {"mslf", Language::Msl, Stage::Fragment, "fragment program as Metal Shading Language"},
+  };
+  return table;
+}
+
+const Profile* findProfile(std::string_view name) {
+  for (const auto& p : profiles())
+    if (name == p.name) return &p;
+  return nullptr;
+}
+
+std::string profileList() {
+  std::string s;
+  for (const auto& p : profiles()) s += (s.empty() ? "" : ", ") + std::string(p.name);
+  return s;
+}
+
+TargetError resolveTarget(const Options& options, Target* target, std::string* error) {
+  *target = Target{};
+  target->profile = findProfile(options.profileName);
+  if (!target->profile) {
+    std::string hint;
+    for (const auto& l : kLegacyProfiles) {
+      if (options.profileName != l.name) continue;
+      hint = l.stage == LegacyStage::Other    ? "; cgvk compiles vertex and fragment programs only"
+             : l.stage == LegacyStage::Vertex ? "; for vertex programs use spirvv, glslv, hlslv or mslv"
+                                              : "; for fragment programs use spirvf, glslf, hlslf or mslf";
+      *error = "profile '" + options.profileName + "' is one of NVIDIA's hardware profiles, which cgvk does not generate" +
+               hint + " (supported profiles: " + profileList() + ")";
+      return TargetError::UnknownProfile;
+    }
+    *error = "unknown profile '" + options.profileName + "' (supported profiles: " + profileList() + ")";
+    return TargetError::UnknownProfile;
+  }
+  // Each target's default: GLSL 4.50, shader model 5.0, Metal 2.0.
+  switch (target->profile->language) {
+    case Language::Spirv: break;
+    case Language::Glsl: target->cross.target = spirv_tools::CrossTarget::Glsl; break;
+    case Language::Hlsl: target->cross.target = spirv_tools::CrossTarget::Hlsl; break;
+    case Language::Msl: target->cross.target = spirv_tools::CrossTarget::Msl; break;
+  }
+  for (const auto& item : options.profileOptions) {
+    size_t eq = item.find('=');
+    std::string_view key = std::string_view(item).substr(0, eq);
+    const ProfileOption* opt = nullptr;
+    for (const auto& po : kProfileOptions)
+      if (key == po.key) opt = &po;
+    if (!opt) {
+      *error = "unknown profile option '" + item + "' (known: version=, sm=, target-env=)";
+      return TargetError::BadProfileOption;
+    }
+    if (eq == std::string::npos || eq + 1 == item.size()) {
+      *error = "profile option '" + item + "' needs a value (" + std::string(key) + "=...)";
+      return TargetError::BadProfileOption;
+    }
+    if (!opt->apply(*target, std::string_view(item).substr(eq + 1), error)) return TargetError::BadProfileOption;
+  }
+  return TargetError::None;
+}
+
+CompileOptions compileOptions(const Options& options, const Target& target) {
+  CompileOptions c;
+  c.entry = options.entry;
+  c.stage = target.profile ? target.profile->stage : Stage::Vertex;
+  c.defines = options.defines;
+  c.includeDirs = options.includeDirs;
+  c.optimizationLevel = options.optimizationLevel;
+  // -Werror is applied by the driver after -nowarn= and -strict, so that a
+  // warning switched off by number stays off (cgc_driver.cpp).
+  c.warningsAsErrors = false;
+  c.noWarnings = options.noWarnings;
+  c.targetEnv = spirv_tools::targetEnvName(target.env);
+  c.noEntry = options.noEntry;
+  return c;
+}
+
+}  // namespace cgvk::cgc

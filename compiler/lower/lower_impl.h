@@ -1,0 +1,196 @@
+// The lowering's shared state; split by area: lower_types.cpp (types,
+// constants, conversions), lower_expr.cpp (expressions and l-values),
+// lower_builtins.cpp (the standard library), lower_stmt.cpp (statements and
+// functions), lower_entry.cpp (the entry wrapper for each mode, reflection),
+// lower_compute.cpp (the compute batch wrapper).
+//
+// Representation: a Cg floatRxC is a SPIR-V matrix of R columns, each a
+// vecC holding one Cg row, as glslang and DXC represent HLSL matrices. So
+// m[i] is column i, mul(M, v) is OpVectorTimesMatrix(v, M), and in the
+// uniform block (ColMajor, MatrixStride 16) each Cg row is contiguous.
+#pragma once
+
+#include <deque>
+#include <functional>
+#include <map>
+#include <set>
+#include <unordered_set>
+#include <unordered_map>
+
+#include "sema/builtins.h"
+#include "sema/layout.h"
+#include "lower/builder.h"
+#include "lower/lower.h"
+
+namespace cgvk {
+
+// A place that can be read or written: a pointer plus a final swizzle; or,
+// for a variable the program never writes, its value (read-only).
+struct LValue {
+  uint32_t pointer = 0;              // pointer to `type` (after the access chain)
+  uint32_t value = 0;                // instead of `pointer`: the SSA value of type `type`
+  const Type* type = nullptr;        // the type at `pointer`
+  spv::StorageClass storage = spv::StorageClassFunction;
+  bool block = false;                // in the uniform block: layout types, read-only
+  Swizzle swizzle;                   // component selection on a vector (empty: whole value)
+  Swizzle matrixElems;               // matrix swizzle: row*4+col per element
+  const Type* resultType = nullptr;  // the type of the selected value
+};
+
+// A sampler known at compile time: a variable and the field path down to it.
+using SamplerKey = std::pair<const VarDecl*, std::vector<int>>;
+
+// An interface path as a SPIR-V name: "IN.position" -> "IN_position".
+std::string varName(const std::string& path);
+
+// The reflection of an entry's varying: its name, semantic, type, location,
+// built-in and parameter (the compute form's fields left at their defaults).
+Varying reflectVarying(const InterfaceVar& v);
+
+class Lowerer {
+ public:
+  Lowerer(const TranslationUnit& tu, const EntryInterface& iface, TypeTable& types, const LowerOptions& options,
+          DiagList& diags)
+      : tu_(tu), iface_(iface), types_(types), opts_(options), diags_(diags), b_(options.spirvVersion) {}
+  std::vector<uint32_t> run(Reflection* reflection);
+
+  // ---- lower_types.cpp
+  uint32_t typeId(const Type* t);        // value type (Function/Private storage, SSA values)
+  uint32_t blockTypeId(const Type* t);   // uniform-block layout type
+  uint32_t scalarTypeId(ScalarKind k);
+  uint32_t ptr(spv::StorageClass sc, uint32_t type) { return b_.typePointer(sc, type); }
+  uint32_t constant(const Type* t, double v);  // a scalar smeared over t's shape
+  uint32_t constantInit(const Expr* e, const Type* t);  // an initializer of literals alone, or 0
+  uint32_t convertValue(uint32_t v, const Type* from, const Type* to);
+  uint32_t boolType(const Type* shape);  // bool of shape
+  // A float matrix of 2 to 4 rows and columns is a SPIR-V matrix; any other
+  // Cg matrix (int, bool, one row or column) is an array of its rows.
+  static bool nativeMatrix(const Type* t);
+  const Type* rowType(const Type* t);  // the type of m[i]
+  // Composite indices of element (r, c): rows of one column are scalars.
+  static std::vector<uint32_t> elementIndices(const Type* t, uint32_t r, uint32_t c);
+  std::vector<uint32_t> components(uint32_t v, const Type* t);  // scalars, row-major
+  uint32_t matrixFromComponents(const Type* t, const std::vector<uint32_t>& parts);
+
+ private:
+  // ---- lower_expr.cpp
+  uint32_t expr(const Expr* e);
+  bool addressable(const Expr* e) const;
+  LValue lvalue(const Expr* e);
+  uint32_t load(const LValue& lv);
+  void store(const LValue& lv, uint32_t value);
+  uint32_t loadBlock(uint32_t pointer, const Type* t);
+  uint32_t fromBlock(uint32_t v, const Type* t);     // a value of t's block layout type as a value of t
+  uint32_t binary(Tok op, const Type* operandType, const Type* resultType, uint32_t a, uint32_t b);
+  uint32_t unary(const Expr* e);
+  uint32_t incDec(const Expr* e);
+  uint32_t assign(const Expr* e);
+  uint32_t conditional(const Expr* e);
+  uint32_t member(const Expr* e);
+  uint32_t index(const Expr* e);
+  uint32_t constructor(const Expr* e);
+  uint32_t call(const Expr* e);
+  uint32_t initList(const Expr* e, const Type* t);
+  uint32_t perRow(const Type* t, const std::function<uint32_t(const Type* rowType, uint32_t row)>& f);
+  // a op b on operands of type t, row by row for matrices; the result has
+  // t's type unless `result` says otherwise (comparisons give bools).
+  uint32_t componentwise(spv::Op op, const Type* t, uint32_t a, uint32_t b, const Type* result = nullptr);
+  uint32_t rowwise(spv::Op op, const Type* t, uint32_t v);  // a unary op, row by row for matrices
+
+  // ---- lower_builtins.cpp
+  uint32_t builtin(const Expr* e);
+  uint32_t glsl(const Type* t, uint32_t inst, const std::vector<uint32_t>& args,
+                const std::vector<const Type*>& argTypes);
+  uint32_t mul(const Expr* e);
+  uint32_t mulByComponents(const Type* a, const Type* b, const Type* result, uint32_t va, uint32_t vb);
+  uint32_t texture(const Expr* e);
+  uint32_t samplerTypeId(const Type* t, bool shadow);
+
+  // ---- lower_stmt.cpp
+  void stmt(const Stmt* s);
+  void ifStmt(const Stmt* s);
+  void loop(const Stmt* s);
+  uint32_t function(const FunctionDecl* f);  // the function's id (lowered on first use)
+  void lowerFunction(const FunctionDecl* f, uint32_t id);
+  void declareLocal(const VarDecl* v);
+  // Whether `v`, a parameter or local, can be its value alone: nothing
+  // writes it, and no sampler or array in it needs a place.
+  static bool valueOnly(const VarDecl* v);
+  void nameValue(uint32_t id, std::string_view name);
+  void unreachableMerge(uint32_t merge);
+
+  // ---- lower_inline.cpp
+  bool inlinable(const FunctionDecl* f);
+  size_t expandedSize(const FunctionDecl* f);  // f's body with every call inlined, in AST nodes (saturating)
+  LValue paramPlace(const VarDecl* p, uint32_t arg);  // a parameter's place, given its argument
+  // Lowers f's body here with `args` (as paramPlace takes them); returns its value (0 for void).
+  uint32_t inlineBody(const FunctionDecl* f, const std::vector<uint32_t>& args);
+
+  // ---- lower_samplers.cpp
+  bool samplerSource(const Expr* e, SamplerKey* key);
+  uint32_t resolveSampler(const SamplerKey& key, Loc loc);
+  uint32_t samplerPointer(const Expr* e);           // the UniformConstant pointer a sampler expression names
+  void aliasSamplers(const Expr* target, const Expr* source);  // after `target = source` on a local
+  void aliasSamplers(const SamplerKey& to, const Expr* source);
+  void resolveGlobalSamplers();
+  uint32_t blockField(const Type* st, int field);   // a struct field's index in the block form
+  uint32_t placeholder(const Type* t);              // the value standing for samplers (an int 0 for each)
+
+  // ---- lower_entry.cpp
+  void buildBlock();
+  void buildSamplers();
+  void entryWrapper(Reflection* refl);
+  void graphicsWrapper(Reflection* refl);
+  void initStatics();
+  uint32_t callEntry(const std::vector<uint32_t>& inValues, std::vector<uint32_t>* outVars);
+  std::vector<uint32_t> entryArguments(std::map<int, std::map<std::vector<int>, uint32_t>>& leaves);
+  uint32_t assembleInput(const Type* t, int param, std::vector<int>& path,
+                         const std::map<std::vector<int>, uint32_t>& leaves);
+
+  // ---- lower_compute.cpp
+  struct Stream;
+  void computeWrapper(Reflection* refl);
+  const Type* streamElement(const Type* t);
+  Stream inputStream(const InterfaceVar& v, uint32_t binding);
+  Stream outputStream(const InterfaceVar& v, uint32_t binding);
+  // Vertex `j` of the invocation, `vertex` its index (clamped to the
+  // count), `words` the packed inputs' words for all its vertices.
+  std::vector<uint32_t> computeVertex(const std::vector<Stream>& in, const std::vector<Stream>& out, uint32_t vertex,
+                                      const std::vector<std::vector<uint32_t>>& words, uint32_t j);
+  uint32_t fetchTexel(const Stream& s, uint32_t index);
+  std::vector<uint32_t> packOutput(const Stream& s, const std::vector<uint32_t>& values);
+
+  const TranslationUnit& tu_;
+  const EntryInterface& iface_;
+  TypeTable& types_;
+  const LowerOptions& opts_;
+  DiagList& diags_;
+  ModuleBuilder b_;
+
+  std::unordered_map<const Type*, uint32_t> typeIds_, blockTypeIds_;
+  std::unordered_map<const VarDecl*, LValue> vars_;           // variables in scope: their places
+  std::vector<const VarDecl*> functionVars_;                   // the parameters and locals of currentFn_ in vars_
+  std::unordered_set<uint32_t> namedValues_;                    // values named after a variable
+  std::unordered_map<const FunctionDecl*, uint32_t> fnIds_;
+  std::deque<const FunctionDecl*> pendingFns_;
+  std::unordered_map<const FunctionDecl*, size_t> expanded_;  // expandedSize's memo
+  uint32_t blockVar_ = 0;                                      // the uniform block variable
+  std::unordered_map<const VarDecl*, uint32_t> blockMember_;   // uniform -> member index
+  std::unordered_map<const VarDecl*, uint32_t> samplerVars_;
+  std::map<SamplerKey, uint32_t> bindingAt_;  // uniform samplers, top-level and in structs: their variables
+  std::map<SamplerKey, uint32_t> samplerAt_;  // sampler leaves of parameters, locals and assigned globals
+  std::set<const Expr*> unresolvedGlobalSamplers_;  // right-hand sides no uniform sampler stands for
+  std::vector<UniformRoot> uniformCopies_;                    // written global uniforms
+  std::unordered_set<const VarDecl*> constantStatics_;        // statics their variable's initializer sets
+  std::vector<uint32_t> interfaceIds_;                         // entry point interface (Input/Output)
+  const FunctionDecl* currentFn_ = nullptr;
+  uint32_t returnPointer_ = 0;
+  struct LoopLabels {
+    uint32_t merge, cont;
+    bool broke;  // a break reaches the merge block
+  };
+  std::vector<LoopLabels> loops_;
+  bool failed_ = false;
+};
+
+}  // namespace cgvk

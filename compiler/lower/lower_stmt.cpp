@@ -1,0 +1,227 @@
+// Statements as structured control flow, and functions.
+#include "sema/opaque.h"
+#include "lower/lower_impl.h"
+
+namespace cgvk {
+
+// Code after return, break, continue or discard is never emitted: SPIR-V
+// would need unreachable blocks for it, which spirv-opt's merge-return
+// refuses. A merge block no branch reaches holds only OpUnreachable.
+void Lowerer::unreachableMerge(uint32_t merge) {
+  b_.label(merge);
+  b_.op(spv::OpUnreachable);
+}
+
+namespace {
+
+bool holdsArray(const Type* t) {
+  if (t->kind == TypeKind::Array) return true;
+  for (const Type* f : t->fields)
+    if (holdsArray(f)) return true;
+  return false;
+}
+
+}  // namespace
+
+// An array needs a place for its dynamic indexing; a sampler, its aliases.
+bool Lowerer::valueOnly(const VarDecl* v) {
+  return !v->written && !holdsSampler(v->type) && !holdsArray(v->type);
+}
+
+// A value may stand for several variables (float3 b = a;) or be a constant;
+// it takes the first name only.
+void Lowerer::nameValue(uint32_t id, std::string_view name) {
+  if (namedValues_.insert(id).second) b_.name(id, name);
+}
+
+void Lowerer::declareLocal(const VarDecl* v) {
+  if (holdsSampler(v->type)) {
+    // Its samplers are those of the initializer, known at compile time.
+    if (v->init) aliasSamplers(SamplerKey{v, {}}, v->init.get());
+    if (!holdsData(v->type)) return;
+  }
+  LValue lv;
+  lv.type = lv.resultType = v->type;
+  if (v->init && valueOnly(v)) {
+    // Written once, here: the initializer's value is the variable.
+    lv.value = initList(v->init.get(), v->type);
+    if (!v->init->constant) nameValue(lv.value, v->name);
+    vars_[v] = lv;
+    functionVars_.push_back(v);
+    return;
+  }
+  lv.storage = spv::StorageClassFunction;
+  lv.pointer = b_.localVariable(ptr(spv::StorageClassFunction, typeId(v->type)));
+  b_.name(lv.pointer, v->name);
+  vars_[v] = lv;
+  functionVars_.push_back(v);
+  if (v->init) {
+    b_.op(spv::OpStore, {lv.pointer, initList(v->init.get(), v->type)});
+  } else {
+    // Cg leaves uninitialised locals undefined; zero makes runs reproducible.
+    b_.op(spv::OpStore, {lv.pointer, b_.constNull(typeId(v->type))});
+  }
+}
+
+void Lowerer::ifStmt(const Stmt* s) {
+  uint32_t c = expr(s->expr.get());
+  uint32_t lt = b_.id(), merge = b_.id();
+  uint32_t lf = s->otherwise ? b_.id() : merge;
+  b_.op(spv::OpSelectionMerge, {merge, 0});
+  b_.op(spv::OpBranchConditional, {c, lt, lf});
+  b_.label(lt);
+  stmt(s->then.get());
+  bool reached = !s->otherwise;  // the false edge goes straight to the merge
+  if (b_.blockOpen()) b_.op(spv::OpBranch, {merge}), reached = true;
+  if (s->otherwise) {
+    b_.label(lf);
+    stmt(s->otherwise.get());
+    if (b_.blockOpen()) b_.op(spv::OpBranch, {merge}), reached = true;
+  }
+  if (reached) b_.label(merge);
+  else unreachableMerge(merge);
+}
+
+void Lowerer::loop(const Stmt* s) {
+  // header: OpLoopMerge; check: the condition; body; continue: the step.
+  if (s->kind == StmtKind::For && s->init) stmt(s->init.get());
+  uint32_t header = b_.id(), check = b_.id(), body = b_.id(), cont = b_.id(), merge = b_.id();
+  b_.op(spv::OpBranch, {header});
+  b_.label(header);
+  b_.op(spv::OpLoopMerge, {merge, cont, 0});
+  b_.op(spv::OpBranch, {s->kind == StmtKind::DoWhile ? body : check});
+  b_.label(check);
+  if (s->kind != StmtKind::DoWhile && s->expr) {
+    uint32_t c = expr(s->expr.get());
+    b_.op(spv::OpBranchConditional, {c, body, merge});
+  } else {
+    b_.op(spv::OpBranch, {body});
+  }
+  b_.label(body);
+  loops_.push_back({merge, cont, false});
+  stmt(s->then.get());
+  bool broke = loops_.back().broke;
+  loops_.pop_back();
+  if (b_.blockOpen()) b_.op(spv::OpBranch, {cont});
+  b_.label(cont);
+  if (s->kind == StmtKind::DoWhile) {
+    uint32_t c = expr(s->expr.get());
+    b_.op(spv::OpBranchConditional, {c, header, merge});
+  } else {
+    if (s->step) expr(s->step.get());
+    b_.op(spv::OpBranch, {header});
+  }
+  bool reached = broke || s->kind == StmtKind::DoWhile || (s->kind != StmtKind::DoWhile && s->expr);
+  if (reached) b_.label(merge);
+  else unreachableMerge(merge);
+}
+
+void Lowerer::stmt(const Stmt* s) {
+  if (!s || failed_ || !b_.blockOpen()) return;  // no code after a terminator
+  switch (s->kind) {
+    case StmtKind::Block:
+      for (auto& b : s->body) stmt(b.get());
+      return;
+    case StmtKind::Decl:
+      for (auto& v : s->decls) declareLocal(v.get());
+      return;
+    case StmtKind::Expr:
+      expr(s->expr.get());
+      return;
+    case StmtKind::If:
+      return ifStmt(s);
+    case StmtKind::For:
+    case StmtKind::While:
+    case StmtKind::DoWhile:
+      return loop(s);
+    case StmtKind::Break:
+      loops_.back().broke = true;
+      b_.op(spv::OpBranch, {loops_.back().merge});
+      return;
+    case StmtKind::Continue:
+      b_.op(spv::OpBranch, {loops_.back().cont});
+      return;
+    case StmtKind::Return:
+      if (s->expr) {
+        uint32_t v = expr(s->expr.get());
+        b_.op(spv::OpReturnValue, {v});
+      } else {
+        b_.op(spv::OpReturn);
+      }
+      return;
+    case StmtKind::Discard:
+      if (iface_.stage != Stage::Fragment) {
+        diags_.report(DiagId::DiscardInVertex, s->loc, "'discard' is only allowed in fragment programs", 7);
+        failed_ = true;
+        return;
+      }
+      b_.op(spv::OpKill);
+      return;
+    case StmtKind::Empty:
+      return;
+  }
+}
+
+uint32_t Lowerer::function(const FunctionDecl* f) {
+  auto it = fnIds_.find(f);
+  if (it != fnIds_.end()) return it->second;
+  uint32_t id = b_.id();
+  fnIds_[f] = id;
+  pendingFns_.push_back(f);
+  return id;
+}
+
+void Lowerer::lowerFunction(const FunctionDecl* f, uint32_t id) {
+  currentFn_ = f;
+  std::vector<uint32_t> paramTypes;
+  paramTypes.reserve(f->params.size());
+  // A struct parameter holding samplers is followed by one pointer per
+  // sampler; the entry's resolve to their bindings instead (lower_samplers.cpp).
+  std::vector<std::vector<std::vector<int>>> samplerParams(f->params.size());
+  for (size_t i = 0; i < f->params.size(); ++i) {
+    const VarDecl* p = f->params[i].get();
+    if (p->type->kind == TypeKind::Sampler) {
+      paramTypes.push_back(ptr(spv::StorageClassUniformConstant, samplerTypeId(p->type, p->shadowSampler)));
+      continue;
+    }
+    paramTypes.push_back(p->dir == ParamDir::In ? typeId(p->type) : ptr(spv::StorageClassFunction, typeId(p->type)));
+    if (f == iface_.entry || p->dir != ParamDir::In) continue;
+    samplerParams[i] = samplerLeaves(p->type);
+    for (const std::vector<int>& leaf : samplerParams[i]) {
+      const Type* t = p->type;
+      for (int k : leaf) t = t->fields[k];
+      paramTypes.push_back(ptr(spv::StorageClassUniformConstant, samplerTypeId(t, false)));
+    }
+  }
+  uint32_t ret = typeId(f->type);
+  b_.beginFunction(id, ret, b_.typeFunction(ret, paramTypes));
+  b_.name(id, f->name);
+  std::vector<uint32_t> allIds, paramIds;
+  allIds.reserve(paramTypes.size());
+  paramIds.reserve(f->params.size());
+  for (uint32_t t : paramTypes) allIds.push_back(b_.functionParameter(t));
+  for (size_t i = 0, k = 0; i < f->params.size(); ++i) {
+    paramIds.push_back(allIds[k++]);
+    for (const std::vector<int>& leaf : samplerParams[i]) samplerAt_[SamplerKey{f->params[i].get(), leaf}] = allIds[k++];
+  }
+  b_.label(b_.id());
+  for (size_t i = 0; i < f->params.size(); ++i) {
+    const VarDecl* p = f->params[i].get();
+    LValue& place = vars_[p] = paramPlace(p, paramIds[i]);
+    functionVars_.push_back(p);
+    if (place.value) namedValues_.insert(paramIds[i]);
+    b_.name(paramIds[i], p->name);
+  }
+  stmt(f->body.get());
+  if (b_.blockOpen()) {
+    if (f->type->kind == TypeKind::Void) b_.op(spv::OpReturn);
+    else b_.op(spv::OpReturnValue, {b_.constNull(ret)});  // a path without return: sema warned or it is dead
+  }
+  b_.endFunction();
+  currentFn_ = nullptr;
+  // Out of scope now: the map stays the size of one function, not of the program.
+  for (const VarDecl* v : functionVars_) vars_.erase(v);
+  functionVars_.clear();
+}
+
+}  // namespace cgvk

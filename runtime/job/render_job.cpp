@@ -1,0 +1,253 @@
+// cgvk-run's rendering path; see render_job.h.
+#include "job/render_job.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "cgvk/render.h"
+#include "job/job.h"
+#include "job/spirv_module.h"
+
+namespace cgvk::run {
+namespace {
+
+using nlohmann::json;
+
+constexpr int kExitCompile = 1, kExitUsage = 2, kExitRuntime = 3;
+// Keys the rendering job adds to cgvk-run's; they are taken out before the
+// rest is checked by parseJob.
+constexpr const char* kRenderKeys[] = {"primitive", "indices", "textures", "clear"};
+
+struct RenderArgs {
+  std::string vertexFile, fragmentFile, job, png, pixels, device;
+  std::string fragmentSpirv, fragmentReflect, rewritten;  // --fragment-spirv, --fragment-reflect, --rewritten
+  std::string vertexEntry = "main", fragmentEntry = "main";
+  uint32_t width = 256, height = 256;
+  int level = 1;  // -O0 .. -O3, for both programs
+  bool validation = false;
+  std::vector<Define> defines;
+  std::vector<std::string> includeDirs;
+};
+
+struct Usage {
+  std::string message;
+};
+
+RenderArgs parse(const std::vector<std::string_view>& args) {
+  RenderArgs r;
+  auto next = [&](size_t& i) -> std::string {
+    if (i + 1 >= args.size()) throw Usage{std::string(args[i]) + " needs a value"};
+    return std::string(args[++i]);
+  };
+  for (size_t i = 0; i < args.size(); ++i) {
+    std::string_view a = args[i];
+    if (a == "-entry" || a == "--entry") r.vertexEntry = next(i);
+    else if (a == "-fentry" || a == "--fentry") r.fragmentEntry = next(i);
+    else if (a == "--fragment") r.fragmentFile = next(i);
+    else if (a == "--fragment-spirv") r.fragmentSpirv = next(i);
+    else if (a == "--fragment-reflect") r.fragmentReflect = next(i);
+    else if (a == "--rewritten") r.rewritten = next(i);
+    else if (a == "--job") r.job = next(i);
+    else if (a == "--png") r.png = next(i);
+    else if (a == "--pixels") r.pixels = next(i);
+    else if (a == "--device") r.device = next(i);
+    else if (a == "--validation") r.validation = true;
+    else if (std::optional<int> level = optimizationLevel(a)) r.level = *level;
+    else if (a == "--size") {
+      std::string s = next(i);
+      unsigned w = 0, h = 0;
+      char x = 0, extra = 0;
+      std::istringstream in(s);
+      if (!(in >> w >> x >> h) || x != 'x' || (in >> extra) || w == 0 || h == 0 || w > 16384 || h > 16384)
+        throw Usage{"--size expects WIDTHxHEIGHT (1..16384 each), got '" + s + "'"};
+      r.width = w;
+      r.height = h;
+    } else if (a.substr(0, 2) == "-D" && a.size() > 2) {
+      std::string def(a.substr(2));
+      size_t eq = def.find('=');
+      Define d;
+      d.name = def.substr(0, eq);
+      if (eq != std::string::npos) d.value = def.substr(eq + 1);
+      r.defines.push_back(d);
+    } else if (a.substr(0, 2) == "-I" && a.size() > 2) {
+      r.includeDirs.emplace_back(a.substr(2));
+    } else if (!a.empty() && a[0] == '-') {
+      throw Usage{"unknown option '" + std::string(a) + "' for rendering"};
+    } else if (r.vertexFile.empty()) {
+      r.vertexFile = std::string(a);
+    } else {
+      throw Usage{"more than one vertex source file ('" + r.vertexFile + "' and '" + std::string(a) + "')"};
+    }
+  }
+  if (r.vertexFile.empty()) throw Usage{"no vertex source file given"};
+  if (r.fragmentFile.empty() == r.fragmentSpirv.empty())
+    throw Usage{"rendering needs one fragment program: --fragment F.cg or --fragment-spirv F.spv"};
+  if ((!r.fragmentReflect.empty() || !r.rewritten.empty()) && r.fragmentSpirv.empty())
+    throw Usage{std::string(r.rewritten.empty() ? "--fragment-reflect" : "--rewritten") + " goes with --fragment-spirv"};
+  if (r.job.empty()) throw Usage{"no job given (--job JOB.json)"};
+  if (r.png.empty() && r.pixels.empty()) throw Usage{"rendering needs --png OUT.png or --pixels OUT.json"};
+  return r;
+}
+
+// --pixels: every pixel of a float target as JSON, top row first, each
+// [r, g, b, a] as the program wrote it (no clamping, no 8-bit rounding).
+void savePixels(const Image& image, const std::string& path) {
+  std::ofstream out(path);
+  out << "{\"width\": " << image.width() << ", \"height\": " << image.height() << ", \"pixels\": [";
+  for (uint32_t y = 0; y < image.height(); ++y) {
+    for (uint32_t x = 0; x < image.width(); ++x) {
+      std::array<float, 4> p = image.pixel(x, y);
+      out << (x || y ? ",\n" : "\n") << json(std::vector<float>(p.begin(), p.end())).dump();
+    }
+  }
+  out << "\n]}\n";
+  if (!out) throw Error("cannot write '" + path + "'");
+}
+
+Primitive primitiveNamed(const json& j) {
+  if (!j.is_string()) throw JobError("'primitive' expects \"triangles\", \"points\" or \"lines\"");
+  std::string s = j.get<std::string>();
+  if (s == "triangles") return Primitive::Triangles;
+  if (s == "points") return Primitive::Points;
+  if (s == "lines") return Primitive::Lines;
+  throw JobError("'primitive' expects \"triangles\", \"points\" or \"lines\", got \"" + s + "\"");
+}
+
+}  // namespace
+
+bool wantsRender(const std::vector<std::string_view>& args) {
+  for (std::string_view a : args)
+    if (a == "--fragment" || a == "--fragment-spirv") return true;
+  return false;
+}
+
+int renderMain(const std::vector<std::string_view>& argv) {
+  RenderArgs args;
+  try {
+    args = parse(argv);
+  } catch (const Usage& e) {
+    std::cerr << "cgvk-run: " << e.message << "\n";
+    return kExitUsage;
+  }
+  CompileOptions vo, fo;
+  vo.entry = args.vertexEntry;
+  fo.entry = args.fragmentEntry;
+  vo.optimizationLevel = fo.optimizationLevel = args.level;
+  fo.stage = Stage::Fragment;
+  vo.defines = fo.defines = args.defines;
+  vo.includeDirs = fo.includeDirs = args.includeDirs;
+  CompileResult v = compileFile(args.vertexFile, vo);
+  CompileResult f;
+  if (args.fragmentSpirv.empty()) {
+    f = compileFile(args.fragmentFile, fo);
+  } else if (v.ok()) {
+    try {
+      f = fragmentModule(args.fragmentSpirv, args.fragmentReflect, v.reflection);  // job/spirv_module.h
+      if (!args.rewritten.empty()) writeSpirv(args.rewritten, f.spirv);
+    } catch (const Error& e) {
+      std::cerr << "cgvk-run: " << e.what() << "\n";
+      return kExitUsage;
+    }
+  }
+  for (const CompileResult* r : {&v, &f})
+    if (!r->diagnostics.empty()) std::cerr << renderDiagnostics(r->diagnostics, DiagnosticFormat::Cgc);
+  if (!v.ok() || !f.ok()) return kExitCompile;
+
+  // The job's uniforms may belong to either program: check them against
+  // a reflection holding both programs' uniform leaves.
+  Reflection both = v.reflection;
+  for (const UniformMember& m : f.reflection.uniforms) {
+    bool dup = false;
+    for (const UniformMember& u : both.uniforms) dup = dup || u.path == m.path;
+    if (!dup) both.uniforms.push_back(m);
+  }
+  Job job;
+  Primitive primitive = Primitive::Triangles;
+  std::vector<uint32_t> indices;
+  std::vector<std::pair<std::string, std::string>> textures;
+  std::array<float, 4> clear{0, 0, 0, 0};
+  try {
+    std::ifstream in(args.job);
+    if (!in) throw JobError("cannot read the job file");
+    json doc = json::parse(in);
+    if (!doc.is_object()) throw JobError("a job is a JSON object");
+    if (doc.contains("primitive")) primitive = primitiveNamed(doc["primitive"]);
+    if (doc.contains("indices")) {
+      for (const json& i : doc["indices"]) {
+        if (!i.is_number_unsigned()) throw JobError("'indices' expects a list of non-negative integers");
+        indices.push_back(i.get<uint32_t>());
+      }
+    }
+    if (doc.contains("textures")) {
+      const auto base = std::filesystem::path(args.job).parent_path();
+      for (auto& [name, file] : doc["textures"].items()) {
+        if (!file.is_string()) throw JobError("texture '" + name + "' expects an image file name");
+        textures.emplace_back(name, (base / file.get<std::string>()).string());
+      }
+    }
+    if (doc.contains("clear")) {
+      const json& c = doc["clear"];
+      if (!c.is_array() || c.size() != 4) throw JobError("'clear' expects 4 numbers (RGBA)");
+      for (size_t i = 0; i < 4; ++i) {
+        if (!c[i].is_number()) throw JobError("'clear' expects 4 numbers (RGBA)");
+        clear[i] = c[i].get<float>();
+      }
+    }
+    for (const char* k : kRenderKeys) doc.erase(k);
+    job = parseJob(doc.dump(), both);
+  } catch (const JobError& e) {
+    std::cerr << "cgvk-run: " << args.job << ": " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "cgvk-run: " << args.job << ": cannot load the job: " << e.what() << "\n";
+    return kExitUsage;
+  }
+
+  try {
+    DeviceOptions d;
+    d.select = args.device;
+    d.validation = args.validation;
+    auto device = Device::create(d);
+    RenderOptions options;
+    if (!args.pixels.empty()) options.color = ColorFormat::RGBA32F;  // the values themselves, for --pixels
+    auto program = RenderProgram::fromCompiled(device, std::move(v), std::move(f), options);
+    for (const UniformValue& u : job.uniforms) {
+      if (u.unsignedInts) program->setUniform(u.path, asUnsigned(u.ints));
+      else if (u.integers) program->setUniform(u.path, std::span<const int32_t>(u.ints));
+      else program->setUniform(u.path, std::span<const float>(u.floats));
+    }
+    for (const InputValue& in : job.inputs) {
+      std::vector<float> data = in.floats;
+      if (in.unsignedInts) data.assign(asUnsigned(in.ints).begin(), asUnsigned(in.ints).end());
+      else if (in.integers) data.assign(in.ints.begin(), in.ints.end());
+      program->setInput(in.key, data, in.components);
+    }
+    for (const auto& [name, file] : textures) program->setTexture(name, Image::load(file));
+    uint32_t count = job.vertexCount;
+    if (!indices.empty()) {
+      program->setIndices(indices);
+      count = uint32_t(indices.size());
+    }
+    auto start = std::chrono::steady_clock::now();
+    Image image = program->draw(primitive, count, args.width, args.height, clear);
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!args.png.empty()) image.savePng(args.png);
+    if (!args.pixels.empty()) savePixels(image, args.pixels);
+    std::cout << "{\"device\": " << json(device->info().name).dump();
+    if (!args.png.empty()) std::cout << ", \"png\": " << json(args.png).dump();
+    if (!args.pixels.empty()) std::cout << ", \"pixels\": " << json(args.pixels).dump();
+    std::cout << ", \"width\": " << args.width << ", \"height\": " << args.height << ", \"vertices\": " << count
+              << ", \"drawMs\": " << ms << "}\n";
+  } catch (const Error& e) {
+    std::cerr << "cgvk-run: " << e.what() << "\n";
+    return kExitRuntime;
+  }
+  return 0;
+}
+
+}  // namespace cgvk::run

@@ -1,0 +1,260 @@
+// cgc's command, start to finish: parse the command line, read the input,
+// then preprocess only (-E, -M) or compile, check, and write the program,
+// listing, reflection and dependency files the options ask for.
+#include "cgc_driver.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "spirv_tools/spirv_tools.h"
+#include "cgvk/compiler.h"
+#include "cgc_args/cgc_listing.h"
+#include "cgc_args/cgc_options.h"
+#include "source/source.h"
+
+namespace cgvk::cgc {
+
+namespace {
+
+// The warnings -strict makes errors: implicit conversions that change a value.
+constexpr const char* kStrictCodes[] = {"C7011", "C7012"};
+
+void commandError(std::ostream& err, const std::string& message) { err << "cgc: error: " << message << "\n"; }
+
+bool fail(std::string* error, std::string text) {
+  *error = std::move(text);
+  return false;
+}
+
+// Reads the program, at most SourceManager::kMaxFileBytes of it: /dev/zero
+// or an endless pipe must end in an error, not in memory exhaustion.
+bool readInput(const Options& o, std::istream& in, std::string* text, std::string* error) {
+  constexpr size_t kMax = SourceManager::kMaxFileBytes;
+  const std::string tooLarge = "input '" + o.input + "' is larger than the limit of " +
+                               std::to_string(kMax >> 20) + " MiB";
+  if (o.input == "-") {
+    text->clear();
+    char chunk[1 << 16];
+    while (text->size() <= kMax && in.read(chunk, sizeof chunk).gcount() > 0)
+      text->append(chunk, static_cast<size_t>(in.gcount()));
+    if (in.bad()) return fail(error, "cannot read standard input");
+    if (text->size() > kMax) return fail(error, tooLarge);
+    return true;
+  }
+  std::error_code ec;
+  if (std::filesystem::is_directory(o.input, ec))
+    return fail(error, "cannot read input file '" + o.input + "': it is a directory");
+  switch (readFile(o.input, kMax, text)) {
+    case ReadStatus::Ok: return true;
+    case ReadStatus::TooLarge: return fail(error, tooLarge);
+    case ReadStatus::Unreadable: break;
+  }
+  return fail(error, "cannot read input file '" + o.input + "': " + std::strerror(errno));
+}
+
+// The name diagnostics and #line markers give the input.
+std::string displayName(const Options& o) { return o.input == "-" ? "<stdin>" : o.input; }
+
+bool writeFile(const std::string& path, const std::string& bytes, std::string* error) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  if (f) f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!f) {
+    *error = "cannot write '" + path + "': " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+// Applies -nowarn=, -nowarn, -strict and -Werror, in that order, so that a
+// warning switched off stays off under -Werror.
+void filterDiagnostics(const Options& o, std::vector<Diagnostic>& diags) {
+  std::erase_if(diags, [&](const Diagnostic& d) {
+    if (d.severity != Severity::Warning) return false;
+    return o.noWarnings || std::find(o.noWarnCodes.begin(), o.noWarnCodes.end(), d.code) != o.noWarnCodes.end();
+  });
+  for (auto& d : diags) {
+    if (d.severity != Severity::Warning) continue;
+    bool strict = o.strict && std::find(std::begin(kStrictCodes), std::end(kStrictCodes), d.code) != std::end(kStrictCodes);
+    if (strict || o.warningsAsErrors) d.severity = Severity::Error;
+  }
+}
+
+Diagnostic driverError(const Options& o, const char* code, std::string message, bool internal) {
+  Diagnostic d;
+  d.code = code;
+  d.location.file = displayName(o);
+  d.message = std::move(message);
+  d.internal = internal;
+  return d;
+}
+
+class Run {
+ public:
+  Run(const Options& o, const Target& t, std::ostream& out, std::ostream& err) : o_(o), t_(t), out_(out), err_(err) {}
+
+  int preprocess(const std::string& source) {
+    cgvk::PreprocessOutput pp = cgvk::preprocessOnly(source, displayName(o_), compileOptions(o_, t_), !o_.noLineMarkers);
+    filterDiagnostics(o_, pp.diagnostics);
+    if (!report(pp.diagnostics)) return kExitProgramError;
+    if (o_.deps.only) return writeDependencies(pp.includedFiles, true) ? kExitSuccess : kExitUsage;
+    if (o_.deps.alongside && !writeDependencies(pp.includedFiles, false)) return kExitUsage;
+    std::string why;
+    if (o_.output.empty()) out_ << pp.text;
+    else if (!write(o_.output, pp.text, &why)) return fail(why);
+    return kExitSuccess;
+  }
+
+  int compile(const std::string& source) {
+    CompileResult r = cgvk::compile(source, displayName(o_), compileOptions(o_, t_));
+    filterDiagnostics(o_, r.diagnostics);
+    std::string why;
+    if (o_.noEntry) return checkOnly(r);
+    if (!r.ok() || hasErrors(r.diagnostics)) {
+      report(r.diagnostics);
+      if (!writeListing(nullptr, r.diagnostics, &why)) return fail(why);
+      return kExitProgramError;
+    }
+    // Every module is validated for the chosen target before it is written
+    // (issue 5, item 5): compile() validated it for t_.env, after optimizing
+    // too, and reported a failure as an internal error (CV900).
+    std::string program;
+    if (!o_.noCode && !emitProgram(r, &program, &why)) {
+      r.diagnostics.push_back(driverError(o_, "C3007", why, false));
+      report(r.diagnostics);
+      return kExitProgramError;
+    }
+    report(r.diagnostics);
+    if (!writeListing(&r.reflection, r.diagnostics, &why)) return fail(why);
+    if (!o_.reflect.empty() && !write(o_.reflect, reflectionJson(r.reflection, o_, t_), &why)) return fail(why);
+    if (o_.deps.alongside && !writeDependencies(r.includedFiles, false)) return kExitUsage;
+    if (o_.noCode) return kExitSuccess;
+    if (o_.output.empty()) out_ << program;
+    else if (!write(o_.output, program, &why)) return fail(why);
+    return kExitSuccess;
+  }
+
+ private:
+  // A file an option names (-o, -l, -reflect, -MF), where "-" is standard
+  // output with what the file would hold (a SPIR-V binary for spirvv and
+  // spirvf), as for spirv-as, spirv-opt and gcc's -MF.
+  bool write(const std::string& path, const std::string& bytes, std::string* why) {
+    if (path != "-") return writeFile(path, bytes, why);
+    out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out_.flush();
+    if (!out_) *why = "cannot write to standard output";
+    return static_cast<bool>(out_);
+  }
+
+  // The listing file: header (when the program compiled) and every message.
+  bool writeListing(const Reflection* r, const std::vector<Diagnostic>& diags, std::string* why) {
+    if (o_.listing.empty()) return true;
+    std::string text = r ? listingHeader(*r, o_, "#") : "";
+    text += renderDiagnostics(diags, DiagnosticFormat::Cgc);
+    return write(o_.listing, text, why);
+  }
+
+  // -noentry: the library checks every function and makes no module;
+  // nothing is written but the listing and the dependency rule.
+  int checkOnly(const CompileResult& r) {
+    bool ok = report(r.diagnostics);
+    std::string why;
+    if (!writeListing(nullptr, r.diagnostics, &why)) return fail(why);
+    if (ok && o_.deps.alongside && !writeDependencies(r.includedFiles, false)) return kExitUsage;
+    return ok ? kExitSuccess : kExitProgramError;
+  }
+
+  // The program as the profile writes it: a SPIR-V binary for -o, else text
+  // headed by the listing header in the language's comment syntax.
+  bool emitProgram(const CompileResult& r, std::string* program, std::string* why) {
+    if (t_.profile->language == Language::Spirv) {
+      if (!o_.output.empty()) {
+        program->assign(reinterpret_cast<const char*>(r.spirv.data()), r.spirv.size() * sizeof(uint32_t));
+        return true;
+      }
+      std::string text = spirv_tools::disassemble(r.spirv, why);
+      if (text.empty()) return false;
+      *program = listingHeader(r.reflection, o_, ";") + text;
+      return true;
+    }
+    std::string text;
+    if (!spirv_tools::crossCompile(r.spirv, t_.cross, &r.reflection, &text, why)) {
+      *why = "the program cannot be written for profile " + o_.profileName + ": " + *why;
+      return false;
+    }
+    // GLSL's #version must come first (glslang insists for ES), so the header follows it.
+    size_t afterVersion = 0;
+    if (t_.profile->language == Language::Glsl && text.rfind("#version", 0) == 0)
+      afterVersion = text.find('\n') == std::string::npos ? text.size() : text.find('\n') + 1;
+    *program = text.substr(0, afterVersion) + listingHeader(r.reflection, o_, "//") + text.substr(afterVersion);
+    return true;
+  }
+
+  // Diagnostics on standard error; JSON always prints its array so tools can parse it.
+  bool report(const std::vector<Diagnostic>& diags) {
+    if (!diags.empty() || o_.diagnosticFormat == DiagnosticFormat::Json)
+      err_ << renderDiagnostics(diags, o_.diagnosticFormat);
+    return !hasErrors(diags);
+  }
+
+  bool writeDependencies(const std::vector<std::string>& included, bool toStdoutByDefault) {
+    std::string rule = dependencyRule(o_, t_, o_.input, included);
+    if (toStdoutByDefault && o_.deps.file.empty()) {
+      out_ << rule;
+      return true;
+    }
+    std::string why;
+    if (write(dependencyFilePath(o_), rule, &why)) return true;
+    commandError(err_, why);
+    return false;
+  }
+
+  int fail(const std::string& why) {
+    commandError(err_, why);
+    return kExitUsage;
+  }
+
+  const Options& o_;
+  const Target& t_;
+  std::ostream& out_;
+  std::ostream& err_;
+};
+
+}  // namespace
+
+int runCgc(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+  std::string error;
+  std::optional<Options> options = parseCommandLine(args, &error);
+  if (!options) {
+    commandError(err, error);
+    return kExitUsage;
+  }
+  const Options& o = *options;
+  if (o.help) {
+    out << helpText();
+    return kExitSuccess;
+  }
+  if (o.version) {
+    out << "cgc version " << versionString() << " (cgvk: Cg to SPIR-V, GLSL, HLSL and MSL)\n";
+    if (o.input.empty()) return kExitSuccess;
+  }
+  Target target;
+  switch (resolveTarget(o, &target, &error)) {
+    case TargetError::None: break;
+    case TargetError::UnknownProfile: commandError(err, error); return kExitProgramError;
+    case TargetError::BadProfileOption: commandError(err, error); return kExitUsage;
+  }
+  std::string source;
+  if (!readInput(o, in, &source, &error)) {
+    commandError(err, error);
+    return kExitUsage;
+  }
+  Run run(o, target, out, err);
+  if (o.preprocessOnly || o.deps.only) return run.preprocess(source);
+  return run.compile(source);
+}
+
+}  // namespace cgvk::cgc
