@@ -4,7 +4,6 @@
 #include <set>
 
 #include "sema/sema_impl.h"
-#include "syntax/parser.h"
 
 namespace cgvk {
 

@@ -1,13 +1,12 @@
 #include "sema/types.h"
 
-#include <cstring>
 #include <string>
+
+#include "lex/type_names.h"
 
 namespace cgvk {
 
 namespace {
-
-const char* const kSamplerNames[] = {"sampler1D", "sampler2D", "sampler3D", "samplerCUBE", "samplerRECT"};
 
 // Scalars, vectors and matrices of every scalar kind, up to four by four: one
 // immutable set built on first use and shared by every table and thread, so a
@@ -23,7 +22,7 @@ struct NumericTypes {
   NumericTypes() {
     for (uint32_t k = 0; k < kScalarKinds; ++k) {
       auto kind = static_cast<ScalarKind>(k);
-      std::string base = kind == ScalarKind::UInt ? "uint" : scalarName(kind);
+      std::string base(scalarBaseName(kind));
       scalars[k].kind = TypeKind::Scalar;
       scalars[k].scalar = kind;
       scalars[k].name = scalarName(kind);
@@ -153,7 +152,7 @@ const Type* TypeTable::sampler(SamplerDim dim) {
   Type t;
   t.kind = TypeKind::Sampler;
   t.dim = dim;
-  t.name = kSamplerNames[static_cast<int>(dim)];
+  t.name = samplerTypeName(dim);
   return intern(std::move(t));
 }
 
@@ -172,29 +171,15 @@ const Type* TypeTable::structType(const StructDecl* decl, std::string name, std:
 }
 
 const Type* TypeTable::builtin(std::string_view name) {
-  if (name == "void") return void_;
-  if (name == "string") return string_;
-  if (name == "sampler") return sampler(SamplerDim::Dim2D);
-  for (int i = 0; i < 5; ++i)
-    if (name == kSamplerNames[i]) return sampler(static_cast<SamplerDim>(i));
-  struct Base {
-    const char* name;
-    ScalarKind kind;
-  };
-  // double lowers to float: the vertex and fragment profiles had no doubles.
-  static const Base bases[] = {{"float", ScalarKind::Float}, {"half", ScalarKind::Half},
-                               {"fixed", ScalarKind::Fixed}, {"int", ScalarKind::Int},
-                               {"bool", ScalarKind::Bool},   {"double", ScalarKind::Float},
-                               {"uint", ScalarKind::UInt}};
-  for (const Base& b : bases) {
-    size_t len = std::strlen(b.name);
-    if (name.substr(0, len) != b.name) continue;
-    std::string_view rest = name.substr(len);
-    if (rest.empty()) return scalar(b.kind);
-    auto dim = [](char c) { return c >= '1' && c <= '4'; };
-    if (rest.size() == 1 && dim(rest[0])) return vector(b.kind, rest[0] - '0');
-    if (rest.size() == 3 && dim(rest[0]) && rest[1] == 'x' && dim(rest[2]))
-      return matrix(b.kind, rest[0] - '0', rest[2] - '0');
+  std::optional<BuiltinTypeName> t = builtinTypeName(name);
+  if (!t) return nullptr;
+  switch (t->kind) {
+    case BuiltinTypeName::Kind::Scalar: return scalar(t->scalar);
+    case BuiltinTypeName::Kind::Vector: return vector(t->scalar, t->cols);
+    case BuiltinTypeName::Kind::Matrix: return matrix(t->scalar, t->rows, t->cols);
+    case BuiltinTypeName::Kind::Sampler: return sampler(t->dim);
+    case BuiltinTypeName::Kind::Void: return void_;
+    case BuiltinTypeName::Kind::String: return string_;
   }
   return nullptr;
 }

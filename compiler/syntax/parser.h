@@ -18,11 +18,4 @@ namespace cgvk {
 // tokens is some 60 MiB).
 std::unique_ptr<TranslationUnit> parse(std::vector<Token> tokens, DiagList& diags);
 
-// True for the names of Cg's built-in types: float, half4, int2x3, bool,
-// sampler2D, void, ... (these are not keywords but predefined type names).
-bool isBuiltinTypeName(std::string_view name);
-// The Cg spelling of a GLSL type name (vec3 -> float3, mat3 -> float3x3),
-// accepted with warning CV100; empty for any other name.
-std::string glslTypeName(std::string_view name);
-
 }  // namespace cgvk

@@ -1,59 +1,10 @@
 // The parser's core (token stream, recovery) and its declaration rules.
-#include <cstring>
 #include <utility>
 
+#include "lex/type_names.h"
 #include "syntax/parser_impl.h"
 
 namespace cgvk {
-
-namespace {
-
-constexpr std::string_view kScalarTypeNames[] = {"float", "half", "fixed", "int", "bool", "double", "uint"};
-constexpr std::string_view kOtherTypeNames[] = {"void",      "sampler",     "sampler1D",   "sampler2D",
-                                                "sampler3D", "samplerCUBE", "samplerRECT", "string"};
-
-}  // namespace
-
-bool isBuiltinTypeName(std::string_view name) {
-  for (std::string_view n : kOtherTypeNames)
-    if (name == n) return true;
-  // A base alone, as a vector (float1..float4) or a matrix (float1x1..float4x4).
-  auto dim = [](char c) { return c >= '1' && c <= '4'; };
-  size_t n = name.size();
-  std::string_view base = name;
-  if (n > 3 && name[n - 2] == 'x' && dim(name[n - 1]) && dim(name[n - 3]))
-    base = name.substr(0, n - 3);
-  else if (n > 1 && dim(name[n - 1]))
-    base = name.substr(0, n - 1);
-  for (std::string_view b : kScalarTypeNames)
-    if (base == b) return true;
-  return false;
-}
-
-std::string glslTypeName(std::string_view name) {
-  // vecN, ivecN, bvecN -> floatN, intN, boolN; matN -> floatNxN; matNxM ->
-  // floatNxM. GLSL's matCxR has C columns of R rows; Cg's floatCxR has C
-  // rows of R: the same shape seen transposed, as SPIR-V tools map HLSL's
-  // float2x3 to GLSL's mat2x3, so constructors written for one fit the other.
-  struct Prefix {
-    const char* glsl;
-    const char* cg;
-    bool matrix;
-  };
-  static const Prefix kPrefixes[] = {{"vec", "float", false}, {"ivec", "int", false}, {"bvec", "bool", false},
-                                     {"mat", "float", true}};
-  auto dim = [](char c) { return c >= '2' && c <= '4'; };
-  if (name.empty() || (name[0] != 'v' && name[0] != 'i' && name[0] != 'b' && name[0] != 'm')) return "";
-  for (const Prefix& p : kPrefixes) {
-    size_t len = std::strlen(p.glsl);
-    if (name.substr(0, len) != p.glsl) continue;
-    std::string_view rest = name.substr(len);
-    if (rest.size() == 1 && dim(rest[0]))
-      return std::string(p.cg) + rest[0] + (p.matrix ? std::string("x") + rest[0] : "");
-    if (p.matrix && rest.size() == 3 && dim(rest[0]) && rest[1] == 'x' && dim(rest[2])) return p.cg + std::string(rest);
-  }
-  return "";
-}
 
 Parser::Parser(std::vector<Token> tokens, DiagList& diags) : toks_(std::move(tokens)), diags_(diags) {
   // The preprocessor sees keywords as identifiers; the parser does not.
@@ -143,7 +94,7 @@ void Parser::syncToTopLevel() {
 bool Parser::isTypeName(const Token& t) const {
   if (t.kind == Tok::KwStruct || t.kind == Tok::KwUnsigned) return true;
   if (t.kind != Tok::Identifier) return false;
-  return isBuiltinTypeName(t.text) || typeNames_.count(t.text) > 0 || !glslTypeName(t.text).empty();
+  return builtinTypeName(t.text).has_value() || typeNames_.count(t.text) > 0 || !glslTypeName(t.text).empty();
 }
 
 bool Parser::startsType(size_t ahead) const { return isTypeName(peek(ahead)); }

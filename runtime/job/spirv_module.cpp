@@ -20,30 +20,10 @@ using json = nlohmann::json;
 
 // Cg's spelling of a value type ("float", "half3", "float4x4", "int2").
 ValueType parseType(const std::string& name, const std::string& what) {
-  static constexpr std::pair<const char*, ScalarKind> kScalars[] = {
-      {"float", ScalarKind::Float}, {"half", ScalarKind::Half}, {"fixed", ScalarKind::Fixed},
-      {"int", ScalarKind::Int},     {"uint", ScalarKind::UInt}, {"bool", ScalarKind::Bool}};
-  for (const auto& [word, kind] : kScalars) {
-    size_t n = std::strlen(word);
-    if (name.compare(0, n, word) != 0) continue;
-    std::string shape = name.substr(n);
-    ValueType t;
-    t.scalar = kind;
-    t.name = name;
-    auto digit = [](char c) { return c >= '1' && c <= '4'; };
-    if (shape.empty()) return t;
-    if (shape.size() == 1 && digit(shape[0])) {
-      t.columns = uint32_t(shape[0] - '0');
-      return t;
-    }
-    if (shape.size() == 3 && digit(shape[0]) && shape[1] == 'x' && digit(shape[2])) {
-      t.rows = uint32_t(shape[0] - '0');
-      t.columns = uint32_t(shape[2] - '0');
-      t.matrix = true;
-      return t;
-    }
-  }
-  throw Error(what + " has type '" + name + "', which is not a Cg scalar, vector or matrix");
+  ValueType t;
+  if (!parseValueType(name, &t))
+    throw Error(what + " has type '" + name + "', which is not a Cg scalar, vector or matrix");
+  return t;
 }
 
 std::string text(const json& j, const char* key, const std::string& what) {

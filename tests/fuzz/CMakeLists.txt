@@ -17,8 +17,8 @@ set(CGVK_FUZZ_DIR ${CMAKE_CURRENT_BINARY_DIR})
 # Seconds each smoke run fuzzes for in the test suite.
 set(CGVK_FUZZ_SMOKE_SECONDS 30 CACHE STRING "Seconds of fuzzing per target in the test suite")
 
-# ---- The dictionary: every keyword, operator, semantic and standard-library
-# name from grammar/*.def, and the preprocessor's words.
+# ---- The dictionary: every keyword, operator, semantic, built-in type and
+# standard-library name from grammar/*.def, and the preprocessor's words.
 # Built as text, not as a CMake list: "[" and ";" are words too.
 set(dict "# Cg words, generated from grammar/*.def by tests/fuzz/CMakeLists.txt\n")
 function(cgvk_dict_add word)
@@ -29,7 +29,7 @@ function(cgvk_dict_add word)
     set(dict "${dict}\"${word}\"\n" PARENT_SCOPE)
   endif()
 endfunction()
-foreach(def tokens semantics stdlib)
+foreach(def tokens semantics stdlib types)
   set(file ${PROJECT_SOURCE_DIR}/grammar/${def}.def)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
   file(READ ${file} text)
@@ -37,16 +37,22 @@ foreach(def tokens semantics stdlib)
   string(REPLACE ";" "@SEMI@" text "${text}")
   string(REPLACE "[" "@LBRACKET@" text "${text}")
   string(REPLACE "]" "@RBRACKET@" text "${text}")
-  string(REGEX MATCHALL "\n(KEYWORD|PUNCT|SEMANTIC|BUILTIN)\\([^\"\n]*\"[^\"\n]+\"" entries "${text}")
+  string(REGEX MATCHALL "\n(KEYWORD|PUNCT|SEMANTIC|BUILTIN|SCALAR_TYPE|SAMPLER_TYPE|OTHER_TYPE)\\([^\"\n]*\"[^\"\n]+\""
+    entries "${text}")
   foreach(entry IN LISTS entries)
     string(REGEX MATCH "\"([^\"]+)\"$" _ "${entry}")
-    cgvk_dict_add("${CMAKE_MATCH_1}")
+    set(word "${CMAKE_MATCH_1}")
+    cgvk_dict_add("${word}")
+    if(entry MATCHES "SCALAR_TYPE")  # a scalar base: its vectors and square matrices too
+      foreach(shape 2 3 4 3x3 4x4)
+        cgvk_dict_add("${word}${shape}")
+      endforeach()
+    endif()
   endforeach()
 endforeach()
 foreach(word "#define" "#undef" "#include" "#if" "#ifdef" "#ifndef" "#elif" "#else" "#endif"
     "#line" "#pragma" "#error" "defined" "__LINE__" "__FILE__" "__VA_ARGS__" "#pragma once"
-    "float" "float2" "float3" "float4" "float4x4" "float3x3" "half4" "fixed4" "int" "int2" "bool" "void"
-    "sampler2D" "samplerCUBE" "main" ": POSITION" "1.0f" "0x1F" "1e38" "/*" "*/" "//")
+    "main" ": POSITION" "1.0f" "0x1F" "1e38" "/*" "*/" "//")
   cgvk_dict_add("${word}")
 endforeach()
 string(REPLACE "@SEMI@" ";" dict "${dict}")

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cgvk {
@@ -114,5 +115,8 @@ struct Reflection {
 
 const char* stageName(Stage stage);
 const char* scalarName(ScalarKind kind);
+// The value type Cg spells `name` ("float", "half3", "float4x4", "uint2":
+// grammar/types.def); false for any other name (a sampler, a struct, a typo).
+bool parseValueType(std::string_view name, ValueType* type);
 
 }  // namespace cgvk
