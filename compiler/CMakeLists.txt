@@ -12,7 +12,7 @@ set(c ${CMAKE_CURRENT_SOURCE_DIR})
 cgvk_layer(source FOLDER ${c}/source PUBLIC source.h INCLUDES ${CGVK_COMPILER_INCLUDES})
 cgvk_layer(diag FOLDER ${c}/diag DEPS source PUBLIC diag.h INCLUDES ${CGVK_COMPILER_INCLUDES}
   LINK nlohmann_json::nlohmann_json)
-cgvk_layer(lex FOLDER ${c}/lex DEPS diag PUBLIC lexer.h token.h thread_kept.h INCLUDES ${CGVK_COMPILER_INCLUDES})
+cgvk_layer(lex FOLDER ${c}/lex DEPS diag PUBLIC lexer.h token.h thread_kept.h type_names.h INCLUDES ${CGVK_COMPILER_INCLUDES})
 cgvk_layer(preprocess FOLDER ${c}/preprocess DEPS lex PUBLIC preprocess.h INCLUDES ${CGVK_COMPILER_INCLUDES})
 cgvk_layer(syntax FOLDER ${c}/syntax DEPS lex PUBLIC ast.h node_arena.h parser.h INCLUDES ${CGVK_COMPILER_INCLUDES})
 cgvk_layer(sema FOLDER ${c}/sema DEPS syntax PUBLIC sema.h types.h builtins.h layout.h opaque.h walk.h

@@ -38,5 +38,21 @@ struct Token {
 const char* tokenDescription(Tok kind);
 // Keyword kind for an identifier's spelling, or Tok::Identifier.
 Tok keywordKind(std::string_view text);
+// A binary operator's precedence level, 1 (||) to 10 (* / %), from
+// grammar/tokens.def; 0 for a token that is no binary operator.
+constexpr int binaryPrecedence(Tok kind) {
+  switch (kind) {
+#define TOKEN(id, desc)
+#define PUNCT(id, spelling)
+#define KEYWORD(id, spelling)
+#define BINARY_OP(id, level) case Tok::id: return level;
+#include "tokens.def"
+#undef TOKEN
+#undef PUNCT
+#undef KEYWORD
+#undef BINARY_OP
+    default: return 0;
+  }
+}
 
 }  // namespace cgvk

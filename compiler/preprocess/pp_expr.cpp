@@ -21,23 +21,6 @@ struct Value {
 
 Value signedValue(int64_t v) { return {static_cast<uint64_t>(v), false}; }
 
-// Binary operators by precedence, loosest first (C99 6.5.5-6.5.14).
-int precedence(Tok k) {
-  switch (k) {
-    case Tok::PipePipe: return 1;
-    case Tok::AmpAmp: return 2;
-    case Tok::Pipe: return 3;
-    case Tok::Caret: return 4;
-    case Tok::Amp: return 5;
-    case Tok::EqualEqual: case Tok::NotEqual: return 6;
-    case Tok::Less: case Tok::Greater: case Tok::LessEqual: case Tok::GreaterEqual: return 7;
-    case Tok::Shl: case Tok::Shr: return 8;
-    case Tok::Plus: case Tok::Minus: return 9;
-    case Tok::Star: case Tok::Slash: case Tok::Percent: return 10;
-    default: return 0;
-  }
-}
-
 class Evaluator {
  public:
   Evaluator(const PTokens& toks, Loc where, DiagList& diags) : toks_(toks), where_(where), diags_(diags) {}
@@ -115,7 +98,7 @@ class Evaluator {
     for (;;) {
       if (failed_ || !peek()) return left;
       Tok op = peek()->kind;
-      int p = precedence(op);
+      int p = binaryPrecedence(op);
       if (p == 0 || p < min) return left;
       Loc opLoc = peek()->where();
       ++pos_;

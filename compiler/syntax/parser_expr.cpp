@@ -8,23 +8,6 @@ namespace cgvk {
 
 namespace {
 
-// Binary operators by precedence, lowest first: logical_or_expr .. multiplicative_expr.
-int binaryPrecedence(Tok k) {
-  switch (k) {
-    case Tok::PipePipe: return 1;
-    case Tok::AmpAmp: return 2;
-    case Tok::Pipe: return 3;
-    case Tok::Caret: return 4;
-    case Tok::Amp: return 5;
-    case Tok::EqualEqual: case Tok::NotEqual: return 6;
-    case Tok::Less: case Tok::Greater: case Tok::LessEqual: case Tok::GreaterEqual: return 7;
-    case Tok::Shl: case Tok::Shr: return 8;
-    case Tok::Plus: case Tok::Minus: return 9;
-    case Tok::Star: case Tok::Slash: case Tok::Percent: return 10;
-    default: return 0;
-  }
-}
-
 bool isAssignOp(Tok k) {
   switch (k) {
     case Tok::Assign: case Tok::PlusAssign: case Tok::MinusAssign: case Tok::StarAssign: case Tok::SlashAssign:
