@@ -6,6 +6,7 @@
 #include "spirv_tools/spirv_tools.h"
 #include "cgvk/compiler.h"
 #include "diag/diag.h"
+#include "lex/type_names.h"
 #include "preprocess/preprocess.h"
 #include "sema/sema.h"
 #include "lower/lower.h"
@@ -36,17 +37,20 @@ struct Session {
   }
 };
 
-// Pragmas cgc and its users' tools knew; others are ignored with C0106.
-// `parameter` declares a runtime parameter (libretro's shaders).
-const char* const kKnownPragmas[] = {"parameter", "pack_matrix", "optionNV", "option", "warning",
-                                     "message",   "debug",       "optimize", "profile", "def"};
+// Pragmas cgc and its users' tools knew (grammar/pragmas.def); others are
+// ignored with C0106.
+constexpr std::string_view kKnownPragmas[] = {
+#define PRAGMA(name, what) name,
+#include "pragmas.def"
+#undef PRAGMA
+};
 
 void warnUnknownPragmas(const PreprocessResult& pp, DiagList& diags) {
   for (const Pragma& p : pp.pragmas) {
     if (p.tokens.empty()) continue;
     std::string_view name = p.tokens[0].text;
     bool known = false;
-    for (const char* k : kKnownPragmas) known |= name == k;
+    for (std::string_view k : kKnownPragmas) known |= name == k;
     if (!known)
       diags.report(DiagId::UnknownPragma, p.tokens[0].where(), "unknown pragma '" + std::string(name) + "' ignored",
                    static_cast<uint32_t>(name.size()));
@@ -152,7 +156,8 @@ CompileResult compileFile(const std::string& path, const CompileOptions& options
   if (readFile(path, kMaxSourceBytes, &text) == ReadStatus::Unreadable) {
     CompileResult r;
     Diagnostic d;
-    d.code = "CV001";
+    d.severity = diagInfo(DiagId::CannotReadFile).severity;
+    d.code = diagInfo(DiagId::CannotReadFile).code;
     d.location.file = path;
     d.message = "cannot read input file '" + path + "'";
     r.diagnostics.push_back(d);
@@ -190,6 +195,18 @@ const char* scalarName(ScalarKind kind) {
     case ScalarKind::Bool: return "bool";
   }
   return "float";
+}
+
+bool parseValueType(std::string_view name, ValueType* type) {
+  std::optional<BuiltinTypeName> t = builtinTypeName(name);
+  if (!t || t->kind > BuiltinTypeName::Kind::Matrix) return false;
+  *type = ValueType{};
+  type->scalar = t->scalar;
+  type->rows = t->rows;
+  type->columns = t->cols;
+  type->matrix = t->kind == BuiltinTypeName::Kind::Matrix;
+  type->name = std::string(name);
+  return true;
 }
 
 }  // namespace cgvk

@@ -19,9 +19,12 @@ Internal compiler errors (CV900) are bugs of cgvk, not of the program, and say s
 | code | severity | meaning |
 |---|---|---|
 """
+lines = (root / "grammar/diagnostics.def").read_text().splitlines()
+strict = {m.group(1) for m in (re.match(r"STRICT\((\w+)\)", l.strip()) for l in lines) if m}
 rows = []
-for line in (root / "grammar/diagnostics.def").read_text().splitlines():
+for line in lines:
     m = re.match(r'DIAG\((\w+),\s*"(\w+)",\s*(\w+),\s*"([^"]*)"\)', line.strip())
     if m:
-        rows.append(f"| {m.group(2)} | {m.group(3).lower()} | {m.group(4)} |")
+        severity = m.group(3).lower() + (" (error with -strict)" if m.group(1) in strict else "")
+        rows.append(f"| {m.group(2)} | {severity} | {m.group(4)} |")
 (root / "docs/diagnostics.md").write_text(head + "\n".join(rows) + "\n")

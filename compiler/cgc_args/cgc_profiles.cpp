@@ -1,5 +1,6 @@
 // cgc's profiles and profile options (-po): what each profile makes, NVIDIA's
-// hardware profiles that cgvk refuses, and the -po keys as a table.
+// hardware profiles that cgvk refuses (both from grammar/profiles.def), and
+// the -po keys as a table.
 #include <charconv>
 
 #include "cgc_args/cgc_options.h"
@@ -8,9 +9,8 @@ namespace cgvk::cgc {
 
 namespace {
 
-// NVIDIA's hardware and DirectX profiles (Cg 3.1 manual, "Profiles"). They
-// name instruction sets of GPUs that Vulkan does not expose, so cgvk cannot
-// generate them; the message names the profile that does the same job.
+// NVIDIA's hardware and DirectX profiles, which cgvk refuses with a hint
+// (grammar/profiles.def).
 enum class LegacyStage : uint8_t { Vertex, Fragment, Other };  // Other: geometry, tessellation
 
 struct LegacyProfile {
@@ -19,19 +19,25 @@ struct LegacyProfile {
 };
 
 constexpr LegacyProfile kLegacyProfiles[] = {
-    {"arbvp1", LegacyStage::Vertex},   {"arbfp1", LegacyStage::Fragment}, {"vp20", LegacyStage::Vertex},
-    {"fp20", LegacyStage::Fragment},   {"vp30", LegacyStage::Vertex},     {"fp30", LegacyStage::Fragment},
-    {"vp40", LegacyStage::Vertex},     {"fp40", LegacyStage::Fragment},   {"gp4vp", LegacyStage::Vertex},
-    {"gp4fp", LegacyStage::Fragment},  {"gp5vp", LegacyStage::Vertex},    {"gp5fp", LegacyStage::Fragment},
-    {"vs_1_1", LegacyStage::Vertex},   {"vs_2_0", LegacyStage::Vertex},   {"vs_2_x", LegacyStage::Vertex},
-    {"vs_3_0", LegacyStage::Vertex},   {"vs_4_0", LegacyStage::Vertex},   {"vs_5_0", LegacyStage::Vertex},
-    {"ps_1_1", LegacyStage::Fragment}, {"ps_1_2", LegacyStage::Fragment}, {"ps_1_3", LegacyStage::Fragment},
-    {"ps_2_0", LegacyStage::Fragment}, {"ps_2_x", LegacyStage::Fragment}, {"ps_3_0", LegacyStage::Fragment},
-    {"ps_4_0", LegacyStage::Fragment}, {"ps_5_0", LegacyStage::Fragment}, {"gp4gp", LegacyStage::Other},
-    {"gp5gp", LegacyStage::Other},     {"gp5tcp", LegacyStage::Other},    {"gp5tep", LegacyStage::Other},
-    {"glslg", LegacyStage::Other},     {"hlslg", LegacyStage::Other},     {"gs_4_0", LegacyStage::Other},
-    {"gs_5_0", LegacyStage::Other},
+#define PROFILE(name, language, stage, summary)
+#define LEGACY_PROFILE(name, stage) {name, LegacyStage::stage},
+#include "profiles.def"
+#undef PROFILE
+#undef LEGACY_PROFILE
 };
+
+// The names of the profiles `pick` accepts, as a sentence lists them:
+// "spirvv, glslv, hlslv or mslv" (the table's order).
+template <class Pick>
+std::string profileNames(Pick pick, const char* last) {
+  std::vector<std::string> names;
+  for (const Profile& p : profiles())
+    if (pick(p)) names.emplace_back(p.name);
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == names.size() ? last : ", ") + names[i];
+  return s;
+}
 
 bool fail(std::string* error, std::string text) {
   *error = std::move(text);
@@ -104,7 +110,8 @@ bool applyVersion(Target& t, std::string_view v, std::string* error) {
 
 bool applyShaderModel(Target& t, std::string_view v, std::string* error) {
   if (t.profile->language != Language::Hlsl)
-    return fail(error, "-po sm= applies only to hlslv and hlslf");
+    return fail(error, "-po sm= applies only to " +
+                           profileNames([](const Profile& p) { return p.language == Language::Hlsl; }, " and "));
   return hlslModel(t, v, error);
 }
 
@@ -131,14 +138,11 @@ constexpr ProfileOption kProfileOptions[] = {
 
 const std::vector<Profile>& profiles() {
   static const std::vector<Profile> table = {
-      {"spirvv", Language::Spirv, Stage::Vertex, "vertex program as SPIR-V (binary with -o, disassembly without)"},
-      {"spirvf", Language::Spirv, Stage::Fragment, "fragment program as SPIR-V"},
-      {"glslv", Language::Glsl, Stage::Vertex, "vertex program as GLSL or GLSL ES (-po version=)"},
-      {"glslf", Language::Glsl, Stage::Fragment, "fragment program as GLSL or GLSL ES"},
-      {"hlslv", Language::Hlsl, Stage::Vertex, "vertex program as HLSL with Cg semantics (-po sm=)"},
-      {"hlslf", Language::Hlsl, Stage::Fragment, "fragment program as HLSL"},
-      {"mslv", Language::Msl, Stage::Vertex, "vertex program as Metal Shading Language"},
-      {"mslf", Language::Msl, Stage::Fragment, "fragment program as Metal Shading Language"},
+#define PROFILE(name, language, stage, summary) {name, Language::language, Stage::stage, summary},
+#define LEGACY_PROFILE(name, stage)
+#include "profiles.def"
+#undef PROFILE
+#undef LEGACY_PROFILE
   };
   return table;
 }
@@ -162,9 +166,11 @@ TargetError resolveTarget(const Options& options, Target* target, std::string* e
     std::string hint;
     for (const auto& l : kLegacyProfiles) {
       if (options.profileName != l.name) continue;
-      hint = l.stage == LegacyStage::Other    ? "; cgvk compiles vertex and fragment programs only"
-             : l.stage == LegacyStage::Vertex ? "; for vertex programs use spirvv, glslv, hlslv or mslv"
-                                              : "; for fragment programs use spirvf, glslf, hlslf or mslf";
+      const Stage stage = l.stage == LegacyStage::Vertex ? Stage::Vertex : Stage::Fragment;
+      hint = l.stage == LegacyStage::Other
+                 ? "; cgvk compiles vertex and fragment programs only"
+                 : std::string("; for ") + stageName(stage) + " programs use " +
+                       profileNames([stage](const Profile& p) { return p.stage == stage; }, " or ");
       *error = "profile '" + options.profileName + "' is one of NVIDIA's hardware profiles, which cgvk does not generate" +
                hint + " (supported profiles: " + profileList() + ")";
       return TargetError::UnknownProfile;

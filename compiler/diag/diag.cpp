@@ -12,6 +12,19 @@ const DiagInfo kTable[] = {
 
 const DiagInfo& diagInfo(DiagId id) { return kTable[static_cast<size_t>(id)]; }
 
+bool strictMakesError(std::string_view code) {
+  static constexpr DiagId kStrict[] = {
+#define DIAG(id, code, severity, summary)
+#define STRICT(id) DiagId::id,
+#include "diagnostics.def"
+#undef DIAG
+#undef STRICT
+  };
+  for (DiagId id : kStrict)
+    if (code == diagInfo(id).code) return true;
+  return false;
+}
+
 const DiagInfo* diagTable(size_t* count) {
   *count = sizeof(kTable) / sizeof(kTable[0]);
   return kTable;

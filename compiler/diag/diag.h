@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cgvk/diagnostics.h"
@@ -27,6 +28,8 @@ struct DiagInfo {
 const DiagInfo& diagInfo(DiagId id);
 // The whole table, in definition order.
 const DiagInfo* diagTable(size_t* count);
+// True for a warning that cgc's -strict makes an error (STRICT in the table).
+bool strictMakesError(std::string_view code);
 
 class DiagList {
  public:

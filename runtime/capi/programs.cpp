@@ -10,18 +10,21 @@
 namespace cgvk::capi {
 namespace {
 
-// The profiles a program may name. Others are CG_PROFILE_UNKNOWN: cgc's
+// The profiles a program may name: cgc's SPIR-V profile of each stage
+// (grammar/profiles.def). Others are CG_PROFILE_UNKNOWN: cgc's
 // cross-compiling profiles (glslv, hlslv, ...) make text, not something the
 // runtime can run.
 struct ProfileEntry {
   CGprofile profile;
-  const char* name;
+  Stage stage;
 };
-constexpr ProfileEntry kProfiles[] = {{CG_PROFILE_SPIRVV, "spirvv"}, {CG_PROFILE_SPIRVF, "spirvf"}};
+constexpr ProfileEntry kProfiles[] = {{CG_PROFILE_SPIRVV, Stage::Vertex}, {CG_PROFILE_SPIRVF, Stage::Fragment}};
 
 const char* profileName(CGprofile profile) {
   for (const ProfileEntry& e : kProfiles)
-    if (e.profile == profile) return e.name;
+    if (e.profile == profile)
+      for (const cgc::Profile& p : cgc::profiles())
+        if (p.language == cgc::Language::Spirv && p.stage == e.stage) return p.name;
   return nullptr;
 }
 
@@ -61,7 +64,9 @@ CGprogram createProgram(CGcontext context, CGenum type, std::string source, std:
   if (!ctx) return nullptr;
   const char* name = profileName(profile);
   if (!name) {
-    setError(CG_UNKNOWN_PROFILE_ERROR, "cgvk's profiles are spirvv and spirvf", ctx);
+    std::string names;
+    for (const ProfileEntry& e : kProfiles) names += std::string(names.empty() ? "" : " and ") + profileName(e.profile);
+    setError(CG_UNKNOWN_PROFILE_ERROR, "cgvk's profiles are " + names, ctx);
     return nullptr;
   }
   auto p = std::make_unique<Program>();
@@ -324,7 +329,7 @@ CGprogram cgGetNextProgram(CGprogram current) {
 CGprofile cgGetProfile(const char* profile_string) {
   if (profile_string)
     for (const ProfileEntry& e : kProfiles)
-      if (std::string_view(profile_string) == e.name) return e.profile;
+      if (std::string_view(profile_string) == profileName(e.profile)) return e.profile;
   return CG_PROFILE_UNKNOWN;
 }
 

@@ -14,14 +14,12 @@
 #include "cgvk/compiler.h"
 #include "cgc_args/cgc_listing.h"
 #include "cgc_args/cgc_options.h"
+#include "diag/diag.h"
 #include "source/source.h"
 
 namespace cgvk::cgc {
 
 namespace {
-
-// The warnings -strict makes errors: implicit conversions that change a value.
-constexpr const char* kStrictCodes[] = {"C7011", "C7012"};
 
 void commandError(std::ostream& err, const std::string& message) { err << "cgc: error: " << message << "\n"; }
 
@@ -78,14 +76,14 @@ void filterDiagnostics(const Options& o, std::vector<Diagnostic>& diags) {
   });
   for (auto& d : diags) {
     if (d.severity != Severity::Warning) continue;
-    bool strict = o.strict && std::find(std::begin(kStrictCodes), std::end(kStrictCodes), d.code) != std::end(kStrictCodes);
+    bool strict = o.strict && strictMakesError(d.code);
     if (strict || o.warningsAsErrors) d.severity = Severity::Error;
   }
 }
 
-Diagnostic driverError(const Options& o, const char* code, std::string message, bool internal) {
+Diagnostic driverError(const Options& o, DiagId id, std::string message, bool internal) {
   Diagnostic d;
-  d.code = code;
+  d.code = diagInfo(id).code;
   d.location.file = displayName(o);
   d.message = std::move(message);
   d.internal = internal;
@@ -123,7 +121,7 @@ class Run {
     // too, and reported a failure as an internal error (CV900).
     std::string program;
     if (!o_.noCode && !emitProgram(r, &program, &why)) {
-      r.diagnostics.push_back(driverError(o_, "C3007", why, false));
+      r.diagnostics.push_back(driverError(o_, DiagId::UnsupportedFeature, why, false));
       report(r.diagnostics);
       return kExitProgramError;
     }
