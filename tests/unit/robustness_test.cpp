@@ -353,7 +353,7 @@ TEST(Robustness, FuzzerRegressionsStayFixed) {
 }
 
 // Each thread keeps its own AST blocks and token vectors for its next
-// compile (syntax/node_arena.cpp, syntax/lexer.cpp). Threads compiling at
+// compile (syntax/node_arena.cpp, lex/lexer.cpp). Threads compiling at
 // once, each several times and then exiting, get the module one thread
 // alone gets: a program of a few lines and one of 3,000 (past the smallest
 // kept vectors and many arena blocks).

@@ -10,9 +10,14 @@
 #include <string_view>
 #include <vector>
 
+#include "options/options.h"
 #include "preset/runner.h"
 
 namespace {
+
+using cgvk::tools::isOption;
+using cgvk::tools::UsageError;
+using cgvk::tools::optionValue;
 
 constexpr int kExitInput = 1;
 constexpr int kExitUsage = 2;
@@ -32,10 +37,6 @@ constexpr const char* kUsage =
     "Exit status: 0 success, 1 bad preset, shader, texture or image, 2 bad command line,\n"
     "3 device or run failure.\n";
 
-struct UsageError {
-  std::string message;
-};
-
 struct Options {
   std::string preset, input, output;
   cgvk::preset::RunOptions run;
@@ -44,18 +45,6 @@ struct Options {
   std::string device;
   bool validation = false;
 };
-
-std::string value(const std::vector<std::string_view>& args, size_t& i, std::string_view name) {
-  std::string_view arg = args[i];
-  if (arg.size() > name.size() && arg.substr(0, name.size()) == name && arg[name.size()] == '=')
-    return std::string(arg.substr(name.size() + 1));
-  if (i + 1 >= args.size()) throw UsageError{std::string(name) + " needs a value"};
-  return std::string(args[++i]);
-}
-
-bool isOption(std::string_view arg, std::string_view name) {
-  return arg == name || (arg.size() > name.size() && arg.substr(0, name.size()) == name && arg[name.size()] == '=');
-}
 
 uint32_t number(const std::string& text, std::string_view option, uint32_t minimum, uint32_t maximum) {
   char* end = nullptr;
@@ -73,17 +62,17 @@ Options parseCommandLine(const std::vector<std::string_view>& args) {
   for (size_t i = 0; i < args.size(); ++i) {
     std::string_view a = args[i];
     if (isOption(a, "--size")) {
-      std::string s = value(args, i, "--size");
+      std::string s = optionValue(args, i, "--size");
       size_t x = s.find('x');
       if (x == std::string::npos) throw UsageError{"--size takes WIDTHxHEIGHT, not '" + s + "'"};
       o.run.viewport = cgvk::preset::Size{number(s.substr(0, x), "--size", 1, cgvk::preset::kMaxPassSide),
                                           number(s.substr(x + 1), "--size", 1, cgvk::preset::kMaxPassSide)};
     } else if (isOption(a, "--frames")) {
-      o.run.frames = number(value(args, i, "--frames"), "--frames", 1, 100000);
+      o.run.frames = number(optionValue(args, i, "--frames"), "--frames", 1, 100000);
     } else if (isOption(a, "--frame-count")) {
-      o.run.firstFrame = number(value(args, i, "--frame-count"), "--frame-count", 0, 1u << 30);
+      o.run.firstFrame = number(optionValue(args, i, "--frame-count"), "--frame-count", 0, 1u << 30);
     } else if (isOption(a, "--param")) {
-      std::string p = value(args, i, "--param");
+      std::string p = optionValue(args, i, "--param");
       size_t eq = p.find('=');
       char* end = nullptr;
       float v = eq == std::string::npos ? 0 : std::strtof(p.c_str() + eq + 1, &end);
@@ -93,7 +82,7 @@ Options parseCommandLine(const std::vector<std::string_view>& args) {
     } else if (a == "--list-parameters") {
       o.listParameters = true;
     } else if (isOption(a, "--device")) {
-      o.device = value(args, i, "--device");
+      o.device = optionValue(args, i, "--device");
     } else if (a == "--validation") {
       o.validation = true;
     } else if (!a.empty() && a[0] == '-') {

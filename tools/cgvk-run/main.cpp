@@ -15,8 +15,12 @@
 #include "job/job.h"
 #include "job/render_job.h"  // --fragment: draw a vertex+fragment pair to a PNG
 #include "job/spirv_module.h"  // --spirv: run a module cgvk did not compile
+#include "options/options.h"
 
 namespace {
+
+using cgvk::tools::optionValue;
+using cgvk::tools::UsageError;
 
 constexpr int kExitCompile = 1;
 constexpr int kExitUsage = 2;
@@ -69,19 +73,6 @@ struct Options {
   bool levelGiven = false;  // -O: compiles a source file, so not with --spirv
 };
 
-struct UsageError {
-  std::string message;
-};
-
-// The value of an option given as "-opt VALUE" or "--opt=VALUE".
-std::string value(const std::vector<std::string_view>& args, size_t& i, std::string_view name) {
-  std::string_view arg = args[i];
-  if (arg.size() > name.size() && arg.substr(0, name.size()) == name && arg[name.size()] == '=')
-    return std::string(arg.substr(name.size() + 1));
-  if (i + 1 >= args.size()) throw UsageError{std::string(name) + " needs a value"};
-  return std::string(args[++i]);
-}
-
 bool startsWith(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
 
 Options parseCommandLine(const std::vector<std::string_view>& args) {
@@ -89,20 +80,20 @@ Options parseCommandLine(const std::vector<std::string_view>& args) {
   for (size_t i = 0; i < args.size(); ++i) {
     std::string_view a = args[i];
     if (a == "-entry" || a == "--entry" || startsWith(a, "--entry=")) {
-      o.compile.entry = value(args, i, startsWith(a, "--") ? "--entry" : "-entry");
+      o.compile.entry = optionValue(args, i, startsWith(a, "--") ? "--entry" : "-entry");
     } else if (a == "--spirv" || startsWith(a, "--spirv=")) {
-      o.spirv = value(args, i, "--spirv");
+      o.spirv = optionValue(args, i, "--spirv");
     } else if (a == "--rewritten" || startsWith(a, "--rewritten=")) {
-      o.rewritten = value(args, i, "--rewritten");
+      o.rewritten = optionValue(args, i, "--rewritten");
     } else if (a == "--reflect" || startsWith(a, "--reflect=")) {
-      o.reflect = value(args, i, "--reflect");
+      o.reflect = optionValue(args, i, "--reflect");
     } else if (a == "--job" || startsWith(a, "--job=")) {
-      o.job = value(args, i, "--job");
+      o.job = optionValue(args, i, "--job");
     } else if (a == "--device" || startsWith(a, "--device=")) {
-      o.device = value(args, i, "--device");
+      o.device = optionValue(args, i, "--device");
       if (o.device.empty()) throw UsageError{"--device needs a value"};
     } else if (a == "--mode" || startsWith(a, "--mode=")) {
-      std::string mode = value(args, i, "--mode");
+      std::string mode = optionValue(args, i, "--mode");
       if (mode == "graphics") o.mode = cgvk::RunMode::Graphics;
       else if (mode == "compute") o.mode = cgvk::RunMode::Compute;
       else if (mode == "auto") o.mode = cgvk::RunMode::Auto;
@@ -113,7 +104,7 @@ Options parseCommandLine(const std::vector<std::string_view>& args) {
       o.compile.optimizationLevel = *level;
       o.levelGiven = true;
     } else if (startsWith(a, "-D")) {
-      std::string def = a.size() > 2 ? std::string(a.substr(2)) : value(args, i, "-D");
+      std::string def = a.size() > 2 ? std::string(a.substr(2)) : optionValue(args, i, "-D");
       size_t eq = def.find('=');
       cgvk::Define d;
       d.name = def.substr(0, eq);
@@ -122,12 +113,12 @@ Options parseCommandLine(const std::vector<std::string_view>& args) {
       o.compile.defines.push_back(d);
     } else if (startsWith(a, "-U")) {
       cgvk::Define d;
-      d.name = a.size() > 2 ? std::string(a.substr(2)) : value(args, i, "-U");
+      d.name = a.size() > 2 ? std::string(a.substr(2)) : optionValue(args, i, "-U");
       d.undefine = true;
       if (d.name.empty()) throw UsageError{"-U needs a macro name"};
       o.compile.defines.push_back(d);
     } else if (startsWith(a, "-I")) {
-      std::string dir = a.size() > 2 ? std::string(a.substr(2)) : value(args, i, "-I");
+      std::string dir = a.size() > 2 ? std::string(a.substr(2)) : optionValue(args, i, "-I");
       if (dir.empty()) throw UsageError{"-I needs a directory"};
       o.compile.includeDirs.push_back(dir);
     } else if (!a.empty() && a[0] == '-' && a != "-") {

@@ -1,0 +1,25 @@
+# One layering case: compiles `#include "HEADER"` with a layer's include
+# folders (INCLUDES, a list) and checks the outcome EXPECT (compiles | fails).
+# A failure must be the missing header itself, not some other error.
+file(MAKE_DIRECTORY ${WORK})
+file(WRITE ${WORK}/probe.cpp "#include \"${HEADER}\"\nint main() { return 0; }\n")
+set(flags)
+foreach(dir ${INCLUDES})
+  list(APPEND flags -I${dir})
+endforeach()
+execute_process(COMMAND ${CXX} -std=c++20 -fsyntax-only ${flags} ${WORK}/probe.cpp
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(EXPECT STREQUAL "compiles")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "including ${HEADER} should compile in this layer, but:\n${err}")
+  endif()
+elseif(EXPECT STREQUAL "fails")
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "including ${HEADER} compiled; the layer must not see it")
+  endif()
+  if(NOT err MATCHES "${HEADER}: No such file")
+    message(FATAL_ERROR "including ${HEADER} failed for another reason than the missing header:\n${err}")
+  endif()
+else()
+  message(FATAL_ERROR "EXPECT is '${EXPECT}': compiles or fails")
+endif()
