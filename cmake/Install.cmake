@@ -30,7 +30,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/samples/keyframe DESTINATION ${CMAKE_INS
 
 install(EXPORT cgvkTargets NAMESPACE cgvk:: DESTINATION ${CGVK_INSTALL_CMAKEDIR})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/cgvkConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/cgvkConfig.cmake INSTALL_DESTINATION ${CGVK_INSTALL_CMAKEDIR})
+  ${CMAKE_CURRENT_BINARY_DIR}/cgvkConfig.cmake INSTALL_DESTINATION ${CGVK_INSTALL_CMAKEDIR}
+  PATH_VARS CMAKE_INSTALL_BINDIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cgvkConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cgvkConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cgvkConfigVersion.cmake
