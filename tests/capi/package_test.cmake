@@ -1,6 +1,10 @@
 # The installed package, used as an application would use it (ctest -L package):
-#   1. cmake --install the build into a fresh prefix;
-#   2. build tests/capi/package out of tree with find_package(cgvk), run it;
+#   1. cmake --install the build into a fresh prefix, then move the prefix
+#      elsewhere (a package is found wherever it lies);
+#   2. build tests/capi/package out of tree with find_package(cgvk) from a
+#      clean build folder: its two cgvk_add_shaders calls on one target
+#      (SPIR-V and GLSL), checked for their names, their contents and the cgc
+#      that made them (the installed one); then run the C program;
 #   3. build the same C program with `pkg-config --cflags --libs cgvk`, run it.
 # Both runs execute C6E3v_keyFrame and C6E4v_litKeyFrame from the installed
 # samples on lavapipe and check their outputs.
@@ -23,7 +27,8 @@ endfunction()
 
 set(prefix ${WORK_DIR}/prefix)
 file(REMOVE_RECURSE ${WORK_DIR})
-run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/staged)
+file(RENAME ${WORK_DIR}/staged ${prefix})
 foreach(installed bin/cgc bin/cgvk-run include/Cg/cg.h include/Cg/cgVK.h include/cgvk/runtime.h
                   include/cgvk/compiler.h share/cgvk/samples/keyframe/C6E4v_litKeyFrame.cg)
   if(NOT EXISTS ${prefix}/${installed})
@@ -36,6 +41,8 @@ set(samples ${prefix}/share/cgvk/samples/keyframe)
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/capi/package -B ${WORK_DIR}/consumer -G Ninja
     -DCMAKE_C_COMPILER=${C_COMPILER} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
+include(${CMAKE_CURRENT_LIST_DIR}/package_shaders.cmake)
+check_package_shaders(${WORK_DIR}/consumer ${prefix}/bin/cgc)
 run(${WORK_DIR}/consumer/keyframe_demo ${samples})
 
 # pkg-config, found through the installed .pc alone.
