@@ -34,6 +34,7 @@ add_test(NAME cgc_lit COMMAND ${Python3_EXECUTABLE} /usr/lib/llvm-14/build/utils
   ${CMAKE_CURRENT_SOURCE_DIR}/cgc --param cgc=$<TARGET_FILE:cgc> --param out=${CMAKE_BINARY_DIR}/tests-cgc)
 set_tests_properties(cgc_lit PROPERTIES LABELS cgc TIMEOUT 600)
 add_subdirectory(shaders)  # cgvk_add_shaders and its depfiles
+add_subdirectory(docs)  # the job format's JSON Schema against every job (ctest -L docs)
 
 add_subdirectory(fuzz)  # libFuzzer targets and their smoke runs, with -DCGVK_FUZZ=ON
 
