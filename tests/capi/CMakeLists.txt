@@ -34,8 +34,10 @@ add_test(NAME capi.draw_quad COMMAND cgvk_capi_draw_quad)
 set_tests_properties(capi.draw_quad PROPERTIES LABELS "capi;runtime" ENVIRONMENT "${CGVK_TEST_ENV}")
 
 # The installed package: install into a temporary prefix, then build and run
-# a C program against it out of tree (find_package and pkg-config). It needs
-# every installed target built, cgc and cgvk-run included. Not in sanitized
+# a C program against it out of tree (find_package and pkg-config), the
+# find_package build with two cgvk_add_shaders calls made by the installed
+# cgc (package_shaders.cmake). It needs every installed target built, cgc and
+# cgvk-run included. Not in sanitized
 # builds: their archives need the sanitizer runtime, which an ordinary
 # consumer does not link.
 if(NOT CGVK_SANITIZE)

@@ -10,12 +10,17 @@
    and of the docs' code blocks, and docs/jobs.md's ```json examples, each
    tagged `<!-- job: vertex -->`, `<!-- job: render -->` or
    `<!-- job: invalid -->` on the line before it.
-3. Every job of invalid_jobs.json, and every invalid example of
+3. docs/jobs.md's table of keys names the schema's keys: those of a vertex
+   run (`both`) are #/$defs/vertexJob's, all of them #/$defs/renderJob's.
+4. Every job of invalid_jobs.json, and every invalid example of
    docs/jobs.md (as a vertex job), is rejected by the schema; with
    --cgvk-run each of invalid_jobs.json is rejected by cgvk-run too (status
    2, its message naming what the entry says), so the schema and the reader
    agree on what is not a job. The programs are job_probe.cg's; a job is
    read before any device work, so no device is needed.
+5. With --cgvk-run, cgvk-run runs probe_vertex.job.json and draws
+   probe_render.job.json with those programs (on the device): jobs that
+   use every key of the schema, so that the reader takes each.
 """
 import argparse
 import glob
@@ -35,6 +40,8 @@ JOB_FILES = [
     ('samples/**/*.job.json', 'vertexJob'),
     ('tests/fuzz/seeds/*.job.json', 'vertexJob'),
     ('tests/render/**/*.job.json', 'renderJob'),
+    ('tests/docs/probe_vertex.job.json', 'vertexJob'),
+    ('tests/docs/probe_render.job.json', 'renderJob'),
     ('tests/**/*.job.json', None),
 ]
 
@@ -123,6 +130,17 @@ def examples(src):
     return valid, invalid
 
 
+def documented_keys(src):
+    """{key: runs} of the table of keys in docs/jobs.md (rows `| `key` | both|rendering | ...`)."""
+    keys = {}
+    with open(os.path.join(src, 'docs', 'jobs.md'), encoding='utf-8') as f:
+        for line in f:
+            m = re.match(r'^\| `(\w+)` \| (both|rendering) \|', line)
+            if m:
+                keys[m.group(1)] = m.group(2)
+    return keys
+
+
 def validator(schema, kind):
     """The root schema, or one of its $defs, with the root's $defs in reach."""
     if kind is None:
@@ -132,16 +150,21 @@ def validator(schema, kind):
     return jsonschema.Draft202012Validator(sub)
 
 
+def probe_command(cgvk_run, work, kind, job_path):
+    """cgvk-run with job_probe.cg's programs on `job_path`: a vertex run or a draw."""
+    probe = os.path.join(HERE, 'job_probe.cg')
+    cmd = [cgvk_run, probe, '-entry', 'probeV', '--job', job_path]
+    if kind == 'renderJob':
+        cmd += ['--fragment', probe, '-fentry', 'probeF', '--png', os.path.join(work, 'out.png'), '--size', '4x4']
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+
+
 def run_cgvk(cgvk_run, work, where, entry):
     """cgvk-run's verdict on an invalid job: None when it rejects it as the entry says."""
     job_path = os.path.join(work, 'job.json')
     with open(job_path, 'w', encoding='utf-8') as f:
         json.dump(entry['job'], f)
-    probe = os.path.join(HERE, 'job_probe.cg')
-    cmd = [cgvk_run, probe, '-entry', 'probeV', '--job', job_path]
-    if entry['kind'] == 'renderJob':
-        cmd += ['--fragment', probe, '-fentry', 'probeF', '--png', os.path.join(work, 'out.png')]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    proc = probe_command(cgvk_run, work, entry['kind'], job_path)
     message = entry.get('cgvk-run')
     if proc.returncode != 2:
         return 'cgvk-run exits %d, not 2:\n%s%s' % (proc.returncode, proc.stdout, proc.stderr)
@@ -173,6 +196,13 @@ def main():
                                                               '/'.join(map(str, e.path)) or 'the top'))
         counts[kind or 'job'] = counts.get(kind or 'job', 0) + 1
 
+    keys = documented_keys(src)
+    for kind, runs in (('vertexJob', {'both'}), ('renderJob', {'both', 'rendering'})):
+        table = sorted(k for k, r in keys.items() if r in runs)
+        defined = sorted(schema['$defs'][kind]['properties'])
+        if table != defined:
+            failures.append('docs/jobs.md lists %s for a %s, the schema %s' % (table, kind, defined))
+
     if args.cgvk_run:
         os.makedirs(args.work, exist_ok=True)
     for where, entry in invalid:
@@ -182,6 +212,19 @@ def main():
             problem = run_cgvk(args.cgvk_run, args.work, where, entry)
             if problem:
                 failures.append('%s: %s' % (where, problem))
+
+    if args.cgvk_run:
+        used = set()
+        for kind, name in (('vertexJob', 'probe_vertex.job.json'), ('renderJob', 'probe_render.job.json')):
+            path = os.path.join(HERE, name)
+            with open(path, encoding='utf-8') as f:
+                used |= set(json.load(f))
+            proc = probe_command(args.cgvk_run, args.work, kind, path)
+            if proc.returncode != 0:
+                failures.append('cgvk-run refuses %s (%d):\n%s' % (name, proc.returncode, proc.stderr))
+        unused = sorted(set(schema['$defs']['renderJob']['properties']) - used)
+        if unused:
+            failures.append('the probe jobs leave out the keys %s, so cgvk-run is not seen to take them' % unused)
 
     for f in failures:
         print('FAIL ' + f)

@@ -32,7 +32,7 @@ constexpr const char* kUsage =
     "                a fragment module another compiler made, its inputs moved to the vertex outputs'\n"
     "                locations by semantic)\n"
     "                (draws the pair into a PNG; the job gains primitive, indices, textures, clear:\n"
-    "                docs/samples.md)\n"
+    "                docs/jobs.md)\n"
     "  -entry NAME       the vertex program's entry function (default main)\n"
     "  -DNAME[=VALUE]    define a preprocessor macro; -UNAME undefines one\n"
     "  -IDIR             add an include directory\n"
