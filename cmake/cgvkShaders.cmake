@@ -103,7 +103,7 @@ function(cgvk_add_shaders target)
     get_filename_component(name ${src} NAME_WE)
     set(out ${ARG_OUTPUT_DIR}/${name}${extension})
     if(out IN_LIST written OR out IN_LIST outputs)
-      message(FATAL_ERROR "cgvk_add_shaders(${target}): ${out} is written by an earlier call; "
+      message(FATAL_ERROR "cgvk_add_shaders(${target}): ${out} is written by an earlier call or source; "
                           "give this call an OUTPUT_DIR of its own")
     endif()
     add_custom_command(OUTPUT ${out}

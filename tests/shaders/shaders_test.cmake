@@ -1,6 +1,6 @@
 # Drives a small project through cgvk_add_shaders, two calls on one target
 # (SPIR-V and GLSL): build, check both outputs, edit the included header,
-# build again, check both changed.
+# build again, check both changed; then two calls that would write one file.
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/src)
 file(WRITE ${WORK}/src/scale.cgh "#define SCALE 2.0\n")
@@ -52,3 +52,24 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/build -- -n OUTPUT_VARI
 if(dry MATCHES "cgc ")
   message(FATAL_ERROR "an up-to-date shader was rebuilt:\n${dry}")
 endif()
+
+# One source for both SPIR-V stages names one file twice: the second call
+# must say so at configure time, and configures with an OUTPUT_DIR of its own.
+foreach(second_dir "" "OUTPUT_DIR fragment")
+  file(WRITE ${WORK}/twice/CMakeLists.txt "cmake_minimum_required(VERSION 3.25)
+project(shaders_twice NONE)
+set(CGVK_CGC_EXECUTABLE ${CGC})
+include(${SRC}/cmake/cgvkShaders.cmake)
+add_custom_target(app ALL)
+cgvk_add_shaders(app SOURCES ${WORK}/src/scaled.cg PROFILE spirvv)
+cgvk_add_shaders(app SOURCES ${WORK}/src/scaled.cg PROFILE spirvf ${second_dir})
+")
+  file(REMOVE_RECURSE ${WORK}/twice/build)
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${WORK}/twice -B ${WORK}/twice/build -G Ninja
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(second_dir STREQUAL "" AND (rc EQUAL 0 OR NOT err MATCHES "scaled[.]spv is[ \n]+written by an earlier call"))
+    message(FATAL_ERROR "two calls writing scaled.spv were not refused (${rc}):\n${err}")
+  elseif(NOT second_dir STREQUAL "" AND NOT rc EQUAL 0)
+    message(FATAL_ERROR "a second call with its own OUTPUT_DIR failed (${rc}):\n${err}")
+  endif()
+endforeach()
