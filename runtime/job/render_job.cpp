@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -178,12 +179,20 @@ int renderMain(const std::vector<std::string_view>& argv) {
     if (!doc.is_object()) throw JobError("a job is a JSON object");
     if (doc.contains("primitive")) primitive = primitiveNamed(doc["primitive"]);
     if (doc.contains("indices")) {
-      for (const json& i : doc["indices"]) {
-        if (!i.is_number_unsigned()) throw JobError("'indices' expects a list of non-negative integers");
+      // A list, and each index a uint32: nlohmann would iterate a lone number
+      // as a list of one and wrap a larger one.
+      const json& list = doc["indices"];
+      const char* what = "'indices' expects a list of non-negative integers below 2^32";
+      if (!list.is_array()) throw JobError(what);
+      for (const json& i : list) {
+        if (!i.is_number_unsigned() || i.get<uint64_t>() > std::numeric_limits<uint32_t>::max())
+          throw JobError(what);
         indices.push_back(i.get<uint32_t>());
       }
     }
     if (doc.contains("textures")) {
+      if (!doc["textures"].is_object())
+        throw JobError("'textures' expects an object of sampler names and image files");
       const auto base = std::filesystem::path(args.job).parent_path();
       for (auto& [name, file] : doc["textures"].items()) {
         if (!file.is_string()) throw JobError("texture '" + name + "' expects an image file name");
