@@ -21,7 +21,9 @@ run() {  # cgc file entry profile tag -> "status md5-of-output md5-of-messages"
   "$1" -quiet -DPARAMETER_UNIFORM -profile "$4" -entry "$3" -I"$(dirname "$2")" "$2" -o "$o" 2> "$e"
   local rc=$?
   # Messages name the file by path; the two runs use the same path.
-  echo "$rc $(md5sum < "$o" 2>/dev/null | cut -c1-32) $(md5sum < "$e" | cut -c1-32)"
+  local written=none
+  [ -f "$o" ] && written=$(md5sum < "$o" | cut -c1-32)
+  echo "$rc $written $(md5sum < "$e" | cut -c1-32)"
 }
 while IFS= read -r f; do
   entries=$(grep -oE '^[[:space:]]*[A-Za-z_][A-Za-z0-9_<>]*[[:space:]]+([A-Za-z_][A-Za-z0-9_]*)[[:space:]]*\(' "$f" |
