@@ -23,7 +23,7 @@ cgvk_layer(spirv_tools FOLDER ${c}/spirv_tools PUBLIC spirv_tools.h INCLUDES ${C
   LINK SPIRV-Headers::SPIRV-Headers SPIRV-Tools-opt SPIRV-Tools-static
        spirv-cross-msl spirv-cross-hlsl spirv-cross-glsl spirv-cross-core)
 # The compile function, at the compiler's root: the pipeline over the phases.
-cgvk_layer(compile FOLDER ${c} SOURCES ${c}/compile.cpp DEPS preprocess syntax sema lower spirv_tools
+cgvk_layer(compile FOLDER ${c} SOURCES ${c}/compile.cpp ${c}/reflection.cpp DEPS preprocess syntax sema lower spirv_tools
   INCLUDES ${CGVK_COMPILER_INCLUDES})
 target_compile_definitions(cgvk_layer_compile PRIVATE CGVK_VERSION="${PROJECT_VERSION}")
 # cgc's command line (options, profiles, the listing), shared by cgc and by

@@ -178,18 +178,4 @@ std::string disassemble(const std::vector<uint32_t>& spirv) { return spirv_tools
 
 const char* versionString() { return CGVK_VERSION; }
 
-const char* stageName(Stage stage) { return stage == Stage::Vertex ? "vertex" : "fragment"; }
-
-const char* scalarName(ScalarKind kind) {
-  switch (kind) {
-    case ScalarKind::Float: return "float";
-    case ScalarKind::Half: return "half";
-    case ScalarKind::Fixed: return "fixed";
-    case ScalarKind::Int: return "int";
-    case ScalarKind::UInt: return "unsigned int";
-    case ScalarKind::Bool: return "bool";
-  }
-  return "float";
-}
-
 }  // namespace cgvk

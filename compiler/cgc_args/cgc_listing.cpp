@@ -46,14 +46,6 @@ const char* outputSuffix(const Target& target) {
 
 }  // namespace
 
-std::string typeName(const ValueType& type) {
-  if (!type.name.empty()) return type.name;
-  std::string s = scalarName(type.scalar);
-  if (type.matrix) return s + std::to_string(type.rows) + "x" + std::to_string(type.columns);
-  if (type.columns > 1) return s + std::to_string(type.columns);
-  return s;
-}
-
 std::string listingHeader(const Reflection& r, const Options& options, std::string_view leaderView) {
   const std::string leader(leaderView);
   // Lines with a blank after the leader are prose; the others are cgc's keyword lines.

@@ -12,9 +12,6 @@
 
 namespace cgvk::cgc {
 
-// The Cg spelling of a type: "float4x4", "int2".
-std::string typeName(const ValueType& type);
-
 // cgc's listing header, every line starting with `leader`: "//" above GLSL,
 // HLSL and MSL, ";" above SPIR-V assembly, "#" in the -l file (as cgc's
 // assembly profiles wrote it). One line per parameter leaf:

@@ -200,11 +200,11 @@ InputValue input(const std::string& key, const json& v, size_t index, const Vary
     if (asRows) {
       if (v[i].size() != varying.type.rows)
         throw JobError(at + " has " + plural(v[i].size(), "row", "rows") + "; a " +
-                       program::typeName(varying.type) + " has " + std::to_string(varying.type.rows));
+                       typeName(varying.type) + " has " + std::to_string(varying.type.rows));
       rows = json::array();
       for (const json& row : v[i]) {
         if (!row.is_array() || row.size() != varying.type.columns)
-          throw JobError(at + ": each row of a " + program::typeName(varying.type) + " is a list of " +
+          throw JobError(at + ": each row of a " + typeName(varying.type) + " is a list of " +
                          plural(varying.type.columns, "number", "numbers"));
         for (const json& x : row) rows.push_back(x);
       }
@@ -213,7 +213,7 @@ InputValue input(const std::string& key, const json& v, size_t index, const Vary
     uint32_t n = vertex.is_array() ? static_cast<uint32_t>(std::min<size_t>(vertex.size(), 1u << 30)) : 1;
     if (vertex.is_array() && n == 0) throw JobError(at + " is an empty list");
     if (n > width)
-      throw JobError(what + " (" + program::typeName(varying.type) + ") takes at most " + plural(width, "number", "numbers") +
+      throw JobError(what + " (" + typeName(varying.type) + ") takes at most " + plural(width, "number", "numbers") +
                      " per vertex; vertex " + std::to_string(i) + " has " + std::to_string(n));
     if (i == 0) in.components = n;
     else if (n != in.components)

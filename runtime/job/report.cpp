@@ -63,7 +63,7 @@ std::string renderOutputs(const VertexProgram& program) {
     else floats = program.output(out.name);
     text += i ? ",\n" : "\n";
     text += "    {\"name\": " + json(out.name).dump() + ", \"semantic\": " + json(out.semantic).dump() +
-            ", \"type\": " + json(program::typeName(out.type)).dump() + ", \"values\": [";
+            ", \"type\": " + json(typeName(out.type)).dump() + ", \"values\": [";
     uint32_t comps = out.type.components();
     for (uint32_t v = 0; v < program.vertexCount(); ++v) {
       text += v ? ",\n      " : "\n      ";

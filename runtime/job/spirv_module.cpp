@@ -129,8 +129,8 @@ void overlayUniforms(Reflection& module, const Reflection& given) {
     if (m->type.components() != g.type.components() || m->type.matrix != g.type.matrix ||
         m->arraySize != g.arraySize || (g.arraySize && m->arrayStride != g.arrayStride) ||
         (g.type.matrix && (m->rowMajor != g.rowMajor || m->matrixStride != g.matrixStride)))
-      throw Error(what + " (" + program::typeName(g.type) + ") does not match the module's member '" + m->path +
-                  "' there (" + program::typeName(m->type) + ")");
+      throw Error(what + " (" + typeName(g.type) + ") does not match the module's member '" + m->path +
+                  "' there (" + typeName(m->type) + ")");
   }
   if (module.uniforms.empty() && module.uniformBlockSize == 0) {
     // The block the reflection describes keeps its binding, which the module no longer uses.

@@ -51,14 +51,6 @@ std::vector<size_t> findVaryings(const std::vector<Varying>& list, std::string_v
   return found;
 }
 
-std::string typeName(const ValueType& type) {
-  if (!type.name.empty()) return type.name;
-  std::string name = scalarName(type.scalar);
-  if (type.matrix) return name + std::to_string(type.rows) + "x" + std::to_string(type.columns);
-  if (type.columns > 1) return name + std::to_string(type.columns);
-  return name;
-}
-
 std::string describeVarying(const Varying& v) {
   std::string out = v.name + " (";
   if (!v.semantic.empty()) out += v.semantic + ", ";

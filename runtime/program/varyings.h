@@ -59,7 +59,4 @@ void gatherWords(void* dst, size_t dstStride, const std::byte* src, size_t srcSt
 void deliverOutput(float* dst, size_t dstStride, const std::byte* src, size_t srcStride, size_t vertices,
                    uint32_t floats, const Varying& out);
 
-// "float3x4" when the reflection left the type's name empty.
-std::string typeName(const ValueType& type);
-
 }  // namespace cgvk::program

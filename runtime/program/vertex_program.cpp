@@ -237,7 +237,7 @@ void VulkanVertexProgram::fillSlot(InputSlot& slot, const Varying& v, const std:
         double hi = slot.kind == ScalarKind::UInt ? 4294967295.0 : 2147483647.0;
         if (!intData && (value != std::floor(value) || !(value >= lo && value <= hi)))
           throw Error(what + ": value " + std::to_string(value) + " of vertex " + std::to_string(vert) +
-                      " is not a whole number in range for " + program::typeName(v.type));
+                      " is not a whole number in range for " + typeName(v.type));
         if (value < lo) throw Error(what + ": value " + std::to_string(value) + " is negative");
         if (value > hi) throw Error(what + ": value " + std::to_string(value) + " is out of its range");
         bits = slot.kind == ScalarKind::UInt ? static_cast<uint32_t>(value)

@@ -115,4 +115,8 @@ struct Reflection {
 const char* stageName(Stage stage);
 const char* scalarName(ScalarKind kind);
 
+// The Cg spelling of a type: its name, or for a type without one the
+// spelling of its shape ("float3x4", "int2"), as cgc's listing prints it.
+std::string typeName(const ValueType& type);
+
 }  // namespace cgvk
