@@ -89,44 +89,95 @@ struct Spelling {
   uint32_t indexDigits() const { return static_cast<uint32_t>(text.size() - base.size()); }
 };
 
+// Folds an alias into the semantic it stands for (DIFFUSE: COLOR0, TEX3:
+// TEXCOORD3); aliases name no other alias, so one pass does.
+void foldAlias(Spelling& s) {
+  for (const Alias& a : kAliases) {
+    if (!a.base && s.text == a.spelling) return s.split(a.target);
+    if (a.base && s.base == a.spelling) {
+      s.base = a.target;
+      return;
+    }
+  }
+}
+
+// The first row of `base` with `index` in its range, in `use` or, without
+// one, in any use.
+const Row* findRow(std::string_view base, uint32_t index, std::optional<SemanticUse> use) {
+  for (const Row& r : kRows)
+    if (base == r.base && index >= r.first && index <= r.last && (!use || r.use == *use)) return &r;
+  return nullptr;
+}
+
+// The canonical spelling of `index` of row `r`: an indexed base with it.
+std::string spell(const Row& r, uint32_t index) {
+  return r.last > r.first ? std::string(r.base) + std::to_string(index) : std::string(r.base);
+}
+
+std::string upper(std::string_view written) {
+  std::string out(written);
+  for (char& c : out) c = c >= 'a' && c <= 'z' ? static_cast<char>(c - 'a' + 'A') : c;
+  return out;
+}
+
 }  // namespace
 
 std::optional<SemanticInfo> resolveSemantic(std::string_view written, SemanticUse use, bool* known) {
+  bool ignored = false;
+  if (!known) known = &ignored;
   *known = false;
   Spelling s(written);
   if (!s.fits || s.indexDigits() > 3) return std::nullopt;
-  for (const Alias& a : kAliases) {
-    if (!a.base && s.text == a.spelling) {
-      s.split(a.target);
-      break;
-    }
-    if (a.base && s.base == a.spelling) {
-      s.base = a.target;
-      break;
-    }
+  foldAlias(s);
+  *known = findRow(s.base, s.index, std::nullopt) != nullptr;
+  const Row* r = findRow(s.base, s.index, use);
+  if (!r) return std::nullopt;
+  SemanticInfo info;
+  info.canonical = spell(*r, s.index);
+  info.location = r->location < 0 ? -1 : r->location + static_cast<int32_t>(s.index - r->first);
+  info.builtin = r->builtin;
+  info.index = s.index;
+  return info;
+}
+
+SemanticName nameSemantic(std::string_view written) {
+  SemanticName n;
+  Spelling s(written);
+  if (!s.fits || s.indexDigits() > 3) {  // no semantic: the spelling as it is
+    n.canonical = n.base = upper(written);
+    return n;
   }
+  const std::string digits(s.text.substr(s.base.size()));
+  foldAlias(s);
+  n.base = std::string(s.base);
+  n.index = s.index;
+  const Row* r = findRow(s.base, s.index, std::nullopt);
+  n.known = r != nullptr;
+  n.canonical = r ? spell(*r, s.index) : n.base + digits;
+  return n;
+}
+
+std::string canonicalSemantic(std::string_view written) { return nameSemantic(written).canonical; }
+
+std::string builtinSemantic(std::string_view builtin, SemanticUse use) {
+  for (const Row& r : kRows)
+    if (r.use == use && !builtin.empty() && builtin == r.builtin) return spell(r, r.first);
+  return "";
+}
+
+std::string semanticAtLocation(int32_t location, SemanticUse use) {
   for (const Row& r : kRows) {
-    if (s.base != r.base) continue;
-    if (s.index < r.first || s.index > r.last) continue;
-    *known = true;
-    if (r.use != use) continue;
-    SemanticInfo info;
-    bool indexed = r.last > r.first;
-    info.canonical = std::string(s.base);
-    if (indexed) info.canonical += std::to_string(s.index);
-    info.location = r.location < 0 ? -1 : r.location + static_cast<int32_t>(s.index - r.first);
-    info.builtin = r.builtin;
-    info.index = s.index;
-    return info;
+    if (r.use != use || r.location < 0 || location < r.location) continue;
+    const auto index = r.first + static_cast<uint32_t>(location - r.location);
+    if (index <= r.last) return spell(r, index);
   }
-  return std::nullopt;
+  return "";
 }
 
 std::string semanticIndexRange(std::string_view written, SemanticUse use) {
   Spelling s(written);
   if (!s.fits) return "";
-  for (const Alias& a : kAliases)
-    if (a.base && s.base == a.spelling) s.base = a.target;
+  foldAlias(s);
   for (const Row& r : kRows)
     if (r.use == use && s.base == r.base && r.last > r.first)
       return std::string(s.base) + std::to_string(r.first) + "-" + std::to_string(r.last);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "capi/state.h"
+#include "cgvk/semantics.h"
 
 namespace cgvk::capi {
 namespace {
@@ -75,12 +76,13 @@ constexpr Named kSingleResources[] = {
     {CG_INSTANCEID, "INSTANCEID"}, {CG_VERTEXID, "VERTEXID"},
 };
 
-// Splits "TEXCOORD12" into "TEXCOORD" and 12; no digits gives index 0.
-void splitSemantic(const std::string& s, std::string* base, int* index) {
+// Splits a resource name, "TEXCOORD12", into "TEXCOORD" and 12; no digits
+// gives index 0, and more than any run has gives -1.
+void splitResourceName(const std::string& s, std::string* base, int* index) {
   size_t end = s.size();
   while (end > 0 && std::isdigit(static_cast<unsigned char>(s[end - 1]))) --end;
   *base = s.substr(0, end);
-  *index = end < s.size() ? std::stoi(s.substr(end)) : 0;
+  *index = end == s.size() ? 0 : s.size() - end > 2 ? -1 : std::stoi(s.substr(end));
 }
 
 bool equalsIgnoringCase(const std::string& a, const char* b) {
@@ -93,6 +95,7 @@ bool equalsIgnoringCase(const std::string& a, const char* b) {
 thread_local std::string tName;  // typeString/resourceString results built on the fly
 
 }  // namespace
+
 
 CGtype typeOf(const ValueType& type) {
   const Family* f = familyOf(type.scalar);
@@ -136,15 +139,16 @@ CGtype typeFromString(const char* name) {
   return CG_UNKNOWN_TYPE;
 }
 
-CGresource resourceOfSemantic(const std::string& semantic) {
+namespace {
+
+// cg.h's resource of a resource name ("HPOS", "TEX3", "TEXCOORD3"), in any case.
+CGresource resourceNamed(const std::string& name) {
+  for (const Named& n : kSingleResources)
+    if (equalsIgnoringCase(name, n.name)) return static_cast<CGresource>(n.value);
   std::string base;
   int index = 0;
-  splitSemantic(semantic, &base, &index);
-  // Alternative spellings a semantic may be reflected under.
-  if (equalsIgnoringCase(base, "DIFFUSE")) return index == 0 ? CG_DIFFUSE0 : CG_UNDEFINED;
-  if (equalsIgnoringCase(base, "SPECULAR")) return index == 0 ? CG_SPECULAR0 : CG_UNDEFINED;
-  for (const Named& n : kSingleResources)
-    if (equalsIgnoringCase(semantic, n.name)) return static_cast<CGresource>(n.value);
+  splitResourceName(name, &base, &index);
+  if (index < 0) return CG_UNDEFINED;
   // NVIDIA numbered TEX0-2 and TEX3-7 in two runs.
   if (equalsIgnoringCase(base, "TEX"))
     return index < 3 ? static_cast<CGresource>(CG_TEX0 + index)
@@ -152,6 +156,15 @@ CGresource resourceOfSemantic(const std::string& semantic) {
   for (const Run& r : kRuns)
     if (equalsIgnoringCase(base, r.name) && index < r.count) return static_cast<CGresource>(r.first + index);
   return CG_UNDEFINED;
+}
+
+}  // namespace
+
+// A semantic's resource is the one its canonical spelling names (DIFFUSE is
+// COLOR0, so CG_COLOR0).
+CGresource resourceOfSemantic(const std::string& semantic) {
+  const SemanticName name = nameSemantic(semantic);
+  return name.known ? resourceNamed(name.canonical) : CG_UNDEFINED;
 }
 
 const char* resourceString(CGresource resource) {
@@ -165,12 +178,11 @@ const char* resourceString(CGresource resource) {
   return "undefined";
 }
 
+// A resource name, else a semantic that names one ("DIFFUSE": CG_COLOR0).
 CGresource resourceFromString(const char* name) {
   if (!name) return CG_UNDEFINED;
-  std::string s = name;
-  for (const Named& n : kSingleResources)
-    if (equalsIgnoringCase(s, n.name)) return static_cast<CGresource>(n.value);
-  return resourceOfSemantic(s);
+  const CGresource named = resourceNamed(name);
+  return named != CG_UNDEFINED ? named : resourceOfSemantic(name);
 }
 
 CGtype Param::cgType() const {

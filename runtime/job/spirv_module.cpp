@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cgvk/runtime.h"
+#include "cgvk/semantics.h"
 #include "program/spirv_scan.h"
 #include "program/varyings.h"
 
@@ -271,18 +272,19 @@ CompileResult fragmentModule(const std::string& spirvPath, const std::string& re
   for (Varying& in : result.reflection.inputs) {
     if (!in.builtin.empty() || in.semantic.empty()) continue;
     for (const Varying& out : vertex.outputs) {
-      if (out.location < 0 || program::canonicalSemantic(out.semantic) != program::canonicalSemantic(in.semantic)) continue;
+      if (out.location < 0 || canonicalSemantic(out.semantic) != canonicalSemantic(in.semantic)) continue;
       moves[in.location] = out.location;
       in.location = out.location;
       break;
     }
   }
-  std::map<int32_t, int32_t> targets;  // COLORn draws into render target n
+  std::map<int32_t, int32_t> targets;  // COLORn draws into render target n, its location
   for (Varying& out : result.reflection.outputs) {
-    std::string semantic = program::canonicalSemantic(out.semantic);
-    if (!out.builtin.empty() || semantic.rfind("COLOR", 0) != 0 || semantic.size() != 6) continue;
-    targets[out.location] = semantic[5] - '0';
-    out.location = semantic[5] - '0';
+    if (!out.builtin.empty()) continue;
+    std::optional<SemanticInfo> target = resolveSemantic(out.semantic, SemanticUse::FragmentOut);
+    if (!target || target->location < 0) continue;
+    targets[out.location] = target->location;
+    out.location = target->location;
   }
   result.spirv = program::relocateVaryings(program::withoutUserSemantics(result.spirv), moves, targets);
   return result;

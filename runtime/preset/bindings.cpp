@@ -2,6 +2,7 @@
 #include "preset/bindings.h"
 
 #include "cgvk/runtime.h"
+#include "cgvk/semantics.h"
 
 namespace cgvk::preset {
 namespace {
@@ -18,6 +19,19 @@ constexpr MemberName kMembers[] = {
     {"video_size", UW::VideoSize, false},     {"texture_size", UW::TextureSize, false},
     {"output_size", UW::OutputSize, false},   {"frame_count", UW::FrameCount, true},
     {"frame_direction", UW::FrameDirection, true},
+};
+
+// The vertex inputs RetroArch's Cg driver feeds by semantic (any spelling
+// of it: canonicalSemantic).
+struct InputRole {
+  std::string_view semantic;
+  InputBinding::What what;
+};
+constexpr InputRole kInputRoles[] = {
+    {"POSITION", InputBinding::What::Position},
+    {"TEXCOORD0", InputBinding::What::TexCoord},
+    {"TEXCOORD1", InputBinding::What::LutTexCoord},
+    {"COLOR0", InputBinding::What::Color},
 };
 
 bool bindUniform(const UniformMember& m, uint32_t pass, const std::vector<std::string>& aliases,
@@ -128,14 +142,10 @@ PassBindings bindPass(const Reflection& vertex, const Reflection& fragment, uint
       b.what = InputBinding::What::TexCoord;
     } else if (bindUniform(asMember(v), pass, aliases, {}, b.value) && b.value.what != UW::ModelViewProj) {
       b.what = InputBinding::What::Constant;
-    } else if (v.semantic == "POSITION") {
-      b.what = InputBinding::What::Position;
-    } else if (v.semantic == "TEXCOORD0") {
-      b.what = InputBinding::What::TexCoord;
-    } else if (v.semantic == "TEXCOORD1") {
-      b.what = InputBinding::What::LutTexCoord;
-    } else if (v.semantic == "COLOR0") {
-      b.what = InputBinding::What::Color;
+    } else {
+      const std::string semantic = canonicalSemantic(v.semantic);
+      for (const InputRole& role : kInputRoles)
+        if (semantic == canonicalSemantic(role.semantic)) b.what = role.what;
     }
     out.inputs.push_back(std::move(b));
   }

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "cgvk/runtime.h"
+#include "cgvk/semantics.h"
 #include "program/varyings.h"
 
 namespace cgvk::program {
@@ -237,16 +238,6 @@ void addLeaves(const Module& m, uint32_t typeId, const std::string& path, uint32
   out.push_back(std::move(u));
 }
 
-// The semantic a built-in stands for in Cg.
-std::string builtinSemantic(const std::string& builtin, Stage stage) {
-  if (builtin == "Position") return stage == Stage::Vertex ? "POSITION" : "WPOS";
-  if (builtin == "PointSize") return "PSIZE";
-  if (builtin == "FragCoord") return "WPOS";
-  if (builtin == "FrontFacing") return "FACE";
-  if (builtin == "FragDepth") return "DEPTH";
-  return "";
-}
-
 const char* builtinName(uint32_t b) {
   switch (b) {
     case 0: return "Position";
@@ -271,6 +262,7 @@ Varying varyingOf(const Module& m, uint32_t typeId, const std::string& name, con
 std::vector<Varying> varyings(const Module& m, uint32_t storage, Stage stage) {
   std::vector<Varying> list;
   const std::string what = storage == kStorageInput ? "input" : "output";
+  const SemanticUse use = semanticUse(stage, storage == kStorageOutput);
   for (const Module::Variable& var : m.variables) {
     if (var.storage != storage || !m.interface.count(var.id)) continue;
     auto named = m.names.find(var.id);
@@ -282,7 +274,7 @@ std::vector<Varying> varyings(const Module& m, uint32_t storage, Stage stage) {
         if (!b || !builtinName(*b)) continue;
         Varying v = varyingOf(m, t[k + 1], memberName(m, var.pointee, k), what);
         v.builtin = builtinName(*b);
-        v.semantic = builtinSemantic(v.builtin, stage);
+        v.semantic = builtinSemantic(v.builtin, use);
         list.push_back(std::move(v));
       }
       continue;
@@ -292,12 +284,12 @@ std::vector<Varying> varyings(const Module& m, uint32_t storage, Stage stage) {
     Varying v = varyingOf(m, var.pointee, name, what);
     if (b) {
       v.builtin = builtinName(*b);
-      v.semantic = builtinSemantic(v.builtin, stage);
+      v.semantic = builtinSemantic(v.builtin, use);
     } else {
       std::optional<uint32_t> location = decoration(m, var.id, kDecorationLocation);
       if (!location) throw Error(what + " '" + name + "' has neither a Location nor a BuiltIn decoration");
       v.location = int32_t(*location);
-      if (stage == Stage::Fragment && storage == kStorageOutput) v.semantic = "COLOR" + std::to_string(*location);
+      if (use == SemanticUse::FragmentOut) v.semantic = semanticAtLocation(v.location, use);
     }
     if (m.semantics.count(var.id)) v.semantic = canonicalSemantic(m.semantics.at(var.id));
     list.push_back(std::move(v));

@@ -32,10 +32,12 @@ ModuleFacts scanModule(const std::vector<uint32_t>& words);
 // from its names and decorations (SPIR-V 1.6, 2.16 and 3.20):
 // - varyings: Location or BuiltIn, the variable's OpName as name, and as
 //   semantic the HLSL semantic string (SPV_GOOGLE_hlsl_functionality1's
-//   UserSemantic) if present, else the one a built-in implies (Position is
-//   POSITION, PointSize PSIZE, FragCoord WPOS, FrontFacing FACE, FragDepth
-//   DEPTH) or, for fragment outputs, COLOR<location>; built-ins of a
-//   gl_PerVertex block count, other built-in inputs (VertexIndex) are left out;
+//   UserSemantic, canonically spelled) if present, else the one the
+//   semantic table gives a built-in (builtinSemantic: Position is POSITION,
+//   PointSize PSIZE, FragCoord WPOS, FrontFacing FACE, FragDepth DEPTH) or,
+//   for fragment outputs, the location (semanticAtLocation: COLOR0-3);
+//   built-ins of a gl_PerVertex block count, other built-in inputs
+//   (VertexIndex) are left out;
 // - the uniform block (at most one): its members' leaves by name path
 //   ("light.position", "lights[1].color"), Offset, ArrayStride,
 //   MatrixStride and RowMajor/ColMajor. A SPIR-V matrix of R columns of

@@ -2,43 +2,13 @@
 #include "program/varyings.h"
 
 #include "cgvk/runtime.h"
+#include "cgvk/semantics.h"
 
-#include <cctype>
 #include <cstring>
 #include <limits>
 #include <utility>
 
 namespace cgvk::program {
-namespace {
-
-// Old or short spellings and the semantic they stand for. The prefixes
-// (TEX, COL) take the index that follows them.
-constexpr std::pair<std::string_view, std::string_view> kAliases[] = {
-    {"COLOR", "COLOR0"},    {"TEXCOORD", "TEXCOORD0"}, {"DIFFUSE", "COLOR0"}, {"SPECULAR", "COLOR1"},
-    {"HPOS", "POSITION"},   {"PSIZ", "PSIZE"},         {"FOGC", "FOG"},       {"FOGCOORD", "FOG"},
-};
-constexpr std::pair<std::string_view, std::string_view> kIndexedAliases[] = {
-    {"TEX", "TEXCOORD"},
-    {"COL", "COLOR"},
-};
-
-}  // namespace
-
-std::string canonicalSemantic(std::string_view semantic) {
-  std::string s(semantic);
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  for (const auto& [alias, canonical] : kAliases)
-    if (s == alias) return std::string(canonical);
-  for (const auto& [prefix, canonical] : kIndexedAliases) {
-    if (s.size() > prefix.size() && s.compare(0, prefix.size(), prefix) == 0 &&
-        std::isdigit(static_cast<unsigned char>(s[prefix.size()]))) {
-      bool digits = true;
-      for (size_t i = prefix.size(); i < s.size(); ++i) digits = digits && std::isdigit(static_cast<unsigned char>(s[i]));
-      if (digits) return std::string(canonical) + s.substr(prefix.size());
-    }
-  }
-  return s;
-}
 
 std::vector<size_t> findVaryings(const std::vector<Varying>& list, std::string_view key) {
   std::vector<size_t> found;

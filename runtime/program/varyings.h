@@ -11,15 +11,10 @@
 
 namespace cgvk::program {
 
-// The canonical spelling of a semantic, for comparison: upper case, with a
-// bare COLOR/TEXCOORD meaning index 0 and the old aliases folded
-// (DIFFUSE = COLOR0, SPECULAR = COLOR1, HPOS = POSITION, TEX3 = TEXCOORD3,
-// COL1 = COLOR1, PSIZ = PSIZE, FOGC/FOGCOORD = FOG).
-std::string canonicalSemantic(std::string_view semantic);
-
 // Indices into `list` of the varyings `key` names: those whose parameter
-// path equals `key` if any, else those whose semantic matches it (inputs may
-// alias a semantic, hence several). Empty when nothing matches.
+// path equals `key` if any, else those whose semantic `key` spells
+// (canonicalSemantic: any case and alias; inputs may share a semantic, hence
+// several). Empty when nothing matches.
 std::vector<size_t> findVaryings(const std::vector<Varying>& list, std::string_view key);
 
 // "positionA (POSITION), texCoord (TEXCOORD0)" for error messages.

@@ -76,6 +76,19 @@ TEST(Job, GoodJobBecomesAssignments) {
   }
 }
 
+// A job names an input by any spelling of its semantic (grammar/semantics.def's
+// aliases): POSITION0 is POSITION, TEX1 TEXCOORD1, tex0 TEXCOORD0.
+TEST(Job, InputsByAnAliasOfTheirSemantic) {
+  run::Job job = run::parseJob(R"({"inputs": {"POSITION0": [[0, 0, 0]], "TEX1": [[1, 2, 3]], "tex0": [[0, 1]],
+                                              "normalA": [[0, 0, 1]], "TEXCOORD2": [[1, 0, 0]], "bone": [0]}})",
+                               litReflection());
+  std::map<std::string, size_t> varying;
+  for (const auto& in : job.inputs) varying[in.key] = in.varying;
+  EXPECT_EQ(varying.at("POSITION0"), 0u);  // positionA
+  EXPECT_EQ(varying.at("TEX1"), 2u);       // positionB
+  EXPECT_EQ(varying.at("tex0"), 4u);       // texCoord
+}
+
 // The single message a bad job gets.
 std::string jobError(const std::string& text) {
   try {

@@ -110,6 +110,22 @@ TEST_F(KeyFrameProgram, MatchesTheSeedFormula) {
   EXPECT_TRUE(device->validationMessages().empty());
 }
 
+// Inputs and outputs by the other spellings of their semantics
+// (grammar/semantics.def's aliases; cg-facts, "Output semantics").
+TEST_F(KeyFrameProgram, AliasesOfASemanticNameItsVarying) {
+  program->setInput("position0", kPositionA, 3);  // POSITION
+  program->setInput("TEX1", kPositionB, 3);       // TEXCOORD1
+  program->setInput("DIFFUSE", kColor, 4);        // COLOR0
+  program->setInput("tex0", kTexCoord, 2);        // TEXCOORD0
+  program->setUniform("modelViewProj", kProjection);
+  program->setUniform("keyFrameBlend", {0.53f});
+  program->run(kVertices);
+  expectNear(program->output("POSITION0"), expectedPositions(kProjection, 0.53f, kVertices), 1e-5);
+  EXPECT_EQ(program->output("HPOS"), program->output("oPosition"));
+  EXPECT_EQ(program->output("COL0"), kColor);
+  EXPECT_EQ(program->output("TEX0"), kTexCoord);
+}
+
 TEST_F(KeyFrameProgram, RerunsWithNewUniformsAndMoreVertices) {
   bindAll();
   program->run(3);

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
+#include "cgvk/semantics.h"
 #include "sema/semantics.h"
 
 namespace cgvk {
@@ -67,6 +69,73 @@ TEST(Semantics, UnknownMisplacedAndOutOfRange) {
   EXPECT_FALSE(resolve(longName + "0", SemanticUse::VertexIn).found);
   EXPECT_EQ(semanticIndexRange(longName, SemanticUse::VertexIn), "");
   EXPECT_FALSE(resolve("TEXCOORD" + std::string(40, ' '), SemanticUse::VertexIn).found);
+}
+
+// The public lookups the runtime uses (cgvk/semantics.h). Expected values:
+// cg-facts' profile-page tables ("Varying input semantics -> generic
+// attributes", "Output semantics"); VPOS and DEPR are the window position's
+// and the depth output's other spellings in NVIDIA's fragment profile pages.
+TEST(SemanticNames, AliasesFoldWhateverTheStage) {
+  const std::pair<const char*, const char*> kCases[] = {
+      {"POSITION0", "POSITION"}, {"position", "POSITION"}, {"HPOS", "POSITION"},   {"hpos", "POSITION"},
+      {"COLOR", "COLOR0"},       {"Col1", "COLOR1"},       {"COL0", "COLOR0"},     {"DIFFUSE", "COLOR0"},
+      {"specular", "COLOR1"},    {"TEX3", "TEXCOORD3"},    {"tex0", "TEXCOORD0"},  {"texcoord", "TEXCOORD0"},
+      {"PSIZ", "PSIZE"},         {"FOGC", "FOG"},          {"FOGCOORD", "FOG"},    {"VPOS", "WPOS"},
+      {"vpos", "WPOS"},          {"DEPR", "DEPTH"},        {"Depr", "DEPTH"},      {"WPOS", "WPOS"},
+      {"BCOL1", "BCOL1"},        {"CLP5", "CLP5"},         {"ATTR12", "ATTR12"},   {"TANGENT", "TANGENT"},
+  };
+  for (const auto& [written, canonical] : kCases) {
+    EXPECT_EQ(canonicalSemantic(written), canonical) << written;
+    EXPECT_TRUE(nameSemantic(written).known) << written;
+  }
+  // Names the table lacks keep their spelling, upper-cased, aliases folded.
+  EXPECT_EQ(canonicalSemantic("MySemantic"), "MYSEMANTIC");
+  EXPECT_FALSE(nameSemantic("MySemantic").known);
+  EXPECT_EQ(canonicalSemantic("tex9"), "TEXCOORD9");
+  EXPECT_FALSE(nameSemantic("TEX9").known);
+  EXPECT_EQ(canonicalSemantic("POSITION1"), "POSITION1");
+  EXPECT_EQ(canonicalSemantic(std::string(40, 'a')), std::string(40, 'A'));
+  SemanticName tex = nameSemantic("tex3");
+  EXPECT_EQ(tex.base, "TEXCOORD");
+  EXPECT_EQ(tex.index, 3u);
+}
+
+TEST(SemanticNames, AliasesResolveWhereTheirSemanticLives) {
+  EXPECT_EQ(resolve("COL1", SemanticUse::VertexIn).location, 4);      // COLOR1, SPECULAR: attribute 4
+  EXPECT_EQ(resolve("FOGCOORD", SemanticUse::VertexIn).location, 5);  // TESSFACTOR, FOGCOORD: 5
+  EXPECT_EQ(resolve("POSITION0", SemanticUse::VertexIn).location, 0);
+  EXPECT_EQ(resolve("POSITION0", SemanticUse::VertexIn).canonical, "POSITION");
+  EXPECT_EQ(resolve("hpos", SemanticUse::VertexOut).builtin, "Position");
+  EXPECT_EQ(resolve("PSIZ", SemanticUse::VertexOut).builtin, "PointSize");
+  Resolved vpos = resolve("VPOS", SemanticUse::FragmentIn);
+  EXPECT_EQ(vpos.builtin, "FragCoord");
+  EXPECT_EQ(vpos.canonical, "WPOS");
+  Resolved depr = resolve("DEPR", SemanticUse::FragmentOut);
+  EXPECT_EQ(depr.builtin, "FragDepth");
+  EXPECT_EQ(depr.canonical, "DEPTH");
+  EXPECT_FALSE(resolve("DEPR", SemanticUse::VertexOut).found);
+  EXPECT_TRUE(resolve("DEPR", SemanticUse::VertexOut).known);
+  EXPECT_EQ(resolve("tex7", SemanticUse::VertexIn).location, 15);  // TEXCOORD0..7: 8..15
+}
+
+TEST(SemanticNames, BuiltinsAndLocationsNameTheirSemantic) {
+  EXPECT_EQ(builtinSemantic("Position", SemanticUse::VertexOut), "POSITION");
+  EXPECT_EQ(builtinSemantic("PointSize", SemanticUse::VertexOut), "PSIZE");
+  EXPECT_EQ(builtinSemantic("FragCoord", SemanticUse::FragmentIn), "WPOS");
+  EXPECT_EQ(builtinSemantic("FrontFacing", SemanticUse::FragmentIn), "FACE");
+  EXPECT_EQ(builtinSemantic("FragDepth", SemanticUse::FragmentOut), "DEPTH");
+  EXPECT_EQ(builtinSemantic("FragDepth", SemanticUse::VertexOut), "");
+  EXPECT_EQ(builtinSemantic("VertexIndex", SemanticUse::VertexIn), "");
+  EXPECT_EQ(builtinSemantic("", SemanticUse::VertexIn), "");
+  // Fragment outputs COLOR0-3 are render targets 0-3.
+  EXPECT_EQ(semanticAtLocation(0, SemanticUse::FragmentOut), "COLOR0");
+  EXPECT_EQ(semanticAtLocation(3, SemanticUse::FragmentOut), "COLOR3");
+  EXPECT_EQ(semanticAtLocation(4, SemanticUse::FragmentOut), "");
+  EXPECT_EQ(semanticAtLocation(-1, SemanticUse::FragmentOut), "");
+  EXPECT_EQ(semanticAtLocation(9, SemanticUse::VertexIn), "TEXCOORD1");
+  EXPECT_EQ(semanticAtLocation(2, SemanticUse::VertexIn), "NORMAL");
+  EXPECT_EQ(semanticUse(Stage::Fragment, true), SemanticUse::FragmentOut);
+  EXPECT_EQ(semanticUse(Stage::Vertex, false), SemanticUse::VertexIn);
 }
 
 }  // namespace
