@@ -9,10 +9,11 @@ set(r ${CMAKE_CURRENT_SOURCE_DIR})
 cgvk_layer(vulkan FOLDER ${r}/vulkan PUBLIC buffer.h device.h device_select.h loader.h functions.def pipeline.h
   INCLUDES ${CGVK_RUNTIME_INCLUDES} LINK Vulkan::Headers)
 cgvk_layer(program FOLDER ${r}/program DEPS vulkan
-  PUBLIC compute_program.h device_program.h spirv_scan.h uniform_block.h varyings.h
-  INCLUDES ${CGVK_RUNTIME_INCLUDES} LINK Vulkan::Headers)
+  PUBLIC compute_program.h device_program.h spirv_scan.h spirv_words.h uniform_block.h varyings.h
+  INCLUDES ${CGVK_RUNTIME_INCLUDES} LINK Vulkan::Headers SPIRV-Headers::SPIRV-Headers)
 # Rendering: vertex+fragment pairs drawn offscreen, textures, PNG files.
-cgvk_layer(render FOLDER ${r}/render DEPS program INCLUDES ${CGVK_RUNTIME_INCLUDES} LINK Vulkan::Headers ZLIB::ZLIB)
+cgvk_layer(render FOLDER ${r}/render DEPS program INCLUDES ${CGVK_RUNTIME_INCLUDES}
+  LINK Vulkan::Headers ZLIB::ZLIB SPIRV-Headers::SPIRV-Headers)
 # stb_image is third-party code: built once, without our warning flags.
 set_source_files_properties(${r}/render/stb_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 # cgvk-run's job: reading it, running it, the output document, foreign modules.

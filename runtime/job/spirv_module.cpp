@@ -12,6 +12,7 @@
 #include "cgvk/runtime.h"
 #include "cgvk/semantics.h"
 #include "program/spirv_scan.h"
+#include "program/spirv_words.h"
 #include "program/varyings.h"
 
 namespace cgvk::run {
@@ -148,11 +149,11 @@ std::vector<uint32_t> readSpirv(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw Error(path + ": cannot read the file: " + std::strerror(errno));
   std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  if (bytes.size() < 20 || bytes.size() % 4 != 0)
+  if (bytes.size() < 4 * program::kSpirvHeaderWords || bytes.size() % 4 != 0)
     throw Error(path + ": not a SPIR-V binary (" + std::to_string(bytes.size()) + " bytes, not a whole number of words)");
   std::vector<uint32_t> words(bytes.size() / 4);
   std::memcpy(words.data(), bytes.data(), bytes.size());
-  if (words[0] != 0x07230203u) throw Error(path + ": not a SPIR-V binary (no magic number)");
+  if (words[0] != spv::MagicNumber) throw Error(path + ": not a SPIR-V binary (no magic number)");
   return words;
 }
 

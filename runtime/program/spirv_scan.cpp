@@ -1,6 +1,5 @@
-// A walk over SPIR-V instructions (SPIR-V 1.6 spec, section 2.3, "Physical
-// Layout of a SPIR-V Module and Instruction"); opcodes and enumerants from
-// section 3. See spirv_scan.h.
+// What the runtime reads from SPIR-V modules and the rewrites it makes of
+// them, over spirv_words.h's walk. See spirv_scan.h.
 #include "program/spirv_scan.h"
 
 #include <algorithm>
@@ -10,59 +9,14 @@
 
 #include "cgvk/runtime.h"
 #include "cgvk/semantics.h"
+#include "program/spirv_words.h"
 #include "program/varyings.h"
 
 namespace cgvk::program {
 namespace {
 
-constexpr uint32_t kMagic = 0x07230203;
-constexpr uint32_t kHeaderWords = 5;
-
-enum : uint32_t {
-  kOpSourceContinued = 2, kOpSource = 3, kOpSourceExtension = 4, kOpName = 5, kOpMemberName = 6, kOpString = 7,
-  kOpExtension = 10, kOpExtInstImport = 11, kOpMemoryModel = 14, kOpEntryPoint = 15, kOpExecutionMode = 16,
-  kOpCapability = 17, kOpTypeBool = 20, kOpTypeInt = 21, kOpTypeFloat = 22, kOpTypeVector = 23, kOpTypeMatrix = 24,
-  kOpTypeImage = 25, kOpTypeSampledImage = 27, kOpTypeArray = 28, kOpTypeStruct = 30, kOpTypePointer = 32,
-  kOpConstant = 43, kOpVariable = 59, kOpDecorate = 71, kOpMemberDecorate = 72, kOpDecorationGroup = 73,
-  kOpGroupDecorate = 74, kOpGroupMemberDecorate = 75, kOpModuleProcessed = 330, kOpDecorateId = 332,
-  kOpExecutionModeId = 331, kOpDecorateString = 5632, kOpMemberDecorateString = 5633,
-};
-enum : uint32_t {
-  kDecorationBlock = 2, kDecorationRowMajor = 4, kDecorationArrayStride = 6, kDecorationMatrixStride = 7,
-  kDecorationBuiltIn = 11, kDecorationLocation = 30, kDecorationBinding = 33, kDecorationDescriptorSet = 34,
-  kDecorationOffset = 35, kDecorationXfbBuffer = 36, kDecorationXfbStride = 37, kDecorationUserSemantic = 5635,
-};
-enum : uint32_t { kStorageUniformConstant = 0, kStorageInput = 1, kStorageUniform = 2, kStorageOutput = 3,
-                  kStoragePushConstant = 9 };
-enum : uint32_t { kModelVertex = 0, kModelFragment = 4 };
-constexpr uint32_t kExecutionModeXfb = 11;
-constexpr uint32_t kCapabilityTransformFeedback = 53;
-
-// A literal string: UTF-8 bytes, NUL-terminated, packed little-endian into
-// words from `first` up to `end`.
-std::string literalString(const std::vector<uint32_t>& words, size_t first, size_t end) {
-  std::string out;
-  for (size_t i = first; i < end; ++i) {
-    for (int b = 0; b < 4; ++b) {
-      char c = static_cast<char>((words[i] >> (8 * b)) & 0xff);
-      if (c == '\0') return out;
-      out.push_back(c);
-    }
-  }
-  return out;
-}
-
-// Calls visit(offset, opcode, wordCount) for each instruction.
-template <typename Visit>
-void forEach(const std::vector<uint32_t>& w, Visit visit) {
-  if (w.size() < kHeaderWords || w[0] != kMagic) throw Error("the program's code is not a SPIR-V module");
-  for (size_t at = kHeaderWords; at < w.size();) {
-    uint32_t count = w[at] >> 16;
-    if (count == 0 || at + count > w.size()) throw Error("the program's SPIR-V module is truncated or malformed");
-    visit(at, w[at] & 0xffffu, count);
-    at += count;
-  }
-}
+constexpr SpirvErrors kErrors = {"the program's code is not a SPIR-V module",
+                                 "the program's SPIR-V module is truncated or malformed"};
 
 using Decorations = std::map<uint32_t, uint32_t>;  // decoration -> its first operand (0 if none)
 
@@ -88,47 +42,50 @@ Module gather(const std::vector<uint32_t>& w) {
   Module m;
   std::map<uint32_t, uint32_t> pointee;  // pointer type -> pointee
   bool haveEntry = false;
-  forEach(w, [&](size_t at, uint32_t op, uint32_t n) {
-    switch (op) {
-      case kOpEntryPoint:
-        if (!haveEntry && n >= 4 && (w[at + 1] == kModelVertex || w[at + 1] == kModelFragment)) {
+  forEachInstruction(w, kErrors, [&](const Instruction& in) {
+    const uint32_t n = in.count();
+    switch (in.op()) {
+      case spv::OpEntryPoint:
+        if (!haveEntry && n >= 4 &&
+            (in.word(1) == spv::ExecutionModelVertex || in.word(1) == spv::ExecutionModelFragment)) {
           haveEntry = true;
-          m.model = w[at + 1];
-          m.entryId = w[at + 2];
-          m.entryName = literalString(w, at + 3, at + n);
-          size_t first = at + 3 + (m.entryName.size() + 4) / 4;
-          for (size_t i = first; i < at + n; ++i) m.interface.insert(w[i]);
+          m.model = in.word(1);
+          m.entryId = in.word(2);
+          uint32_t first = 0;
+          m.entryName = in.string(3, &first);
+          for (uint32_t k = first; k < n; ++k) m.interface.insert(in.word(k));
         }
         break;
-      case kOpName:
-        if (n >= 3) m.names[w[at + 1]] = literalString(w, at + 2, at + n);
+      case spv::OpName:
+        if (n >= 3) m.names[in.word(1)] = in.string(2);
         break;
-      case kOpMemberName:
-        if (n >= 4) m.memberNames[{w[at + 1], w[at + 2]}] = literalString(w, at + 3, at + n);
+      case spv::OpMemberName:
+        if (n >= 4) m.memberNames[{in.word(1), in.word(2)}] = in.string(3);
         break;
-      case kOpDecorate:
-        if (n >= 3) m.decorations[w[at + 1]][w[at + 2]] = n >= 4 ? w[at + 3] : 0;
+      case spv::OpDecorate:
+        if (n >= 3) m.decorations[in.word(1)][in.word(2)] = n >= 4 ? in.word(3) : 0;
         break;
-      case kOpMemberDecorate:
-        if (n >= 4) m.memberDecorations[{w[at + 1], w[at + 2]}][w[at + 3]] = n >= 5 ? w[at + 4] : 0;
+      case spv::OpMemberDecorate:
+        if (n >= 4) m.memberDecorations[{in.word(1), in.word(2)}][in.word(3)] = n >= 5 ? in.word(4) : 0;
         break;
-      case kOpDecorateString:
-        if (n >= 4 && w[at + 2] == kDecorationUserSemantic) m.semantics[w[at + 1]] = literalString(w, at + 3, at + n);
+      case spv::OpDecorateString:
+        if (n >= 4 && in.word(2) == spv::DecorationUserSemantic) m.semantics[in.word(1)] = in.string(3);
         break;
-      case kOpTypePointer:
-        if (n == 4) pointee[w[at + 1]] = w[at + 3];
+      case spv::OpTypePointer:
+        if (n == 4) pointee[in.word(1)] = in.word(3);
         break;
-      case kOpConstant:
-        if (n == 4) m.constants[w[at + 2]] = w[at + 3];
+      case spv::OpConstant:
+        if (n == 4) m.constants[in.word(2)] = in.word(3);
         break;
-      case kOpVariable:
-        if (n >= 4 && pointee.count(w[at + 1])) m.variables.push_back({w[at + 2], pointee[w[at + 1]], w[at + 3]});
+      case spv::OpVariable:
+        if (n >= 4 && pointee.count(in.word(1))) m.variables.push_back({in.word(2), pointee[in.word(1)], in.word(3)});
         break;
       default:
-        if (op >= kOpTypeBool && op <= kOpTypeStruct && n >= 2) {
-          std::vector<uint32_t> t{op};
-          t.insert(t.end(), w.begin() + long(at) + 2, w.begin() + long(at + n));
-          m.types[w[at + 1]] = std::move(t);
+        if (in.op() >= spv::OpTypeBool && in.op() <= spv::OpTypeStruct && n >= 2) {
+          const std::span<const uint32_t> words = in.words();
+          std::vector<uint32_t> t{uint32_t(in.op())};
+          t.insert(t.end(), words.begin() + 2, words.end());
+          m.types[in.word(1)] = std::move(t);
         }
     }
   });
@@ -158,15 +115,15 @@ std::optional<uint32_t> memberDecoration(const Module& m, uint32_t id, uint32_t 
 std::optional<ValueType> valueType(const Module& m, uint32_t id) {
   const std::vector<uint32_t>& t = typeOf(m, id);
   ValueType v;
-  if (t[0] == kOpTypeFloat && t.size() == 2 && t[1] == 32) v.scalar = ScalarKind::Float;
-  else if (t[0] == kOpTypeInt && t.size() == 3 && t[1] == 32) v.scalar = t[2] ? ScalarKind::Int : ScalarKind::UInt;
-  else if (t[0] == kOpTypeBool) v.scalar = ScalarKind::Bool;
-  else if (t[0] == kOpTypeVector && t.size() == 3) {
+  if (t[0] == spv::OpTypeFloat && t.size() == 2 && t[1] == 32) v.scalar = ScalarKind::Float;
+  else if (t[0] == spv::OpTypeInt && t.size() == 3 && t[1] == 32) v.scalar = t[2] ? ScalarKind::Int : ScalarKind::UInt;
+  else if (t[0] == spv::OpTypeBool) v.scalar = ScalarKind::Bool;
+  else if (t[0] == spv::OpTypeVector && t.size() == 3) {
     std::optional<ValueType> e = valueType(m, t[1]);
     if (!e || e->columns != 1 || e->matrix) return std::nullopt;
     v = *e;
     v.columns = t[2];
-  } else if (t[0] == kOpTypeMatrix && t.size() == 3) {
+  } else if (t[0] == spv::OpTypeMatrix && t.size() == 3) {
     std::optional<ValueType> column = valueType(m, t[1]);
     if (!column || column->matrix) return std::nullopt;
     v = *column;  // each SPIR-V column is one Cg row
@@ -197,9 +154,9 @@ uint32_t leafBytes(const UniformMember& u) {
 void addLeaves(const Module& m, uint32_t typeId, const std::string& path, uint32_t offset,
                std::pair<uint32_t, uint32_t> layout, std::vector<UniformMember>& out) {
   const std::vector<uint32_t>& t = typeOf(m, typeId);
-  if (t[0] == kOpTypeStruct) {
+  if (t[0] == spv::OpTypeStruct) {
     for (uint32_t k = 0; k + 1 < t.size(); ++k) {
-      std::optional<uint32_t> at = memberDecoration(m, typeId, k, kDecorationOffset);
+      std::optional<uint32_t> at = memberDecoration(m, typeId, k, spv::DecorationOffset);
       if (!at) throw Error("uniform '" + path + "': struct member " + std::to_string(k) + " has no Offset");
       addLeaves(m, t[k + 1], (path.empty() ? "" : path + ".") + memberName(m, typeId, k), offset + *at, {typeId, k},
                 out);
@@ -210,12 +167,12 @@ void addLeaves(const Module& m, uint32_t typeId, const std::string& path, uint32
   u.path = path;
   u.offset = offset;
   uint32_t elementType = typeId;
-  if (t[0] == kOpTypeArray) {
+  if (t[0] == spv::OpTypeArray) {
     if (!m.constants.count(t[2])) throw Error("uniform '" + path + "' is an array whose length is not a constant");
-    std::optional<uint32_t> stride = decoration(m, typeId, kDecorationArrayStride);
+    std::optional<uint32_t> stride = decoration(m, typeId, spv::DecorationArrayStride);
     if (!stride) throw Error("uniform '" + path + "' is an array without ArrayStride");
     uint32_t length = m.constants.at(t[2]);
-    if (typeOf(m, t[1])[0] == kOpTypeStruct) {
+    if (typeOf(m, t[1])[0] == spv::OpTypeStruct) {
       for (uint32_t i = 0; i < length; ++i)
         addLeaves(m, t[1], path + "[" + std::to_string(i) + "]", offset + i * *stride, layout, out);
       return;
@@ -228,25 +185,33 @@ void addLeaves(const Module& m, uint32_t typeId, const std::string& path, uint32
   if (!v) throw Error("uniform '" + path + "' has a type cgvk cannot set (not a number, vector or matrix)");
   u.type = *v;
   if (u.type.matrix) {
-    std::optional<uint32_t> stride = memberDecoration(m, layout.first, layout.second, kDecorationMatrixStride);
+    std::optional<uint32_t> stride = memberDecoration(m, layout.first, layout.second, spv::DecorationMatrixStride);
     if (!stride) throw Error("uniform '" + path + "' is a matrix without MatrixStride");
     u.matrixStride = *stride;
     // SPIR-V RowMajor keeps each SPIR-V row, that is each Cg column, together.
-    u.rowMajor = !memberDecoration(m, layout.first, layout.second, kDecorationRowMajor);
+    u.rowMajor = !memberDecoration(m, layout.first, layout.second, spv::DecorationRowMajor);
   }
   u.size = u.arraySize ? (u.arraySize - 1) * u.arrayStride + leafBytes(u) : leafBytes(u);
   out.push_back(std::move(u));
 }
 
+// The SPIR-V built-ins that are Cg varyings cgvk-run reads or sets, by
+// their names in the reflection (SPIR-V 1.6, 3.21); ClipDistance,
+// VertexIndex and the others are not.
+struct BuiltinName {
+  spv::BuiltIn builtin;
+  const char* name;
+};
+constexpr BuiltinName kBuiltinNames[] = {
+    {spv::BuiltInPosition, "Position"},       {spv::BuiltInPointSize, "PointSize"},
+    {spv::BuiltInFragCoord, "FragCoord"},     {spv::BuiltInFrontFacing, "FrontFacing"},
+    {spv::BuiltInFragDepth, "FragDepth"},
+};
+
 const char* builtinName(uint32_t b) {
-  switch (b) {
-    case 0: return "Position";
-    case 1: return "PointSize";
-    case 15: return "FragCoord";
-    case 17: return "FrontFacing";
-    case 22: return "FragDepth";
-    default: return nullptr;  // ClipDistance, VertexIndex, ...: not Cg varyings cgvk-run reads or sets
-  }
+  for (const BuiltinName& n : kBuiltinNames)
+    if (b == uint32_t(n.builtin)) return n.name;
+  return nullptr;
 }
 
 Varying varyingOf(const Module& m, uint32_t typeId, const std::string& name, const std::string& what) {
@@ -261,16 +226,16 @@ Varying varyingOf(const Module& m, uint32_t typeId, const std::string& name, con
 // The entry point's varyings of one storage class, in module order.
 std::vector<Varying> varyings(const Module& m, uint32_t storage, Stage stage) {
   std::vector<Varying> list;
-  const std::string what = storage == kStorageInput ? "input" : "output";
-  const SemanticUse use = semanticUse(stage, storage == kStorageOutput);
+  const std::string what = storage == spv::StorageClassInput ? "input" : "output";
+  const SemanticUse use = semanticUse(stage, storage == spv::StorageClassOutput);
   for (const Module::Variable& var : m.variables) {
     if (var.storage != storage || !m.interface.count(var.id)) continue;
     auto named = m.names.find(var.id);
     std::string name = named != m.names.end() && !named->second.empty() ? named->second : "_" + std::to_string(var.id);
     const std::vector<uint32_t>& t = typeOf(m, var.pointee);
-    if (t[0] == kOpTypeStruct) {  // gl_PerVertex: its built-in members
+    if (t[0] == spv::OpTypeStruct) {  // gl_PerVertex: its built-in members
       for (uint32_t k = 0; k + 1 < t.size(); ++k) {
-        std::optional<uint32_t> b = memberDecoration(m, var.pointee, k, kDecorationBuiltIn);
+        std::optional<uint32_t> b = memberDecoration(m, var.pointee, k, spv::DecorationBuiltIn);
         if (!b || !builtinName(*b)) continue;
         Varying v = varyingOf(m, t[k + 1], memberName(m, var.pointee, k), what);
         v.builtin = builtinName(*b);
@@ -279,14 +244,14 @@ std::vector<Varying> varyings(const Module& m, uint32_t storage, Stage stage) {
       }
       continue;
     }
-    std::optional<uint32_t> b = decoration(m, var.id, kDecorationBuiltIn);
+    std::optional<uint32_t> b = decoration(m, var.id, spv::DecorationBuiltIn);
     if (b && !builtinName(*b)) continue;  // VertexIndex and the like
     Varying v = varyingOf(m, var.pointee, name, what);
     if (b) {
       v.builtin = builtinName(*b);
       v.semantic = builtinSemantic(v.builtin, use);
     } else {
-      std::optional<uint32_t> location = decoration(m, var.id, kDecorationLocation);
+      std::optional<uint32_t> location = decoration(m, var.id, spv::DecorationLocation);
       if (!location) throw Error(what + " '" + name + "' has neither a Location nor a BuiltIn decoration");
       v.location = int32_t(*location);
       if (use == SemanticUse::FragmentOut) v.semantic = semanticAtLocation(v.location, use);
@@ -306,17 +271,19 @@ ModuleFacts scanModule(const std::vector<uint32_t>& words) {
   std::vector<uint32_t> xfbIds;
   std::map<uint32_t, int32_t> locationOf;
   std::vector<uint32_t> inputs;
-  forEach(words, [&](size_t at, uint32_t opcode, uint32_t count) {
-    if (opcode == kOpDecorate && count >= 4 && words[at + 2] == kDecorationLocation) {
-      locationOf[words[at + 1]] = static_cast<int32_t>(words[at + 3]);
-    } else if (opcode == kOpVariable && count >= 4 && words[at + 3] == kStorageInput) {
-      inputs.push_back(words[at + 2]);
-    } else if (opcode == kOpEntryPoint && count >= 4 && !haveEntry && words[at + 1] == kModelVertex) {
-      entryId = words[at + 2];
-      facts.vertexEntry = literalString(words, at + 3, at + count);
+  forEachInstruction(words, kErrors, [&](const Instruction& in) {
+    const spv::Op opcode = in.op();
+    const uint32_t count = in.count();
+    if (opcode == spv::OpDecorate && count >= 4 && in.word(2) == spv::DecorationLocation) {
+      locationOf[in.word(1)] = static_cast<int32_t>(in.word(3));
+    } else if (opcode == spv::OpVariable && count >= 4 && in.word(3) == spv::StorageClassInput) {
+      inputs.push_back(in.word(2));
+    } else if (opcode == spv::OpEntryPoint && count >= 4 && !haveEntry && in.word(1) == spv::ExecutionModelVertex) {
+      entryId = in.word(2);
+      facts.vertexEntry = in.string(3);
       haveEntry = true;
-    } else if (opcode == kOpExecutionMode && count >= 3 && words[at + 2] == kExecutionModeXfb) {
-      xfbIds.push_back(words[at + 1]);
+    } else if (opcode == spv::OpExecutionMode && count >= 3 && in.word(2) == spv::ExecutionModeXfb) {
+      xfbIds.push_back(in.word(1));
     }
   });
   if (!haveEntry) throw Error("the program's SPIR-V module has no vertex entry point");
@@ -329,40 +296,40 @@ ModuleFacts scanModule(const std::vector<uint32_t>& words) {
 Reflection reflectModule(const std::vector<uint32_t>& words) {
   Module m = gather(words);
   Reflection r;
-  r.stage = m.model == kModelVertex ? Stage::Vertex : Stage::Fragment;
+  r.stage = m.model == spv::ExecutionModelVertex ? Stage::Vertex : Stage::Fragment;
   r.entry = m.entryName;
-  r.inputs = varyings(m, kStorageInput, r.stage);
-  r.outputs = varyings(m, kStorageOutput, r.stage);
+  r.inputs = varyings(m, spv::StorageClassInput, r.stage);
+  r.outputs = varyings(m, spv::StorageClassOutput, r.stage);
   bool haveBlock = false;
   for (const Module::Variable& var : m.variables) {
     auto named = m.names.find(var.id);
     std::string name = named != m.names.end() ? named->second : "";
-    if (var.storage == kStoragePushConstant)
+    if (var.storage == spv::StorageClassPushConstant)
       throw Error("the module has a push-constant block; cgvk-run --spirv supports one uniform block");
-    if (var.storage == kStorageUniformConstant) {
+    if (var.storage == spv::StorageClassUniformConstant) {
       const std::vector<uint32_t>& t = typeOf(m, var.pointee);
-      if (t[0] != kOpTypeSampledImage) continue;
+      if (t[0] != spv::OpTypeSampledImage) continue;
       const std::vector<uint32_t>& image = typeOf(m, t[1]);
       static constexpr SamplerDim kDims[] = {SamplerDim::Dim1D, SamplerDim::Dim2D, SamplerDim::Dim3D, SamplerDim::Cube,
                                              SamplerDim::Rect};
-      if (image[0] != kOpTypeImage || image.size() < 4 || image[2] > 4)
+      if (image[0] != spv::OpTypeImage || image.size() < 4 || image[2] > 4)
         throw Error("sampler '" + name + "' has an image type cgvk cannot bind");
       Sampler s;
       s.path = name;
       s.dim = kDims[image[2]];
       s.shadow = image[3] == 1;
-      s.set = decoration(m, var.id, kDecorationDescriptorSet).value_or(0);
-      s.binding = decoration(m, var.id, kDecorationBinding).value_or(0);
+      s.set = decoration(m, var.id, spv::DecorationDescriptorSet).value_or(0);
+      s.binding = decoration(m, var.id, spv::DecorationBinding).value_or(0);
       r.samplers.push_back(std::move(s));
       continue;
     }
-    if (var.storage != kStorageUniform) continue;
-    if (!decoration(m, var.pointee, kDecorationBlock))
+    if (var.storage != spv::StorageClassUniform) continue;
+    if (!decoration(m, var.pointee, spv::DecorationBlock))
       throw Error("uniform '" + name + "' is a storage buffer; cgvk-run --spirv supports one uniform block");
     if (haveBlock) throw Error("the module has more than one uniform block; cgvk-run --spirv supports one");
     haveBlock = true;
-    r.uniformSet = decoration(m, var.id, kDecorationDescriptorSet).value_or(0);
-    r.uniformBinding = decoration(m, var.id, kDecorationBinding).value_or(0);
+    r.uniformSet = decoration(m, var.id, spv::DecorationDescriptorSet).value_or(0);
+    r.uniformBinding = decoration(m, var.id, spv::DecorationBinding).value_or(0);
     addLeaves(m, var.pointee, "", 0, {0, 0}, r.uniforms);
     for (const Sampler& smp : r.samplers)
       if (smp.set == r.uniformSet && smp.binding == r.uniformBinding)
@@ -377,19 +344,23 @@ Reflection reflectModule(const std::vector<uint32_t>& words) {
 
 std::vector<uint32_t> withoutUserSemantics(const std::vector<uint32_t>& w) {
   bool otherStrings = false;  // decoration strings besides UserSemantic
-  forEach(w, [&](size_t at, uint32_t op, uint32_t n) {
-    if (op == kOpDecorateString && n >= 3 && w[at + 2] != kDecorationUserSemantic) otherStrings = true;
-    if (op == kOpMemberDecorateString && n >= 4 && w[at + 3] != kDecorationUserSemantic) otherStrings = true;
+  forEachInstruction(w, kErrors, [&](const Instruction& in) {
+    const spv::Op op = in.op();
+    const uint32_t n = in.count();
+    if (op == spv::OpDecorateString && n >= 3 && in.word(2) != spv::DecorationUserSemantic) otherStrings = true;
+    if (op == spv::OpMemberDecorateString && n >= 4 && in.word(3) != spv::DecorationUserSemantic) otherStrings = true;
   });
-  std::vector<uint32_t> out(w.begin(), w.begin() + kHeaderWords);
-  forEach(w, [&](size_t at, uint32_t op, uint32_t n) {
-    if (op == kOpDecorateString && n >= 3 && w[at + 2] == kDecorationUserSemantic) return;
-    if (op == kOpMemberDecorateString && n >= 4 && w[at + 3] == kDecorationUserSemantic) return;
-    if (op == kOpExtension && !otherStrings) {
-      std::string name = literalString(w, at + 1, at + n);
+  std::vector<uint32_t> out(w.begin(), w.begin() + kSpirvHeaderWords);
+  forEachInstruction(w, kErrors, [&](const Instruction& in) {
+    const spv::Op op = in.op();
+    const uint32_t n = in.count();
+    if (op == spv::OpDecorateString && n >= 3 && in.word(2) == spv::DecorationUserSemantic) return;
+    if (op == spv::OpMemberDecorateString && n >= 4 && in.word(3) == spv::DecorationUserSemantic) return;
+    if (op == spv::OpExtension && !otherStrings) {
+      std::string name = in.string(1);
       if (name == "SPV_GOOGLE_hlsl_functionality1" || name == "SPV_GOOGLE_decorate_string") return;
     }
-    out.insert(out.end(), w.begin() + long(at), w.begin() + long(at + n));
+    appendInstruction(out, in);
   });
   return out;
 }
@@ -399,14 +370,17 @@ std::vector<uint32_t> relocateVaryings(const std::vector<uint32_t>& words, const
   Module m = gather(words);
   std::map<uint32_t, const std::map<int32_t, int32_t>*> movesOf;  // variable -> its storage class's moves
   for (const Module::Variable& var : m.variables)
-    if (m.interface.count(var.id) && (var.storage == kStorageInput || var.storage == kStorageOutput))
-      movesOf[var.id] = var.storage == kStorageInput ? &inputs : &outputs;
+    if (m.interface.count(var.id) && (var.storage == spv::StorageClassInput || var.storage == spv::StorageClassOutput))
+      movesOf[var.id] = var.storage == spv::StorageClassInput ? &inputs : &outputs;
   std::vector<uint32_t> out = words;
-  forEach(words, [&](size_t at, uint32_t op, uint32_t n) {
-    if (op != kOpDecorate || n != 4 || words[at + 2] != kDecorationLocation || !movesOf.count(words[at + 1])) return;
-    const std::map<int32_t, int32_t>& moves = *movesOf.at(words[at + 1]);
-    auto it = moves.find(int32_t(words[at + 3]));
-    if (it != moves.end()) out[at + 3] = uint32_t(it->second);
+  forEachInstruction(words, kErrors, [&](const Instruction& in) {
+    const spv::Op op = in.op();
+    const uint32_t n = in.count();
+    if (op != spv::OpDecorate || n != 4 || in.word(2) != spv::DecorationLocation || !movesOf.count(in.word(1)))
+      return;
+    const std::map<int32_t, int32_t>& moves = *movesOf.at(in.word(1));
+    auto it = moves.find(int32_t(in.word(3)));
+    if (it != moves.end()) out[in.offset() + 3] = uint32_t(it->second);
   });
   return out;
 }
@@ -414,28 +388,28 @@ std::vector<uint32_t> relocateVaryings(const std::vector<uint32_t>& words, const
 std::vector<uint32_t> addCapture(const std::vector<uint32_t>& words, Reflection& reflection) {
   const std::vector<uint32_t> w = withoutUserSemantics(words);
   Module m = gather(w);
-  if (m.model != kModelVertex) throw Error("only a vertex module's outputs can be captured");
+  if (m.model != spv::ExecutionModelVertex) throw Error("only a vertex module's outputs can be captured");
   // Where each output lives: a variable by location or built-in, or a
   // built-in member of the gl_PerVertex block.
   std::map<int32_t, uint32_t> byLocation;
   std::map<std::string, std::pair<uint32_t, int64_t>> byBuiltin;  // -> variable, member (-1: the variable)
   for (const Module::Variable& var : m.variables) {
-    if (var.storage != kStorageOutput || !m.interface.count(var.id)) continue;
+    if (var.storage != spv::StorageClassOutput || !m.interface.count(var.id)) continue;
     const std::vector<uint32_t>& t = typeOf(m, var.pointee);
-    if (t[0] == kOpTypeStruct) {
+    if (t[0] == spv::OpTypeStruct) {
       for (uint32_t k = 0; k + 1 < t.size(); ++k)
-        if (auto b = memberDecoration(m, var.pointee, k, kDecorationBuiltIn); b && builtinName(*b))
+        if (auto b = memberDecoration(m, var.pointee, k, spv::DecorationBuiltIn); b && builtinName(*b))
           byBuiltin[builtinName(*b)] = {var.id, k};
-    } else if (auto b = decoration(m, var.id, kDecorationBuiltIn); b && builtinName(*b)) {
+    } else if (auto b = decoration(m, var.id, spv::DecorationBuiltIn); b && builtinName(*b)) {
       byBuiltin[builtinName(*b)] = {var.id, -1};
-    } else if (auto loc = decoration(m, var.id, kDecorationLocation)) {
+    } else if (auto loc = decoration(m, var.id, spv::DecorationLocation)) {
       byLocation[int32_t(*loc)] = var.id;
     }
   }
   // The new decorations, packed in reflection order.
   std::vector<uint32_t> added;
   auto decorate = [&](uint32_t id, uint32_t which, uint32_t value) {
-    added.insert(added.end(), {(4u << 16) | kOpDecorate, id, which, value});
+    added.insert(added.end(), {instructionWord(spv::OpDecorate, 4), id, which, value});
   };
   std::set<uint32_t> buffered;  // variables given XfbBuffer and XfbStride
   std::vector<std::pair<uint32_t, int64_t>> placed;
@@ -448,48 +422,56 @@ std::vector<uint32_t> addCapture(const std::vector<uint32_t>& words, Reflection&
     out.captureOffset = offset;
     placed.push_back(where);
     if (where.second < 0) {
-      decorate(where.first, kDecorationOffset, offset);
+      decorate(where.first, spv::DecorationOffset, offset);
     } else {  // a member of the gl_PerVertex block: OpMemberDecorate %struct k Offset
       uint32_t block = 0;
       for (const Module::Variable& var : m.variables)
         if (var.id == where.first) block = var.pointee;
-      added.insert(added.end(), {(5u << 16) | kOpMemberDecorate, block, uint32_t(where.second), kDecorationOffset, offset});
+      added.insert(added.end(), {instructionWord(spv::OpMemberDecorate, 5), block, uint32_t(where.second),
+                                 spv::DecorationOffset, offset});
     }
     offset += 4 * out.type.components();
   }
   reflection.captureStride = offset;
   for (const auto& [id, member] : placed) {
     if (!buffered.insert(id).second) continue;
-    decorate(id, kDecorationXfbBuffer, 0);
-    decorate(id, kDecorationXfbStride, offset);
+    decorate(id, spv::DecorationXfbBuffer, 0);
+    decorate(id, spv::DecorationXfbStride, offset);
   }
 
   bool haveCapability = false;
-  std::vector<uint32_t> out(w.begin(), w.begin() + kHeaderWords);
+  std::vector<uint32_t> out(w.begin(), w.begin() + kSpirvHeaderWords);
   bool modeDone = false, decorationsDone = false;
-  forEach(w, [&](size_t at, uint32_t op, uint32_t n) {
-    const bool preamble = op == kOpCapability || op == kOpExtension || op == kOpExtInstImport || op == kOpMemoryModel ||
-                          op == kOpEntryPoint || op == kOpExecutionMode || op == kOpExecutionModeId;
-    const bool debugOrAnnotation = op == kOpSourceContinued || op == kOpSource || op == kOpSourceExtension ||
-                                   op == kOpName || op == kOpMemberName || op == kOpString || op == kOpModuleProcessed ||
-                                   (op >= kOpDecorate && op <= kOpGroupMemberDecorate) || op == kOpDecorateId ||
-                                   op == kOpDecorateString || op == kOpMemberDecorateString;
+  forEachInstruction(w, kErrors, [&](const Instruction& in) {
+    const spv::Op op = in.op();
+    const uint32_t n = in.count();
+    const bool preamble = op == spv::OpCapability || op == spv::OpExtension || op == spv::OpExtInstImport ||
+                          op == spv::OpMemoryModel || op == spv::OpEntryPoint || op == spv::OpExecutionMode ||
+                          op == spv::OpExecutionModeId;
+    const bool debugOrAnnotation =
+        op == spv::OpSourceContinued || op == spv::OpSource || op == spv::OpSourceExtension || op == spv::OpName ||
+        op == spv::OpMemberName || op == spv::OpString || op == spv::OpModuleProcessed ||
+        (op >= spv::OpDecorate && op <= spv::OpGroupMemberDecorate) || op == spv::OpDecorateId ||
+        op == spv::OpDecorateString || op == spv::OpMemberDecorateString;
     if (!modeDone && !preamble) {  // the entry point's execution modes end here
-      if (!haveCapability) out.insert(out.begin() + kHeaderWords, {(2u << 16) | kOpCapability, kCapabilityTransformFeedback});
-      out.insert(out.end(), {(3u << 16) | kOpExecutionMode, m.entryId, kExecutionModeXfb});
+      if (!haveCapability)
+        out.insert(out.begin() + kSpirvHeaderWords,
+                   {instructionWord(spv::OpCapability, 2), spv::CapabilityTransformFeedback});
+      out.insert(out.end(), {instructionWord(spv::OpExecutionMode, 3), m.entryId, spv::ExecutionModeXfb});
       modeDone = true;
     }
     if (!decorationsDone && !preamble && !debugOrAnnotation) {  // the first type or constant
       out.insert(out.end(), added.begin(), added.end());
       decorationsDone = true;
     }
-    if (op == kOpCapability && w[at + 1] == kCapabilityTransformFeedback) haveCapability = true;
-    if (op == kOpExecutionMode && w[at + 1] == m.entryId && w[at + 2] == kExecutionModeXfb) return;
-    if (op == kOpDecorate && n >= 3 &&
-        (w[at + 2] == kDecorationXfbBuffer || w[at + 2] == kDecorationXfbStride || w[at + 2] == kDecorationOffset) &&
-        buffered.count(w[at + 1]))
+    if (op == spv::OpCapability && in.word(1) == spv::CapabilityTransformFeedback) haveCapability = true;
+    if (op == spv::OpExecutionMode && in.word(1) == m.entryId && in.word(2) == spv::ExecutionModeXfb) return;
+    if (op == spv::OpDecorate && n >= 3 &&
+        (in.word(2) == spv::DecorationXfbBuffer || in.word(2) == spv::DecorationXfbStride ||
+         in.word(2) == spv::DecorationOffset) &&
+        buffered.count(in.word(1)))
       return;  // replaced by ours
-    out.insert(out.end(), w.begin() + long(at), w.begin() + long(at + n));
+    appendInstruction(out, in);
   });
   return out;
 }

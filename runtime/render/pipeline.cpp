@@ -24,8 +24,6 @@ VkPrimitiveTopology topology(Primitive p) {
   }
 }
 
-constexpr uint32_t kStorageInput = 1, kStorageOutput = 3;  // SPIR-V storage classes
-
 const VkFormat kFloatFormats[] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT,
                                   VK_FORMAT_R32G32B32A32_SFLOAT};
 
@@ -80,10 +78,12 @@ RenderPipelines::RenderPipelines(vk::VulkanDevice& device, const RenderApi& api,
     vertexModule_ = makeModule(vk, dev, *desc_.vertexSpirv);
     // Vulkan leaves the components of a fragment input that the vertex
     // stage does not write undefined; OpenGL reads them as (0, 0, 0, 1).
-    fragmentModule_ = makeModule(vk, dev, fitFragmentInputs(*desc_.fragmentSpirv, interfaceComponents(*desc_.vertexSpirv, kStorageOutput)));
+    fragmentModule_ = makeModule(
+        vk, dev,
+        fitFragmentInputs(*desc_.fragmentSpirv, interfaceComponents(*desc_.vertexSpirv, spv::StorageClassOutput)));
     // The optimizer may have removed inputs the reflection lists; an
     // attribute for one of them draws the validation layer's warning.
-    for (auto [location, components] : interfaceComponents(*desc_.vertexSpirv, kStorageInput))
+    for (auto [location, components] : interfaceComponents(*desc_.vertexSpirv, spv::StorageClassInput))
       vertexInputs_.insert(location);
   } catch (...) {
     destroy();

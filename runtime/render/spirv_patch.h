@@ -4,6 +4,8 @@
 // (both compiled to set 0) can share one pipeline layout.
 #pragma once
 
+#include <spirv/unified1/spirv.hpp>
+
 #include <cstdint>
 #include <map>
 #include <string>
@@ -39,9 +41,9 @@ std::vector<uint32_t> privatizeOutputs(const std::vector<uint32_t>& words, const
 
 namespace cgvk::render {
 // The number of components of each Location-decorated variable of `storage`
-// (1: Input, 3: Output) that the first entry point lists in its interface,
-// by location; a matrix or array counts 0 (it is never widened).
-std::map<uint32_t, uint32_t> interfaceComponents(const std::vector<uint32_t>& words, uint32_t storage);
+// (Input or Output) that the first entry point lists in its interface, by
+// location; a matrix or array counts 0 (it is never widened).
+std::map<uint32_t, uint32_t> interfaceComponents(const std::vector<uint32_t>& words, spv::StorageClass storage);
 
 // Gives each fragment input the width `written[location]` (what the vertex
 // module writes there) and, at its loads, the declared width back: a wider
