@@ -533,6 +533,12 @@ TEST(CgNames, TypesResourcesAndEnums) {
   EXPECT_EQ(cgGetResource("TEX3"), CG_TEX3);
   EXPECT_EQ(cgGetResource("HPOS"), CG_HPOS);
   EXPECT_EQ(cgGetResource("bogus"), CG_UNDEFINED);
+  // A semantic that is no resource name stands for its canonical spelling's
+  // resource (VPOS is WPOS, DEPR DEPTH); digits past any run name none.
+  EXPECT_EQ(cgGetResource("vpos"), CG_WPOS);
+  EXPECT_EQ(cgGetResource("DEPR"), CG_DEPTH0);
+  EXPECT_EQ(cgGetResource("FOGC"), CG_FOG0);
+  EXPECT_EQ(cgGetResource("TEXCOORD99999999999"), CG_UNDEFINED);
   EXPECT_STREQ(cgGetEnumString(CG_UNIFORM), "CG_UNIFORM");
   EXPECT_STREQ(cgGetEnumString(CG_COLUMN_MAJOR), "CG_COLUMN_MAJOR");
   EXPECT_EQ(cgGetEnumString(static_cast<CGenum>(1)), nullptr);

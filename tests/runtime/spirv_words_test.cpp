@@ -166,6 +166,18 @@ std::vector<Walk> walks() {
       {"remapClipDepth", [](const auto& w) { render::remapClipDepth(w); }, kPatchNotModule, kPatchMalformed},
       {"moveDescriptorSet", [](const auto& w) { render::moveDescriptorSet(w, 0, 1); }, kPatchNotModule,
        kPatchMalformed},
+      {"privatizeOutputs", [](const auto& w) { render::privatizeOutputs(w, {}); }, kPatchNotModule,
+       kPatchMalformed},
+      {"fitFragmentInputs", [](const auto& w) { render::fitFragmentInputs(w, {}); }, kPatchNotModule,
+       kPatchMalformed},
+      {"relocateVaryings", [](const auto& w) { program::relocateVaryings(w, {}, {}); }, kScanNotModule,
+       kScanMalformed},
+      {"addCapture",
+       [](const auto& w) {
+         Reflection r;
+         program::addCapture(w, r);
+       },
+       kScanNotModule, kScanMalformed},
   };
 }
 
