@@ -1,6 +1,6 @@
 # What `cmake --install` puts under the prefix:
 #   bin/                  cgc, cgvk-run, cgvk-preset
-#   include/cgvk/         compiler.h, reflection.h, diagnostics.h, runtime.h (C++)
+#   include/cgvk/         compiler.h, reflection.h, diagnostics.h, semantics.h, runtime.h (C++)
 #   include/Cg/           cg.h, cgVK.h (the Cg runtime's C API)
 #   lib/                  libcgvk-compiler.a, libcgvk-runtime.a, libcgvk-render.a, libcgvk-cg.a
 #   lib/cmake/cgvk/       find_package(cgvk): cgvk::compiler, cgvk::runtime, cgvk::render, cgvk::cg
