@@ -30,7 +30,7 @@ struct SpirvErrors {
 };
 
 // The first word of an instruction of `count` words.
-constexpr uint32_t instructionWord(spv::Op op, uint32_t count) { return (count << 16) | uint32_t(op); }
+constexpr uint32_t instructionWord(spv::Op op, uint32_t count) { return (count << spv::WordCountShift) | uint32_t(op); }
 
 // One instruction of a module, as the walk hands it out.
 class Instruction {
