@@ -6,7 +6,6 @@
 #include "spirv_tools/spirv_tools.h"
 #include "cgvk/compiler.h"
 #include "diag/diag.h"
-#include "lex/type_names.h"
 #include "preprocess/preprocess.h"
 #include "sema/sema.h"
 #include "lower/lower.h"
@@ -182,31 +181,5 @@ PreprocessOutput preprocessOnly(std::string_view source, std::string_view fileNa
 std::string disassemble(const std::vector<uint32_t>& spirv) { return spirv_tools::disassemble(spirv); }
 
 const char* versionString() { return CGVK_VERSION; }
-
-const char* stageName(Stage stage) { return stage == Stage::Vertex ? "vertex" : "fragment"; }
-
-const char* scalarName(ScalarKind kind) {
-  switch (kind) {
-    case ScalarKind::Float: return "float";
-    case ScalarKind::Half: return "half";
-    case ScalarKind::Fixed: return "fixed";
-    case ScalarKind::Int: return "int";
-    case ScalarKind::UInt: return "unsigned int";
-    case ScalarKind::Bool: return "bool";
-  }
-  return "float";
-}
-
-bool parseValueType(std::string_view name, ValueType* type) {
-  std::optional<BuiltinTypeName> t = builtinTypeName(name);
-  if (!t || t->kind > BuiltinTypeName::Kind::Matrix) return false;
-  *type = ValueType{};
-  type->scalar = t->scalar;
-  type->rows = t->rows;
-  type->columns = t->cols;
-  type->matrix = t->kind == BuiltinTypeName::Kind::Matrix;
-  type->name = std::string(name);
-  return true;
-}
 
 }  // namespace cgvk

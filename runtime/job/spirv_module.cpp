@@ -10,7 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cgvk/runtime.h"
+#include "cgvk/semantics.h"
 #include "program/spirv_scan.h"
+#include "program/spirv_words.h"
 #include "program/varyings.h"
 
 namespace cgvk::run {
@@ -109,8 +111,8 @@ void overlayUniforms(Reflection& module, const Reflection& given) {
     if (m->type.components() != g.type.components() || m->type.matrix != g.type.matrix ||
         m->arraySize != g.arraySize || (g.arraySize && m->arrayStride != g.arrayStride) ||
         (g.type.matrix && (m->rowMajor != g.rowMajor || m->matrixStride != g.matrixStride)))
-      throw Error(what + " (" + program::typeName(g.type) + ") does not match the module's member '" + m->path +
-                  "' there (" + program::typeName(m->type) + ")");
+      throw Error(what + " (" + typeName(g.type) + ") does not match the module's member '" + m->path +
+                  "' there (" + typeName(m->type) + ")");
   }
   if (module.uniforms.empty() && module.uniformBlockSize == 0) {
     // The block the reflection describes keeps its binding, which the module no longer uses.
@@ -127,11 +129,11 @@ std::vector<uint32_t> readSpirv(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw Error(path + ": cannot read the file: " + std::strerror(errno));
   std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  if (bytes.size() < 20 || bytes.size() % 4 != 0)
+  if (bytes.size() < 4 * program::kSpirvHeaderWords || bytes.size() % 4 != 0)
     throw Error(path + ": not a SPIR-V binary (" + std::to_string(bytes.size()) + " bytes, not a whole number of words)");
   std::vector<uint32_t> words(bytes.size() / 4);
   std::memcpy(words.data(), bytes.data(), bytes.size());
-  if (words[0] != 0x07230203u) throw Error(path + ": not a SPIR-V binary (no magic number)");
+  if (words[0] != spv::MagicNumber) throw Error(path + ": not a SPIR-V binary (no magic number)");
   return words;
 }
 
@@ -251,18 +253,19 @@ CompileResult fragmentModule(const std::string& spirvPath, const std::string& re
   for (Varying& in : result.reflection.inputs) {
     if (!in.builtin.empty() || in.semantic.empty()) continue;
     for (const Varying& out : vertex.outputs) {
-      if (out.location < 0 || program::canonicalSemantic(out.semantic) != program::canonicalSemantic(in.semantic)) continue;
+      if (out.location < 0 || canonicalSemantic(out.semantic) != canonicalSemantic(in.semantic)) continue;
       moves[in.location] = out.location;
       in.location = out.location;
       break;
     }
   }
-  std::map<int32_t, int32_t> targets;  // COLORn draws into render target n
+  std::map<int32_t, int32_t> targets;  // COLORn draws into render target n, its location
   for (Varying& out : result.reflection.outputs) {
-    std::string semantic = program::canonicalSemantic(out.semantic);
-    if (!out.builtin.empty() || semantic.rfind("COLOR", 0) != 0 || semantic.size() != 6) continue;
-    targets[out.location] = semantic[5] - '0';
-    out.location = semantic[5] - '0';
+    if (!out.builtin.empty()) continue;
+    std::optional<SemanticInfo> target = resolveSemantic(out.semantic, SemanticUse::FragmentOut);
+    if (!target || target->location < 0) continue;
+    targets[out.location] = target->location;
+    out.location = target->location;
   }
   result.spirv = program::relocateVaryings(program::withoutUserSemantics(result.spirv), moves, targets);
   return result;

@@ -119,4 +119,8 @@ const char* scalarName(ScalarKind kind);
 // grammar/types.def); false for any other name (a sampler, a struct, a typo).
 bool parseValueType(std::string_view name, ValueType* type);
 
+// The Cg spelling of a type: its name, or for a type without one the
+// spelling of its shape ("float3x4", "int2"), as cgc's listing prints it.
+std::string typeName(const ValueType& type);
+
 }  // namespace cgvk

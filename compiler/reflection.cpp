@@ -1,0 +1,41 @@
+// The names reflection.h gives stages, scalars and types: one spelling for
+// cgc's listing, the reflection JSON and the runtime's messages; and the
+// value type a name spells, for readers of reflection JSON.
+#include "cgvk/reflection.h"
+
+#include <optional>
+
+#include "lex/type_names.h"
+
+namespace cgvk {
+
+const char* stageName(Stage stage) { return stage == Stage::Vertex ? "vertex" : "fragment"; }
+
+const char* scalarName(ScalarKind kind) {
+  // Cg spells the unsigned scalar `unsigned int`; the other scalars, and the
+  // bases of every vector and matrix, as grammar/types.def does.
+  if (kind == ScalarKind::UInt) return "unsigned int";
+  return scalarBaseName(kind).data();  // a literal of the table: NUL-terminated
+}
+
+std::string typeName(const ValueType& type) {
+  if (!type.name.empty()) return type.name;
+  std::string s = scalarName(type.scalar);
+  if (type.matrix) return s + std::to_string(type.rows) + "x" + std::to_string(type.columns);
+  if (type.columns > 1) return s + std::to_string(type.columns);
+  return s;
+}
+
+bool parseValueType(std::string_view name, ValueType* type) {
+  std::optional<BuiltinTypeName> t = builtinTypeName(name);
+  if (!t || t->kind > BuiltinTypeName::Kind::Matrix) return false;
+  *type = ValueType{};
+  type->scalar = t->scalar;
+  type->rows = t->rows;
+  type->columns = t->cols;
+  type->matrix = t->kind == BuiltinTypeName::Kind::Matrix;
+  type->name = std::string(name);
+  return true;
+}
+
+}  // namespace cgvk
