@@ -28,10 +28,11 @@ add_dependencies(cgvk_runtime_tests cgc cgvk-run)
 set(CGVK_TEST_ENV "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")
 gtest_discover_tests(cgvk_runtime_tests PROPERTIES LABELS runtime ENVIRONMENT "${CGVK_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
+include(lit/LitTools.cmake)  # lit, FileCheck and the other tools lit tests run
+
 # cgc's lit tests: every option and profile (tests/cgc, docs/cgc.md).
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME cgc_lit COMMAND ${Python3_EXECUTABLE} /usr/lib/llvm-14/build/utils/lit/lit.py -sv
-  ${CMAKE_CURRENT_SOURCE_DIR}/cgc --param cgc=$<TARGET_FILE:cgc> --param out=${CMAKE_BINARY_DIR}/tests-cgc)
+add_test(NAME cgc_lit COMMAND ${CGVK_LIT_COMMAND} -sv ${CMAKE_CURRENT_SOURCE_DIR}/cgc ${CGVK_LIT_PARAMS}
+  --param cgc=$<TARGET_FILE:cgc> --param out=${CMAKE_BINARY_DIR}/tests-cgc)
 set_tests_properties(cgc_lit PROPERTIES LABELS cgc TIMEOUT 600)
 add_subdirectory(shaders)  # cgvk_add_shaders and its depfiles
 

@@ -3,6 +3,9 @@
 #   python3 /usr/lib/llvm-14/build/utils/lit/lit.py -sv tests/conformance \
 #     --param bin=build/bin --param out=build/conformance
 #
+# FileCheck, not, spirv-val, spirv-dis and glslangValidator come from
+# tests/lit/tool_paths.py (the paths CMake found, or a search of its own).
+#
 # Tests listed in known-failures.txt run as XFAIL: a failure is expected and
 # reported as such, an unexpected pass (XPASS) fails the suite so the entry
 # gets removed once the compiler is fixed.
@@ -12,6 +15,8 @@ import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, 'tools'))
+sys.path.insert(0, os.path.join(os.path.dirname(here), 'lit'))
+import tool_paths  # noqa: E402
 from conformance_format import ConformanceTest, read_known_failures  # noqa: E402
 
 
@@ -40,25 +45,20 @@ except (OSError, subprocess.SubprocessError):
 if '--spirv' in run_help:
     config.available_features.add('cgvk-run-spirv')
 
-llvm_bin = '/usr/lib/llvm-14/bin'
-py = 'python3 '
+py = sys.executable + ' '
 config.substitutions += [
     ('%exec', py + os.path.join(here, 'run_exec.py') + ' --cgvk-run ' + cgvk_run),
     ('%render', py + os.path.join(here, 'run_render.py') + ' --cgvk-run ' + cgvk_run),
     ('%diag', py + os.path.join(here, 'run_diag.py') + ' --cgc ' + cgc),
     ('%roundtrip', py + os.path.join(here, 'run_peer.py') + ' roundtrip --cgc ' + cgc + ' --cgvk-run ' + cgvk_run),
     ('%differential', py + os.path.join(here, 'run_peer.py') + ' differential --cgc ' + cgc + ' --cgvk-run ' + cgvk_run),
-    ('%exit', py + os.path.join(here, 'tools', 'exit_status.py')),
     ('%cgvk-run', cgvk_run),
     ('%cgc', cgc),
     ('%inputs', os.path.join(here, 'Inputs')),
-    ('FileCheck', os.path.join(llvm_bin, 'FileCheck')),
 ]
-config.environment['PATH'] = llvm_bin + os.pathsep + os.environ.get('PATH', '')
+tool_paths.configure(config, lit_config)
 config.environment['VK_DRIVER_FILES'] = os.environ.get('VK_DRIVER_FILES', '/usr/share/vulkan/icd.d/lvp_icd.x86_64.json')
 config.environment['LP_NUM_THREADS'] = '1'
-# The runners import each other; keep their bytecode out of the source tree.
-config.environment['PYTHONDONTWRITEBYTECODE'] = '1'
 config.environment['CGVK_CONF_RECORDS'] = os.path.join(out, 'precision')
 if 'CGVK_DEVICE' in os.environ:
     config.environment['CGVK_DEVICE'] = os.environ['CGVK_DEVICE']

@@ -1,6 +1,6 @@
 // cgc run in process: exit statuses, where output goes, -E and -M, and the
 // messages of bad command lines. Compiles of whole programs are tested by
-// the lit tests in tests/cgc/compile.
+// the lit tests in tests/cgc.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """run_suite.py: runs the conformance suite with lit and writes its summary.
 
-    run_suite.py --bin BUILD/bin --out BUILD/conformance [-j N] [lit paths or options...]
+    run_suite.py --bin BUILD/bin --out BUILD/conformance [--lit LIT] [--param NAME=PATH...] [-j N] [lit paths or options...]
 
 What `ctest -L conformance` runs. Writes OUT/summary.md (tests per area:
 passed, failed, known failures, unexpected passes; the execution tests'
@@ -20,6 +20,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SUITE = os.path.dirname(HERE)
+# lit as Debian's llvm-14-tools installs it, where --lit (CMake's find) names none.
 LIT = '/usr/lib/llvm-14/build/utils/lit/lit.py'
 
 
@@ -62,6 +63,8 @@ def main():
     ap.add_argument('--out', required=True)
     ap.add_argument('--lit', default=LIT)
     ap.add_argument('-j', default='2')
+    # NAME=PATH for lit, as CMake passes the tools it found (tests/lit/tool_paths.py).
+    ap.add_argument('--param', action='append', default=[])
     ap.add_argument('rest', nargs='*')
     args = ap.parse_args()
     out = os.path.abspath(args.out)
@@ -74,7 +77,7 @@ def main():
     options = [a for a in args.rest if a.startswith('-')]
     start = time.time()
     cmd = [sys.executable, args.lit, '-s', '-j', args.j, '-o', results,
-           '--param', 'bin=' + os.path.abspath(args.bin), '--param', 'out=' + out] + options + paths
+           '--param', 'bin=' + os.path.abspath(args.bin), '--param', 'out=' + out] + ['--param=' + p for p in args.param] + options + paths
     status = subprocess.call(cmd)
     elapsed = time.time() - start
     write_summary(out, results, records, elapsed)
