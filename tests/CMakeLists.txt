@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+add_subdirectory(support)  # cgvk_test_support: files, folders, programs, the device
 
 # Compiler unit tests: no device needed.
 file(GLOB CGVK_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
@@ -8,9 +9,8 @@ add_executable(cgvk_unit_tests ${CGVK_UNIT_TESTS})
 target_sources(cgvk_unit_tests PRIVATE $<TARGET_OBJECTS:cgvk_layer_tool_cgc>)
 target_include_directories(cgvk_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/compiler ${PROJECT_SOURCE_DIR}/grammar
   ${PROJECT_SOURCE_DIR}/tools/cgc)
-target_link_libraries(cgvk_unit_tests PRIVATE cgvk_compiler cgvk_warnings GTest::gtest_main nlohmann_json::nlohmann_json
-  SPIRV-Tools-static SPIRV-Headers::SPIRV-Headers)
-target_compile_definitions(cgvk_unit_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(cgvk_unit_tests PRIVATE cgvk_compiler cgvk_test_support cgvk_warnings GTest::gtest_main
+  nlohmann_json::nlohmann_json SPIRV-Tools-static SPIRV-Headers::SPIRV-Headers)
 gtest_discover_tests(cgvk_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Runtime tests: run programs on lavapipe with the validation layer on.
@@ -18,10 +18,8 @@ file(GLOB CGVK_RUNTIME_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runti
   ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_test.cpp)
 add_executable(cgvk_runtime_tests ${CGVK_RUNTIME_TESTS})
 target_include_directories(cgvk_runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgvk_runtime_tests PRIVATE cgvk_job cgvk_warnings GTest::gtest_main
+target_link_libraries(cgvk_runtime_tests PRIVATE cgvk_job cgvk_test_support cgvk_warnings GTest::gtest_main
   nlohmann_json::nlohmann_json)
-target_compile_definitions(cgvk_runtime_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CGVK_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 add_dependencies(cgvk_runtime_tests cgc cgvk-run)
 # Every device test runs on lavapipe, whatever else the machine has. One
 # variable only: gtest_discover_tests splits a list-valued ENVIRONMENT.

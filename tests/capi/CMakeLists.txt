@@ -4,8 +4,7 @@
 add_executable(cgvk_capi_tests capi_program_test.cpp capi_run_test.cpp capi_misuse_test.cpp capi_batch_test.cpp
   capi_draw_test.cpp)
 target_include_directories(cgvk_capi_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(cgvk_capi_tests PRIVATE cgvk_cg cgvk_warnings GTest::gtest_main)
-target_compile_definitions(cgvk_capi_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(cgvk_capi_tests PRIVATE cgvk_cg cgvk_test_support cgvk_warnings GTest::gtest_main)
 # gtest_discover_tests flattens list-valued PROPERTIES (two environment
 # variables, two labels), so they are set on the discovered tests by a CTest
 # include file that runs after the discovery's own.
@@ -19,6 +18,7 @@ add_executable(cgvk_capi_keyframe_loop keyframe_loop_test.c)
 set_target_properties(cgvk_capi_keyframe_loop PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
   LINKER_LANGUAGE CXX)
 target_compile_options(cgvk_capi_keyframe_loop PRIVATE -Wall -Wextra -Wpedantic)
+target_include_directories(cgvk_capi_keyframe_loop PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(cgvk_capi_keyframe_loop PRIVATE cgvk_cg m)
 add_test(NAME capi.keyframe_loop
   COMMAND cgvk_capi_keyframe_loop ${PROJECT_SOURCE_DIR}/samples/keyframe/C6E3v_keyFrame.cg)
@@ -29,6 +29,7 @@ add_executable(cgvk_capi_draw_quad draw_quad_test.c)
 set_target_properties(cgvk_capi_draw_quad PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
   LINKER_LANGUAGE CXX)
 target_compile_options(cgvk_capi_draw_quad PRIVATE -Wall -Wextra -Wpedantic)
+target_include_directories(cgvk_capi_draw_quad PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(cgvk_capi_draw_quad PRIVATE cgvk_cg m)
 add_test(NAME capi.draw_quad COMMAND cgvk_capi_draw_quad)
 set_tests_properties(capi.draw_quad PROPERTIES LABELS "capi;runtime" ENVIRONMENT "${CGVK_TEST_ENV}")

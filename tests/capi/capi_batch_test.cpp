@@ -9,20 +9,11 @@
 #include <vector>
 
 #include "capi/capi_support.h"
+#include "support/floats.h"
 
-using namespace capi_test;
+using namespace cgvk::test;
 
 namespace {
-
-// Units in the last place between two floats (a sign change counts as far).
-int64_t ulps(float a, float b) {
-  if (a == b) return 0;
-  int32_t ia, ib;
-  std::memcpy(&ia, &a, 4);
-  std::memcpy(&ib, &b, 4);
-  if ((ia < 0) != (ib < 0)) return std::fabs(a - b) < 1e-30f ? 0 : INT32_MAX;
-  return std::llabs(int64_t(ia) - int64_t(ib));
-}
 
 // n vertices of key frames A and B, colours and texture coordinates.
 struct Frames {

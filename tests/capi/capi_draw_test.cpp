@@ -5,7 +5,7 @@
 
 #include "capi/capi_support.h"
 
-using namespace capi_test;
+using namespace cgvk::test;
 
 namespace {
 

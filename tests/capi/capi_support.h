@@ -6,23 +6,15 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "Cg/cg.h"
 #include "Cg/cgVK.h"
+#include "support/files.h"
 
-namespace capi_test {
+namespace cgvk::test {
 
-inline std::string seedPath(const char* name) { return std::string(CGVK_SOURCE_DIR) + "/samples/keyframe/" + name; }
-
-inline std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+inline std::string seedPath(const char* name) { return sourcePath(std::string("samples/keyframe/") + name); }
 
 // Expects the calling thread's error to be `expected`, and clears it.
 #define EXPECT_CG_ERROR(expected) EXPECT_EQ(cgGetError(), (expected)) << cgGetErrorString(expected)
@@ -87,4 +79,4 @@ inline CGprogram CgTest::boundKeyFrame(const float* a, const float* b, const flo
   return p;
 }
 
-}  // namespace capi_test
+}  // namespace cgvk::test

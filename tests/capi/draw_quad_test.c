@@ -16,6 +16,8 @@
 #include <Cg/cg.h>
 #include <Cg/cgVK.h>
 
+#include "support/cg_check.h"
+
 #define SIDE 8
 
 static const char *vertexSource =
@@ -26,23 +28,12 @@ static const char *vertexSource =
 static const char *fragmentSource =
     "float4 main(float4 col : COLOR, uniform float blue) : COLOR { return float4(col.rg, blue, 1); }\n";
 
-static int failures = 0;
-
 static void expected(int i, int j, float *want) {
   const int inside = i >= 2 && i <= 5 && j >= 1 && j <= 3;
   want[0] = inside ? (float)(2 * i + 1) / 16.0f : 0.125f;
   want[1] = inside ? 1.0f - (float)(2 * j + 1) / 16.0f : 0.0f;
   want[2] = inside ? 0.25f : 0.0f;
   want[3] = 1.0f;
-}
-
-static void checkError(const char *during) {
-  CGerror error;
-  const char *text = cgGetLastErrorString(&error);
-  if (error != CG_NO_ERROR) {
-    fprintf(stderr, "FAIL Cg error during %s: %s\n", during, text);
-    ++failures;
-  }
 }
 
 int main(void) {

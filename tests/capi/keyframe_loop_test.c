@@ -15,25 +15,16 @@
 #include <Cg/cg.h>
 #include <Cg/cgVK.h>
 
+#include "support/cg_check.h"
+
 #define VERTICES 6
 #define FRAMES 4    /* key frames in the looping sequence */
 #define SEGMENTS 6  /* hand-overs to run: more than FRAMES, so the sequence wraps */
 #define STEPS 4     /* weight steps per segment: 0, 1/4, ..., 1 */
 
-static int failures = 0;
-
 static void check(int ok, const char *what, int segment, int step, int vertex) {
   if (!ok && failures++ < 20)
     fprintf(stderr, "FAIL %s (segment %d, step %d, vertex %d)\n", what, segment, step, vertex);
-}
-
-static void checkError(const char *during) {
-  CGerror error;
-  const char *text = cgGetLastErrorString(&error);
-  if (error != CG_NO_ERROR) {
-    fprintf(stderr, "FAIL Cg error during %s: %s\n", during, text);
-    ++failures;
-  }
 }
 
 /* Key frame f, vertex v: a pose that differs per frame and per vertex. */

@@ -10,7 +10,7 @@
 namespace cgvk {
 namespace {
 
-using namespace cgvk::testing;
+using namespace cgvk::test;
 
 const char* kRich = R"(
 struct Lamp { float3 color; float power; };

@@ -18,12 +18,12 @@
 namespace cgvk {
 namespace {
 
-using namespace cgvk::testing;
+using namespace cgvk::test;
 using json = nlohmann::json;
 using Vec3 = std::array<double, 3>;
 
-const std::string kRun = std::string(CGVK_BIN_DIR) + "/cgvk-run";
-const std::string kSamples = std::string(CGVK_SOURCE_DIR) + "/samples/keyframe/";
+const std::string kRun = binPath("cgvk-run");
+const std::string kSamples = sourcePath("samples/keyframe/");
 
 struct RunResult {
   int status = -1;
@@ -34,15 +34,12 @@ struct RunResult {
 // Runs cgvk-run on `source` with `job`; stdout is parsed as JSON when the
 // run succeeds.
 RunResult cgvkRun(const std::string& source, const std::string& entry, const json& job) {
-  std::string dir = tempDir();
-  writeFile(dir + "/job.json", job.dump());
+  TempDir dir("seed");
+  ToolRun run = runTool(kRun + " " + source + " -entry " + entry + " --validation --job " + dir.write("job.json", job.dump()));
   RunResult r;
-  // In a subshell, since runCommand adds its own 2>&1.
-  r.status = runCommand("(" + kRun + " " + source + " -entry " + entry + " --validation --job " + dir + "/job.json > " +
-                        dir + "/out.json 2> " + dir + "/err.txt)");
-  r.errors = readFile(dir + "/err.txt");
-  if (r.status == 0) r.output = json::parse(readFile(dir + "/out.json"), nullptr, false);
-  runCommand("rm -rf " + dir);
+  r.status = run.status;
+  r.errors = run.err;
+  if (r.status == 0) r.output = json::parse(run.out, nullptr, false);
   return r;
 }
 
@@ -209,13 +206,12 @@ TEST(Seed, BadJobsGetOneMessageAndExitTwo) {
 }
 
 TEST(Seed, CompileErrorsPrintCgcDiagnosticsAndExitOne) {
-  std::string dir = tempDir();
-  writeFile(dir + "/undefined.cg",
-            "void main(float4 p : POSITION,\n          out float4 o : POSITION)\n{\n  o = q;\n}\n");
-  RunResult r = cgvkRun(dir + "/undefined.cg", "main", json::object());
+  TempDir dir("seed");
+  std::string source =
+      dir.write("undefined.cg", "void main(float4 p : POSITION,\n          out float4 o : POSITION)\n{\n  o = q;\n}\n");
+  RunResult r = cgvkRun(source, "main", json::object());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.errors.find("undefined.cg(4) : error C1008"), std::string::npos) << r.errors;
-  runCommand("rm -rf " + dir);
 }
 
 }  // namespace

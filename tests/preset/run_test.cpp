@@ -4,28 +4,20 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "preset/runner.h"
+#include "support/device.h"
+#include "support/files.h"
+#include "support/process.h"
 
 namespace cgvk::preset {
 namespace {
 
 using Rgb = std::array<int, 3>;
 
-std::shared_ptr<Device> device() {
-  static std::shared_ptr<Device> d = [] {
-    DeviceOptions o;
-    o.validation = true;
-    return Device::create(o);
-  }();
-  return d;
-}
+std::shared_ptr<Device> device() { return test::sharedDevice(); }
 
-std::string presetPath(const std::string& name) { return std::string(CGVK_SOURCE_DIR) + "/tests/preset/presets/" + name; }
+std::string presetPath(const std::string& name) { return test::sourcePath("tests/preset/presets/" + name); }
 
 Rgb rgb(const Image& img, uint32_t x, uint32_t y) {
   auto p = img.pixel8(x, y);
@@ -223,22 +215,15 @@ struct Cli {
   std::string err;
 };
 
-// A temporary file of the running test's own (ctest runs tests in parallel).
+// A temporary file of the running test's own, in the test program's folder.
 std::string tempFile(const std::string& suffix) {
-  return testing::TempDir() + "cgvk_preset_" + testing::UnitTest::GetInstance()->current_test_info()->name() + suffix;
+  static const test::TempDir dir("preset");
+  return dir.path(std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) + suffix);
 }
 
 Cli cgvkPreset(const std::string& args) {
-  std::string errFile = tempFile("_stderr.txt");
-  std::string cmd = std::string(CGVK_BIN_DIR) + "/cgvk-preset " + args + " > /dev/null 2> " + errFile;
-  Cli r;
-  int s = std::system(cmd.c_str());
-  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  std::ifstream in(errFile);
-  std::stringstream text;
-  text << in.rdbuf();
-  r.err = text.str();
-  return r;
+  test::ToolRun run = test::runTool(test::binPath("cgvk-preset") + " " + args);
+  return {run.status, run.err};
 }
 
 std::string inputPng() {
@@ -302,8 +287,8 @@ TEST(PresetCli, Diagnostics) {
 
 TEST(PresetCli, CompileErrorsAreTheCompilersMessages) {
   std::string dir = tempFile("_");
-  std::ofstream(dir + "broken.cg") << "float4 main_fragment() : COLOR { return undefined_name; }\n";
-  std::ofstream(dir + "broken.cgp") << "shaders = 1\nshader0 = " << dir << "broken.cg\n";
+  test::writeFile(dir + "broken.cg", "float4 main_fragment() : COLOR { return undefined_name; }\n");
+  test::writeFile(dir + "broken.cgp", "shaders = 1\nshader0 = " + dir + "broken.cg\n");
   Cli r = cgvkPreset(dir + "broken.cgp " + inputPng() + " " + dir + "broken.png");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("pass 0: cannot compile main_vertex"), std::string::npos) << r.err;

@@ -3,9 +3,7 @@
 file(GLOB CGVK_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(cgvk_render_tests ${CGVK_RENDER_TESTS})
 target_include_directories(cgvk_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgvk_render_tests PRIVATE cgvk_render cgvk_warnings GTest::gtest_main)
-target_compile_definitions(cgvk_render_tests PRIVATE CGVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CGVK_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+target_link_libraries(cgvk_render_tests PRIVATE cgvk_render cgvk_test_support cgvk_warnings GTest::gtest_main)
 gtest_discover_tests(cgvk_render_tests PROPERTIES LABELS render ENVIRONMENT "${CGVK_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 add_dependencies(cgvk_render_tests cgvk-run)
 if(TARGET cgvk_keyframe)  # absent with -DCGVK_BUILD_SAMPLES=OFF; its test then skips

@@ -7,7 +7,6 @@
 // Kd (0.15 + diffuse) + specular = (0.7332, 0.3846, 0.1909). The centre
 // pixel of a 64x64 picture looks 1/64 off the axis, which moves these by
 // less than 0.01; the tolerance is 0.02.
-#include <cstdlib>
 #include <filesystem>
 
 #include "render_fixture.h"
@@ -15,12 +14,10 @@
 namespace cgvk::test {
 namespace {
 
-TEST(BulgeSample, FrontOfTheSphereHasTheHandComputedLitColour) {
-  if (!std::filesystem::exists(std::string(CGVK_BIN_DIR) + "/cgvk_bulge"))
-    GTEST_SKIP() << "the samples are not built (CGVK_BUILD_SAMPLES=OFF)";
-  std::string out = testing::TempDir() + "cgvk_bulge";
-  std::string cmd = std::string(CGVK_BIN_DIR) + "/cgvk_bulge --out " + out + " --size 64 --frames 4 --validation > /dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+using BulgeSample = SampleTest;
+
+TEST_F(BulgeSample, FrontOfTheSphereHasTheHandComputedLitColour) {
+  ASSERT_EQ(runSample("cgvk_bulge", "--size 64 --frames 4 --validation"), 0);
   Image strip = Image::load(out + "/strip.png");
   ASSERT_EQ(strip.width(), 256u);
   auto c = strip.pixel(32, 32);

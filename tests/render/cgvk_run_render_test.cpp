@@ -1,22 +1,25 @@
 // cgvk-run's rendering path: a job drawn to a PNG, then the PNG's pixels
 // checked against the geometry by hand (as in render_test.cpp).
-#include <cstdlib>
-
 #include "render_fixture.h"
 
 namespace cgvk::test {
 namespace {
 
+// cgvk-run drawing flat.cg's flatV and the fragment program `fragmentEntry`, then `rest`.
+std::string drawFlat(const std::string& fragmentEntry, const std::string& rest) {
+  return binPath("cgvk-run") + " " + programPath("flat.cg") + " -entry flatV --fragment " + programPath("flat.cg") +
+         " -fentry " + fragmentEntry + " " + rest;
+}
+
 int runCgvkRun(const std::string& fragmentEntry, const std::string& job, const std::string& png,
                const std::string& size) {
-  std::string cmd = std::string(CGVK_BIN_DIR) + "/cgvk-run " + programPath("flat.cg") + " -entry flatV --fragment " +
-                    programPath("flat.cg") + " -fentry " + fragmentEntry + " --job " + programPath(job.c_str()) +
-                    " --png " + png + " --size " + size + " --validation > /dev/null";
-  return std::system(cmd.c_str());
+  return runCommand(drawFlat(fragmentEntry, "--job " + programPath(job) + " --png " + png + " --size " + size +
+                                                " --validation > /dev/null"));
 }
 
 TEST(CgvkRunRender, IndexedUpperHalfWithClearColour) {
-  std::string png = testing::TempDir() + "cgvk_run_upper.png";
+  TempDir dir("cgvk-run-render");
+  std::string png = dir.path("upper.png");
   ASSERT_EQ(runCgvkRun("flatF", "upper_half.job.json", png, "8x6"), 0);
   Image img = Image::load(png);
   ASSERT_EQ(img.width(), 8u);
@@ -28,7 +31,8 @@ TEST(CgvkRunRender, IndexedUpperHalfWithClearColour) {
 }
 
 TEST(CgvkRunRender, TextureFromPngFileUGrowsRight) {
-  std::string png = testing::TempDir() + "cgvk_run_tex.png";
+  TempDir dir("cgvk-run-render");
+  std::string png = dir.path("tex.png");
   ASSERT_EQ(runCgvkRun("texturedF", "textured.job.json", png, "4x2"), 0);
   Image img = Image::load(png);
   EXPECT_EQ(img.pixel8(0, 1), (std::array<uint8_t, 4>{255, 0, 0, 255}));
@@ -38,16 +42,9 @@ TEST(CgvkRunRender, TextureFromPngFileUGrowsRight) {
 }
 
 TEST(CgvkRunRender, BadPrimitiveIsAJobError) {
-  std::string dir = testing::TempDir();
-  std::string job = dir + "cgvk_bad_primitive.json";
-  FILE* f = std::fopen(job.c_str(), "w");
-  ASSERT_NE(f, nullptr);
-  std::fputs("{\"primitive\": \"quads\", \"inputs\": {}}", f);
-  std::fclose(f);
-  std::string cmd = std::string(CGVK_BIN_DIR) + "/cgvk-run " + programPath("flat.cg") + " -entry flatV --fragment " +
-                    programPath("flat.cg") + " -fentry flatF --job " + job + " --png " + dir + "x.png 2> /dev/null";
-  int status = std::system(cmd.c_str());
-  EXPECT_EQ(WEXITSTATUS(status), 2);
+  TempDir dir("cgvk-run-render");
+  std::string job = dir.write("bad_primitive.json", "{\"primitive\": \"quads\", \"inputs\": {}}");
+  EXPECT_EQ(runCommand(drawFlat("flatF", "--job " + job + " --png " + dir.path("x.png") + " 2> /dev/null")), 2);
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 // its plot worked out from plot.cg's mapping: a point (f, w) lands at clip
 // (1.7 f - 0.85, 1.7 w - 0.85), i.e. pixel x = (1.7 f + 0.15) / 2 * N from
 // the left and y = (0.85 - 1.7 w + 1) / 2 * N from the top.
-#include <cstdlib>
 #include <filesystem>
 
 #include "render_fixture.h"
@@ -10,14 +9,10 @@
 namespace cgvk::test {
 namespace {
 
-TEST(InterpolationSample, PlotsTheThreeCurvesAndRendersPoses) {
-  const std::string model = "/usr/share/assimp/models/MD2/faerie.md2";
-  if (!std::filesystem::exists(model)) GTEST_SKIP() << "assimp-testmodels is not installed";
-  if (!std::filesystem::exists(std::string(CGVK_BIN_DIR) + "/cgvk_interpolation"))
-    GTEST_SKIP() << "the samples are not built (CGVK_BUILD_SAMPLES=OFF)";
-  std::string out = testing::TempDir() + "cgvk_interpolation";
-  std::string cmd = std::string(CGVK_BIN_DIR) + "/cgvk_interpolation --out " + out + " --size 50 --validation > /dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+using InterpolationSample = FaerieSampleTest;
+
+TEST_F(InterpolationSample, PlotsTheThreeCurvesAndRendersPoses) {
+  ASSERT_EQ(runSample("cgvk_interpolation", "--size 50 --validation"), 0);
   Image curves = Image::load(out + "/curves.png");
   ASSERT_EQ(curves.width(), 100u);
   // The step's top run (w = 1, f in 0.5..1) is row (0.85 - 1.7 + 1) / 2 * 100 = 7.5, so row 7 or 8

@@ -1,7 +1,6 @@
 // The key-frame sample, headless at a small size: it must run with the
 // validation layer on, write its pictures, and draw a lit, textured model
 // in the middle of the picture over the background colour.
-#include <cstdlib>
 #include <filesystem>
 
 #include "render_fixture.h"
@@ -9,15 +8,10 @@
 namespace cgvk::test {
 namespace {
 
-TEST(KeyframeSample, RunsFaerieHeadless) {
-  const std::string model = "/usr/share/assimp/models/MD2/faerie.md2";
-  if (!std::filesystem::exists(model)) GTEST_SKIP() << "assimp-testmodels is not installed";
-  if (!std::filesystem::exists(std::string(CGVK_BIN_DIR) + "/cgvk_keyframe"))
-    GTEST_SKIP() << "the samples are not built (CGVK_BUILD_SAMPLES=OFF)";
-  std::string out = testing::TempDir() + "cgvk_keyframe";
-  std::string cmd = std::string(CGVK_BIN_DIR) + "/cgvk_keyframe --model " + model + " --out " + out +
-                    " --size 48 --steps 2 --validation > /dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+using KeyframeSample = FaerieSampleTest;
+
+TEST_F(KeyframeSample, RunsFaerieHeadless) {
+  ASSERT_EQ(runSample("cgvk_keyframe", "--model " + model + " --size 48 --steps 2 --validation"), 0);
   Image grid = Image::load(out + "/frames.png");
   // run1..run6, 2 steps each: a 2 x 6 grid of 48-pixel pictures.
   ASSERT_EQ(grid.width(), 96u);

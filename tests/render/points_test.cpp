@@ -1,6 +1,5 @@
 // Points drawn at the size the vertex program writes to PSIZE, and the
 // particle sample headless.
-#include <cstdlib>
 #include <filesystem>
 
 #include "render_fixture.h"
@@ -28,13 +27,10 @@ TEST(RenderPoints, PsizeGivesTheSquare) {
     }
 }
 
-TEST(ParticlesSample, FountainRisesAboveTheNozzle) {
-  if (!std::filesystem::exists(std::string(CGVK_BIN_DIR) + "/cgvk_particles"))
-    GTEST_SKIP() << "the samples are not built (CGVK_BUILD_SAMPLES=OFF)";
-  std::string out = testing::TempDir() + "cgvk_particles";
-  std::string cmd = std::string(CGVK_BIN_DIR) + "/cgvk_particles --out " + out +
-                    " --size 32 --frames 4 --particles 300 --validation > /dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+using ParticlesSample = SampleTest;
+
+TEST_F(ParticlesSample, FountainRisesAboveTheNozzle) {
+  ASSERT_EQ(runSample("cgvk_particles", "--size 32 --frames 4 --particles 300 --validation"), 0);
   Image strip = Image::load(out + "/strip.png");
   ASSERT_EQ(strip.width(), 128u);
   ASSERT_EQ(strip.height(), 32u);

@@ -119,7 +119,8 @@ TEST(Render, IndexedPointsNeedPsizeAndLinesDraw) {
 TEST(Render, PngRoundTrip) {
   Image img(3, 2, {0.2f, 0.4f, 0.6f, 1.0f});
   img.setPixel(2, 1, {1, 0, 0, 0.5f});
-  std::string path = testing::TempDir() + "cgvk_roundtrip.png";
+  TempDir dir("render");
+  std::string path = dir.path("roundtrip.png");
   img.savePng(path);
   Image back = Image::load(path);
   ASSERT_EQ(back.width(), 3u);

@@ -5,7 +5,6 @@
 // +z) is Kd * (0.2 + 1) = (0.6, 0.84, 0.36). Picture 1 bends 0.3 rad per
 // joint: the tip is at x = -(sin 0.3 + sin 0.6 + sin 0.9 + sin 1.2) = -2.575,
 // clip x = -0.888, pixel 3 or 4, far left of the bind pose.
-#include <cstdlib>
 #include <filesystem>
 
 #include "render_fixture.h"
@@ -13,12 +12,10 @@
 namespace cgvk::test {
 namespace {
 
-TEST(SkinningSample, BindPoseIsStraightAndTheBendMovesTheTipLeft) {
-  if (!std::filesystem::exists(std::string(CGVK_BIN_DIR) + "/cgvk_skinning"))
-    GTEST_SKIP() << "the samples are not built (CGVK_BUILD_SAMPLES=OFF)";
-  std::string out = testing::TempDir() + "cgvk_skinning";
-  std::string cmd = std::string(CGVK_BIN_DIR) + "/cgvk_skinning --out " + out + " --size 64 --frames 4 --validation > /dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+using SkinningSample = SampleTest;
+
+TEST_F(SkinningSample, BindPoseIsStraightAndTheBendMovesTheTipLeft) {
+  ASSERT_EQ(runSample("cgvk_skinning", "--size 64 --frames 4 --validation"), 0);
   Image strip = Image::load(out + "/strip.png");
   ASSERT_EQ(strip.width(), 256u);
   auto lit = [&](uint32_t x, uint32_t y) { return strip.pixel8(x, y)[1] > 60; };  // background green is 13

@@ -8,9 +8,9 @@
 namespace cgvk {
 namespace {
 
-using namespace cgvk::testing;
+using namespace cgvk::test;
 
-const std::string kRun = std::string(CGVK_BIN_DIR) + "/cgvk-run";
+const std::string kRun = binPath("cgvk-run");
 
 TEST(CgvkRun, CommandLineErrorsExitTwoWithUsage) {
   std::string out;
@@ -30,25 +30,20 @@ TEST(CgvkRun, CommandLineErrorsExitTwoWithUsage) {
 }
 
 TEST(CgvkRun, CompileErrorExitsOneWithDiagnostics) {
-  std::string dir = tempDir();
-  ASSERT_FALSE(dir.empty());
-  writeFile(dir + "/bad.cg", "void main(float4 p : POSITION, out float4 o : POSITION) { o = p +; }\n");
-  writeFile(dir + "/job.json", R"({"inputs": {"POSITION": [[0, 0, 0, 1]]}})");
+  TempDir dir("cgvk-run");
+  std::string bad = dir.write("bad.cg", "void main(float4 p : POSITION, out float4 o : POSITION) { o = p +; }\n");
+  std::string job = dir.write("job.json", R"({"inputs": {"POSITION": [[0, 0, 0, 1]]}})");
   std::string out;
-  EXPECT_EQ(runCommand(kRun + " " + dir + "/bad.cg --job " + dir + "/job.json", &out), 1);
+  EXPECT_EQ(runCommand(kRun + " " + bad + " --job " + job, &out), 1);
   EXPECT_NE(out.find("bad.cg(1) : error C0000: "), std::string::npos) << out;  // cgc's "FILE(LINE) : error CNNNN: message"
-  runCommand("rm -rf " + dir);
 }
 
 // A scratch directory with a program, an include and a job.
 class CgvkRunFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = tempDir();
-    ASSERT_FALSE(dir.empty());
-    runCommand("mkdir -p " + dir + "/include");
-    writeFile(dir + "/include/factor.h", "#ifndef FACTOR\n#define FACTOR 1\n#endif\n");
-    writeFile(dir + "/scale.cg", R"(#include "factor.h"
+    scratch.write("include/factor.h", "#ifndef FACTOR\n#define FACTOR 1\n#endif\n");
+    scratch.write("scale.cg", R"(#include "factor.h"
 void main(float2 p : POSITION, out float4 o : POSITION, uniform float4 bias) {
 #ifdef NEGATE
   o = -float4(p * FACTOR, 0, 1) + bias;
@@ -57,19 +52,18 @@ void main(float2 p : POSITION, out float4 o : POSITION, uniform float4 bias) {
 #endif
 }
 )");
-    writeFile(dir + "/job.json", R"({"uniforms": {"bias": [0, 0, 0.5, 0]}, "inputs": {"POSITION": [[1, 2], [3, 4]]}})");
-    writeFile(dir + "/constant.cg", "void main(out float4 o : POSITION, uniform float4 v) { o = v; }\n");
-    writeFile(dir + "/constant.json", R"({"uniforms": {"v": [1, 2, 3, 4]}, "vertexCount": 3})");
+    scratch.write("job.json", R"({"uniforms": {"bias": [0, 0, 0.5, 0]}, "inputs": {"POSITION": [[1, 2], [3, 4]]}})");
+    scratch.write("constant.cg", "void main(out float4 o : POSITION, uniform float4 v) { o = v; }\n");
+    scratch.write("constant.json", R"({"uniforms": {"v": [1, 2, 3, 4]}, "vertexCount": 3})");
   }
-  void TearDown() override { runCommand("rm -rf " + dir); }
 
   // Runs cgvk-run with `args`; returns the exit status, stdout in `out`
   // and stderr in `err`.
   int run(const std::string& args, std::string* out, std::string* err) {
-    int status = runCommand("(" + kRun + " " + args + " > " + dir + "/out.txt 2> " + dir + "/err.txt)");
-    *out = readFile(dir + "/out.txt");
-    *err = readFile(dir + "/err.txt");
-    return status;
+    ToolRun r = runTool(kRun + " " + args);
+    *out = r.out;
+    *err = r.err;
+    return r.status;
   }
   // The first output's values.
   static nlohmann::json values(const std::string& out) {
@@ -78,7 +72,8 @@ void main(float2 p : POSITION, out float4 o : POSITION, uniform float4 bias) {
     return doc["outputs"][0]["values"];
   }
 
-  std::string dir;
+  TempDir scratch{"cgvk-run"};
+  const std::string dir = scratch.root();
 };
 
 TEST_F(CgvkRunFiles, DefinesAndIncludesReachTheCompiler) {

@@ -10,12 +10,13 @@
 #include <string>
 
 #include "runtime/support.h"
+#include "support/floats.h"
 #include "vulkan/device.h"
 
 namespace cgvk {
 namespace {
 
-using namespace cgvk::testing;
+using namespace cgvk::test;
 
 constexpr uint32_t kVertices = 3001;  // not a multiple of the workgroup size
 
@@ -33,16 +34,6 @@ std::vector<float> values(size_t n, uint32_t seed, float lo, float hi) {
   return v;
 }
 
-// Distance in units in the last place between two floats of the same sign.
-int64_t ulps(float a, float b) {
-  if (a == b) return 0;
-  int32_t ia, ib;
-  std::memcpy(&ia, &a, 4);
-  std::memcpy(&ib, &b, 4);
-  if ((ia < 0) != (ib < 0)) return std::fabs(a - b) < 1e-30f ? 0 : INT32_MAX;
-  return std::llabs(int64_t(ia) - int64_t(ib));
-}
-
 void expectWithinOneUlp(const std::vector<float>& graphics, const std::vector<float>& compute, const char* what) {
   ASSERT_EQ(graphics.size(), compute.size()) << what;
   size_t bad = 0;
@@ -54,7 +45,7 @@ void expectWithinOneUlp(const std::vector<float>& graphics, const std::vector<fl
   EXPECT_EQ(bad, 0u) << what;
 }
 
-std::string sample(const char* name) { return std::string(CGVK_SOURCE_DIR) + "/samples/keyframe/" + name; }
+std::string sample(const char* name) { return sourcePath(std::string("samples/keyframe/") + name); }
 
 struct KeyFrameData {
   std::vector<float> a = values(kVertices * 3, 1, -2, 2), b = values(kVertices * 3, 2, -2, 2);
@@ -599,16 +590,16 @@ namespace {
 
 // cgvk-run --mode: every mode prints the same outputs for the seed's job.
 TEST(Compute, CgvkRunModesPrintTheSameOutputs) {
-  const std::string command = std::string(CGVK_BIN_DIR) + "/cgvk-run " + CGVK_SOURCE_DIR +
-                              "/samples/keyframe/C6E4v_litKeyFrame.cg -entry C6E4v_litKeyFrame --job " +
-                              CGVK_SOURCE_DIR + "/samples/keyframe/litKeyFrame.job.json --validation --mode ";
+  const std::string command = test::binPath("cgvk-run") + " " +
+                              test::sourcePath("samples/keyframe/C6E4v_litKeyFrame.cg") + " -entry C6E4v_litKeyFrame --job " +
+                              test::sourcePath("samples/keyframe/litKeyFrame.job.json") + " --validation --mode ";
   std::string graphics, compute, automatic, bad;
-  ASSERT_EQ(testing::runCommand(command + "graphics", &graphics), 0) << graphics;
-  ASSERT_EQ(testing::runCommand(command + "compute", &compute), 0) << compute;
-  ASSERT_EQ(testing::runCommand(command + "auto", &automatic), 0) << automatic;
+  ASSERT_EQ(test::runCommand(command + "graphics", &graphics), 0) << graphics;
+  ASSERT_EQ(test::runCommand(command + "compute", &compute), 0) << compute;
+  ASSERT_EQ(test::runCommand(command + "auto", &automatic), 0) << automatic;
   EXPECT_EQ(graphics, compute);
   EXPECT_EQ(graphics, automatic);
-  EXPECT_EQ(testing::runCommand(command + "fast", &bad), 2);
+  EXPECT_EQ(test::runCommand(command + "fast", &bad), 2);
   EXPECT_NE(bad.find("--mode takes graphics, compute or auto"), std::string::npos) << bad;
 }
 

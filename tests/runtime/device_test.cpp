@@ -8,7 +8,7 @@
 namespace cgvk {
 namespace {
 
-using testing::validatedOptions;
+using test::validatedOptions;
 
 const std::vector<std::string> kDevices = {"NVIDIA H100 80GB HBM3", "llvmpipe (LLVM 15.0.6, 256 bits)",
                                            "AMD Radeon RX 7900"};

@@ -6,7 +6,7 @@
 namespace cgvk {
 namespace {
 
-using namespace cgvk::testing;
+using namespace cgvk::test;
 
 // C6E4v_litKeyFrame's interface, plus an int, a bool, arrays and an array
 // of structs so that every job shape has a leaf to land on.

@@ -9,7 +9,7 @@
 namespace cgvk {
 namespace {
 
-using namespace cgvk::testing;
+using namespace cgvk::test;
 
 // C6E3v_keyFrame by hand: position = lerp(positionA, positionB, blend);
 // oPosition = mul(modelViewProj, float4(position, 1)); the rest passes.

@@ -9,7 +9,7 @@
 namespace cgvk {
 namespace {
 
-using namespace cgvk::testing;
+using namespace cgvk::test;
 
 const char* kProgram = R"(#version 450
 layout(location = 1) in float weight;   // BLENDWEIGHT

@@ -11,7 +11,7 @@
 namespace cgvk {
 namespace {
 
-using namespace cgvk::testing;
+using namespace cgvk::test;
 
 // The std140 layout of the GLSL block below, worked out by hand from the
 // std140 rules (vec3 aligns to 16, arrays and structs round to 16).

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cgc_driver.h"
+#include "support/files.h"
 
 namespace cgvk::cgc {
 namespace {
@@ -30,22 +31,14 @@ Result cgc(std::vector<std::string> args, const std::string& stdinText = "") {
 class CgcDriver : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("cgc_driver_test_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_ / "inc");
     write("inc/scale.cgh", "#define SCALE 2.0\n");
     write("main.cg", "#include \"scale.cgh\"\nfloat4 main(float4 p : POSITION) : POSITION { return p * SCALE * K; }\n");
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string read(const std::string& name) const {
-    std::ifstream f(dir_ / name);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-  }
-  fs::path dir_;
+  void write(const std::string& name, const std::string& text) { scratch_.write(name, text); }
+  std::string path(const std::string& name) const { return scratch_.path(name); }
+  std::string read(const std::string& name) const { return scratch_.read(name); }
+  test::TempDir scratch_{"cgc-driver"};
+  const fs::path dir_ = scratch_.root();
 };
 
 TEST_F(CgcDriver, HelpAndVersionGoToStdout) {

@@ -9,6 +9,7 @@
 
 #include "cgvk/compiler.h"
 #include "diag/diag.h"
+#include "support/files.h"
 
 namespace cgvk {
 namespace {
@@ -96,10 +97,8 @@ TEST(Diagnostics, EachCodeHasItsMessageAndLine) {
 TEST(Diagnostics, EveryCodeIsTestedAndDocumented) {
   std::set<std::string> tested;
   for (const Case& c : kCases) tested.insert(c.code);
-  std::ifstream doc(std::string(CGVK_SOURCE_DIR) + "/docs/diagnostics.md");
-  ASSERT_TRUE(doc) << "docs/diagnostics.md is missing";
-  std::stringstream text;
-  text << doc.rdbuf();
+  const std::string text = test::readFile(test::sourcePath("docs/diagnostics.md"));
+  ASSERT_FALSE(text.empty()) << "docs/diagnostics.md is missing";
   size_t n = 0;
   const DiagInfo* table = diagTable(&n);
   // Codes tested elsewhere: limits (robustness tests), internal errors, unreadable files (cgc tests).
@@ -107,7 +106,7 @@ TEST(Diagnostics, EveryCodeIsTestedAndDocumented) {
                                            "C7014", "CV001", "CV900"};
   for (size_t i = 0; i < n; ++i) {
     std::string code = table[i].code;
-    EXPECT_NE(text.str().find("| " + code + " |"), std::string::npos) << code << " is not in docs/diagnostics.md";
+    EXPECT_NE(text.find("| " + code + " |"), std::string::npos) << code << " is not in docs/diagnostics.md";
     if (!elsewhere.count(code)) {
       EXPECT_TRUE(tested.count(code)) << code << " has no case in kCases";
     }

@@ -4,7 +4,7 @@
 namespace cgvk {
 namespace {
 
-using pptest::Prep;
+using test::Prep;
 
 // The value of `#if expr`, or -1 when it gave a diagnostic.
 int ifValue(const std::string& expr) {

@@ -4,8 +4,8 @@
 namespace cgvk {
 namespace {
 
-using pptest::Prep;
-using pptest::TempDir;
+using test::Prep;
+using test::TempDir;
 
 TEST(PreprocessInclude, QuotedSearchesTheIncludersFolderThenIncludeDirs) {
   TempDir dir("pp-quoted");

@@ -8,8 +8,8 @@
 namespace cgvk {
 namespace {
 
-using pptest::Prep;
-using pptest::TempDir;
+using test::Prep;
+using test::TempDir;
 
 std::string repeat(const std::string& s, size_t n) {
   std::string out;

@@ -7,7 +7,7 @@
 namespace cgvk {
 namespace {
 
-using pptest::Prep;
+using test::Prep;
 
 TEST(PreprocessMacro, ObjectLikeMacro) {
   Prep r;
@@ -345,8 +345,7 @@ TEST(PreprocessMacro, EmptyExpansionPassesItsSpacingOn) {
 // __LINE__), _Pragma or a directive anywhere sends the file through the
 // expander.
 TEST(PreprocessMacro, FileWithoutDirectivesOrMacrosIsItsTokens) {
-  std::ifstream in(std::string(CGVK_SOURCE_DIR) + "/samples/keyframe/C6E4v_litKeyFrame.cg");
-  std::string source((std::istreambuf_iterator<char>(in)), {});
+  std::string source = test::readFile(test::sourcePath("samples/keyframe/C6E4v_litKeyFrame.cg"));
   ASSERT_FALSE(source.empty());
   Prep r;
   r.text(source);

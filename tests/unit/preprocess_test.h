@@ -4,16 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "preprocess/preprocess.h"
+#include "support/files.h"  // TempDir, for #include tests
 
-namespace cgvk::pptest {
+namespace cgvk::test {
 
 struct Prep {
   SourceManager sm;
@@ -54,27 +51,4 @@ struct Prep {
   bool clean() const { return diags.all().empty(); }
 };
 
-// A folder of real files for #include tests, removed afterwards.
-struct TempDir {
-  std::filesystem::path root;
-  explicit TempDir(const std::string& name) {
-    static int count = 0;
-    root = std::filesystem::temp_directory_path() /
-           ("cgvk-" + name + "-" + std::to_string(::getpid()) + "-" + std::to_string(++count));
-    std::filesystem::remove_all(root);
-    std::filesystem::create_directories(root);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(root, ec);
-  }
-  std::string write(const std::string& rel, const std::string& content) const {
-    std::filesystem::path p = root / rel;
-    std::filesystem::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << content;
-    return p.string();
-  }
-  std::string path(const std::string& rel) const { return (root / rel).string(); }
-};
-
-}  // namespace cgvk::pptest
+}  // namespace cgvk::test

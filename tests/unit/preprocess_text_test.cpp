@@ -5,8 +5,8 @@
 namespace cgvk {
 namespace {
 
-using pptest::Prep;
-using pptest::TempDir;
+using test::Prep;
+using test::TempDir;
 
 std::string text(Prep& r, bool markers) { return tokensToText(r.sm, r.result.tokens, markers); }
 

@@ -17,30 +17,19 @@
 #include "cgvk/compiler.h"
 #include "diag/diag.h"
 #include "lex/lexer.h"
+#include "support/files.h"
 
 namespace cgvk {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kSourceDir = CGVK_SOURCE_DIR;
 const std::string kProgram = "float4 main(float4 p : POSITION) : POSITION { return p; }\n";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-// A fresh folder per test process, for files that include one another.
+// A folder for files that include one another, removed at the program's end.
 fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("cgvk_robustness_test_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const test::TempDir dir("robustness");
+  return dir.root();
 }
 
 // Checks what every compile must give, whatever its input: no internal
@@ -248,7 +237,7 @@ struct SeedTokens {
 
 SeedTokens seedTokens(const std::string& path) {
   SeedTokens s;
-  s.text = slurp(path);
+  s.text = test::readFile(path);
   SourceManager sm;
   DiagList diags(sm);
   uint32_t file = sm.add(path, s.text);
@@ -260,7 +249,7 @@ SeedTokens seedTokens(const std::string& path) {
 }
 
 TEST(Robustness, SeedProgramCutOffAtEveryTokenIsAnError) {
-  const std::string path = kSourceDir + "/samples/keyframe/C6E4v_litKeyFrame.cg";
+  const std::string path = test::sourcePath("samples/keyframe/C6E4v_litKeyFrame.cg");
   SeedTokens seed = seedTokens(path);
   ASSERT_GT(seed.spans.size(), 200u);
   Outcome whole = compileAs(seed.text, "C6E4v_litKeyFrame");
@@ -279,7 +268,7 @@ TEST(Robustness, SeedProgramCutOffAtEveryTokenIsAnError) {
 }
 
 TEST(Robustness, SeedProgramWithAnyTokenDeletedDoesNotCrash) {
-  const std::string path = kSourceDir + "/samples/keyframe/C6E4v_litKeyFrame.cg";
+  const std::string path = test::sourcePath("samples/keyframe/C6E4v_litKeyFrame.cg");
   SeedTokens seed = seedTokens(path);
   size_t failed = 0;
   for (auto [begin, end] : seed.spans) {
@@ -297,7 +286,7 @@ TEST(Robustness, EveryStatementOfTheSeedCutOffInsideTheFunctionDoesNotCrash) {
   // its ';' and the closing brace: the parser recovers inside a complete
   // function, and sema meets half-built statements (`float3 position;` is
   // valid, `oPosition = mul(modelViewProj;` is not).
-  const std::string path = kSourceDir + "/samples/keyframe/C6E4v_litKeyFrame.cg";
+  const std::string path = test::sourcePath("samples/keyframe/C6E4v_litKeyFrame.cg");
   SeedTokens seed = seedTokens(path);
   size_t lastBrace = seed.text.rfind('}');
   size_t bodyOpen = seed.text.rfind('{');
@@ -320,12 +309,12 @@ TEST(Robustness, EveryStatementOfTheSeedCutOffInsideTheFunctionDoesNotCrash) {
 // ---- Inputs the fuzzers crashed on, compiled as the fuzz targets do.
 
 TEST(Robustness, FuzzerRegressionsStayFixed) {
-  fs::path dir = fs::path(kSourceDir) / "tests/fuzz/regressions";
+  fs::path dir = fs::path(test::sourcePath("tests/fuzz/regressions"));
   size_t n = 0;
   for (const char* target : {"preprocess_parse", "compile"}) {
     if (!fs::exists(dir / target)) continue;
     for (const auto& e : fs::directory_iterator(dir / target)) {
-      std::string text = slurp(e.path());
+      std::string text = test::readFile(e.path().string());
       std::string what = e.path().filename().string();
       for (Stage stage : {Stage::Vertex, Stage::Fragment}) {
         CompileOptions o;

@@ -20,56 +20,28 @@
 #include "sema/sema.h"
 #include "lower/lower.h"
 #include "syntax/parser.h"
+#include "support/files.h"
+#include "support/process.h"
 
 namespace cgvk::spirv_tools {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh folder per test process for sources, modules and tool logs.
-fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("cgvk_spirv_tools_test_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+// A folder for the test program's sources and modules, removed at its end.
+const test::TempDir& scratchDir() {
+  static const test::TempDir dir("spirv-tools");
   return dir;
 }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
-
-// Runs a command with its output in a log; returns the exit status and the log.
-int run(const std::string& command, std::string* log) {
-  static std::atomic<int> n{0};
-  fs::path out = scratch() / ("log" + std::to_string(n++) + ".txt");
-  int rc = std::system((command + " >" + out.string() + " 2>&1").c_str());
-  if (log) *log = slurp(out);
-  return rc;
-}
+fs::path scratch() { return scratchDir().root(); }
 
 // Compiles GLSL (or HLSL with `hlsl`) for Vulkan with glslangValidator.
 std::vector<uint32_t> glslang(const std::string& source, const std::string& stage, const std::string& env = "vulkan1.0",
                               bool hlsl = false) {
-  static std::atomic<int> n{0};
-  int id = n++;
-  fs::path src = scratch() / ("src" + std::to_string(id) + "." + (hlsl ? "hlsl" : stage));
-  fs::path spv = scratch() / ("mod" + std::to_string(id) + ".spv");
-  spit(src, source);
+  std::string options = "-V --target-env " + env + " -S " + stage + (hlsl ? " -D -e main" : "");
   std::string log;
-  std::string cmd = "glslangValidator -V --target-env " + env + " -S " + stage + (hlsl ? " -D -e main" : "") +
-                    " -o " + spv.string() + " " + src.string();
-  int rc = run(cmd, &log);
-  EXPECT_EQ(rc, 0) << cmd << "\n" << log;
-  std::string bytes = slurp(spv);
-  std::vector<uint32_t> words(bytes.size() / 4);
-  if (!words.empty()) std::memcpy(words.data(), bytes.data(), words.size() * 4);
+  std::vector<uint32_t> words = test::glslang(source, hlsl ? "hlsl" : stage, options, &log);
+  EXPECT_FALSE(words.empty()) << "glslangValidator " << options << "\n" << log;
   return words;
 }
 
@@ -77,9 +49,9 @@ std::vector<uint32_t> glslang(const std::string& source, const std::string& stag
 void expectGlslangAccepts(const std::string& text, const std::string& stage, const std::string& extraFlags) {
   static std::atomic<int> n{0};
   fs::path src = scratch() / ("cross" + std::to_string(n++) + "." + stage);
-  spit(src, text);
+  test::writeFile(src, text);
   std::string log;
-  int rc = run("glslangValidator " + extraFlags + " -S " + stage + " " + src.string(), &log);
+  int rc = test::runCommand("glslangValidator " + extraFlags + " -S " + stage + " " + src.string(), &log);
   EXPECT_EQ(rc, 0) << "glslangValidator " << extraFlags << " rejected:\n" << text << "\n" << log;
 }
 
@@ -519,7 +491,7 @@ TEST(BackendsOptimize, FrontEndForwardsStoredLocalsWithinABlock) {
 // A temporary read in another block (after an if), and a local the program
 // names, stay.
 TEST(BackendsOptimize, FrontEndDropsTemporariesNothingReads) {
-  std::string keyFrame = slurp(fs::path(CGVK_SOURCE_DIR) / "samples/keyframe/C6E3v_keyFrame.cg");
+  std::string keyFrame = test::readFile(test::sourcePath("samples/keyframe/C6E3v_keyFrame.cg"));
   std::vector<uint32_t> m = lowered(keyFrame, "C6E3v_keyFrame", false);
   ASSERT_FALSE(m.empty());
   std::string why;
@@ -558,7 +530,7 @@ TEST(BackendsOptimize, FrontEndDropsTemporariesNothingReads) {
 // which Shader implies, is not declared. C6E4v at -O0, in numbers: three
 // chains into the block (the float, the struct, the matrix) instead of eight.
 TEST(BackendsOptimize, FrontEndLoadsUniformStructsWhole) {
-  std::string litKeyFrame = slurp(fs::path(CGVK_SOURCE_DIR) / "samples/keyframe/C6E4v_litKeyFrame.cg");
+  std::string litKeyFrame = test::readFile(test::sourcePath("samples/keyframe/C6E4v_litKeyFrame.cg"));
   std::vector<uint32_t> m = lowered(litKeyFrame, "C6E4v_litKeyFrame", false);
   ASSERT_FALSE(m.empty());
   std::string why;
@@ -641,15 +613,12 @@ std::vector<uint32_t> spirvOptSimplifyAndDce(const std::vector<uint32_t>& words)
   static std::atomic<int> n{0};
   int id = n++;
   fs::path in = scratch() / ("sl_in" + std::to_string(id) + ".spv"), out = scratch() / ("sl_out" + std::to_string(id) + ".spv");
-  spit(in, std::string(reinterpret_cast<const char*>(words.data()), words.size() * 4));
+  test::writeWords(in, words);
   std::string log;
   std::string cmd = "spirv-opt --target-env=vulkan1.0 --simplify-instructions --eliminate-dead-code-aggressive " +
                     in.string() + " -o " + out.string();
-  EXPECT_EQ(run(cmd, &log), 0) << cmd << "\n" << log;
-  std::string bytes = slurp(out);
-  std::vector<uint32_t> result(bytes.size() / 4);
-  if (!result.empty()) std::memcpy(result.data(), bytes.data(), result.size() * 4);
-  return result;
+  EXPECT_EQ(test::runCommand(cmd, &log), 0) << cmd << "\n" << log;
+  return test::readWords(out);
 }
 
 // Where every function is one block and no local is read back, -O1 is
@@ -661,8 +630,8 @@ std::vector<uint32_t> spirvOptSimplifyAndDce(const std::vector<uint32_t>& words)
 // arithmetic on constant vectors folded (with a constant negated into an
 // Fma's addend).
 TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
-  std::string keyFrame = slurp(fs::path(CGVK_SOURCE_DIR) / "samples/keyframe/C6E3v_keyFrame.cg");
-  std::string litKeyFrame = slurp(fs::path(CGVK_SOURCE_DIR) / "samples/keyframe/C6E4v_litKeyFrame.cg");
+  std::string keyFrame = test::readFile(test::sourcePath("samples/keyframe/C6E3v_keyFrame.cg"));
+  std::string litKeyFrame = test::readFile(test::sourcePath("samples/keyframe/C6E4v_litKeyFrame.cg"));
   const char* fused =
       "struct L { float3 a; float k; float4 c; };\n"
       "void vs(float4 p : POSITION, float4 q : TEXCOORD0, float unused : TEXCOORD1, uniform L l, uniform float u,\n"
@@ -749,12 +718,10 @@ OpReturn
 OpFunctionEnd
 )";
   fs::path src = scratch() / "several.spvasm", spv = scratch() / "several.spv";
-  spit(src, text);
+  test::writeFile(src, text);
   std::string log;
-  ASSERT_EQ(run("spirv-as --target-env vulkan1.0 -o " + spv.string() + " " + src.string(), &log), 0) << log;
-  std::string bytes = slurp(spv);
-  std::vector<uint32_t> in(bytes.size() / 4);
-  std::memcpy(in.data(), bytes.data(), in.size() * 4);
+  ASSERT_EQ(test::runCommand("spirv-as --target-env vulkan1.0 -o " + spv.string() + " " + src.string(), &log), 0) << log;
+  std::vector<uint32_t> in = test::readWords(spv);
   std::vector<uint32_t> own = in;
   ASSERT_TRUE(simplifyStraightLine(own));
   std::string why;
@@ -850,7 +817,7 @@ TEST(BackendsOptimize, WithoutValidationNothingIsChecked) {
 
   // The seed (straight-line: cgvk's own -O1) and a program with a loop and
   // a call (spirv-opt at every level).
-  std::string keyFrame = slurp(fs::path(CGVK_SOURCE_DIR) / "samples/keyframe/C6E3v_keyFrame.cg");
+  std::string keyFrame = test::readFile(test::sourcePath("samples/keyframe/C6E3v_keyFrame.cg"));
   const char* looping =
       "float f(float x) { float s = 0; for (int i = 0; i < 4; i++) s += x * i; return s; }\n"
       "float4 main(float4 p : POSITION, uniform float k) : POSITION {\n"

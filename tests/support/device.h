@@ -1,0 +1,28 @@
+// The device every runtime, render, preset and C API test runs on: lavapipe
+// (ctest sets VK_DRIVER_FILES), with the validation layer on and any message
+// fatal, so that a test fails at the call that broke a Vulkan rule.
+#pragma once
+
+#include <memory>
+
+#include "cgvk/runtime.h"
+
+namespace cgvk::test {
+
+inline DeviceOptions validatedOptions() {
+  DeviceOptions o;
+  o.validation = true;
+  o.failOnValidation = true;
+  return o;
+}
+
+// A device of the test's own.
+inline std::shared_ptr<Device> validatedDevice() { return Device::create(validatedOptions()); }
+
+// One device for the whole test program, for tests that need no state of their own on it.
+inline std::shared_ptr<Device> sharedDevice() {
+  static std::shared_ptr<Device> device = validatedDevice();
+  return device;
+}
+
+}  // namespace cgvk::test
