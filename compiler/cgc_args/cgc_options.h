@@ -1,6 +1,6 @@
 // cgc's command line: the option table, its parser, profiles and -po options.
 //
-// Kept out of cgc_main.cpp so the unit tests can drive the parser directly.
+// Kept out of tools/cgc/main.cpp so the unit tests can drive the parser directly.
 // Nothing here reads files or prints; errors come back as one-line messages.
 #pragma once
 

@@ -206,7 +206,7 @@ CompileOptions compileOptions(const Options& options, const Target& target) {
   c.includeDirs = options.includeDirs;
   c.optimizationLevel = options.optimizationLevel;
   // -Werror is applied by the driver after -nowarn= and -strict, so that a
-  // warning switched off by number stays off (cgc_driver.cpp).
+  // warning switched off by number stays off (tools/cgc/cgc_driver.cpp).
   c.warningsAsErrors = false;
   c.noWarnings = options.noWarnings;
   c.targetEnv = spirv_tools::targetEnvName(target.env);

@@ -1,7 +1,9 @@
 // The lowering's shared state; split by area: lower_types.cpp (types,
 // constants, conversions), lower_expr.cpp (expressions and l-values),
-// lower_builtins.cpp (the standard library), lower_stmt.cpp (statements and
-// functions), lower_entry.cpp (the entry wrapper for each mode, reflection),
+// lower_builtins.cpp (the standard library), lower_texture.cpp (the texture
+// functions), lower_stmt.cpp (statements and functions), lower_inline.cpp
+// (calls lowered in place), lower_samplers.cpp (samplers in structs and
+// variables), lower_entry.cpp (the entry wrapper for each mode, reflection),
 // lower_compute.cpp (the compute batch wrapper).
 //
 // Representation: a Cg floatRxC is a SPIR-V matrix of R columns, each a
@@ -103,6 +105,7 @@ class Lowerer {
                 const std::vector<const Type*>& argTypes);
   uint32_t mul(const Expr* e);
   uint32_t mulByComponents(const Type* a, const Type* b, const Type* result, uint32_t va, uint32_t vb);
+  // lower_texture.cpp
   uint32_t texture(const Expr* e);
   uint32_t samplerTypeId(const Type* t, bool shadow);
 

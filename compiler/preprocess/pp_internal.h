@@ -1,10 +1,11 @@
 // The preprocessor's parts, shared between its files (not a public header).
 //
-//   pp_macro.cpp   #define parsing, the macro table, text the preprocessor makes
-//   pp_expand.cpp  macro replacement and rescanning (C99 6.10.3)
-//   pp_expr.cpp    #if expressions (C99 6.10.1)
-//   preprocess.cpp files, #include, the directives and conditionals (C99 6.10)
-//   pp_text.cpp    tokens back to text (cgc -E)
+//   pp_macro.cpp      #define parsing, the macro table, text the preprocessor makes
+//   pp_expand.cpp     macro replacement and rescanning (C99 6.10.3)
+//   pp_expr.cpp       #if expressions (C99 6.10.1)
+//   preprocess.cpp    the entry point, files and #include (C99 6.10.2)
+//   pp_directives.cpp the other directives and conditional inclusion (C99 6.10)
+//   pp_text.cpp       tokens back to text (cgc -E)
 #pragma once
 
 #include <bitset>

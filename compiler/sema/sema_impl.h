@@ -1,7 +1,9 @@
 // The checker's shared state; rules are split by area: check_decl.cpp
-// (declarations, functions, the entry), check_stmt.cpp, check_expr.cpp,
-// check_call.cpp (calls, overloads, the standard library, constructors),
-// conversions.cpp, interface.cpp (semantics and the uniform block).
+// (declarations, functions, the entry), check_stmt.cpp, check_flow.cpp (out
+// parameters written on every path), check_expr.cpp, check_call.cpp (calls,
+// overloads, the standard library, constructors), check_texture.cpp (the
+// texture functions), conversions.cpp, interface.cpp (semantics and the
+// uniform block).
 #pragma once
 
 #include <map>
@@ -49,7 +51,7 @@ class Checker {
   void checkStmt(Stmt* s);
   void checkCondition(ExprPtr& e, const char* what);
   void warnUnused();
-  void checkOutputsWritten(FunctionDecl* f);
+  void checkOutputsWritten(FunctionDecl* f);  // check_flow.cpp
 
   // ---- check_expr.cpp
   // Checks an expression in place (it may be replaced by a converted node).
@@ -74,7 +76,7 @@ class Checker {
   bool resolveBuiltin(Expr* e);
   bool resolveMul(Expr* e);
   void checkBitRange(const Expr* e);
-  bool resolveTexture(Expr* e);
+  bool resolveTexture(Expr* e);  // check_texture.cpp
   bool instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*>* params, const Type** result, int* cost);
   void resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates);
   void applyArguments(Expr* e, const std::vector<const Type*>& params, const std::vector<bool>& outParams);

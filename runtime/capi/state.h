@@ -187,7 +187,7 @@ bool guarded(Context* context, const std::function<void()>& body);
 bool checkLayout(Param* param, int fsize, int stride, const void* data, uint32_t components);
 // Builds a compiled program's parameters from its reflection (params.cpp).
 void buildParams(Program& program);
-// Compiles the program; false (with the error recorded) on failure (compile.cpp).
+// Compiles the program; false (with the error recorded) on failure (programs.cpp).
 bool compileProgram(Program& program);
 // Compiles a program that CG_COMPILE_LAZY left uncompiled; false if that fails.
 bool ensureCompiled(Program& program);
