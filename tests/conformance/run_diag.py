@@ -35,6 +35,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from runner_args import tool_and_test  # noqa: E402
+
 CARET = re.compile(r'^(\s*//\s*)(\^)\s*(error|warning)\s+([A-Z]+[0-9]+)\s*(?::\s*(.*?))?\s*$')
 VERIFY = re.compile(r'//\s*expected-(error|warning)@(?:([-+]\d+)|([^:\s]+):(\d+))(?::(\d+))?\s+([A-Z]+[0-9]+)'
                     r'(?:\s+\{\{(.*)\}\})?\s*$')
@@ -71,13 +74,10 @@ def expectations(path):
 
 
 def main(argv):
-    cgc = os.environ.get('CGVK_CGC', '')
-    if len(argv) >= 2 and argv[0] == '--cgc':
-        cgc, argv = argv[1], argv[2:]
-    if not argv or not cgc:
-        sys.stderr.write('usage: run_diag.py --cgc PATH TEST.cg [cgc options]\n')
+    args = tool_and_test(argv, '--cgc', 'CGVK_CGC', 'run_diag.py --cgc PATH TEST.cg [cgc options]')
+    if not args:
         return 2
-    test, extra = argv[0], argv[1:]
+    cgc, test, extra = args
     expects, none = expectations(test)
     if not expects and not none:
         sys.stderr.write('%s: no expectations; say // expected-no-diagnostics if none are wanted\n' % test)

@@ -37,6 +37,7 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cgref  # noqa: E402
+from runner_args import tool_and_test  # noqa: E402
 
 DIRECTIVE = re.compile(r'^\s*//\s*(JOB|EXPECT|EXPECT-PY|EXPECT-IGNORE|PRECISION):\s?(.*)$')
 
@@ -218,13 +219,10 @@ def find_output(outputs, name):
 
 
 def main(argv):
-    cgvk_run = os.environ.get('CGVK_RUN', '')
-    if len(argv) >= 2 and argv[0] == '--cgvk-run':
-        cgvk_run, argv = argv[1], argv[2:]
-    if not argv or not cgvk_run:
-        sys.stderr.write('usage: run_exec.py --cgvk-run PATH TEST.cg [cgvk-run options]\n')
+    args = tool_and_test(argv, '--cgvk-run', 'CGVK_RUN', 'run_exec.py --cgvk-run PATH TEST.cg [cgvk-run options]')
+    if not args:
         return 2
-    test, extra = argv[0], argv[1:]
+    cgvk_run, test, extra = args
     try:
         job, expects, ignores, precision = parse(test)
     except TestError as e:
