@@ -27,8 +27,8 @@ spv_target_env targetEnv(const std::string& name) {
 // Compiles once; returns whether a module came out (and was checked).
 bool compileAndCheck(std::string_view source, const cgvk::CompileOptions& options, const char* what) {
   cgvk::CompileResult r = cgvk::compile(source, "/nonexistent/fuzz.cg", options);
-  cgvk::fuzz::abortOnInternalError(r.diagnostics, what);
-  cgvk::fuzz::abortOnEmptyDiagnostic(r.diagnostics, what);
+  cgvk::test::abortOnInternalError(r.diagnostics, what);
+  cgvk::test::abortOnEmptyDiagnostic(r.diagnostics, what);
   (void)cgvk::renderDiagnostics(r.diagnostics, cgvk::DiagnosticFormat::Cgc);
   if (!r.ok()) {
     if (!r.spirv.empty()) {

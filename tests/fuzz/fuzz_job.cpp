@@ -11,6 +11,7 @@
 
 #include "cgvk/compiler.h"
 #include "job/job.h"
+#include "support/files.h"
 
 namespace {
 
@@ -22,7 +23,7 @@ void addProgram(const char* file, const char* entry) {
   cgvk::CompileOptions o;
   o.entry = entry;
   o.optimizationLevel = 0;
-  cgvk::CompileResult r = cgvk::compileFile(std::string(CGVK_SOURCE_DIR) + "/" + file, o);
+  cgvk::CompileResult r = cgvk::compileFile(cgvk::test::sourcePath(file), o);
   if (!r.ok()) {
     std::fprintf(stderr, "fuzz_job: %s does not compile:\n%s", file,
                  cgvk::renderDiagnostics(r.diagnostics, cgvk::DiagnosticFormat::Cgc).c_str());

@@ -21,8 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!diags.hasErrors()) (void)tokensToText(sm, pp.tokens, true);
   std::unique_ptr<TranslationUnit> tu = parse(pp.tokens, diags);
   std::vector<Diagnostic> all = diags.take();
-  fuzz::abortOnInternalError(all, "preprocess+parse");
-  fuzz::abortOnEmptyDiagnostic(all, "preprocess+parse");
+  test::abortOnInternalError(all, "preprocess+parse");
+  test::abortOnEmptyDiagnostic(all, "preprocess+parse");
   for (DiagnosticFormat f : {DiagnosticFormat::Cgc, DiagnosticFormat::Clang, DiagnosticFormat::Json})
     (void)renderDiagnostics(all, f);
   return 0;

@@ -8,7 +8,7 @@
 
 #include "cgvk/diagnostics.h"
 
-namespace cgvk::fuzz {
+namespace cgvk::test {
 
 // An internal compiler error is a bug of ours whatever the input was
 // (docs/robustness.md): print it and abort, which libFuzzer reports as a crash.
@@ -31,4 +31,4 @@ inline void abortOnEmptyDiagnostic(const std::vector<Diagnostic>& diags, const c
   }
 }
 
-}  // namespace cgvk::fuzz
+}  // namespace cgvk::test
