@@ -33,6 +33,7 @@ add_test(NAME cgc_lit COMMAND ${CGVK_LIT_COMMAND} -sv ${CMAKE_CURRENT_SOURCE_DIR
   --param cgc=$<TARGET_FILE:cgc> --param out=${CMAKE_BINARY_DIR}/tests-cgc)
 set_tests_properties(cgc_lit PROPERTIES LABELS cgc TIMEOUT 600)
 add_subdirectory(shaders)  # cgvk_add_shaders and its depfiles
+add_subdirectory(docs)  # the job format's JSON Schema against every job (ctest -L docs)
 
 add_subdirectory(fuzz)  # libFuzzer targets and their smoke runs, with -DCGVK_FUZZ=ON
 
@@ -41,4 +42,4 @@ add_subdirectory(conformance)
 add_subdirectory(render)  # rendering tests (ctest -L render)
 add_subdirectory(preset)  # the libretro preset runner (ctest -L preset)
 add_subdirectory(capi)  # the Cg C API and the installed package (ctest -L capi, -L package)
-add_subdirectory(layering)  # the layers' include views (ctest -L layering)
+add_subdirectory(layering)  # a backwards include fails the build (ctest -L layering)
