@@ -93,12 +93,6 @@ uint32_t Lowerer::builtin(const Expr* e) {
   if (fn == BuiltinFn::Texture) return texture(e);
   const BuiltinInfo& info = builtinInfo(fn);
   const Type* t = e->type;
-  if ((info.flags & FRAG) && iface_.stage != Stage::Fragment) {
-    diags_.report(DiagId::SemanticStage, e->loc, quoted(info.name) + " is only available in fragment programs",
-                  e->length);
-    failed_ = true;
-    return constant(t, 0);
-  }
   std::vector<uint32_t> args;
   std::vector<const Type*> argTypes;
   args.reserve(e->operands.size());
@@ -334,8 +328,8 @@ uint32_t Lowerer::builtin(const Expr* e) {
     default:
       break;
   }
-  diags_.report(DiagId::UnsupportedFeature, e->loc,
-                quoted(info.name) + " of " + quoted(a0->name) + " is not supported", e->length);
+  // Sema reports the forms cgvk lacks (NOMATRIX in grammar/stdlib.def).
+  diags_.internal(e->loc, "no lowering for " + quoted(info.name) + " of " + quoted(a0->name));
   failed_ = true;
   return constant(t->isNumeric() ? t : types_.scalar(ScalarKind::Float), 0);
 }

@@ -503,8 +503,8 @@ uint32_t Lowerer::call(const Expr* e) {
       }
       continue;
     }
-    if (holdsSampler(p->type)) {
-      diags_.report(DiagId::UnsupportedFeature, a->loc, "out and inout parameters cannot hold samplers", 1);
+    if (holdsSampler(p->type)) {  // sema refuses these (check_stage.cpp)
+      diags_.internal(a->loc, "an out or inout parameter holds samplers");
       failed_ = true;
       return 0;
     }

@@ -149,12 +149,7 @@ void Lowerer::stmt(const Stmt* s) {
         b_.op(spv::OpReturn);
       }
       return;
-    case StmtKind::Discard:
-      if (iface_.stage != Stage::Fragment) {
-        diags_.report(DiagId::DiscardInVertex, s->loc, "'discard' is only allowed in fragment programs", 7);
-        failed_ = true;
-        return;
-      }
+    case StmtKind::Discard:  // sema allows it in fragment programs alone
       b_.op(spv::OpKill);
       return;
     case StmtKind::Empty:

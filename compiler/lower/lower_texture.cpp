@@ -139,11 +139,6 @@ uint32_t Lowerer::texture(const Expr* e) {
     for (uint32_t i = n; i < ct->components(); ++i) parts.push_back(b_.value(spv::OpCompositeExtract, f, {c, i}));
     c = vecOf(parts);
   }
-  if (form == TexForm::Bias && !frag) {
-    diags_.report(DiagId::SemanticStage, e->loc, "a texture bias needs implicit derivatives, which only fragment programs have",
-                  e->length);
-    failed_ = true;
-  }
   if (form == TexForm::Fetch) {
     const Type* it = e->operands[1]->type;
     uint32_t ii = b_.typeInt(true);
@@ -222,10 +217,6 @@ uint32_t Lowerer::texture(const Expr* e) {
     case TexForm::Grad: {
       uint32_t dx = expr(e->operands[2].get());
       uint32_t dy = expr(e->operands[3].get());
-      if (rect) {  // derivatives in texels, like the coordinate
-        diags_.report(DiagId::UnsupportedFeature, e->loc, "texRECT with explicit derivatives is not supported", e->length);
-        failed_ = true;
-      }
       if (shadow) return sample(false, part(c, ct, range(0, n)), part(c, ct, {n}), spv::ImageOperandsGradMask, {dx, dy});
       return sample(false, c, 0, spv::ImageOperandsGradMask, {dx, dy});
     }

@@ -22,8 +22,9 @@ enum class BuiltinFn : uint16_t {
 enum class TexForm : uint8_t { Plain, Proj, Lod, Bias, Grad, Fetch, Size };
 
 // INT: T may be int, picking intOp; BITS: T and V are int or uint only,
-// keeping the argument's signedness (the gp5 bit functions).
-enum BuiltinFlags : uint8_t { NONE = 0, INT = 1, FRAG = 2, GLSL = 4, BITS = 8 };
+// keeping the argument's signedness (the gp5 bit functions); NOMATRIX: no
+// matrix form (grammar/stdlib.def).
+enum BuiltinFlags : uint8_t { NONE = 0, INT = 1, FRAG = 2, GLSL = 4, BITS = 8, NOMATRIX = 16 };
 
 struct BuiltinInfo {
   BuiltinFn id;

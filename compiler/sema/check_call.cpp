@@ -191,8 +191,8 @@ bool Checker::resolveBuiltin(Expr* e) {
     return true;
   }
   (void)tie;  // equal costs pick the earlier table entry, as the table orders them
-  // Fragment-only functions (ddx, ddy, fwidth) are checked where lowering
-  // meets them: helpers a vertex entry never calls may use them.
+  // Fragment-only functions (ddx, ddy, fwidth) are checked once the entry
+  // is known (check_stage.cpp): helpers a vertex entry never calls may use them.
   const std::vector<std::string>& pats = builtinSignature(best->id).params;
   std::vector<bool> outs(pats.size());
   for (size_t i = 0; i < pats.size(); ++i) outs[i] = pats[i][0] == '&';

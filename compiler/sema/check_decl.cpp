@@ -417,7 +417,11 @@ std::unique_ptr<EntryInterface> Checker::run() {
                                               (defined.empty() ? "" : "; the file defines: " + defined));
     return nullptr;
   }
-  return buildInterface(entry);
+  std::unique_ptr<EntryInterface> iface = buildInterface(entry);
+  size_t errorsBefore = diags_.errorCount();
+  checkReachedUses(entry);
+  if (diags_.errorCount() > errorsBefore) return nullptr;
+  return iface;
 }
 
 std::unique_ptr<EntryInterface> check(TranslationUnit& tu, TypeTable& types, const SemaOptions& options,

@@ -98,7 +98,7 @@ void Checker::checkStmt(Stmt* s) {
       }
       return;
     }
-    case StmtKind::Discard:  // only in fragment programs: checked by lowering, which sees what the entry calls
+    case StmtKind::Discard:  // only in fragment programs: checked where the entry reaches it (check_stage.cpp)
       return;
     case StmtKind::Empty:
       return;

@@ -1,7 +1,8 @@
 // The checker's shared state; rules are split by area: check_decl.cpp
 // (declarations, functions, the entry), check_stmt.cpp, check_expr.cpp,
 // check_call.cpp (calls, overloads, the standard library, constructors),
-// conversions.cpp, interface.cpp (semantics and the uniform block).
+// conversions.cpp, interface.cpp (semantics and the uniform block),
+// check_stage.cpp (what the entry reaches: stage rules).
 #pragma once
 
 #include <map>
@@ -81,6 +82,12 @@ class Checker {
 
   // ---- interface.cpp
   std::unique_ptr<EntryInterface> buildInterface(FunctionDecl* entry);
+
+  // ---- check_stage.cpp
+  // The user's errors in what the entry reaches: stage-only functions and
+  // statements, forms cgvk lacks.
+  void checkReachedUses(FunctionDecl* entry);
+  void checkReachedCall(const Expr* e);
 
   // ---- scopes
   void push() { scopes_.emplace_back(); }

@@ -1,0 +1,98 @@
+// The uses the entry point reaches: what its own body, the functions it
+// calls (transitively) and the static globals' initializers do. A helper
+// the entry never calls may use ddx or discard in a vertex program, as in
+// cgc; a reached one may not. These are the user's errors that depend on the
+// program's stage and on what the entry reaches, checked here so that
+// lowering meets none of them.
+#include <functional>
+#include <set>
+
+#include "sema/opaque.h"
+#include "sema/sema_impl.h"
+#include "sema/walk.h"
+
+namespace cgvk {
+
+namespace {
+
+// Calls `f` on `s` and every statement below it, outermost first.
+void forEachStmt(const Stmt* s, const std::function<void(const Stmt*)>& f) {
+  if (!s) return;
+  f(s);
+  for (const StmtPtr& b : s->body) forEachStmt(b.get(), f);
+  for (const Stmt* c : {s->then.get(), s->otherwise.get(), s->init.get()}) forEachStmt(c, f);
+}
+
+// 'name', built by appending: GCC 12 at -O3 warns (-Wrestrict, falsely) of
+// "'" + std::string(name).
+std::string quoted(std::string_view name) {
+  std::string s;
+  s.reserve(name.size() + 2);
+  s += '\'';
+  s += name;
+  s += '\'';
+  return s;
+}
+
+}  // namespace
+
+void Checker::checkReachedCall(const Expr* e) {
+  const bool fragment = opts_.stage == Stage::Fragment;
+  if (e->callKind == CallKind::Function) {
+    // A sampler parameter passes its binding; an out or inout one holding
+    // samplers would have to write a binding back, which has no meaning.
+    for (size_t i = 0; i < e->callee->params.size() && i < e->operands.size(); ++i) {
+      const VarDecl* p = e->callee->params[i].get();
+      if (p->type->kind == TypeKind::Sampler || p->dir == ParamDir::In || !holdsSampler(p->type)) continue;
+      diags_.report(DiagId::UnsupportedFeature, e->operands[i]->loc, "out and inout parameters cannot hold samplers", 1);
+      break;
+    }
+    return;
+  }
+  if (e->callKind != CallKind::Builtin) return;
+  auto fn = static_cast<BuiltinFn>(e->builtin);
+  if (fn == BuiltinFn::Mul) return;
+  if (fn == BuiltinFn::Texture) {
+    auto form = static_cast<TexForm>(e->texForm);
+    if (form == TexForm::Bias && !fragment)
+      diags_.report(DiagId::SemanticStage, e->loc,
+                    "a texture bias needs implicit derivatives, which only fragment programs have", e->length);
+    // Derivatives in texels, like the coordinate, would need scaling by the size.
+    if (form == TexForm::Grad && e->operands[0]->type->dim == SamplerDim::Rect)
+      diags_.report(DiagId::UnsupportedFeature, e->loc, "texRECT with explicit derivatives is not supported", e->length);
+    return;
+  }
+  const BuiltinInfo& info = builtinInfo(fn);
+  if ((info.flags & FRAG) && !fragment) {
+    diags_.report(DiagId::SemanticStage, e->loc, quoted(info.name) + " is only available in fragment programs",
+                  e->length);
+  } else if ((info.flags & NOMATRIX) && !e->operands.empty() && e->operands[0]->type->kind == TypeKind::Matrix) {
+    diags_.report(DiagId::UnsupportedFeature, e->loc,
+                  quoted(info.name) + " of " + quoted(e->operands[0]->type->name) + " is not supported", e->length);
+  }
+}
+
+void Checker::checkReachedUses(FunctionDecl* entry) {
+  std::set<const FunctionDecl*> seen = {entry};
+  std::vector<const FunctionDecl*> pending = {entry};
+  auto onExpr = [&](const Expr* e) {
+    if (e->kind != ExprKind::Call) return true;
+    checkReachedCall(e);
+    if (e->callKind == CallKind::Function && e->callee->body && seen.insert(e->callee).second)
+      pending.push_back(e->callee);
+    return true;
+  };
+  // Static globals are initialized before the entry runs.
+  for (TopLevel& top : tu_.order)
+    if (top.kind == TopLevel::Kind::Var && !top.var->isUniform) forEachExpr(top.var->init.get(), onExpr);
+  const bool fragment = opts_.stage == Stage::Fragment;
+  for (size_t i = 0; i < pending.size(); ++i)
+    forEachStmt(pending[i]->body.get(), [&](const Stmt* s) {
+      if (s->kind == StmtKind::Discard && !fragment)
+        diags_.report(DiagId::DiscardInVertex, s->loc, "'discard' is only allowed in fragment programs", 7);
+      for (const auto& d : s->decls) forEachExpr(d->init.get(), onExpr);
+      for (const Expr* x : {s->expr.get(), s->step.get()}) forEachExpr(x, onExpr);
+    });
+}
+
+}  // namespace cgvk
