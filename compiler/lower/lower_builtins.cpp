@@ -100,10 +100,7 @@ uint32_t Lowerer::builtin(const Expr* e) {
   for (auto& a : e->operands) {
     argTypes.push_back(a->type);
     // Out arguments are places, not values.
-    bool isOut = (fn == BuiltinFn::Modf || fn == BuiltinFn::Frexp) ? &a == &e->operands[1]
-                 : fn == BuiltinFn::Sincos                         ? &a != &e->operands[0]
-                                                                   : false;
-    args.push_back(isOut ? 0 : expr(a.get()));
+    args.push_back(builtinOutParam(fn, args.size()) ? 0 : expr(a.get()));
   }
   const Type* a0 = argTypes.empty() ? t : argTypes[0];
   bool isInt = !a0->isFloatLike();
@@ -182,20 +179,20 @@ uint32_t Lowerer::builtin(const Expr* e) {
       uint32_t tmp = b_.localVariable(ptr(spv::StorageClassFunction, typeId(it)));
       uint32_t m = b_.ext(typeId(t), GLSLstd450Frexp, {args[0], tmp});
       uint32_t ex = b_.value(spv::OpLoad, typeId(it), {tmp});
-      store(lvalue(e->operands[1].get()), convertValue(ex, it, e->operands[1]->type));
+      storeOut(e->operands[1].get(), outPlace(e->operands[1].get()), convertValue(ex, it, t));  // Cg's exponent is a T
       return m;
     }
     case BuiltinFn::Modf: {
       if (t->kind == TypeKind::Matrix) break;
       uint32_t tmp = b_.localVariable(ptr(spv::StorageClassFunction, typeId(t)));
       uint32_t frac = b_.ext(typeId(t), GLSLstd450Modf, {args[0], tmp});
-      store(lvalue(e->operands[1].get()), b_.value(spv::OpLoad, typeId(t), {tmp}));
+      storeOut(e->operands[1].get(), outPlace(e->operands[1].get()), b_.value(spv::OpLoad, typeId(t), {tmp}));
       return frac;
     }
     case BuiltinFn::Sincos: {
       const Type* xt = argTypes[0];
-      store(lvalue(e->operands[1].get()), glsl(xt, GLSLstd450Sin, {args[0]}, {xt}));
-      store(lvalue(e->operands[2].get()), glsl(xt, GLSLstd450Cos, {args[0]}, {xt}));
+      storeOut(e->operands[1].get(), outPlace(e->operands[1].get()), glsl(xt, GLSLstd450Sin, {args[0]}, {xt}));
+      storeOut(e->operands[2].get(), outPlace(e->operands[2].get()), glsl(xt, GLSLstd450Cos, {args[0]}, {xt}));
       return 0;
     }
     case BuiltinFn::Lit: {

@@ -467,6 +467,23 @@ uint32_t Lowerer::initList(const Expr* e, const Type* t) {
   return b_.value(spv::OpCompositeConstruct, typeId(t), parts);
 }
 
+namespace {
+const Expr* placeOf(const Expr* a) {
+  return a->kind == ExprKind::Convert && a->isLValue ? a->operands[0].get() : a;
+}
+}  // namespace
+
+LValue Lowerer::outPlace(const Expr* a) { return lvalue(placeOf(a)); }
+
+uint32_t Lowerer::loadOut(const Expr* a, const LValue& place) {
+  uint32_t v = load(place);
+  return placeOf(a) == a ? v : convertValue(v, placeOf(a)->type, a->type);
+}
+
+void Lowerer::storeOut(const Expr* a, const LValue& place, uint32_t value) {
+  store(place, placeOf(a) == a ? value : convertValue(value, a->type, placeOf(a)->type));
+}
+
 uint32_t Lowerer::call(const Expr* e) {
   if (e->callKind == CallKind::Constructor) return constructor(e);
   if (e->callKind == CallKind::Builtin) return builtin(e);
@@ -474,10 +491,9 @@ uint32_t Lowerer::call(const Expr* e) {
   bool inlined = opts_.inlineCalls && inlinable(f);  // at -O0 a call stays a call
   std::vector<uint32_t> args;
   struct CopyBack {
+    const Expr* arg;
     LValue place;
     uint32_t temp;
-    const Type* paramType;
-    const Type* argType;
   };
   std::vector<CopyBack> copies;
   for (size_t i = 0; i < f->params.size(); ++i) {
@@ -508,11 +524,11 @@ uint32_t Lowerer::call(const Expr* e) {
       failed_ = true;
       return 0;
     }
-    LValue place = lvalue(a);
-    uint32_t temp = b_.localVariable(ptr(spv::StorageClassFunction, typeId(p->type)));
-    if (p->dir == ParamDir::InOut) b_.op(spv::OpStore, {temp, convertValue(load(place), a->type, p->type)});
+    LValue place = outPlace(a);
+    uint32_t temp = b_.localVariable(ptr(spv::StorageClassFunction, typeId(a->type)));
+    if (p->dir == ParamDir::InOut) b_.op(spv::OpStore, {temp, loadOut(a, place)});
     args.push_back(temp);
-    copies.push_back({place, temp, p->type, a->type});
+    copies.push_back({a, place, temp});
   }
   uint32_t r = 0;
   if (inlined) {
@@ -522,8 +538,7 @@ uint32_t Lowerer::call(const Expr* e) {
     ops.insert(ops.end(), args.begin(), args.end());
     r = b_.value(spv::OpFunctionCall, typeId(f->type), ops);
   }
-  for (const CopyBack& c : copies)
-    store(c.place, convertValue(b_.value(spv::OpLoad, typeId(c.paramType), {c.temp}), c.paramType, c.argType));
+  for (const CopyBack& c : copies) storeOut(c.arg, c.place, b_.value(spv::OpLoad, typeId(c.arg->type), {c.temp}));
   return r;
 }
 

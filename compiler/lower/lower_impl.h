@@ -90,6 +90,12 @@ class Lowerer {
   uint32_t index(const Expr* e);
   uint32_t constructor(const Expr* e);
   uint32_t call(const Expr* e);
+  // An out or inout argument `a`: the place it names, and the value going in
+  // and coming back as the parameter's type (a->type), converted where sema
+  // wrapped the place in an l-value Convert (its type differs).
+  LValue outPlace(const Expr* a);
+  uint32_t loadOut(const Expr* a, const LValue& place);
+  void storeOut(const Expr* a, const LValue& place, uint32_t value);
   uint32_t initList(const Expr* e, const Type* t);
   uint32_t perRow(const Type* t, const std::function<uint32_t(const Type* rowType, uint32_t row)>& f);
   // a op b on operands of type t, row by row for matrices; the result has

@@ -59,6 +59,11 @@ const std::vector<const BuiltinInfo*>& builtinsNamed(std::string_view name) {
   return it == kByName.end() ? kNone : it->second;
 }
 
+bool builtinOutParam(BuiltinFn fn, size_t i) {
+  const std::vector<std::string>& params = builtinSignature(fn).params;
+  return i < params.size() && params[i][0] == '&';
+}
+
 bool isBuiltinName(std::string_view name) { return !builtinsNamed(name).empty(); }
 
 const char* glslSpellingNote(std::string_view name) {

@@ -46,6 +46,8 @@ const BuiltinInfo& builtinInfo(BuiltinFn fn);
 const BuiltinSignature& builtinSignature(BuiltinFn fn);
 // Every table entry with this name (overloads), in table order; empty if none.
 const std::vector<const BuiltinInfo*>& builtinsNamed(std::string_view name);
+// Whether parameter `i` of `fn` is an out parameter (`&T` in its signature).
+bool builtinOutParam(BuiltinFn fn, size_t i);
 bool isBuiltinName(std::string_view name);
 // For a GLSL spelling (flag GLSL): what Cg has instead, for warning CV100.
 const char* glslSpellingNote(std::string_view name);

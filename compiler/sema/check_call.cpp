@@ -32,12 +32,25 @@ bool isGeneric(const std::string& p) { return p == "T" || p == "V" || p == "N" |
 
 }  // namespace
 
+// An out or inout argument whose type is not the parameter's becomes an
+// l-value Convert to the parameter's type: the place's value goes in
+// converted to `type` (inout) and the parameter's value comes back converted
+// to the place's type, as the node's two types say. Overload resolution
+// checked that both directions convert; like cgc, neither warns.
 void Checker::applyArguments(Expr* e, const std::vector<const Type*>& params, const std::vector<bool>& outParams) {
   for (size_t i = 0; i < params.size() && i < e->operands.size(); ++i) {
     if (outParams[i]) {
-      requireLValue(e->operands[i].get(), "an out parameter");
-      markWritten(e->operands[i].get());
-      continue;  // lowering copies the result back, converting as needed
+      ExprPtr& a = e->operands[i];
+      requireLValue(a.get(), "an out parameter");
+      markWritten(a.get());
+      if (a->type == params[i] || a->type->isError() || !a->isLValue) continue;
+      auto c = tu_.makeExpr(ExprKind::Convert, a->loc);
+      c->length = a->length;
+      c->type = params[i];
+      c->isLValue = true;
+      c->operands.push_back(std::move(a));
+      a = std::move(c);
+      continue;
     }
     e->operands[i] = convert(std::move(e->operands[i]), params[i], "a function argument");
   }
@@ -99,8 +112,9 @@ bool Checker::instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*
     const Type* p = patternType(pats[i], i);
     if (!p) return false;
     int c = conversionCost(e->operands[i]->type, p);
+    // An out argument takes the value back too, as for user functions.
+    if (pats[i][0] == '&' && c < kNoConversion) c += conversionCost(p, e->operands[i]->type);
     if (c >= kNoConversion) return false;
-    if (pats[i] == "&T" && e->operands[i]->type != p) return false;  // out arguments match exactly
     *cost += c;
     params->push_back(p);
   }
@@ -193,9 +207,8 @@ bool Checker::resolveBuiltin(Expr* e) {
   (void)tie;  // equal costs pick the earlier table entry, as the table orders them
   // Fragment-only functions (ddx, ddy, fwidth) are checked once the entry
   // is known (check_stage.cpp): helpers a vertex entry never calls may use them.
-  const std::vector<std::string>& pats = builtinSignature(best->id).params;
-  std::vector<bool> outs(pats.size());
-  for (size_t i = 0; i < pats.size(); ++i) outs[i] = pats[i][0] == '&';
+  std::vector<bool> outs(bestParams.size());
+  for (size_t i = 0; i < outs.size(); ++i) outs[i] = builtinOutParam(best->id, i);
   if (best->flags & GLSL)
     diags_.report(DiagId::GlslSpelling, e->loc,
                   "'" + std::string(e->name) + "' is GLSL; " + glslSpellingNote(e->name), static_cast<uint32_t>(e->name.size()));

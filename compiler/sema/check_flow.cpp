@@ -11,8 +11,12 @@ namespace cgvk {
 
 namespace {
 
+// The variable an l-value names: below members, elements and the conversion
+// of an out argument of another type (applyArguments).
 const VarDecl* rootVar(const Expr* e) {
-  while (e && (e->kind == ExprKind::Member || e->kind == ExprKind::Index)) e = e->operands[0].get();
+  while (e && (e->kind == ExprKind::Member || e->kind == ExprKind::Index ||
+               (e->kind == ExprKind::Convert && e->isLValue)))
+    e = e->operands[0].get();
   return e && e->kind == ExprKind::Name ? e->var : nullptr;
 }
 
@@ -34,8 +38,8 @@ void writes(const Expr* e, std::set<const VarDecl*>& out) {
             if (const VarDecl* v = rootVar(e->operands[i].get())) out.insert(v);
       } else if (e->callKind == CallKind::Builtin) {
         auto fn = static_cast<BuiltinFn>(e->builtin);
-        for (size_t i = 1; i < e->operands.size(); ++i)
-          if (fn == BuiltinFn::Sincos || ((fn == BuiltinFn::Modf || fn == BuiltinFn::Frexp) && i == 1))
+        for (size_t i = 0; i < e->operands.size(); ++i)
+          if (builtinOutParam(fn, i))
             if (const VarDecl* v = rootVar(e->operands[i].get())) out.insert(v);
       }
       return;

@@ -71,7 +71,8 @@ enum class ExprKind : uint8_t {
   Member,      // s.member, v.xyz (swizzle), m._m00_m11 (matrix swizzle)
   Index,       // a[i]
   InitList,    // { a, b, c } in an initializer
-  Convert,     // sema: an implicit conversion of `operand` to `type`
+  Convert,     // sema: an implicit conversion of `operand` to `type`; with isLValue, an
+               // out argument's place seen as its parameter's type (both ways)
 };
 
 enum class BuiltinFn : uint16_t;  // sema/builtins.h
