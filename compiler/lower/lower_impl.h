@@ -104,13 +104,65 @@ class Lowerer {
   uint32_t rowwise(spv::Op op, const Type* t, uint32_t v);  // a unary op, row by row for matrices
 
   // ---- lower_builtins.cpp
+  // A standard-library call: its values (0 for out arguments, which are
+  // places), their types, the result's type and the first argument's.
+  struct BuiltinCall {
+    const Expr* e;
+    BuiltinFn fn;
+    const Type* t;
+    const Type* a0;
+    std::vector<uint32_t> args;
+    std::vector<const Type*> argTypes;
+  };
   uint32_t builtin(const Expr* e);
+  // The families lowering spells out (the rest are GLSL.std.450 instructions).
+  uint32_t builtinReduce(const BuiltinCall& c);
+  uint32_t builtinArith(const BuiltinCall& c);
+  uint32_t builtinClassify(const BuiltinCall& c);
+  uint32_t builtinWithOuts(const BuiltinCall& c);
+  uint32_t builtinMatrix(const BuiltinCall& c);
+  uint32_t builtinBits(const BuiltinCall& c);
+  uint32_t builtinPacking(const BuiltinCall& c);
+  uint32_t builtinFragment(const BuiltinCall& c);
+  uint32_t noLowering(const BuiltinCall& c);  // an internal error: sema lets no such call through
   uint32_t glsl(const Type* t, uint32_t inst, const std::vector<uint32_t>& args,
                 const std::vector<const Type*>& argTypes);
   uint32_t mul(const Expr* e);
   uint32_t mulByComponents(const Type* a, const Type* b, const Type* result, uint32_t va, uint32_t vb);
-  uint32_t texture(const Expr* e);
   uint32_t samplerTypeId(const Type* t, bool shadow);
+
+  // ---- lower_texture.cpp: one function per kind of lookup
+  struct TextureCall {
+    const Expr* e = nullptr;
+    TexForm form = TexForm::Plain;
+    SamplerDim dim = SamplerDim::Dim2D;
+    bool rect = false;
+    uint32_t n = 2;            // the coordinate's components (RECT: 2)
+    bool shadowMap = false;    // a sampler used with depth compares: a depth image
+    bool projWithRef = false;  // texNDproj with (s, t, r, q)
+    bool shadow = false;       // this lookup compares
+    uint32_t si = 0;           // the sampled image
+    const Type* ct = nullptr;  // the coordinate's type
+    uint32_t c = 0;            // the coordinate (RECT: normalized; a dynamic offset added)
+    uint32_t offsetId = 0, offsetMask = 0;  // a constant texel offset
+    uint32_t dynamicOffset = 0;             // any other
+    uint32_t zero = 0;                      // float 0
+    uint32_t v4 = 0;                        // float4, the result's type
+  };
+  uint32_t texture(const Expr* e);
+  uint32_t textureSize(const TextureCall& tc);
+  void textureRectCoordinate(TextureCall& tc);
+  void textureOffset(TextureCall& tc);
+  uint32_t texturePlain(const TextureCall& tc);
+  uint32_t textureProj(const TextureCall& tc);
+  uint32_t textureLevel(const TextureCall& tc);
+  uint32_t textureGrad(const TextureCall& tc);
+  uint32_t textureFetch(const TextureCall& tc);
+  uint32_t textureSample(const TextureCall& tc, bool proj, uint32_t coord, uint32_t dref, uint32_t mask,
+                         std::vector<uint32_t> extra);
+  uint32_t texImage(const TextureCall& tc);
+  uint32_t texPart(uint32_t v, const Type* vt, const std::vector<uint32_t>& comps);
+  uint32_t texVector(const std::vector<uint32_t>& parts);
 
   // ---- lower_stmt.cpp
   void stmt(const Stmt* s);
