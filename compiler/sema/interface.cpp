@@ -3,7 +3,6 @@
 // the samplers.
 #include <algorithm>
 #include <cctype>
-#include <functional>
 #include <map>
 
 #include <set>
@@ -172,256 +171,335 @@ void assignImplicitSemantics(DiagList& diags, std::vector<InterfaceVar>& vars, S
   }
 }
 
-}  // namespace
+// The direction of a varying in the program's stage: what its semantic is
+// resolved for (grammar/semantics.def). A new stage adds its case here.
+SemanticUse semanticUse(Stage stage, bool output) {
+  switch (stage) {
+    case Stage::Vertex: return output ? SemanticUse::VertexOut : SemanticUse::VertexIn;
+    case Stage::Fragment: return output ? SemanticUse::FragmentOut : SemanticUse::FragmentIn;
+  }
+  return SemanticUse::VertexIn;
+}
 
-std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
-  auto iface = std::make_unique<EntryInterface>();
-  iface->entry = entry;
-  iface->stage = opts_.stage;
-  bool vertex = opts_.stage == Stage::Vertex;
-  std::map<std::string, const InterfaceVar*> outputBySemantic;
-  size_t errorsBefore = diags_.errorCount();
+// Where a varying being walked comes from: its path ("IN.uv"), its semantic
+// as written, the entry parameter (-1 for the result) and the fields down
+// to it, its direction and where to report.
+struct VaryingSite {
+  std::string path;
+  SemanticSpec semantic;
+  int param = -1;
+  std::vector<int> fields;
+  bool output = false;
+  Loc loc;
 
-  // Adds the varying leaves of `t` (a struct connector is flattened).
-  // What the entry reads of each parameter: connector members it never
-  // reads need no semantic and no uniform place (libretro passes `orig ORIG`
-  // for ORIG.texture alone).
-  std::vector<Read> reads;
-  reads.reserve(entry->params.size());
-  collectReads(entry->body.get(), &reads);
-  auto isRead = [&](int param, const std::vector<int>& fields) {
-    return covers(reads, entry->params[param].get(), fields);
-  };
-  std::function<void(VarDecl*, int, std::vector<int>, const Type*, const std::string&)> addUniformValue;
-  std::function<void(const Type*, const std::string&, const SemanticSpec&, int, std::vector<int>, bool, Loc)> add =
-      [&](const Type* t, const std::string& path, const SemanticSpec& sem, int param, std::vector<int> fields,
-          bool output, Loc loc) {
-        if (t->kind == TypeKind::Struct) {
-          const StructDecl* sd = t->decl;
-          for (size_t i = 0; i < t->fields.size(); ++i) {
-            auto f = fields;
-            f.push_back(static_cast<int>(i));
-            std::string fieldPath = path + "." + t->fieldNames[i];
-            // `uniform` members and samplers of a connector are uniform
-            // inputs (libretro's `struct orig { float2 tex_coord; uniform
-            // float2 video_size; uniform sampler2D texture; }`): the uniform
-            // block and bindings, not varyings. Outputs carry neither.
-            if (sd->fields[i]->isUniform || holdsSampler(t->fields[i])) {
-              if (!output && param >= 0 && isRead(param, f))
-                addUniformValue(entry->params[param].get(), param, f, t->fields[i], fieldPath);
-              continue;
-            }
-            add(t->fields[i], fieldPath, sd->fields[i]->semantic, param, f, output, sd->fields[i]->loc);
-          }
-          return;
-        }
-        if (t->kind == TypeKind::Array && !sem.present() && (t->element->isNumeric() || t->element->kind == TypeKind::Struct)) {
-          // Elements without a semantic each take a free TEXCOORDn (below).
-          for (uint32_t i = 0; i < t->arraySize; ++i) {
-            auto f = fields;
-            f.push_back(static_cast<int>(i));
-            add(t->element, path + "[" + std::to_string(i) + "]", sem, param, f, output, loc);
-          }
-          return;
-        }
-        if (t->kind == TypeKind::Array && t->element->isNumeric() && sem.present()) {
-          // `out float2 t[2] : TEXCOORD0` occupies TEXCOORD0 and TEXCOORD1:
-          // element i takes the semantic's index plus i.
-          std::string text(sem.text);
-          size_t d = text.size();
-          while (d > 0 && std::isdigit(static_cast<unsigned char>(text[d - 1]))) --d;
-          // More digits than any semantic has: the first element reports the
-          // semantic as unknown, once (and no index is parsed that could overflow).
-          if (text.size() - d > 3) {
-            fields.push_back(0);
-            return add(t->element, path + "[0]", sem, param, fields, output, loc);
-          }
-          uint32_t first = d < text.size() ? static_cast<uint32_t>(std::stoul(text.substr(d))) : 0;
-          for (uint32_t i = 0; i < t->arraySize; ++i) {
-            const std::string elementText = text.substr(0, d) + std::to_string(first + i);
-            SemanticSpec es = sem;
-            es.text = elementText;  // read only during the call below
-            auto f = fields;
-            f.push_back(static_cast<int>(i));
-            add(t->element, path + "[" + std::to_string(i) + "]", es, param, f, output, loc);
-          }
-          return;
-        }
-        if (!sem.present() && !output && param >= 0 && !isRead(param, fields)) {
-          // A varying input the program never reads needs no semantic (cgc
-          // accepted such placeholders, e.g. libretro's `in_vertex VIN`).
-          return;
-        }
-        SemanticUse use = vertex ? (output ? SemanticUse::VertexOut : SemanticUse::VertexIn)
-                                 : (output ? SemanticUse::FragmentOut : SemanticUse::FragmentIn);
-        if (!sem.present() && use == SemanticUse::FragmentOut) {
-          diags_.report(DiagId::MissingSemantic, loc, "output '" + path + "' has no semantic", 1);
-          return;
-        }
-        // Without a semantic, the varying takes the next free TEXCOORDn once
-        // every written semantic is known (assignImplicitSemantics).
-        SemanticInfo info;
-        if (sem.present()) {
-          bool known = false;
-          auto resolved = resolveSemantic(sem.text, use, &known);
-          if (!resolved) {
-            if (known)
-              diags_.report(DiagId::SemanticStage, sem.loc,
-                            "semantic '" + std::string(sem.text) + "' is not available for " + semanticUseName(use),
-                            static_cast<uint32_t>(sem.text.size()));
-            else if (std::string range = semanticIndexRange(sem.text, use); !range.empty())
-              diags_.report(DiagId::UnknownSemantic, sem.loc,
-                            "unknown semantic '" + std::string(sem.text) + "': " + semanticUseName(use) + " has " + range,
-                            static_cast<uint32_t>(sem.text.size()));
-            else
-              diags_.report(DiagId::UnknownSemantic, sem.loc, "unknown semantic '" + std::string(sem.text) + "'",
-                            static_cast<uint32_t>(sem.text.size()));
-            return;
-          }
-          info = *resolved;
-        }
-        // A float matrix varying spans one location per row (a float4x4 at
-        // TEXCOORD4 takes TEXCOORD4..7), as on NVIDIA's profiles.
-        bool matrixOk = t->kind == TypeKind::Matrix && t->isFloatLike() && info.builtin.empty() && t->rows >= 2 &&
-                        t->cols >= 2;
-        if (!t->isNumeric() || (t->kind == TypeKind::Matrix && !matrixOk) ||
-            (t->kind != TypeKind::Matrix && t->components() > 4)) {
-          diags_.report(DiagId::UnsupportedFeature, loc,
-                        "varying '" + path + "' of type '" + t->name +
-                            "' is not supported; use a scalar, a vector or a float matrix with a located semantic",
-                        1);
-          return;
-        }
-        if (t->scalar == ScalarKind::Bool && info.builtin != "FrontFacing") {
-          diags_.report(DiagId::IncompatibleTypes, loc, "varying '" + path + "' cannot be bool", 1);
-          return;
-        }
-        InterfaceVar v;
-        v.path = path;
-        v.type = t;
-        v.semantic = info.canonical;
-        v.location = info.location;
-        v.builtin = info.builtin;
-        v.implicitSemantic = !sem.present();
-        v.param = param;
-        v.fieldPath = std::move(fields);
-        v.loc = loc;
-        if (output) {
-          iface->outputs.push_back(std::move(v));
-        } else {
-          iface->inputs.push_back(std::move(v));
-        }
-      };
+  // The site of member or element `i`, with its own path, semantic and place.
+  VaryingSite below(int i, std::string suffix, SemanticSpec sem, Loc at) const {
+    VaryingSite s = *this;
+    s.path += suffix;
+    s.semantic = sem;
+    s.fields.push_back(i);
+    s.loc = at;
+    return s;
+  }
+};
 
-  // A uniform value (a global, a uniform parameter, or a uniform member of a
-  // connector): each sampler in it is a binding named by its path, the rest
-  // one member of the block. Samplers of a global the program assigns are
-  // not inputs: lowering resolves them to the sampler assigned.
-  addUniformValue =
-      [&](VarDecl* v, int param, std::vector<int> fields, const Type* t, const std::string& name) {
-        if (samplerInArray(t)) {
-          diags_.report(DiagId::UnsupportedFeature, v->loc,
-                        "uniform '" + name + "' holds an array of samplers, which is not supported; declare each sampler",
-                        static_cast<uint32_t>(v->name.size()));
-          return;
-        }
-        for (const std::vector<int>& leaf : samplerLeaves(t)) {
-          if (v->isGlobal && v->written) break;
-          SamplerBinding s;
-          s.path = name;
-          s.type = t;
-          for (int f : leaf) {
-            s.path += "." + s.type->fieldNames[f];
-            s.type = s.type->fields[f];
-          }
-          s.var = v;
-          s.param = param;
-          s.fieldPath = fields;
-          s.fieldPath.insert(s.fieldPath.end(), leaf.begin(), leaf.end());
-          iface->samplers.push_back(std::move(s));
-        }
-        if (!holdsData(t)) return;
-        UniformRoot r;
-        r.var = v;
-        r.param = param;
-        r.fieldPath = std::move(fields);
-        r.type = t;
-        r.name = name;
-        iface->uniforms.push_back(std::move(r));
-      };
-  auto addUniform = [&](VarDecl* v, int param) { addUniformValue(v, param, {}, v->type, std::string(v->name)); };
+// Builds one entry's interface: the varyings from its parameters, their
+// connector structs and its result; the uniforms (globals, uniform
+// parameters, uniform members of connectors) in block order; the samplers.
+class InterfaceBuilder {
+ public:
+  InterfaceBuilder(FunctionDecl* entry, Stage stage, DiagList& diags)
+      : entry_(entry), diags_(diags), iface_(std::make_unique<EntryInterface>()) {
+    iface_->entry = entry;
+    iface_->stage = stage;
+    // What the entry reads of each parameter: connector members it never
+    // reads need no semantic and no uniform place (libretro passes `orig
+    // ORIG` for ORIG.texture alone).
+    reads_.reserve(entry->params.size());
+    collectReads(entry->body.get(), &reads_);
+  }
 
   // Global uniforms come first, in declaration order, then uniform parameters.
-  for (TopLevel& top : tu_.order) {
-    if (top.kind != TopLevel::Kind::Var) continue;
-    VarDecl* v = top.var;
-    if (v->isUniform) addUniform(v, -1);
-    else iface->staticGlobals.push_back(v);
+  void addGlobals(const std::vector<TopLevel>& order) {
+    for (const TopLevel& top : order) {
+      if (top.kind != TopLevel::Kind::Var) continue;
+      VarDecl* v = top.var;
+      if (v->isUniform) addUniformValue(v, -1, {}, v->type, std::string(v->name));
+      else iface_->staticGlobals.push_back(v);
+    }
   }
-  for (size_t i = 0; i < entry->params.size(); ++i) {
-    VarDecl* p = entry->params[i].get();
-    int pi = static_cast<int>(i);
-    if (p->isUniform || p->type->kind == TypeKind::Sampler) {  // samplers are uniform, `in` or not
-      addUniform(p, pi);
+
+  void addParameters() {
+    for (size_t i = 0; i < entry_->params.size(); ++i) {
+      VarDecl* p = entry_->params[i].get();
+      int pi = static_cast<int>(i);
+      if (p->isUniform || p->type->kind == TypeKind::Sampler) {  // samplers are uniform, `in` or not
+        addUniformValue(p, pi, {}, p->type, std::string(p->name));
+        continue;
+      }
+      VaryingSite site{std::string(p->name), p->semantic, pi, {}, false, p->loc};
+      if (p->dir != ParamDir::Out) addVarying(p->type, site);
+      site.output = true;
+      if (p->dir != ParamDir::In) addVarying(p->type, site);
+    }
+  }
+
+  void addResult() {
+    if (entry_->type->kind != TypeKind::Void)
+      addVarying(entry_->type, {"return", entry_->semantic, -1, {}, true, entry_->loc});
+  }
+
+  // Varyings without a semantic take the TEXCOORDn left free; then no two
+  // may share a location, and no two outputs a semantic.
+  void placeVaryings() {
+    assignImplicitSemantics(diags_, iface_->inputs, semanticUse(iface_->stage, false));
+    assignImplicitSemantics(diags_, iface_->outputs, semanticUse(iface_->stage, true));
+    checkLocations(iface_->inputs, false);
+    checkLocations(iface_->outputs, true);
+    checkOutputs();
+  }
+
+  // The uniform block (std140, members in the order added) and the
+  // samplers' bindings; false past a limit.
+  bool placeUniforms();
+  void placeSamplers() {
+    for (size_t i = 0; i < iface_->samplers.size(); ++i) iface_->samplers[i].binding = static_cast<uint32_t>(i + 1);
+  }
+
+  std::unique_ptr<EntryInterface> take() { return std::move(iface_); }
+
+ private:
+  bool isRead(int param, const std::vector<int>& fields) const {
+    return covers(reads_, entry_->params[param].get(), fields);
+  }
+  void addVarying(const Type* t, const VaryingSite& site);
+  void addConnector(const Type* t, const VaryingSite& site);
+  void addArrayElements(const Type* t, const VaryingSite& site);
+  void addLeaf(const Type* t, const VaryingSite& site);
+  bool resolveSemanticOf(const VaryingSite& site, SemanticUse use, SemanticInfo* info);
+  void addUniformValue(VarDecl* v, int param, std::vector<int> fields, const Type* t, const std::string& name);
+  void checkLocations(const std::vector<InterfaceVar>& vars, bool output);
+  void checkOutputs();
+
+  FunctionDecl* entry_;
+  DiagList& diags_;
+  std::unique_ptr<EntryInterface> iface_;
+  std::vector<Read> reads_;
+};
+
+// Adds the varying leaves of `t`: a struct connector is flattened, an array
+// takes one semantic an element.
+void InterfaceBuilder::addVarying(const Type* t, const VaryingSite& site) {
+  if (t->kind == TypeKind::Struct) return addConnector(t, site);
+  if (t->kind == TypeKind::Array && (site.semantic.present() ? t->element->isNumeric()
+                                                             : t->element->isNumeric() || t->element->kind == TypeKind::Struct))
+    return addArrayElements(t, site);
+  addLeaf(t, site);
+}
+
+void InterfaceBuilder::addConnector(const Type* t, const VaryingSite& site) {
+  const StructDecl* sd = t->decl;
+  for (size_t i = 0; i < t->fields.size(); ++i) {
+    const VarDecl* field = sd->fields[i].get();
+    VaryingSite member = site.below(static_cast<int>(i), "." + t->fieldNames[i], field->semantic, field->loc);
+    // `uniform` members and samplers of a connector are uniform inputs
+    // (libretro's `struct orig { float2 tex_coord; uniform float2
+    // video_size; uniform sampler2D texture; }`): the uniform block and
+    // bindings, not varyings. Outputs carry neither.
+    if (field->isUniform || holdsSampler(t->fields[i])) {
+      if (!site.output && site.param >= 0 && isRead(site.param, member.fields))
+        addUniformValue(entry_->params[site.param].get(), site.param, member.fields, t->fields[i], member.path);
       continue;
     }
-    if (p->dir != ParamDir::Out) add(p->type, std::string(p->name), p->semantic, pi, {}, false, p->loc);
-    if (p->dir != ParamDir::In) add(p->type, std::string(p->name), p->semantic, pi, {}, true, p->loc);
+    addVarying(t->fields[i], member);
   }
-  if (entry->type->kind != TypeKind::Void) add(entry->type, "return", entry->semantic, -1, {}, true, entry->loc);
+}
 
-  assignImplicitSemantics(diags_, iface->inputs, vertex ? SemanticUse::VertexIn : SemanticUse::FragmentIn);
-  assignImplicitSemantics(diags_, iface->outputs, vertex ? SemanticUse::VertexOut : SemanticUse::FragmentOut);
-
-  // Locations: inputs of one type at one location (TANGENT and TEXCOORD6
-  // alias) share a variable; anything else overlapping, a matrix's rows
-  // included, would be two variables at one location, which SPIR-V forbids.
-  auto checkLocations = [&](const std::vector<InterfaceVar>& vars, bool output) {
-    std::map<int32_t, const InterfaceVar*> at;
-    for (const InterfaceVar& v : vars) {
-      if (!v.builtin.empty() || v.location < 0) continue;
-      int32_t span = v.type->kind == TypeKind::Matrix ? static_cast<int32_t>(v.type->rows) : 1;
-      for (int32_t l = v.location; l < v.location + span; ++l) {
-        auto [it, inserted] = at.emplace(l, &v);
-        const InterfaceVar& w = *it->second;
-        if (inserted || (!output && w.location == v.location && w.type == v.type)) continue;
-        if (output && w.semantic == v.semantic) break;  // reported below as one semantic twice
-        size_t d = diags_.report(DiagId::DuplicateSemantic, v.loc,
-                                 std::string(output ? "outputs '" : "inputs '") + w.path + "' (" + w.semantic +
-                                     ") and '" + v.path + "' (" + v.semantic + ") overlap at location " +
-                                     std::to_string(l),
-                                 1);
-        diags_.note(d, w.loc, "'" + w.path + "' is declared here");
-        break;
-      }
-    }
+// Elements without a semantic each take a free TEXCOORDn (placeVaryings);
+// `out float2 t[2] : TEXCOORD0` occupies TEXCOORD0 and TEXCOORD1: element i
+// takes the semantic's index plus i.
+void InterfaceBuilder::addArrayElements(const Type* t, const VaryingSite& site) {
+  auto element = [&](uint32_t i, SemanticSpec sem) {
+    addVarying(t->element, site.below(static_cast<int>(i), "[" + std::to_string(i) + "]", sem, site.loc));
   };
-  checkLocations(iface->inputs, false);
-  checkLocations(iface->outputs, true);
+  const SemanticSpec& sem = site.semantic;
+  if (!sem.present()) {
+    for (uint32_t i = 0; i < t->arraySize; ++i) element(i, sem);
+    return;
+  }
+  std::string text(sem.text);
+  size_t d = text.size();
+  while (d > 0 && std::isdigit(static_cast<unsigned char>(text[d - 1]))) --d;
+  // More digits than any semantic has: the first element reports the
+  // semantic as unknown, once (and no index is parsed that could overflow).
+  if (text.size() - d > 3) return element(0, sem);
+  uint32_t first = d < text.size() ? static_cast<uint32_t>(std::stoul(text.substr(d))) : 0;
+  for (uint32_t i = 0; i < t->arraySize; ++i) {
+    const std::string elementText = text.substr(0, d) + std::to_string(first + i);
+    SemanticSpec es = sem;
+    es.text = elementText;  // read only during the call below
+    element(i, es);
+  }
+}
 
-  for (const InterfaceVar& o : iface->outputs) {
-    auto [it, inserted] = outputBySemantic.emplace(o.semantic, &o);
-    if (!inserted) {
-      size_t d = diags_.report(DiagId::DuplicateSemantic, o.loc,
-                               "outputs '" + it->second->path + "' and '" + o.path + "' are both bound to " + o.semantic,
+// The semantic as written, resolved for the stage and direction; reports
+// and returns false when it is unknown there.
+bool InterfaceBuilder::resolveSemanticOf(const VaryingSite& site, SemanticUse use, SemanticInfo* info) {
+  const SemanticSpec& sem = site.semantic;
+  bool known = false;
+  auto resolved = resolveSemantic(sem.text, use, &known);
+  if (resolved) {
+    *info = *resolved;
+    return true;
+  }
+  const auto length = static_cast<uint32_t>(sem.text.size());
+  if (known)
+    diags_.report(DiagId::SemanticStage, sem.loc,
+                  "semantic '" + std::string(sem.text) + "' is not available for " + semanticUseName(use), length);
+  else if (std::string range = semanticIndexRange(sem.text, use); !range.empty())
+    diags_.report(DiagId::UnknownSemantic, sem.loc,
+                  "unknown semantic '" + std::string(sem.text) + "': " + semanticUseName(use) + " has " + range, length);
+  else
+    diags_.report(DiagId::UnknownSemantic, sem.loc, "unknown semantic '" + std::string(sem.text) + "'", length);
+  return false;
+}
+
+// One varying: a scalar, a vector or a float matrix with its semantic.
+void InterfaceBuilder::addLeaf(const Type* t, const VaryingSite& site) {
+  const SemanticSpec& sem = site.semantic;
+  const std::string& path = site.path;
+  if (!sem.present() && !site.output && site.param >= 0 && !isRead(site.param, site.fields)) {
+    // A varying input the program never reads needs no semantic (cgc
+    // accepted such placeholders, e.g. libretro's `in_vertex VIN`).
+    return;
+  }
+  SemanticUse use = semanticUse(iface_->stage, site.output);
+  if (!sem.present() && use == SemanticUse::FragmentOut) {
+    diags_.report(DiagId::MissingSemantic, site.loc, "output '" + path + "' has no semantic", 1);
+    return;
+  }
+  // Without a semantic, the varying takes the next free TEXCOORDn once
+  // every written semantic is known (assignImplicitSemantics).
+  SemanticInfo info;
+  if (sem.present() && !resolveSemanticOf(site, use, &info)) return;
+  // A float matrix varying spans one location per row (a float4x4 at
+  // TEXCOORD4 takes TEXCOORD4..7), as on NVIDIA's profiles.
+  bool matrixOk = t->kind == TypeKind::Matrix && t->isFloatLike() && info.builtin.empty() && t->rows >= 2 &&
+                  t->cols >= 2;
+  if (!t->isNumeric() || (t->kind == TypeKind::Matrix && !matrixOk) ||
+      (t->kind != TypeKind::Matrix && t->components() > 4)) {
+    diags_.report(DiagId::UnsupportedFeature, site.loc,
+                  "varying '" + path + "' of type '" + t->name +
+                      "' is not supported; use a scalar, a vector or a float matrix with a located semantic",
+                  1);
+    return;
+  }
+  if (t->scalar == ScalarKind::Bool && info.builtin != "FrontFacing") {
+    diags_.report(DiagId::IncompatibleTypes, site.loc, "varying '" + path + "' cannot be bool", 1);
+    return;
+  }
+  InterfaceVar v;
+  v.path = path;
+  v.type = t;
+  v.semantic = info.canonical;
+  v.location = info.location;
+  v.builtin = info.builtin;
+  v.implicitSemantic = !sem.present();
+  v.param = site.param;
+  v.fieldPath = site.fields;
+  v.loc = site.loc;
+  (site.output ? iface_->outputs : iface_->inputs).push_back(std::move(v));
+}
+
+// A uniform value (a global, a uniform parameter, or a uniform member of a
+// connector): each sampler in it is a binding named by its path, the rest
+// one member of the block. Samplers of a global the program assigns are
+// not inputs: lowering resolves them to the sampler assigned.
+void InterfaceBuilder::addUniformValue(VarDecl* v, int param, std::vector<int> fields, const Type* t,
+                                       const std::string& name) {
+  if (samplerInArray(t)) {
+    diags_.report(DiagId::UnsupportedFeature, v->loc,
+                  "uniform '" + name + "' holds an array of samplers, which is not supported; declare each sampler",
+                  static_cast<uint32_t>(v->name.size()));
+    return;
+  }
+  for (const std::vector<int>& leaf : samplerLeaves(t)) {
+    if (v->isGlobal && v->written) break;
+    SamplerBinding s;
+    s.path = name;
+    s.type = t;
+    for (int f : leaf) {
+      s.path += "." + s.type->fieldNames[f];
+      s.type = s.type->fields[f];
+    }
+    s.var = v;
+    s.param = param;
+    s.fieldPath = fields;
+    s.fieldPath.insert(s.fieldPath.end(), leaf.begin(), leaf.end());
+    iface_->samplers.push_back(std::move(s));
+  }
+  if (!holdsData(t)) return;
+  UniformRoot r;
+  r.var = v;
+  r.param = param;
+  r.fieldPath = std::move(fields);
+  r.type = t;
+  r.name = name;
+  iface_->uniforms.push_back(std::move(r));
+}
+
+// Locations: inputs of one type at one location (TANGENT and TEXCOORD6
+// alias) share a variable; anything else overlapping, a matrix's rows
+// included, would be two variables at one location, which SPIR-V forbids.
+void InterfaceBuilder::checkLocations(const std::vector<InterfaceVar>& vars, bool output) {
+  std::map<int32_t, const InterfaceVar*> at;
+  for (const InterfaceVar& v : vars) {
+    if (!v.builtin.empty() || v.location < 0) continue;
+    int32_t span = v.type->kind == TypeKind::Matrix ? static_cast<int32_t>(v.type->rows) : 1;
+    for (int32_t l = v.location; l < v.location + span; ++l) {
+      auto [it, inserted] = at.emplace(l, &v);
+      const InterfaceVar& w = *it->second;
+      if (inserted || (!output && w.location == v.location && w.type == v.type)) continue;
+      if (output && w.semantic == v.semantic) break;  // reported by checkOutputs as one semantic twice
+      size_t d = diags_.report(DiagId::DuplicateSemantic, v.loc,
+                               std::string(output ? "outputs '" : "inputs '") + w.path + "' (" + w.semantic +
+                                   ") and '" + v.path + "' (" + v.semantic + ") overlap at location " +
+                                   std::to_string(l),
                                1);
-      diags_.note(d, it->second->loc, "'" + it->second->path + "' is declared here");
+      diags_.note(d, w.loc, "'" + w.path + "' is declared here");
+      break;
     }
   }
-  if (vertex && !outputBySemantic.count("POSITION"))
-    diags_.report(DiagId::NoPositionOutput, entry->loc,
-                  "vertex program '" + entry->name + "' writes no POSITION output", static_cast<uint32_t>(entry->name.size()));
+}
 
-  // The uniform block: std140, members in the order above.
-  if (iface->uniforms.size() > kMaxUniforms) {
-    diags_.report(DiagId::LimitExceeded, iface->uniforms[kMaxUniforms].var->loc,
-                  "the program has " + std::to_string(iface->uniforms.size()) + " uniforms, more than the limit of " +
-                      std::to_string(kMaxUniforms));
-    return nullptr;
+// Each output semantic once; a vertex program writes POSITION.
+void InterfaceBuilder::checkOutputs() {
+  std::map<std::string, const InterfaceVar*> bySemantic;
+  for (const InterfaceVar& o : iface_->outputs) {
+    auto [it, inserted] = bySemantic.emplace(o.semantic, &o);
+    if (inserted) continue;
+    size_t d = diags_.report(DiagId::DuplicateSemantic, o.loc,
+                             "outputs '" + it->second->path + "' and '" + o.path + "' are both bound to " + o.semantic, 1);
+    diags_.note(d, it->second->loc, "'" + it->second->path + "' is declared here");
   }
+  if (iface_->stage == Stage::Vertex && !bySemantic.count("POSITION"))
+    diags_.report(DiagId::NoPositionOutput, entry_->loc,
+                  "vertex program '" + entry_->name + "' writes no POSITION output",
+                  static_cast<uint32_t>(entry_->name.size()));
+}
+
+bool InterfaceBuilder::placeUniforms() {
+  std::vector<UniformRoot>& uniforms = iface_->uniforms;
+  if (uniforms.size() > kMaxUniforms) {
+    diags_.report(DiagId::LimitExceeded, uniforms[kMaxUniforms].var->loc,
+                  "the program has " + std::to_string(uniforms.size()) + " uniforms, more than the limit of " +
+                      std::to_string(kMaxUniforms));
+    return false;
+  }
+  std::vector<UniformMember>& leaves = iface_->uniformLeaves;
   uint32_t offset = 0;
-  for (size_t i = 0; i < iface->uniforms.size(); ++i) {
-    UniformRoot& r = iface->uniforms[i];
+  for (size_t i = 0; i < uniforms.size(); ++i) {
+    UniformRoot& r = uniforms[i];
     Std140 l = std140Layout(r.type);
     offset = (offset + l.align - 1) / l.align * l.align;
     if (offset + l.size > kMaxUniformBlockBytes) {
@@ -429,25 +507,35 @@ std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
                     "uniform '" + r.name + "' ends at byte " + std::to_string(offset + l.size) +
                         " of the uniform block, past the limit of " + std::to_string(kMaxUniformBlockBytes) + " bytes",
                     static_cast<uint32_t>(r.var->name.size()));
-      return nullptr;
+      return false;
     }
     r.member = static_cast<uint32_t>(i);
     r.offset = offset;
-    size_t first = iface->uniformLeaves.size();
-    addLeaves(r.type, r.name, offset, r.var->referenced, &iface->uniformLeaves);
-    for (size_t k = first; k < iface->uniformLeaves.size(); ++k) iface->uniformLeaves[k].parameter = r.param;
+    size_t first = leaves.size();
+    addLeaves(r.type, r.name, offset, r.var->referenced, &leaves);
+    for (size_t k = first; k < leaves.size(); ++k) leaves[k].parameter = r.param;
     std::vector<double> defaults;
-    if (r.var->isGlobal && r.var->init && constantComponents(r.var->init.get(), &defaults) &&
-        iface->uniformLeaves.size() == first + 1)
-      iface->uniformLeaves[first].defaultValue = defaults;
+    if (r.var->isGlobal && r.var->init && constantComponents(r.var->init.get(), &defaults) && leaves.size() == first + 1)
+      leaves[first].defaultValue = defaults;
     offset += l.size;
   }
-  iface->blockSize = (offset + 15) / 16 * 16;
-  if (iface->uniforms.empty()) iface->blockSize = 0;
-  for (size_t i = 0; i < iface->samplers.size(); ++i) iface->samplers[i].binding = static_cast<uint32_t>(i + 1);
+  iface_->blockSize = uniforms.empty() ? 0 : (offset + 15) / 16 * 16;
+  return true;
+}
 
+}  // namespace
+
+std::unique_ptr<EntryInterface> Checker::buildInterface(FunctionDecl* entry) {
+  size_t errorsBefore = diags_.errorCount();
+  InterfaceBuilder b(entry, opts_.stage, diags_);
+  b.addGlobals(tu_.order);
+  b.addParameters();
+  b.addResult();
+  b.placeVaryings();
+  if (!b.placeUniforms()) return nullptr;
+  b.placeSamplers();
   if (diags_.errorCount() > errorsBefore) return nullptr;
-  return iface;
+  return b.take();
 }
 
 }  // namespace cgvk
