@@ -3,6 +3,7 @@
 // code of grammar/diagnostics.def has a case here and a row in docs/diagnostics.md.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -121,6 +122,29 @@ TEST(Diagnostics, SeveralErrorsInOneRun) {
   for (auto& d : r.diagnostics)
     if (d.code == "C1008") lines.push_back(d.location.line);
   EXPECT_EQ(lines, (std::vector<uint32_t>{2, 3, 4}));
+}
+
+// The stage's rules are checked where the entry reaches a use, before any
+// code is generated: a vertex program's ddx, discard and texture bias are
+// reported beside an error of its interface (an unknown semantic), which
+// stops the compile before lowering; a helper nothing calls may use them.
+TEST(Diagnostics, StageErrorsBesideInterfaceErrors) {
+  const char* source =
+      "sampler2D s;\n"
+      "float4 unused(float4 p) { discard; return ddx(p); }\n"
+      "float4 helper(float4 p) { if (p.x < 0) discard; return tex2Dbias(s, p); }\n"
+      "float4 main(float4 p : FROBNICATE) : POSITION {\n"
+      "  return ddx(p) + helper(p);\n"
+      "}\n";
+  CompileResult r = compile(source, "stage.cg", {});
+  std::vector<std::string> got;
+  for (const Diagnostic& d : r.diagnostics) {
+    got.push_back(d.code + ":" + std::to_string(d.location.line));
+    EXPECT_FALSE(d.internal) << d.message;
+  }
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, (std::vector<std::string>{"C1122:3", "C3002:4", "C3004:3", "C3004:5"}));
+  EXPECT_TRUE(r.spirv.empty());
 }
 
 TEST(Diagnostics, RenderedInCgcClangAndJsonFormats) {
