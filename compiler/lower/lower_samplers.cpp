@@ -57,10 +57,8 @@ uint32_t Lowerer::placeholder(const Type* t) {
 
 uint32_t Lowerer::samplerPointer(const Expr* e) {
   SamplerKey key;
-  if (!samplerSource(e, &key)) {
-    if (!failed_)
-      diags_.report(DiagId::UnsupportedFeature, e->loc,
-                    "this sampler expression is not supported; name a sampler variable or a struct member", 1);
+  if (!samplerSource(e, &key)) {  // sema lets only named samplers through (check_stage.cpp)
+    diags_.internal(e->loc, "a sampler expression that names no variable");
     failed_ = true;
     return 0;
   }
@@ -82,10 +80,8 @@ void Lowerer::aliasSamplers(const Expr* target, const Expr* source) {
 
 void Lowerer::aliasSamplers(const SamplerKey& to, const Expr* source) {
   SamplerKey from;
-  if (!samplerSource(source, &from)) {
-    if (!failed_)
-      diags_.report(DiagId::UnsupportedFeature, source->loc,
-                    "a value holding samplers must come from a variable; cgvk resolves samplers at compile time", 1);
+  if (!samplerSource(source, &from)) {  // sema lets only named values through (check_stage.cpp)
+    diags_.internal(source->loc, "a value holding samplers that names no variable");
     failed_ = true;
     return;
   }

@@ -1,5 +1,7 @@
 // The uses the entry point reaches: what its own body, the functions it
-// calls (transitively) and the static globals' initializers do. A helper
+// calls (transitively) and the static globals' initializers do. Samplers
+// are resolved at compile time (lower/lower_samplers.cpp): each use must
+// name one. A helper
 // the entry never calls may use ddx or discard in a vertex program, as in
 // cgc; a reached one may not. These are the user's errors that depend on the
 // program's stage and on what the entry reaches, checked here so that
@@ -34,7 +36,33 @@ std::string quoted(std::string_view name) {
   return s;
 }
 
+// Whether `e` names a sampler (or a struct holding samplers) that lowering
+// can know at compile time: a variable or a field path below one
+// (lower_samplers.cpp, samplerSource).
+bool namesSampler(const Expr* e) {
+  while (e->kind == ExprKind::Member && e->memberKind == MemberKind::Field) e = e->operands[0].get();
+  return e->kind == ExprKind::Name && e->var;
+}
+
+const VarDecl* rootOf(const Expr* e) {
+  while (e->kind == ExprKind::Member) e = e->operands[0].get();
+  return e->var;
+}
+
+constexpr const char* kSamplerExpression =
+    "this sampler expression is not supported; name a sampler variable or a struct member";
+constexpr const char* kSamplerValue =
+    "a value holding samplers must come from a variable; cgvk resolves samplers at compile time";
+
 }  // namespace
+
+// A local (or parameter) holding samplers stands for those of the value
+// assigned to it, which must be named (a global's are resolved by lowering).
+void Checker::checkSamplerValue(const Expr* target, const Expr* value) {
+  if (!holdsSampler(value->type) || namesSampler(value)) return;
+  if (target && (!namesSampler(target) || rootOf(target)->isGlobal)) return;
+  diags_.report(DiagId::UnsupportedFeature, value->loc, kSamplerValue, 1);
+}
 
 void Checker::checkReachedCall(const Expr* e) {
   const bool fragment = opts_.stage == Stage::Fragment;
@@ -43,8 +71,14 @@ void Checker::checkReachedCall(const Expr* e) {
     // samplers would have to write a binding back, which has no meaning.
     for (size_t i = 0; i < e->callee->params.size() && i < e->operands.size(); ++i) {
       const VarDecl* p = e->callee->params[i].get();
-      if (p->type->kind == TypeKind::Sampler || p->dir == ParamDir::In || !holdsSampler(p->type)) continue;
-      diags_.report(DiagId::UnsupportedFeature, e->operands[i]->loc, "out and inout parameters cannot hold samplers", 1);
+      const Expr* a = e->operands[i].get();
+      if (!holdsSampler(p->type)) continue;
+      if (p->type->kind == TypeKind::Sampler || p->dir == ParamDir::In) {
+        // Its samplers are passed as the bindings the argument names.
+        if (!namesSampler(a)) diags_.report(DiagId::UnsupportedFeature, a->loc, kSamplerExpression, 1);
+        continue;
+      }
+      diags_.report(DiagId::UnsupportedFeature, a->loc, "out and inout parameters cannot hold samplers", 1);
       break;
     }
     return;
@@ -53,6 +87,8 @@ void Checker::checkReachedCall(const Expr* e) {
   auto fn = static_cast<BuiltinFn>(e->builtin);
   if (fn == BuiltinFn::Mul) return;
   if (fn == BuiltinFn::Texture) {
+    if (!namesSampler(e->operands[0].get()))
+      diags_.report(DiagId::UnsupportedFeature, e->operands[0]->loc, kSamplerExpression, 1);
     auto form = static_cast<TexForm>(e->texForm);
     if (form == TexForm::Bias && !fragment)
       diags_.report(DiagId::SemanticStage, e->loc,
@@ -76,6 +112,8 @@ void Checker::checkReachedUses(FunctionDecl* entry) {
   std::set<const FunctionDecl*> seen = {entry};
   std::vector<const FunctionDecl*> pending = {entry};
   auto onExpr = [&](const Expr* e) {
+    if (e->kind == ExprKind::Assign && e->op == Tok::Assign && holdsSampler(e->operands[0]->type))
+      checkSamplerValue(e->operands[0].get(), e->operands[1].get());
     if (e->kind != ExprKind::Call) return true;
     checkReachedCall(e);
     if (e->callKind == CallKind::Function && e->callee->body && seen.insert(e->callee).second)
@@ -90,7 +128,10 @@ void Checker::checkReachedUses(FunctionDecl* entry) {
     forEachStmt(pending[i]->body.get(), [&](const Stmt* s) {
       if (s->kind == StmtKind::Discard && !fragment)
         diags_.report(DiagId::DiscardInVertex, s->loc, "'discard' is only allowed in fragment programs", 7);
-      for (const auto& d : s->decls) forEachExpr(d->init.get(), onExpr);
+      for (const auto& d : s->decls) {
+        if (d->init && d->type && holdsSampler(d->type)) checkSamplerValue(nullptr, d->init.get());
+        forEachExpr(d->init.get(), onExpr);
+      }
       for (const Expr* x : {s->expr.get(), s->step.get()}) forEachExpr(x, onExpr);
     });
 }

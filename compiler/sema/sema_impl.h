@@ -88,6 +88,7 @@ class Checker {
   // statements, forms cgvk lacks.
   void checkReachedUses(FunctionDecl* entry);
   void checkReachedCall(const Expr* e);
+  void checkSamplerValue(const Expr* target, const Expr* value);  // target null: a local's initializer
 
   // ---- scopes
   void push() { scopes_.emplace_back(); }
