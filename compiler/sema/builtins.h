@@ -22,8 +22,9 @@ enum class BuiltinFn : uint16_t {
 enum class TexForm : uint8_t { Plain, Proj, Lod, Bias, Grad, Fetch, Size };
 
 // INT: T may be int, picking intOp; BITS: T and V are int or uint only,
-// keeping the argument's signedness (the gp5 bit functions).
-enum BuiltinFlags : uint8_t { NONE = 0, INT = 1, FRAG = 2, GLSL = 4, BITS = 8 };
+// keeping the argument's signedness (the gp5 bit functions); NOMATRIX: no
+// matrix form (grammar/stdlib.def).
+enum BuiltinFlags : uint8_t { NONE = 0, INT = 1, FRAG = 2, GLSL = 4, BITS = 8, NOMATRIX = 16 };
 
 struct BuiltinInfo {
   BuiltinFn id;
@@ -45,6 +46,8 @@ const BuiltinInfo& builtinInfo(BuiltinFn fn);
 const BuiltinSignature& builtinSignature(BuiltinFn fn);
 // Every table entry with this name (overloads), in table order; empty if none.
 const std::vector<const BuiltinInfo*>& builtinsNamed(std::string_view name);
+// Whether parameter `i` of `fn` is an out parameter (`&T` in its signature).
+bool builtinOutParam(BuiltinFn fn, size_t i);
 bool isBuiltinName(std::string_view name);
 // For a GLSL spelling (flag GLSL): what Cg has instead, for warning CV100.
 const char* glslSpellingNote(std::string_view name);

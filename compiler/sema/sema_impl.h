@@ -3,7 +3,7 @@
 // parameters written on every path), check_expr.cpp, check_call.cpp (calls,
 // overloads, the standard library, constructors), check_texture.cpp (the
 // texture functions), conversions.cpp, interface.cpp (semantics and the
-// uniform block).
+// uniform block), check_stage.cpp (what the entry reaches: stage rules).
 #pragma once
 
 #include <map>
@@ -83,6 +83,13 @@ class Checker {
 
   // ---- interface.cpp
   std::unique_ptr<EntryInterface> buildInterface(FunctionDecl* entry);
+
+  // ---- check_stage.cpp
+  // The user's errors in what the entry reaches: stage-only functions and
+  // statements, forms cgvk lacks.
+  void checkReachedUses(FunctionDecl* entry);
+  void checkReachedCall(const Expr* e);
+  void checkSamplerValue(const Expr* target, const Expr* value);  // target null: a local's initializer
 
   // ---- scopes
   void push() { scopes_.emplace_back(); }
