@@ -67,7 +67,7 @@ cgvk_add_shaders(app SOURCES ${WORK}/src/scaled.cg PROFILE spirvf ${second_dir})
   file(REMOVE_RECURSE ${WORK}/twice/build)
   execute_process(COMMAND ${CMAKE_COMMAND} -S ${WORK}/twice -B ${WORK}/twice/build -G Ninja
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(second_dir STREQUAL "" AND (rc EQUAL 0 OR NOT err MATCHES "scaled[.]spv is[ \n]+written by an earlier call"))
+  if(second_dir STREQUAL "" AND (rc EQUAL 0 OR NOT err MATCHES "scaled[.]spv[ \n]+is[ \n]+written[ \n]+by[ \n]+an[ \n]+earlier[ \n]+call"))
     message(FATAL_ERROR "two calls writing scaled.spv were not refused (${rc}):\n${err}")
   elseif(NOT second_dir STREQUAL "" AND NOT rc EQUAL 0)
     message(FATAL_ERROR "a second call with its own OUTPUT_DIR failed (${rc}):\n${err}")
