@@ -171,16 +171,6 @@ void assignImplicitSemantics(DiagList& diags, std::vector<InterfaceVar>& vars, S
   }
 }
 
-// The direction of a varying in the program's stage: what its semantic is
-// resolved for (grammar/semantics.def). A new stage adds its case here.
-SemanticUse semanticUse(Stage stage, bool output) {
-  switch (stage) {
-    case Stage::Vertex: return output ? SemanticUse::VertexOut : SemanticUse::VertexIn;
-    case Stage::Fragment: return output ? SemanticUse::FragmentOut : SemanticUse::FragmentIn;
-  }
-  return SemanticUse::VertexIn;
-}
-
 // Where a varying being walked comes from: its path ("IN.uv"), its semantic
 // as written, the entry parameter (-1 for the result) and the fields down
 // to it, its direction and where to report.

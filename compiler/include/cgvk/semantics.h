@@ -15,9 +15,14 @@ namespace cgvk {
 // Where a semantic is used: a stage and a direction.
 enum class SemanticUse : uint8_t { VertexIn, VertexOut, FragmentIn, FragmentOut };
 
+// The use of a varying of `stage`, an output or an input: what its semantic is
+// resolved for (grammar/semantics.def). A new stage adds its case here.
 inline SemanticUse semanticUse(Stage stage, bool output) {
-  if (stage == Stage::Vertex) return output ? SemanticUse::VertexOut : SemanticUse::VertexIn;
-  return output ? SemanticUse::FragmentOut : SemanticUse::FragmentIn;
+  switch (stage) {
+    case Stage::Vertex: return output ? SemanticUse::VertexOut : SemanticUse::VertexIn;
+    case Stage::Fragment: return output ? SemanticUse::FragmentOut : SemanticUse::FragmentIn;
+  }
+  return SemanticUse::VertexIn;
 }
 
 struct SemanticInfo {
