@@ -12,6 +12,17 @@
 
 namespace cgvk {
 
+// 'name', as messages quote names; built by appending: GCC 12 at -O3 warns
+// (-Wrestrict, falsely) of "'" + std::string(name).
+inline std::string quoted(std::string_view name) {
+  std::string s;
+  s.reserve(name.size() + 2);
+  s += '\'';
+  s += name;
+  s += '\'';
+  return s;
+}
+
 enum class DiagId : uint16_t {
 #define DIAG(id, code, severity, summary) id,
 #include "diagnostics.def"

@@ -10,21 +10,6 @@
 
 namespace cgvk {
 
-namespace {
-
-// 'name', built by appending: GCC 12 at -O3 warns (-Wrestrict, falsely) of
-// "'" + std::string(name).
-std::string quoted(std::string_view name) {
-  std::string s;
-  s.reserve(name.size() + 2);
-  s += '\'';
-  s += name;
-  s += '\'';
-  return s;
-}
-
-}  // namespace
-
 uint32_t Lowerer::glsl(const Type* t, uint32_t inst, const std::vector<uint32_t>& args,
                        const std::vector<const Type*>& argTypes) {
   if (t->kind != TypeKind::Matrix) return b_.ext(typeId(t), inst, args);

@@ -17,25 +17,6 @@ namespace cgvk {
 
 namespace {
 
-// Calls `f` on `s` and every statement below it, outermost first.
-void forEachStmt(const Stmt* s, const std::function<void(const Stmt*)>& f) {
-  if (!s) return;
-  f(s);
-  for (const StmtPtr& b : s->body) forEachStmt(b.get(), f);
-  for (const Stmt* c : {s->then.get(), s->otherwise.get(), s->init.get()}) forEachStmt(c, f);
-}
-
-// 'name', built by appending: GCC 12 at -O3 warns (-Wrestrict, falsely) of
-// "'" + std::string(name).
-std::string quoted(std::string_view name) {
-  std::string s;
-  s.reserve(name.size() + 2);
-  s += '\'';
-  s += name;
-  s += '\'';
-  return s;
-}
-
 // Whether `e` names a sampler (or a struct holding samplers) that lowering
 // can know at compile time: a variable or a field path below one
 // (lower_samplers.cpp, samplerSource).

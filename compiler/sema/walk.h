@@ -15,6 +15,14 @@ inline void forEachExpr(const Expr* e, const std::function<bool(const Expr*)>& f
   for (const ExprPtr& o : e->operands) forEachExpr(o.get(), f);
 }
 
+// Calls `f` on `s` and every statement below it, outermost first.
+inline void forEachStmt(const Stmt* s, const std::function<void(const Stmt*)>& f) {
+  if (!s) return;
+  f(s);
+  for (const StmtPtr& b : s->body) forEachStmt(b.get(), f);
+  for (const Stmt* c : {s->then.get(), s->otherwise.get(), s->init.get()}) forEachStmt(c, f);
+}
+
 // The same for every expression of a statement and its sub-statements.
 inline void forEachExpr(const Stmt* s, const std::function<bool(const Expr*)>& f) {
   if (!s) return;
