@@ -252,7 +252,10 @@ uint32_t Lowerer::binary(Tok op, const Type* t, const Type* result, uint32_t a, 
     case Tok::Minus: o = f ? spv::OpFSub : spv::OpISub; break;
     case Tok::Star: o = f ? spv::OpFMul : spv::OpIMul; break;
     case Tok::Slash: o = f ? spv::OpFDiv : u ? spv::OpUDiv : spv::OpSDiv; break;
-    case Tok::Percent: o = f ? spv::OpFRem : u ? spv::OpUMod : spv::OpSRem; break;  // C's sign of the dividend
+    case Tok::Percent:
+      if (!f && !u) return signedRemainder(t, result, a, b);
+      o = f ? spv::OpFRem : spv::OpUMod;  // OpFRem: C's sign of the dividend
+      break;
     case Tok::Less: o = f ? spv::OpFOrdLessThan : u ? spv::OpULessThan : spv::OpSLessThan; break;
     case Tok::Greater: o = f ? spv::OpFOrdGreaterThan : u ? spv::OpUGreaterThan : spv::OpSGreaterThan; break;
     case Tok::LessEqual: o = f ? spv::OpFOrdLessThanEqual : u ? spv::OpULessThanEqual : spv::OpSLessThanEqual; break;
@@ -271,6 +274,16 @@ uint32_t Lowerer::binary(Tok op, const Type* t, const Type* result, uint32_t a, 
     default: break;
   }
   return componentwise(o, t, a, b, result);
+}
+
+// C's remainder of signed ints, the sign of the dividend: a - b * (a / b),
+// OpSDiv truncating toward zero. Not OpSRem: Vulkan leaves OpSRem and OpSMod
+// undefined where an operand is negative ("Precision and Operation of SPIR-V
+// Instructions"), and NVIDIA's driver gives (1, 1, 7, -7) for C's
+// (1, -1, 1, -1) of 7 % 2, -7 % 2, 7 % -2, -7 % -2.
+uint32_t Lowerer::signedRemainder(const Type* t, const Type* result, uint32_t a, uint32_t b) {
+  uint32_t quotient = componentwise(spv::OpSDiv, t, a, b, result);
+  return componentwise(spv::OpISub, t, a, componentwise(spv::OpIMul, t, b, quotient, result), result);
 }
 
 uint32_t Lowerer::unary(const Expr* e) {

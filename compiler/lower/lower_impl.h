@@ -84,6 +84,7 @@ class Lowerer {
   uint32_t loadBlock(uint32_t pointer, const Type* t);
   uint32_t fromBlock(uint32_t v, const Type* t);     // a value of t's block layout type as a value of t
   uint32_t binary(Tok op, const Type* operandType, const Type* resultType, uint32_t a, uint32_t b);
+  uint32_t signedRemainder(const Type* t, const Type* result, uint32_t a, uint32_t b);
   uint32_t unary(const Expr* e);
   uint32_t incDec(const Expr* e);
   uint32_t assign(const Expr* e);
