@@ -19,6 +19,7 @@
 
 namespace {
 
+using cgvk::tools::isOption;
 using cgvk::tools::optionValue;
 using cgvk::tools::UsageError;
 
@@ -79,20 +80,20 @@ Options parseCommandLine(const std::vector<std::string_view>& args) {
   Options o;
   for (size_t i = 0; i < args.size(); ++i) {
     std::string_view a = args[i];
-    if (a == "-entry" || a == "--entry" || startsWith(a, "--entry=")) {
+    if (a == "-entry" || isOption(a, "--entry")) {
       o.compile.entry = optionValue(args, i, startsWith(a, "--") ? "--entry" : "-entry");
-    } else if (a == "--spirv" || startsWith(a, "--spirv=")) {
+    } else if (isOption(a, "--spirv")) {
       o.spirv = optionValue(args, i, "--spirv");
-    } else if (a == "--rewritten" || startsWith(a, "--rewritten=")) {
+    } else if (isOption(a, "--rewritten")) {
       o.rewritten = optionValue(args, i, "--rewritten");
-    } else if (a == "--reflect" || startsWith(a, "--reflect=")) {
+    } else if (isOption(a, "--reflect")) {
       o.reflect = optionValue(args, i, "--reflect");
-    } else if (a == "--job" || startsWith(a, "--job=")) {
+    } else if (isOption(a, "--job")) {
       o.job = optionValue(args, i, "--job");
-    } else if (a == "--device" || startsWith(a, "--device=")) {
+    } else if (isOption(a, "--device")) {
       o.device = optionValue(args, i, "--device");
       if (o.device.empty()) throw UsageError{"--device needs a value"};
-    } else if (a == "--mode" || startsWith(a, "--mode=")) {
+    } else if (isOption(a, "--mode")) {
       std::string mode = optionValue(args, i, "--mode");
       if (mode == "graphics") o.mode = cgvk::RunMode::Graphics;
       else if (mode == "compute") o.mode = cgvk::RunMode::Compute;
