@@ -24,6 +24,10 @@ CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Re
 cmake --build "$build" -j2 --target "${targets[@]/#/fuzz_}"
 
 out=$build/fuzz
+made=$build/tests/fuzz   # seeds and dictionaries, made by tests/fuzz/CMakeLists.txt
+for f in "$made/cg.dict" "$made/capi_names.dict" "$made/seeds"; do
+  [[ -e $f ]] || { echo "fuzz.sh: $f is missing: configure $build with -DCGVK_FUZZ=ON" >&2; exit 2; }
+done
 log=$out/log.txt
 status=0
 for t in "${targets[@]}"; do
@@ -32,11 +36,11 @@ for t in "${targets[@]}"; do
   echo "== fuzz_$t for ${seconds}s; corpus $corpus"
   start=$(date +%s)
   set +e
-  dict=$out/cg.dict
-  if [[ $t == capi_names ]]; then dict=$out/capi_names.dict; fi
+  dict=$made/cg.dict
+  if [[ $t == capi_names ]]; then dict=$made/capi_names.dict; fi
   "$build/bin/fuzz_$t" -max_total_time="$seconds" -dict="$dict" -timeout=30 -rss_limit_mb=2048 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" \
-    "$corpus" "$out/seeds/$t" 2>&1 | tee "$out/last-$t.txt" | grep -E '^#[0-9]+ +(DONE|INITED)|ERROR|SUMMARY|stat::'
+    "$corpus" "$made/seeds/$t" 2>&1 | tee "$out/last-$t.txt" | grep -E '^#[0-9]+ +(DONE|INITED)|ERROR|SUMMARY|stat::'
   rc=${PIPESTATUS[0]}
   set -e
   end=$(date +%s)

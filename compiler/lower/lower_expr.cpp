@@ -335,7 +335,13 @@ uint32_t Lowerer::assign(const Expr* e) {
   }
   uint32_t old = load(lv);
   uint32_t rhs = expr(e->operands[1].get());
-  uint32_t v = binary(base, lhs->type, lhs->type, old, rhs);
+  // Sema gives the right side the operation's type (`int i; i *= 0.5` works
+  // in float): the old value converts to it and the result back.
+  const Type* opType = e->operands[1]->type;
+  if (opType->scalar == lhs->type->scalar) opType = lhs->type;
+  if (opType != lhs->type) old = convertValue(old, lhs->type, opType);
+  uint32_t v = binary(base, opType, opType, old, rhs);
+  if (opType != lhs->type) v = convertValue(v, opType, lhs->type);
   store(lv, v);
   return v;
 }

@@ -217,6 +217,10 @@ void Checker::checkBinary(ExprPtr& ep) {
     e->type = common;
   } else if (isComparison(e->op)) {
     e->type = types_.withScalar(common, ScalarKind::Bool);
+    // Ordering compares bools as numbers, true 1 and false 0 (Cg 3.1,
+    // "Operators"); == and != compare them as they are.
+    if (common->scalar == ScalarKind::Bool && e->op != Tok::EqualEqual && e->op != Tok::NotEqual)
+      common = types_.withScalar(common, ScalarKind::Int);
   } else if (isArithmetic(e->op)) {
     if (common->scalar == ScalarKind::Bool) common = types_.withScalar(common, ScalarKind::Int);
     e->type = common;
@@ -257,6 +261,21 @@ void Checker::checkAssign(ExprPtr& ep) {
       diags_.report(DiagId::IncompatibleTypes, e->loc, "bitwise assignment needs an integer l-value", e->length);
       e->type = types_.error();
       return;
+    }
+    // `a op= b` is `a = (T)(a op b)` with the operation done in the usual
+    // arithmetic conversions (C99 6.5.16.2): `int i = 7; i *= 0.5;` is 3. The
+    // right side takes the operation's type; lowering converts `a` to it and
+    // the result back. Bitwise operators and shifts keep the left side's
+    // type (they take integers only).
+    const Type* rhs = e->operands[1]->type;
+    if (isArithmetic(base) && rhs->isNumeric() && rhs->scalar != lhs->type->scalar) {
+      bool truncated = false;
+      const Type* common = commonType(lhs->type, rhs, e->loc, &truncated);
+      if (!common->isError() && common->scalar != ScalarKind::Bool && common->scalar != lhs->type->scalar) {
+        const Type* opType = types_.withScalar(lhs->type, common->scalar);
+        e->operands[1] = convert(std::move(e->operands[1]), opType, "a compound assignment");
+        return;
+      }
     }
   }
   e->operands[1] = convert(std::move(e->operands[1]), lhs->type, "an assignment");
