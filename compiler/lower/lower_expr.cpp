@@ -517,7 +517,9 @@ uint32_t Lowerer::call(const Expr* e) {
   std::vector<CopyBack> copies;
   for (size_t i = 0; i < f->params.size(); ++i) {
     const VarDecl* p = f->params[i].get();
-    const Expr* a = e->operands[i].get();
+    // A parameter past the arguments takes its default (sema allows it only
+    // for in parameters with one), evaluated here as the argument would be.
+    const Expr* a = i < e->operands.size() ? e->operands[i].get() : p->init.get();
     if (p->type->kind == TypeKind::Sampler) {
       args.push_back(lvalue(a).pointer);
       continue;

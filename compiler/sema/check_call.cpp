@@ -235,31 +235,51 @@ void Checker::checkBitRange(const Expr* e) {
                 offset->length);
 }
 
+// How well an argument of type `arg` matches a parameter, in the order of
+// the function-matching rules of Cg 3.1 ("Function Overloading", rule 5):
+// 0 the same type, 1 a promotion (a wider scalar kind, same shape), 2 another
+// implicit conversion, 3 none. An out or inout parameter's value is copied
+// back, so it needs the conversion both ways.
+int Checker::matchRank(const Type* arg, const VarDecl* param) {
+  auto rank = [&](const Type* from, const Type* to) {
+    int c = conversionCost(from, to);
+    return c == 0 ? 0 : c == 1 ? 1 : c < kNoConversion ? 2 : 3;
+  };
+  int r = rank(arg, param->type);
+  if (param->dir != ParamDir::In) r = std::max(r, rank(param->type, arg));
+  return r;
+}
+
+// Cg 3.1, "Function Overloading": the candidates with as many parameters as
+// the call has arguments, or more when each excess parameter has a default;
+// then, argument by argument from the left, only those whose parameter
+// matches best (exactly, by promotion, by an implicit conversion); one must
+// remain.
 void Checker::resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates) {
-  FunctionDecl* best = nullptr;
-  int bestCost = kNoConversion;
-  std::vector<FunctionDecl*> tied;
+  std::vector<FunctionDecl*> set;
   for (FunctionDecl* f : candidates) {
-    if (f->params.size() != e->operands.size()) continue;
-    int cost = 0;
-    for (size_t i = 0; i < f->params.size() && cost < kNoConversion; ++i) {
-      const Type* p = f->params[i]->type;
-      int c = conversionCost(e->operands[i]->type, p);
-      if (f->params[i]->dir != ParamDir::In && c < kNoConversion) c += conversionCost(p, e->operands[i]->type);
-      cost += c;
-    }
-    if (cost >= kNoConversion) continue;
-    if (cost < bestCost) {
-      best = f, bestCost = cost;
-      tied.clear();
-    } else if (cost == bestCost) {
-      tied.push_back(f);
-    }
+    if (e->operands.size() > f->params.size()) continue;
+    bool optional = true;
+    for (size_t i = e->operands.size(); i < f->params.size(); ++i) optional = optional && f->params[i]->init;
+    if (optional) set.push_back(f);
   }
+  for (size_t i = 0; i < e->operands.size() && !set.empty(); ++i) {
+    int best = 3;
+    for (FunctionDecl* f : set) best = std::min(best, matchRank(e->operands[i]->type, f->params[i].get()));
+    if (best == 3) {
+      set.clear();
+      break;
+    }
+    std::erase_if(set, [&](FunctionDecl* f) { return matchRank(e->operands[i]->type, f->params[i].get()) != best; });
+  }
+  FunctionDecl* best = set.empty() ? nullptr : set[0];
+  std::vector<FunctionDecl*> tied(set.begin() + (set.empty() ? 0 : 1), set.end());
   if (!best) {
     if (candidates.size() == 1) {
       FunctionDecl* f = candidates[0];
-      if (e->operands.size() < f->params.size()) {
+      size_t required = f->params.size();
+      while (required > 0 && f->params[required - 1]->init) --required;
+      if (e->operands.size() < required) {
         diags_.report(DiagId::TooFewArguments, e->loc, "too few parameters in call to '" + f->mangled + "'", e->length);
       } else if (e->operands.size() > f->params.size()) {
         diags_.report(DiagId::TooManyArguments, e->loc, "too many parameters in call to '" + f->mangled + "'",
@@ -268,7 +288,7 @@ void Checker::resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates) {
         // The first argument that does not convert, in either direction for
         // an out or inout parameter (its value is copied back).
         bool reported = false;
-        for (size_t i = 0; i < f->params.size() && !reported; ++i) {
+        for (size_t i = 0; i < e->operands.size() && !reported; ++i) {
           const Type* arg = e->operands[i]->type;
           const Type* param = f->params[i]->type;
           bool in = conversionCost(arg, param) < kNoConversion;
@@ -307,9 +327,11 @@ void Checker::resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates) {
   e->callee = target;
   e->type = target->type;
   if (current_) calls_[current_].push_back({target, e->loc});
-  std::vector<const Type*> params(best->params.size());
-  std::vector<bool> outs(best->params.size());
-  for (size_t i = 0; i < best->params.size(); ++i) {
+  // Parameters past the arguments take their defaults (lowering evaluates
+  // them at the call).
+  std::vector<const Type*> params(e->operands.size());
+  std::vector<bool> outs(e->operands.size());
+  for (size_t i = 0; i < e->operands.size(); ++i) {
     params[i] = best->params[i]->type;
     outs[i] = best->params[i]->dir != ParamDir::In;
   }

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "sema/sema_impl.h"
+#include "sema/walk.h"
 
 namespace cgvk {
 
@@ -261,6 +262,33 @@ std::string Checker::signatureText(const FunctionDecl* f) const {
   return s + ")";
 }
 
+// A parameter's default (Cg 3.1, "Syntax For Parameters In Function
+// Definitions": `= <default>`, an expression that resolves to a constant at
+// compile time), checked in the global scope where the calls will evaluate
+// it: it may name constants, not variables or the other parameters.
+void Checker::checkDefault(FunctionDecl* f, VarDecl* p) {
+  if (!p->init || p->type->isError()) return;
+  if (p->dir != ParamDir::In || p->type->kind == TypeKind::Sampler) {
+    diags_.report(DiagId::IncompatibleTypes, p->init->loc,
+                  std::string(p->dir != ParamDir::In ? "an out or inout" : "a sampler") + " parameter ('" +
+                      std::string(p->name) + "' of '" + f->name + "') cannot have a default",
+                  p->init->length);
+    p->init.reset();
+    return;
+  }
+  checkInit(p->init, p->type);
+  const Expr* variable = nullptr;
+  forEachExpr(p->init.get(), [&](const Expr* e) {
+    if (e->kind == ExprKind::Name && e->var && !e->var->isConstant && !e->var->isConst && !variable) variable = e;
+    return !variable;
+  });
+  if (variable && !p->isUniform)
+    diags_.report(DiagId::NonConstantDefault, variable->loc,
+                  "the default of parameter '" + std::string(p->name) + "' of '" + f->name + "' reads '" +
+                      std::string(variable->name) + "', which is not a compile-time constant",
+                  variable->length);
+}
+
 void Checker::declareFunction(FunctionDecl* f) {
   f->id = nextId_++;
   f->type = resolveType(f->returnType, nullptr, f->loc);
@@ -283,6 +311,7 @@ void Checker::declareFunction(FunctionDecl* f) {
                     static_cast<uint32_t>(p->name.size()));
       p->type = types_.error();
     }
+    checkDefault(f, p.get());
   }
   auto sameSignature = [](const FunctionDecl* a, const FunctionDecl* b) {
     if (a->params.size() != b->params.size()) return false;
@@ -306,6 +335,21 @@ void Checker::declareFunction(FunctionDecl* f) {
     FunctionDecl* def = f->body ? f : other;
     FunctionDecl* proto = f->body ? other : f;
     proto->definition = def;
+    // Defaults given on either declaration serve the definition's calls;
+    // given on both they must not differ in being given (C++'s rule).
+    for (size_t i = 0; i < def->params.size(); ++i) {
+      VarDecl* a = def->params[i].get();
+      VarDecl* b = proto->params[i].get();
+      if (a->init && b->init) {
+        size_t d = diags_.report(DiagId::Redefinition, f->params[i]->init->loc,
+                                 "default of parameter '" + std::string(f->params[i]->name) + "' of '" + f->name +
+                                     "' given again",
+                                 f->params[i]->init->length);
+        diags_.note(d, other->params[i]->init->loc, "first given here");
+      } else if (b->init && !a->init) {
+        a->init = std::move(b->init);
+      }
+    }
     if (f->body) *std::find(overloads.begin(), overloads.end(), other) = f;
     f->mangled = signatureText(f);
     return;
@@ -319,10 +363,7 @@ void Checker::checkFunctionBody(FunctionDecl* f) {
   current_ = f;
   sawReturnValue_ = false;
   push();
-  for (auto& p : f->params) {
-    if (p->init) checkInit(p->init, p->type);
-    declare(p.get());
-  }
+  for (auto& p : f->params) declare(p.get());  // defaults were checked with the declaration
   checkStmt(f->body.get());
   pop();
   if (!f->hasSyntaxErrors) checkOutputsWritten(f);

@@ -251,6 +251,33 @@ class InterfaceBuilder {
 
   // The uniform block (std140, members in the order added) and the
   // samplers' bindings; false past a limit.
+  // The initializer of a global uniform, or the default of a uniform
+  // parameter, is the value until the application sets one: the
+  // reflection's `default`, split over the uniform's leaves in order. It must
+  // be a compile-time constant (Cg 3.1, "Syntax For Parameters In Function
+  // Definitions"): a value computed at run time would otherwise be 0.
+  bool setDefaults(const UniformRoot& r, size_t first) {
+    std::vector<UniformMember>& leaves = iface_->uniformLeaves;
+    std::vector<double> defaults;
+    size_t total = 0;
+    for (size_t k = first; k < leaves.size(); ++k)
+      total += size_t(std::max<uint32_t>(leaves[k].arraySize, 1)) * leaves[k].type.components();
+    if (!constantComponents(r.var->init.get(), &defaults) || defaults.size() != total) {
+      diags_.report(DiagId::NonConstantDefault, r.var->init->loc,
+                    std::string(r.var->isGlobal ? "the initializer" : "the default") + " of uniform '" + r.name +
+                        "' is not a compile-time constant; set it from the application instead",
+                    r.var->init->length);
+      return false;
+    }
+    size_t at = 0;
+    for (size_t k = first; k < leaves.size(); ++k) {
+      size_t n = size_t(std::max<uint32_t>(leaves[k].arraySize, 1)) * leaves[k].type.components();
+      leaves[k].defaultValue.assign(defaults.begin() + at, defaults.begin() + at + n);
+      at += n;
+    }
+    return true;
+  }
+
   bool placeUniforms();
   void placeSamplers() {
     for (size_t i = 0; i < iface_->samplers.size(); ++i) iface_->samplers[i].binding = static_cast<uint32_t>(i + 1);
@@ -488,6 +515,7 @@ bool InterfaceBuilder::placeUniforms() {
   }
   std::vector<UniformMember>& leaves = iface_->uniformLeaves;
   uint32_t offset = 0;
+  bool constantDefaults = true;
   for (size_t i = 0; i < uniforms.size(); ++i) {
     UniformRoot& r = uniforms[i];
     Std140 l = std140Layout(r.type);
@@ -504,13 +532,11 @@ bool InterfaceBuilder::placeUniforms() {
     size_t first = leaves.size();
     addLeaves(r.type, r.name, offset, r.var->referenced, &leaves);
     for (size_t k = first; k < leaves.size(); ++k) leaves[k].parameter = r.param;
-    std::vector<double> defaults;
-    if (r.var->isGlobal && r.var->init && constantComponents(r.var->init.get(), &defaults) && leaves.size() == first + 1)
-      leaves[first].defaultValue = defaults;
+    if (r.var->init && !setDefaults(r, first)) constantDefaults = false;
     offset += l.size;
   }
   iface_->blockSize = uniforms.empty() ? 0 : (offset + 15) / 16 * 16;
-  return true;
+  return constantDefaults;
 }
 
 }  // namespace

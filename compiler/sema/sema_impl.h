@@ -78,6 +78,8 @@ class Checker {
   void checkBitRange(const Expr* e);
   bool resolveTexture(Expr* e);  // check_texture.cpp
   bool instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*>* params, const Type** result, int* cost);
+  int matchRank(const Type* arg, const VarDecl* param);
+  void checkDefault(FunctionDecl* f, VarDecl* p);
   void resolveUserCall(Expr* e, std::vector<FunctionDecl*>& candidates);
   void applyArguments(Expr* e, const std::vector<const Type*>& params, const std::vector<bool>& outParams);
 

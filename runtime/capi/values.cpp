@@ -181,6 +181,21 @@ int getValue(CGparameter param, int nelements, T* v, bool rowMajor) {
                       [&](Param* leaf, size_t k, size_t i) { v[i] = static_cast<T>(slot(leaf)[k]); });
 }
 
+// A leaf's default (its initializer in the source, the reflection's
+// `default`), component k of the element; 0 where the source gave none.
+double defaultOf(Param* q, size_t k) {
+  const std::vector<double>& d = q->program->reflection().uniforms[size_t(q->uniform)].defaultValue;
+  size_t i = size_t(std::max(q->element, 0)) * q->type.components() + k;
+  return i < d.size() ? d[i] : 0.0;
+}
+
+template <typename T>
+int getDefault(CGparameter param, int nelements, T* v, bool rowMajor) {
+  Guard g(apiMutex());
+  return forEachValue(param, nelements, v, rowMajor,
+                      [&](Param* leaf, size_t k, size_t i) { v[i] = static_cast<T>(defaultOf(leaf, k)); });
+}
+
 }  // namespace
 }  // namespace cgvk::capi
 
@@ -203,7 +218,9 @@ using namespace cgvk::capi;
   void cgSetParameterValue##S##r(CGparameter p, int n, const T* v) { setValue(p, n, v, true); }              \
   void cgSetParameterValue##S##c(CGparameter p, int n, const T* v) { setValue(p, n, v, false); }             \
   int cgGetParameterValue##S##r(CGparameter p, int n, T* v) { return getValue(p, n, v, true); }              \
-  int cgGetParameterValue##S##c(CGparameter p, int n, T* v) { return getValue(p, n, v, false); }
+  int cgGetParameterValue##S##c(CGparameter p, int n, T* v) { return getValue(p, n, v, false); }             \
+  int cgGetParameterDefaultValue##S##r(CGparameter p, int n, T* v) { return getDefault(p, n, v, true); }     \
+  int cgGetParameterDefaultValue##S##c(CGparameter p, int n, T* v) { return getDefault(p, n, v, false); }
 
 extern "C" {
 CGVK_SETTERS(f, float)

@@ -572,3 +572,47 @@ float4 main(orig ORIG, uniform prev PASSPREV3) : COLOR {
   EXPECT_EQ(cgGetParameterVariability(named(f, "PASSPREV3.video_size")), CG_UNIFORM);
   EXPECT_NO_CG_ERROR();
 }
+
+// A global uniform's initializer and a uniform parameter's default are the
+// value until set (cgGetParameterValue*) and stay the default after
+// (cgGetParameterDefaultValue*, Cg 2.1), row- or column-major for matrices.
+TEST_F(CgTest, UniformDefaultsAreTheValueUntilSet) {
+  CGprogram p = fromText(ctx, R"(
+uniform float3 tint = float3(0.5, 0.25, 2);
+uniform float plain;
+float4 main(float4 v : POSITION, uniform float gain = 1.5, uniform int n = -3,
+            uniform float2x2 m = float2x2(1, 2, 3, 4)) : POSITION {
+  return v * gain * n * plain + tint.xyzx + mul(m, v.xy).xyxy;
+}
+)");
+  ASSERT_TRUE(p);
+  float v[4] = {9, 9, 9, 9};
+  EXPECT_EQ(cgGetParameterValuefr(named(p, "tint"), 4, v), 3);
+  EXPECT_EQ(v[0], 0.5f);
+  EXPECT_EQ(v[2], 2.0f);
+  EXPECT_EQ(cgGetParameterValuefr(named(p, "gain"), 1, v), 1);
+  EXPECT_EQ(v[0], 1.5f);
+  int i = 0;
+  EXPECT_EQ(cgGetParameterValueir(named(p, "n"), 1, &i), 1);
+  EXPECT_EQ(i, -3);
+  float rows[4], cols[4];
+  EXPECT_EQ(cgGetParameterDefaultValuefr(named(p, "m"), 4, rows), 4);
+  EXPECT_EQ(cgGetParameterDefaultValuefc(named(p, "m"), 4, cols), 4);
+  EXPECT_EQ(rows[1], 2.0f);  // row 0, column 1
+  EXPECT_EQ(cols[1], 3.0f);  // row 1, column 0
+  EXPECT_EQ(cgGetParameterDefaultValuefr(named(p, "plain"), 1, v), 1);
+  EXPECT_EQ(v[0], 0.0f);  // no initializer: 0
+
+  cgSetParameter1f(named(p, "gain"), 4.0f);
+  cgGetParameterValuefr(named(p, "gain"), 1, v);
+  EXPECT_EQ(v[0], 4.0f);
+  double d = 0;
+  EXPECT_EQ(cgGetParameterDefaultValuedr(named(p, "gain"), 1, &d), 1);
+  EXPECT_EQ(d, 1.5);
+  EXPECT_NO_CG_ERROR();
+
+  EXPECT_EQ(cgGetParameterDefaultValuefr(named(p, "tint"), 2, v), 0);
+  EXPECT_CG_ERROR(CG_NOT_ENOUGH_DATA_ERROR);
+  EXPECT_EQ(cgGetParameterDefaultValueir(named(p, "n"), 1, nullptr), 0);
+  EXPECT_CG_ERROR(CG_INVALID_POINTER_ERROR);
+}

@@ -56,7 +56,7 @@ const Case kCases[] = {
     {"C1110", "float f(float a) { a = 1; }\n" ENTRY "  return p;\n}\n", 1, "no return statement"},
     {"C1111", "void f() { return 1; }\n" ENTRY "  return p;\n}\n", 1, "returns a value"},
     {"C1115", ENTRY "  return mul(p, p.xyz);\n}\n", 2, "no compatible overloaded function"},
-    {"C1116", "float f(int a, float b) { return 1; }\nfloat f(float a, int b) { return 2; }\n" ENTRY
+    {"C1116", "float f(int a, float b) { return 1; }\nfloat f(int a, half b) { return 2; }\n" ENTRY
               "  return f(1, 1);\n}\n", 4, "ambiguous"},
     {"C1120", "float g(float x);\nfloat f(float x) { return g(x); }\nfloat g(float x) { return f(x); }\n" ENTRY
               "  return p * f(1);\n}\n", 3, "recursive"},
@@ -71,6 +71,8 @@ const Case kCases[] = {
     {"C3005", "void main(float4 c : COLOR0, out float4 o) {\n  o = c;\n}\n", 1, "no semantic", Stage::Fragment},
     {"C3006", "void main(float4 p : POSITION, out float4 c : COLOR) {\n  c = p;\n}\n", 1, "no POSITION"},
     {"C3007", ENTRY "  switch (1) { }\n  return p;\n}\n", 2, "switch"},
+    {"CV102", "uniform float k;\nfloat4 main(float4 p : POSITION,\n            uniform float g = k * 2) : POSITION {\n"
+              "  return p * g;\n}\n", 3, "default of uniform 'g' is not a compile-time constant"},
     {"C7011", ENTRY "  float3 v = p;\n  return p;\n}\n", 2, "truncates"},
     {"CV100", ENTRY "  return fract(p);\n}\n", 2, "Cg calls it frac"},
     {"CV101", ENTRY "  int i = (int)p.x;\n  return p * bitfieldExtract(i, 30, 4);\n}\n", 3, "offset 30 and count 4"},

@@ -1,9 +1,9 @@
 // Overload resolution through check(): which user function a call resolves
 // to, and the errors where none or several fit. The ranking is the Cg 3.1
-// specification's ("Overloading", after C++): an exact match beats a
-// promotion (a kind to a more precise one: int to float, a scalar within its
-// kind), which beats any other conversion; a call two candidates fit equally
-// well is ambiguous, and one no candidate fits is cgc's C1115 "no compatible
+// specification's ("Function Overloading"): argument by argument from the
+// left, an exact match beats a promotion (a kind to a more precise one: int
+// to float), which beats any other conversion; a call two candidates fit
+// equally well is ambiguous, and one no candidate fits is cgc's C1115 "no compatible
 // overloaded function" (cg-facts, "cgc conventions").
 #include <gtest/gtest.h>
 
@@ -66,14 +66,38 @@ TEST(SemaOverload, EachArgumentCountsOnItsOwn) {
   EXPECT_EQ(c.called("r"), "k(float, int)");
 }
 
-TEST(SemaOverload, CrossedConversionsAreAmbiguous) {
-  // k(1, 1): each candidate converts one argument and matches the other
-  // exactly, so neither is better (C1116).
+TEST(SemaOverload, TheLeftmostArgumentDecidesFirst) {
+  // k(1, 1): the spec's rule 5 goes argument by argument from the left. The
+  // first argument matches k(int, float) exactly, so k(float, int) is out
+  // before the second argument, which would prefer it, is looked at.
   const char* overloads =
       "float4 k(float a, int b) { return a + b; }\n"
       "float4 k(int a, float b) { return a - b; }\n";
   Checked c(calling(overloads, "k(1, 1)"));
+  EXPECT_EQ(c.codes(), Codes{});
+  EXPECT_EQ(c.called("r"), "k(int, float)");
+}
+
+TEST(SemaOverload, EquallyGoodConversionsAreAmbiguous) {
+  // int to float and int to half are both promotions: neither is better (C1116).
+  const char* overloads =
+      "float4 k(int a, float b) { return a + b; }\n"
+      "float4 k(int a, half b) { return a - b; }\n";
+  Checked c(calling(overloads, "k(1, 1)"));
   EXPECT_EQ(c.codes(), Codes{"C1116"});
+}
+
+TEST(SemaOverload, OptionalArgumentsKeepACandidate) {
+  // Rule 3: excess parameters that all have defaults do not eliminate a
+  // function; a call they make ambiguous is C1116.
+  const char* overloads =
+      "float4 o(float a, float k = 2) { return a * k; }\n"
+      "float4 o(float4 v) { return v; }\n";
+  Checked one(calling(overloads, "o(p.x)"));
+  EXPECT_EQ(one.codes(), Codes{});
+  EXPECT_EQ(one.called("r"), "o(float, float)");
+  Checked both(calling(std::string(overloads) + "float4 o(float a) { return a; }\n", "o(p.x)"));
+  EXPECT_EQ(both.codes(), Codes{"C1116"});
 }
 
 TEST(SemaOverload, NoCandidateFitsIsC1115) {

@@ -321,6 +321,12 @@ CG_API int CGENTRY cgGetParameterValuedr(CGparameter param, int nelements, doubl
 CG_API int CGENTRY cgGetParameterValuedc(CGparameter param, int nelements, double *v);
 CG_API int CGENTRY cgGetParameterValueir(CGparameter param, int nelements, int *v);
 CG_API int CGENTRY cgGetParameterValueic(CGparameter param, int nelements, int *v);
+CG_API int CGENTRY cgGetParameterDefaultValuefr(CGparameter param, int nelements, float *v);
+CG_API int CGENTRY cgGetParameterDefaultValuefc(CGparameter param, int nelements, float *v);
+CG_API int CGENTRY cgGetParameterDefaultValuedr(CGparameter param, int nelements, double *v);
+CG_API int CGENTRY cgGetParameterDefaultValuedc(CGparameter param, int nelements, double *v);
+CG_API int CGENTRY cgGetParameterDefaultValueir(CGparameter param, int nelements, int *v);
+CG_API int CGENTRY cgGetParameterDefaultValueic(CGparameter param, int nelements, int *v);
 
 #ifdef __cplusplus
 }
