@@ -253,6 +253,9 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags) 
           isFloat = true;
           continue;
         }
+        // A second dot ends the number: `1..xxx`, `1.0.xxx` and `1.5f.xxx`
+        // are literals swizzled (Cg 3.1), not one malformed number.
+        if (d == '.' && isFloat && i + 1 < src.size() && isIdentStart(src[i + 1])) break;
         if (d == '.') isFloat = true;
         if (isIdentChar(d) || d == '.') { ++i; continue; }
         break;
@@ -261,7 +264,7 @@ std::vector<Token> lex(const SourceManager& sm, uint32_t file, DiagList& diags) 
       bool hex = s.size() > 1 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X');
       if (!hex && (s.find_first_of("eE") != std::string_view::npos)) isFloat = true;
       if (!hex && !s.empty() && (s.back() == 'f' || s.back() == 'F' || s.back() == 'h' || s.back() == 'H' ||
-                                 s.back() == 'x' || s.back() == 'X'))
+                                 s.back() == 'x' || s.back() == 'X' || s.back() == 'd' || s.back() == 'D'))
         isFloat = true;
       t.kind = isFloat ? Tok::FloatLiteral : Tok::IntLiteral;
     } else if (c == '"') {

@@ -395,6 +395,18 @@ void Checker::checkMember(Expr* e) {
     e->type = e->swizzle.size() == 1 ? types_.scalar(t->scalar) : types_.vector(t->scalar, e->swizzle.size());
     return;
   }
+  // `a.length` is the number of elements of an array (Cg 3.1, "Arrays"): a
+  // constant int, so the array expression itself is not evaluated.
+  if (t->kind == TypeKind::Array && e->name == "length" && t->arraySize > 0) {
+    e->kind = ExprKind::IntLit;
+    e->intValue = t->arraySize;
+    e->operands.clear();
+    e->isLValue = false;
+    e->type = types_.scalar(ScalarKind::Int);
+    e->constant = true;
+    e->constValue = t->arraySize;
+    return;
+  }
   diags_.report(DiagId::NotAMember, e->loc, "'" + t->name + "' has no members", e->length);
 }
 
@@ -459,11 +471,14 @@ void Checker::checkExpr(ExprPtr& e) {
   if (e->type) return;  // already checked (shared by a recovery path)
   switch (e->kind) {
     case ExprKind::IntLit:
-      e->type = types_.scalar(ScalarKind::Int);
+      e->type = types_.scalar(e->suffix == 'u' ? ScalarKind::UInt : ScalarKind::Int);
       e->constant = true;
       e->constValue = static_cast<double>(e->intValue);
-      if (e->intValue > INT32_MAX + 1LL)
-        diags_.report(DiagId::BadNumber, e->loc, "integer literal is too large for 'int'", e->length);
+      if (e->suffix == 'u' ? e->intValue > int64_t(UINT32_MAX) : e->intValue > INT32_MAX + 1LL)
+        diags_.report(DiagId::BadNumber, e->loc,
+                      std::string("integer literal is too large for '") + (e->suffix == 'u' ? "unsigned int" : "int") +
+                          "'",
+                      e->length);
       return;
     case ExprKind::FloatLit:
       e->type = types_.scalar(e->suffix == 'h' ? ScalarKind::Half : e->suffix == 'x' ? ScalarKind::Fixed : ScalarKind::Float);

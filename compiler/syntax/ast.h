@@ -86,7 +86,7 @@ struct Expr {
   // Small fields first, packed into 32 bytes: an Expr is made per node, so
   // padding between them would cost memory in proportion to the program.
   ExprKind kind;
-  char suffix = 0;        // 'f', 'h', 'x' on a float literal, 0 if none
+  char suffix = 0;        // 'f', 'h', 'x', 'd' on a float literal, 'u' on an unsigned integer one, 0 if none
   bool boolValue = false;
   bool arrayCtor = false;  // Call: GLSL's `float[N](...)`, an array of castType
   Tok op = Tok::Eof;       // Unary, IncDec, Binary, Assign ops

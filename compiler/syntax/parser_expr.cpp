@@ -1,4 +1,6 @@
 // Expression rules of the parser: C's precedence climbing (grammar/cg.ebnf).
+#include <algorithm>
+#include <cstring>
 #include <cerrno>
 #include <cstdlib>
 
@@ -207,23 +209,38 @@ ExprPtr Parser::literal() {
   std::string text(t.text);
   if (t.kind == Tok::IntLiteral) {
     auto e = make(ExprKind::IntLit, t);
-    // Integer suffixes u/U/l/L are accepted and ignored: Cg's int is 32-bit.
-    while (!text.empty() && (text.back() == 'u' || text.back() == 'U' || text.back() == 'l' || text.back() == 'L'))
-      text.pop_back();
+    // Cg 3.1's integer suffixes ("Constants"): i (int), l (long), s (short),
+    // t (char), u (unsigned, alone or before s, t, i or l), and C's ul/lu.
+    // Every integer type is 32 bits here, so they say only signed or not.
+    size_t cut = text.size();
+    while (cut > 0 && std::strchr("uUlLsStTiI", text[cut - 1])) --cut;
+    std::string suffix = text.substr(cut);
+    for (char& ch : suffix) ch = static_cast<char>(ch | 0x20);
+    static const char* const kSuffixes[] = {"", "i", "l", "s", "t", "u", "us", "ut", "ui", "ul", "lu", "ll", "ull"};
+    bool known = std::find(std::begin(kSuffixes), std::end(kSuffixes), suffix) != std::end(kSuffixes);
+    // A hexadecimal digit may end the number (0x1f): the suffix starts after the digits.
+    bool hex = text.size() > 1 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X');
+    text.resize(cut);
     errno = 0;
     char* end = nullptr;
     unsigned long long v = std::strtoull(text.c_str(), &end, 0);
-    if (text.empty() || *end != '\0' || errno == ERANGE) {
+    if (!known || text.empty() || *end != '\0' || errno == ERANGE) {
       diags_.report(DiagId::BadNumber, t.where(), "malformed integer literal '" + std::string(t.text) + "'", e->length);
       v = 0;
     }
+    // As in C: an unsigned suffix, or a hexadecimal or octal constant too
+    // large for int, is unsigned (0xFFFFFFFF).
+    bool octal = text.size() > 1 && text[0] == '0' && !hex;
+    if (suffix.find('u') != std::string::npos || ((hex || octal) && v > 0x7FFFFFFFull && v <= 0xFFFFFFFFull))
+      e->suffix = 'u';
     e->intValue = static_cast<int64_t>(v);
     return e;
   }
   auto e = make(ExprKind::FloatLit, t);
   char last = text.empty() ? 0 : text.back();
-  if (last == 'f' || last == 'F' || last == 'h' || last == 'H' || last == 'x' || last == 'X') {
-    e->suffix = static_cast<char>(last | 0x20);
+  if (last == 'f' || last == 'F' || last == 'h' || last == 'H' || last == 'x' || last == 'X' || last == 'd' ||
+      last == 'D') {
+    e->suffix = static_cast<char>(last | 0x20);  // d (double) is float here: no profile has doubles
     text.pop_back();
   }
   char* end = nullptr;
