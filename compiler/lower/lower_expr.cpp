@@ -614,7 +614,8 @@ uint32_t Lowerer::expr(const Expr* e) {
       double folded = 0;
       if (e->type->isNumeric() && literalConverts(o, e->type, &folded)) return constant(e->type, folded);
       uint32_t v = expr(o);
-      if (e->type->isNumeric()) return convertValue(v, o->type, e->type);
+      if (e->type->isNumeric() && o->type->isNumeric()) return convertValue(v, o->type, e->type);
+      if (!o->type->isScalarLike()) return castValue(v, o->type, e->type);
       // (out_vertex)0: the scalar converted to every member (checkCast).
       std::function<uint32_t(const Type*)> fill = [&](const Type* t) -> uint32_t {
         if (t->isNumeric()) return convertValue(v, o->type, t);

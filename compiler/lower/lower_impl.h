@@ -64,6 +64,7 @@ class Lowerer {
   uint32_t constant(const Type* t, double v);  // a scalar smeared over t's shape
   uint32_t constantInit(const Expr* e, const Type* t);  // an initializer of literals alone, or 0
   uint32_t convertValue(uint32_t v, const Type* from, const Type* to);
+  uint32_t castValue(uint32_t v, const Type* from, const Type* to);  // explicit casts too
   uint32_t boolType(const Type* shape);  // bool of shape
   // A float matrix of 2 to 4 rows and columns is a SPIR-V matrix; any other
   // Cg matrix (int, bool, one row or column) is an array of its rows.

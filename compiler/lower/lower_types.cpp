@@ -275,6 +275,10 @@ uint32_t Lowerer::convertValue(uint32_t v, const Type* from, const Type* to) {
     if (to->kind != TypeKind::Matrix) return parts.size() == 1 ? parts[0] : b_.value(spv::OpCompositeConstruct, typeId(to), parts);
     return matrixFromComponents(to, parts);
   }
+  if (mid->kind == TypeKind::Matrix && to->isScalarLike()) {  // element (0, 0)
+    uint32_t first = components(v, mid)[0];
+    return to->kind == TypeKind::Vector ? b_.value(spv::OpCompositeConstruct, typeId(to), {first}) : first;
+  }
   if (mid->kind == TypeKind::Vector && !mid->isScalarLike()) {
     if (to->isScalarLike()) return b_.value(spv::OpCompositeExtract, typeId(to), {v, 0});
     if (to->cols < mid->cols) {
@@ -294,6 +298,47 @@ uint32_t Lowerer::convertValue(uint32_t v, const Type* from, const Type* to) {
     return b_.value(spv::OpCompositeConstruct, typeId(to), rows);
   }
   return v;
+}
+
+// Any conversion sema allows, explicit casts included: numeric ones, and
+// structs, arrays, vectors and matrices taken apart and put together again
+// (Checker::explicitlyConverts).
+uint32_t Lowerer::castValue(uint32_t v, const Type* from, const Type* to) {
+  if (from == to) return v;
+  if (from->isNumeric() && to->isNumeric()) return convertValue(v, from, to);
+  auto part = [&](const Type* t, uint32_t i) { return b_.value(spv::OpCompositeExtract, typeId(t), {v, i}); };
+  if (from->kind == TypeKind::Struct && to->kind == TypeKind::Struct) {
+    std::vector<uint32_t> parts;
+    for (uint32_t i = 0; i < from->fields.size(); ++i)
+      parts.push_back(castValue(part(from->fields[i], i), from->fields[i], to->fields[i]));
+    return b_.value(spv::OpCompositeConstruct, typeId(to), parts);
+  }
+  if (from->kind == TypeKind::Struct) return castValue(part(from->fields[0], 0), from->fields[0], to);
+  // Arrays, vectors and matrices: as a list of elements (an array's
+  // elements, a vector's components, a matrix's rows).
+  std::vector<uint32_t> items;
+  const Type* itemFrom = nullptr;
+  if (from->kind == TypeKind::Array) {
+    itemFrom = from->element;
+    for (uint32_t i = 0; i < from->arraySize; ++i) items.push_back(part(from->element, i));
+  } else if (from->kind == TypeKind::Matrix) {
+    itemFrom = rowType(from);
+    for (uint32_t r = 0; r < from->rows; ++r) items.push_back(part(itemFrom, r));
+  } else {
+    itemFrom = types_.scalar(from->scalar);
+    items = components(v, from);
+  }
+  const Type* itemTo = to->kind == TypeKind::Array    ? to->element
+                       : to->kind == TypeKind::Matrix ? rowType(to)
+                                                      : types_.scalar(to->scalar);
+  for (uint32_t& item : items) item = castValue(item, itemFrom, itemTo);
+  if (to->kind == TypeKind::Matrix) {
+    std::vector<uint32_t> scalars;
+    for (uint32_t item : items)
+      for (uint32_t c : components(item, itemTo)) scalars.push_back(c);
+    return matrixFromComponents(to, scalars);
+  }
+  return b_.value(spv::OpCompositeConstruct, typeId(to), items);
 }
 
 }  // namespace cgvk

@@ -378,6 +378,20 @@ void Checker::checkConstructor(Expr* e, const Type* t) {
     }
     total += a->type->components();
   }
+  // float3x3(m) of a larger matrix takes its upper-left corner, as the cast
+  // (float3x3)m does (NVIDIA's examples build normal matrices so).
+  if (t->kind == TypeKind::Matrix && e->operands.size() == 1) {
+    const Type* from = e->operands[0]->type;
+    if (from->kind == TypeKind::Matrix && from != t && from->rows >= t->rows && from->cols >= t->cols &&
+        total != t->components()) {
+      auto c = tu_.makeExpr(ExprKind::Convert, e->operands[0]->loc);
+      c->type = t;
+      c->length = e->operands[0]->length;
+      c->operands.push_back(std::move(e->operands[0]));
+      e->operands[0] = std::move(c);
+      return;
+    }
+  }
   // float4(x) smears one scalar; otherwise the components add up exactly.
   bool smear = e->operands.size() == 1 && e->operands[0]->type->components() == 1;
   if (!smear && total != t->components()) {

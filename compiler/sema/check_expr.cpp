@@ -449,7 +449,7 @@ void Checker::checkCast(ExprPtr& ep) {
   // A scalar cast to a struct sets each member to it, as cgc and HLSL did
   // (libretro's `out_vertex OUT = (out_vertex)0;`).
   bool smearStruct = to->kind == TypeKind::Struct && from->isScalarLike() && !holdsSampler(to);
-  bool ok = from == to || smearStruct || conversionCost(from, to) < kNoConversion;
+  bool ok = from == to || smearStruct || explicitlyConverts(from, to);
   if (!ok) {
     diags_.report(DiagId::IncompatibleTypes, e->loc, "cannot cast '" + from->name + "' to '" + to->name + "'", 1);
     ep->type = types_.error();

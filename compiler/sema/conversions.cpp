@@ -1,6 +1,7 @@
 // Cg's implicit conversions (Cg 3.1 specification, "Type conversions"):
 // scalar kinds convert freely, a scalar smears to any vector or matrix, and
 // a vector or matrix truncates to a smaller one with a warning.
+#include "sema/opaque.h"
 #include "sema/sema_impl.h"
 
 namespace cgvk {
@@ -70,6 +71,11 @@ int Checker::conversionCost(const Type* from, const Type* to) const {
   if (f.kind == TypeKind::Scalar) return kSmearCost + kindCost;
   if (f.kind == t.kind && f.rows == t.rows && f.cols == t.cols) return kindCost;
   if (f.kind == TypeKind::Vector && t.kind == TypeKind::Scalar) return kTruncationCost + kindCost;
+  // A matrix to a scalar selects element (0, 0); a matrix and a vector of
+  // the same total size convert into each other, row by row (Cg 3.1's
+  // conversion table: allowed, with a warning when implicit).
+  if (f.kind == TypeKind::Matrix && t.kind == TypeKind::Scalar) return kTruncationCost + kindCost;
+  if (f.kind != t.kind && from->components() == to->components()) return kTruncationCost + kindCost;
   if (f.kind == TypeKind::Vector && t.kind == TypeKind::Vector && t.cols < f.cols) return kTruncationCost + kindCost;
   if (f.kind == TypeKind::Matrix && t.kind == TypeKind::Matrix && t.rows <= f.rows && t.cols <= f.cols)
     return kTruncationCost + kindCost;
@@ -88,9 +94,16 @@ ExprPtr Checker::convert(ExprPtr e, const Type* to, const char* what) {
   Shape f = shapeOf(e->type), t = shapeOf(to);
   bool truncates = (f.kind != TypeKind::Scalar && t.kind == TypeKind::Scalar && e->type->components() > 1) ||
                    (f.kind == t.kind && (t.cols < f.cols || t.rows < f.rows));
+  bool reshaped = f.kind != t.kind && f.kind != TypeKind::Scalar && t.kind != TypeKind::Scalar &&
+                  !reshapes(e->type, to);
   if (truncates)
     diags_.report(DiagId::ImplicitTruncation, startOf(e.get()),
                   "implicit cast from '" + e->type->name + "' to '" + to->name + "' truncates in " + what, e->length);
+  if (reshaped)
+    diags_.report(DiagId::ImplicitTruncation, startOf(e.get()),
+                  "implicit cast from '" + e->type->name + "' to '" + to->name + "' reshapes it in " + what +
+                      "; write a cast if it is meant",
+                  e->length);
   bool narrows = e->type->isFloatLike() && (to->scalar == ScalarKind::Int || to->scalar == ScalarKind::UInt) &&
                  !(e->constant && e->constValue == static_cast<double>(static_cast<int64_t>(e->constValue)));
   if (narrows)
@@ -105,6 +118,40 @@ ExprPtr Checker::convert(ExprPtr e, const Type* to, const char* what) {
   c->constValue = constantAs(e->constValue, to->scalar);
   c->operands.push_back(std::move(e));
   return c;
+}
+
+// The casts Cg allows only when written (Cg 3.1's conversion table, E):
+// a struct to another of as many members that convert one by one, or to the
+// type of its first member; an array to another of as many elements that
+// convert; a vector and an array of as many scalars; a matrix and an array
+// of its rows.
+bool Checker::explicitlyConverts(const Type* from, const Type* to) {
+  if (from == to) return true;
+  if (holdsSampler(from) || holdsSampler(to)) return false;
+  if (conversionCost(from, to) < kNoConversion) return true;
+  if (from->kind == TypeKind::Struct && to->kind == TypeKind::Struct) {
+    if (from->fields.size() != to->fields.size()) return false;
+    for (size_t i = 0; i < from->fields.size(); ++i)
+      if (!explicitlyConverts(from->fields[i], to->fields[i])) return false;
+    return true;
+  }
+  if (from->kind == TypeKind::Struct) return !from->fields.empty() && explicitlyConverts(from->fields[0], to);
+  if (from->kind == TypeKind::Array && to->kind == TypeKind::Array)
+    return from->arraySize == to->arraySize && from->arraySize > 0 &&
+           conversionCost(from->element, to->element) < kNoConversion;
+  auto arrayOf = [](const Type* a, TypeKind elementKind, uint32_t count) {
+    return a->kind == TypeKind::Array && a->arraySize == count &&
+           (elementKind == TypeKind::Scalar ? a->element->isScalarLike() : a->element->kind == elementKind);
+  };
+  if (from->kind == TypeKind::Vector && arrayOf(to, TypeKind::Scalar, from->cols))
+    return conversionCost(types_.scalar(from->scalar), to->element) < kNoConversion;
+  if (to->kind == TypeKind::Vector && arrayOf(from, TypeKind::Scalar, to->cols))
+    return conversionCost(from->element, types_.scalar(to->scalar)) < kNoConversion;
+  if (from->kind == TypeKind::Matrix && arrayOf(to, TypeKind::Vector, from->rows))
+    return to->element->cols == from->cols && conversionCost(types_.vector(from->scalar, from->cols), to->element) < kNoConversion;
+  if (to->kind == TypeKind::Matrix && arrayOf(from, TypeKind::Vector, to->rows))
+    return from->element->cols == to->cols && conversionCost(from->element, types_.vector(to->scalar, to->cols)) < kNoConversion;
+  return false;
 }
 
 const Type* Checker::commonType(const Type* a, const Type* b, Loc loc, bool* truncated) {

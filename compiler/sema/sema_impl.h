@@ -30,6 +30,7 @@ class Checker {
   int conversionCost(const Type* from, const Type* to) const;
   // Wraps `e` in a Convert to `to`; reports C1020/C7011 for `what` when needed.
   ExprPtr convert(ExprPtr e, const Type* to, const char* what);
+  bool explicitlyConverts(const Type* from, const Type* to);
   const Type* commonType(const Type* a, const Type* b, Loc loc, bool* truncated);
   static int scalarRank(ScalarKind k);
 
