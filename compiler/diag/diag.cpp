@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "diag/diag.h"
 
 namespace cgvk {
@@ -50,6 +51,25 @@ size_t DiagList::report(DiagId id, Loc loc, std::string message, uint32_t length
   d.sourceLine = std::string(sm_.lineText(loc));
   diags_.push_back(std::move(d));
   return diags_.size() - 1;
+}
+
+void DiagList::demoteErrors(size_t from, size_t to, const std::string& why) {
+  if (warningsAsErrors) return;
+  for (size_t i = from; i < to && i < diags_.size(); ++i) {
+    Diagnostic& d = diags_[i];
+    if (d.severity != Severity::Error || d.internal) continue;
+    if (noWarnings) {
+      d.code.clear();  // dropped below
+    } else {
+      d.severity = Severity::Warning;
+      d.message += why;
+    }
+    --errors_;
+  }
+  if (noWarnings)
+    diags_.erase(std::remove_if(diags_.begin() + std::min(from, diags_.size()), diags_.begin() + std::min(to, diags_.size()),
+                                [](const Diagnostic& d) { return d.code.empty(); }),
+                 diags_.begin() + std::min(to, diags_.size()));
 }
 
 void DiagList::note(size_t index, Loc loc, std::string message) {

@@ -52,6 +52,10 @@ class DiagList {
   // An internal compiler error: a bug of ours, not the user's.
   void internal(Loc loc, std::string message);
 
+  // Makes the errors among diagnostics [from, to) warnings (never internal
+  // errors), their messages followed by `why`; -Werror keeps them errors.
+  void demoteErrors(size_t from, size_t to, const std::string& why);
+
   bool hasErrors() const { return errors_ > 0; }
   size_t errorCount() const { return errors_; }
   // Stops adding errors past this many (keeps runaway recovery bounded).

@@ -181,6 +181,7 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
       if (v.builtin.empty()) {
         b_.decorate(var, spv::DecorationLocation, {static_cast<uint32_t>(v.location)});
         if (!vertex && !vt->isFloatLike()) b_.decorate(var, spv::DecorationFlat);
+        else if (!vertex) decorateInterpolation(var, v.interpolation);
         inputAt[v.location] = var;
       } else {
         b_.decorate(var, spv::DecorationBuiltIn, {static_cast<uint32_t>(builtinOf(v.builtin))});
@@ -265,6 +266,7 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
     if (v.builtin.empty()) {
       b_.decorate(var, spv::DecorationLocation, {static_cast<uint32_t>(v.location)});
       if (!v.type->isFloatLike() && vertex) b_.decorate(var, spv::DecorationFlat);
+      else if (vertex) decorateInterpolation(var, v.interpolation);
     } else {
       b_.decorate(var, spv::DecorationBuiltIn, {static_cast<uint32_t>(builtinOf(v.builtin))});
       if (v.builtin == "FragDepth") b_.executionMode(mainId, spv::ExecutionModeDepthReplacing);
@@ -362,6 +364,18 @@ std::vector<uint32_t> Lowerer::run(Reflection* refl) {
 std::vector<uint32_t> lower(const TranslationUnit& tu, const EntryInterface& iface, TypeTable& types,
                             const LowerOptions& options, DiagList& diags, Reflection* reflection) {
   return Lowerer(tu, iface, types, options, diags).run(reflection);
+}
+
+// A varying's interpolation (Cg 3.1's qualifiers and semantic suffixes), on
+// the fragment program's input where it takes effect and on the vertex
+// program's output, which Vulkan lets match it.
+void Lowerer::decorateInterpolation(uint32_t var, Interpolation how) {
+  switch (how) {
+    case Interpolation::Flat: b_.decorate(var, spv::DecorationFlat); break;
+    case Interpolation::NoPerspective: b_.decorate(var, spv::DecorationNoPerspective); break;
+    case Interpolation::Centroid: b_.decorate(var, spv::DecorationCentroid); break;
+    case Interpolation::Default: break;
+  }
 }
 
 }  // namespace cgvk

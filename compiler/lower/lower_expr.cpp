@@ -224,14 +224,24 @@ uint32_t Lowerer::perRow(const Type* t, const std::function<uint32_t(const Type*
   return b_.value(spv::OpCompositeConstruct, typeId(t), rows);
 }
 
+uint32_t Lowerer::contracted(uint32_t id) {
+  if (precise_) b_.decorate(id, spv::DecorationNoContraction);
+  return id;
+}
+
 uint32_t Lowerer::componentwise(spv::Op op, const Type* t, uint32_t a, uint32_t b, const Type* result) {
   if (!result) result = t;
-  if (t->kind != TypeKind::Matrix) return b_.value(op, typeId(result), {a, b});
+  bool arithmetic = op == spv::OpFAdd || op == spv::OpFSub || op == spv::OpFMul || op == spv::OpFDiv;
+  auto apply = [&](uint32_t type, uint32_t x, uint32_t y) {
+    uint32_t id = b_.value(op, type, {x, y});
+    return arithmetic ? contracted(id) : id;
+  };
+  if (t->kind != TypeKind::Matrix) return apply(typeId(result), a, b);
   const Type* row = rowType(t);
   return perRow(result, [&](const Type* resultRow, uint32_t r) {
     uint32_t ra = b_.value(spv::OpCompositeExtract, typeId(row), {a, r});
     uint32_t rb = b_.value(spv::OpCompositeExtract, typeId(row), {b, r});
-    return b_.value(op, typeId(resultRow), {ra, rb});
+    return apply(typeId(resultRow), ra, rb);
   });
 }
 
@@ -309,6 +319,9 @@ uint32_t Lowerer::incDec(const Expr* e) {
 
 uint32_t Lowerer::assign(const Expr* e) {
   const Expr* lhs = e->operands[0].get();
+  const Expr* root = lhs;
+  while (root->kind == ExprKind::Member || root->kind == ExprKind::Index) root = root->operands[0].get();
+  PreciseScope precise(this, root->kind == ExprKind::Name && root->var && root->var->isPrecise);
   if (e->op == Tok::Assign && holdsSampler(lhs->type)) {
     aliasSamplers(lhs, e->operands[1].get());
     if (!holdsData(lhs->type)) return 0;  // a sampler assignment has no value at run time

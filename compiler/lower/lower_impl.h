@@ -65,6 +65,18 @@ class Lowerer {
   uint32_t constantInit(const Expr* e, const Type* t);  // an initializer of literals alone, or 0
   uint32_t convertValue(uint32_t v, const Type* from, const Type* to);
   uint32_t castValue(uint32_t v, const Type* from, const Type* to);  // explicit casts too
+  void decorateInterpolation(uint32_t var, Interpolation how);
+  // While set, float arithmetic results are decorated NoContraction: the
+  // value of a `precise` variable is computed as written (Cg 3.1's precise,
+  // GLSL's and SPIR-V's meaning), never fused into an fma.
+  bool precise_ = false;
+  struct PreciseScope {
+    Lowerer* l;
+    bool saved;
+    PreciseScope(Lowerer* lowerer, bool on) : l(lowerer), saved(lowerer->precise_) { l->precise_ = saved || on; }
+    ~PreciseScope() { l->precise_ = saved; }
+  };
+  uint32_t contracted(uint32_t id);  // decorates id NoContraction under precise_
   uint32_t boolType(const Type* shape);  // bool of shape
   // A float matrix of 2 to 4 rows and columns is a SPIR-V matrix; any other
   // Cg matrix (int, bool, one row or column) is an array of its rows.

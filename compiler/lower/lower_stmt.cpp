@@ -35,6 +35,8 @@ void Lowerer::nameValue(uint32_t id, std::string_view name) {
 }
 
 void Lowerer::declareLocal(const VarDecl* v) {
+  // `precise`: the arithmetic computing its value is not contracted.
+  PreciseScope precise(this, v->isPrecise);
   if (holdsSampler(v->type)) {
     // Its samplers are those of the initializer, known at compile time.
     if (v->init) aliasSamplers(SamplerKey{v, {}}, v->init.get());

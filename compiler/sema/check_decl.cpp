@@ -74,6 +74,14 @@ const Type* Checker::resolveType(TypeSpec& spec, ExprList* dims, Loc loc) {
   const Type* base = nullptr;
   if (spec.inlineStruct) {
     base = spec.inlineStruct->type ? spec.inlineStruct->type : resolveStruct(spec.inlineStruct);
+  } else if (spec.name.size() > 13 && spec.name.substr(0, 12) == "AttribArray<") {
+    // A geometry program's per-vertex inputs: an array as long as the
+    // primitive has vertices, so unsized here.
+    TypeSpec inner;
+    inner.loc = spec.loc;
+    inner.name = spec.name.substr(12, spec.name.size() - 13);
+    const Type* element = resolveType(inner, nullptr, loc);
+    base = element->isError() ? element : types_.array(element, 0);
   } else if (auto it = typeNames_.find(spec.name); it != typeNames_.end()) {
     base = it->second;
   } else {
@@ -289,6 +297,67 @@ void Checker::checkDefault(FunctionDecl* f, VarDecl* p) {
                   variable->length);
 }
 
+namespace {
+
+// The stage a word before a function's return type names: a profile of
+// grammar/profiles.def, a wildcard (Cg 3.1: `vs` matches any vertex profile,
+// `ps` any fragment one, `vs_1`, `vs_2`, `ps_1`, `ps_2` the DirectX
+// generations), or an attribute of a geometry or tessellation program.
+enum class WordStage { Vertex, Fragment, Other, Unknown };
+struct ProfileWord {
+  std::string_view word;
+  WordStage stage;
+  int specificity;  // 2 a profile, 1 a wildcard
+};
+constexpr ProfileWord kProfileWords[] = {
+#define PROFILE(name, language, stage, help) {name, WordStage::stage, 2},
+#define LEGACY_PROFILE(name, stage) {name, WordStage::stage, 2},
+#include "profiles.def"
+#undef PROFILE
+#undef LEGACY_PROFILE
+    {"vs", WordStage::Vertex, 1},   {"vs_1", WordStage::Vertex, 1},   {"vs_2", WordStage::Vertex, 1},
+    {"ps", WordStage::Fragment, 1}, {"ps_1", WordStage::Fragment, 1}, {"ps_2", WordStage::Fragment, 1},
+};
+// gp4gp's primitive qualifiers and gp5's tessellation attributes: the
+// function is another stage's program.
+bool isStageAttribute(std::string_view w) {
+  static constexpr std::string_view kWords[] = {
+      "POINT",  "LINE",    "LINE_ADJ",    "TRIANGLE",      "TRIANGLE_ADJ",      "POINT_OUT",          "LINE_OUT",
+      "TRIANGLE_OUT",      "QUADS",       "TRIANGLES",     "LINES",             "ISOLINES",           "SPACE_EQUAL",
+      "SPACE_FRACTIONAL_ODD", "SPACE_FRACTIONAL_EVEN", "ORDER_CW", "ORDER_CCW", "POINT_MODE"};
+  for (std::string_view k : kWords)
+    if (w == k) return true;
+  return w.size() > 6 && w.substr(0, 6) == "PATCH_";
+}
+
+}  // namespace
+
+// How well a function's profile words fit this compile (Cg 3.1, function
+// matching rule 6): -1 another stage's (not this program's), 0 none (an
+// open-profile function), 1 a wildcard of this stage, 2 a profile of it.
+// An unknown word is C1010, as an unknown type there was.
+int Checker::profileFit(FunctionDecl* f) {
+  int fit = 0;
+  for (std::string_view w : f->prefixes) {
+    if (isStageAttribute(w)) return -1;
+    const ProfileWord* found = nullptr;
+    for (const ProfileWord& p : kProfileWords)
+      if (p.word == w) found = &p;
+    if (!found) {
+      diags_.report(DiagId::UndefinedType, f->prefixLoc,
+                    "'" + std::string(w) + "' before function '" + f->name +
+                        "' is neither a profile nor a geometry or tessellation attribute",
+                    static_cast<uint32_t>(w.size()));
+      return 0;
+    }
+    bool mine = (found->stage == WordStage::Vertex && opts_.stage == Stage::Vertex) ||
+                (found->stage == WordStage::Fragment && opts_.stage == Stage::Fragment);
+    if (!mine) return -1;
+    fit = std::max(fit, found->specificity);
+  }
+  return fit;
+}
+
 void Checker::declareFunction(FunctionDecl* f) {
   f->id = nextId_++;
   f->type = resolveType(f->returnType, nullptr, f->loc);
@@ -322,6 +391,13 @@ void Checker::declareFunction(FunctionDecl* f) {
   auto& overloads = functions_[f->name];
   for (FunctionDecl* other : overloads) {
     if (!sameSignature(other, f)) continue;
+    // The most specific profile wins (rule 6): a function for this profile
+    // over a wildcard over an open-profile one.
+    if (other->body && f->body && fits_[other] != fits_[f]) {
+      f->mangled = signatureText(f);
+      if (fits_[f] > fits_[other]) *std::find(overloads.begin(), overloads.end(), other) = f;
+      return;
+    }
     if (other->body && f->body) {
       size_t d = diags_.report(DiagId::Redefinition, f->loc, "redefinition of function '" + signatureText(f) + "'",
                                static_cast<uint32_t>(f->name.size()));
@@ -399,6 +475,52 @@ void Checker::checkRecursion() {
     if (f->body && state[f.get()] == 0 && visit(f.get())) return;
 }
 
+// cgc checked beyond syntax only what the compiled entry uses: a file may
+// hold another stage's programs, or helpers with errors no program calls
+// (libretro's crt-royale reads an undeclared uniform in a function none of
+// its passes call; the Cg Toolkit's gs_simple.cg and tess_simple.cg keep
+// their geometry and tessellation programs beside the vertex and fragment
+// ones). The semantic errors in the bodies of functions the entry does not
+// reach become warnings naming the function; syntax errors and errors in a
+// function's declaration (its name, parameters, defaults) stay errors.
+void Checker::demoteUnreached() {
+  if (!opts_.checkEntry) return;
+  auto it = functions_.find(opts_.entry);
+  if (it == functions_.end()) return;
+  FunctionDecl* entry = nullptr;
+  for (FunctionDecl* f : it->second)
+    if (f->body) {
+      if (entry) return;  // overloaded: reported later
+      entry = f;
+    }
+  if (!entry) return;
+  std::set<FunctionDecl*> reached;
+  std::vector<FunctionDecl*> pending;
+  auto reach = [&](FunctionDecl* f) {
+    if (f->definition) f = f->definition;
+    if (reached.insert(f).second) pending.push_back(f);
+  };
+  reach(entry);
+  for (TopLevel& top : tu_.order)  // static initializers run before the entry
+    if (top.kind == TopLevel::Kind::Var)
+      forEachExpr(top.var->init.get(), [&](const Expr* e) {
+        if (e->kind == ExprKind::Call && e->callKind == CallKind::Function && e->callee) reach(e->callee);
+        return true;
+      });
+  while (!pending.empty()) {
+    FunctionDecl* f = pending.back();
+    pending.pop_back();
+    for (const Call& c : calls_[f]) reach(c.callee);
+  }
+  for (const FunctionDiags& d : functionDiags_) {
+    FunctionDecl* f = d.function->definition ? d.function->definition : d.function;
+    if (reached.count(f) || reached.count(d.function)) continue;
+    diags_.demoteErrors(d.begin, d.end,
+                        " (in '" + d.function->name + "', which entry '" + opts_.entry +
+                            "' does not use: cgc reported only what the entry uses)");
+  }
+}
+
 void Checker::checkDefinitions() {
   std::set<FunctionDecl*> reported;
   for (auto& [f, callees] : calls_)
@@ -425,14 +547,22 @@ std::unique_ptr<EntryInterface> Checker::run() {
       case TopLevel::Kind::Var:
         declareGlobal(top.var);
         break;
-      case TopLevel::Kind::Function:
-        declareFunction(top.function);
+      case TopLevel::Kind::Function: {
+        // A function for another stage's profile is simply not this program's.
+        int fit = profileFit(top.function);
+        if (fit < 0) break;
+        fits_[top.function] = fit;
+        declareFunction(top.function);  // a bad signature is an error wherever it is
+        size_t begin = diags_.all().size();
         checkFunctionBody(top.function);
+        functionDiags_.push_back({top.function, begin, diags_.all().size()});
         break;
+      }
     }
   }
   checkRecursion();
   checkDefinitions();
+  demoteUnreached();
   if (diags_.hasErrors()) return nullptr;
   if (!opts_.checkEntry) return std::make_unique<EntryInterface>();
 

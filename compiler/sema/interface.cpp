@@ -134,15 +134,17 @@ void collectReads(const Stmt* body, std::vector<Read>* reads) {
   });
 }
 
-// TEXCOORD0..7: the indices a varying without a semantic may take.
-constexpr uint32_t kImplicitTexcoords = 8;
-
 // Varyings written without a semantic take, in declaration order, the first
 // TEXCOORDn (n rows for a matrix) whose locations no written semantic of
 // the same direction holds (docs/language.md, "Varyings without a
-// semantic"), as cgc bound them to a free texture coordinate; none left is
-// C5041 as in cgc.
+// semantic"), as cgc bound them to a free texture coordinate. Past
+// TEXCOORD7, where cgc's profiles had no more (C5041), they take the generic
+// ATTR0-15 varyings, which Vulkan has room for.
 void assignImplicitSemantics(DiagList& diags, std::vector<InterfaceVar>& vars, SemanticUse use) {
+  static const struct {
+    const char* base;
+    uint32_t count;
+  } kImplicit[] = {{"TEXCOORD", 8}, {"ATTR", 16}};
   std::set<int32_t> taken;
   auto span = [](const InterfaceVar& v) { return v.type->kind == TypeKind::Matrix ? v.type->rows : 1u; };
   for (const InterfaceVar& v : vars)
@@ -151,22 +153,23 @@ void assignImplicitSemantics(DiagList& diags, std::vector<InterfaceVar>& vars, S
   for (InterfaceVar& v : vars) {
     if (!v.implicitSemantic) continue;
     bool placed = false;
-    for (uint32_t n = 0; n + span(v) <= kImplicitTexcoords && !placed; ++n) {
-      bool known = false;
-      auto info = resolveSemantic("TEXCOORD" + std::to_string(n), use, &known);
-      if (!info) break;
-      bool free = true;
-      for (uint32_t r = 0; r < span(v); ++r) free = free && !taken.count(info->location + static_cast<int32_t>(r));
-      if (!free) continue;
-      for (uint32_t r = 0; r < span(v); ++r) taken.insert(info->location + static_cast<int32_t>(r));
-      v.semantic = info->canonical;
-      v.location = info->location;
-      placed = true;
-    }
+    for (const auto& range : kImplicit)
+      for (uint32_t n = 0; n + span(v) <= range.count && !placed; ++n) {
+        bool known = false;
+        auto info = resolveSemantic(range.base + std::to_string(n), use, &known);
+        if (!info) break;
+        bool free = true;
+        for (uint32_t r = 0; r < span(v); ++r) free = free && !taken.count(info->location + static_cast<int32_t>(r));
+        if (!free) continue;
+        for (uint32_t r = 0; r < span(v); ++r) taken.insert(info->location + static_cast<int32_t>(r));
+        v.semantic = info->canonical;
+        v.location = info->location;
+        placed = true;
+      }
     if (!placed)
       diags.report(DiagId::NoResource, v.loc,
-                   "cannot locate a free TEXCOORD for '" + v.path + "', which has no semantic: TEXCOORD0-" +
-                       std::to_string(kImplicitTexcoords - 1) + " are all taken",
+                   "cannot locate a free varying for '" + v.path +
+                       "', which has no semantic: TEXCOORD0-7 and ATTR0-15 are all taken",
                    1);
   }
 }
@@ -181,17 +184,27 @@ struct VaryingSite {
   std::vector<int> fields;
   bool output = false;
   Loc loc;
+  // `flat`, `noperspective`, `centroid` on the parameter or a member, or a
+  // semantic's suffix (TEXCOORD0.FLAT): the nearest one written applies.
+  Interpolation interpolation = Interpolation::Default;
 
   // The site of member or element `i`, with its own path, semantic and place.
-  VaryingSite below(int i, std::string suffix, SemanticSpec sem, Loc at) const {
+  VaryingSite below(int i, std::string suffix, SemanticSpec sem, Loc at,
+                    Interpolation own = Interpolation::Default) const {
     VaryingSite s = *this;
     s.path += suffix;
     s.semantic = sem;
     s.fields.push_back(i);
     s.loc = at;
+    if (own != Interpolation::Default) s.interpolation = own;
+    if (sem.interpolation != Interpolation::Default) s.interpolation = sem.interpolation;
     return s;
   }
 };
+
+Interpolation interpolationOf(const VarDecl* v) {
+  return v->semantic.interpolation != Interpolation::Default ? v->semantic.interpolation : v->interpolation;
+}
 
 // Builds one entry's interface: the varyings from its parameters, their
 // connector structs and its result; the uniforms (globals, uniform
@@ -227,7 +240,7 @@ class InterfaceBuilder {
         addUniformValue(p, pi, {}, p->type, std::string(p->name));
         continue;
       }
-      VaryingSite site{std::string(p->name), p->semantic, pi, {}, false, p->loc};
+      VaryingSite site{std::string(p->name), p->semantic, pi, {}, false, p->loc, interpolationOf(p)};
       if (p->dir != ParamDir::Out) addVarying(p->type, site);
       site.output = true;
       if (p->dir != ParamDir::In) addVarying(p->type, site);
@@ -236,7 +249,7 @@ class InterfaceBuilder {
 
   void addResult() {
     if (entry_->type->kind != TypeKind::Void)
-      addVarying(entry_->type, {"return", entry_->semantic, -1, {}, true, entry_->loc});
+      addVarying(entry_->type, {"return", entry_->semantic, -1, {}, true, entry_->loc, entry_->semantic.interpolation});
   }
 
   // Varyings without a semantic take the TEXCOORDn left free; then no two
@@ -318,7 +331,8 @@ void InterfaceBuilder::addConnector(const Type* t, const VaryingSite& site) {
   const StructDecl* sd = t->decl;
   for (size_t i = 0; i < t->fields.size(); ++i) {
     const VarDecl* field = sd->fields[i].get();
-    VaryingSite member = site.below(static_cast<int>(i), "." + t->fieldNames[i], field->semantic, field->loc);
+    VaryingSite member =
+        site.below(static_cast<int>(i), "." + t->fieldNames[i], field->semantic, field->loc, field->interpolation);
     // `uniform` members and samplers of a connector are uniform inputs
     // (libretro's `struct orig { float2 tex_coord; uniform float2
     // video_size; uniform sampler2D texture; }`): the uniform block and
@@ -422,6 +436,7 @@ void InterfaceBuilder::addLeaf(const Type* t, const VaryingSite& site) {
   v.location = info.location;
   v.builtin = info.builtin;
   v.implicitSemantic = !sem.present();
+  v.interpolation = site.interpolation;
   v.param = site.param;
   v.fieldPath = site.fields;
   v.loc = site.loc;

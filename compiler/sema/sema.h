@@ -23,6 +23,7 @@ struct InterfaceVar {
   int32_t location = -1;
   std::string builtin;         // "Position", "FragCoord"... or ""
   bool implicitSemantic = false;  // written without one: given the next free TEXCOORDn
+  Interpolation interpolation = Interpolation::Default;  // flat, noperspective, centroid
   int param = -1;              // entry parameter index; -1 for the result
   std::vector<int> fieldPath;  // fields from the parameter (or result) down to this leaf
   Loc loc;

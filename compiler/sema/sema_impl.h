@@ -40,6 +40,8 @@ class Checker {
   const Type* resolveStruct(StructDecl* s);
   void declareGlobal(VarDecl* v);
   void declareFunction(FunctionDecl* f);
+  int profileFit(FunctionDecl* f);
+  std::map<const FunctionDecl*, int> fits_;  // profileFit of each declared function
   void checkFunctionBody(FunctionDecl* f);
   void checkVarDecl(VarDecl* v);
   void checkInit(ExprPtr& init, const Type* t);
@@ -116,6 +118,13 @@ class Checker {
     Loc loc;
   };
   std::map<FunctionDecl*, std::vector<Call>> calls_;  // call graph, for recursion
+  // The diagnostics each function's body gave, [begin, end).
+  struct FunctionDiags {
+    FunctionDecl* function;
+    size_t begin, end;
+  };
+  std::vector<FunctionDiags> functionDiags_;
+  void demoteUnreached();
   std::set<std::pair<uint32_t, uint32_t>> undefinedTypesReported_;  // C1010 places (file, offset)
 };
 

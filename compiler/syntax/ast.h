@@ -159,9 +159,16 @@ struct Stmt {
 enum class ParamDir : uint8_t { In, Out, InOut };
 
 // A semantic as written after ':' (POSITION, TEXCOORD1, COLOR, register(...)).
+// How a varying is interpolated (Cg 3.1: the qualifiers `flat`,
+// `noperspective`, `centroid` and HLSL's `nointerpolation`, or the semantic
+// suffixes `TEXCOORD0.FLAT`, `.NOPERSPECTIVE`, `.CENTROID`).
+enum class Interpolation : uint8_t { Default, Flat, NoPerspective, Centroid };
+
 struct SemanticSpec {
   Loc loc;
   std::string_view text;  // as written (in the node arena); canonicalised by sema
+  Interpolation interpolation = Interpolation::Default;  // a suffix `.FLAT`, ...
+  std::string_view suffix;  // the suffix as written, for messages; empty if none
   bool present() const { return !text.empty(); }
 };
 
@@ -177,6 +184,8 @@ struct VarDecl {
   bool isConst = false;
   bool isStatic = false;
   bool isExtern = false;
+  bool isPrecise = false;    // `precise`: its value is computed without contraction
+  Interpolation interpolation = Interpolation::Default;  // `flat`, ... as a qualifier
   ParamDir dir = ParamDir::In;
   bool dirWritten = false;   // `in`, `out` or `inout` was written
   bool isParam = false;
@@ -215,6 +224,11 @@ struct FunctionDecl {
   SemanticSpec semantic;  // on the result: `float4 f(...) : POSITION`
   std::vector<VarDeclPtr> params;
   StmtPtr body;           // null for a prototype
+  // Words written before the return type: a profile (`vs`, `arbvp1`,
+  // `gp5tcp`) and a stage's attributes (`TRIANGLE`, `PATCH_16`) (Cg 3.1,
+  // "Overloading Of Functions By Profile"; the gp4gp and gp5 profile pages).
+  std::vector<std::string_view> prefixes;
+  Loc prefixLoc;
   bool isInline = false;
   bool hasSyntaxErrors = false;  // its body lost statements to syntax errors
 

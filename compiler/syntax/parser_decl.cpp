@@ -1,4 +1,5 @@
 // The parser's core (token stream, recovery) and its declaration rules.
+#include <cctype>
 #include <utility>
 
 #include "lex/type_names.h"
@@ -97,7 +98,47 @@ bool Parser::isTypeName(const Token& t) const {
   return builtinTypeName(t.text).has_value() || typeNames_.count(t.text) > 0 || !glslTypeName(t.text).empty();
 }
 
-bool Parser::startsType(size_t ahead) const { return isTypeName(peek(ahead)); }
+bool Parser::startsType(size_t ahead) const {
+  // AttribArray<T>: a geometry program's per-vertex inputs (gp4gp).
+  if (peek(ahead).kind == Tok::Identifier && peek(ahead).text == "AttribArray" && kind(ahead + 1) == Tok::Less)
+    return true;
+  return isTypeName(peek(ahead));
+}
+
+namespace {
+struct WordQualifier {
+  std::string_view word;
+  Interpolation interpolation;
+};
+constexpr WordQualifier kWordQualifiers[] = {
+    {"precise", Interpolation::Default},       {"linear", Interpolation::Default},
+    {"flat", Interpolation::Flat},             {"nointerpolation", Interpolation::Flat},
+    {"noperspective", Interpolation::NoPerspective}, {"centroid", Interpolation::Centroid},
+};
+const WordQualifier* wordQualifier(const Token& t) {
+  if (t.kind != Tok::Identifier) return nullptr;
+  for (const WordQualifier& w : kWordQualifiers)
+    if (t.text == w.word) return &w;
+  return nullptr;
+}
+}  // namespace
+
+bool Parser::atWordQualifier(size_t ahead) const {
+  if (!wordQualifier(peek(ahead))) return false;
+  size_t next = ahead + 1;
+  return startsType(next) || isQualifier(kind(next)) || atWordQualifier(next);
+}
+
+size_t Parser::functionPrefixWords() const {
+  size_t k = 0;
+  while (kind(k) == Tok::Identifier && !startsType(k) && !wordQualifier(peek(k))) ++k;
+  if (k == 0) return 0;
+  // Then qualifiers, a return type, a name and '(': a function.
+  size_t t = k;
+  while (isQualifier(kind(t)) || atWordQualifier(t)) ++t;
+  if (!startsType(t)) return 0;
+  return kind(t + 1) == Tok::Identifier && kind(t + 2) == Tok::LParen ? k : 0;
+}
 
 bool Parser::isQualifier(Tok k) const {
   switch (k) {
@@ -245,7 +286,18 @@ void Parser::typedefDecl() {
 Parser::Qualifiers Parser::qualifiers() {
   Qualifiers q;
   q.loc = peek().where();
-  while (isQualifier(kind())) {
+  // `[precise] float4 pos = ...`, the attribute spelling of the gp5 examples.
+  if (at(Tok::LBracket) && peek(1).text == "precise" && kind(2) == Tok::RBracket) {
+    advance(), advance(), advance();
+    q.precise = true;
+  }
+  while (isQualifier(kind()) || atWordQualifier()) {
+    if (const WordQualifier* w = wordQualifier(peek()); w && kind() == Tok::Identifier) {
+      advance();
+      if (w->word == "precise") q.precise = true;
+      else if (w->interpolation != Interpolation::Default) q.interpolation = w->interpolation;
+      continue;
+    }
     switch (advance().kind) {
       case Tok::KwUniform: q.uniform = true; break;
       case Tok::KwVarying: q.varying = true; break;
@@ -268,6 +320,8 @@ void Parser::applyQualifiers(VarDecl& v, const Qualifiers& q) {
   v.isConst = q.isConst;
   v.isStatic = q.isStatic;
   v.isExtern = q.isExtern;
+  v.isPrecise = q.precise;
+  v.interpolation = q.interpolation;
   v.dir = q.dir;
   v.dirWritten = q.dirWritten;
 }
@@ -292,6 +346,14 @@ bool Parser::typeSpec(TypeSpec& spec) {
     advance();
     if (!at(Tok::Identifier)) return false;
     spec.name = keep(advance().text);
+    return true;
+  }
+  if (atIdent("AttribArray") && kind(1) == Tok::Less) {
+    advance();
+    advance();
+    TypeSpec inner;
+    if (!typeSpec(inner) || inner.inlineStruct || !accept(Tok::Greater)) return false;
+    spec.name = keep("AttribArray<" + std::string(inner.name) + ">");
     return true;
   }
   if (accept(Tok::KwUnsigned)) {
@@ -340,6 +402,22 @@ void Parser::semantic(SemanticSpec& sem) {
   }
   sem.loc = peek().where();
   std::string_view name = advance().text;
+  // TEXCOORD0.FLAT: the interpolation as a suffix of the semantic.
+  if (at(Tok::Dot) && kind(1) == Tok::Identifier) {
+    advance();
+    sem.suffix = keep(advance().text);
+    std::string up(sem.suffix);
+    for (char& c : up) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    sem.interpolation = up == "FLAT" ? Interpolation::Flat
+                        : up == "NOPERSPECTIVE" ? Interpolation::NoPerspective
+                        : up == "CENTROID" ? Interpolation::Centroid
+                                           : Interpolation::Default;
+    if (sem.interpolation == Interpolation::Default && up != "LINEAR")
+      diags_.report(DiagId::UnknownSemantic, sem.loc,
+                    "unknown interpolation '" + std::string(sem.suffix) + "' after semantic '" + std::string(name) +
+                        "': FLAT, NOPERSPECTIVE, CENTROID or LINEAR",
+                    static_cast<uint32_t>(name.size() + 1 + sem.suffix.size()));
+  }
   if (!at(Tok::LParen)) {
     sem.text = keep(name);
     return;
@@ -419,6 +497,9 @@ void Parser::param(FunctionDecl* f) {
 // function_or_variable = { qualifier } type_spec
 //     ( identifier "(" [ param_list ] ")" [ semantic ] ( block | ";" ) | declarator_list ";" ) ;
 void Parser::functionOrVariable() {
+  std::vector<std::string_view> prefixes;
+  Loc prefixLoc = peek().where();
+  for (size_t n = functionPrefixWords(); n > 0; --n) prefixes.push_back(keep(advance().text));
   Qualifiers q = qualifiers();
   TypeSpec spec;
   if (!typeSpec(spec)) {
@@ -435,6 +516,8 @@ void Parser::functionOrVariable() {
     f->name = std::string(advance().text);
     f->returnType = spec;
     f->isInline = q.isInline;
+    f->prefixes = std::move(prefixes);
+    f->prefixLoc = prefixLoc;
     advance();  // '('
     // param_list = "void" | param { "," param } ;
     if (atIdent("void") && kind(1) == Tok::RParen) advance();

@@ -201,6 +201,14 @@ void Parser::arguments(Expr* call) {
     ExprPtr a = assignmentExpr();
     if (!a) return;
     call->operands.push_back(std::move(a));
+    // A geometry program's `emitVertex(p : POSITION, c : COLOR)` binds each
+    // argument to a semantic (gp4gp). Geometry programs are not compiled
+    // yet: the semantics are parsed so that a file holding one compiles its
+    // other programs, and sema refuses emitVertex where a program reaches it.
+    if (call->name == "emitVertex" && at(Tok::Colon) && kind(1) == Tok::Identifier) {
+      advance();
+      advance();
+    }
   } while (accept(Tok::Comma));
 }
 

@@ -58,11 +58,20 @@ class Parser {
   void functionOrVariable();
   struct Qualifiers {
     bool uniform = false, varying = false, isConst = false, isStatic = false, isExtern = false, isInline = false;
+    bool precise = false;
+    Interpolation interpolation = Interpolation::Default;
     bool dirWritten = false;
     ParamDir dir = ParamDir::In;
     Loc loc;
   };
   Qualifiers qualifiers();
+  // `precise`, `flat`, `noperspective`, `centroid`, `nointerpolation`, `linear`:
+  // qualifiers spelled as identifiers, so they stay usable as names; one is a
+  // qualifier where a type or another qualifier follows.
+  bool atWordQualifier(size_t ahead = 0) const;
+  // How many words before a function's return type are its profile and stage
+  // attributes (`gp5tcp PATCH_4 void main(...)`); 0 if none.
+  size_t functionPrefixWords() const;
   bool typeSpec(TypeSpec& spec);
   // The type written in a cast or constructor, as a node of the arena.
   TypeSpecPtr castTypeSpec();

@@ -4,7 +4,8 @@
 namespace cgvk {
 
 bool Parser::startsDeclaration() const {
-  if (isQualifier(kind())) return true;
+  if (isQualifier(kind()) || atWordQualifier()) return true;
+  if (kind() == Tok::LBracket && peek(1).text == "precise" && kind(2) == Tok::RBracket) return true;
   if (kind() == Tok::KwStruct) return true;
   // `float4 x` or `Light l` declares; `float4(...)` and `x.y` are expressions.
   // `Name x` where Name is no type declares too, with an undefined type: the
