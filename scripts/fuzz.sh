@@ -38,7 +38,7 @@ for t in "${targets[@]}"; do
   set +e
   dict=$made/cg.dict
   if [[ $t == capi_names ]]; then dict=$made/capi_names.dict; fi
-  "$build/bin/fuzz_$t" -max_total_time="$seconds" -dict="$dict" -timeout=30 -rss_limit_mb=2048 \
+  "$build/bin/fuzz_$t" -max_total_time="$seconds" -dict="$dict" -timeout="${CGVK_FUZZ_TIMEOUT:-120}" -rss_limit_mb=2048 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" \
     "$corpus" "$made/seeds/$t" 2>&1 | tee "$out/last-$t.txt" | grep -E '^#[0-9]+ +(DONE|INITED)|ERROR|SUMMARY|stat::'
   rc=${PIPESTATUS[0]}

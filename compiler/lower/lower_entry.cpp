@@ -85,6 +85,7 @@ void Lowerer::initStatics() {
     if (v->init && !constantStatics_.count(v))
       b_.op(spv::OpStore, {vars_[v].pointer, initList(v->init.get(), v->type)});
   }
+  for (const auto& [v, s] : staticLocals_) b_.op(spv::OpStore, {s.place.pointer, s.init});
 }
 
 uint32_t Lowerer::assembleInput(const Type* t, int param, std::vector<int>& path,
@@ -302,6 +303,7 @@ std::vector<uint32_t> Lowerer::run(Reflection* refl) {
   buildBlock();
   buildSamplers();
   resolveGlobalSamplers();
+  makeStaticLocals();
   for (const VarDecl* v : iface_.staticGlobals) {
     if (!holdsData(v->type)) continue;
     LValue lv;

@@ -66,6 +66,13 @@ class Lowerer {
   uint32_t convertValue(uint32_t v, const Type* from, const Type* to);
   uint32_t castValue(uint32_t v, const Type* from, const Type* to);  // explicit casts too
   void decorateInterpolation(uint32_t var, Interpolation how);
+  void declareStaticLocal(const VarDecl* v);
+  void makeStaticLocals();
+  struct StaticLocal {
+    LValue place;   // a Private variable
+    uint32_t init;  // its initial value, stored again before each vertex
+  };
+  std::map<const VarDecl*, StaticLocal> staticLocals_;
   // While set, float arithmetic results are decorated NoContraction: the
   // value of a `precise` variable is computed as written (Cg 3.1's precise,
   // GLSL's and SPIR-V's meaning), never fused into an fma.

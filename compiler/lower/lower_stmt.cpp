@@ -1,6 +1,7 @@
 // Statements as structured control flow, and functions.
 #include "sema/opaque.h"
 #include "lower/lower_impl.h"
+#include "sema/walk.h"
 
 namespace cgvk {
 
@@ -44,6 +45,7 @@ void Lowerer::declareLocal(const VarDecl* v) {
   }
   LValue lv;
   lv.type = lv.resultType = v->type;
+  if (v->isStatic) return declareStaticLocal(v);
   if (v->init && valueOnly(v)) {
     // Written once, here: the initializer's value is the variable.
     lv.value = initList(v->init.get(), v->type);
@@ -62,6 +64,53 @@ void Lowerer::declareLocal(const VarDecl* v) {
   } else {
     // Cg leaves uninitialised locals undefined; zero makes runs reproducible.
     b_.op(spv::OpStore, {lv.pointer, b_.constNull(typeId(v->type))});
+  }
+}
+
+// A static local keeps its value across calls within one vertex or
+// fragment, as in C, HLSL and glslang: one Private variable for every call
+// and every inlined copy (made by makeStaticLocals), set to its initializer
+// (a compile-time constant) before the entry runs.
+void Lowerer::declareStaticLocal(const VarDecl* v) {
+  auto it = staticLocals_.find(v);
+  if (it == staticLocals_.end()) {
+    diags_.internal(v->loc, "static local '" + std::string(v->name) + "' was not made before its function");
+    failed_ = true;
+    return;
+  }
+  vars_[v] = it->second.place;
+  functionVars_.push_back(v);
+}
+
+// The static locals of every checked function, before the wrappers run
+// initStatics (the compute form runs several vertices in one invocation, and
+// each starts afresh).
+void Lowerer::makeStaticLocals() {
+  for (const auto& fn : tu_.functions) {
+    if (!fn->body || !fn->type) continue;  // another stage's, or a prototype
+    forEachStmt(fn->body.get(), [&](const Stmt* s) {
+      for (const auto& d : s->decls) {
+        const VarDecl* v = d.get();
+        if (!v->isStatic || !v->type || v->type->isError() || !holdsData(v->type) || staticLocals_.count(v)) continue;
+        uint32_t init = v->init ? constantInit(v->init.get(), v->type) : b_.constNull(typeId(v->type));
+        if (!init && v->init && v->init->constant && v->type->components() == 1 && v->type->kind != TypeKind::Matrix)
+          init = constant(v->type, v->init->constValue);
+        if (!init) {
+          diags_.report(DiagId::NonConstantDefault, v->init->loc,
+                        "the initializer of static local '" + std::string(v->name) +
+                            "' is not a compile-time constant (it is set once, before the program runs)",
+                        v->init->length);
+          failed_ = true;
+          continue;
+        }
+        LValue lv;
+        lv.type = lv.resultType = v->type;
+        lv.storage = spv::StorageClassPrivate;
+        lv.pointer = b_.globalVariable(ptr(spv::StorageClassPrivate, typeId(v->type)), spv::StorageClassPrivate, init);
+        b_.name(lv.pointer, v->name);
+        staticLocals_[v] = {lv, init};
+      }
+    });
   }
 }
 
