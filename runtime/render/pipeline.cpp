@@ -74,6 +74,11 @@ RenderPipelines::RenderPipelines(vk::VulkanDevice& device, const RenderApi& api,
     layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
     layoutInfo.setLayoutCount = uint32_t(setLayouts_.size());
     layoutInfo.pSetLayouts = setLayouts_.data();
+    VkPushConstantRange heightRange{VK_SHADER_STAGE_FRAGMENT_BIT, 0, 4};
+    if (desc_.fragmentPushesHeight) {
+      layoutInfo.pushConstantRangeCount = 1;
+      layoutInfo.pPushConstantRanges = &heightRange;
+    }
     vk::check(vk.vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
     vertexModule_ = makeModule(vk, dev, *desc_.vertexSpirv);
     // Vulkan leaves the components of a fragment input that the vertex
@@ -281,6 +286,10 @@ void RenderPipelines::recordRendering(VkCommandBuffer cmd, Primitive primitive, 
     viewport.height = -float(h);
   }
   api_.vkCmdSetViewport(cmd, 0, 1, &viewport);
+  if (desc_.fragmentPushesHeight) {
+    const float height = float(h);
+    vk.vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, 4, &height);
+  }
   VkRect2D scissor{{0, 0}, {w, h}};
   api_.vkCmdSetScissor(cmd, 0, 1, &scissor);
   if (!vertexBuffers.empty()) {

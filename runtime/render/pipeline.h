@@ -38,6 +38,9 @@ struct PipelineDesc {
   bool depthTest = true;
   Blend blend = Blend::None;
   bool flipY = true;  // negative-height viewport: clip y = +1 at the top row
+  // The fragment module reads the target's height from a 4-byte push
+  // constant (openGLWindowY): the layout has the range, each draw pushes it.
+  bool fragmentPushesHeight = false;
 };
 
 struct DrawTargets {

@@ -117,6 +117,11 @@ VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> devic
   if (options_.convention == ClipConvention::OpenGL) vertex.spirv = render::remapClipDepth(vertex.spirv);
   vertex.spirv = render::privatizeOutputs(vertex.spirv, consumed);
   fragment.spirv = render::moveDescriptorSet(fragment.spirv, 0, kFragmentSet);
+  // What the fragment program observes follows OpenGL's picture too: WPOS
+  // counts rows from the bottom, ddy grows upwards.
+  bool pushesHeight = false;
+  if (options_.convention == ClipConvention::OpenGL)
+    fragment.spirv = render::openGLWindowY(fragment.spirv, &pushesHeight);
   stages_[0].module = std::move(vertex);
   stages_[1].module = std::move(fragment);
 
@@ -129,6 +134,7 @@ VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> devic
   desc.depthTest = options_.depthTest;
   desc.blend = options_.blend;
   desc.flipY = options_.convention == ClipConvention::OpenGL;
+  desc.fragmentPushesHeight = pushesHeight;
   for (int s = 0; s < 2; ++s) {
     const Reflection& r = stages_[s].module.reflection;
     render::SetDesc set;

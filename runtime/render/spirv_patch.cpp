@@ -316,3 +316,112 @@ std::vector<uint32_t> fitFragmentInputs(const std::vector<uint32_t>& w, const st
 }
 
 }  // namespace cgvk::render
+
+namespace cgvk::render {
+
+std::vector<uint32_t> openGLWindowY(const std::vector<uint32_t>& w, bool* pushesHeight) {
+  *pushesHeight = false;
+  uint32_t fragCoord = 0, floatType = 0, intType = 0;
+  bool derivatives = false;
+  std::map<uint32_t, uint32_t> constant;
+  forEachInstruction(w, kErrors, [&](const Instruction& in) {
+    const spv::Op op = in.op();
+    const uint32_t n = in.count();
+    if (op == spv::OpDecorate && n >= 4 && in.word(2) == spv::DecorationBuiltIn && in.word(3) == spv::BuiltInFragCoord)
+      fragCoord = in.word(1);
+    if (op == spv::OpTypeFloat && n == 3 && in.word(2) == 32) floatType = in.word(1);
+    if (op == spv::OpTypeInt && n == 4 && in.word(2) == 32 && in.word(3) == 1) intType = in.word(1);
+    if (op == spv::OpConstant && n == 4) constant[in.word(2)] = in.word(3);
+    if (op == spv::OpDPdy || op == spv::OpDPdyFine || op == spv::OpDPdyCoarse) derivatives = true;
+  });
+  if (!fragCoord && !derivatives) return w;
+  if (fragCoord && !floatType) throw Error("internal error: FragCoord without a 32-bit float type");
+
+  uint32_t bound = w[3];
+  // The push constant block { float height; } and an int 0 to reach it.
+  const uint32_t block = fragCoord ? bound++ : 0, blockPointer = fragCoord ? bound++ : 0;
+  const uint32_t floatPointer = fragCoord ? bound++ : 0, variable = fragCoord ? bound++ : 0;
+  const uint32_t newInt = fragCoord && !intType ? bound++ : 0;
+  if (newInt) intType = newInt;
+  const uint32_t zero = fragCoord ? bound++ : 0;
+  std::vector<uint32_t> decorations, decls;
+  if (fragCoord) {
+    decorations = {instructionWord(spv::OpDecorate, 3), block, spv::DecorationBlock,
+                   instructionWord(spv::OpMemberDecorate, 5), block, 0, spv::DecorationOffset, 0};
+    if (newInt) decls.insert(decls.end(), {instructionWord(spv::OpTypeInt, 4), newInt, 32, 1});
+    decls.insert(decls.end(), {instructionWord(spv::OpConstant, 4), intType, zero, 0,
+                               instructionWord(spv::OpTypeStruct, 3), block, floatType,
+                               instructionWord(spv::OpTypePointer, 4), blockPointer, spv::StorageClassPushConstant, block,
+                               instructionWord(spv::OpTypePointer, 4), floatPointer, spv::StorageClassPushConstant,
+                               floatType,
+                               instructionWord(spv::OpVariable, 4), blockPointer, variable, spv::StorageClassPushConstant});
+  }
+  std::map<uint32_t, uint32_t> chainIndex;  // an access chain into FragCoord -> its component
+  std::vector<uint32_t> out(w.begin(), w.begin() + program::kSpirvHeaderWords);
+  bool decorated = false, declared = false;
+  const bool listAll = w[1] >= 0x00010400;  // SPIR-V 1.4 lists every global the entry uses
+  auto height = [&]() {
+    const uint32_t pointer = bound++, value = bound++;
+    out.insert(out.end(), {instructionWord(spv::OpAccessChain, 5), floatPointer, pointer, variable, zero});
+    out.insert(out.end(), {instructionWord(spv::OpLoad, 4), floatType, value, pointer});
+    *pushesHeight = true;
+    return value;
+  };
+  forEachInstruction(w, kErrors, [&](const Instruction& in) {
+    const spv::Op op = in.op();
+    const uint32_t n = in.count();
+    if (fragCoord && !decorated && (op == spv::OpDecorate || op == spv::OpMemberDecorate)) {
+      out.insert(out.end(), decorations.begin(), decorations.end());
+      decorated = true;
+    }
+    if (fragCoord && !declared && op == spv::OpFunction) {
+      out.insert(out.end(), decls.begin(), decls.end());
+      declared = true;
+    }
+    if (op == spv::OpEntryPoint && fragCoord && listAll) {
+      appendInstruction(out, in);
+      out.push_back(variable);
+      out[out.size() - n - 1] = instructionWord(spv::OpEntryPoint, n + 1);
+      return;
+    }
+    if ((op == spv::OpAccessChain || op == spv::OpInBoundsAccessChain) && fragCoord && in.word(3) == fragCoord) {
+      auto index = n == 5 ? constant.find(in.word(4)) : constant.end();
+      if (index == constant.end())
+        throw Error("the fragment module reads FragCoord through a computed index; the OpenGL convention needs "
+                    "whole loads or constant components (use ClipConvention::Vulkan)");
+      chainIndex[in.word(2)] = index->second;
+    }
+    if (op == spv::OpCopyMemory && fragCoord && in.word(2) == fragCoord)
+      throw Error("the fragment module copies FragCoord; the OpenGL convention needs loads "
+                  "(use ClipConvention::Vulkan)");
+    if (op == spv::OpLoad && n >= 4 && fragCoord && (in.word(3) == fragCoord || chainIndex.count(in.word(3)))) {
+      const bool whole = in.word(3) == fragCoord;
+      if (!whole && chainIndex[in.word(3)] != 1) return appendInstruction(out, in);
+      const uint32_t type = in.word(1), result = in.word(2), read = bound++;
+      appendInstruction(out, in);
+      out[out.size() - n + 2] = read;
+      const uint32_t h = height();
+      if (!whole) {
+        out.insert(out.end(), {instructionWord(spv::OpFSub, 5), type, result, h, read});
+        return;
+      }
+      const uint32_t y = bound++, flipped = bound++;
+      out.insert(out.end(), {instructionWord(spv::OpCompositeExtract, 5), floatType, y, read, 1});
+      out.insert(out.end(), {instructionWord(spv::OpFSub, 5), floatType, flipped, h, y});
+      out.insert(out.end(), {instructionWord(spv::OpCompositeInsert, 6), type, result, flipped, read, 1});
+      return;
+    }
+    if (op == spv::OpDPdy || op == spv::OpDPdyFine || op == spv::OpDPdyCoarse) {
+      const uint32_t type = in.word(1), result = in.word(2), raw = bound++;
+      appendInstruction(out, in);
+      out[out.size() - n + 2] = raw;
+      out.insert(out.end(), {instructionWord(spv::OpFNegate, 4), type, result, raw});
+      return;
+    }
+    appendInstruction(out, in);
+  });
+  out[3] = bound;
+  return out;
+}
+
+}  // namespace cgvk::render

@@ -55,3 +55,17 @@ std::map<uint32_t, uint32_t> interfaceComponents(const std::vector<uint32_t>& wo
 std::vector<uint32_t> fitFragmentInputs(const std::vector<uint32_t>& words,
                                         const std::map<uint32_t, uint32_t>& written);
 }  // namespace cgvk::render
+
+namespace cgvk::render {
+// OpenGL's window coordinates for a fragment module drawn with
+// ClipConvention::OpenGL (the negative-height viewport that shows OpenGL's
+// picture): every read of FragCoord gets y = height - y, the row counted
+// from the bottom with the pixel centre at +0.5 as OpenGL's gl_FragCoord
+// (origin lower left), and every OpDPdy/Fine/Coarse is negated, so that ddy
+// of a quantity growing upwards on screen is positive. The height comes
+// from a 4-byte push constant at offset 0 that the module then declares
+// (`*pushesHeight` tells; the pipeline pushes the target's height). Throws
+// cgvk::Error where FragCoord is read other than by whole loads or
+// constant-index access chains.
+std::vector<uint32_t> openGLWindowY(const std::vector<uint32_t>& words, bool* pushesHeight);
+}  // namespace cgvk::render

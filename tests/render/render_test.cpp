@@ -94,6 +94,38 @@ TEST(Render, OpenGlDepthRangeMapsMinusWToZero) {
   EXPECT_FLOAT_EQ(img.pixel(6, 3)[0], 0.25f);
 }
 
+// What a fragment program observes follows the convention too. On a full
+// quad whose TEXCOORD0.y grows from 0 at the bottom edge to 1 at the top,
+// an 8 x 4 target's row y (0 at the top of the image) has its centre at
+// OpenGL's window y = 4 - y - 0.5, and v grows upwards: ddy(v) = +1/4 (the
+// module as compiled would give y + 0.5 and -1/4 there). In the Vulkan
+// convention the picture is upside down (clip y = +1 at the bottom row) and
+// the module runs as compiled: the window y counts from the top, y + 0.5,
+// and v grows downwards with it, so ddy(v) is +1/4 again.
+TEST(Render, WindowPositionAndDdyFollowTheConvention) {
+  for (ClipConvention c : {ClipConvention::OpenGL, ClipConvention::Vulkan}) {
+    RenderOptions o;
+    o.color = ColorFormat::RGBA32F;
+    o.convention = c;
+    auto p = flatPair("windowF", o);
+    p->setInput("POSITION", rect(-1, -1, 1, 1, c == ClipConvention::Vulkan ? 0.5f : 0.0f), 4);
+    p->setInput("COLOR0", repeat({1, 1, 1, 1}, 6), 4);
+    // rect's corners, in its order: v = (y + 1) / 2 at each.
+    std::vector<float> pos = rect(-1, -1, 1, 1);
+    std::vector<float> uv;
+    for (size_t i = 0; i < pos.size(); i += 4) uv.insert(uv.end(), {(pos[i] + 1) / 2, (pos[i + 1] + 1) / 2});
+    p->setInput("TEXCOORD0", uv, 2);
+    Image img = p->draw(Primitive::Triangles, 6, 8, 4);
+    for (uint32_t y = 0; y < 4; ++y) {
+      const float wantY = c == ClipConvention::OpenGL ? 4.0f - y - 0.5f : y + 0.5f;
+      EXPECT_FLOAT_EQ(img.pixel(2, y)[0], 2.5f);
+      EXPECT_FLOAT_EQ(img.pixel(2, y)[1], wantY) << "row " << y;
+      EXPECT_NEAR(img.pixel(2, y)[2], 0.25f, 1e-5f) << "row " << y;
+      EXPECT_NEAR(img.pixel(2, y)[3], 0.125f, 1e-5f);
+    }
+  }
+}
+
 TEST(Render, IndexedPointsNeedPsizeAndLinesDraw) {
   auto p = flatPair("flatF");
   p->setInput("POSITION", std::vector<float>{-1, 0, 0, 1, 1, 0, 0, 1}, 4);
