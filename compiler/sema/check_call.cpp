@@ -442,6 +442,40 @@ void Checker::checkArrayConstructor(Expr* e, const Type* element) {
   e->type = types_.array(element, n);
 }
 
+// The fixed-precision texture functions of the fp30/fp40 profiles: `h4tex2D`,
+// `f1tex2D`, `x3texCUBEproj`, ... (a precision f, h or x, a size 1-4, then any
+// texture function): the lookup, its first N components in float, half or
+// fixed (Cg 3.1 standard library; all three are 32-bit floats here).
+bool Checker::resolvePrecisionTexture(ExprPtr& ep) {
+  Expr* e = ep.get();
+  std::string_view n = e->name;
+  if (n.size() < 6 || (n[0] != 'f' && n[0] != 'h' && n[0] != 'x') || n[1] < '1' || n[1] > '4' ||
+      n.substr(2, 3) != "tex")
+    return false;
+  std::string_view full = e->name;
+  e->name = full.substr(2);
+  if (!resolveTexture(e)) {
+    e->name = full;
+    return false;
+  }
+  e->name = full;
+  if (e->type->isError()) return true;
+  if (e->texForm == static_cast<uint8_t>(TexForm::Size)) {
+    diags_.report(DiagId::NoOverload, e->loc, "'" + std::string(full) + "': a size query has no precision form",
+                  e->length);
+    e->type = types_.error();
+    return true;
+  }
+  ScalarKind k = n[0] == 'h' ? ScalarKind::Half : n[0] == 'x' ? ScalarKind::Fixed : ScalarKind::Float;
+  uint32_t size = static_cast<uint32_t>(n[1] - '0');
+  auto c = tu_.makeExpr(ExprKind::Convert, e->loc);
+  c->type = size == 1 ? types_.scalar(k) : types_.vector(k, size);
+  c->length = e->length;
+  c->operands.push_back(std::move(ep));
+  ep = std::move(c);
+  return true;
+}
+
 void Checker::checkCall(ExprPtr& ep) {
   Expr* e = ep.get();
   for (auto& a : e->operands) checkExpr(a);
@@ -456,6 +490,7 @@ void Checker::checkCall(ExprPtr& ep) {
   auto it = functions_.find(e->name);
   if (it != functions_.end() && !it->second.empty()) return resolveUserCall(e, it->second);
   if (resolveTexture(e)) return;
+  if (resolvePrecisionTexture(ep)) return;
   if (resolveBuiltin(e)) return;
   if (lookup(e->name)) {
     diags_.report(DiagId::UndefinedFunction, e->loc, "'" + std::string(e->name) + "' is a variable, not a function", e->length);
