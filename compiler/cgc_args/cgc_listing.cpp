@@ -12,14 +12,12 @@ namespace {
 
 
 const char* dimName(SamplerDim d) {
-  switch (d) {
-    case SamplerDim::Dim1D: return "1D";
-    case SamplerDim::Dim2D: return "2D";
-    case SamplerDim::Dim3D: return "3D";
-    case SamplerDim::Cube: return "CUBE";
-    case SamplerDim::Rect: return "RECT";
-  }
-  return "2D";
+  static const char* const kNames[] = {
+#define SAMPLER_DIM(id, suffix, imageDim, arrayed, coords, sizeDims) suffix,
+#include "sampler_dims.def"
+#undef SAMPLER_DIM
+  };
+  return kNames[static_cast<int>(d)];
 }
 
 std::string resourceOf(const Varying& v) {

@@ -49,6 +49,14 @@ std::string varName(const std::string& path);
 // built-in and parameter (the compute form's fields left at their defaults).
 Varying reflectVarying(const InterfaceVar& v);
 
+// A sampler dimension's SPIR-V image (grammar/sampler_dims.def).
+struct SamplerImage {
+  spv::Dim dim;
+  bool arrayed;
+  uint32_t coords, sizeDims;
+};
+const SamplerImage& samplerImage(SamplerDim d);
+
 class Lowerer {
  public:
   Lowerer(const TranslationUnit& tu, const EntryInterface& iface, TypeTable& types, const LowerOptions& options,

@@ -7,14 +7,19 @@
 
 namespace cgvk {
 
-namespace {
-// Each SamplerDim's image: RECT samplers are 2D images.
-constexpr spv::Dim kImageDims[] = {spv::Dim1D, spv::Dim2D, spv::Dim3D, spv::DimCube, spv::Dim2D};
-}  // namespace
+const SamplerImage& samplerImage(SamplerDim d) {
+  static const SamplerImage kImages[] = {
+#define SAMPLER_DIM(id, suffix, imageDim, arrayed, coords, sizeDims) {spv::Dim##imageDim, arrayed != 0, coords, sizeDims},
+#include "sampler_dims.def"
+#undef SAMPLER_DIM
+  };
+  return kImages[static_cast<int>(d)];
+}
 
 uint32_t Lowerer::samplerTypeId(const Type* t, bool shadow) {
   if (!shadow) return typeId(t);
-  return b_.typeSampledImage(b_.typeImage(kImageDims[static_cast<int>(t->dim)], true, false));
+  const SamplerImage& image = samplerImage(t->dim);
+  return b_.typeSampledImage(b_.typeImage(image.dim, true, image.arrayed));
 }
 
 namespace {
@@ -68,7 +73,8 @@ std::vector<uint32_t> range(uint32_t first, uint32_t count) {
 
 // The image of the sampler, for queries and fetches.
 uint32_t Lowerer::texImage(const TextureCall& tc) {
-  return b_.value(spv::OpImage, b_.typeImage(kImageDims[static_cast<int>(tc.dim)], tc.shadowMap, false), {tc.si});
+  const SamplerImage& image = samplerImage(tc.dim);
+  return b_.value(spv::OpImage, b_.typeImage(image.dim, tc.shadowMap, image.arrayed), {tc.si});
 }
 
 uint32_t Lowerer::texture(const Expr* e) {
@@ -79,7 +85,7 @@ uint32_t Lowerer::texture(const Expr* e) {
   tc.form = static_cast<TexForm>(e->texForm);
   tc.dim = st->dim;
   tc.rect = tc.dim == SamplerDim::Rect;
-  tc.n = tc.dim == SamplerDim::Dim1D ? 1 : (tc.dim == SamplerDim::Dim2D || tc.rect) ? 2 : 3;
+  tc.n = samplerImage(tc.dim).coords;
   // A projective lookup with the extra r component compares only on shadow maps.
   tc.shadowMap = se->var && se->var->shadowSampler;
   tc.projWithRef = tc.form == TexForm::Proj && e->operands[1]->type->components() == tc.n + 2;
@@ -108,7 +114,7 @@ uint32_t Lowerer::texture(const Expr* e) {
 uint32_t Lowerer::textureSize(const TextureCall& tc) {
   b_.capability(spv::CapabilityImageQuery);
   uint32_t img = texImage(tc);
-  const uint32_t ii = b_.typeInt(true), dims = tc.dim == SamplerDim::Dim1D ? 1 : tc.dim == SamplerDim::Dim3D ? 3 : 2;
+  const uint32_t ii = b_.typeInt(true), dims = samplerImage(tc.dim).sizeDims;
   uint32_t size = b_.value(spv::OpImageQuerySizeLod, dims == 1 ? ii : b_.typeVector(ii, dims), {img, tc.c});
   std::vector<uint32_t> parts;
   for (uint32_t i = 0; i < 3; ++i)
@@ -146,6 +152,12 @@ void Lowerer::textureOffset(TextureCall& tc) {
     return;
   }
   tc.dynamicOffset = expr(oe);
+  if (samplerImage(tc.dim).arrayed) {
+    diags_.report(DiagId::UnsupportedFeature, oe->loc,
+                  "a texel offset of a texture array lookup must be a constant (SPIR-V's ConstOffset)", oe->length);
+    failed_ = true;
+    return;
+  }
   if (tc.form == TexForm::Fetch || tc.dim == SamplerDim::Cube) return;
   const uint32_t f = b_.typeFloat(), n = tc.n;
   b_.capability(spv::CapabilityImageQuery);

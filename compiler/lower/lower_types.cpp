@@ -47,8 +47,8 @@ uint32_t Lowerer::typeId(const Type* t) {
     }
     case TypeKind::Sampler: {
       // RECT textures are 2D images addressed in texels (lower_texture.cpp).
-      static const spv::Dim dims[] = {spv::Dim1D, spv::Dim2D, spv::Dim3D, spv::DimCube, spv::Dim2D};
-      id = b_.typeSampledImage(b_.typeImage(dims[static_cast<int>(t->dim)], false, false));
+      const SamplerImage& image = samplerImage(t->dim);
+      id = b_.typeSampledImage(b_.typeImage(image.dim, false, image.arrayed));
       break;
     }
     default:

@@ -20,8 +20,7 @@ std::string argTypesText(const Expr* e) {
 const char* unsupportedStdlib(std::string_view name) {
   static constexpr std::pair<std::string_view, const char*> kMissing[] = {
       {"noise", "Perlin noise; SPIR-V has none"}, {"debug", "fragment profiles' debug output"},
-      {"tex1DARRAY", "array textures"},     {"tex2DARRAY", "array textures"},    {"texBUF", "buffer textures"},
-      {"tex1DARRAYsize", "array textures"}, {"tex2DARRAYsize", "array textures"}, {"texBUFsize", "buffer textures"},
+      {"texBUF", "buffer textures"}, {"texBUFsize", "buffer textures"},
   };
   for (const auto& [n, where] : kMissing)
     if (n == name) return where;

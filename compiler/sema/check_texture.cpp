@@ -15,11 +15,16 @@ namespace {
 struct TexDim {
   const char* name;
   SamplerDim dim;
-  uint32_t coords;  // coordinate components of a plain lookup
+  uint32_t coords;  // coordinate components of a plain lookup, an array's layer counted
+  bool arrayed;
+  uint32_t place() const { return coords - (arrayed ? 1 : 0); }  // the layer not counted: offsets, derivatives
 };
 
-const TexDim kDims[] = {{"1D", SamplerDim::Dim1D, 1}, {"2D", SamplerDim::Dim2D, 2}, {"3D", SamplerDim::Dim3D, 3},
-                        {"CUBE", SamplerDim::Cube, 3}, {"RECT", SamplerDim::Rect, 2}};
+const TexDim kDims[] = {
+#define SAMPLER_DIM(id, suffix, imageDim, arrayed, coords, sizeDims) {suffix, SamplerDim::id, coords, arrayed != 0},
+#include "sampler_dims.def"
+#undef SAMPLER_DIM
+};
 
 struct TexSuffix {
   const char* name;
@@ -75,8 +80,16 @@ bool Checker::resolveTexture(Expr* e) {
   // A trailing integer argument is a texel offset (Cg 2.2's offset forms).
   size_t base = form == TexForm::Grad || (form == TexForm::Plain && argc >= 4) ? 4 : 2;
   bool offset = argc == base + 1 && !e->operands[argc - 1]->type->isFloatLike();
-  if (offset && e->operands[argc - 1]->type->components() > (dim->dim == SamplerDim::Dim3D ? 3u : 2u))
+  if (offset && e->operands[argc - 1]->type->components() > dim->place())
     return fail("the texel offset has too many components");
+  if (dim->arrayed && form == TexForm::Proj) {
+    diags_.report(DiagId::UnsupportedFeature, e->loc,
+                  "'" + std::string(n) + "': projective lookups of texture arrays are not supported (SPIR-V has none; "
+                  "divide the coordinate, not the layer, and call tex" + std::string(dim->name) + ")",
+                  e->length);
+    e->type = types_.error();
+    return true;
+  }
   if (offset && dim->dim == SamplerDim::Cube) return fail("cube maps take no texel offset");
   size_t lookupArgs = offset ? argc - 1 : argc;
   bool shadow = false;
@@ -120,8 +133,8 @@ bool Checker::resolveTexture(Expr* e) {
   }
   if (form == TexForm::Grad)
     for (size_t i = 2; i < 4; ++i)
-      if (e->operands[i]->type->components() != want)
-        return fail("the derivatives need " + std::to_string(want) + " components");
+      if (e->operands[i]->type->components() != dim->place())
+        return fail("the derivatives need " + std::to_string(dim->place()) + " components");
 
   // The sampler must be a variable: depth-compare use changes its type.
   const Expr* s = e->operands[0].get();
@@ -136,7 +149,7 @@ bool Checker::resolveTexture(Expr* e) {
     e->operands[i] = convert(std::move(e->operands[i]), to, "a texture coordinate");
   }
   if (offset) {
-    uint32_t n = dim->dim == SamplerDim::Dim3D ? 3 : dim->dim == SamplerDim::Dim1D ? 1 : 2;
+    uint32_t n = dim->place();
     const Type* ot = n == 1 ? types_.scalar(ScalarKind::Int) : types_.vector(ScalarKind::Int, n);
     e->operands[argc - 1] = convert(std::move(e->operands[argc - 1]), ot, "a texel offset");
   }

@@ -50,6 +50,7 @@ constexpr Named kOtherTypes[] = {
     {CG_UNKNOWN_TYPE, "unknown"},     {CG_STRUCT, "struct"},           {CG_ARRAY, "array"},
     {CG_TYPELESS_STRUCT, "typeless struct"}, {CG_SAMPLER1D, "sampler1D"}, {CG_SAMPLER2D, "sampler2D"},
     {CG_SAMPLER3D, "sampler3D"},      {CG_SAMPLERRECT, "samplerRECT"}, {CG_SAMPLERCUBE, "samplerCUBE"},
+    {CG_SAMPLER1DARRAY, "sampler1DARRAY"}, {CG_SAMPLER2DARRAY, "sampler2DARRAY"},
     {CG_STRING, "string"},
 };
 
@@ -195,6 +196,8 @@ CGtype Param::cgType() const {
       case SamplerDim::Dim3D: return CG_SAMPLER3D;
       case SamplerDim::Cube: return CG_SAMPLERCUBE;
       case SamplerDim::Rect: return CG_SAMPLERRECT;
+      case SamplerDim::Array1D: return CG_SAMPLER1DARRAY;
+      case SamplerDim::Array2D: return CG_SAMPLER2DARRAY;
     }
     return CG_UNKNOWN_TYPE;
   }

@@ -312,11 +312,12 @@ Reflection reflectModule(const std::vector<uint32_t>& words) {
       const std::vector<uint32_t>& image = typeOf(m, t[1]);
       static constexpr SamplerDim kDims[] = {SamplerDim::Dim1D, SamplerDim::Dim2D, SamplerDim::Dim3D, SamplerDim::Cube,
                                              SamplerDim::Rect};
-      if (image[0] != spv::OpTypeImage || image.size() < 4 || image[2] > 4)
+      if (image[0] != spv::OpTypeImage || image.size() < 5 || image[2] > 4 ||
+          (image[4] && image[2] != spv::Dim1D && image[2] != spv::Dim2D))
         throw Error("sampler '" + name + "' has an image type cgvk cannot bind");
       Sampler s;
       s.path = name;
-      s.dim = kDims[image[2]];
+      s.dim = image[4] ? (image[2] == spv::Dim1D ? SamplerDim::Array1D : SamplerDim::Array2D) : kDims[image[2]];
       s.shadow = image[3] == 1;
       s.set = decoration(m, var.id, spv::DecorationDescriptorSet).value_or(0);
       s.binding = decoration(m, var.id, spv::DecorationBinding).value_or(0);

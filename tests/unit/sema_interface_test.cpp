@@ -35,7 +35,9 @@ TEST(SemaInterface, InputsTakeTheAttributeTableLocations) {
     SCOPED_TRACE(e.path);
     const InterfaceVar* v = c.input(e.path);
     EXPECT_EQ(v->location, e.location);
-    if (*e.semantic) EXPECT_EQ(v->semantic, e.semantic);
+    if (*e.semantic) {
+      EXPECT_EQ(v->semantic, e.semantic);
+    }
   }
   ASSERT_NE(c.interface(), nullptr);
   EXPECT_EQ(c.interface()->inputs.size(), std::size(expected));

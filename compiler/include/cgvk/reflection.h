@@ -72,7 +72,8 @@ struct UniformMember {
   std::vector<double> defaultValue;  // initializer of a global uniform, if any
 };
 
-enum class SamplerDim : uint8_t { Dim1D, Dim2D, Dim3D, Cube, Rect };
+// A sampler's dimension, grammar/sampler_dims.def's rows in order.
+enum class SamplerDim : uint8_t { Dim1D, Dim2D, Dim3D, Cube, Rect, Array1D, Array2D };
 
 struct Sampler {
   std::string path;  // "decal", "IN.texture"
