@@ -55,6 +55,23 @@ constexpr GlslPrefix kGlslPrefixes[] = {
 #undef GLSL_TYPE_PREFIX
 };
 
+struct GlslType {
+  std::string_view glsl, cg;
+};
+constexpr GlslType kGlslTypes[] = {
+#define SCALAR_TYPE(spelling, kind)
+#define SAMPLER_TYPE(spelling, dim)
+#define OTHER_TYPE(spelling, kind)
+#define GLSL_TYPE_PREFIX(glsl, cg, matrix)
+#define GLSL_TYPE(glsl, cg) {glsl, cg},
+#include "types.def"
+#undef SCALAR_TYPE
+#undef SAMPLER_TYPE
+#undef OTHER_TYPE
+#undef GLSL_TYPE_PREFIX
+#undef GLSL_TYPE
+};
+
 // A size digit within [low, 4] (Cg's vectors and matrices have 1 to 4, GLSL's 2 to 4).
 bool size(char c, char low) { return c >= low && c <= '4'; }
 
@@ -102,6 +119,8 @@ std::string_view samplerTypeName(SamplerDim dim) {
 }
 
 std::string glslTypeName(std::string_view name) {
+  for (const GlslType& t : kGlslTypes)
+    if (name == t.glsl) return std::string(t.cg);
   // GLSL's matCxR has C columns of R rows; Cg's floatCxR has C rows of R:
   // the same shape seen transposed, as SPIR-V tools map HLSL's float2x3 to
   // GLSL's mat2x3, so constructors written for one fit the other.

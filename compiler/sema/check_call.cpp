@@ -475,6 +475,29 @@ bool Checker::resolvePrecisionTexture(ExprPtr& ep) {
   return true;
 }
 
+// GLSL's depth-compare lookups, accepted with warning CV100 (docs/language.md,
+// "GLSL spellings"): shadow1D/shadow2D(s, coordinate with the reference
+// after it) are Cg's tex1D/tex2D compare forms, shadow1DProj/shadow2DProj
+// its projective ones, and make the sampler a shadow sampler.
+bool Checker::resolveGlslShadow(Expr* e) {
+  static constexpr std::pair<std::string_view, std::string_view> kShadow[] = {
+      {"shadow1D", "tex1D"}, {"shadow2D", "tex2D"}, {"shadow1DProj", "tex1Dproj"}, {"shadow2DProj", "tex2Dproj"}};
+  std::string_view cg;
+  for (const auto& [glsl, name] : kShadow)
+    if (e->name == glsl) cg = name;
+  if (cg.empty()) return false;
+  diags_.report(DiagId::GlslSpelling, e->loc,
+                "'" + std::string(e->name) + "' is GLSL; Cg calls it " + std::string(cg) + " (a depth compare)",
+                e->length);
+  if (!e->operands.empty() && e->operands[0]->kind == ExprKind::Name && e->operands[0]->var)
+    e->operands[0]->var->shadowSampler = true;
+  std::string_view glsl = e->name;
+  e->name = cg;
+  bool resolved = resolveTexture(e);
+  e->name = glsl;
+  return resolved;
+}
+
 void Checker::checkCall(ExprPtr& ep) {
   Expr* e = ep.get();
   for (auto& a : e->operands) checkExpr(a);
@@ -490,6 +513,7 @@ void Checker::checkCall(ExprPtr& ep) {
   if (it != functions_.end() && !it->second.empty()) return resolveUserCall(e, it->second);
   if (resolveTexture(e)) return;
   if (resolvePrecisionTexture(ep)) return;
+  if (resolveGlslShadow(e)) return;
   if (resolveBuiltin(e)) return;
   if (lookup(e->name)) {
     diags_.report(DiagId::UndefinedFunction, e->loc, "'" + std::string(e->name) + "' is a variable, not a function", e->length);
