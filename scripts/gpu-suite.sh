@@ -25,11 +25,11 @@ if [[ $mode == pack ]]; then
   set -e
   build=${BUILD_DIR:-build}
   rm -rf .gpu && mkdir -p .gpu/bin .gpu/tools .gpu/lib .gpu/layer
-  bins=(cgc cgvk-run cgvk-preset)
-  for t in "$build"/bin/cgvk_*_tests "$build"/bin/cgvk_keyframe; do [[ -x $t ]] && bins+=("$(basename "$t")"); done
+  bins=()  # every program of the build: the tools, the test binaries and the samples the tests run
+  for t in "$build"/bin/*; do [[ -f $t && -x $t ]] && bins+=("$(basename "$t")"); done
   for b in "${bins[@]}"; do strip -o ".gpu/bin/$b" "$build/bin/$b"; done
   for t in FileCheck not; do cp "$(command -v "$t" || echo /usr/lib/llvm-14/bin/$t)" .gpu/tools/; done
-  for t in spirv-val spirv-dis glslangValidator; do cp "$(command -v "$t")" .gpu/tools/; done
+  for t in spirv-val spirv-dis spirv-opt glslangValidator; do cp "$(command -v "$t")" .gpu/tools/; done
   cp -r /usr/lib/llvm-14/build/utils/lit .gpu/tools/lit
   layer=$(ls /usr/lib/x86_64-linux-gnu/libVkLayer_khronos_validation.so)
   cp "$layer" .gpu/lib/
@@ -37,7 +37,7 @@ if [[ $mode == pack ]]; then
     /usr/share/vulkan/explicit_layer.d/VkLayer_khronos_validation.json > .gpu/layer/VkLayer_khronos_validation.json
   # Every library the binaries and tools load, but glibc's and the loader's.
   for f in .gpu/bin/* .gpu/tools/FileCheck .gpu/tools/not .gpu/tools/spirv-val .gpu/tools/spirv-dis \
-           .gpu/tools/glslangValidator .gpu/lib/libVkLayer_khronos_validation.so; do
+           .gpu/tools/spirv-opt .gpu/tools/glslangValidator .gpu/lib/libVkLayer_khronos_validation.so; do
     { ldd "$f" 2>/dev/null || true; } | awk '/=> \// {print $3}'
   done | sort -u | grep -Ev '/(libc|libm|libdl|libpthread|librt|ld-linux[^/]*|libvulkan)\.so' |
     while read -r lib; do cp -L "$lib" .gpu/lib/; done
@@ -78,7 +78,9 @@ echo "conformance: exit $?; $(grep -E '^ *(Passed|Failed|Unsupported|Expectedly 
 grep -E '^(FAIL|XPASS|UNRESOLVED):' "$OUT/conformance.txt" >> "$summary"
 for t in "$G"/bin/cgvk_*_tests; do
   name=$(basename "$t")
-  (cd tests && "$t" --gtest_brief=1) > "$OUT/$name.txt" 2>&1
+  # A suite that hangs on the device is stopped (CGVK_SUITE_TIMEOUT seconds,
+  # 80 by default, so that the whole run fits one 10-minute device call).
+  (cd tests && timeout "${CGVK_SUITE_TIMEOUT:-80}" "$t" --gtest_brief=1) > "$OUT/$name.txt" 2>&1
   echo "$name: exit $?; $(grep -E '^\[  (PASSED|FAILED)  \]' "$OUT/$name.txt" | head -2 | tr '\n' ' ')" >> "$summary"
   grep -E '^\[  FAILED  \] [A-Za-z]' "$OUT/$name.txt" | sort -u >> "$summary"
 done

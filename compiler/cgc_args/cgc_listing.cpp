@@ -107,6 +107,7 @@ std::string reflectionJson(const Reflection& r, const Options& options, const Ta
                         {"matrixStride", u.matrixStride}, {"rowMajor", u.rowMajor}, {"set", r.uniformSet},
                         {"binding", r.uniformBinding},    {"referenced", u.referenced}};
     if (!u.defaultValue.empty()) m["default"] = u.defaultValue;
+    if (!u.semantic.empty()) m["semantic"] = u.semantic;
     j["uniforms"].push_back(m);
   }
   j["samplers"] = nlohmann::json::array();

@@ -548,6 +548,10 @@ bool InterfaceBuilder::placeUniforms() {
     addLeaves(r.type, r.name, offset, r.var->referenced, &leaves);
     for (size_t k = first; k < leaves.size(); ++k) leaves[k].parameter = r.param;
     if (r.var->init && !setDefaults(r, first)) constantDefaults = false;
+    // `uniform float4x4 m : state.matrix.mvp`: the state path names the uniform too.
+    std::string_view sem = r.var->semantic.text;
+    if (r.fieldPath.empty() && leaves.size() == first + 1 && sem.size() > 6 && sem.substr(0, 6) == "state.")
+      leaves[first].semantic = std::string(sem);
     offset += l.size;
   }
   iface_->blockSize = uniforms.empty() ? 0 : (offset + 15) / 16 * 16;

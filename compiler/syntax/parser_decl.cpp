@@ -357,8 +357,20 @@ bool Parser::typeSpec(TypeSpec& spec) {
     return true;
   }
   if (accept(Tok::KwUnsigned)) {
+    // `unsigned`, `unsigned int`, `unsigned int4` (Panda3D's generated
+    // Cg), and C's `unsigned char`, `short`, `long`: Cg's unsigned types,
+    // all 32 bits here.
     spec.isUnsigned = true;
-    spec.name = atIdent("int") ? keep(advance().text) : "int";
+    spec.name = "int";
+    if (at(Tok::Identifier)) {
+      std::string_view w = peek().text;
+      auto t = builtinTypeName(w);
+      if (t && t->kind != BuiltinTypeName::Kind::Sampler && t->kind != BuiltinTypeName::Kind::Void &&
+          t->kind != BuiltinTypeName::Kind::String && t->scalar == ScalarKind::Int)
+        spec.name = keep(advance().text);
+      else if (w == "char" || w == "short" || w == "long")
+        advance();
+    }
     return true;
   }
   if (!startsType()) return false;
@@ -402,6 +414,26 @@ void Parser::semantic(SemanticSpec& sem) {
   }
   sem.loc = peek().where();
   std::string_view name = advance().text;
+  // The OpenGL state a uniform binds (arbvp1's `state.matrix.mvp`,
+  // `state.light[0].diffuse`): the whole path is the semantic.
+  std::string lower(name);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == "state" && at(Tok::Dot)) {
+    std::string path(name);
+    while (at(Tok::Dot) || at(Tok::LBracket)) {
+      if (accept(Tok::Dot)) {
+        if (!at(Tok::Identifier)) return syntaxError("a name in the state path");
+        path += "." + std::string(advance().text);
+      } else {
+        advance();
+        if (!at(Tok::IntLiteral)) return syntaxError("an index in the state path");
+        path += "[" + std::string(advance().text) + "]";
+        if (!accept(Tok::RBracket)) return syntaxError("']' in the state path");
+      }
+    }
+    sem.text = keep(path);
+    return;
+  }
   // TEXCOORD0.FLAT: the interpolation as a suffix of the semantic.
   if (at(Tok::Dot) && kind(1) == Tok::Identifier) {
     advance();

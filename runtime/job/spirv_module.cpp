@@ -182,6 +182,7 @@ Reflection readReflection(const std::string& path) {
         u.matrixStride = count(j, "matrixStride", at);
         u.rowMajor = j.value("rowMajor", true);
         u.referenced = j.value("referenced", true);
+        u.semantic = j.value("semantic", std::string());
         if (j.contains("default")) u.defaultValue = j["default"].get<std::vector<double>>();
         r.uniforms.push_back(std::move(u));
       }

@@ -70,6 +70,9 @@ struct UniformMember {
   bool referenced = true;    // the program reads it
   int32_t parameter = -1;    // the entry parameter it belongs to; -1 for a global uniform
   std::vector<double> defaultValue;  // initializer of a global uniform, if any
+  // The OpenGL state the source binds it to (arbvp1's `: state.matrix.mvp`),
+  // empty if none: the uniform is settable by this path too.
+  std::string semantic;
 };
 
 // A sampler's dimension, grammar/sampler_dims.def's rows in order.
