@@ -231,10 +231,9 @@ int renderMain(const std::vector<std::string_view>& argv) {
       else program->setUniform(u.path, std::span<const float>(u.floats));
     }
     for (const InputValue& in : job.inputs) {
-      std::vector<float> data = in.floats;
-      if (in.unsignedInts) data.assign(asUnsigned(in.ints).begin(), asUnsigned(in.ints).end());
-      else if (in.integers) data.assign(in.ints.begin(), in.ints.end());
-      program->setInput(in.key, data, in.components);
+      if (in.unsignedInts) program->setInput(in.key, asUnsigned(in.ints), in.components);
+      else if (in.integers) program->setInput(in.key, std::span<const int32_t>(in.ints), in.components);
+      else program->setInput(in.key, std::span<const float>(in.floats), in.components);
     }
     for (const auto& [name, file] : textures) program->setTexture(name, Image::load(file));
     uint32_t count = job.vertexCount;

@@ -26,6 +26,10 @@ VkPrimitiveTopology topology(Primitive p) {
 
 const VkFormat kFloatFormats[] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT,
                                   VK_FORMAT_R32G32B32A32_SFLOAT};
+const VkFormat kIntFormats[] = {VK_FORMAT_R32_SINT, VK_FORMAT_R32G32_SINT, VK_FORMAT_R32G32B32_SINT,
+                                VK_FORMAT_R32G32B32A32_SINT};
+const VkFormat kUintFormats[] = {VK_FORMAT_R32_UINT, VK_FORMAT_R32G32_UINT, VK_FORMAT_R32G32B32_UINT,
+                                 VK_FORMAT_R32G32B32A32_UINT};
 
 }  // namespace
 
@@ -155,7 +159,10 @@ VkPipeline RenderPipelines::pipeline(Primitive primitive) {
   for (uint32_t i = 0; i < desc_.attributes.size(); ++i) {
     const AttributeDesc& a = desc_.attributes[i];
     bindings.push_back({i, a.components * 4, VK_VERTEX_INPUT_RATE_VERTEX});
-    if (vertexInputs_.count(a.location)) attributes.push_back({a.location, i, kFloatFormats[a.components - 1], 0});
+    const VkFormat* formats = a.scalar == ScalarKind::Int    ? kIntFormats
+                              : a.scalar == ScalarKind::UInt ? kUintFormats
+                                                             : kFloatFormats;
+    if (vertexInputs_.count(a.location)) attributes.push_back({a.location, i, formats[a.components - 1], 0});
   }
   VkPipelineVertexInputStateCreateInfo vertexInput{};
   vertexInput.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;

@@ -23,7 +23,8 @@ struct SetDesc {
 
 struct AttributeDesc {
   uint32_t location = 0;
-  uint32_t components = 0;  // float32 components per vertex, tightly packed
+  uint32_t components = 0;  // 32-bit components per vertex, tightly packed
+  ScalarKind scalar = ScalarKind::Float;  // Float, Int or UInt: the attribute's format
 };
 
 struct PipelineDesc {

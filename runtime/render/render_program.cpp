@@ -2,6 +2,8 @@
 // varying location, drawn with dynamic rendering into offscreen targets and
 // read back. The vertex program's descriptors stay in set 0; the fragment
 // program's move to set 1 (both are compiled to set 0).
+#include <cmath>
+#include <type_traits>
 #include <cstring>
 #include <map>
 #include <set>
@@ -37,6 +39,7 @@ std::vector<Varying> fragmentInputs(const CompileResult& fragment) {
 struct InputSlot {
   uint32_t location = 0;
   uint32_t components = 0;
+  ScalarKind scalar = ScalarKind::Float;  // Float (half and fixed too), Int or UInt
   vk::Buffer buffer;
   uint32_t vertices = 0;
   bool bound = false;
@@ -65,6 +68,11 @@ class VulkanRenderProgram final : public RenderProgram {
   void setUniform(std::string_view path, std::span<const int32_t> values) override { setUniformAny(path, values); }
   void setUniform(std::string_view path, std::span<const uint32_t> values) override { setUniformAny(path, values); }
   void setInput(std::string_view key, std::span<const float> data, uint32_t components) override;
+  void setInput(std::string_view key, std::span<const int32_t> data, uint32_t components) override;
+  void setInput(std::string_view key, std::span<const uint32_t> data, uint32_t components) override;
+  // The slot of `key`'s input, its buffer sized for `count` values of
+  // `components` each, and where the values go.
+  InputSlot& inputSlot(std::string_view key, size_t count, uint32_t components, size_t* vertices);
   void setIndices(std::span<const uint32_t> indices) override;
   using RenderProgram::setTexture;
   void setTexture(std::string_view samplerPath, const Image& image, Sampling sampling) override;
@@ -155,17 +163,22 @@ VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> devic
   std::map<uint32_t, size_t> byLocation;
   for (const Varying& v : vertexReflection().inputs) {
     if (v.location < 0) continue;
-    if (v.type.scalar != ScalarKind::Float && v.type.scalar != ScalarKind::Half && v.type.scalar != ScalarKind::Fixed)
-      throw Error("varying input " + describeVarying(v) + ": only float inputs can be rendered yet");
+    const ScalarKind scalar = v.type.scalar == ScalarKind::Int || v.type.scalar == ScalarKind::UInt
+                                  ? v.type.scalar
+                                  : v.type.scalar == ScalarKind::Bool ? ScalarKind::Int : ScalarKind::Float;
     auto [it, fresh] = byLocation.emplace(uint32_t(v.location), slots_.size());
     if (fresh) {
       slots_.emplace_back();
       slots_.back().location = uint32_t(v.location);
       slots_.back().what = describeVarying(v);
+      slots_.back().scalar = scalar;
+    } else if (slots_[it->second].scalar != scalar) {
+      throw Error("varying inputs " + slots_[it->second].what + " and " + describeVarying(v) +
+                  " share a location with different scalar kinds");
     }
     slots_[it->second].components = std::max(slots_[it->second].components, v.type.components());
   }
-  for (const InputSlot& s : slots_) desc.attributes.push_back({s.location, s.components});
+  for (const InputSlot& s : slots_) desc.attributes.push_back({s.location, s.components, s.scalar});
   pipelines_ = std::make_unique<render::RenderPipelines>(*device_, api_, desc);
 
   for (int s = 0; s < 2; ++s) {
@@ -201,7 +214,7 @@ void VulkanRenderProgram::setUniformAny(std::string_view path, std::span<const T
               program::nearbyUniformNames(all, path));
 }
 
-void VulkanRenderProgram::setInput(std::string_view key, std::span<const float> data, uint32_t components) {
+InputSlot& VulkanRenderProgram::inputSlot(std::string_view key, size_t count, uint32_t components, size_t* vertices) {
   device_->checkValidation("a previous call");
   const Reflection& r = vertexReflection();
   std::vector<size_t> found = program::findVaryings(r.inputs, key);
@@ -215,21 +228,64 @@ void VulkanRenderProgram::setInput(std::string_view key, std::span<const float> 
   if (components == 0 || components > v.type.components())
     throw Error(what + " takes 1 to " + std::to_string(v.type.components()) + " components per vertex, got " +
                 std::to_string(components));
-  if (data.size() % components != 0)
-    throw Error(what + ": " + std::to_string(data.size()) + " values are not a whole number of vertices of " +
+  if (count % components != 0)
+    throw Error(what + ": " + std::to_string(count) + " values are not a whole number of vertices of " +
                 std::to_string(components) + " components");
-  const size_t vertices = data.size() / components;
-  if (vertices == 0) throw Error(what + ": no vertices");
-  VkDeviceSize bytes = VkDeviceSize(vertices) * slot->components * 4;
+  *vertices = count / components;
+  if (*vertices == 0) throw Error(what + ": no vertices");
+  VkDeviceSize bytes = VkDeviceSize(*vertices) * slot->components * 4;
   if (bytes > slot->buffer.size())  // the device is idle between draws, so a buffer is reused in place
     slot->buffer = vk::Buffer(*device_, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vk::Buffer::Access::Upload);
-  static constexpr float kDefaults[4] = {0, 0, 0, 1};  // as Vulkan and OpenGL fill missing components
-  auto* out = reinterpret_cast<float*>(slot->buffer.data());
-  for (size_t i = 0; i < vertices; ++i)
-    for (uint32_t k = 0; k < slot->components; ++k)
-      *out++ = k < components ? data[i * components + k] : kDefaults[k];
-  slot->vertices = uint32_t(vertices);
+  slot->vertices = uint32_t(*vertices);
   slot->bound = true;
+  return *slot;
+}
+
+namespace {
+// Writes `vertices` vertices of `given` values each into a slot of
+// `slot.components` 32-bit words, in the slot's scalar kind; missing
+// components read (0, 0, 0, 1), as Vulkan and OpenGL fill them.
+template <typename T>
+void fillSlot(const InputSlot& slot, std::span<const T> data, uint32_t given, size_t vertices, void* out) {
+  auto* words = static_cast<uint32_t*>(out);
+  for (size_t i = 0; i < vertices; ++i)
+    for (uint32_t k = 0; k < slot.components; ++k) {
+      const bool have = k < given;
+      const T value = have ? data[i * given + k] : T(0);
+      uint32_t word = 0;
+      if (slot.scalar == ScalarKind::Float) {
+        const float f = have ? float(value) : (k == 3 ? 1.0f : 0.0f);
+        std::memcpy(&word, &f, 4);
+      } else {
+        if constexpr (std::is_floating_point_v<T>) {
+          if (have && (value != std::trunc(value) || !std::isfinite(value)))
+            throw Error("varying input " + slot.what + " is an integer input: " + std::to_string(value) +
+                        " is not a whole number");
+        }
+        const int64_t n = have ? int64_t(value) : (k == 3 ? 1 : 0);
+        word = uint32_t(n);
+      }
+      *words++ = word;
+    }
+}
+}  // namespace
+
+void VulkanRenderProgram::setInput(std::string_view key, std::span<const float> data, uint32_t components) {
+  size_t vertices = 0;
+  InputSlot& slot = inputSlot(key, data.size(), components, &vertices);
+  fillSlot(slot, data, components, vertices, slot.buffer.data());
+}
+
+void VulkanRenderProgram::setInput(std::string_view key, std::span<const int32_t> data, uint32_t components) {
+  size_t vertices = 0;
+  InputSlot& slot = inputSlot(key, data.size(), components, &vertices);
+  fillSlot(slot, data, components, vertices, slot.buffer.data());
+}
+
+void VulkanRenderProgram::setInput(std::string_view key, std::span<const uint32_t> data, uint32_t components) {
+  size_t vertices = 0;
+  InputSlot& slot = inputSlot(key, data.size(), components, &vertices);
+  fillSlot(slot, data, components, vertices, slot.buffer.data());
 }
 
 void VulkanRenderProgram::setIndices(std::span<const uint32_t> indices) {

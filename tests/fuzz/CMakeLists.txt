@@ -133,6 +133,14 @@ foreach(target preprocess_parse compile job capi_names)
     add_test(NAME fuzz_regressions_${target} COMMAND fuzz_${target} -timeout=30 -rss_limit_mb=2048 ${regressions})
     set_tests_properties(fuzz_regressions_${target} PROPERTIES LABELS fuzz TIMEOUT 300)
   endif()
+  # The corpus the long runs grew, minimized (scripts/fuzz.sh's merge): each
+  # input once, so that what fuzzing covered stays covered.
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+    add_test(NAME fuzz_corpus_${target}
+      COMMAND fuzz_${target} -runs=0 -timeout=120 -rss_limit_mb=2048 -max_len=65536
+        ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+    set_tests_properties(fuzz_corpus_${target} PROPERTIES LABELS fuzz TIMEOUT 900)
+  endif()
   add_test(NAME fuzz_smoke_${target}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh $<TARGET_FILE:fuzz_${target}> ${CGVK_FUZZ_DIR}/work/${target}
       ${CGVK_FUZZ_DIR}/seeds/${target} -dict=${dict} -max_total_time=${CGVK_FUZZ_SMOKE_SECONDS}

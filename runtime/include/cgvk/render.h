@@ -145,6 +145,13 @@ class RenderProgram {
   // Binds a vertex input by semantic or parameter name, as
   // VertexProgram::setInput; missing components read (0, 0, 0, 1).
   virtual void setInput(std::string_view semanticOrName, std::span<const float> data, uint32_t componentsPerVertex) = 0;
+  // An int or uint input (BLENDINDICES, int ATTRn) takes integers; float
+  // data for one must hold whole numbers, and integers may feed a float
+  // input. Missing components read (0, 0, 0, 1).
+  virtual void setInput(std::string_view semanticOrName, std::span<const int32_t> data,
+                        uint32_t componentsPerVertex) = 0;
+  virtual void setInput(std::string_view semanticOrName, std::span<const uint32_t> data,
+                        uint32_t componentsPerVertex) = 0;
   // Draws indexed from now on (an empty span goes back to non-indexed).
   virtual void setIndices(std::span<const uint32_t> indices) = 0;
   // Binds a sampler of either program (sampler2D or samplerRECT) to a copy
