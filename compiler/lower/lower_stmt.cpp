@@ -45,7 +45,10 @@ void Lowerer::declareLocal(const VarDecl* v) {
   }
   LValue lv;
   lv.type = lv.resultType = v->type;
-  if (v->isStatic) return declareStaticLocal(v);
+  // A static the function writes keeps its value from call to call; one it
+  // only reads (`static const float k = max(a, b)`, crt-royale's) has the
+  // same value at every call, so it is an ordinary local.
+  if (v->isStatic && v->written) return declareStaticLocal(v);
   if (v->init && valueOnly(v)) {
     // Written once, here: the initializer's value is the variable.
     lv.value = initList(v->init.get(), v->type);
@@ -67,10 +70,10 @@ void Lowerer::declareLocal(const VarDecl* v) {
   }
 }
 
-// A static local keeps its value across calls within one vertex or
-// fragment, as in C, HLSL and glslang: one Private variable for every call
-// and every inlined copy (made by makeStaticLocals), set to its initializer
-// (a compile-time constant) before the entry runs.
+// A static local the function writes keeps its value across calls within
+// one vertex or fragment, as in C, HLSL and glslang: one Private variable
+// for every call and every inlined copy (made by makeStaticLocals), set to
+// its initializer (a compile-time constant) before the entry runs.
 void Lowerer::declareStaticLocal(const VarDecl* v) {
   auto it = staticLocals_.find(v);
   if (it == staticLocals_.end()) {
@@ -91,7 +94,9 @@ void Lowerer::makeStaticLocals() {
     forEachStmt(fn->body.get(), [&](const Stmt* s) {
       for (const auto& d : s->decls) {
         const VarDecl* v = d.get();
-        if (!v->isStatic || !v->type || v->type->isError() || !holdsData(v->type) || staticLocals_.count(v)) continue;
+        if (!v->isStatic || !v->written || !v->type || v->type->isError() || !holdsData(v->type) ||
+            staticLocals_.count(v))
+          continue;
         uint32_t init = v->init ? constantInit(v->init.get(), v->type) : b_.constNull(typeId(v->type));
         if (!init && v->init && v->init->constant && v->type->components() == 1 && v->type->kind != TypeKind::Matrix)
           init = constant(v->type, v->init->constValue);
