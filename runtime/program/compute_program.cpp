@@ -328,8 +328,6 @@ void ComputeProgram::writeStream(Stream& s, const Varying& v, const float* float
     }
   } else {
     static constexpr double kDefaults[4] = {0, 0, 0, 1};
-    const bool isUInt = s.kind == ScalarKind::UInt;
-    const double lo = isUInt ? 0.0 : -2147483648.0, hi = isUInt ? 4294967295.0 : 2147483647.0;
     for (size_t vert = 0; vert < vertices; ++vert) {
       for (uint32_t k = 0; k < s.components; ++k) {
         float read = 0;
@@ -338,18 +336,7 @@ void ComputeProgram::writeStream(Stream& s, const Varying& v, const float* float
                        : floats        ? double(read)
                        : uints         ? double(uints[vert * components + k])
                                        : double(ints[vert * components + k]);
-        uint32_t bits;
-        if (s.kind == ScalarKind::Float) {
-          float f = static_cast<float>(value);
-          std::memcpy(&bits, &f, 4);
-        } else {
-          if (floats && (value != std::floor(value) || !(value >= lo && value <= hi)))
-            throw Error(what + ": value " + std::to_string(value) + " of vertex " + std::to_string(vert) +
-                        " is not a whole number in range for " + typeName(v.type));
-          if (value < lo) throw Error(what + ": value " + std::to_string(value) + " is negative");
-          if (value > hi) throw Error(what + ": value " + std::to_string(value) + " is out of its range");
-          bits = isUInt ? static_cast<uint32_t>(value) : static_cast<uint32_t>(static_cast<int32_t>(value));
-        }
+        const uint32_t bits = program::inputWord(value, s.kind, floats, what, vert, v.type);
         std::memcpy(out + (vert * s.components + k) * 4, &bits, 4);
       }
     }

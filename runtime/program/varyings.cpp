@@ -4,6 +4,7 @@
 #include "cgvk/runtime.h"
 #include "cgvk/semantics.h"
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <utility>
@@ -55,6 +56,24 @@ InputBinding checkInputBinding(const std::vector<Varying>& inputs, std::string_v
   b.vertices = count / components;
   if (b.vertices > std::numeric_limits<uint32_t>::max() / 16) throw Error(b.what + ": too many vertices");
   return b;
+}
+
+uint32_t inputWord(double value, ScalarKind kind, bool fromFloats, const std::string& what, size_t vertex,
+                   const ValueType& type) {
+  uint32_t bits = 0;
+  if (kind == ScalarKind::Float) {
+    const float f = static_cast<float>(value);
+    std::memcpy(&bits, &f, 4);
+    return bits;
+  }
+  const bool isUInt = kind == ScalarKind::UInt;
+  const double lo = isUInt ? 0.0 : -2147483648.0, hi = isUInt ? 4294967295.0 : 2147483647.0;
+  if (fromFloats && (value != std::floor(value) || !(value >= lo && value <= hi)))
+    throw Error(what + ": value " + std::to_string(value) + " of vertex " + std::to_string(vertex) +
+                " is not a whole number in range for " + typeName(type));
+  if (value < lo) throw Error(what + ": value " + std::to_string(value) + " is negative");
+  if (value > hi) throw Error(what + ": value " + std::to_string(value) + " is out of its range");
+  return isUInt ? static_cast<uint32_t>(value) : static_cast<uint32_t>(static_cast<int32_t>(value));
 }
 
 namespace {

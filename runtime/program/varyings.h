@@ -40,6 +40,13 @@ struct InputBinding {
 InputBinding checkInputBinding(const std::vector<Varying>& inputs, std::string_view key, size_t count,
                                uint32_t components);
 
+// One component of an input as the 32-bit word its attribute holds: a float
+// for a Float `kind`, else the uint or int value. Values from float data
+// (`fromFloats`) must be whole; every value must fit the kind. Throws
+// cgvk::Error naming `what`, the vertex and the input's type otherwise.
+uint32_t inputWord(double value, ScalarKind kind, bool fromFloats, const std::string& what, size_t vertex,
+                   const ValueType& type);
+
 // Copies `words` 32-bit words a vertex for `vertices` vertices, from
 // `src` (one vertex's first word `srcStride` bytes after the last's) to
 // `dst` (`dstStride` bytes apart).

@@ -228,21 +228,7 @@ void VulkanVertexProgram::fillSlot(InputSlot& slot, const Varying& v, const std:
   for (size_t vert = 0; vert < vertices; ++vert) {
     for (uint32_t k = 0; k < slot.components; ++k) {
       double value = k < components ? get(vert, k) : kDefaults[k];
-      uint32_t bits;
-      if (slot.kind == ScalarKind::Float) {
-        float f = static_cast<float>(value);
-        std::memcpy(&bits, &f, 4);
-      } else {
-        double lo = slot.kind == ScalarKind::UInt ? 0.0 : -2147483648.0;
-        double hi = slot.kind == ScalarKind::UInt ? 4294967295.0 : 2147483647.0;
-        if (!intData && (value != std::floor(value) || !(value >= lo && value <= hi)))
-          throw Error(what + ": value " + std::to_string(value) + " of vertex " + std::to_string(vert) +
-                      " is not a whole number in range for " + typeName(v.type));
-        if (value < lo) throw Error(what + ": value " + std::to_string(value) + " is negative");
-        if (value > hi) throw Error(what + ": value " + std::to_string(value) + " is out of its range");
-        bits = slot.kind == ScalarKind::UInt ? static_cast<uint32_t>(value)
-                                             : static_cast<uint32_t>(static_cast<int32_t>(value));
-      }
+      const uint32_t bits = program::inputWord(value, slot.kind, !intData, what, vert, v.type);
       std::memcpy(out + (vert * slot.components + k) * 4, &bits, 4);
     }
   }

@@ -2,7 +2,6 @@
 // varying location, drawn with dynamic rendering into offscreen targets and
 // read back. The vertex program's descriptors stay in set 0; the fragment
 // program's move to set 1 (both are compiled to set 0).
-#include <cmath>
 #include <type_traits>
 #include <cstring>
 #include <map>
@@ -67,12 +66,17 @@ class VulkanRenderProgram final : public RenderProgram {
   void setUniform(std::string_view path, std::span<const float> values) override { setUniformAny(path, values); }
   void setUniform(std::string_view path, std::span<const int32_t> values) override { setUniformAny(path, values); }
   void setUniform(std::string_view path, std::span<const uint32_t> values) override { setUniformAny(path, values); }
-  void setInput(std::string_view key, std::span<const float> data, uint32_t components) override;
-  void setInput(std::string_view key, std::span<const int32_t> data, uint32_t components) override;
-  void setInput(std::string_view key, std::span<const uint32_t> data, uint32_t components) override;
-  // The slot of `key`'s input, its buffer sized for `count` values of
-  // `components` each, and where the values go.
-  InputSlot& inputSlot(std::string_view key, size_t count, uint32_t components, size_t* vertices);
+  void setInput(std::string_view key, std::span<const float> data, uint32_t components) override {
+    setInputAny(key, data, components);
+  }
+  void setInput(std::string_view key, std::span<const int32_t> data, uint32_t components) override {
+    setInputAny(key, data, components);
+  }
+  void setInput(std::string_view key, std::span<const uint32_t> data, uint32_t components) override {
+    setInputAny(key, data, components);
+  }
+  template <typename T>
+  void setInputAny(std::string_view key, std::span<const T> data, uint32_t components);
   void setIndices(std::span<const uint32_t> indices) override;
   using RenderProgram::setTexture;
   void setTexture(std::string_view samplerPath, const Image& image, Sampling sampling) override;
@@ -214,78 +218,29 @@ void VulkanRenderProgram::setUniformAny(std::string_view path, std::span<const T
               program::nearbyUniformNames(all, path));
 }
 
-InputSlot& VulkanRenderProgram::inputSlot(std::string_view key, size_t count, uint32_t components, size_t* vertices) {
+template <typename T>
+void VulkanRenderProgram::setInputAny(std::string_view key, std::span<const T> data, uint32_t components) {
   device_->checkValidation("a previous call");
-  const Reflection& r = vertexReflection();
-  std::vector<size_t> found = program::findVaryings(r.inputs, key);
-  if (found.empty())
-    throw Error("unknown varying input '" + std::string(key) + "'; the inputs are " + describeVaryings(r.inputs));
-  const Varying& v = r.inputs[found[0]];
+  const program::InputBinding b = program::checkInputBinding(vertexReflection().inputs, key, data.size(), components);
+  const Varying& v = vertexReflection().inputs[b.found[0]];
   InputSlot* slot = nullptr;
   for (InputSlot& s : slots_) slot = s.location == uint32_t(v.location) ? &s : slot;
   if (!slot) throw Error("varying input " + describeVarying(v) + " is a built-in and takes no data");
-  const std::string what = "varying input " + describeVarying(v);
-  if (components == 0 || components > v.type.components())
-    throw Error(what + " takes 1 to " + std::to_string(v.type.components()) + " components per vertex, got " +
-                std::to_string(components));
-  if (count % components != 0)
-    throw Error(what + ": " + std::to_string(count) + " values are not a whole number of vertices of " +
-                std::to_string(components) + " components");
-  *vertices = count / components;
-  if (*vertices == 0) throw Error(what + ": no vertices");
-  VkDeviceSize bytes = VkDeviceSize(*vertices) * slot->components * 4;
+  if (b.vertices == 0) throw Error(b.what + ": no vertices");
+  VkDeviceSize bytes = VkDeviceSize(b.vertices) * slot->components * 4;
   if (bytes > slot->buffer.size())  // the device is idle between draws, so a buffer is reused in place
     slot->buffer = vk::Buffer(*device_, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vk::Buffer::Access::Upload);
-  slot->vertices = uint32_t(*vertices);
-  slot->bound = true;
-  return *slot;
-}
-
-namespace {
-// Writes `vertices` vertices of `given` values each into a slot of
-// `slot.components` 32-bit words, in the slot's scalar kind; missing
-// components read (0, 0, 0, 1), as Vulkan and OpenGL fill them.
-template <typename T>
-void fillSlot(const InputSlot& slot, std::span<const T> data, uint32_t given, size_t vertices, void* out) {
-  auto* words = static_cast<uint32_t*>(out);
-  for (size_t i = 0; i < vertices; ++i)
-    for (uint32_t k = 0; k < slot.components; ++k) {
-      const bool have = k < given;
-      const T value = have ? data[i * given + k] : T(0);
-      uint32_t word = 0;
-      if (slot.scalar == ScalarKind::Float) {
-        const float f = have ? float(value) : (k == 3 ? 1.0f : 0.0f);
-        std::memcpy(&word, &f, 4);
-      } else {
-        if constexpr (std::is_floating_point_v<T>) {
-          if (have && (value != std::trunc(value) || !std::isfinite(value)))
-            throw Error("varying input " + slot.what + " is an integer input: " + std::to_string(value) +
-                        " is not a whole number");
-        }
-        const int64_t n = have ? int64_t(value) : (k == 3 ? 1 : 0);
-        word = uint32_t(n);
-      }
-      *words++ = word;
+  // Missing components read as Vulkan and OpenGL fill them: (0, 0, 0, 1);
+  // an integer input takes whole numbers in its range (program::inputWord).
+  static constexpr double kDefaults[4] = {0, 0, 0, 1};
+  auto* words = reinterpret_cast<uint32_t*>(slot->buffer.data());
+  for (size_t vert = 0; vert < b.vertices; ++vert)
+    for (uint32_t k = 0; k < slot->components; ++k) {
+      const double value = k < components ? double(data[vert * components + k]) : kDefaults[k];
+      *words++ = program::inputWord(value, slot->scalar, std::is_floating_point_v<T>, b.what, vert, v.type);
     }
-}
-}  // namespace
-
-void VulkanRenderProgram::setInput(std::string_view key, std::span<const float> data, uint32_t components) {
-  size_t vertices = 0;
-  InputSlot& slot = inputSlot(key, data.size(), components, &vertices);
-  fillSlot(slot, data, components, vertices, slot.buffer.data());
-}
-
-void VulkanRenderProgram::setInput(std::string_view key, std::span<const int32_t> data, uint32_t components) {
-  size_t vertices = 0;
-  InputSlot& slot = inputSlot(key, data.size(), components, &vertices);
-  fillSlot(slot, data, components, vertices, slot.buffer.data());
-}
-
-void VulkanRenderProgram::setInput(std::string_view key, std::span<const uint32_t> data, uint32_t components) {
-  size_t vertices = 0;
-  InputSlot& slot = inputSlot(key, data.size(), components, &vertices);
-  fillSlot(slot, data, components, vertices, slot.buffer.data());
+  slot->vertices = uint32_t(b.vertices);
+  slot->bound = true;
 }
 
 void VulkanRenderProgram::setIndices(std::span<const uint32_t> indices) {
