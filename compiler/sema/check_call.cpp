@@ -451,16 +451,10 @@ bool Checker::resolvePrecisionTexture(ExprPtr& ep) {
   if (n.size() < 6 || (n[0] != 'f' && n[0] != 'h' && n[0] != 'x') || n[1] < '1' || n[1] > '4' ||
       n.substr(2, 3) != "tex")
     return false;
-  std::string_view full = e->name;
-  e->name = full.substr(2);
-  if (!resolveTexture(e)) {
-    e->name = full;
-    return false;
-  }
-  e->name = full;
+  if (!resolveTextureAs(e, n.substr(2))) return false;
   if (e->type->isError()) return true;
   if (e->texForm == static_cast<uint8_t>(TexForm::Size)) {
-    diags_.report(DiagId::NoOverload, e->loc, "'" + std::string(full) + "': a size query has no precision form",
+    diags_.report(DiagId::NoOverload, e->loc, "'" + std::string(n) + "': a size query has no precision form",
                   e->length);
     e->type = types_.error();
     return true;
@@ -491,10 +485,16 @@ bool Checker::resolveGlslShadow(Expr* e) {
                 e->length);
   if (!e->operands.empty() && e->operands[0]->kind == ExprKind::Name && e->operands[0]->var)
     e->operands[0]->var->shadowSampler = true;
-  std::string_view glsl = e->name;
-  e->name = cg;
+  return resolveTextureAs(e, cg);
+}
+
+// resolveTexture for a call spelled another way (the precision forms, GLSL's
+// names): resolved as `name`, the call keeping its own name for messages.
+bool Checker::resolveTextureAs(Expr* e, std::string_view name) {
+  std::string_view spelled = e->name;
+  e->name = name;
   bool resolved = resolveTexture(e);
-  e->name = glsl;
+  e->name = spelled;
   return resolved;
 }
 

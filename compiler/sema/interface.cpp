@@ -262,8 +262,6 @@ class InterfaceBuilder {
     checkOutputs();
   }
 
-  // The uniform block (std140, members in the order added) and the
-  // samplers' bindings; false past a limit.
   // The initializer of a global uniform, or the default of a uniform
   // parameter, is the value until the application sets one: the
   // reflection's `default`, split over the uniform's leaves in order. It must
@@ -271,10 +269,10 @@ class InterfaceBuilder {
   // Definitions"): a value computed at run time would otherwise be 0.
   bool setDefaults(const UniformRoot& r, size_t first) {
     std::vector<UniformMember>& leaves = iface_->uniformLeaves;
+    auto values = [&](size_t k) { return size_t(std::max<uint32_t>(leaves[k].arraySize, 1)) * leaves[k].type.components(); };
     std::vector<double> defaults;
     size_t total = 0;
-    for (size_t k = first; k < leaves.size(); ++k)
-      total += size_t(std::max<uint32_t>(leaves[k].arraySize, 1)) * leaves[k].type.components();
+    for (size_t k = first; k < leaves.size(); ++k) total += values(k);
     if (!constantComponents(r.var->init.get(), &defaults) || defaults.size() != total) {
       diags_.report(DiagId::NonConstantDefault, r.var->init->loc,
                     std::string(r.var->isGlobal ? "the initializer" : "the default") + " of uniform '" + r.name +
@@ -284,13 +282,16 @@ class InterfaceBuilder {
     }
     size_t at = 0;
     for (size_t k = first; k < leaves.size(); ++k) {
-      size_t n = size_t(std::max<uint32_t>(leaves[k].arraySize, 1)) * leaves[k].type.components();
+      size_t n = values(k);
       leaves[k].defaultValue.assign(defaults.begin() + at, defaults.begin() + at + n);
       at += n;
     }
     return true;
   }
 
+  // The uniform block (std140, members in the order added) and the
+  // samplers' bindings; false past a limit or for a default that is not a
+  // constant.
   bool placeUniforms();
   void placeSamplers() {
     for (size_t i = 0; i < iface_->samplers.size(); ++i) iface_->samplers[i].binding = static_cast<uint32_t>(i + 1);

@@ -81,7 +81,8 @@ class Checker {
   void checkBitRange(const Expr* e);
   bool resolveTexture(Expr* e);
   bool resolvePrecisionTexture(ExprPtr& ep);
-  bool resolveGlslShadow(Expr* e);  // check_texture.cpp
+  bool resolveGlslShadow(Expr* e);
+  bool resolveTextureAs(Expr* e, std::string_view name);  // check_texture.cpp
   bool instantiate(const BuiltinInfo& b, Expr* e, std::vector<const Type*>* params, const Type** result, int* cost);
   int matchRank(const Type* arg, const VarDecl* param);
   void checkDefault(FunctionDecl* f, VarDecl* p);
