@@ -360,7 +360,14 @@ uint32_t Lowerer::assign(const Expr* e) {
 }
 
 uint32_t Lowerer::conditional(const Expr* e) {
-  // Both branches are evaluated (Cg's ?: does not short-circuit).
+  // Both branches are evaluated (Cg's ?: does not short-circuit), except
+  // that a condition sema folded takes its operand alone when the other has
+  // no effect to keep (ifStmt says why it matters).
+  if (const Expr* cond = e->operands[0].get(); cond->constant) {
+    const Expr* taken = e->operands[cond->constValue != 0 ? 1 : 2].get();
+    const Expr* other = e->operands[cond->constValue != 0 ? 2 : 1].get();
+    if (effectFree(other)) return expr(taken);
+  }
   uint32_t c = expr(e->operands[0].get());
   uint32_t a = expr(e->operands[1].get());
   uint32_t b = expr(e->operands[2].get());

@@ -210,6 +210,11 @@ class Lowerer {
 
   // ---- lower_inline.cpp
   bool inlinable(const FunctionDecl* f);
+  // Whether evaluating `e` changes nothing but its value: no assignment or
+  // increment of anything but a called function's own locals, no out or
+  // inout argument, no static local written.
+  bool effectFree(const Expr* e);
+  bool effectFree(const FunctionDecl* f);
   size_t expandedSize(const FunctionDecl* f);  // f's body with every call inlined, in AST nodes (saturating)
   LValue paramPlace(const VarDecl* p, uint32_t arg);  // a parameter's place, given its argument
   // Lowers f's body here with `args` (as paramPlace takes them); returns its value (0 for void).
@@ -263,6 +268,7 @@ class Lowerer {
   std::unordered_map<const FunctionDecl*, uint32_t> fnIds_;
   std::deque<const FunctionDecl*> pendingFns_;
   std::unordered_map<const FunctionDecl*, size_t> expanded_;  // expandedSize's memo
+  std::unordered_map<const FunctionDecl*, bool> effectFree_;  // effectFree's memo
   uint32_t blockVar_ = 0;                                      // the uniform block variable
   std::unordered_map<const VarDecl*, uint32_t> blockMember_;   // uniform -> member index
   std::unordered_map<const VarDecl*, uint32_t> samplerVars_;
@@ -273,7 +279,13 @@ class Lowerer {
   std::unordered_set<const VarDecl*> constantStatics_;        // statics their variable's initializer sets
   std::vector<uint32_t> interfaceIds_;                         // entry point interface (Input/Output)
   const FunctionDecl* currentFn_ = nullptr;
-  uint32_t returnPointer_ = 0;
+  // While a body with returns in tail position is inlined (inlineBody): a
+  // return stores its value here (0 for void) and ends its branch at the
+  // enclosing if's merge instead of leaving the function.
+  struct InlineReturn {
+    bool active = false;
+    uint32_t pointer = 0;
+  } inlineReturn_;
   struct LoopLabels {
     uint32_t merge, cont;
     bool broke;  // a break reaches the merge block

@@ -2,10 +2,12 @@
 // level), and with LowerOptions::inlineCalls (-O1 and up) a user function's
 // body to its call, so spirv-opt's inliner and dead-function pass have
 // nothing left to do.
-// Only a function whose block cannot end early qualifies: its one return, if
-// any, is its last statement, and nothing before it can close the block
-// (a discard or an endless loop at the top, an if whose branches both end).
-// Other functions stay functions and spirv-opt inlines them.
+// Only a function whose block cannot end early qualifies: its returns, if
+// any, are in tail position (its last statement, or the last statements of
+// the branches of an if that is its last statement, and so on down), and
+// nothing before them can close the block (a discard or an endless loop at
+// the top, an if whose branches both end). Other functions stay functions
+// and spirv-opt inlines them.
 #include <functional>
 
 #include "sema/opaque.h"
@@ -44,6 +46,25 @@ bool mayClose(const Stmt* s) {
   }
 }
 
+// Whether every return in the statements `body` is in tail position and
+// nothing before the last statement can close the block.
+bool tailReturnsOnly(const std::pmr::vector<StmtPtr>& body);
+
+bool tailReturn(const Stmt* s) {
+  switch (s->kind) {
+    case StmtKind::Return: return true;
+    case StmtKind::Block: return tailReturnsOnly(s->body);
+    case StmtKind::If: return tailReturn(s->then.get()) && (!s->otherwise || tailReturn(s->otherwise.get()));
+    default: return countReturns(s) == 0 && !mayClose(s);
+  }
+}
+
+bool tailReturnsOnly(const std::pmr::vector<StmtPtr>& body) {
+  for (size_t i = 0; i + 1 < body.size(); ++i)
+    if (countReturns(body[i].get()) || mayClose(body[i].get())) return false;
+  return body.empty() || tailReturn(body.back().get());
+}
+
 bool endsWithReturn(const FunctionDecl* f) {
   const auto& body = f->body->body;
   return !body.empty() && body.back()->kind == StmtKind::Return;
@@ -79,23 +100,86 @@ size_t Lowerer::expandedSize(const FunctionDecl* f) {
   return n;
 }
 
+namespace {
+
+// The variable an assignment's target writes (through members, swizzles and
+// indices), or null for anything else.
+const VarDecl* writtenVar(const Expr* e) {
+  while (e && (e->kind == ExprKind::Member || e->kind == ExprKind::Index || e->kind == ExprKind::Convert))
+    e = e->operands.empty() ? nullptr : e->operands[0].get();
+  return e && e->kind == ExprKind::Name ? e->var : nullptr;
+}
+
+// `f`'s own variables: its parameters (in ones are copies) and non-static locals.
+bool ownVariable(const VarDecl* v) { return v && !v->isGlobal && !v->isStatic && (!v->isParam || v->dir == ParamDir::In); }
+
+}  // namespace
+
+bool Lowerer::effectFree(const Expr* e) {
+  if (!e) return true;
+  switch (e->kind) {
+    case ExprKind::PreIncDec:
+    case ExprKind::PostIncDec:
+    case ExprKind::Assign: return false;  // of the caller's variables: a callee's are checked below
+    case ExprKind::Call:
+      if (e->callKind == CallKind::Function && e->callee &&
+          !effectFree(e->callee->definition ? e->callee->definition : e->callee))
+        return false;
+      break;
+    default: break;
+  }
+  for (const ExprPtr& o : e->operands)
+    if (!effectFree(o.get())) return false;
+  return true;
+}
+
+bool Lowerer::effectFree(const FunctionDecl* f) {
+  if (auto it = effectFree_.find(f); it != effectFree_.end()) return it->second;
+  effectFree_[f] = false;  // a cycle (after errors) or a body still being looked at: assume effects
+  bool free = f->body != nullptr;
+  for (const auto& p : f->params) free &= p->dir == ParamDir::In;
+  // Assignments to the function's own variables are free; anything else is checked as the caller's.
+  std::function<bool(const Expr*)> expr = [&](const Expr* e) -> bool {
+    if (!e) return true;
+    if (e->kind == ExprKind::Assign || e->kind == ExprKind::PreIncDec || e->kind == ExprKind::PostIncDec) {
+      if (e->operands.empty() || !ownVariable(writtenVar(e->operands[0].get()))) return false;
+      for (const ExprPtr& o : e->operands)
+        if (!expr(o.get())) return false;
+      return true;
+    }
+    if (e->kind == ExprKind::Call && e->callKind == CallKind::Function) return effectFree(e);
+    for (const ExprPtr& o : e->operands)
+      if (!expr(o.get())) return false;
+    return true;
+  };
+  std::function<bool(const Stmt*)> stmt = [&](const Stmt* s) -> bool {
+    if (!s) return true;
+    if (!expr(s->expr.get()) || !expr(s->step.get())) return false;
+    for (const auto& v : s->decls)
+      if (v->isStatic || !expr(v->init.get())) return false;
+    for (const StmtPtr& b : s->body)
+      if (!stmt(b.get())) return false;
+    return stmt(s->then.get()) && stmt(s->otherwise.get()) && stmt(s->init.get());
+  };
+  free = free && stmt(f->body.get());
+  effectFree_[f] = free;
+  return free;
+}
+
 bool Lowerer::inlinable(const FunctionDecl* f) {
   if (!f->body || f->body->kind != StmtKind::Block) return false;
   // A callee too large once its own calls are inlined stays a function. At
   // -O0 only the wrapper asks (call() lowers every call as a call), and the
   // entry's body moves into its one caller without growing.
   if (opts_.inlineCalls && expandedSize(f) > kMaxInlinedNodes) return false;
-  // A user function's samplers arrive as extra pointer parameters (lowerFunction);
-  // the entry's resolve to their bindings either way.
+  // A sampler parameter takes its argument's pointer (paramPlace); the
+  // samplers inside a struct argument arrive as extra pointer parameters
+  // (lowerFunction), so such a function stays a function. The entry's
+  // resolve to their bindings either way.
   if (f != iface_.entry)
     for (const auto& p : f->params)
-      if (holdsSampler(p->type)) return false;
-  const auto& body = f->body->body;
-  bool finalReturn = endsWithReturn(f);
-  if (countReturns(f->body.get()) > (finalReturn ? 1u : 0u)) return false;
-  for (size_t i = 0; i + (finalReturn ? 1 : 0) < body.size(); ++i)
-    if (mayClose(body[i].get())) return false;
-  return true;
+      if (p->type->kind != TypeKind::Sampler && holdsSampler(p->type)) return false;
+  return tailReturnsOnly(f->body->body);
 }
 
 // `arg`: the value of an in parameter, the pointer of a sampler or of an out
@@ -127,10 +211,30 @@ uint32_t Lowerer::inlineBody(const FunctionDecl* f, const std::vector<uint32_t>&
   }
   const auto& body = f->body->body;
   bool finalReturn = endsWithReturn(f);
+  bool isVoid = f->type->kind == TypeKind::Void;
+  if (countReturns(f->body.get()) > (finalReturn ? 1u : 0u)) {
+    // Returns in the branches of a final if: each stores the value, and the
+    // branches meet at the if's merge, where the value is loaded.
+    InlineReturn saved = inlineReturn_;
+    inlineReturn_ = {true, isVoid ? 0 : b_.localVariable(ptr(spv::StorageClassFunction, typeId(f->type)))};
+    // A path without return (sema warned) gives zero, as below.
+    if (!isVoid) b_.op(spv::OpStore, {inlineReturn_.pointer, b_.constNull(typeId(f->type))});
+    for (const StmtPtr& st : body) stmt(st.get());
+    uint32_t pointer = inlineReturn_.pointer;
+    inlineReturn_ = saved;
+    if (failed_ || isVoid) return 0;
+    return b_.value(spv::OpLoad, typeId(f->type), {pointer});
+  }
+  // The common case, one return at the end: its value is the call's.
+  InlineReturn saved = inlineReturn_;
+  inlineReturn_ = {};  // a return of an enclosing inlined body is not this body's
   for (size_t i = 0; i + (finalReturn ? 1 : 0) < body.size(); ++i) stmt(body[i].get());
-  if (failed_ || f->type->kind == TypeKind::Void) return 0;
-  if (finalReturn && body.back()->expr) return expr(body.back()->expr.get());
-  return b_.constNull(typeId(f->type));  // a path without return: sema warned
+  uint32_t value = 0;
+  if (!failed_ && !isVoid)
+    value = finalReturn && body.back()->expr ? expr(body.back()->expr.get())
+                                             : b_.constNull(typeId(f->type));  // a path without return: sema warned
+  inlineReturn_ = saved;
+  return value;
 }
 
 }  // namespace cgvk

@@ -120,6 +120,14 @@ void Lowerer::makeStaticLocals() {
 }
 
 void Lowerer::ifStmt(const Stmt* s) {
+  // A condition sema folded (a static const, a literal comparison): only the
+  // branch taken becomes code, as cgc compiled it. Large programs choose
+  // their variant this way (crt-royale's aa_level), and the other variants
+  // would be lowered, inlined and validated only for spirv-opt to drop them.
+  if (s->expr->constant) {
+    if (const Stmt* taken = s->expr->constValue != 0 ? s->then.get() : s->otherwise.get()) stmt(taken);
+    return;
+  }
   uint32_t c = expr(s->expr.get());
   uint32_t lt = b_.id(), merge = b_.id();
   uint32_t lf = s->otherwise ? b_.id() : merge;
@@ -198,6 +206,13 @@ void Lowerer::stmt(const Stmt* s) {
       b_.op(spv::OpBranch, {loops_.back().cont});
       return;
     case StmtKind::Return:
+      if (inlineReturn_.active) {  // a tail return of an inlined body (inlineBody)
+        if (s->expr) {
+          uint32_t v = expr(s->expr.get());
+          if (inlineReturn_.pointer) b_.op(spv::OpStore, {inlineReturn_.pointer, v});
+        }
+        return;
+      }
       if (s->expr) {
         uint32_t v = expr(s->expr.get());
         b_.op(spv::OpReturnValue, {v});
@@ -224,6 +239,7 @@ uint32_t Lowerer::function(const FunctionDecl* f) {
 
 void Lowerer::lowerFunction(const FunctionDecl* f, uint32_t id) {
   currentFn_ = f;
+  inlineReturn_ = {};
   std::vector<uint32_t> paramTypes;
   paramTypes.reserve(f->params.size());
   // A struct parameter holding samplers is followed by one pointer per
