@@ -29,7 +29,7 @@ if [[ $mode == pack ]]; then
   for t in "$build"/bin/*; do [[ -f $t && -x $t ]] && bins+=("$(basename "$t")"); done
   for b in "${bins[@]}"; do strip -o ".gpu/bin/$b" "$build/bin/$b"; done
   for t in FileCheck not; do cp "$(command -v "$t" || echo /usr/lib/llvm-14/bin/$t)" .gpu/tools/; done
-  for t in spirv-val spirv-dis spirv-opt glslangValidator; do cp "$(command -v "$t")" .gpu/tools/; done
+  for t in spirv-val spirv-dis spirv-opt spirv-as glslangValidator; do cp "$(command -v "$t")" .gpu/tools/; done
   cp -r /usr/lib/llvm-14/build/utils/lit .gpu/tools/lit
   layer=$(ls /usr/lib/x86_64-linux-gnu/libVkLayer_khronos_validation.so)
   cp "$layer" .gpu/lib/
@@ -37,7 +37,7 @@ if [[ $mode == pack ]]; then
     /usr/share/vulkan/explicit_layer.d/VkLayer_khronos_validation.json > .gpu/layer/VkLayer_khronos_validation.json
   # Every library the binaries and tools load, but glibc's and the loader's.
   for f in .gpu/bin/* .gpu/tools/FileCheck .gpu/tools/not .gpu/tools/spirv-val .gpu/tools/spirv-dis \
-           .gpu/tools/spirv-opt .gpu/tools/glslangValidator .gpu/lib/libVkLayer_khronos_validation.so; do
+           .gpu/tools/spirv-opt .gpu/tools/spirv-as .gpu/tools/glslangValidator .gpu/lib/libVkLayer_khronos_validation.so; do
     { ldd "$f" 2>/dev/null || true; } | awk '/=> \// {print $3}'
   done | sort -u | grep -Ev '/(libc|libm|libdl|libpthread|librt|ld-linux[^/]*|libvulkan)\.so' |
     while read -r lib; do cp -L "$lib" .gpu/lib/; done
@@ -70,19 +70,40 @@ summary=$OUT/summary.txt
   nvidia-smi --query-gpu=name,driver_version --format=csv,noheader 2>/dev/null || echo "no nvidia-smi"
   echo "CGVK_DEVICE=$CGVK_DEVICE"
 } > "$summary"
+# CGVK_GPU_PARTS names the halves to run: conformance, cpp (default both).
+parts=" ${CGVK_GPU_PARTS:-conformance cpp} "
+if [[ $parts == *" conformance "* ]]; then
 python3 tests/conformance/tools/run_suite.py --bin "$G/bin" --out "$OUT/conf" --lit "$G/tools/lit/lit.py" \
   --param FileCheck="$G/tools/FileCheck" --param not="$G/tools/not" --param spirv-val="$G/tools/spirv-val" \
   --param spirv-dis="$G/tools/spirv-dis" --param glslangValidator="$G/tools/glslangValidator" -j "$(nproc)" \
   > "$OUT/conformance.txt" 2>&1
 echo "conformance: exit $?; $(grep -E '^ *(Passed|Failed|Unsupported|Expectedly Failed)' "$OUT/conformance.txt" | tr -s ' ' | tr '\n' ';')" >> "$summary"
 grep -E '^(FAIL|XPASS|UNRESOLVED):' "$OUT/conformance.txt" >> "$summary"
+fi
 for t in "$G"/bin/cgvk_*_tests; do
+  [[ $parts == *" cpp "* ]] || break
   name=$(basename "$t")
   # A suite that hangs on the device is stopped (CGVK_SUITE_TIMEOUT seconds,
-  # 80 by default, so that the whole run fits one 10-minute device call).
-  (cd tests && timeout "${CGVK_SUITE_TIMEOUT:-80}" "$t" --gtest_brief=1) > "$OUT/$name.txt" 2>&1
-  echo "$name: exit $?; $(grep -E '^\[  (PASSED|FAILED)  \]' "$OUT/$name.txt" | head -2 | tr '\n' ' ')" >> "$summary"
+  # 80 by default, so that the whole run fits one 10-minute device call),
+  # and then run one test a process (CGVK_TEST_TIMEOUT seconds each, 10 by
+  # default), which names every test that hangs and lets the rest finish.
+  (cd tests && timeout "${CGVK_SUITE_TIMEOUT:-80}" "$t") > "$OUT/$name.txt" 2>&1
+  status=$?
+  echo "$name: exit $status; $(grep -E '^\[  (PASSED|FAILED)  \]' "$OUT/$name.txt" | head -2 | tr '\n' ' ')" >> "$summary"
   grep -E '^\[  FAILED  \] [A-Za-z]' "$OUT/$name.txt" | sort -u >> "$summary"
+  if [[ $status == 124 ]]; then
+    echo "  stopped in $(grep -E '^\[ RUN      \]' "$OUT/$name.txt" | tail -1 | sed 's/.*\] //'); one test a process:" >> "$summary"
+    "$t" --gtest_list_tests | awk '/^[^ ]/ {suite=$1} /^  / {print suite $1}' > "$OUT/$name.list"
+    while read -r test; do
+      (cd tests && timeout "${CGVK_TEST_TIMEOUT:-10}" "$t" --gtest_filter="$test") > "$OUT/$name.one.txt" 2>&1
+      case $? in
+        0) ;;
+        124) echo "  HANGS  $test" >> "$summary" ;;
+        *) echo "  FAILS  $test" >> "$summary"; cat "$OUT/$name.one.txt" >> "$OUT/$name.failures.txt" ;;
+      esac
+    done < "$OUT/$name.list"
+    rm -f "$OUT/$name.one.txt"
+  fi
 done
 rm -rf "$OUT/conf"
 cat "$summary"

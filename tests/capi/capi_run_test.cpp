@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "capi/capi_support.h"
+#include "support/device.h"
 
 using namespace cgvk::test;
 
@@ -51,7 +52,11 @@ class CgRunTest : public CgTest {
 TEST_F(CgRunTest, DeviceIsLavapipeByDefault) {
   const char* name = cgVKGetDeviceString(ctx);
   ASSERT_TRUE(name) << cgGetLastErrorString(nullptr);
-  EXPECT_NE(std::string(name).find("llvmpipe"), std::string::npos) << name;
+  // The context's device is the default one, which CGVK_DEVICE may choose.
+  EXPECT_EQ(std::string(name), cgvk::test::testDeviceInfo().name);
+  if (cgvk::test::onLavapipe()) {
+    EXPECT_NE(std::string(name).find("llvmpipe"), std::string::npos) << name;
+  }
   cgVKSetDevice(ctx, "0");  // too late: the device exists
   EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
   cgVKSetValidation(ctx, CG_FALSE);

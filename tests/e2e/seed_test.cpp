@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/support.h"
+#include "support/device.h"
 
 namespace cgvk {
 namespace {
@@ -128,7 +129,7 @@ TEST(Seed, KeyFrameMatchesTheArticle) {
   RunResult r = cgvkRun(kSamples + "C6E3v_keyFrame.cg", "C6E3v_keyFrame", job);
   ASSERT_EQ(r.status, 0) << r.errors;
   ASSERT_TRUE(r.output.is_object()) << "stdout is not JSON";
-  EXPECT_NE(r.output["device"].get<std::string>().find("llvmpipe"), std::string::npos);
+  EXPECT_EQ(r.output["device"].get<std::string>(), test::testDeviceInfo().name);
   EXPECT_EQ(r.output["outputs"].size(), 3u) << "every output is reported, and only those";
   std::vector<std::vector<double>> position, tex, color;
   for (size_t v = 0; v < kPositionA.size(); ++v) {

@@ -1,12 +1,14 @@
-// The project's own presets (tests/preset/presets) run on lavapipe with the
-// validation layer on, each checked against pixels worked out by hand, and
-// cgvk-preset's command line: options, exit status and diagnostics.
+// The project's own presets (tests/preset/presets) run on the test device
+// (lavapipe unless CGVK_DEVICE picks another) with the validation layer on,
+// each checked against pixels worked out by hand, and cgvk-preset's command
+// line: options, exit status and diagnostics.
 #include <gtest/gtest.h>
 
 #include <array>
 
 #include "preset/runner.h"
 #include "support/device.h"
+#include "support/floats.h"
 #include "support/files.h"
 #include "support/process.h"
 
@@ -22,6 +24,15 @@ std::string presetPath(const std::string& name) { return test::sourcePath("tests
 Rgb rgb(const Image& img, uint32_t x, uint32_t y) {
   auto p = img.pixel8(x, y);
   return {p[0], p[1], p[2]};
+}
+
+// Whether `got` is what Vulkan may store for the colour `want` (unorm8Of).
+testing::AssertionResult storesAs(const Rgb& got, std::array<double, 3> want) {
+  for (int c = 0; c < 3; ++c)
+    if (!test::unorm8Of(want[c], got[c]))
+      return testing::AssertionFailure() << "{" << got[0] << ", " << got[1] << ", " << got[2] << "} is not {" << want[0]
+                                         << ", " << want[1] << ", " << want[2] << "} * 255 rounded either way";
+  return testing::AssertionSuccess();
 }
 
 // A w x h image of one colour.
@@ -48,17 +59,18 @@ TEST(PresetRun, OnePassWritesOneColourIntoTheViewport) {
   Image out = run("solid.cgp", flat(2, 2, {0, 0, 0, 1}), o);
   ASSERT_EQ(out.width(), 5u);
   ASSERT_EQ(out.height(), 3u);
-  // RED's default 0.25 * 255 = 63.75 -> 64; 0.5 -> 128; 0.75 -> 191.25 -> 191.
+  // RED's default 0.25 (* 255 = 63.75), 0.5 (127.5) and 0.75 (191.25), each
+  // stored as one of its two nearest integers.
   for (uint32_t y = 0; y < 3; ++y)
-    for (uint32_t x = 0; x < 5; ++x) EXPECT_EQ(rgb(out, x, y), (Rgb{64, 128, 191})) << x << "," << y;
+    for (uint32_t x = 0; x < 5; ++x) EXPECT_TRUE(storesAs(rgb(out, x, y), {0.25, 0.5, 0.75})) << x << "," << y;
   EXPECT_EQ(out.pixel8(0, 0)[3], 255);
 }
 
 TEST(PresetRun, ParameterFromThePresetAndFromTheCaller) {
   RunOptions o;
   o.viewport = Size{2, 2};
-  EXPECT_EQ(rgb(run("parameters.cgp", flat(1, 1, {0, 0, 0, 1}), o), 1, 1), (Rgb{128, 128, 191}));
-  EXPECT_EQ(rgb(run("parameters.cgp", flat(1, 1, {0, 0, 0, 1}), o, {{"RED", 1.0f}}), 0, 0), (Rgb{255, 128, 191}));
+  EXPECT_TRUE(storesAs(rgb(run("parameters.cgp", flat(1, 1, {0, 0, 0, 1}), o), 1, 1), {0.5, 0.5, 0.75}));
+  EXPECT_TRUE(storesAs(rgb(run("parameters.cgp", flat(1, 1, {0, 0, 0, 1}), o, {{"RED", 1.0f}}), 0, 0), {1, 0.5, 0.75}));
 }
 
 TEST(PresetRun, SourceScaleDoublesTheInput) {
@@ -239,7 +251,7 @@ TEST(PresetCli, SizeFramesAndParam) {
   Image img = Image::load(out);
   EXPECT_EQ(img.width(), 3u);
   EXPECT_EQ(img.height(), 2u);
-  EXPECT_EQ(rgb(img, 2, 1), (Rgb{255, 128, 191}));
+  EXPECT_TRUE(storesAs(rgb(img, 2, 1), {1, 0.5, 0.75}));
   r = cgvkPreset(presetPath("frames.cgp") + " " + inputPng() + " " + out + " --size=1x1 --frames 3 --frame-count=5");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(rgb(Image::load(out), 0, 0), (Rgb{7, 1, 0}));

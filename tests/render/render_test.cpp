@@ -5,6 +5,7 @@
 #include <array>
 
 #include "render_fixture.h"
+#include "support/floats.h"
 
 namespace cgvk::test {
 namespace {
@@ -20,9 +21,15 @@ TEST(Render, FlatRectangleIsExact) {
   Image img = p->draw(Primitive::Triangles, 6, 16, 16, {0, 0, 1, 1});
   for (uint32_t y = 0; y < 16; ++y) {
     for (uint32_t x = 0; x < 16; ++x) {
-      // Green 1 * tint 0.5 stores as round(0.5 * 255) = 128.
-      Rgba8 want = x < 8 ? Rgba8{0, 128, 0, 255} : Rgba8{0, 0, 255, 255};
-      ASSERT_EQ(img.pixel8(x, y), want) << "pixel " << x << "," << y;
+      // Green 1 * tint 0.5 stores as 0.5 * 255 = 127.5 rounded either way
+      // (unorm8Of); everything else is exact.
+      Rgba8 got = img.pixel8(x, y);
+      if (x < 8) {
+        ASSERT_TRUE(unorm8Of(0.5, got[1])) << "pixel " << x << "," << y << ": green " << int(got[1]);
+        got[1] = 0;
+      }
+      Rgba8 want = x < 8 ? Rgba8{0, 0, 0, 255} : Rgba8{0, 0, 255, 255};
+      ASSERT_EQ(got, want) << "pixel " << x << "," << y;
     }
   }
 }

@@ -116,8 +116,10 @@ TEST_F(CgvkRunFiles, DeviceAndJobFileFailuresAreNamed) {
   std::string out, err;
   const std::string program = dir + "/constant.cg --job " + dir + "/constant.json";
   EXPECT_EQ(run(program + " --device NoSuchGpu", &out, &err), 3);
-  EXPECT_NE(err.find("cgvk-run: no Vulkan device matches 'NoSuchGpu'; devices present: 0: llvmpipe"), std::string::npos)
-      << err;
+  // Every device present is listed; the tests' own is among them.
+  const DeviceInfo& here = testDeviceInfo();
+  EXPECT_NE(err.find("cgvk-run: no Vulkan device matches 'NoSuchGpu'; devices present: "), std::string::npos) << err;
+  EXPECT_NE(err.find(std::to_string(here.index) + ": " + here.name), std::string::npos) << err;
   EXPECT_TRUE(out.empty()) << out;
   EXPECT_EQ(runCommand("CGVK_DEVICE=9 " + kRun + " " + program, &out), 3);
   EXPECT_NE(out.find("no Vulkan device with index 9"), std::string::npos) << out;

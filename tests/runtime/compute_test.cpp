@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "runtime/support.h"
 #include "support/floats.h"
@@ -206,12 +207,15 @@ TEST(Compute, GrowsBuffersAndDefaultsMissingComponents) {
 }
 
 // DeviceOptions::spinMicroseconds: the default (kSpinAuto) polls on GPUs
-// only, so on lavapipe, a CPU device, it sleeps at once; a value set stays.
+// only (device.cpp: 2000 us where the host has more than one core), so on
+// lavapipe, a CPU device, it sleeps at once; a value set stays.
 TEST(Compute, DeviceSpinsByDefaultOnlyOnGpus) {
-  auto lavapipe = std::dynamic_pointer_cast<vk::VulkanDevice>(validatedDevice());
-  ASSERT_NE(lavapipe, nullptr);
-  ASSERT_EQ(lavapipe->info().type, "cpu");
-  EXPECT_EQ(lavapipe->spinMicroseconds(), 0u);
+  auto device = std::dynamic_pointer_cast<vk::VulkanDevice>(validatedDevice());
+  ASSERT_NE(device, nullptr);
+  if (device->info().type == "cpu" || std::thread::hardware_concurrency() <= 1)
+    EXPECT_EQ(device->spinMicroseconds(), 0u) << device->info().name;
+  else
+    EXPECT_EQ(device->spinMicroseconds(), 2000u) << device->info().name;
   DeviceOptions set = validatedOptions();
   set.spinMicroseconds = 150;
   EXPECT_EQ(std::dynamic_pointer_cast<vk::VulkanDevice>(Device::create(set))->spinMicroseconds(), 150u);
@@ -466,8 +470,11 @@ TEST(Compute, EveryBatchShapeGivesTheFormulasValues) {
   options.computeLocalSize = 0;
   options.entry = "C6E3v_keyFrame";
   auto picked = VertexProgram::fromFile(device, sample("C6E3v_keyFrame.cg"), options, {RunMode::Compute});
-  EXPECT_EQ(picked->reflection().computeVertices, 4u);
-  EXPECT_EQ(picked->reflection().computeLocalSize, 256u);
+  // computeOptions: four vertices an invocation and 256 invocations a group
+  // on a CPU device, the compiler's one and 64 on others.
+  const bool cpu = device->info().type == "cpu";
+  EXPECT_EQ(picked->reflection().computeVertices, cpu ? 4u : 1u);
+  EXPECT_EQ(picked->reflection().computeLocalSize, cpu ? 256u : 64u);
   EXPECT_TRUE(device->validationMessages().empty());
 }
 
@@ -476,6 +483,7 @@ TEST(Compute, EveryBatchShapeGivesTheFormulasValues) {
 // later programs on that device take the same width. Unset, the width
 // follows the processor (64 bits but on Intel's).
 TEST(Compute, StoreWidthComesFromTheEnvironmentOrTheProbe) {
+  if (testDeviceInfo().type != "cpu") GTEST_SKIP() << "about CPU devices, which " << testDeviceInfo().name << " is not";
   CompileOptions options;
   options.entry = "C6E3v_keyFrame";
   auto wideOn = [&](const std::shared_ptr<Device>& device) {

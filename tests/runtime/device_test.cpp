@@ -1,5 +1,7 @@
 // Device choice: the selection rules on made-up device lists, and real
-// devices on lavapipe with the validation layer on.
+// devices (lavapipe, or the one CGVK_DEVICE picks) with the validation layer on.
+#include <cctype>
+#include <cstdio>
 #include <cstdlib>
 
 #include "runtime/support.h"
@@ -61,6 +63,9 @@ TEST(Device, LavapipeByDefaultWithValidation) {
   ScopedEnv env("CGVK_DEVICE", nullptr);
   auto device = Device::create(validatedOptions());
   const DeviceInfo& info = device->info();
+  EXPECT_TRUE(device->validationMessages().empty());
+  if (info.driverName != "llvmpipe")
+    GTEST_SKIP() << "about lavapipe, the default device where it is installed; here the default is " << info.name;
   EXPECT_NE(info.name.find("llvmpipe"), std::string::npos) << info.name;
   EXPECT_EQ(info.driverName, "llvmpipe");
   EXPECT_EQ(info.type, "cpu");
@@ -72,27 +77,41 @@ TEST(Device, SelectsByIndexNameAndEnvironment) {
   DeviceOptions options = validatedOptions();
   options.select = "0";
   EXPECT_EQ(Device::create(options)->info().index, 0u);
-  options.select = "LLVMPIPE";
-  EXPECT_NE(Device::create(options)->info().name.find("llvmpipe"), std::string::npos);
+  // By a word of the tests' device's name, in capitals ("LLVMPIPE", "NVIDIA"):
+  // names match without regard to case.
+  const DeviceInfo& here = test::testDeviceInfo();
+  std::string word = here.name.substr(0, here.name.find(' '));
+  for (char& c : word) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  options.select = word;
+  EXPECT_EQ(Device::create(options)->info().name.substr(0, word.size()), here.name.substr(0, word.size())) << word;
   options.select = "NoSuchGpu";
-  CGVK_EXPECT_ERROR(Device::create(options), "no Vulkan device matches 'NoSuchGpu'; devices present: 0: llvmpipe");
+  CGVK_EXPECT_ERROR(Device::create(options), "no Vulkan device matches 'NoSuchGpu'; devices present: ");
+  CGVK_EXPECT_ERROR(Device::create(options), std::to_string(here.index) + ": " + here.name);
   ScopedEnv env("CGVK_DEVICE", "7");
   options.select = "";
   CGVK_EXPECT_ERROR(Device::create(options), "no Vulkan device with index 7");
 }
 
-TEST(Device, NoDriverIsAClearError) {
-  // The loader reads the driver list at each vkCreateInstance.
-  ScopedEnv env("VK_DRIVER_FILES", "/nonexistent/cgvk_icd.json");
-  ScopedEnv old("VK_ICD_FILENAMES", nullptr);
-  try {
-    Device::create(validatedOptions());
-    ADD_FAILURE() << "a device was created without a driver";
-  } catch (const Error& e) {
-    std::string what = e.what();
-    EXPECT_TRUE(what.find("no Vulkan driver") != std::string::npos || what.find("no Vulkan device found") != std::string::npos)
-        << what;
-  }
+// In a process of its own (a death test's child): on the device machine
+// (NVIDIA's driver 580 under Debian's loader 1.3.239) every vkCreateInstance
+// of a process after one that found no driver found none either, which
+// failed the tests after this one; lavapipe's process recovers.
+TEST(DeviceDeathTest, NoDriverIsAClearError) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  auto tryWithoutDriver = [] {
+    // The loader reads the driver list at each vkCreateInstance.
+    setenv("VK_DRIVER_FILES", "/nonexistent/cgvk_icd.json", 1);
+    unsetenv("VK_ICD_FILENAMES");
+    try {
+      Device::create(validatedOptions());
+      std::fprintf(stderr, "a device was created without a driver\n");
+      std::exit(1);
+    } catch (const Error& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      std::exit(0);
+    }
+  };
+  EXPECT_EXIT(tryWithoutDriver(), testing::ExitedWithCode(0), "no Vulkan driver|no Vulkan device found");
 }
 
 }  // namespace

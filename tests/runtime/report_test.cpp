@@ -51,7 +51,7 @@ TEST(Report, PrintsEveryOutputWithItsShape) {
   program->run(job.vertexCount);
   std::string text = run::renderOutputs(*program);
   nlohmann::json doc = nlohmann::json::parse(text);
-  EXPECT_NE(doc["device"].get<std::string>().find("llvmpipe"), std::string::npos);
+  EXPECT_EQ(doc["device"].get<std::string>(), program->device()->info().name);
   ASSERT_EQ(doc["outputs"].size(), 4u);
   const nlohmann::json& position = doc["outputs"][0];
   EXPECT_EQ(position["name"], "oPosition");

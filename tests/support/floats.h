@@ -19,4 +19,13 @@ inline int64_t ulps(float a, float b) {
   return std::llabs(int64_t(ia) - int64_t(ib));
 }
 
+// Vulkan's conversion of a float to an 8-bit UNORM value gives one of the two
+// integers nearest f * 255 ("Conversion from Floating-Point to Normalized
+// Fixed-Point": implementations should round to nearest, and lavapipe does;
+// NVIDIA's driver stores 0.5 as 127). Whether `stored` is one of them.
+inline bool unorm8Of(double f, int stored) {
+  double r = f * 255.0;
+  return stored == int(std::floor(r)) || stored == int(std::ceil(r));
+}
+
 }  // namespace cgvk::test
