@@ -99,10 +99,10 @@ for t in "$G"/bin/cgvk_*_tests; do
       case $? in
         0) ;;
         124) echo "  HANGS  $test" >> "$summary" ;;
-        *) echo "  FAILS  $test" >> "$summary"; cat "$OUT/$name.one.txt" >> "$OUT/$name.failures.txt" ;;
+        *) echo "  FAILS  $test" >> "$summary"; cat "$OUT/$name.one.txt" >> "$OUT/$name.txt" ;;
       esac
     done < "$OUT/$name.list"
-    rm -f "$OUT/$name.one.txt"
+    rm -f "$OUT/$name.one.txt" "$OUT/$name.list"  # the device tool brings back only a few files
   fi
 done
 rm -rf "$OUT/conf"

@@ -207,6 +207,9 @@ class Lowerer {
   static bool valueOnly(const VarDecl* v);
   void nameValue(uint32_t id, std::string_view name);
   void unreachableMerge(uint32_t merge);
+  // `condition` (0: none) and the guard of a loop of a vertex program (loop()).
+  uint32_t loopGuard(uint32_t guard, uint32_t condition);
+  static constexpr int32_t kMaxVertexLoopIterations = 1 << 15;
 
   // ---- lower_inline.cpp
   bool inlinable(const FunctionDecl* f);

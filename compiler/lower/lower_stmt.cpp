@@ -146,17 +146,56 @@ void Lowerer::ifStmt(const Stmt* s) {
   else unreachableMerge(merge);
 }
 
+namespace {
+
+// Whether `s` is a counted for loop: its condition compares the variable its
+// step increments or decrements (`for (i = 0; i < n; i++)`, `i += 2`).
+bool countedLoop(const Stmt* s) {
+  if (s->kind != StmtKind::For || !s->expr || !s->step || s->expr->kind != ExprKind::Binary) return false;
+  auto name = [](const Expr* e) -> const VarDecl* {
+    while (e && e->kind == ExprKind::Convert && !e->operands.empty()) e = e->operands[0].get();
+    return e && e->kind == ExprKind::Name ? e->var : nullptr;
+  };
+  const VarDecl* v = name(s->expr->operands[0].get());
+  const Expr* step = s->step.get();
+  bool steps = step->kind == ExprKind::PreIncDec || step->kind == ExprKind::PostIncDec ||
+               (step->kind == ExprKind::Assign && (step->op == Tok::PlusAssign || step->op == Tok::MinusAssign) && step->operands.size() == 2 &&
+                step->operands[1]->constant);
+  return v && steps && !step->operands.empty() && name(step->operands[0].get()) == v;
+}
+
+}  // namespace
+
+// In vertex programs every loop but a counted one stops after
+// kMaxVertexLoopIterations trips (docs/language.md): NVIDIA's driver runs the
+// loops of a vertex program in a variant whose inputs it left unread, where
+// `while (r < 10) r *= 2;` never ends (docs/testing.md, "On a GPU").
+uint32_t Lowerer::loopGuard(uint32_t guard, uint32_t condition) {
+  uint32_t intT = b_.typeInt(true);
+  uint32_t next = b_.value(spv::OpIAdd, intT, {b_.value(spv::OpLoad, intT, {guard}), b_.constInt(1)});
+  b_.op(spv::OpStore, {guard, next});
+  uint32_t within = b_.value(spv::OpSLessThanEqual, b_.typeBool(), {next, b_.constInt(kMaxVertexLoopIterations)});
+  return condition ? b_.value(spv::OpLogicalAnd, b_.typeBool(), {condition, within}) : within;
+}
+
 void Lowerer::loop(const Stmt* s) {
   // header: OpLoopMerge; check: the condition; body; continue: the step.
   if (s->kind == StmtKind::For && s->init) stmt(s->init.get());
+  uint32_t guard = 0;
+  if (iface_.stage == Stage::Vertex && !countedLoop(s)) {
+    guard = b_.localVariable(ptr(spv::StorageClassFunction, b_.typeInt(true)));
+    // The trips made: a do loop's first is made before its first check.
+    b_.op(spv::OpStore, {guard, b_.constInt(s->kind == StmtKind::DoWhile ? 1 : 0)});
+  }
   uint32_t header = b_.id(), check = b_.id(), body = b_.id(), cont = b_.id(), merge = b_.id();
   b_.op(spv::OpBranch, {header});
   b_.label(header);
   b_.op(spv::OpLoopMerge, {merge, cont, 0});
   b_.op(spv::OpBranch, {s->kind == StmtKind::DoWhile ? body : check});
   b_.label(check);
-  if (s->kind != StmtKind::DoWhile && s->expr) {
-    uint32_t c = expr(s->expr.get());
+  if (s->kind != StmtKind::DoWhile && (s->expr || guard)) {
+    uint32_t c = s->expr ? expr(s->expr.get()) : 0;
+    if (guard) c = loopGuard(guard, c);
     b_.op(spv::OpBranchConditional, {c, body, merge});
   } else {
     b_.op(spv::OpBranch, {body});
@@ -170,12 +209,13 @@ void Lowerer::loop(const Stmt* s) {
   b_.label(cont);
   if (s->kind == StmtKind::DoWhile) {
     uint32_t c = expr(s->expr.get());
+    if (guard) c = loopGuard(guard, c);
     b_.op(spv::OpBranchConditional, {c, header, merge});
   } else {
     if (s->step) expr(s->step.get());
     b_.op(spv::OpBranch, {header});
   }
-  bool reached = broke || s->kind == StmtKind::DoWhile || (s->kind != StmtKind::DoWhile && s->expr);
+  bool reached = broke || guard || s->kind == StmtKind::DoWhile || (s->kind != StmtKind::DoWhile && s->expr);
   if (reached) b_.label(merge);
   else unreachableMerge(merge);
 }

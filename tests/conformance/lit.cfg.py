@@ -62,3 +62,26 @@ config.environment['LP_NUM_THREADS'] = '1'
 config.environment['CGVK_CONF_RECORDS'] = os.path.join(out, 'precision')
 if 'CGVK_DEVICE' in os.environ:
     config.environment['CGVK_DEVICE'] = os.environ['CGVK_DEVICE']
+
+# The device the tests run on, asked of cgvk-run once: %device is its name,
+# and tests about lavapipe say `REQUIRES: lavapipe` (docs/testing.md, "On a GPU").
+import json  # noqa: E402
+device_name = ''
+try:
+    os.makedirs(out, exist_ok=True)
+    probe = os.path.join(out, 'device_probe')
+    with open(probe + '.cg', 'w') as f:
+        f.write('float4 main(float4 p : POSITION) : POSITION { return p; }\n')
+    with open(probe + '.json', 'w') as f:
+        f.write('{"inputs": {"POSITION": [[0, 0, 0, 1]]}}\n')
+    env = dict(os.environ, **{k: config.environment[k] for k in ('VK_DRIVER_FILES', 'LP_NUM_THREADS')})
+    if 'CGVK_DEVICE' in config.environment:
+        env['CGVK_DEVICE'] = config.environment['CGVK_DEVICE']
+    answer = subprocess.run([cgvk_run, probe + '.cg', '--job', probe + '.json'], capture_output=True, text=True,
+                            timeout=60, env=env)
+    device_name = json.loads(answer.stdout)['device']
+except (OSError, subprocess.SubprocessError, ValueError, KeyError):
+    pass
+if 'llvmpipe' in device_name:
+    config.available_features.add('lavapipe')
+config.substitutions.append(('%device', device_name))
