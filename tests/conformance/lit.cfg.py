@@ -60,8 +60,11 @@ tool_paths.configure(config, lit_config)
 config.environment['VK_DRIVER_FILES'] = os.environ.get('VK_DRIVER_FILES', '/usr/share/vulkan/icd.d/lvp_icd.x86_64.json')
 config.environment['LP_NUM_THREADS'] = '1'
 config.environment['CGVK_CONF_RECORDS'] = os.path.join(out, 'precision')
-if 'CGVK_DEVICE' in os.environ:
-    config.environment['CGVK_DEVICE'] = os.environ['CGVK_DEVICE']
+# The device and the validation layer where the caller found them (a GPU
+# machine's carried layer is on VK_LAYER_PATH, not in the system's folders).
+for name in ('CGVK_DEVICE', 'VK_LAYER_PATH', 'VK_ADD_LAYER_PATH'):
+    if name in os.environ:
+        config.environment[name] = os.environ[name]
 
 # The device the tests run on, asked of cgvk-run once: %device is its name,
 # and tests about lavapipe say `REQUIRES: lavapipe` (docs/testing.md, "On a GPU").
