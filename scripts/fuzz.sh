@@ -4,7 +4,7 @@
 #   scripts/fuzz.sh [SECONDS] [TARGET...]
 #
 # SECONDS per target (default 3600); TARGETs among preprocess_parse, compile,
-# job, capi_names (default all, one after another). Builds them in build-fuzz with
+# job, capi_names, preset (default all, one after another). Builds them in build-fuzz with
 # clang-14 (CGVK_FUZZ_BUILD names another folder, e.g. build-asan). Each
 # target keeps its corpus in build-fuzz/fuzz/corpus/TARGET between runs,
 # seeded from the project's own programs; crashes land in
@@ -30,7 +30,7 @@ else
   if [[ $# -gt 0 ]]; then shift; fi
 fi
 targets=("$@")
-if [[ ${#targets[@]} -eq 0 ]]; then targets=(preprocess_parse compile job capi_names); fi
+if [[ ${#targets[@]} -eq 0 ]]; then targets=(preprocess_parse compile job capi_names preset); fi
 build=${CGVK_FUZZ_BUILD:-build-fuzz}
 
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCGVK_FUZZ=ON >/dev/null

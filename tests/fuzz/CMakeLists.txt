@@ -5,6 +5,7 @@
 #   fuzz_compile           raw bytes -> the whole compile; spirv-val is the oracle
 #   fuzz_job               raw bytes -> cgvk-run's job reader
 #   fuzz_capi_names        raw bytes -> the C API's name lookup and parameter iteration
+#   fuzz_preset            raw bytes -> the .cgp reader and the #pragma parameter scanner
 #
 # Each gets a seed corpus and the Cg dictionary, both made here at configure
 # time from the project's own files, and a smoke run in the test suite
@@ -96,6 +97,16 @@ foreach(job IN LISTS job_files)
   file(COPY ${job} DESTINATION ${CGVK_FUZZ_DIR}/seeds/job)
 endforeach()
 
+# Presets: the project's own (tests/preset/presets, the bad ones too) and
+# their passes' shaders, whose #pragma parameter lines the target scans.
+file(GLOB_RECURSE preset_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/preset/presets/*.cgp
+  ${PROJECT_SOURCE_DIR}/tests/preset/presets/*.cg)
+foreach(preset IN LISTS preset_files)
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/tests/preset/presets ${preset})
+  string(REPLACE "/" "_" name ${rel})
+  configure_file(${preset} ${CGVK_FUZZ_DIR}/seeds/preset/${name} COPYONLY)
+endforeach()
+
 # The C API's names: hand-written paths (tests/fuzz/seeds/capi_names) and
 # their own dictionary.
 file(GLOB name_seeds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/capi_names/*)
@@ -114,6 +125,7 @@ cgvk_fuzz_target(fuzz_preprocess_parse cgvk_compiler)
 cgvk_fuzz_target(fuzz_compile cgvk_compiler SPIRV-Tools-static)
 cgvk_fuzz_target(fuzz_job cgvk_job)
 cgvk_fuzz_target(fuzz_capi_names cgvk_cg)
+cgvk_fuzz_target(fuzz_preset cgvk_preset)
 
 # ---- Tests. Each target replays the inputs that once crashed it
 # (tests/fuzz/regressions/<target>/; the normal build replays them too, through
@@ -122,7 +134,7 @@ cgvk_fuzz_target(fuzz_capi_names cgvk_cg)
 # macro-expansion limit takes some 10 s under ASan on a loaded machine) or
 # 2 GiB of memory fails.
 set(common_flags -timeout=30 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1)
-foreach(target preprocess_parse compile job capi_names)
+foreach(target preprocess_parse compile job capi_names preset)
   set(dict ${CGVK_FUZZ_DIR}/cg.dict)
   if(target STREQUAL capi_names)
     set(dict ${CGVK_FUZZ_DIR}/capi_names.dict)
