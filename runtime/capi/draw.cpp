@@ -46,30 +46,37 @@ Param* textureParam(CGparameter handle) {
     setError(CG_INVALID_PARAMETER_TYPE_ERROR, q->name + " is not a sampler: only samplers take textures", ctx);
     return nullptr;
   }
-  SamplerDim dim = q->program->reflection().samplers[size_t(q->sampler)].dim;
-  if (dim != SamplerDim::Dim2D && dim != SamplerDim::Rect) {
-    setError(CG_INVALID_PARAMETER_TYPE_ERROR,
-             q->name + ": only sampler2D and samplerRECT parameters take textures yet", ctx);
-    return nullptr;
-  }
   return q;
 }
 
+// `layers` pictures of width x height texels, one after another in `rgba`.
+// Whether they fit the sampler (six square faces for a samplerCUBE, one row
+// for a sampler1D, ...) is checked when a draw binds them.
 template <typename T>
-void setTexture(CGparameter param, int width, int height, const T* rgba, float scale) {
+void setTexture(CGparameter param, int width, int height, int layers, const T* rgba, float scale) {
   Guard g(apiMutex());
   Param* q = textureParam(param);
   if (!q) return;
   Context* ctx = q->program->context;
   if (!checkSize(width, height, "a texture", ctx)) return;
+  if (layers < 1 || layers > 2048) {
+    setError(CG_INVALID_SIZE_ERROR, "a texture has 1 to 2048 layers; " + std::to_string(layers) + " given", ctx);
+    return;
+  }
   if (!rgba) {
     setError(CG_INVALID_POINTER_ERROR, "the texel pointer is NULL", ctx);
     return;
   }
   guarded(ctx, [&] {
-    TextureData texture{Image(uint32_t(width), uint32_t(height)), nextStamp()};
-    std::vector<float>& out = texture.image.data();
-    for (size_t i = 0; i < out.size(); ++i) out[i] = float(rgba[i]) * scale;
+    TextureData texture{{}, nextStamp()};
+    const size_t texels = size_t(width) * size_t(height) * 4;
+    for (int layer = 0; layer < layers; ++layer) {
+      Image picture{uint32_t(width), uint32_t(height)};
+      std::vector<float>& out = picture.data();
+      const T* in = rgba + texels * size_t(layer);
+      for (size_t i = 0; i < out.size(); ++i) out[i] = float(in[i]) * scale;
+      texture.pictures.push_back(std::move(picture));
+    }
     q->program->textures[size_t(q->sampler)] = std::move(texture);
   });
 }
@@ -109,7 +116,7 @@ void sendTextures(const Program& p, const Program& other, RenderProgram& render,
     for (size_t j = 0; j < theirs.size(); ++j)
       newerThere = newerThere || (theirs[j].path == samplers[i].path && other.textures[j].stamp > t.stamp);
     if (newerThere) continue;
-    render.setTexture(samplers[i].path, t.image);
+    render.setTexture(samplers[i].path, t.pictures, Sampling{});
     held.textures[i] = t.stamp;
   }
 }
@@ -267,11 +274,19 @@ void cgVKSetClearColor(CGcontext context, float red, float green, float blue, fl
 }
 
 void cgVKSetTextureParameter(CGparameter param, int width, int height, const float* rgba) {
-  setTexture(param, width, height, rgba, 1.0f);
+  setTexture(param, width, height, 1, rgba, 1.0f);
 }
 
 void cgVKSetTextureParameterub(CGparameter param, int width, int height, const unsigned char* rgba) {
-  setTexture(param, width, height, rgba, 1.0f / 255.0f);
+  setTexture(param, width, height, 1, rgba, 1.0f / 255.0f);
+}
+
+void cgVKSetTextureParameterLayers(CGparameter param, int width, int height, int layers, const float* rgba) {
+  setTexture(param, width, height, layers, rgba, 1.0f);
+}
+
+void cgVKSetTextureParameterLayersub(CGparameter param, int width, int height, int layers, const unsigned char* rgba) {
+  setTexture(param, width, height, layers, rgba, 1.0f / 255.0f);
 }
 
 void cgVKDrawPrograms(CGprogram vertex, CGprogram fragment, int vertexCount, CGenum primitive) {

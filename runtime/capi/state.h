@@ -70,7 +70,7 @@ struct InputBinding {
 
 // A texture given to a sampler parameter (cgVKSetTextureParameter).
 struct TextureData {
-  Image image;
+  std::vector<Image> pictures;  // one, or a 3D texture's slices, a cube's faces, an array's layers
   uint64_t stamp = 0;
 };
 

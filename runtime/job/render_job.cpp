@@ -170,7 +170,7 @@ int renderMain(const std::vector<std::string_view>& argv) {
   Job job;
   Primitive primitive = Primitive::Triangles;
   std::vector<uint32_t> indices;
-  std::vector<std::pair<std::string, std::string>> textures;
+  std::vector<std::pair<std::string, std::vector<std::string>>> textures;  // each sampler's pictures
   std::array<float, 4> clear{0, 0, 0, 0};
   try {
     std::ifstream in(args.job);
@@ -194,9 +194,17 @@ int renderMain(const std::vector<std::string_view>& argv) {
       if (!doc["textures"].is_object())
         throw JobError("'textures' expects an object of sampler names and image files");
       const auto base = std::filesystem::path(args.job).parent_path();
-      for (auto& [name, file] : doc["textures"].items()) {
-        if (!file.is_string()) throw JobError("texture '" + name + "' expects an image file name");
-        textures.emplace_back(name, (base / file.get<std::string>()).string());
+      // One file, or a list: a sampler3D's slices, a samplerCUBE's six
+      // faces (+X, -X, +Y, -Y, +Z, -Z), an array's layers.
+      for (auto& [name, files] : doc["textures"].items()) {
+        const std::string what = "texture '" + name + "' expects an image file name or a list of them";
+        std::vector<std::string> paths;
+        for (const json& file : files.is_array() ? files : json::array({files})) {
+          if (!file.is_string()) throw JobError(what);
+          paths.push_back((base / file.get<std::string>()).string());
+        }
+        if (paths.empty()) throw JobError(what);
+        textures.emplace_back(name, std::move(paths));
       }
     }
     if (doc.contains("clear")) {
@@ -235,7 +243,11 @@ int renderMain(const std::vector<std::string_view>& argv) {
       else if (in.integers) program->setInput(in.key, std::span<const int32_t>(in.ints), in.components);
       else program->setInput(in.key, std::span<const float>(in.floats), in.components);
     }
-    for (const auto& [name, file] : textures) program->setTexture(name, Image::load(file));
+    for (const auto& [name, files] : textures) {
+      std::vector<Image> pictures;
+      for (const std::string& file : files) pictures.push_back(Image::load(file));
+      program->setTexture(name, pictures, Sampling{});
+    }
     uint32_t count = job.vertexCount;
     if (!indices.empty()) {
       program->setIndices(indices);

@@ -8,22 +8,74 @@
 
 namespace cgvk::render {
 
+ImageShape samplerShape(SamplerDim dim, size_t images, uint32_t width, uint32_t height) {
+  ImageShape s;
+  auto count = [&](const char* what) {
+    return std::string(what) + " takes " + (dim == SamplerDim::Cube ? "six pictures" : "one picture") + "; " +
+           std::to_string(images) + " given";
+  };
+  switch (dim) {
+    case SamplerDim::Dim1D:
+    case SamplerDim::Array1D:
+      if (height != 1)
+        throw Error(std::string(dim == SamplerDim::Dim1D ? "a sampler1D" : "a sampler1DARRAY layer") +
+                    " texture is one row; the picture has " + std::to_string(height));
+      s.type = VK_IMAGE_TYPE_1D;
+      s.view = dim == SamplerDim::Dim1D ? VK_IMAGE_VIEW_TYPE_1D : VK_IMAGE_VIEW_TYPE_1D_ARRAY;
+      if (dim == SamplerDim::Dim1D && images != 1) throw Error(count("a sampler1D"));
+      s.layers = uint32_t(images);
+      break;
+    case SamplerDim::Dim2D:
+    case SamplerDim::Rect:
+      if (images != 1) throw Error(count(dim == SamplerDim::Rect ? "a samplerRECT" : "a sampler2D"));
+      break;
+    case SamplerDim::Dim3D:
+      s.type = VK_IMAGE_TYPE_3D;
+      s.view = VK_IMAGE_VIEW_TYPE_3D;
+      s.depth = uint32_t(images);
+      break;
+    case SamplerDim::Cube:
+      if (images != 6) throw Error(count("a samplerCUBE"));
+      if (width != height)
+        throw Error("a samplerCUBE's faces are square; they are " + std::to_string(width) + "x" + std::to_string(height));
+      s.view = VK_IMAGE_VIEW_TYPE_CUBE;
+      s.layers = 6;
+      s.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
+      break;
+    case SamplerDim::Array2D:
+      s.view = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+      s.layers = uint32_t(images);
+      break;
+  }
+  if (images == 0) throw Error("a texture needs at least one picture");
+  return s;
+}
+
 GpuImage::GpuImage(vk::VulkanDevice& device, const RenderApi& api, VkFormat format, uint32_t width, uint32_t height,
-                   VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t mipLevels)
+                   VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t mipLevels, const ImageShape& shape)
     : device_(&device), api_(&api), levels_(mipLevels), format_(format), aspect_(aspect), width_(width),
-      height_(height) {
+      height_(height), shape_(shape) {
   const VkPhysicalDeviceLimits& limits = device.limits();
-  if (width == 0 || height == 0 || width > limits.maxImageDimension2D || height > limits.maxImageDimension2D)
+  const uint32_t most = shape.type == VK_IMAGE_TYPE_1D   ? limits.maxImageDimension1D
+                        : shape.type == VK_IMAGE_TYPE_3D ? limits.maxImageDimension3D
+                        : shape.flags & VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT ? limits.maxImageDimensionCube
+                                                                            : limits.maxImageDimension2D;
+  if (width == 0 || height == 0 || width > most || height > most || shape.depth > most)
     throw Error("an image of " + std::to_string(width) + "x" + std::to_string(height) +
-                " pixels is outside the device's 1.." + std::to_string(limits.maxImageDimension2D));
+                (shape.depth > 1 ? "x" + std::to_string(shape.depth) : std::string()) +
+                " pixels is outside the device's 1.." + std::to_string(most));
+  if (shape.layers > limits.maxImageArrayLayers)
+    throw Error("an image of " + std::to_string(shape.layers) + " layers is more than the device's " +
+                std::to_string(limits.maxImageArrayLayers));
   try {
     VkImageCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO;
-    info.imageType = VK_IMAGE_TYPE_2D;
+    info.flags = shape.flags;
+    info.imageType = shape.type;
     info.format = format;
-    info.extent = {width, height, 1};
+    info.extent = {width, height, shape.depth};
     info.mipLevels = levels_;
-    info.arrayLayers = 1;
+    info.arrayLayers = shape.layers;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
@@ -41,9 +93,9 @@ GpuImage::GpuImage(vk::VulkanDevice& device, const RenderApi& api, VkFormat form
     VkImageViewCreateInfo view{};
     view.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
     view.image = image_;
-    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    view.viewType = shape.view;
     view.format = format;
-    view.subresourceRange = {aspect, 0, levels_, 0, 1};
+    view.subresourceRange = {aspect, 0, levels_, 0, shape.layers};
     vk::check(api.vkCreateImageView(device.handle(), &view, nullptr, &view_), "vkCreateImageView");
     if (levels_ > 1) {  // an attachment view has one level (Vulkan 1.3, 8.1 VUID-VkFramebufferCreateInfo)
       view.subresourceRange.levelCount = 1;
@@ -69,6 +121,7 @@ GpuImage& GpuImage::operator=(GpuImage&& other) noexcept {
     aspect_ = other.aspect_;
     width_ = other.width_;
     height_ = other.height_;
+    shape_ = other.shape_;
   }
   return *this;
 }
@@ -98,7 +151,7 @@ void GpuImage::transitionLevels(const vk::Api& vk, VkCommandBuffer cmd, uint32_t
   barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.image = image_;
-  barrier.subresourceRange = {aspect_, first, count, 0, 1};
+  barrier.subresourceRange = {aspect_, first, count, 0, shape_.layers};
   vk.vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
 }
 
@@ -138,6 +191,49 @@ void uploadImage(vk::VulkanDevice& device, const RenderApi& api, const GpuImage&
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {source.width(), source.height(), 1};
     api.vkCmdCopyBufferToImage(cmd, staging.handle(), image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    generateMipmaps(vk, api, cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                    VK_ACCESS_TRANSFER_WRITE_BIT);
+  });
+}
+
+void uploadLayers(vk::VulkanDevice& device, const RenderApi& api, const GpuImage& image,
+                  const std::vector<Image>& sources) {
+  const uint32_t w = image.width(), h = image.height();
+  const VkDeviceSize layerBytes = VkDeviceSize(w) * h * 4;
+  vk::Buffer staging(device, layerBytes * sources.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::Buffer::Access::Upload);
+  auto* out = reinterpret_cast<uint8_t*>(staging.data());
+  for (const Image& source : sources) {
+    if (source.width() != w || source.height() != h)
+      throw Error("a texture's pictures have one size: " + std::to_string(source.width()) + "x" +
+                  std::to_string(source.height()) + " after " + std::to_string(w) + "x" + std::to_string(h));
+    for (uint32_t y = 0; y < h; ++y)
+      for (uint32_t x = 0; x < w; ++x) {
+        auto p = source.pixel8(x, y);
+        for (int c = 0; c < 4; ++c) *out++ = p[c];
+      }
+  }
+  // A 3D image's slices are one region of its depth; layers one region each.
+  std::vector<VkBufferImageCopy> regions;
+  if (image.shape().type == VK_IMAGE_TYPE_3D) {
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {w, h, uint32_t(sources.size())};
+    regions.push_back(region);
+  } else {
+    for (uint32_t layer = 0; layer < sources.size(); ++layer) {
+      VkBufferImageCopy region{};
+      region.bufferOffset = layerBytes * layer;
+      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
+      region.imageExtent = {w, h, 1};
+      regions.push_back(region);
+    }
+  }
+  const vk::Api& vk = device.api();
+  device.submitAndWait([&](VkCommandBuffer cmd) {
+    image.transition(vk, cmd, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                     VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+    api.vkCmdCopyBufferToImage(cmd, staging.handle(), image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               uint32_t(regions.size()), regions.data());
     generateMipmaps(vk, api, cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
                     VK_ACCESS_TRANSFER_WRITE_BIT);
   });
@@ -209,6 +305,18 @@ Texture::Texture(vk::VulkanDevice& device, const RenderApi& api, const Image& so
   image_ = GpuImage(device, api, VK_FORMAT_R8G8B8A8_UNORM, source.width(), source.height(),
                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
   uploadImage(device, api, image_, source);
+  sampling.mipmaps = false;  // one level
+  sampler_ = samplers_.get(sampling);
+}
+
+Texture::Texture(vk::VulkanDevice& device, const RenderApi& api, SamplerDim dim, const std::vector<Image>& sources,
+                 Sampling sampling)
+    : samplers_(device, api) {
+  if (sources.empty()) throw Error("a texture needs at least one picture");
+  const uint32_t w = sources[0].width(), h = sources[0].height();
+  image_ = GpuImage(device, api, VK_FORMAT_R8G8B8A8_UNORM, w, h, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                    VK_IMAGE_ASPECT_COLOR_BIT, 1, samplerShape(dim, sources.size(), w, h));
+  uploadLayers(device, api, image_, sources);
   sampling.mipmaps = false;  // one level
   sampler_ = samplers_.get(sampling);
 }

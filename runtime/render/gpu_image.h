@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "cgvk/render.h"
 #include "render/render_api.h"
@@ -10,12 +11,30 @@
 
 namespace cgvk::render {
 
-// A 2D image in device memory with one view.
+// An image's dimension beyond a plain 2D one: 1D and 3D images, cube
+// faces and array layers (samplerShape gives a sampler's).
+struct ImageShape {
+  VkImageType type = VK_IMAGE_TYPE_2D;
+  VkImageViewType view = VK_IMAGE_VIEW_TYPE_2D;
+  uint32_t depth = 1;   // 3D: slices
+  uint32_t layers = 1;  // cube faces, array layers
+  VkImageCreateFlags flags = 0;
+};
+
+// The image a sampler of `dim` samples, made of `images` pictures of one
+// size (width x height): one for 1D (one row), 2D and RECT; the slices of a
+// 3D texture, nearest (r = 0) first; a cube's six faces in OpenGL's order
+// (+X, -X, +Y, -Y, +Z, -Z), square; an array's layers. Throws Error for a
+// count or size that does not fit.
+ImageShape samplerShape(SamplerDim dim, size_t images, uint32_t width, uint32_t height);
+
+// An image in device memory with one view.
 class GpuImage {
  public:
   GpuImage() = default;
   GpuImage(vk::VulkanDevice& device, const RenderApi& api, VkFormat format, uint32_t width, uint32_t height,
-           VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t mipLevels = 1);
+           VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t mipLevels = 1,
+           const ImageShape& shape = {});
   ~GpuImage() { release(); }
   GpuImage(GpuImage&& other) noexcept { *this = std::move(other); }
   GpuImage& operator=(GpuImage&& other) noexcept;
@@ -29,6 +48,7 @@ class GpuImage {
   VkFormat format() const { return format_; }
   uint32_t width() const { return width_; }
   uint32_t height() const { return height_; }
+  const ImageShape& shape() const { return shape_; }
   explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
 
   // Records a layout change; `src`/`dst` are the stages and accesses
@@ -56,6 +76,7 @@ class GpuImage {
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkImageAspectFlags aspect_ = 0;
   uint32_t width_ = 0, height_ = 0;
+  ImageShape shape_;
 };
 
 VkFormat vulkanFormat(ColorFormat format);
@@ -67,6 +88,10 @@ uint32_t mipLevelsFor(uint32_t width, uint32_t height);
 // program uploads an image without flipping it), fills the other levels
 // (generateMipmaps) and leaves the image in SHADER_READ_ONLY_OPTIMAL.
 void uploadImage(vk::VulkanDevice& device, const RenderApi& api, const GpuImage& image, const Image& source);
+// The same for every layer or slice of an image of one level, each from its
+// picture (samplerShape's order).
+void uploadLayers(vk::VulkanDevice& device, const RenderApi& api, const GpuImage& image,
+                  const std::vector<Image>& sources);
 
 // Records the levels below the first as successive linear halvings of it
 // (vkCmdBlitImage). Expects every level in `from`; leaves them all in
@@ -91,9 +116,13 @@ class SamplerCache {
 
 // A texture: an RGBA8 image filled from an Image, and its sampler (linear
 // filtering and repeat wrapping unless `sampling` says otherwise; no mipmaps).
+// With a dimension: the image a sampler of it samples, from its pictures
+// (samplerShape).
 class Texture {
  public:
   Texture(vk::VulkanDevice& device, const RenderApi& api, const Image& source, Sampling sampling = {});
+  Texture(vk::VulkanDevice& device, const RenderApi& api, SamplerDim dim, const std::vector<Image>& sources,
+          Sampling sampling = {});
   Texture(const Texture&) = delete;
   Texture& operator=(const Texture&) = delete;
 

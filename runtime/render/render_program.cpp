@@ -80,6 +80,7 @@ class VulkanRenderProgram final : public RenderProgram {
   void setIndices(std::span<const uint32_t> indices) override;
   using RenderProgram::setTexture;
   void setTexture(std::string_view samplerPath, const Image& image, Sampling sampling) override;
+  void setTexture(std::string_view samplerPath, const std::vector<Image>& pictures, Sampling sampling) override;
   void setTexture(std::string_view samplerPath, std::shared_ptr<RenderTarget> target, Sampling sampling) override;
   Image draw(Primitive primitive, uint32_t count, uint32_t width, uint32_t height,
              std::array<float, 4> clear) override;
@@ -153,8 +154,6 @@ VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> devic
     set.stage = s == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
     if (r.uniformBlockSize > 0) set.uniformBinding = int32_t(r.uniformBinding);
     for (const Sampler& smp : r.samplers) {
-      if (smp.dim != SamplerDim::Dim2D && smp.dim != SamplerDim::Rect)
-        throw Error("sampler '" + smp.path + "': only sampler2D and samplerRECT can be bound to images yet");
       if (smp.shadow) throw Error("sampler '" + smp.path + "': shadow (depth-compare) textures are not supported yet");
       set.samplerBindings.push_back(smp.binding);
     }
@@ -276,12 +275,27 @@ void VulkanRenderProgram::bindSampler(std::string_view path, const std::shared_p
 }
 
 void VulkanRenderProgram::setTexture(std::string_view path, const Image& image, Sampling sampling) {
+  setTexture(path, std::vector<Image>{image}, sampling);
+}
+
+void VulkanRenderProgram::setTexture(std::string_view path, const std::vector<Image>& pictures, Sampling sampling) {
   device_->checkValidation("a previous call");
-  bool named = false;
+  const Sampler* named = nullptr;
   for (const StageState& s : stages_)
-    for (const Sampler& smp : s.module.reflection.samplers) named = named || smp.path == path;
+    for (const Sampler& smp : s.module.reflection.samplers)
+      if (smp.path == path && !named) named = &smp;
   if (!named) bindSampler(path, nullptr, VK_NULL_HANDLE, VK_NULL_HANDLE);  // throws, naming the samplers
-  auto texture = std::make_shared<render::Texture>(*device_, api_, image, sampling);
+  std::shared_ptr<render::Texture> texture;
+  try {
+    // 2D pictures keep the path with mipmaps; the shape checks the count.
+    if (pictures.empty()) throw Error("a texture needs at least one picture");
+    render::samplerShape(named->dim, pictures.size(), pictures[0].width(), pictures[0].height());
+    texture = named->dim == SamplerDim::Dim2D || named->dim == SamplerDim::Rect
+                  ? std::make_shared<render::Texture>(*device_, api_, pictures[0], sampling)
+                  : std::make_shared<render::Texture>(*device_, api_, named->dim, pictures, sampling);
+  } catch (const Error& e) {
+    throw Error("sampler '" + std::string(path) + "': " + e.what());
+  }
   bindSampler(path, texture, texture->view(), texture->sampler());
   device_->checkValidation("texture upload");
 }
@@ -292,6 +306,10 @@ void VulkanRenderProgram::setTexture(std::string_view path, std::shared_ptr<Rend
   if (!vkTarget) throw Error("sampler '" + std::string(path) + "': no render target given");
   if (&vkTarget->device() != device_.get())
     throw Error("sampler '" + std::string(path) + "': the render target belongs to another device");
+  for (const StageState& s : stages_)
+    for (const Sampler& smp : s.module.reflection.samplers)
+      if (smp.path == path && smp.dim != SamplerDim::Dim2D && smp.dim != SamplerDim::Rect)
+        throw Error("sampler '" + std::string(path) + "': a render target is a 2D picture; this sampler is not a sampler2D or samplerRECT");
   sampling.mipmaps = sampling.mipmaps && vkTarget->mipmapped();
   VkSampler sampler = samplers_.get(sampling);
   bindSampler(path, std::shared_ptr<const RenderTarget>(std::move(target)), vkTarget->image().view(), sampler);

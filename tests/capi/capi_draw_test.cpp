@@ -83,6 +83,43 @@ TEST_F(CgDrawTest, TexturedQuadShowsEachTexelAtItsPixel) {
   for (float x : px) EXPECT_NEAR(x, 0.5f, 1.0f / 255);  // the texture itself is 8-bit
 }
 
+// A samplerCUBE from six 1x1 layers in OpenGL's face order: a direction
+// along each axis reads its face's texel (the face's centre, where linear
+// filtering is the texel); five layers fail the draw, naming the sampler.
+TEST_F(CgDrawTest, CubeTextureFromSixLayers) {
+  CGprogram v = vertex(), f = fragment(R"(
+float4 main(float2 uv : TEXCOORD0, uniform samplerCUBE env, uniform float3 dir) : COLOR { return texCUBE(env, dir); })");
+  ASSERT_TRUE(v && f);
+  const float white[4] = {1, 1, 1, 1};
+  bindQuad(v, white);
+  unsigned char faces[6 * 4];
+  for (int i = 0; i < 6; ++i) {
+    faces[i * 4] = static_cast<unsigned char>(40 * i + 20);
+    faces[i * 4 + 1] = static_cast<unsigned char>(230 - 40 * i);
+    faces[i * 4 + 2] = static_cast<unsigned char>(60 + 30 * i);
+    faces[i * 4 + 3] = 255;
+  }
+  cgVKSetTextureParameterLayersub(named(f, "env"), 1, 1, 6, faces);
+  EXPECT_NO_CG_ERROR();
+  cgVKSetFramebufferSize(ctx, 2, 2);
+  const float axes[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int i = 0; i < 6; ++i) {
+    cgSetParameter3fv(named(f, "dir"), axes[i]);
+    cgVKDrawProgramsIndexed(v, f, 6, kQuadIndices, CG_TRIANGLE);
+    EXPECT_NO_CG_ERROR();
+    unsigned char got[2 * 2 * 4];
+    cgVKReadPixelsub(ctx, got);
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(got[c], faces[i * 4 + c]) << "face " << i << " byte " << c;
+  }
+  cgVKSetTextureParameterLayersub(named(f, "env"), 1, 1, 5, faces);
+  EXPECT_NO_CG_ERROR();
+  CGerror e = CG_NO_ERROR;
+  cgVKDrawProgramsIndexed(v, f, 6, kQuadIndices, CG_TRIANGLE);
+  std::string why = cgGetLastErrorString(&e);
+  EXPECT_NE(e, CG_NO_ERROR);
+  EXPECT_NE(why.find("sampler 'env': a samplerCUBE takes six pictures; 5 given"), std::string::npos) << why;
+}
+
 TEST_F(CgDrawTest, ClearColourAndCoverage) {
   CGprogram v = vertex(), f = fragment(kFlat);
   ASSERT_TRUE(v && f);
@@ -247,8 +284,12 @@ TEST_F(CgDrawTest, DrawingMisuse) {
   CGprogram cube = fragment(R"(
 float4 main(float3 d : TEXCOORD0, uniform samplerCUBE env) : COLOR { return texCUBE(env, d); })");
   ASSERT_TRUE(cube);
-  cgVKSetTextureParameter(named(cube, "env"), 2, 2, buffer);
-  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_TYPE_ERROR);
+  cgVKSetTextureParameter(named(cube, "env"), 2, 2, buffer);  // taken; the draw checks the face count
+  EXPECT_NO_CG_ERROR();
+  cgVKSetTextureParameterLayers(named(cube, "env"), 2, 2, 0, buffer);
+  EXPECT_CG_ERROR(CG_INVALID_SIZE_ERROR);
+  cgVKSetTextureParameterLayersub(named(cube, "env"), 2, 2, 6, nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_POINTER_ERROR);
   CGparameter uniform = named(cube, "env");
   cgDestroyProgram(cube);
   cgVKSetTextureParameter(uniform, 2, 2, buffer);  // stale

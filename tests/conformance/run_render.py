@@ -79,7 +79,9 @@ def parse(path):
             job.setdefault(key, value)
     if job.get('textures'):  # texture files are named relative to the test's folder
         folder = os.path.dirname(os.path.abspath(path))
-        job['textures'] = {k: os.path.join(folder, v) for k, v in job['textures'].items()}
+        # A file, or a list of them (slices, cube faces, layers).
+        job['textures'] = {k: [os.path.join(folder, f) for f in v] if isinstance(v, list) else os.path.join(folder, v)
+                           for k, v in job['textures'].items()}
     return job, expects, lets, size
 
 

@@ -121,11 +121,21 @@ CG_API void CGENTRY cgVKSetClearColor(CGcontext context, float red, float green,
 
 /* Gives a sampler2D or samplerRECT parameter a texture: width x height RGBA
  * texels, the top row first (texture coordinate v = 0), 4 floats (0..1) or
- * 4 bytes per texel. The texels are copied at once; the texture is sampled
- * with linear filtering and repeat wrapping. The analogue of
- * cgGLSetTextureParameter, taking pixels instead of a texture object. */
+ * 4 bytes per texel; a sampler1D takes one row (height 1). The texels are
+ * copied at once; the texture is sampled with linear filtering and repeat
+ * wrapping. The analogue of cgGLSetTextureParameter, taking pixels instead
+ * of a texture object. */
 CG_API void CGENTRY cgVKSetTextureParameter(CGparameter param, int width, int height, const float *rgba);
 CG_API void CGENTRY cgVKSetTextureParameterub(CGparameter param, int width, int height, const unsigned char *rgba);
+/* The same with `layers` pictures of width x height texels, one after
+ * another: a sampler3D's slices (the first at r = 0), a samplerCUBE's six
+ * square faces in OpenGL's order (+X, -X, +Y, -Y, +Z, -Z), a
+ * sampler1DARRAY's or sampler2DARRAY's layers. A count or size that does
+ * not fit the sampler fails the draw that binds it, naming the sampler. */
+CG_API void CGENTRY cgVKSetTextureParameterLayers(CGparameter param, int width, int height, int layers,
+                                                  const float *rgba);
+CG_API void CGENTRY cgVKSetTextureParameterLayersub(CGparameter param, int width, int height, int layers,
+                                                    const unsigned char *rgba);
 
 /* Draws `vertexCount` vertices (at least 1) through the vertex program
  * `vertex` (spirvv) and the fragment program `fragment` (spirvf) of one

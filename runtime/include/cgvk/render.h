@@ -154,11 +154,16 @@ class RenderProgram {
                         uint32_t componentsPerVertex) = 0;
   // Draws indexed from now on (an empty span goes back to non-indexed).
   virtual void setIndices(std::span<const uint32_t> indices) = 0;
-  // Binds a sampler of either program (sampler2D or samplerRECT) to a copy
-  // of `image`, sampled with linear filtering and repeat wrapping unless
-  // `sampling` says otherwise.
+  // Binds a sampler of either program to a copy of `image`, sampled with
+  // linear filtering and repeat wrapping unless `sampling` says otherwise:
+  // a sampler2D or samplerRECT, or a sampler1D given one row.
   void setTexture(std::string_view samplerPath, const Image& image) { setTexture(samplerPath, image, Sampling{}); }
   virtual void setTexture(std::string_view samplerPath, const Image& image, Sampling sampling) = 0;
+  // Binds a sampler of any dimension to pictures of one size: a sampler3D's
+  // slices (the first at r = 0), a samplerCUBE's six faces in OpenGL's order
+  // (+X, -X, +Y, -Y, +Z, -Z; each face's top row first, as OpenGL uploads
+  // them), an array's layers, or the one picture of the others.
+  virtual void setTexture(std::string_view samplerPath, const std::vector<Image>& pictures, Sampling sampling) = 0;
   // Binds a sampler to a target (kept alive while bound), as it is when
   // drawn: later draws into the target show in this program's next draw.
   virtual void setTexture(std::string_view samplerPath, std::shared_ptr<RenderTarget> target,

@@ -1,0 +1,88 @@
+// sampler1D, sampler3D and samplerCUBE through RenderProgram::setTexture,
+// each pixel checked against the picture the host made: every lookup is at
+// a texel's centre (a cube face's centre), where linear filtering returns
+// the texel itself.
+#include "render_fixture.h"
+
+namespace cgvk::test {
+namespace {
+
+using Rgba8 = std::array<uint8_t, 4>;
+
+// The statement throws cgvk::Error whose message holds `part`.
+#define CGVK_EXPECT_RENDER_ERROR(statement, part)                                       \
+  do {                                                                                  \
+    try {                                                                               \
+      statement;                                                                        \
+      ADD_FAILURE() << "expected an Error containing '" << (part) << "'";               \
+    } catch (const Error& e) {                                                          \
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();       \
+    }                                                                                   \
+  } while (0)
+
+std::shared_ptr<RenderProgram> kinds(const char* fragmentEntry) {
+  auto p = RenderProgram::fromFiles(renderDevice(), programPath("kinds.cg"), "kindsV", programPath("kinds.cg"),
+                                    fragmentEntry);
+  p->setInput("POSITION", rect(-1, -1, 1, 1), 4);
+  p->setInput("TEXCOORD0", std::vector<float>{0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1}, 2);
+  return p;
+}
+
+// A 1x1 picture of one colour, from bytes.
+Image solid(Rgba8 c) {
+  Image img(1, 1);
+  img.setPixel(0, 0, {c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, c[3] / 255.0f});
+  return img;
+}
+
+Rgba8 colour(int i) { return Rgba8{uint8_t(40 * i + 20), uint8_t(230 - 40 * i), uint8_t(60 + 30 * i), 255}; }
+
+TEST(TextureKinds, CubeFacesInOpenGlOrder) {
+  auto p = kinds("cubeF");
+  std::vector<Image> faces;
+  for (int i = 0; i < 6; ++i) faces.push_back(solid(colour(i)));
+  p->setTexture("env", faces, Sampling{});
+  Image img = p->draw(Primitive::Triangles, 6, 6, 2);
+  for (uint32_t y = 0; y < 2; ++y)
+    for (uint32_t x = 0; x < 6; ++x) EXPECT_EQ(img.pixel8(x, y), colour(int(x))) << x << "," << y;
+}
+
+TEST(TextureKinds, VolumeSlicesNearestFirst) {
+  auto p = kinds("volumeF");
+  std::vector<Image> slices;
+  for (int k = 0; k < 5; ++k) slices.push_back(solid(colour(k)));
+  p->setTexture("volume", slices, Sampling{});
+  p->setUniform("slices", {5.0f});
+  Image img = p->draw(Primitive::Triangles, 6, 5, 1);
+  for (uint32_t x = 0; x < 5; ++x) EXPECT_EQ(img.pixel8(x, 0), colour(int(x))) << x;
+}
+
+TEST(TextureKinds, OneRowForSampler1D) {
+  auto p = kinds("rampF");
+  Image row(4, 1);
+  for (uint32_t i = 0; i < 4; ++i) {
+    Rgba8 c = colour(int(i));
+    row.setPixel(i, 0, {c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1});
+  }
+  p->setTexture("ramp", row);
+  Image img = p->draw(Primitive::Triangles, 6, 4, 3);
+  for (uint32_t y = 0; y < 3; ++y)
+    for (uint32_t x = 0; x < 4; ++x) EXPECT_EQ(img.pixel8(x, y), colour(int(x))) << x << "," << y;
+}
+
+TEST(TextureKinds, PicturesThatDoNotFitAreNamed) {
+  auto cube = kinds("cubeF");
+  std::vector<Image> five(5, solid(colour(0)));
+  CGVK_EXPECT_RENDER_ERROR(cube->setTexture("env", five, Sampling{}), "sampler 'env': a samplerCUBE takes six pictures; 5 given");
+  std::vector<Image> oblong(6, Image(2, 1));
+  CGVK_EXPECT_RENDER_ERROR(cube->setTexture("env", oblong, Sampling{}), "a samplerCUBE's faces are square; they are 2x1");
+  auto ramp = kinds("rampF");
+  CGVK_EXPECT_RENDER_ERROR(ramp->setTexture("ramp", Image(4, 2)), "sampler 'ramp': a sampler1D texture is one row; the picture has 2");
+  auto volume = kinds("volumeF");
+  std::vector<Image> mixed = {Image(1, 1), Image(2, 2)};
+  CGVK_EXPECT_RENDER_ERROR(volume->setTexture("volume", mixed, Sampling{}), "a texture's pictures have one size: 2x2 after 1x1");
+  CGVK_EXPECT_RENDER_ERROR(volume->setTexture("volume", std::vector<Image>{}, Sampling{}), "a texture needs at least one picture");
+}
+
+}  // namespace
+}  // namespace cgvk::test
