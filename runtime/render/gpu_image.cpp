@@ -278,8 +278,8 @@ SamplerCache::~SamplerCache() {
   for (auto& [key, sampler] : samplers_) api_.vkDestroySampler(device_.handle(), sampler, nullptr);
 }
 
-VkSampler SamplerCache::get(const Sampling& s) {
-  const uint32_t key = uint32_t(s.filter) | uint32_t(s.wrap) << 4 | uint32_t(s.mipmaps) << 8;
+VkSampler SamplerCache::get(const Sampling& s, bool compare) {
+  const uint32_t key = uint32_t(s.filter) | uint32_t(s.wrap) << 4 | uint32_t(s.mipmaps) << 8 | uint32_t(compare) << 9;
   for (auto& [k, sampler] : samplers_)
     if (k == key) return sampler;
   static const VkSamplerAddressMode kModes[] = {VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
@@ -294,6 +294,8 @@ VkSampler SamplerCache::get(const Sampling& s) {
   info.addressModeU = info.addressModeV = info.addressModeW = kModes[size_t(s.wrap)];
   info.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
   info.maxLod = s.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f;
+  info.compareEnable = compare ? VK_TRUE : VK_FALSE;
+  info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
   VkSampler sampler = VK_NULL_HANDLE;
   vk::check(api_.vkCreateSampler(device_.handle(), &info, nullptr, &sampler), "vkCreateSampler");
   samplers_.emplace_back(key, sampler);
@@ -307,6 +309,33 @@ Texture::Texture(vk::VulkanDevice& device, const RenderApi& api, const Image& so
   uploadImage(device, api, image_, source);
   sampling.mipmaps = false;  // one level
   sampler_ = samplers_.get(sampling);
+}
+
+std::shared_ptr<Texture> Texture::shadowMap(vk::VulkanDevice& device, const RenderApi& api, const Image& depths,
+                                            Sampling sampling) {
+  auto t = std::shared_ptr<Texture>(new Texture(device, api));
+  t->image_ = GpuImage(device, api, VK_FORMAT_D32_SFLOAT, depths.width(), depths.height(),
+                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+  vk::Buffer staging(device, VkDeviceSize(depths.width()) * depths.height() * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                     vk::Buffer::Access::Upload);
+  auto* out = reinterpret_cast<float*>(staging.data());
+  for (uint32_t y = 0; y < depths.height(); ++y)
+    for (uint32_t x = 0; x < depths.width(); ++x) *out++ = std::clamp(depths.pixel(x, y)[0], 0.0f, 1.0f);
+  const vk::Api& vk = device.api();
+  const GpuImage& image = t->image_;
+  device.submitAndWait([&](VkCommandBuffer cmd) {
+    image.transition(vk, cmd, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                     VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+    region.imageExtent = {depths.width(), depths.height(), 1};
+    api.vkCmdCopyBufferToImage(cmd, staging.handle(), image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    generateMipmaps(vk, api, cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                    VK_ACCESS_TRANSFER_WRITE_BIT);
+  });
+  sampling.mipmaps = false;
+  t->sampler_ = t->samplers_.get(sampling, true);
+  return t;
 }
 
 Texture::Texture(vk::VulkanDevice& device, const RenderApi& api, SamplerDim dim, const std::vector<Image>& sources,

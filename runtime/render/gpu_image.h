@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "cgvk/render.h"
@@ -106,7 +107,9 @@ class SamplerCache {
   ~SamplerCache();
   SamplerCache(const SamplerCache&) = delete;
   SamplerCache& operator=(const SamplerCache&) = delete;
-  VkSampler get(const Sampling& sampling);
+  // With `compare`, a depth-compare sampler: a lookup gives 1 where its
+  // reference is at most the texel's depth (OpenGL's GL_LEQUAL), else 0.
+  VkSampler get(const Sampling& sampling, bool compare = false);
 
  private:
   vk::VulkanDevice& device_;
@@ -123,6 +126,10 @@ class Texture {
   Texture(vk::VulkanDevice& device, const RenderApi& api, const Image& source, Sampling sampling = {});
   Texture(vk::VulkanDevice& device, const RenderApi& api, SamplerDim dim, const std::vector<Image>& sources,
           Sampling sampling = {});
+  // A shadow map for a depth-compare sampler: a 32-bit depth image holding
+  // each pixel's red value, sampled with comparison (SamplerCache::get).
+  static std::shared_ptr<Texture> shadowMap(vk::VulkanDevice& device, const RenderApi& api, const Image& depths,
+                                            Sampling sampling = {});
   Texture(const Texture&) = delete;
   Texture& operator=(const Texture&) = delete;
 
@@ -130,6 +137,7 @@ class Texture {
   VkSampler sampler() const { return sampler_; }
 
  private:
+  Texture(vk::VulkanDevice& device, const RenderApi& api) : samplers_(device, api) {}  // shadowMap fills it
   GpuImage image_;
   SamplerCache samplers_;
   VkSampler sampler_ = VK_NULL_HANDLE;

@@ -154,7 +154,8 @@ VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> devic
     set.stage = s == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
     if (r.uniformBlockSize > 0) set.uniformBinding = int32_t(r.uniformBinding);
     for (const Sampler& smp : r.samplers) {
-      if (smp.shadow) throw Error("sampler '" + smp.path + "': shadow (depth-compare) textures are not supported yet");
+      if (smp.shadow && smp.dim != SamplerDim::Dim2D && smp.dim != SamplerDim::Rect)
+        throw Error("sampler '" + smp.path + "': shadow (depth-compare) textures are 2D or RECT yet");
       set.samplerBindings.push_back(smp.binding);
     }
     desc.sets.push_back(set);
@@ -290,7 +291,9 @@ void VulkanRenderProgram::setTexture(std::string_view path, const std::vector<Im
     // 2D pictures keep the path with mipmaps; the shape checks the count.
     if (pictures.empty()) throw Error("a texture needs at least one picture");
     render::samplerShape(named->dim, pictures.size(), pictures[0].width(), pictures[0].height());
-    texture = named->dim == SamplerDim::Dim2D || named->dim == SamplerDim::Rect
+    // A depth-compare sampler's picture holds depths in its red channel.
+    texture = named->shadow ? render::Texture::shadowMap(*device_, api_, pictures[0], sampling)
+              : named->dim == SamplerDim::Dim2D || named->dim == SamplerDim::Rect
                   ? std::make_shared<render::Texture>(*device_, api_, pictures[0], sampling)
                   : std::make_shared<render::Texture>(*device_, api_, named->dim, pictures, sampling);
   } catch (const Error& e) {
@@ -308,8 +311,9 @@ void VulkanRenderProgram::setTexture(std::string_view path, std::shared_ptr<Rend
     throw Error("sampler '" + std::string(path) + "': the render target belongs to another device");
   for (const StageState& s : stages_)
     for (const Sampler& smp : s.module.reflection.samplers)
-      if (smp.path == path && smp.dim != SamplerDim::Dim2D && smp.dim != SamplerDim::Rect)
-        throw Error("sampler '" + std::string(path) + "': a render target is a 2D picture; this sampler is not a sampler2D or samplerRECT");
+      if (smp.path == path && ((smp.dim != SamplerDim::Dim2D && smp.dim != SamplerDim::Rect) || smp.shadow))
+        throw Error("sampler '" + std::string(path) +
+                    "': a render target is a 2D colour picture; this sampler is not a sampler2D or samplerRECT of colours");
   sampling.mipmaps = sampling.mipmaps && vkTarget->mipmapped();
   VkSampler sampler = samplers_.get(sampling);
   bindSampler(path, std::shared_ptr<const RenderTarget>(std::move(target)), vkTarget->image().view(), sampler);

@@ -120,6 +120,31 @@ float4 main(float2 uv : TEXCOORD0, uniform samplerCUBE env, uniform float3 dir) 
   EXPECT_NE(why.find("sampler 'env': a samplerCUBE takes six pictures; 5 given"), std::string::npos) << why;
 }
 
+// A depth-compare sampler (tex2D with a reference) takes its depths from the
+// texels' red channel: 1 where the reference is at most the depth, else 0.
+TEST_F(CgDrawTest, ShadowMapFromTheRedChannel) {
+  CGprogram v = vertex(), f = fragment(R"(
+float4 main(float2 uv : TEXCOORD0, uniform sampler2D depth, uniform float ref) : COLOR {
+  return tex2D(depth, float3(uv, ref));
+})");
+  ASSERT_TRUE(v && f);
+  const float white[4] = {1, 1, 1, 1};
+  bindQuad(v, white);
+  const float depths[4 * 4] = {0.25f, 0, 0, 1, 0.75f, 0, 0, 1, 0.5f, 0, 0, 1, 1.0f, 0, 0, 1};  // 2x2
+  cgVKSetTextureParameter(named(f, "depth"), 2, 2, depths);
+  cgVKSetFramebufferSize(ctx, 2, 2);
+  cgSetParameter1f(named(f, "ref"), 0.6f);
+  cgVKDrawProgramsIndexed(v, f, 6, kQuadIndices, CG_TRIANGLE);
+  EXPECT_NO_CG_ERROR();
+  unsigned char got[2 * 2 * 4];
+  cgVKReadPixelsub(ctx, got);
+  for (int i = 0; i < 4; ++i) {
+    const unsigned char lit = 0.6f <= depths[i * 4] ? 255 : 0;
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(got[i * 4 + c], lit) << "pixel " << i;
+    EXPECT_EQ(got[i * 4 + 3], 255) << "pixel " << i;
+  }
+}
+
 TEST_F(CgDrawTest, ClearColourAndCoverage) {
   CGprogram v = vertex(), f = fragment(kFlat);
   ASSERT_TRUE(v && f);

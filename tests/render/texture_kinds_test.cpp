@@ -70,6 +70,24 @@ TEST(TextureKinds, OneRowForSampler1D) {
     for (uint32_t x = 0; x < 4; ++x) EXPECT_EQ(img.pixel8(x, y), colour(int(x))) << x << "," << y;
 }
 
+// A shadow map takes its depths from the picture's red channel; a lookup
+// is 1 where the reference is at most the depth (LEQUAL), else 0.
+TEST(TextureKinds, ShadowMapComparesWithTheRedChannel) {
+  auto p = kinds("shadowF");
+  Image depths(4, 1);
+  const float d[4] = {0.1f, 0.3f, 0.5f, 0.7f};
+  for (uint32_t i = 0; i < 4; ++i) depths.setPixel(i, 0, {d[i], 0.9f, 0.9f, 1});
+  p->setTexture("depth", depths);
+  for (float ref : {0.0f, 0.3f, 0.45f, 0.8f}) {
+    p->setUniform("ref", {ref});
+    Image img = p->draw(Primitive::Triangles, 6, 4, 1);
+    for (uint32_t x = 0; x < 4; ++x) {
+      const uint8_t lit = ref <= d[x] ? 255 : 0;
+      EXPECT_EQ(img.pixel8(x, 0), (Rgba8{lit, lit, lit, 255})) << "texel " << x << ", reference " << ref;
+    }
+  }
+}
+
 TEST(TextureKinds, PicturesThatDoNotFitAreNamed) {
   auto cube = kinds("cubeF");
   std::vector<Image> five(5, solid(colour(0)));
