@@ -41,17 +41,18 @@ const std::shared_ptr<Device>& contextDevice(Context& c) {
   return c.device;
 }
 
-bool checkLayout(Param* q, int fsize, int stride, const void* data, uint32_t components) {
+bool checkLayout(Param* q, int fsize, int stride, const void* data, uint32_t components, const char* unit) {
   Context* ctx = q->program->context;
   if (fsize < 1 || uint32_t(fsize) > components) {
     setError(CG_INVALID_PARAMETER_ERROR,
-             q->name + " takes 1 to " + std::to_string(components) + " floats per vertex, not " + std::to_string(fsize),
+             q->name + " takes 1 to " + std::to_string(components) + " " + unit + " per vertex, not " +
+                 std::to_string(fsize),
              ctx);
     return false;
   }
   if (stride < 0 || (stride != 0 && size_t(stride) < size_t(fsize) * sizeof(float))) {
     setError(CG_INVALID_PARAMETER_ERROR,
-             "stride " + std::to_string(stride) + " is less than " + std::to_string(fsize) + " floats", ctx);
+             "stride " + std::to_string(stride) + " is less than " + std::to_string(fsize) + " " + unit, ctx);
     return false;
   }
   if (!data) {
@@ -152,7 +153,9 @@ const char* cgVKGetDeviceString(CGcontext context) {
   return c->deviceName.c_str();
 }
 
-void cgVKSetParameterPointer(CGparameter param, int fsize, int stride, const float* data) {
+namespace {
+
+void setPointer(CGparameter param, int size, int stride, const void* data, ScalarKind kind, const char* unit) {
   Guard g(apiMutex());
   Param* q = findParam(param);
   if (!q) return;
@@ -160,8 +163,22 @@ void cgVKSetParameterPointer(CGparameter param, int fsize, int stride, const flo
     setError(CG_INVALID_PARAMETER_ERROR, q->name + " is not a varying input", q->program->context);
     return;
   }
-  if (!checkLayout(q, fsize, stride, data, q->type.components())) return;
-  q->program->bindings[q->input] = InputBinding{data, fsize, stride, nextStamp()};
+  if (!checkLayout(q, size, stride, data, q->type.components(), unit)) return;
+  q->program->bindings[q->input] = InputBinding{data, size, stride, nextStamp(), kind};
+}
+
+}  // namespace
+
+void cgVKSetParameterPointer(CGparameter param, int fsize, int stride, const float* data) {
+  setPointer(param, fsize, stride, data, ScalarKind::Float, "floats");
+}
+
+void cgVKSetParameterPointeri(CGparameter param, int isize, int stride, const int* data) {
+  setPointer(param, isize, stride, data, ScalarKind::Int, "ints");
+}
+
+void cgVKSetParameterPointerui(CGparameter param, int usize, int stride, const unsigned int* data) {
+  setPointer(param, usize, stride, data, ScalarKind::UInt, "unsigned ints");
 }
 
 void cgVKSetRunMode(CGcontext context, CGVKenum mode) {

@@ -62,10 +62,11 @@ uint64_t nextStamp();
 
 // Host data bound to a varying input with cgVKSetParameterPointer.
 struct InputBinding {
-  const float* data = nullptr;
-  int fsize = 0;
-  int stride = 0;  // bytes
+  const void* data = nullptr;  // floats, ints or unsigned ints, as `kind` says
+  int fsize = 0;               // values a vertex
+  int stride = 0;              // bytes
   uint64_t stamp = 0;
+  ScalarKind kind = ScalarKind::Float;
 };
 
 // A texture given to a sampler parameter (cgVKSetTextureParameter).
@@ -183,8 +184,10 @@ const std::shared_ptr<Device>& contextDevice(Context& context);
 // Runs `body`, turning the runtime's exceptions into Cg errors; false when
 // it threw (cgvk.cpp).
 bool guarded(Context* context, const std::function<void()>& body);
-// Checks an fsize/stride/pointer triple of the cgVK calls (cgvk.cpp).
-bool checkLayout(Param* param, int fsize, int stride, const void* data, uint32_t components);
+// Checks an fsize/stride/pointer triple of the cgVK calls (cgvk.cpp): `fsize`
+// values of 4 bytes (`unit` names them in messages) a vertex.
+bool checkLayout(Param* param, int fsize, int stride, const void* data, uint32_t components,
+                 const char* unit = "floats");
 // Builds a compiled program's parameters from its reflection (params.cpp).
 void buildParams(Program& program);
 // Compiles the program; false (with the error recorded) on failure (programs.cpp).

@@ -42,6 +42,16 @@ void sendUniforms(const Program& p, Target& target, Uploaded& held, Skip skip) {
   }
 }
 
+// An integer binding's `count` vertices, packed, to `target`'s integer setInput.
+template <typename T, typename Target>
+void sendIntegers(Target& target, const std::string& name, const InputBinding& b, uint32_t count) {
+  const size_t packedStride = size_t(b.fsize) * sizeof(T), stride = b.stride ? size_t(b.stride) : packedStride;
+  std::vector<T> packed(size_t(count) * size_t(b.fsize));
+  const auto* bytes = static_cast<const unsigned char*>(b.data);
+  for (size_t v = 0; v < count; ++v) std::memcpy(&packed[v * size_t(b.fsize)], bytes + v * stride, packedStride);
+  target.setInput(name, std::span<const T>(packed), uint32_t(b.fsize));
+}
+
 // Sends each input bound since `held` read it, or that holds fewer than
 // `count` vertices. A VertexProgram reads strided arrays in place
 // (setInputStrided); a RenderProgram takes packed arrays only, so a strided
@@ -56,13 +66,18 @@ void sendInputs(const Program& p, Target& target, Uploaded& held, uint32_t count
     const std::string& name = p.reflection().inputs[size_t(index)].name;
     const auto fsize = uint32_t(b.fsize);
     const size_t packedStride = size_t(fsize) * sizeof(float);
-    if constexpr (std::is_base_of_v<VertexProgram, Target>) {
-      target.setInputStrided(name, b.data, count, fsize, size_t(b.stride));
+    const auto* floats = static_cast<const float*>(b.data);
+    if (b.kind != ScalarKind::Float) {
+      // Integer data goes to the integer overloads, gathered when strided.
+      if (b.kind == ScalarKind::Int) sendIntegers<int32_t>(target, name, b, count);
+      else sendIntegers<uint32_t>(target, name, b, count);
+    } else if constexpr (std::is_base_of_v<VertexProgram, Target>) {
+      target.setInputStrided(name, floats, count, fsize, size_t(b.stride));
     } else if (b.stride == 0 || size_t(b.stride) == packedStride) {
-      target.setInput(name, std::span<const float>(b.data, size_t(count) * fsize), fsize);
+      target.setInput(name, std::span<const float>(floats, size_t(count) * fsize), fsize);
     } else {
       std::vector<float> packed(size_t(count) * fsize);
-      const auto* bytes = reinterpret_cast<const unsigned char*>(b.data);
+      const auto* bytes = static_cast<const unsigned char*>(b.data);
       for (size_t v = 0; v < count; ++v) std::memcpy(&packed[v * fsize], bytes + v * size_t(b.stride), packedStride);
       target.setInput(name, std::span<const float>(packed), fsize);
     }

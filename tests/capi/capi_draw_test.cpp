@@ -145,6 +145,62 @@ float4 main(float2 uv : TEXCOORD0, uniform sampler2D depth, uniform float ref) :
   }
 }
 
+// Integer and unsigned inputs from int and unsigned int pointers arrive
+// whole: an int4 of (1, 2, 3, 4) and a uint2 of (7, 3000000000), past a
+// float's 24 bits, on every vertex; the vertex program passes (1/4, 2/4,
+// 7/8, 3000000000 / 3000000000), exact in float, to every pixel. The uint2
+// is interleaved with padding (a 12-byte stride).
+TEST_F(CgDrawTest, IntegerInputsFromIntegerPointers) {
+  CGprogram v = vertex(R"(
+void main(float4 p : POSITION, int4 idx : BLENDINDICES, uint2 u : ATTR5, out float4 pos : POSITION,
+          out float4 col : COLOR) {
+  pos = p;
+  col = float4(idx.x * 0.25, idx.y * 0.25, u.x / 8.0, u.y / 3000000000.0);
+})");
+  CGprogram f = fragment(kFlat);
+  ASSERT_TRUE(v && f);
+  cgVKSetParameterPointer(named(v, "p"), 4, 0, kQuad);
+  const int idx[4 * 4] = {1, 2, 3, 4, 1, 2, 3, 4, 1, 2, 3, 4, 1, 2, 3, 4};
+  const unsigned u[4 * 3] = {7, 3000000000u, 0, 7, 3000000000u, 0, 7, 3000000000u, 0, 7, 3000000000u, 0};
+  cgVKSetParameterPointeri(named(v, "idx"), 4, 0, idx);
+  cgVKSetParameterPointerui(named(v, "u"), 2, 12, u);
+  EXPECT_NO_CG_ERROR();
+  cgVKSetFramebufferSize(ctx, 2, 2);
+  cgVKSetFramebufferFormat(ctx, CG_VK_RGBA32F);
+  cgVKDrawProgramsIndexed(v, f, 6, kQuadIndices, CG_TRIANGLE);
+  EXPECT_NO_CG_ERROR();
+  std::vector<float> px = pixels(2, 2);
+  const float want[4] = {0.25f, 0.5f, 0.875f, 1.0f};
+  for (size_t i = 0; i < px.size(); ++i) EXPECT_EQ(px[i], want[i % 4]) << "value " << i;
+  cgVKSetParameterPointeri(named(v, "idx"), 5, 0, idx);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+}
+
+// A sampler1D from one row and a sampler3D from layers: the 2x1
+// framebuffer's pixel x samples texel x of the row and slice x of the
+// volume at their centres, where linear filtering returns the texel.
+TEST_F(CgDrawTest, OneAndThreeDimensionalTextures) {
+  CGprogram v = vertex(), f = fragment(R"(
+float4 main(float2 uv : TEXCOORD0, uniform sampler1D row, uniform sampler3D volume) : COLOR {
+  return uv.y > 2 ? 0 : tex1D(row, uv.x) * 0.5 + tex3D(volume, float3(0.5, 0.5, uv.x)) * 0.5;
+})");
+  ASSERT_TRUE(v && f);
+  const float white[4] = {1, 1, 1, 1};
+  bindQuad(v, white);
+  const unsigned char row[2 * 4] = {200, 0, 100, 255, 0, 200, 50, 255};
+  const unsigned char slices[2 * 4] = {0, 100, 200, 255, 100, 0, 150, 255};  // two 1x1 slices
+  cgVKSetTextureParameterub(named(f, "row"), 2, 1, row);
+  cgVKSetTextureParameterLayersub(named(f, "volume"), 1, 1, 2, slices);
+  cgVKSetFramebufferSize(ctx, 2, 1);
+  cgVKSetFramebufferFormat(ctx, CG_VK_RGBA32F);
+  cgVKDrawProgramsIndexed(v, f, 6, kQuadIndices, CG_TRIANGLE);
+  EXPECT_NO_CG_ERROR();
+  std::vector<float> px = pixels(2, 1);
+  for (int x = 0; x < 2; ++x)
+    for (int c = 0; c < 4; ++c)
+      EXPECT_NEAR(px[x * 4 + c], (row[x * 4 + c] + slices[x * 4 + c]) / 510.0f, 1e-6) << "pixel " << x << " component " << c;
+}
+
 TEST_F(CgDrawTest, ClearColourAndCoverage) {
   CGprogram v = vertex(), f = fragment(kFlat);
   ASSERT_TRUE(v && f);

@@ -71,6 +71,11 @@ CG_API const char *CGENTRY cgVKGetDeviceString(CGcontext context);
  * apart (0: packed, fsize floats). The data is read at the next run or draw
  * (see above) straight into device memory, strided or not. */
 CG_API void CGENTRY cgVKSetParameterPointer(CGparameter param, int fsize, int stride, const float *data);
+/* The same for an int or unsigned (int1..int4, uint1..uint4) input: `isize`
+ * ints or unsigned ints per vertex, each arriving whole (an integer
+ * attribute format), so values past a float's 24 bits stay exact. */
+CG_API void CGENTRY cgVKSetParameterPointeri(CGparameter param, int isize, int stride, const int *data);
+CG_API void CGENTRY cgVKSetParameterPointerui(CGparameter param, int usize, int stride, const unsigned int *data);
 
 /* --- Running vertex programs -------------------------------------------- */
 
