@@ -68,7 +68,7 @@ void setTexture(CGparameter param, int width, int height, int layers, const T* r
     return;
   }
   guarded(ctx, [&] {
-    TextureData texture{{}, nextStamp()};
+    TextureData texture{{}, nextStamp(), q->program->textures[size_t(q->sampler)].sampling};
     const size_t texels = size_t(width) * size_t(height) * 4;
     for (int layer = 0; layer < layers; ++layer) {
       Image picture{uint32_t(width), uint32_t(height)};
@@ -116,7 +116,7 @@ void sendTextures(const Program& p, const Program& other, RenderProgram& render,
     for (size_t j = 0; j < theirs.size(); ++j)
       newerThere = newerThere || (theirs[j].path == samplers[i].path && other.textures[j].stamp > t.stamp);
     if (newerThere) continue;
-    render.setTexture(samplers[i].path, t.pictures, Sampling{});
+    render.setTexture(samplers[i].path, t.pictures, t.sampling);
     held.textures[i] = t.stamp;
   }
 }
@@ -279,6 +279,35 @@ void cgVKSetTextureParameter(CGparameter param, int width, int height, const flo
 
 void cgVKSetTextureParameterub(CGparameter param, int width, int height, const unsigned char* rgba) {
   setTexture(param, width, height, 1, rgba, 1.0f / 255.0f);
+}
+
+void cgVKSetSamplerState(CGparameter param, CGVKenum filter, CGVKenum wrap, CGVKenum border) {
+  Guard g(apiMutex());
+  Param* q = textureParam(param);
+  if (!q) return;
+  Context* ctx = q->program->context;
+  Sampling s;
+  if (filter != CG_VK_LINEAR && filter != CG_VK_NEAREST) {
+    setError(CG_INVALID_ENUMERANT_ERROR, "the filter must be CG_VK_LINEAR or CG_VK_NEAREST", ctx);
+    return;
+  }
+  s.filter = filter == CG_VK_NEAREST ? Filter::Nearest : Filter::Linear;
+  if (wrap < CG_VK_REPEAT || wrap > CG_VK_MIRRORED_REPEAT) {
+    setError(CG_INVALID_ENUMERANT_ERROR,
+             "the wrap mode must be CG_VK_REPEAT, CG_VK_CLAMP_TO_EDGE, CG_VK_CLAMP_TO_BORDER or CG_VK_MIRRORED_REPEAT", ctx);
+    return;
+  }
+  s.wrap = Wrap(wrap - CG_VK_REPEAT);  // the enumerants follow Wrap's order
+  if (border < CG_VK_BORDER_TRANSPARENT_BLACK || border > CG_VK_BORDER_OPAQUE_WHITE) {
+    setError(CG_INVALID_ENUMERANT_ERROR,
+             "the border colour must be CG_VK_BORDER_TRANSPARENT_BLACK, CG_VK_BORDER_OPAQUE_BLACK or CG_VK_BORDER_OPAQUE_WHITE",
+             ctx);
+    return;
+  }
+  s.border = Border(border - CG_VK_BORDER_TRANSPARENT_BLACK);  // and Border's
+  TextureData& t = q->program->textures[size_t(q->sampler)];
+  t.sampling = s;
+  if (t.stamp) t.stamp = nextStamp();  // the pictures go again, with the new state
 }
 
 void cgVKSetTextureParameterLayers(CGparameter param, int width, int height, int layers, const float* rgba) {

@@ -72,7 +72,8 @@ struct InputBinding {
 // A texture given to a sampler parameter (cgVKSetTextureParameter).
 struct TextureData {
   std::vector<Image> pictures;  // one, or a 3D texture's slices, a cube's faces, an array's layers
-  uint64_t stamp = 0;
+  uint64_t stamp = 0;           // 0: no pictures yet
+  Sampling sampling;            // cgVKSetSamplerState
 };
 
 // What one device-side consumer holds of a program's state: the stamps of

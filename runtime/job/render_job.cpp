@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -22,7 +23,34 @@ using nlohmann::json;
 constexpr int kExitCompile = 1, kExitUsage = 2, kExitRuntime = 3;
 // Keys the rendering job adds to cgvk-run's; they are taken out before the
 // rest is checked by parseJob.
-constexpr const char* kRenderKeys[] = {"primitive", "indices", "textures", "clear"};
+constexpr const char* kRenderKeys[] = {"primitive", "indices", "textures", "sampling", "clear"};
+
+// A texture's sampler state from the job: {"filter": "nearest", "wrap":
+// "clamp_to_edge", "border": "opaque_white"}, each key optional.
+Sampling samplingNamed(const std::string& name, const json& j) {
+  const std::string what = "sampling of '" + name + "'";
+  if (!j.is_object()) throw JobError(what + " expects an object of filter, wrap and border");
+  Sampling s;
+  auto pick = [&](const char* key, std::initializer_list<const char*> names) -> int {
+    if (!j.contains(key)) return -1;
+    const json& v = j[key];
+    int i = 0;
+    for (const char* n : names) {
+      if (v.is_string() && v.get<std::string>() == n) return i;
+      ++i;
+    }
+    std::string list;
+    for (const char* n : names) list += (list.empty() ? "" : ", ") + std::string(n);
+    throw JobError(what + ": '" + key + "' expects one of " + list);
+  };
+  for (auto& [key, value] : j.items())
+    if (key != "filter" && key != "wrap" && key != "border")
+      throw JobError(what + ": unknown key '" + key + "' (filter, wrap, border)");
+  if (int f = pick("filter", {"linear", "nearest"}); f >= 0) s.filter = Filter(f);
+  if (int w = pick("wrap", {"repeat", "clamp_to_edge", "clamp_to_border", "mirrored_repeat"}); w >= 0) s.wrap = Wrap(w);
+  if (int b = pick("border", {"transparent_black", "opaque_black", "opaque_white"}); b >= 0) s.border = Border(b);
+  return s;
+}
 
 struct RenderArgs {
   std::string vertexFile, fragmentFile, job, png, pixels, device;
@@ -171,6 +199,7 @@ int renderMain(const std::vector<std::string_view>& argv) {
   Primitive primitive = Primitive::Triangles;
   std::vector<uint32_t> indices;
   std::vector<std::pair<std::string, std::vector<std::string>>> textures;  // each sampler's pictures
+  std::map<std::string, Sampling> sampling;
   std::array<float, 4> clear{0, 0, 0, 0};
   try {
     std::ifstream in(args.job);
@@ -205,6 +234,15 @@ int renderMain(const std::vector<std::string_view>& argv) {
         }
         if (paths.empty()) throw JobError(what);
         textures.emplace_back(name, std::move(paths));
+      }
+    }
+    if (doc.contains("sampling")) {
+      if (!doc["sampling"].is_object()) throw JobError("'sampling' expects an object of sampler names and sampler states");
+      for (auto& [name, state] : doc["sampling"].items()) {
+        bool textured = false;
+        for (const auto& t : textures) textured = textured || t.first == name;
+        if (!textured) throw JobError("'sampling' names '" + name + "', which has no texture in 'textures'");
+        sampling[name] = samplingNamed(name, state);
       }
     }
     if (doc.contains("clear")) {
@@ -246,7 +284,8 @@ int renderMain(const std::vector<std::string_view>& argv) {
     for (const auto& [name, files] : textures) {
       std::vector<Image> pictures;
       for (const std::string& file : files) pictures.push_back(Image::load(file));
-      program->setTexture(name, pictures, Sampling{});
+      auto state = sampling.find(name);
+      program->setTexture(name, pictures, state == sampling.end() ? Sampling{} : state->second);
     }
     uint32_t count = job.vertexCount;
     if (!indices.empty()) {

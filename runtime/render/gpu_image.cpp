@@ -279,7 +279,8 @@ SamplerCache::~SamplerCache() {
 }
 
 VkSampler SamplerCache::get(const Sampling& s, bool compare) {
-  const uint32_t key = uint32_t(s.filter) | uint32_t(s.wrap) << 4 | uint32_t(s.mipmaps) << 8 | uint32_t(compare) << 9;
+  const uint32_t key = uint32_t(s.filter) | uint32_t(s.wrap) << 4 | uint32_t(s.mipmaps) << 8 | uint32_t(compare) << 9 |
+                       uint32_t(s.border) << 10;
   for (auto& [k, sampler] : samplers_)
     if (k == key) return sampler;
   static const VkSamplerAddressMode kModes[] = {VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
@@ -292,7 +293,9 @@ VkSampler SamplerCache::get(const Sampling& s, bool compare) {
   info.minFilter = filter;
   info.mipmapMode = s.filter == Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR;
   info.addressModeU = info.addressModeV = info.addressModeW = kModes[size_t(s.wrap)];
-  info.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
+  static const VkBorderColor kBorders[] = {VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK, VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK,
+                                           VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE};  // by Border
+  info.borderColor = kBorders[size_t(s.border)];
   info.maxLod = s.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f;
   info.compareEnable = compare ? VK_TRUE : VK_FALSE;
   info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;

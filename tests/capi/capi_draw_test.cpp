@@ -201,6 +201,47 @@ float4 main(float2 uv : TEXCOORD0, uniform sampler1D row, uniform sampler3D volu
       EXPECT_NEAR(px[x * 4 + c], (row[x * 4 + c] + slices[x * 4 + c]) / 510.0f, 1e-6) << "pixel " << x << " component " << c;
 }
 
+// cgVKSetSamplerState: a black and a white texel across four pixels, whose
+// centres u = 1/8, 3/8, 5/8, 7/8 fall a quarter texel before texel 0's centre,
+// a quarter after, and so on. Linear with repeat (the default) blends the
+// first with the last texel: 1/4, 1/4, 3/4, 3/4 of white; nearest takes the
+// texel under u: 0, 0, 1, 1; linear with clamp-to-edge: 0, 1/4, 3/4, 1.
+TEST_F(CgDrawTest, SamplerStateFiltersAndWraps) {
+  CGprogram v = vertex(), f = fragment(kTextured);
+  ASSERT_TRUE(v && f);
+  const float white[4] = {1, 1, 1, 1};
+  bindQuad(v, white);
+  const unsigned char texels[2 * 4] = {0, 0, 0, 255, 255, 255, 255, 255};
+  CGparameter decal = named(f, "decal");
+  cgVKSetTextureParameterub(decal, 2, 1, texels);
+  cgVKSetFramebufferSize(ctx, 4, 1);
+  cgVKSetFramebufferFormat(ctx, CG_VK_RGBA32F);
+  auto drawn = [&] {
+    cgVKDrawProgramsIndexed(v, f, 6, kQuadIndices, CG_TRIANGLE);
+    EXPECT_NO_CG_ERROR();
+    std::vector<float> px = pixels(4, 1), red;
+    for (int x = 0; x < 4; ++x) red.push_back(px[x * 4]);
+    return red;
+  };
+  auto expectNear = [](const std::vector<float>& got, std::vector<float> want, const char* what) {
+    for (size_t x = 0; x < 4; ++x) EXPECT_NEAR(got[x], want[x], 1.0 / 256) << what << ", pixel " << x;
+  };
+  expectNear(drawn(), {0.25f, 0.25f, 0.75f, 0.75f}, "linear, repeat");
+  cgVKSetSamplerState(decal, CG_VK_NEAREST, CG_VK_REPEAT, CG_VK_BORDER_TRANSPARENT_BLACK);
+  EXPECT_NO_CG_ERROR();
+  expectNear(drawn(), {0, 0, 1, 1}, "nearest, repeat");
+  cgVKSetSamplerState(decal, CG_VK_LINEAR, CG_VK_CLAMP_TO_EDGE, CG_VK_BORDER_TRANSPARENT_BLACK);
+  expectNear(drawn(), {0, 0.25f, 0.75f, 1}, "linear, clamp to edge");
+  cgVKSetSamplerState(decal, CG_VK_REPEAT, CG_VK_REPEAT, CG_VK_BORDER_TRANSPARENT_BLACK);
+  EXPECT_CG_ERROR(CG_INVALID_ENUMERANT_ERROR);
+  cgVKSetSamplerState(decal, CG_VK_LINEAR, CG_VK_NEAREST, CG_VK_BORDER_TRANSPARENT_BLACK);
+  EXPECT_CG_ERROR(CG_INVALID_ENUMERANT_ERROR);
+  cgVKSetSamplerState(decal, CG_VK_LINEAR, CG_VK_REPEAT, CG_VK_RGBA8);
+  EXPECT_CG_ERROR(CG_INVALID_ENUMERANT_ERROR);
+  cgVKSetSamplerState(named(v, "p"), CG_VK_LINEAR, CG_VK_REPEAT, CG_VK_BORDER_TRANSPARENT_BLACK);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_TYPE_ERROR);
+}
+
 TEST_F(CgDrawTest, ClearColourAndCoverage) {
   CGprogram v = vertex(), f = fragment(kFlat);
   ASSERT_TRUE(v && f);

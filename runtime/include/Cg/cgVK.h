@@ -44,7 +44,17 @@ typedef enum {
   CG_VK_RUN_COMPUTE = 3,  /* the program's compute form: one invocation a vertex on every core or SM */
   /* Framebuffer formats (cgVKSetFramebufferFormat). */
   CG_VK_RGBA8 = 16,       /* 8-bit UNORM: values clamp to 0..1 and round to n/255 */
-  CG_VK_RGBA32F = 17      /* 32-bit float: whatever the fragment program wrote */
+  CG_VK_RGBA32F = 17,     /* 32-bit float: whatever the fragment program wrote */
+  /* Sampler state (cgVKSetSamplerState): filters, wrap modes, border colours. */
+  CG_VK_LINEAR = 32,
+  CG_VK_NEAREST = 33,
+  CG_VK_REPEAT = 48,
+  CG_VK_CLAMP_TO_EDGE = 49,
+  CG_VK_CLAMP_TO_BORDER = 50,
+  CG_VK_MIRRORED_REPEAT = 51,
+  CG_VK_BORDER_TRANSPARENT_BLACK = 64, /* OpenGL's default border colour */
+  CG_VK_BORDER_OPAQUE_BLACK = 65,
+  CG_VK_BORDER_OPAQUE_WHITE = 66
 } CGVKenum;
 
 /* --- Devices ------------------------------------------------------------ */
@@ -141,6 +151,14 @@ CG_API void CGENTRY cgVKSetTextureParameterLayers(CGparameter param, int width, 
                                                   const float *rgba);
 CG_API void CGENTRY cgVKSetTextureParameterLayersub(CGparameter param, int width, int height, int layers,
                                                     const unsigned char *rgba);
+
+/* How a sampler parameter's texture is sampled from the next draw on, set
+ * before or after its texture: `filter` CG_VK_LINEAR (the default) or
+ * CG_VK_NEAREST, `wrap` CG_VK_REPEAT (the default), CG_VK_CLAMP_TO_EDGE,
+ * CG_VK_CLAMP_TO_BORDER or CG_VK_MIRRORED_REPEAT, and the colour read
+ * outside 0..1 under CG_VK_CLAMP_TO_BORDER: CG_VK_BORDER_TRANSPARENT_BLACK
+ * (the default), CG_VK_BORDER_OPAQUE_BLACK or CG_VK_BORDER_OPAQUE_WHITE. */
+CG_API void CGENTRY cgVKSetSamplerState(CGparameter param, CGVKenum filter, CGVKenum wrap, CGVKenum border);
 
 /* Draws `vertexCount` vertices (at least 1) through the vertex program
  * `vertex` (spirvv) and the fragment program `fragment` (spirvf) of one

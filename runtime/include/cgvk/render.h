@@ -72,12 +72,15 @@ enum class ColorFormat : uint8_t { RGBA8, RGBA32F, SRGBA8 };
 // transparent black (OpenGL's default border colour) outside 0..1.
 enum class Filter : uint8_t { Linear, Nearest };
 enum class Wrap : uint8_t { Repeat, ClampToEdge, ClampToBorder, MirroredRepeat };
+// The colour ClampToBorder reads: Vulkan's three fixed ones.
+enum class Border : uint8_t { TransparentBlack, OpaqueBlack, OpaqueWhite };
 struct Sampling {
   Filter filter = Filter::Linear;
   Wrap wrap = Wrap::Repeat;
   // Filter between mipmap levels too (trilinear, or nearest level with
   // Filter::Nearest); only a target made with mipmaps has levels to use.
   bool mipmaps = false;
+  Border border = Border::TransparentBlack;
 };
 
 // A colour image kept on the device: programs draw into it
