@@ -287,11 +287,14 @@ void cgVKSetSamplerState(CGparameter param, CGVKenum filter, CGVKenum wrap, CGVK
   if (!q) return;
   Context* ctx = q->program->context;
   Sampling s;
-  if (filter != CG_VK_LINEAR && filter != CG_VK_NEAREST) {
-    setError(CG_INVALID_ENUMERANT_ERROR, "the filter must be CG_VK_LINEAR or CG_VK_NEAREST", ctx);
+  if (filter < CG_VK_LINEAR || filter > CG_VK_NEAREST_MIPMAP_NEAREST) {
+    setError(CG_INVALID_ENUMERANT_ERROR,
+             "the filter must be CG_VK_LINEAR, CG_VK_NEAREST, CG_VK_LINEAR_MIPMAP_LINEAR or CG_VK_NEAREST_MIPMAP_NEAREST",
+             ctx);
     return;
   }
-  s.filter = filter == CG_VK_NEAREST ? Filter::Nearest : Filter::Linear;
+  s.filter = filter == CG_VK_NEAREST || filter == CG_VK_NEAREST_MIPMAP_NEAREST ? Filter::Nearest : Filter::Linear;
+  s.mipmaps = filter == CG_VK_LINEAR_MIPMAP_LINEAR || filter == CG_VK_NEAREST_MIPMAP_NEAREST;
   if (wrap < CG_VK_REPEAT || wrap > CG_VK_MIRRORED_REPEAT) {
     setError(CG_INVALID_ENUMERANT_ERROR,
              "the wrap mode must be CG_VK_REPEAT, CG_VK_CLAMP_TO_EDGE, CG_VK_CLAMP_TO_BORDER or CG_VK_MIRRORED_REPEAT", ctx);

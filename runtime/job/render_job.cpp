@@ -44,11 +44,15 @@ Sampling samplingNamed(const std::string& name, const json& j) {
     throw JobError(what + ": '" + key + "' expects one of " + list);
   };
   for (auto& [key, value] : j.items())
-    if (key != "filter" && key != "wrap" && key != "border")
-      throw JobError(what + ": unknown key '" + key + "' (filter, wrap, border)");
+    if (key != "filter" && key != "wrap" && key != "border" && key != "mipmaps")
+      throw JobError(what + ": unknown key '" + key + "' (filter, wrap, border, mipmaps)");
   if (int f = pick("filter", {"linear", "nearest"}); f >= 0) s.filter = Filter(f);
   if (int w = pick("wrap", {"repeat", "clamp_to_edge", "clamp_to_border", "mirrored_repeat"}); w >= 0) s.wrap = Wrap(w);
   if (int b = pick("border", {"transparent_black", "opaque_black", "opaque_white"}); b >= 0) s.border = Border(b);
+  if (j.contains("mipmaps")) {
+    if (!j["mipmaps"].is_boolean()) throw JobError(what + ": 'mipmaps' expects true or false");
+    s.mipmaps = j["mipmaps"].get<bool>();
+  }
   return s;
 }
 

@@ -307,10 +307,14 @@ VkSampler SamplerCache::get(const Sampling& s, bool compare) {
 
 Texture::Texture(vk::VulkanDevice& device, const RenderApi& api, const Image& source, Sampling sampling)
     : samplers_(device, api) {
+  // With mipmaps, the levels below the first are generated from it
+  // (uploadImage: successive linear halvings).
+  const uint32_t levels = sampling.mipmaps ? mipLevelsFor(source.width(), source.height()) : 1;
   image_ = GpuImage(device, api, VK_FORMAT_R8G8B8A8_UNORM, source.width(), source.height(),
-                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                        (levels > 1 ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0),
+                    VK_IMAGE_ASPECT_COLOR_BIT, levels);
   uploadImage(device, api, image_, source);
-  sampling.mipmaps = false;  // one level
   sampler_ = samplers_.get(sampling);
 }
 

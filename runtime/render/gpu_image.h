@@ -118,7 +118,8 @@ class SamplerCache {
 };
 
 // A texture: an RGBA8 image filled from an Image, and its sampler (linear
-// filtering and repeat wrapping unless `sampling` says otherwise; no mipmaps).
+// filtering and repeat wrapping unless `sampling` says otherwise; with
+// Sampling::mipmaps its levels are generated from the picture).
 // With a dimension: the image a sampler of it samples, from its pictures
 // (samplerShape).
 class Texture {

@@ -232,6 +232,22 @@ TEST_F(CgDrawTest, SamplerStateFiltersAndWraps) {
   expectNear(drawn(), {0, 0, 1, 1}, "nearest, repeat");
   cgVKSetSamplerState(decal, CG_VK_LINEAR, CG_VK_CLAMP_TO_EDGE, CG_VK_BORDER_TRANSPARENT_BLACK);
   expectNear(drawn(), {0, 0.25f, 0.75f, 1}, "linear, clamp to edge");
+  // Mipmaps generated from a 4x4 texture drawn over 2x2 pixels: level 1's
+  // texels are the means of 2x2 blocks, (0 + 16 + 64 + 80) / 4 = 40 and so on.
+  unsigned char four[4 * 4 * 4];
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i)
+      for (int c = 0; c < 4; ++c) four[(j * 4 + i) * 4 + c] = static_cast<unsigned char>(c == 3 ? 255 : 16 * i + 64 * j);
+  cgVKSetTextureParameterub(decal, 4, 4, four);
+  cgVKSetSamplerState(decal, CG_VK_NEAREST_MIPMAP_NEAREST, CG_VK_REPEAT, CG_VK_BORDER_TRANSPARENT_BLACK);
+  EXPECT_NO_CG_ERROR();
+  cgVKSetFramebufferSize(ctx, 2, 2);
+  cgVKDrawProgramsIndexed(v, f, 6, kQuadIndices, CG_TRIANGLE);
+  EXPECT_NO_CG_ERROR();
+  std::vector<float> level1 = pixels(2, 2);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 2; ++x)
+      EXPECT_NEAR(level1[(y * 2 + x) * 4], (8 + 32 * x + 32 + 128 * y) / 255.0, 1.0 / 255) << x << "," << y;
   cgVKSetSamplerState(decal, CG_VK_REPEAT, CG_VK_REPEAT, CG_VK_BORDER_TRANSPARENT_BLACK);
   EXPECT_CG_ERROR(CG_INVALID_ENUMERANT_ERROR);
   cgVKSetSamplerState(decal, CG_VK_LINEAR, CG_VK_NEAREST, CG_VK_BORDER_TRANSPARENT_BLACK);

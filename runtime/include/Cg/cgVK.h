@@ -48,6 +48,8 @@ typedef enum {
   /* Sampler state (cgVKSetSamplerState): filters, wrap modes, border colours. */
   CG_VK_LINEAR = 32,
   CG_VK_NEAREST = 33,
+  CG_VK_LINEAR_MIPMAP_LINEAR = 34,   /* trilinear, over mipmaps generated from the texels */
+  CG_VK_NEAREST_MIPMAP_NEAREST = 35, /* the nearest texel of the nearest generated level */
   CG_VK_REPEAT = 48,
   CG_VK_CLAMP_TO_EDGE = 49,
   CG_VK_CLAMP_TO_BORDER = 50,
@@ -153,8 +155,9 @@ CG_API void CGENTRY cgVKSetTextureParameterLayersub(CGparameter param, int width
                                                     const unsigned char *rgba);
 
 /* How a sampler parameter's texture is sampled from the next draw on, set
- * before or after its texture: `filter` CG_VK_LINEAR (the default) or
- * CG_VK_NEAREST, `wrap` CG_VK_REPEAT (the default), CG_VK_CLAMP_TO_EDGE,
+ * before or after its texture: `filter` CG_VK_LINEAR (the default),
+ * CG_VK_NEAREST, or with mipmaps generated from a 2D texture's texels
+ * CG_VK_LINEAR_MIPMAP_LINEAR or CG_VK_NEAREST_MIPMAP_NEAREST, `wrap` CG_VK_REPEAT (the default), CG_VK_CLAMP_TO_EDGE,
  * CG_VK_CLAMP_TO_BORDER or CG_VK_MIRRORED_REPEAT, and the colour read
  * outside 0..1 under CG_VK_CLAMP_TO_BORDER: CG_VK_BORDER_TRANSPARENT_BLACK
  * (the default), CG_VK_BORDER_OPAQUE_BLACK or CG_VK_BORDER_OPAQUE_WHITE. */

@@ -78,7 +78,9 @@ struct Sampling {
   Filter filter = Filter::Linear;
   Wrap wrap = Wrap::Repeat;
   // Filter between mipmap levels too (trilinear, or nearest level with
-  // Filter::Nearest); only a target made with mipmaps has levels to use.
+  // Filter::Nearest): a 2D texture from a picture gets its levels generated
+  // (successive linear halvings); a render target has them only when made
+  // with mipmaps. Other kinds of texture have one level.
   bool mipmaps = false;
   Border border = Border::TransparentBlack;
 };
