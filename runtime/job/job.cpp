@@ -120,7 +120,7 @@ bool hasPrefix(const std::vector<UniformMember>& members, const std::string& pre
 // then gives it, or a clear error about the index).
 bool namesLeaf(const std::vector<UniformMember>& members, const std::string& path) {
   for (const UniformMember& m : members) {
-    if (m.path == path || (!m.semantic.empty() && m.semantic == path)) return true;
+    if (m.answersTo(path)) return true;
     if (m.arraySize && path.size() > m.path.size() + 2 && path.compare(0, m.path.size(), m.path) == 0 &&
         path[m.path.size()] == '[' && path.back() == ']')
       return true;

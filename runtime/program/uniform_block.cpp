@@ -61,7 +61,7 @@ std::string nearbyUniformNames(const std::vector<UniformMember>& members, std::s
 
 UniformTarget locateUniform(const std::vector<UniformMember>& members, std::string_view path) {
   for (const UniformMember& m : members)
-    if (m.path == path || (!m.semantic.empty() && m.semantic == path)) return {&m, 0, elements(m)};
+    if (m.answersTo(path)) return {&m, 0, elements(m)};
   // "name[i]": one element of an array leaf.
   if (!path.empty() && path.back() == ']') {
     size_t open = path.rfind('[');

@@ -73,6 +73,9 @@ struct UniformMember {
   // The OpenGL state the source binds it to (arbvp1's `: state.matrix.mvp`),
   // empty if none: the uniform is settable by this path too.
   std::string semantic;
+
+  // Whether `name` names this leaf: its path or its state semantic.
+  bool answersTo(std::string_view name) const { return path == name || (!semantic.empty() && semantic == name); }
 };
 
 // A sampler's dimension, grammar/sampler_dims.def's rows in order.
