@@ -169,31 +169,53 @@ uint32_t mipLevelsFor(uint32_t width, uint32_t height) {
   return levels;
 }
 
-void uploadImage(vk::VulkanDevice& device, const RenderApi& api, const GpuImage& image, const Image& source) {
-  const bool floats = image.format() == VK_FORMAT_R32G32B32A32_SFLOAT;
-  VkDeviceSize bytes = VkDeviceSize(source.width()) * source.height() * (floats ? 16 : 4);
-  vk::Buffer staging(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::Buffer::Access::Upload);
-  if (floats) {
-    std::memcpy(staging.data(), source.data().data(), bytes);
-  } else {
-    auto* out = reinterpret_cast<uint8_t*>(staging.data());
-    for (uint32_t y = 0; y < source.height(); ++y)
-      for (uint32_t x = 0; x < source.width(); ++x) {
-        auto p = source.pixel8(x, y);
-        for (int c = 0; c < 4; ++c) *out++ = p[c];
-      }
-  }
+namespace {
+
+// `source`'s texels as RGBA8 bytes at `out`, rows in file order; the end.
+uint8_t* packRgba8(const Image& source, uint8_t* out) {
+  for (uint32_t y = 0; y < source.height(); ++y)
+    for (uint32_t x = 0; x < source.width(); ++x) {
+      auto p = source.pixel8(x, y);
+      for (int c = 0; c < 4; ++c) *out++ = p[c];
+    }
+  return out;
+}
+
+// A copy of a width x height x depth block of `aspect` into level 0 of
+// array layer `layer`, from `offset` bytes into the staging buffer.
+VkBufferImageCopy levelZero(VkImageAspectFlags aspect, uint32_t width, uint32_t height, uint32_t depth,
+                            uint32_t layer = 0, VkDeviceSize offset = 0) {
+  VkBufferImageCopy region{};
+  region.bufferOffset = offset;
+  region.imageSubresource = {aspect, 0, layer, 1};
+  region.imageExtent = {width, height, depth};
+  return region;
+}
+
+// Copies `staging` into `image` by `regions`, fills the levels below the
+// first (generateMipmaps) and waits: the image ends in SHADER_READ_ONLY_OPTIMAL.
+void copyStaged(vk::VulkanDevice& device, const RenderApi& api, const GpuImage& image, const vk::Buffer& staging,
+                const std::vector<VkBufferImageCopy>& regions) {
   const vk::Api& vk = device.api();
   device.submitAndWait([&](VkCommandBuffer cmd) {
     image.transition(vk, cmd, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                      VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {source.width(), source.height(), 1};
-    api.vkCmdCopyBufferToImage(cmd, staging.handle(), image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    api.vkCmdCopyBufferToImage(cmd, staging.handle(), image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               uint32_t(regions.size()), regions.data());
     generateMipmaps(vk, api, cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
                     VK_ACCESS_TRANSFER_WRITE_BIT);
   });
+}
+
+}  // namespace
+
+void uploadImage(vk::VulkanDevice& device, const RenderApi& api, const GpuImage& image, const Image& source) {
+  const bool floats = image.format() == VK_FORMAT_R32G32B32A32_SFLOAT;
+  VkDeviceSize bytes = VkDeviceSize(source.width()) * source.height() * (floats ? 16 : 4);
+  vk::Buffer staging(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::Buffer::Access::Upload);
+  if (floats) std::memcpy(staging.data(), source.data().data(), bytes);
+  else packRgba8(source, reinterpret_cast<uint8_t*>(staging.data()));
+  copyStaged(device, api, image, staging, {levelZero(VK_IMAGE_ASPECT_COLOR_BIT, source.width(), source.height(), 1)});
 }
 
 void uploadLayers(vk::VulkanDevice& device, const RenderApi& api, const GpuImage& image,
@@ -206,37 +228,16 @@ void uploadLayers(vk::VulkanDevice& device, const RenderApi& api, const GpuImage
     if (source.width() != w || source.height() != h)
       throw Error("a texture's pictures have one size: " + std::to_string(source.width()) + "x" +
                   std::to_string(source.height()) + " after " + std::to_string(w) + "x" + std::to_string(h));
-    for (uint32_t y = 0; y < h; ++y)
-      for (uint32_t x = 0; x < w; ++x) {
-        auto p = source.pixel8(x, y);
-        for (int c = 0; c < 4; ++c) *out++ = p[c];
-      }
+    out = packRgba8(source, out);
   }
   // A 3D image's slices are one region of its depth; layers one region each.
   std::vector<VkBufferImageCopy> regions;
-  if (image.shape().type == VK_IMAGE_TYPE_3D) {
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {w, h, uint32_t(sources.size())};
-    regions.push_back(region);
-  } else {
-    for (uint32_t layer = 0; layer < sources.size(); ++layer) {
-      VkBufferImageCopy region{};
-      region.bufferOffset = layerBytes * layer;
-      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
-      region.imageExtent = {w, h, 1};
-      regions.push_back(region);
-    }
-  }
-  const vk::Api& vk = device.api();
-  device.submitAndWait([&](VkCommandBuffer cmd) {
-    image.transition(vk, cmd, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                     VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
-    api.vkCmdCopyBufferToImage(cmd, staging.handle(), image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               uint32_t(regions.size()), regions.data());
-    generateMipmaps(vk, api, cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                    VK_ACCESS_TRANSFER_WRITE_BIT);
-  });
+  if (image.shape().type == VK_IMAGE_TYPE_3D)
+    regions.push_back(levelZero(VK_IMAGE_ASPECT_COLOR_BIT, w, h, uint32_t(sources.size())));
+  else
+    for (uint32_t layer = 0; layer < sources.size(); ++layer)
+      regions.push_back(levelZero(VK_IMAGE_ASPECT_COLOR_BIT, w, h, 1, layer, layerBytes * layer));
+  copyStaged(device, api, image, staging, regions);
 }
 
 void generateMipmaps(const vk::Api& vk, const RenderApi& api, VkCommandBuffer cmd, const GpuImage& image,
@@ -328,18 +329,7 @@ std::shared_ptr<Texture> Texture::shadowMap(vk::VulkanDevice& device, const Rend
   auto* out = reinterpret_cast<float*>(staging.data());
   for (uint32_t y = 0; y < depths.height(); ++y)
     for (uint32_t x = 0; x < depths.width(); ++x) *out++ = std::clamp(depths.pixel(x, y)[0], 0.0f, 1.0f);
-  const vk::Api& vk = device.api();
-  const GpuImage& image = t->image_;
-  device.submitAndWait([&](VkCommandBuffer cmd) {
-    image.transition(vk, cmd, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                     VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
-    region.imageExtent = {depths.width(), depths.height(), 1};
-    api.vkCmdCopyBufferToImage(cmd, staging.handle(), image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-    generateMipmaps(vk, api, cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                    VK_ACCESS_TRANSFER_WRITE_BIT);
-  });
+  copyStaged(device, api, t->image_, staging, {levelZero(VK_IMAGE_ASPECT_DEPTH_BIT, depths.width(), depths.height(), 1)});
   sampling.mipmaps = false;
   t->sampler_ = t->samplers_.get(sampling, true);
   return t;
