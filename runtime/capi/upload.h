@@ -42,9 +42,10 @@ void sendUniforms(const Program& p, Target& target, Uploaded& held, Skip skip) {
   }
 }
 
-// An integer binding's `count` vertices, packed, to `target`'s integer setInput.
+// A binding's `count` vertices of T, gathered packed (its stride, 0: packed
+// already), to `target`'s setInput of T.
 template <typename T, typename Target>
-void sendIntegers(Target& target, const std::string& name, const InputBinding& b, uint32_t count) {
+void sendGathered(Target& target, const std::string& name, const InputBinding& b, uint32_t count) {
   const size_t packedStride = size_t(b.fsize) * sizeof(T), stride = b.stride ? size_t(b.stride) : packedStride;
   std::vector<T> packed(size_t(count) * size_t(b.fsize));
   const auto* bytes = static_cast<const unsigned char*>(b.data);
@@ -65,21 +66,17 @@ void sendInputs(const Program& p, Target& target, Uploaded& held, uint32_t count
     if (h.first == b.stamp && h.second >= count) continue;
     const std::string& name = p.reflection().inputs[size_t(index)].name;
     const auto fsize = uint32_t(b.fsize);
-    const size_t packedStride = size_t(fsize) * sizeof(float);
     const auto* floats = static_cast<const float*>(b.data);
     if (b.kind != ScalarKind::Float) {
-      // Integer data goes to the integer overloads, gathered when strided.
-      if (b.kind == ScalarKind::Int) sendIntegers<int32_t>(target, name, b, count);
-      else sendIntegers<uint32_t>(target, name, b, count);
+      // Integer data goes to the integer overloads.
+      if (b.kind == ScalarKind::Int) sendGathered<int32_t>(target, name, b, count);
+      else sendGathered<uint32_t>(target, name, b, count);
     } else if constexpr (std::is_base_of_v<VertexProgram, Target>) {
       target.setInputStrided(name, floats, count, fsize, size_t(b.stride));
-    } else if (b.stride == 0 || size_t(b.stride) == packedStride) {
+    } else if (b.stride == 0 || size_t(b.stride) == size_t(fsize) * sizeof(float)) {
       target.setInput(name, std::span<const float>(floats, size_t(count) * fsize), fsize);
     } else {
-      std::vector<float> packed(size_t(count) * fsize);
-      const auto* bytes = static_cast<const unsigned char*>(b.data);
-      for (size_t v = 0; v < count; ++v) std::memcpy(&packed[v * fsize], bytes + v * size_t(b.stride), packedStride);
-      target.setInput(name, std::span<const float>(packed), fsize);
+      sendGathered<float>(target, name, b, count);
     }
     h = {b.stamp, count};
   }
