@@ -212,27 +212,25 @@ uint32_t Lowerer::inlineBody(const FunctionDecl* f, const std::vector<uint32_t>&
   const auto& body = f->body->body;
   bool finalReturn = endsWithReturn(f);
   bool isVoid = f->type->kind == TypeKind::Void;
+  InlineReturn saved = inlineReturn_;
+  uint32_t value = 0;
   if (countReturns(f->body.get()) > (finalReturn ? 1u : 0u)) {
     // Returns in the branches of a final if: each stores the value, and the
-    // branches meet at the if's merge, where the value is loaded.
-    InlineReturn saved = inlineReturn_;
+    // branches meet at the if's merge, where the value is loaded. A path
+    // without return (sema warned) gives zero, as below.
     inlineReturn_ = {true, isVoid ? 0 : b_.localVariable(ptr(spv::StorageClassFunction, typeId(f->type)))};
-    // A path without return (sema warned) gives zero, as below.
     if (!isVoid) b_.op(spv::OpStore, {inlineReturn_.pointer, b_.constNull(typeId(f->type))});
     for (const StmtPtr& st : body) stmt(st.get());
-    uint32_t pointer = inlineReturn_.pointer;
-    inlineReturn_ = saved;
-    if (failed_ || isVoid) return 0;
-    return b_.value(spv::OpLoad, typeId(f->type), {pointer});
+    if (!failed_ && !isVoid) value = b_.value(spv::OpLoad, typeId(f->type), {inlineReturn_.pointer});
+  } else {
+    // The common case, one return at the end: its value is the call's. A
+    // return of an enclosing inlined body is not this body's.
+    inlineReturn_ = {};
+    for (size_t i = 0; i + (finalReturn ? 1 : 0) < body.size(); ++i) stmt(body[i].get());
+    if (!failed_ && !isVoid)
+      value = finalReturn && body.back()->expr ? expr(body.back()->expr.get())
+                                               : b_.constNull(typeId(f->type));  // a path without return: sema warned
   }
-  // The common case, one return at the end: its value is the call's.
-  InlineReturn saved = inlineReturn_;
-  inlineReturn_ = {};  // a return of an enclosing inlined body is not this body's
-  for (size_t i = 0; i + (finalReturn ? 1 : 0) < body.size(); ++i) stmt(body[i].get());
-  uint32_t value = 0;
-  if (!failed_ && !isVoid)
-    value = finalReturn && body.back()->expr ? expr(body.back()->expr.get())
-                                             : b_.constNull(typeId(f->type));  // a path without return: sema warned
   inlineReturn_ = saved;
   return value;
 }
