@@ -215,7 +215,7 @@ void Lowerer::loop(const Stmt* s) {
     if (s->step) expr(s->step.get());
     b_.op(spv::OpBranch, {header});
   }
-  bool reached = broke || guard || s->kind == StmtKind::DoWhile || (s->kind != StmtKind::DoWhile && s->expr);
+  bool reached = broke || guard || s->kind == StmtKind::DoWhile || s->expr;
   if (reached) b_.label(merge);
   else unreachableMerge(merge);
 }
