@@ -71,14 +71,18 @@ std::string listingHeader(const Reflection& r, const Options& options, std::stri
   const std::string block = "set " + std::to_string(r.uniformSet) + " binding " + std::to_string(r.uniformBinding);
   for (const auto& u : r.uniforms) {
     int number = u.parameter;
+    // A Cg buffer's member: bound to BUFFER[n], at its offset in that buffer.
+    const UniformBuffer* b = r.buffer(u.buffer);
+    std::string where = b ? "set " + std::to_string(b->set) + " binding " + std::to_string(b->binding) : block;
+    std::string binding = b ? "BUFFER[" + std::to_string(b->index) + "]" : "";
     if (u.arraySize == 0) {
-      var(typeName(u.type), u.path, "", block + " offset " + std::to_string(u.offset), number, u.referenced);
+      var(typeName(u.type), u.path, binding, where + " offset " + std::to_string(u.offset), number, u.referenced);
       continue;
     }
     // cgc lists each array element on its own line.
     for (uint32_t i = 0; i < u.arraySize; ++i)
-      var(typeName(u.type), u.path + "[" + std::to_string(i) + "]", "",
-          block + " offset " + std::to_string(u.offset + i * u.arrayStride), number, u.referenced);
+      var(typeName(u.type), u.path + "[" + std::to_string(i) + "]", binding,
+          where + " offset " + std::to_string(u.offset + i * u.arrayStride), number, u.referenced);
   }
   for (const auto& smp : r.samplers)
     var(std::string("sampler") + dimName(smp.dim), smp.path, "",
@@ -100,12 +104,17 @@ std::string reflectionJson(const Reflection& r, const Options& options, const Ta
                                               : nlohmann::json{{"set", r.uniformSet},
                                                                {"binding", r.uniformBinding},
                                                                {"size", r.uniformBlockSize}};
+  j["buffers"] = nlohmann::json::array();
+  for (const auto& b : r.buffers)
+    j["buffers"].push_back({{"name", b.name}, {"index", b.index}, {"set", b.set}, {"binding", b.binding}, {"size", b.size}});
   j["uniforms"] = nlohmann::json::array();
   for (const auto& u : r.uniforms) {
+    const UniformBuffer* b = r.buffer(u.buffer);
     nlohmann::json m = {{"path", u.path},           {"type", typeName(u.type)},   {"offset", u.offset},
                         {"size", u.size},           {"arraySize", u.arraySize},   {"arrayStride", u.arrayStride},
-                        {"matrixStride", u.matrixStride}, {"rowMajor", u.rowMajor}, {"set", r.uniformSet},
-                        {"binding", r.uniformBinding},    {"referenced", u.referenced}};
+                        {"matrixStride", u.matrixStride}, {"rowMajor", u.rowMajor}, {"set", b ? b->set : r.uniformSet},
+                        {"binding", b ? b->binding : r.uniformBinding},    {"referenced", u.referenced}};
+    if (b) m["buffer"] = b->index;
     if (!u.defaultValue.empty()) m["default"] = u.defaultValue;
     if (!u.semantic.empty()) m["semantic"] = u.semantic;
     j["uniforms"].push_back(m);

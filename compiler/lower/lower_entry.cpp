@@ -38,28 +38,37 @@ spv::BuiltIn builtinOf(const std::string& name) {
 
 }  // namespace
 
+// The uniform block (binding 0, std140) and each Cg buffer's block (its
+// binding, the register layout), members in the order sema placed them.
 void Lowerer::buildBlock() {
-  if (iface_.uniforms.empty()) return;
-  std::vector<uint32_t> members;
-  for (const UniformRoot& r : iface_.uniforms) members.push_back(blockTypeId(r.type));
-  uint32_t st = b_.typeStruct(members);
-  b_.name(st, "Uniforms");
-  b_.decorate(st, spv::DecorationBlock);
-  for (const UniformRoot& r : iface_.uniforms) {
-    b_.memberName(st, r.member, r.name);
-    b_.memberDecorate(st, r.member, spv::DecorationOffset, {r.offset});
-    const Type* t = r.type;
-    while (t->kind == TypeKind::Array) t = t->element;
-    if (nativeMatrix(t)) {  // other matrices are arrays of rows (blockTypeId gives their stride)
-      b_.memberDecorate(st, r.member, spv::DecorationColMajor);  // columns of the stored form are Cg rows
-      b_.memberDecorate(st, r.member, spv::DecorationMatrixStride, {16});
+  blockVars_.assign(iface_.buffers.size() + 1, 0);
+  for (int block = -1; block < static_cast<int>(iface_.buffers.size()); ++block) {
+    BlockLayout layout = block < 0 ? BlockLayout::Std140 : BlockLayout::Registers;
+    std::vector<uint32_t> members;
+    for (const UniformRoot& r : iface_.uniforms)
+      if (r.buffer == block) members.push_back(blockTypeId(r.type, layout));
+    if (members.empty()) continue;
+    uint32_t st = b_.typeStruct(members);
+    b_.name(st, block < 0 ? std::string("Uniforms") : iface_.buffers[size_t(block)].name);
+    b_.decorate(st, spv::DecorationBlock);
+    for (const UniformRoot& r : iface_.uniforms) {
+      if (r.buffer != block) continue;
+      b_.memberName(st, r.member, r.name);
+      b_.memberDecorate(st, r.member, spv::DecorationOffset, {r.offset});
+      const Type* t = r.type;
+      while (t->kind == TypeKind::Array) t = t->element;
+      if (nativeMatrix(t)) {  // other matrices are arrays of rows (blockTypeId gives their stride)
+        b_.memberDecorate(st, r.member, spv::DecorationColMajor);  // columns of the stored form are Cg rows
+        b_.memberDecorate(st, r.member, spv::DecorationMatrixStride, {16});
+      }
+      if (r.param < 0) blockMember_[r.var] = &r;
     }
-    if (r.param < 0) blockMember_[r.var] = r.member;
+    uint32_t var = b_.globalVariable(ptr(spv::StorageClassUniform, st), spv::StorageClassUniform);
+    b_.name(var, block < 0 ? std::string("uniforms") : varName(iface_.buffers[size_t(block)].name));
+    b_.decorate(var, spv::DecorationDescriptorSet, {0});
+    b_.decorate(var, spv::DecorationBinding, {block < 0 ? 0u : iface_.buffers[size_t(block)].binding});
+    blockVars_[size_t(block + 1)] = var;
   }
-  blockVar_ = b_.globalVariable(ptr(spv::StorageClassUniform, st), spv::StorageClassUniform);
-  b_.name(blockVar_, "uniforms");
-  b_.decorate(blockVar_, spv::DecorationDescriptorSet, {0});
-  b_.decorate(blockVar_, spv::DecorationBinding, {0});
 }
 
 void Lowerer::buildSamplers() {
@@ -75,11 +84,7 @@ void Lowerer::buildSamplers() {
 }
 
 void Lowerer::initStatics() {
-  for (const UniformRoot& r : uniformCopies_) {
-    uint32_t p = b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, blockTypeId(r.var->type)),
-                          {blockVar_, b_.constInt(static_cast<int32_t>(r.member))});
-    b_.op(spv::OpStore, {vars_[r.var].pointer, loadBlock(p, r.var->type)});
-  }
+  for (const UniformRoot& r : uniformCopies_) b_.op(spv::OpStore, {vars_[r.var].pointer, load(uniformPlace(r))});
   for (const VarDecl* v : iface_.staticGlobals) {
     if (!holdsData(v->type)) continue;
     if (v->init && !constantStatics_.count(v))
@@ -121,9 +126,7 @@ std::vector<uint32_t> Lowerer::entryArguments(std::map<int, std::map<std::vector
     // Uniform parameters, and the uniform members of connectors, come from the block.
     for (const UniformRoot& r : iface_.uniforms)
       if (r.param == pi)
-        leaves[pi][r.fieldPath] = loadBlock(b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, blockTypeId(r.type)),
-                                                     {blockVar_, b_.constInt(static_cast<int32_t>(r.member))}),
-                                            r.type);
+        leaves[pi][r.fieldPath] = load(uniformPlace(r));
     if (p->dir == ParamDir::Out) continue;
     std::vector<int> path;
     inValues[i] = assembleInput(p->type, pi, path, leaves[pi]);
@@ -349,6 +352,7 @@ std::vector<uint32_t> Lowerer::run(Reflection* refl) {
   refl->uniformBinding = 0;
   refl->uniformBlockSize = iface_.blockSize;
   refl->uniforms = iface_.uniformLeaves;
+  for (const BufferBlock& b : iface_.buffers) refl->buffers.push_back({b.name, b.index, 0, b.binding, b.size});
   for (const SamplerBinding& s : iface_.samplers) {
     Sampler r;
     r.path = s.path;

@@ -33,15 +33,7 @@ LValue Lowerer::lvalue(const Expr* e) {
       auto it = vars_.find(e->var);
       if (it != vars_.end()) return it->second;
       auto bm = blockMember_.find(e->var);
-      if (bm != blockMember_.end()) {
-        LValue lv;
-        lv.storage = spv::StorageClassUniform;
-        lv.block = true;
-        lv.type = lv.resultType = e->var->type;
-        lv.pointer = b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, blockTypeId(e->var->type)),
-                              {blockVar_, b_.constInt(static_cast<int32_t>(bm->second))});
-        return lv;
-      }
+      if (bm != blockMember_.end()) return uniformPlace(*bm->second);
       auto sv = samplerVars_.find(e->var);
       if (sv != samplerVars_.end()) {
         LValue lv;
@@ -67,7 +59,7 @@ LValue Lowerer::lvalue(const Expr* e) {
           lv.value = b_.value(spv::OpCompositeExtract, typeId(ft), {base.value, static_cast<uint32_t>(e->fieldIndex)});
           return lv;
         }
-        uint32_t pt = ptr(base.storage, base.block ? blockTypeId(ft) : typeId(ft));
+        uint32_t pt = ptr(base.storage, base.block ? blockTypeId(ft, base.layout) : typeId(ft));
         int field = base.block ? static_cast<int>(blockField(base.type, e->fieldIndex)) : e->fieldIndex;
         lv.pointer = b_.value(spv::OpAccessChain, pt, {base.pointer, b_.constInt(field)});
         return lv;
@@ -110,7 +102,7 @@ LValue Lowerer::lvalue(const Expr* e) {
         base.pointer = b_.localVariable(ptr(spv::StorageClassFunction, typeId(bt)));
         b_.op(spv::OpStore, {base.pointer, base.value});
       }
-      uint32_t pt = ptr(base.storage, base.block ? blockTypeId(e->type) : typeId(e->type));
+      uint32_t pt = ptr(base.storage, base.block ? blockTypeId(e->type, base.layout) : typeId(e->type));
       lv.pointer = b_.value(spv::OpAccessChain, pt, {base.pointer, index});
       return lv;
     }
@@ -126,11 +118,22 @@ LValue Lowerer::lvalue(const Expr* e) {
   }
 }
 
-uint32_t Lowerer::loadBlock(uint32_t pointer, const Type* t) {
-  return fromBlock(b_.value(spv::OpLoad, blockTypeId(t), {pointer}), t);
+LValue Lowerer::uniformPlace(const UniformRoot& r) {
+  LValue lv;
+  lv.storage = spv::StorageClassUniform;
+  lv.block = true;
+  lv.layout = r.buffer >= 0 ? BlockLayout::Registers : BlockLayout::Std140;
+  lv.type = lv.resultType = r.type;
+  lv.pointer = b_.value(spv::OpAccessChain, ptr(spv::StorageClassUniform, blockTypeId(r.type, lv.layout)),
+                        {blockVars_[size_t(r.buffer + 1)], b_.constInt(static_cast<int32_t>(r.member))});
+  return lv;
 }
 
-uint32_t Lowerer::fromBlock(uint32_t v, const Type* t) {
+uint32_t Lowerer::loadBlock(uint32_t pointer, const Type* t, BlockLayout layout) {
+  return fromBlock(b_.value(spv::OpLoad, blockTypeId(t, layout), {pointer}), t, layout);
+}
+
+uint32_t Lowerer::fromBlock(uint32_t v, const Type* t, BlockLayout layout) {
   bool rows = t->kind == TypeKind::Matrix && !nativeMatrix(t);
   if (t->kind == TypeKind::Struct || t->kind == TypeKind::Array || rows) {
     // Layout and value types differ: the value is rebuilt from the loaded
@@ -145,7 +148,7 @@ uint32_t Lowerer::fromBlock(uint32_t v, const Type* t) {
         continue;
       }
       uint32_t index = t->kind == TypeKind::Struct ? blockField(t, static_cast<int>(i)) : i;
-      parts.push_back(fromBlock(b_.value(spv::OpCompositeExtract, blockTypeId(et), {v, index}), et));
+      parts.push_back(fromBlock(b_.value(spv::OpCompositeExtract, blockTypeId(et, layout), {v, index}), et, layout));
     }
     return b_.value(spv::OpCompositeConstruct, typeId(t), parts);
   }
@@ -155,7 +158,7 @@ uint32_t Lowerer::fromBlock(uint32_t v, const Type* t) {
 
 uint32_t Lowerer::load(const LValue& lv) {
   uint32_t v = lv.value   ? lv.value
-               : lv.block ? loadBlock(lv.pointer, lv.type)
+               : lv.block ? loadBlock(lv.pointer, lv.type, lv.layout)
                           : b_.value(spv::OpLoad, typeId(lv.type), {lv.pointer});
   if (!lv.swizzle.empty()) {
     if (lv.type->isScalarLike()) {

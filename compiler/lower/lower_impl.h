@@ -33,7 +33,8 @@ struct LValue {
   uint32_t value = 0;                // instead of `pointer`: the SSA value of type `type`
   const Type* type = nullptr;        // the type at `pointer`
   spv::StorageClass storage = spv::StorageClassFunction;
-  bool block = false;                // in the uniform block: layout types, read-only
+  bool block = false;                // in a uniform block: layout types, read-only
+  BlockLayout layout = BlockLayout::Std140;  // that block's (a Cg buffer's: Registers)
   Swizzle swizzle;                   // component selection on a vector (empty: whole value)
   Swizzle matrixElems;               // matrix swizzle: row*4+col per element
   const Type* resultType = nullptr;  // the type of the selected value
@@ -66,7 +67,7 @@ class Lowerer {
 
   // ---- lower_types.cpp
   uint32_t typeId(const Type* t);        // value type (Function/Private storage, SSA values)
-  uint32_t blockTypeId(const Type* t);   // uniform-block layout type
+  uint32_t blockTypeId(const Type* t, BlockLayout layout = BlockLayout::Std140);  // uniform-block layout type
   uint32_t scalarTypeId(ScalarKind k);
   uint32_t ptr(spv::StorageClass sc, uint32_t type) { return b_.typePointer(sc, type); }
   uint32_t constant(const Type* t, double v);  // a scalar smeared over t's shape
@@ -109,8 +110,10 @@ class Lowerer {
   LValue lvalue(const Expr* e);
   uint32_t load(const LValue& lv);
   void store(const LValue& lv, uint32_t value);
-  uint32_t loadBlock(uint32_t pointer, const Type* t);
-  uint32_t fromBlock(uint32_t v, const Type* t);     // a value of t's block layout type as a value of t
+  uint32_t loadBlock(uint32_t pointer, const Type* t, BlockLayout layout);
+  // A value of t's block layout type as a value of t.
+  uint32_t fromBlock(uint32_t v, const Type* t, BlockLayout layout);
+  LValue uniformPlace(const UniformRoot& r);  // a uniform's member of its block
   uint32_t binary(Tok op, const Type* operandType, const Type* resultType, uint32_t a, uint32_t b);
   uint32_t signedRemainder(const Type* t, const Type* result, uint32_t a, uint32_t b);
   uint32_t unary(const Expr* e);
@@ -264,7 +267,8 @@ class Lowerer {
   DiagList& diags_;
   ModuleBuilder b_;
 
-  std::unordered_map<const Type*, uint32_t> typeIds_, blockTypeIds_;
+  std::unordered_map<const Type*, uint32_t> typeIds_;
+  std::unordered_map<const Type*, uint32_t> blockTypeIds_[2];  // by BlockLayout
   std::unordered_map<const VarDecl*, LValue> vars_;           // variables in scope: their places
   std::vector<const VarDecl*> functionVars_;                   // the parameters and locals of currentFn_ in vars_
   std::unordered_set<uint32_t> namedValues_;                    // values named after a variable
@@ -272,8 +276,9 @@ class Lowerer {
   std::deque<const FunctionDecl*> pendingFns_;
   std::unordered_map<const FunctionDecl*, size_t> expanded_;  // expandedSize's memo
   std::unordered_map<const FunctionDecl*, bool> effectFree_;  // effectFree's memo
-  uint32_t blockVar_ = 0;                                      // the uniform block variable
-  std::unordered_map<const VarDecl*, uint32_t> blockMember_;   // uniform -> member index
+  // The uniform block's variable, then each Cg buffer's (iface_.buffers).
+  std::vector<uint32_t> blockVars_;
+  std::unordered_map<const VarDecl*, const UniformRoot*> blockMember_;  // global uniforms
   std::unordered_map<const VarDecl*, uint32_t> samplerVars_;
   std::map<SamplerKey, uint32_t> bindingAt_;  // uniform samplers, top-level and in structs: their variables
   std::map<SamplerKey, uint32_t> samplerAt_;  // sampler leaves of parameters, locals and assigned globals

@@ -59,11 +59,12 @@ uint32_t Lowerer::typeId(const Type* t) {
   return id;
 }
 
-uint32_t Lowerer::blockTypeId(const Type* t) {
-  auto it = blockTypeIds_.find(t);
-  if (it != blockTypeIds_.end()) return it->second;
+uint32_t Lowerer::blockTypeId(const Type* t, BlockLayout layout) {
+  auto& cache = blockTypeIds_[layout == BlockLayout::Registers];
+  auto it = cache.find(t);
+  if (it != cache.end()) return it->second;
   uint32_t id = 0;
-  Std140 l = std140Layout(t);
+  Std140 l = std140Layout(t, layout);
   switch (t->kind) {
     case TypeKind::Scalar:
     case TypeKind::Vector:
@@ -76,20 +77,20 @@ uint32_t Lowerer::blockTypeId(const Type* t) {
         break;
       }
       // An array of rows, each padded to 16 bytes as a native matrix's are.
-      id = b_.typeArray(blockTypeId(rowType(t)), t->rows, true);
+      id = b_.typeArray(blockTypeId(rowType(t), layout), t->rows, true);
       b_.decorate(id, spv::DecorationArrayStride, {l.matrixStride});
       break;
     case TypeKind::Array:
-      id = b_.typeArray(blockTypeId(t->element), t->arraySize, true);
+      id = b_.typeArray(blockTypeId(t->element, layout), t->arraySize, true);
       b_.decorate(id, spv::DecorationArrayStride, {l.arrayStride});
       break;
     case TypeKind::Struct: {
       // Members holding only samplers have no place in memory (blockField).
       std::vector<uint32_t> members;
       for (const Type* f : t->fields)
-        if (holdsData(f)) members.push_back(blockTypeId(f));
+        if (holdsData(f)) members.push_back(blockTypeId(f, layout));
       id = b_.typeStruct(members);
-      b_.name(id, t->name + "_std140");
+      b_.name(id, t->name + (layout == BlockLayout::Registers ? "_buffer" : "_std140"));
       for (size_t i = 0; i < t->fields.size(); ++i) {
         if (!holdsData(t->fields[i])) continue;
         uint32_t m = blockField(t, static_cast<int>(i));
@@ -108,7 +109,7 @@ uint32_t Lowerer::blockTypeId(const Type* t) {
       id = typeId(t);
       break;
   }
-  blockTypeIds_[t] = id;
+  cache[t] = id;
   return id;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <optional>
 
 #include <set>
 
@@ -61,18 +62,22 @@ constexpr size_t kMaxUniforms = 16383;
 // bound also keeps the block's leaves few and its offsets far from overflow.
 constexpr uint32_t kMaxUniformBlockBytes = 65536;
 
+// Cg's buffers: indexes 0 to 15 (gp5's fourteen and more; each is a
+// descriptor of its own).
+constexpr uint32_t kMaxBuffers = 16;
+
 void addLeaves(const Type* t, const std::string& path, uint32_t offset, bool referenced,
-               std::vector<UniformMember>* out) {
-  Std140 l = std140Layout(t);
+               std::vector<UniformMember>* out, BlockLayout layout) {
+  Std140 l = std140Layout(t, layout);
   if (t->kind == TypeKind::Struct) {
     for (size_t i = 0; i < t->fields.size(); ++i)
       if (t->fields[i]->kind != TypeKind::Sampler)
-        addLeaves(t->fields[i], path + "." + t->fieldNames[i], offset + l.fieldOffsets[i], referenced, out);
+        addLeaves(t->fields[i], path + "." + t->fieldNames[i], offset + l.fieldOffsets[i], referenced, out, layout);
     return;
   }
   if (t->kind == TypeKind::Array && (t->element->kind == TypeKind::Struct || t->element->kind == TypeKind::Array)) {
     for (uint32_t i = 0; i < t->arraySize; ++i)
-      addLeaves(t->element, path + "[" + std::to_string(i) + "]", offset + i * l.arrayStride, referenced, out);
+      addLeaves(t->element, path + "[" + std::to_string(i) + "]", offset + i * l.arrayStride, referenced, out, layout);
     return;
   }
   UniformMember m;
@@ -87,6 +92,25 @@ void addLeaves(const Type* t, const std::string& path, uint32_t offset, bool ref
   m.rowMajor = true;
   m.referenced = referenced;
   out->push_back(std::move(m));
+}
+
+// A uniform's buffer semantic: BUFFER[n] gives n, BUFFER -1 (the lowest
+// index free); nothing for any other semantic.
+std::optional<int64_t> bufferSemantic(std::string_view sem) {
+  std::string up(sem);
+  for (char& c : up) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (up == "BUFFER") return -1;
+  if (up.size() < 9 || up.compare(0, 7, "BUFFER[") != 0 || up.back() != ']') return std::nullopt;
+  std::string digits = up.substr(7, up.size() - 8);
+  int64_t n = 0;
+  int base = digits.size() > 2 && digits[0] == '0' && digits[1] == 'X' ? 16 : 10;
+  for (size_t i = base == 16 ? 2 : 0; i < digits.size(); ++i) {
+    char c = digits[i];
+    int d = std::isdigit(static_cast<unsigned char>(c)) ? c - '0' : base == 16 && c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
+    if (d < 0) break;  // a suffix (`2u`)
+    n = std::min<int64_t>(n * base + d, int64_t(1) << 32);
+  }
+  return n;
 }
 
 // Whether a sampler of `t` sits in an array (arrays of samplers have no binding scheme here).
@@ -293,8 +317,12 @@ class InterfaceBuilder {
   // samplers' bindings; false past a limit or for a default that is not a
   // constant.
   bool placeUniforms();
+  bool assignBuffers();
+  // Bindings: the uniform block 0, the samplers from 1, then the buffers.
   void placeSamplers() {
     for (size_t i = 0; i < iface_->samplers.size(); ++i) iface_->samplers[i].binding = static_cast<uint32_t>(i + 1);
+    for (size_t i = 0; i < iface_->buffers.size(); ++i)
+      iface_->buffers[i].binding = static_cast<uint32_t>(iface_->samplers.size() + 1 + i);
   }
 
   std::unique_ptr<EntryInterface> take() { return std::move(iface_); }
@@ -521,6 +549,100 @@ void InterfaceBuilder::checkOutputs() {
                   static_cast<uint32_t>(entry_->name.size()));
 }
 
+// Cg's buffers: a uniform whose semantic is BUFFER[n] belongs to buffer n,
+// one with BUFFER to the lowest index free; a named uniform block is one
+// buffer (its members share it). False after an error.
+bool InterfaceBuilder::assignBuffers() {
+  std::vector<BufferBlock>& buffers = iface_->buffers;
+  std::map<uint32_t, size_t> byIndex;
+  std::map<std::string_view, size_t> byBlock;
+  std::vector<UniformRoot*> automatic;
+  bool ok = true;
+  auto bad = [&](const UniformRoot& r, const std::string& message) {
+    diags_.report(DiagId::BadBuffer, r.var->loc, message, static_cast<uint32_t>(r.var->name.size()));
+    ok = false;
+  };
+  auto open = [&](uint32_t index, const UniformRoot& r) {
+    BufferBlock b;
+    b.name = r.var->uniformBlock.empty() ? r.name : std::string(r.var->uniformBlock);
+    b.index = index;
+    b.blockName = r.var->uniformBlock;
+    b.loc = r.var->loc;
+    byIndex[index] = buffers.size();
+    if (!b.blockName.empty()) byBlock[b.blockName] = buffers.size();
+    buffers.push_back(std::move(b));
+    return buffers.size() - 1;
+  };
+  for (UniformRoot& r : iface_->uniforms) {
+    if (!r.fieldPath.empty()) continue;  // a connector's uniform member: the uniform block
+    std::optional<int64_t> index = bufferSemantic(r.var->semantic.text);
+    if (!index && !r.var->uniformBlock.empty()) {
+      if (r.var->semantic.present()) {
+        bad(r, "uniform block '" + std::string(r.var->uniformBlock) + "' is bound to '" +
+                   std::string(r.var->semantic.text) + "'; a uniform block is a buffer: BUFFER or BUFFER[n]");
+        continue;
+      }
+      index = -1;
+    }
+    if (!index) continue;
+    std::string what = r.var->uniformBlock.empty() ? "uniform '" + r.name + "'"
+                                                   : "uniform block '" + std::string(r.var->uniformBlock) + "'";
+    if (holdsSampler(r.type)) {
+      bad(r, what + " holds a sampler; a buffer holds values only: declare the sampler outside it");
+      continue;
+    }
+    if (*index >= int64_t(kMaxBuffers)) {
+      bad(r, what + " is bound to " + std::string(r.var->semantic.text) + "; buffers are numbered 0 to " +
+                 std::to_string(kMaxBuffers - 1));
+      continue;
+    }
+    if (*index < 0) {
+      automatic.push_back(&r);
+      continue;
+    }
+    auto it = byIndex.find(uint32_t(*index));
+    if (it == byIndex.end()) {
+      r.buffer = static_cast<int>(open(uint32_t(*index), r));
+      continue;
+    }
+    BufferBlock& b = buffers[it->second];
+    if (b.blockName != r.var->uniformBlock) {
+      std::string other = b.blockName.empty() ? "uniform '" + b.name + "'" : "uniform block '" + b.name + "'";
+      bad(r, what + " and " + other + " are both bound to BUFFER[" + std::to_string(*index) + "]");
+      continue;
+    }
+    r.buffer = static_cast<int>(it->second);
+  }
+  uint32_t next = 0;
+  for (UniformRoot* r : automatic) {
+    if (auto b = byBlock.find(r->var->uniformBlock); !r->var->uniformBlock.empty() && b != byBlock.end()) {
+      r->buffer = static_cast<int>(b->second);
+      continue;
+    }
+    while (byIndex.count(next)) ++next;
+    if (next >= kMaxBuffers) {
+      bad(*r, "no buffer index is left for uniform '" + r->name + "': the program binds all " +
+                  std::to_string(kMaxBuffers));
+      continue;
+    }
+    r->buffer = static_cast<int>(open(next, *r));
+  }
+  // By index: the bindings follow it.
+  std::vector<size_t> order(buffers.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return buffers[a].index < buffers[b].index; });
+  std::vector<int> place(buffers.size());
+  std::vector<BufferBlock> sorted;
+  for (size_t i = 0; i < order.size(); ++i) {
+    place[order[i]] = static_cast<int>(i);
+    sorted.push_back(std::move(buffers[order[i]]));
+  }
+  buffers = std::move(sorted);
+  for (UniformRoot& r : iface_->uniforms)
+    if (r.buffer >= 0) r.buffer = place[size_t(r.buffer)];
+  return ok;
+}
+
 bool InterfaceBuilder::placeUniforms() {
   std::vector<UniformRoot>& uniforms = iface_->uniforms;
   if (uniforms.size() > kMaxUniforms) {
@@ -529,33 +651,41 @@ bool InterfaceBuilder::placeUniforms() {
                       std::to_string(kMaxUniforms));
     return false;
   }
+  if (!assignBuffers()) return false;
   std::vector<UniformMember>& leaves = iface_->uniformLeaves;
-  uint32_t offset = 0;
+  uint32_t offset = 0, members = 0;  // the uniform block's
   bool constantDefaults = true;
-  for (size_t i = 0; i < uniforms.size(); ++i) {
-    UniformRoot& r = uniforms[i];
-    Std140 l = std140Layout(r.type);
-    offset = (offset + l.align - 1) / l.align * l.align;
-    if (offset + l.size > kMaxUniformBlockBytes) {
+  for (UniformRoot& r : uniforms) {
+    BufferBlock* buffer = r.buffer >= 0 ? &iface_->buffers[size_t(r.buffer)] : nullptr;
+    BlockLayout layout = buffer ? BlockLayout::Registers : BlockLayout::Std140;
+    uint32_t& end = buffer ? buffer->size : offset;
+    Std140 l = std140Layout(r.type, layout);
+    end = (end + l.align - 1) / l.align * l.align;
+    if (end + l.size > kMaxUniformBlockBytes) {
       diags_.report(DiagId::LimitExceeded, r.var->loc,
-                    "uniform '" + r.name + "' ends at byte " + std::to_string(offset + l.size) +
-                        " of the uniform block, past the limit of " + std::to_string(kMaxUniformBlockBytes) + " bytes",
+                    "uniform '" + r.name + "' ends at byte " + std::to_string(end + l.size) + " of " +
+                        (buffer ? "buffer " + std::to_string(buffer->index) : std::string("the uniform block")) +
+                        ", past the limit of " + std::to_string(kMaxUniformBlockBytes) + " bytes",
                     static_cast<uint32_t>(r.var->name.size()));
       return false;
     }
-    r.member = static_cast<uint32_t>(i);
-    r.offset = offset;
+    r.member = buffer ? buffer->members++ : members++;
+    r.offset = end;
     size_t first = leaves.size();
-    addLeaves(r.type, r.name, offset, r.var->referenced, &leaves);
-    for (size_t k = first; k < leaves.size(); ++k) leaves[k].parameter = r.param;
+    addLeaves(r.type, r.name, end, r.var->referenced, &leaves, layout);
+    for (size_t k = first; k < leaves.size(); ++k) {
+      leaves[k].parameter = r.param;
+      if (buffer) leaves[k].buffer = static_cast<int32_t>(buffer->index);
+    }
     if (r.var->init && !setDefaults(r, first)) constantDefaults = false;
     // `uniform float4x4 m : state.matrix.mvp`: the state path names the uniform too.
     std::string_view sem = r.var->semantic.text;
     if (r.fieldPath.empty() && leaves.size() == first + 1 && sem.size() > 6 && sem.substr(0, 6) == "state.")
       leaves[first].semantic = std::string(sem);
-    offset += l.size;
+    end += l.size;
   }
-  iface_->blockSize = uniforms.empty() ? 0 : (offset + 15) / 16 * 16;
+  iface_->blockSize = members == 0 ? 0 : (offset + 15) / 16 * 16;
+  for (BufferBlock& b : iface_->buffers) b.size = (b.size + 15) / 16 * 16;
   return constantDefaults;
 }
 

@@ -6,8 +6,12 @@ namespace {
 uint32_t roundUp(uint32_t v, uint32_t a) { return (v + a - 1) / a * a; }
 }  // namespace
 
-Std140 std140Layout(const Type* t) {
+Std140 std140Layout(const Type* t, BlockLayout layout) {
   Std140 l;
+  if (layout == BlockLayout::Registers && (t->kind == TypeKind::Scalar || t->kind == TypeKind::Vector)) {
+    l.align = l.size = 16;
+    return l;
+  }
   switch (t->kind) {
     case TypeKind::Scalar:
       l.align = l.size = 4;
@@ -24,7 +28,7 @@ Std140 std140Layout(const Type* t) {
       l.size = 16 * t->rows;
       break;
     case TypeKind::Array: {
-      Std140 e = std140Layout(t->element);
+      Std140 e = std140Layout(t->element, layout);
       l.align = roundUp(e.align, 16);
       l.arrayStride = roundUp(e.size, l.align);
       l.matrixStride = e.matrixStride;
@@ -36,7 +40,7 @@ Std140 std140Layout(const Type* t) {
       uint32_t align = 16;
       l.fieldOffsets.reserve(t->fields.size());
       for (const Type* f : t->fields) {
-        Std140 fl = std140Layout(f);
+        Std140 fl = std140Layout(f, layout);
         offset = roundUp(offset, fl.align);
         l.fieldOffsets.push_back(offset);
         offset += fl.size;

@@ -38,8 +38,22 @@ struct UniformRoot {
   std::vector<int> fieldPath;  // for a uniform member: fields from the parameter down to it
   const Type* type = nullptr;  // var's type, or the member's
   std::string name;            // var's name, or the member's path ("ORIG.video_size")
-  uint32_t member = 0;         // index in the block
+  uint32_t member = 0;         // index in its block
   uint32_t offset = 0;
+  int buffer = -1;             // index in EntryInterface::buffers; -1: the uniform block
+};
+
+// One of Cg's buffers: the uniforms bound to BUFFER[n], or a named uniform
+// block. Its own uniform block in SPIR-V, in the register layout
+// (sema/layout.h).
+struct BufferBlock {
+  std::string name;            // the block's name, or the first uniform's
+  uint32_t index = 0;          // n of BUFFER[n]
+  uint32_t binding = 0;
+  uint32_t size = 0;           // bytes, a multiple of 16
+  uint32_t members = 0;
+  std::string_view blockName;  // the named block's, empty for BUFFER[n] uniforms
+  Loc loc;
 };
 
 struct SamplerBinding {
@@ -58,6 +72,7 @@ struct EntryInterface {
   std::vector<InterfaceVar> outputs;
   std::vector<UniformRoot> uniforms;
   uint32_t blockSize = 0;
+  std::vector<BufferBlock> buffers;  // by index n
   std::vector<SamplerBinding> samplers;
   std::vector<UniformMember> uniformLeaves;  // for reflection
   std::vector<VarDecl*> staticGlobals;        // static globals, in declaration order

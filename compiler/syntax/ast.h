@@ -185,6 +185,10 @@ struct VarDecl {
   bool isStatic = false;
   bool isExtern = false;
   bool isPrecise = false;    // `precise`: its value is computed without contraction
+  // Declared by a named uniform block (`uniform Lights { ... } lights :
+  // BUFFER[1];`): the block's name, empty otherwise.
+  std::string_view uniformBlock;
+  Loc blockLoc;
   Interpolation interpolation = Interpolation::Default;  // `flat`, ... as a qualifier
   ParamDir dir = ParamDir::In;
   bool dirWritten = false;   // `in`, `out` or `inout` was written

@@ -434,6 +434,15 @@ void Parser::semantic(SemanticSpec& sem) {
     sem.text = keep(path);
     return;
   }
+  // An index (a Cg buffer's, `BUFFER[2]`): the semantic names it whole.
+  if (at(Tok::LBracket) && kind(1) == Tok::IntLiteral) {
+    advance();
+    if (!at(Tok::IntLiteral)) return syntaxError("an index after '['");
+    std::string text = std::string(name) + "[" + std::string(advance().text) + "]";
+    if (!accept(Tok::RBracket)) return syntaxError("']'");
+    sem.text = keep(text);
+    return;
+  }
   // TEXCOORD0.FLAT: the interpolation as a suffix of the semantic.
   if (at(Tok::Dot) && kind(1) == Tok::Identifier) {
     advance();
@@ -533,6 +542,7 @@ void Parser::functionOrVariable() {
   Loc prefixLoc = peek().where();
   for (size_t n = functionPrefixWords(); n > 0; --n) prefixes.push_back(keep(advance().text));
   Qualifiers q = qualifiers();
+  if (q.uniform && at(Tok::Identifier) && kind(1) == Tok::LBrace) return uniformBlock(q);
   TypeSpec spec;
   if (!typeSpec(spec)) {
     if (at(Tok::Identifier))
@@ -588,6 +598,85 @@ void Parser::functionOrVariable() {
   } while (accept(Tok::Comma));
   if (!accept(Tok::Semicolon)) {
     syntaxError("';' after a declaration");
+    syncToTopLevel();
+  }
+}
+
+// uniform_block = "uniform" identifier "{" { field_decl } "}" [ identifier ] [ semantic ] ";" ;
+//
+// Cg 3.1's named uniform blocks (`uniform Lights { ... } lights : BUFFER[1];`).
+// With an instance name the block is one global uniform of an unnamed struct
+// type; without one its members are global uniforms. Either way each keeps
+// the block's name and semantic, which places them in one buffer.
+void Parser::uniformBlock(const Qualifiers& q) {
+  Loc loc = peek().where();
+  std::string_view blockName = keep(advance().text);
+  int depth = 0;  // is an instance name written after the closing brace?
+  size_t close = pos_;
+  for (; close < toks_.size() && toks_[close].kind != Tok::Eof; ++close) {
+    if (toks_[close].kind == Tok::LBrace) ++depth;
+    if (toks_[close].kind == Tok::RBrace && --depth == 0) break;
+  }
+  bool instance = close + 1 < toks_.size() && toks_[close + 1].kind == Tok::Identifier;
+  std::vector<VarDecl*> made;
+  if (instance) {
+    auto st = std::make_unique<StructDecl>();
+    st->loc = loc;
+    st->name = std::string(blockName);
+    advance();  // '{'
+    while (!at(Tok::RBrace) && !at(Tok::Eof) && !diags_.full()) {
+      size_t before = pos_;
+      fieldDecl(st.get());
+      if (pos_ == before) advance();
+    }
+    if (!accept(Tok::RBrace)) return syntaxError("'}' closing the uniform block");
+    StructDecl* raw = st.get();
+    tu_->order.push_back({TopLevel::Kind::Struct, nullptr, nullptr, raw});
+    tu_->structs.push_back(std::move(st));
+    TypeSpec spec;
+    spec.loc = loc;
+    spec.inlineStruct = raw;
+    auto v = declarator(q, spec);
+    if (!v) return syncToTopLevel();
+    made.push_back(v.get());
+    tu_->order.push_back({TopLevel::Kind::Var, v.get()});
+    tu_->globals.push_back(std::move(v));
+  } else {
+    advance();  // '{'
+    while (!at(Tok::RBrace) && !at(Tok::Eof) && !diags_.full()) {
+      Qualifiers fq = qualifiers();
+      fq.uniform = true;
+      TypeSpec spec;
+      if (!typeSpec(spec)) {
+        syntaxError("a member type");
+        syncToStatementEnd();
+        continue;
+      }
+      do {
+        auto v = declarator(fq, spec);
+        if (!v) break;
+        made.push_back(v.get());
+        tu_->order.push_back({TopLevel::Kind::Var, v.get()});
+        tu_->globals.push_back(std::move(v));
+      } while (accept(Tok::Comma));
+      if (!accept(Tok::Semicolon)) {
+        syntaxError("';' after a member of the uniform block");
+        syncToStatementEnd();
+      }
+    }
+    if (!accept(Tok::RBrace)) return syntaxError("'}' closing the uniform block");
+  }
+  SemanticSpec sem;
+  semantic(sem);
+  if (!sem.present() && instance && !made.empty()) sem = made.front()->semantic;
+  for (VarDecl* v : made) {
+    v->isGlobal = true;
+    v->uniformBlock = blockName;
+    v->blockLoc = loc;
+    if (!instance || !v->semantic.present()) v->semantic = sem;
+  }
+  if (!accept(Tok::Semicolon)) {
+    syntaxError("';' after the uniform block");
     syncToTopLevel();
   }
 }

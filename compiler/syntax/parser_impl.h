@@ -65,6 +65,7 @@ class Parser {
     Loc loc;
   };
   Qualifiers qualifiers();
+  void uniformBlock(const Qualifiers& q);
   // `precise`, `flat`, `noperspective`, `centroid`, `nointerpolation`, `linear`:
   // qualifiers spelled as identifiers, so they stay usable as names; one is a
   // qualifier where a type or another qualifier follows.

@@ -211,6 +211,8 @@ void draw(CGprogram vertex, CGprogram fragment, int count, const unsigned int* i
     sendPairUniforms(*f, *v, render, pair.fragment);
     sendTextures(*v, *f, render, pair.vertex);
     sendTextures(*f, *v, render, pair.fragment);
+    sendBuffers(*v, Stage::Vertex, render, pair.vertex);
+    sendBuffers(*f, Stage::Fragment, render, pair.fragment);
     sendInputs(*v, render, pair.vertex, vertices);
     ctx->picture = render.draw(prim->primitive, uint32_t(count), uint32_t(ctx->width), uint32_t(ctx->height), ctx->clear);
     ctx->havePicture = true;

@@ -103,9 +103,9 @@ const char* errorText(CGerror error) {
   return nullptr;
 }
 
-uintptr_t encode(uintptr_t id, Kind kind) { return (id << 2) | static_cast<uintptr_t>(kind); }
+uintptr_t encode(uintptr_t id, Kind kind) { return (id << 3) | static_cast<uintptr_t>(kind); }
 
-Kind kindOf(uintptr_t handle) { return static_cast<Kind>(handle & 3); }
+Kind kindOf(uintptr_t handle) { return static_cast<Kind>(handle & 7); }
 
 }  // namespace
 
@@ -148,6 +148,12 @@ Param* findParam(CGparameter handle) {
              handle ? "the parameter's program was destroyed or recompiled, or the handle was never made"
                     : "the parameter is NULL");
   return p;
+}
+
+Buffer* findBuffer(CGbuffer handle) {
+  auto* b = static_cast<Buffer*>(peek(reinterpret_cast<uintptr_t>(handle), Kind::Buffer));
+  if (!b) setError(CG_INVALID_BUFFER_HANDLE_ERROR, handle ? "the buffer was destroyed or never made" : "the buffer is NULL");
+  return b;
 }
 
 void setError(CGerror error, const std::string& detail, Context* context) {

@@ -175,6 +175,7 @@ void cgDestroyContext(CGcontext context) {
   Context* c = findContext(context);
   if (!c) return;
   while (!c->programs.empty()) destroyProgram(c->programs.back().get());
+  while (!c->buffers.empty()) destroyBuffer(c->buffers.back().get());
   unregisterObject(c->handle);
   delete c;
 }

@@ -24,7 +24,7 @@
 
 namespace cgvk::capi {
 
-enum class Kind : uintptr_t { Context = 1, Program = 2, Parameter = 3 };
+enum class Kind : uintptr_t { Context = 1, Program = 2, Parameter = 3, Buffer = 4 };
 
 struct Context;
 struct Program;
@@ -76,12 +76,24 @@ struct TextureData {
   Sampling sampling;            // cgVKSetSamplerState
 };
 
+// A buffer (cgCreateBuffer): bytes a program reads as its BUFFER[n] once
+// cgSetProgramBuffer binds it there. Its stamp changes with its bytes.
+struct Buffer {
+  uintptr_t handle = 0;
+  Context* context = nullptr;
+  std::vector<std::byte> bytes;
+  uint64_t stamp = 0;
+  bool mapped = false;
+};
+
 // What one device-side consumer holds of a program's state: the stamps of
-// the uniforms, inputs (with the vertices read) and textures it was given.
+// the uniforms, inputs (with the vertices read), textures and buffers it was
+// given.
 struct Uploaded {
   std::vector<uint64_t> uniforms;                        // by reflection uniform
   std::map<int, std::pair<uint64_t, uint32_t>> inputs;   // by reflection input: stamp, vertices
   std::vector<uint64_t> textures;                        // by reflection sampler
+  std::map<uint32_t, std::pair<uintptr_t, uint64_t>> buffers;  // by buffer index: the buffer and stamp sent
 };
 
 // One form of a vertex program on the device, made at its first run.
@@ -122,6 +134,7 @@ struct Program {
   std::vector<uint64_t> valueStamps;           // per reflection uniform: 0 until set
   std::map<int, InputBinding> bindings;        // by reflection input index
   std::vector<TextureData> textures;           // by reflection sampler index
+  std::map<uint32_t, uintptr_t> buffers;       // by buffer index n: the CGbuffer bound there
 
   // Device state, dropped when the program is compiled again (dropDeviceState).
   Runner graphics, compute;            // the two forms a run may take
@@ -135,6 +148,7 @@ struct Program {
 struct Context {
   uintptr_t handle = 0;
   std::vector<std::unique_ptr<Program>> programs;
+  std::vector<std::unique_ptr<Buffer>> buffers;
   std::string lastListing;
   bool haveListing = false;
   CGenum autoCompile = CG_COMPILE_IMMEDIATE;
@@ -165,12 +179,19 @@ void unregisterObject(uintptr_t handle);
 Context* findContext(CGcontext handle);
 Program* findProgram(CGprogram handle);
 Param* findParam(CGparameter handle);
+Buffer* findBuffer(CGbuffer handle);
 // The same without recording an error (cgIsContext and friends).
 void* peek(uintptr_t handle, Kind kind);
 
 inline CGcontext toHandle(const Context* c) { return c ? reinterpret_cast<CGcontext>(c->handle) : nullptr; }
 inline CGprogram toHandle(const Program* p) { return p ? reinterpret_cast<CGprogram>(p->handle) : nullptr; }
 inline CGparameter toHandle(const Param* p) { return p ? reinterpret_cast<CGparameter>(p->handle) : nullptr; }
+inline CGbuffer toHandle(const Buffer* b) { return b ? reinterpret_cast<CGbuffer>(b->handle) : nullptr; }
+// Sends the buffers bound to `p` (cgSetProgramBuffer) whose bytes changed
+// since `held` was given them to `stage` of `render` (buffers.cpp).
+void sendBuffers(const Program& p, Stage stage, RenderProgram& render, Uploaded& held);
+// Destroys a buffer, leaving the programs it was bound to without it.
+void destroyBuffer(Buffer* buffer);
 
 // Records an error for the calling thread, with details for
 // cgGetLastErrorString, and calls the error callback and handler.

@@ -159,6 +159,9 @@ Reflection readReflection(const std::string& path) {
     r.stage = doc.value("stage", "vertex") == "fragment" ? Stage::Fragment : Stage::Vertex;
     if (doc.contains("inputs")) r.inputs = varyingsOf(doc["inputs"], "inputs");
     if (doc.contains("outputs")) r.outputs = varyingsOf(doc["outputs"], "outputs");
+    if (doc.contains("buffers") && !(doc["buffers"].is_array() && doc["buffers"].empty()))
+      throw Error("the reflection lists Cg buffers (BUFFER[n], named uniform blocks); cgvk-run --spirv supports one "
+                  "uniform block: run the program's source instead");
     if (doc.contains("uniformBlock") && doc["uniformBlock"].is_object()) {
       const json& b = doc["uniformBlock"];
       r.uniformSet = count(b, "set", "uniformBlock");

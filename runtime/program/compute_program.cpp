@@ -144,6 +144,9 @@ void ComputeProgram::checkInterface() {
                 device_->info().name + "' lacks shaderInt64; compile it without computeWideStores");
   if (!r.samplers.empty())
     throw Error("the program uses sampler '" + r.samplers[0].path + "'; textures are not supported by vertex runs yet");
+  if (!r.buffers.empty())
+    throw Error("the program reads buffer '" + r.buffers[0].name + "' (BUFFER[" + std::to_string(r.buffers[0].index) +
+                "]); Cg buffers are drawn by the graphics path (RenderProgram), not by vertex runs yet");
   if (r.outputs.empty()) throw Error("the program has no outputs");
   if (r.computeLocalSize > limits.maxComputeWorkGroupSize[0] ||
       r.computeLocalSize > limits.maxComputeWorkGroupInvocations)

@@ -92,11 +92,21 @@ std::string describeValueCount(const UniformTarget& t) {
   return out;
 }
 
+std::vector<std::byte>& UniformBlock::storage(const UniformMember& m) {
+  if (m.buffer < 0) return bytes_;
+  for (size_t i = 0; i < bufferInfo_.size(); ++i)
+    if (int32_t(bufferInfo_[i].index) == m.buffer) return buffers_[i];
+  throw Error("reflection of uniform '" + m.path + "' names buffer " + std::to_string(m.buffer) +
+              ", which the reflection does not list");
+}
+
 UniformBlock::UniformBlock(const Reflection& reflection)
-    : members_(reflection.uniforms), bytes_(reflection.uniformBlockSize) {
+    : members_(reflection.uniforms), bytes_(reflection.uniformBlockSize), bufferInfo_(reflection.buffers) {
+  for (const UniformBuffer& b : bufferInfo_) buffers_.emplace_back(b.size);
   for (const UniformMember& m : members_) {
     const ValueType& t = m.type;
     std::string where = "reflection of uniform '" + m.path + "'";
+    const std::vector<std::byte>& bytes = storage(m);
     if (t.components() == 0 || t.rows > 4 || t.columns > 4) throw Error(where + " has an invalid type");
     if (m.arraySize && m.arrayStride == 0) throw Error(where + " is an array with stride 0");
     if (t.matrix && m.matrixStride == 0) throw Error(where + " is a matrix with stride 0");
@@ -104,9 +114,9 @@ UniformBlock::UniformBlock(const Reflection& reflection)
     uint64_t last = 0;
     for (uint32_t k = 0; k < t.components(); ++k)
       last = std::max<uint64_t>(last, byteOffset(m, elements(m) - 1, k) + 4ull);
-    if (last > bytes_.size())
-      throw Error(where + " reaches byte " + std::to_string(last) + " of a " + std::to_string(bytes_.size()) +
-                  "-byte uniform block");
+    if (last > bytes.size())
+      throw Error(where + " reaches byte " + std::to_string(last) + " of a " + std::to_string(bytes.size()) +
+                  (m.buffer < 0 ? "-byte uniform block" : "-byte buffer " + std::to_string(m.buffer)));
     if (m.defaultValue.empty()) continue;
     size_t want = size_t(t.components()) * elements(m);
     if (m.defaultValue.size() != want)
@@ -141,6 +151,7 @@ void UniformBlock::write(const UniformTarget& target, size_t count, std::string_
                 (m.arraySize && target.elementCount > 1 ? "[" + std::to_string(m.arraySize) + "]" : "") + ") expects " +
                 describeValueCount(target) + ", got " + std::to_string(count));
   uint32_t comps = m.type.components();
+  std::vector<std::byte>& bytes = storage(m);
   for (uint32_t e = 0; e < target.elementCount; ++e) {
     for (uint32_t k = 0; k < comps; ++k) {
       auto value = put(size_t(e) * comps + k);
@@ -153,10 +164,28 @@ void UniformBlock::write(const UniformTarget& target, size_t count, std::string_
         float f = static_cast<float>(value);
         std::memcpy(&bits, &f, 4);
       }
-      std::memcpy(bytes_.data() + byteOffset(m, target.firstElement + e, k), &bits, 4);
+      std::memcpy(bytes.data() + byteOffset(m, target.firstElement + e, k), &bits, 4);
     }
   }
   dirty_ = true;
+}
+
+void UniformBlock::setBuffer(std::string_view stage, uint32_t index, std::span<const std::byte> bytes) {
+  for (size_t i = 0; i < bufferInfo_.size(); ++i) {
+    if (bufferInfo_[i].index != index) continue;
+    std::vector<std::byte>& to = buffers_[i];
+    if (bytes.size() < to.size())
+      throw Error("buffer " + std::to_string(index) + " ('" + bufferInfo_[i].name + "') of the " + std::string(stage) +
+                  " program reads " + std::to_string(to.size()) + " bytes; " + std::to_string(bytes.size()) +
+                  " given");
+    std::copy(bytes.begin(), bytes.begin() + std::ptrdiff_t(to.size()), to.begin());
+    dirty_ = true;
+    return;
+  }
+  std::string have;
+  for (const UniformBuffer& b : bufferInfo_) have += (have.empty() ? "" : ", ") + std::to_string(b.index);
+  throw Error("the " + std::string(stage) + " program has no buffer " + std::to_string(index) +
+              (have.empty() ? std::string("; it reads none") : "; its buffers: " + have));
 }
 
 void UniformBlock::set(std::string_view path, std::span<const float> values) {

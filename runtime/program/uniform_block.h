@@ -51,8 +51,15 @@ class UniformBlock {
   void set(std::string_view path, std::span<const float> values);
   void set(std::string_view path, std::span<const int32_t> values);
   void set(std::string_view path, std::span<const uint32_t> values);
+  // Sets the bytes of Cg buffer `index` whole from the first of `bytes`
+  // (at least the buffer's size); `stage` names the program in messages.
+  void setBuffer(std::string_view stage, uint32_t index, std::span<const std::byte> bytes);
 
+  // The uniform block's bytes; a Cg buffer's (Reflection::buffers, in its
+  // order) by bufferBytes.
   const std::vector<std::byte>& bytes() const { return bytes_; }
+  const std::vector<std::byte>& bufferBytes(size_t i) const { return buffers_[i]; }
+  const std::vector<UniformBuffer>& buffers() const { return bufferInfo_; }
   const std::vector<UniformMember>& members() const { return members_; }
 
   // Whether bytes() changed since the last clearDirty(): the runtime uploads
@@ -66,8 +73,13 @@ class UniformBlock {
   template <typename Put>
   void write(const UniformTarget& target, size_t count, std::string_view path, Put put);
 
+  // Where a member's bytes are: the uniform block's, or its buffer's.
+  std::vector<std::byte>& storage(const UniformMember& m);
+
   std::vector<UniformMember> members_;
   std::vector<std::byte> bytes_;
+  std::vector<UniformBuffer> bufferInfo_;
+  std::vector<std::vector<std::byte>> buffers_;
   bool dirty_ = true;
 };
 

@@ -133,6 +133,9 @@ void VulkanVertexProgram::checkInterface() {
     throw Error("the program was not compiled for capture: compile it with VertexOutputMode::TransformFeedback");
   if (!r.samplers.empty())
     throw Error("the program uses sampler '" + r.samplers[0].path + "'; textures are not supported by vertex runs yet");
+  if (!r.buffers.empty())
+    throw Error("the program reads buffer '" + r.buffers[0].name + "' (BUFFER[" + std::to_string(r.buffers[0].index) +
+                "]); Cg buffers are drawn by the graphics path (RenderProgram), not by vertex runs yet");
 
   std::map<uint32_t, size_t> byLocation;
   slotOf_.resize(r.inputs.size());

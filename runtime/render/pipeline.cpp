@@ -49,6 +49,10 @@ RenderPipelines::RenderPipelines(vk::VulkanDevice& device, const RenderApi& api,
         bindings.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, s.stage, nullptr});
         ++samplers;
       }
+      for (uint32_t b : s.bufferBindings) {
+        bindings.push_back({b, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, s.stage, nullptr});
+        ++uniforms;
+      }
       VkDescriptorSetLayoutCreateInfo info{};
       info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
       info.bindingCount = uint32_t(bindings.size());

@@ -19,6 +19,7 @@ struct SetDesc {
   VkShaderStageFlags stage = 0;
   int32_t uniformBinding = -1;  // -1: no uniform block
   std::vector<uint32_t> samplerBindings;
+  std::vector<uint32_t> bufferBindings;  // Cg buffers: uniform blocks of their own
 };
 
 struct AttributeDesc {

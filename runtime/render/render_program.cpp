@@ -50,6 +50,7 @@ struct StageState {
   CompileResult module;
   program::UniformBlock uniforms;
   vk::Buffer uniformBuffer;
+  std::vector<vk::Buffer> bufferBuffers;  // the Cg buffers', in Reflection::buffers order
   // What each sampler (by reflection.samplers index) is bound to, kept
   // alive: a render::Texture or a RenderTarget.
   std::vector<std::shared_ptr<const void>> textures;
@@ -64,6 +65,9 @@ class VulkanRenderProgram final : public RenderProgram {
   const Reflection& vertexReflection() const override { return stages_[0].module.reflection; }
   const Reflection& fragmentReflection() const override { return stages_[1].module.reflection; }
   void setUniform(std::string_view path, std::span<const float> values) override { setUniformAny(path, values); }
+  void setBuffer(Stage stage, uint32_t index, std::span<const std::byte> bytes) override {
+    stages_[stage == Stage::Vertex ? 0 : 1].uniforms.setBuffer(stageName(stage), index, bytes);
+  }
   void setUniform(std::string_view path, std::span<const int32_t> values) override { setUniformAny(path, values); }
   void setUniform(std::string_view path, std::span<const uint32_t> values) override { setUniformAny(path, values); }
   void setInput(std::string_view key, std::span<const float> data, uint32_t components) override {
@@ -158,6 +162,12 @@ VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> devic
         throw Error("sampler '" + smp.path + "': shadow (depth-compare) textures are 2D or RECT yet");
       set.samplerBindings.push_back(smp.binding);
     }
+    for (const UniformBuffer& b : r.buffers) {
+      if (b.set != r.uniformSet)
+        throw Error("buffer '" + b.name + "' is at set " + std::to_string(b.set) + "; a stage's bindings share set " +
+                    std::to_string(r.uniformSet));
+      set.bufferBindings.push_back(b.binding);
+    }
     desc.sets.push_back(set);
     stages_[s].uniforms = program::UniformBlock(r);
     stages_[s].textures.resize(r.samplers.size());
@@ -187,6 +197,12 @@ VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> devic
 
   for (int s = 0; s < 2; ++s) {
     const Reflection& r = stages_[s].module.reflection;
+    for (const UniformBuffer& b : r.buffers) {
+      VkDeviceSize size = std::max<VkDeviceSize>((VkDeviceSize(b.size) + 15) / 16 * 16, 16);
+      stages_[s].bufferBuffers.emplace_back(*device_, size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                            vk::Buffer::Access::Upload);
+      pipelines_->bindUniformBuffer(uint32_t(s), b.binding, stages_[s].bufferBuffers.back().handle(), size);
+    }
     if (r.uniformBlockSize == 0) continue;
     VkDeviceSize size = (VkDeviceSize(r.uniformBlockSize) + 15) / 16 * 16;
     stages_[s].uniformBuffer =
@@ -359,8 +375,10 @@ void VulkanRenderProgram::resizeTargets(uint32_t width, uint32_t height) {
 
 void VulkanRenderProgram::uploadUniforms() {
   for (StageState& s : stages_) {
-    if (!s.uniformBuffer || !s.uniforms.dirty()) continue;
-    std::memcpy(s.uniformBuffer.data(), s.uniforms.bytes().data(), s.uniforms.bytes().size());
+    if (!s.uniforms.dirty()) continue;
+    if (s.uniformBuffer) std::memcpy(s.uniformBuffer.data(), s.uniforms.bytes().data(), s.uniforms.bytes().size());
+    for (size_t i = 0; i < s.bufferBuffers.size(); ++i)
+      std::memcpy(s.bufferBuffers[i].data(), s.uniforms.bufferBytes(i).data(), s.uniforms.bufferBytes(i).size());
     s.uniforms.clearDirty();
   }
 }

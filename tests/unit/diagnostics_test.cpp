@@ -73,6 +73,8 @@ const Case kCases[] = {
     {"C3007", ENTRY "  switch (1) { }\n  return p;\n}\n", 2, "switch"},
     {"CV102", "uniform float k;\nfloat4 main(float4 p : POSITION,\n            uniform float g = k * 2) : POSITION {\n"
               "  return p * g;\n}\n", 3, "default of uniform 'g' is not a compile-time constant"},
+    {"CV103", "uniform float4 far : BUFFER[16];\nfloat4 main(float4 p : POSITION) : POSITION {\n  return p + far;\n}\n", 1,
+     "buffers are numbered 0 to 15"},
     {"C7011", ENTRY "  float3 v = p;\n  return p;\n}\n", 2, "truncates"},
     {"CV100", ENTRY "  return fract(p);\n}\n", 2, "Cg calls it frac"},
     {"CV101", ENTRY "  int i = (int)p.x;\n  return p * bitfieldExtract(i, 30, 4);\n}\n", 3, "offset 30 and count 4"},

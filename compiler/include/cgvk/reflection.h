@@ -69,6 +69,10 @@ struct UniformMember {
   bool rowMajor = true;      // each matrix row is contiguous in memory
   bool referenced = true;    // the program reads it
   int32_t parameter = -1;    // the entry parameter it belongs to; -1 for a global uniform
+  // The index n of the Cg buffer holding it (`BUFFER[n]`, a named uniform
+  // block: Reflection::buffers), its offset counted from that buffer's
+  // start; -1 for a member of the uniform block.
+  int32_t buffer = -1;
   std::vector<double> defaultValue;  // initializer of a global uniform, if any
   // The OpenGL state the source binds it to (arbvp1's `: state.matrix.mvp`),
   // empty if none: the uniform is settable by this path too.
@@ -90,6 +94,19 @@ struct Sampler {
   uint32_t binding = 0;
 };
 
+// One of Cg's buffers: the uniforms bound to BUFFER[n] (`uniform Material m
+// : BUFFER[0]`), or a named uniform block (`uniform Lights { ... } lights :
+// BUFFER[1];`). Its own uniform block at its set and binding, in the
+// register layout of NV_parameter_buffer_object: every scalar, vector and
+// matrix row takes 16 bytes.
+struct UniformBuffer {
+  std::string name;      // the block's name ("Lights"), or its first uniform's ("material")
+  uint32_t index = 0;    // n of BUFFER[n]: what cgGetParameterBufferIndex answers
+  uint32_t set = 0;
+  uint32_t binding = 0;
+  uint32_t size = 0;     // bytes, a multiple of 16
+};
+
 struct Reflection {
   Stage stage = Stage::Vertex;
   std::string entry;
@@ -100,7 +117,14 @@ struct Reflection {
   uint32_t uniformSet = 0;
   uint32_t uniformBinding = 0;
   uint32_t uniformBlockSize = 0;  // 0 when the program has no uniform values
-  std::vector<UniformMember> uniforms;
+  std::vector<UniformMember> uniforms;  // of the uniform block and of the buffers
+  std::vector<UniformBuffer> buffers;
+  // The buffer of that index (UniformMember::buffer), or null.
+  const UniformBuffer* buffer(int32_t index) const {
+    for (const UniformBuffer& b : buffers)
+      if (int32_t(b.index) == index) return &b;
+    return nullptr;
+  }
 
   std::vector<Sampler> samplers;
 

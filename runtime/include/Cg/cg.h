@@ -44,6 +44,7 @@ typedef int CGbool;
 typedef struct _CGcontext *CGcontext;
 typedef struct _CGprogram *CGprogram;
 typedef struct _CGparameter *CGparameter;
+typedef struct _CGbuffer *CGbuffer;
 
 /* Parameter and value types (NVIDIA's values). */
 typedef enum {
@@ -86,7 +87,8 @@ typedef enum {
   CG_UINT1x1 = 1255, CG_UINT1x2 = 1256, CG_UINT1x3 = 1257, CG_UINT1x4 = 1258,
   CG_UINT2x1 = 1259, CG_UINT2x2 = 1260, CG_UINT2x3 = 1261, CG_UINT2x4 = 1262,
   CG_UINT3x1 = 1263, CG_UINT3x2 = 1264, CG_UINT3x3 = 1265, CG_UINT3x4 = 1266,
-  CG_UINT4x1 = 1267, CG_UINT4x2 = 1268, CG_UINT4x3 = 1269, CG_UINT4x4 = 1270
+  CG_UINT4x1 = 1267, CG_UINT4x2 = 1268, CG_UINT4x3 = 1269, CG_UINT4x4 = 1270,
+  CG_BUFFER = 1319, CG_UNIFORMBUFFER = 1320
 } CGtype;
 
 /* Where a parameter lives (NVIDIA's values; the subset cgvk reports).
@@ -327,6 +329,38 @@ CG_API int CGENTRY cgGetParameterDefaultValuedr(CGparameter param, int nelements
 CG_API int CGENTRY cgGetParameterDefaultValuedc(CGparameter param, int nelements, double *v);
 CG_API int CGENTRY cgGetParameterDefaultValueir(CGparameter param, int nelements, int *v);
 CG_API int CGENTRY cgGetParameterDefaultValueic(CGparameter param, int nelements, int *v);
+
+/* Buffers (Cg 2.0; named uniform blocks, Cg 3.1): bytes a program reads as
+ * its BUFFER[n], in the buffer layout (every scalar, vector and matrix row a
+ * 16-byte register, as NV_parameter_buffer_object lays them out). */
+typedef enum {
+  CG_BUFFER_USAGE_STREAM_DRAW = 0, CG_BUFFER_USAGE_STREAM_READ = 1, CG_BUFFER_USAGE_STREAM_COPY = 2,
+  CG_BUFFER_USAGE_STATIC_DRAW = 3, CG_BUFFER_USAGE_STATIC_READ = 4, CG_BUFFER_USAGE_STATIC_COPY = 5,
+  CG_BUFFER_USAGE_DYNAMIC_DRAW = 6, CG_BUFFER_USAGE_DYNAMIC_READ = 7, CG_BUFFER_USAGE_DYNAMIC_COPY = 8
+} CGbufferusage;
+typedef enum {
+  CG_MAP_READ = 0, CG_MAP_WRITE = 1, CG_MAP_READ_WRITE = 2, CG_MAP_WRITE_DISCARD = 3,
+  CG_MAP_WRITE_NO_OVERWRITE = 4
+} CGbufferaccess;
+
+CG_API CGbuffer CGENTRY cgCreateBuffer(CGcontext context, int size, const void *data, CGbufferusage bufferUsage);
+CG_API CGbool CGENTRY cgIsBuffer(CGbuffer buffer);
+CG_API void CGENTRY cgSetBufferData(CGbuffer buffer, int size, const void *data);
+CG_API void CGENTRY cgSetBufferSubData(CGbuffer buffer, int offset, int size, const void *data);
+CG_API void *CGENTRY cgMapBuffer(CGbuffer buffer, CGbufferaccess access);
+CG_API void CGENTRY cgUnmapBuffer(CGbuffer buffer);
+CG_API void CGENTRY cgDestroyBuffer(CGbuffer buffer);
+CG_API int CGENTRY cgGetBufferSize(CGbuffer buffer);
+CG_API void CGENTRY cgSetProgramBuffer(CGprogram program, int bufferIndex, CGbuffer buffer);
+CG_API CGbuffer CGENTRY cgGetProgramBuffer(CGprogram program, int bufferIndex);
+CG_API int CGENTRY cgGetProgramBufferMaxSize(CGprofile profile);
+CG_API int CGENTRY cgGetProgramBufferMaxIndex(CGprofile profile);
+CG_API int CGENTRY cgGetParameterBufferIndex(CGparameter param);
+CG_API int CGENTRY cgGetParameterBufferOffset(CGparameter param);
+CG_API CGparameter CGENTRY cgGetNamedProgramUniformBuffer(CGprogram program, const char *blockName);
+CG_API const char *CGENTRY cgGetUniformBufferBlockName(CGparameter param);
+CG_API void CGENTRY cgSetUniformBufferParameter(CGparameter param, CGbuffer buffer);
+CG_API CGbuffer CGENTRY cgGetUniformBufferParameter(CGparameter param);
 
 #ifdef __cplusplus
 }

@@ -144,6 +144,12 @@ class RenderProgram {
   virtual void setUniform(std::string_view path, std::span<const float> values) = 0;
   virtual void setUniform(std::string_view path, std::span<const int32_t> values) = 0;
   virtual void setUniform(std::string_view path, std::span<const uint32_t> values) = 0;  // uint above 2^31 - 1
+  // Sets the bytes of Cg buffer `index` (BUFFER[n], a named uniform block:
+  // Reflection::buffers) of one stage's program, as the Cg runtime's
+  // cgSetProgramBuffer gives them: the buffer's layout (every scalar, vector
+  // and matrix row a 16-byte register), at least the buffer's size (more is
+  // left unread). Throws for an index the program has no buffer at.
+  virtual void setBuffer(Stage stage, uint32_t index, std::span<const std::byte> bytes) = 0;
   void setUniform(std::string_view path, std::initializer_list<float> values) {
     setUniform(path, std::span<const float>(values.begin(), values.size()));
   }
