@@ -105,6 +105,15 @@ void Lowerer::computeWrapper(Reflection* refl) {
         failed_ = true;
         return;
       }
+  if (!iface_.buffers.empty()) {
+    // The streams take the bindings after the uniform block.
+    diags_.report(DiagId::UnsupportedFeature, iface_.buffers[0].loc,
+                  "buffer '" + iface_.buffers[0].name + "' (BUFFER[" + std::to_string(iface_.buffers[0].index) +
+                      "]) is not supported in compute batch mode; use the graphics path",
+                  1);
+    failed_ = true;
+    return;
+  }
   uint32_t uintT = b_.typeInt(false);
   uint32_t mainId = b_.id();
   uint32_t binding = 1;

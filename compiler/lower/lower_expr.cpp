@@ -102,7 +102,11 @@ LValue Lowerer::lvalue(const Expr* e) {
         base.pointer = b_.localVariable(ptr(spv::StorageClassFunction, typeId(bt)));
         b_.op(spv::OpStore, {base.pointer, base.value});
       }
-      uint32_t pt = ptr(base.storage, base.block ? blockTypeId(e->type, base.layout) : typeId(e->type));
+      // A component of a vector or a row of a matrix is stored as it is,
+      // whatever the block's layout (a register holds a vector whole).
+      const Type* bt = e->operands[0]->type;
+      if (bt->kind == TypeKind::Vector || bt->kind == TypeKind::Matrix) lv.layout = BlockLayout::Std140;
+      uint32_t pt = ptr(base.storage, base.block ? blockTypeId(e->type, lv.layout) : typeId(e->type));
       lv.pointer = b_.value(spv::OpAccessChain, pt, {base.pointer, index});
       return lv;
     }
@@ -134,6 +138,7 @@ uint32_t Lowerer::loadBlock(uint32_t pointer, const Type* t, BlockLayout layout)
 }
 
 uint32_t Lowerer::fromBlock(uint32_t v, const Type* t, BlockLayout layout) {
+  if (layout == BlockLayout::Registers && t->kind == TypeKind::Matrix) return fromBlock(v, t, BlockLayout::Std140);
   bool rows = t->kind == TypeKind::Matrix && !nativeMatrix(t);
   if (t->kind == TypeKind::Struct || t->kind == TypeKind::Array || rows) {
     // Layout and value types differ: the value is rebuilt from the loaded
@@ -151,6 +156,16 @@ uint32_t Lowerer::fromBlock(uint32_t v, const Type* t, BlockLayout layout) {
       parts.push_back(fromBlock(b_.value(spv::OpCompositeExtract, blockTypeId(et, layout), {v, index}), et, layout));
     }
     return b_.value(spv::OpCompositeConstruct, typeId(t), parts);
+  }
+  if (layout == BlockLayout::Registers && t->cols < 4) {  // the value's components of its register
+    const Type* stored = t->scalar == ScalarKind::Bool ? types_.withScalar(t, ScalarKind::UInt) : t;
+    if (t->kind == TypeKind::Scalar || t->cols == 1) {
+      v = b_.value(spv::OpCompositeExtract, typeId(stored), {v, 0});
+    } else {
+      std::vector<uint32_t> operands = {v, v};
+      for (uint32_t i = 0; i < t->cols; ++i) operands.push_back(i);
+      v = b_.value(spv::OpVectorShuffle, typeId(stored), operands);
+    }
   }
   if (t->scalar == ScalarKind::Bool) v = convertValue(v, types_.withScalar(t, ScalarKind::UInt), t);
   return v;

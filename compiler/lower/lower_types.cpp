@@ -68,10 +68,21 @@ uint32_t Lowerer::blockTypeId(const Type* t, BlockLayout layout) {
   switch (t->kind) {
     case TypeKind::Scalar:
     case TypeKind::Vector:
+      // A register of a Cg buffer: a 4-vector of the kind, whose first
+      // components are the value (fromBlock narrows it). Every member then
+      // sits where std140 puts a vec4, which GLSL and HLSL can say.
+      if (layout == BlockLayout::Registers) {
+        id = typeId(types_.vector(t->scalar == ScalarKind::Bool ? ScalarKind::UInt : t->scalar, 4));
+        break;
+      }
       // Booleans have no size in memory: the block holds them as 32-bit uints.
       id = t->scalar == ScalarKind::Bool ? typeId(types_.withScalar(t, ScalarKind::UInt)) : typeId(t);
       break;
     case TypeKind::Matrix:
+      if (layout == BlockLayout::Registers) {  // rows of 16 bytes: std140's matrix
+        id = blockTypeId(t, BlockLayout::Std140);
+        break;
+      }
       if (nativeMatrix(t)) {
         id = typeId(t);
         break;

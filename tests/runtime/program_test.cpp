@@ -185,6 +185,27 @@ TEST_F(KeyFrameProgram, BadUniformsAreNamed) {
                     "uniform 'modelViewProj' (float4x4) expects 16 values (4 rows of 4), got 9");
 }
 
+// Cg buffers are drawn by the graphics path (RenderProgram): vertex runs
+// refuse them by name, and the compute wrapper does not compile them.
+TEST(VertexProgram, BuffersGoToTheGraphicsPath) {
+  auto device = validatedDevice();
+  const char* source =
+      "struct T { float4 scale; };\n"
+      "void main(float4 p : POSITION, out float4 o : POSITION, out float4 c : TEXCOORD0, uniform T t : BUFFER[2]) {\n"
+      "  o = p; c = p * t.scale;\n"
+      "}\n";
+  CompileOptions options;
+  CGVK_EXPECT_ERROR(VertexProgram::fromSource(device, source, "buffer.cg", options),
+                    "the program reads buffer 't' (BUFFER[2]); Cg buffers are drawn by the graphics path");
+  options.vertexMode = VertexOutputMode::Compute;
+  CompileResult compute = compile(source, "buffer.cg", options);
+  EXPECT_FALSE(compute.ok());
+  EXPECT_NE(renderDiagnostics(compute.diagnostics, DiagnosticFormat::Cgc)
+                .find("error C3007: buffer 't' (BUFFER[2]) is not supported in compute batch mode"),
+            std::string::npos)
+      << renderDiagnostics(compute.diagnostics, DiagnosticFormat::Cgc);
+}
+
 TEST(VertexProgram, RejectsModulesItCannotRun) {
   auto device = validatedDevice();
   CompileResult failed;
