@@ -378,22 +378,31 @@ bool optimizeValidated(std::vector<uint32_t>& spirv, int level, TargetEnv env, s
 bool validateAndOptimize(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message,
                          bool* invalidInput) {
   *invalidInput = false;
-  // Where cgvk's own passes do -O1, the module is validated once, after
-  // them (a third of the whole compile saved); the front end's module is
-  // validated after all when the result fails, to say which is at fault.
+  if (level == 0) {
+    *invalidInput = !validate(spirv, env, message);
+    return !*invalidInput;
+  }
+  // The module is validated once, after the passes (cgvk's own or
+  // spirv-opt's): a third of the whole compile saved. The front end's module
+  // is validated after all when they fail or their result does, to say which
+  // is at fault. spirv-opt assumes valid input, as glslang gives it its
+  // modules unvalidated; the fuzzers hold the front end's modules valid
+  // (docs/robustness.md).
   std::vector<uint32_t> out;
   std::string why;
-  if (ownPasses(spirv, level, &out)) {
-    if (validOptimized(spirv, out, level, env, &why)) return true;
-    *invalidInput = !validate(spirv, env, message);
-    if (!*invalidInput) setMessage(message, why);
-    return false;
+  bool ran = ownPasses(spirv, level, &out);
+  if (!ran) {
+    out = spirv;
+    ran = spirvOpt(out, level, env, &why, false);
   }
-  if (!validate(spirv, env, message)) {
-    *invalidInput = true;
-    return false;
+  if (ran && validate(out, env, &why)) {
+    spirv = std::move(out);
+    return true;
   }
-  return spirvOpt(spirv, level, env, message);
+  *invalidInput = !validate(spirv, env, message);
+  if (!*invalidInput)
+    setMessage(message, ran ? "module is invalid after optimization at -O" + std::to_string(level) + ": " + why : why);
+  return false;
 }
 
 bool optimizeUnvalidated(std::vector<uint32_t>& spirv, int level, TargetEnv env, std::string* message) {

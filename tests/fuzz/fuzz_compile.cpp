@@ -57,9 +57,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   o.entry = "main";
   o.optimizationLevel = 1;
   if (compileAndCheck(source, o, "vertex -O1")) {
+    // -O1 validates only the optimized module: the front end's own is
+    // checked at -O0, where it is the result.
+    o.optimizationLevel = 0;
+    compileAndCheck(source, o, "vertex -O0");
     // A program that compiles as a vertex program goes through the other two
     // wrappers as well: each lowers the interface in its own way.
-    o.optimizationLevel = 0;
     o.vertexMode = cgvk::VertexOutputMode::TransformFeedback;
     compileAndCheck(source, o, "vertex transform feedback -O0");
     o.vertexMode = cgvk::VertexOutputMode::Compute;
@@ -70,7 +73,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     compileAndCheck(source, o, "vertex compute, 4 vertices with 64-bit stores, workgroups of 256, -O0");
   } else {
     o.stage = cgvk::Stage::Fragment;
-    compileAndCheck(source, o, "fragment -O1");
+    if (compileAndCheck(source, o, "fragment -O1")) {
+      o.optimizationLevel = 0;
+      compileAndCheck(source, o, "fragment -O0");
+    }
   }
   return 0;
 }
