@@ -11,6 +11,7 @@
 #include "program/spirv_scan.h"
 #include "program/uniform_block.h"
 #include "program/varyings.h"
+#include "render/cube_faces.h"
 #include "render/gpu_image.h"
 #include "render/link.h"
 #include "render/pipeline.h"
@@ -306,12 +307,16 @@ void VulkanRenderProgram::setTexture(std::string_view path, const std::vector<Im
   try {
     // 2D pictures keep the path with mipmaps; the shape checks the count.
     if (pictures.empty()) throw Error("a texture needs at least one picture");
-    render::samplerShape(named->dim, pictures.size(), pictures[0].width(), pictures[0].height());
+    // A cube from one picture: a cross or a strip of its six faces.
+    std::vector<Image> cut;
+    if (named->dim == SamplerDim::Cube && pictures.size() == 1) cut = render::cubeFaces(pictures[0]);
+    const std::vector<Image>& given = cut.empty() ? pictures : cut;
+    render::samplerShape(named->dim, given.size(), given[0].width(), given[0].height());
     // A depth-compare sampler's picture holds depths in its red channel.
     texture = named->shadow ? render::Texture::shadowMap(*device_, api_, pictures[0], sampling)
               : named->dim == SamplerDim::Dim2D || named->dim == SamplerDim::Rect
                   ? std::make_shared<render::Texture>(*device_, api_, pictures[0], sampling)
-                  : std::make_shared<render::Texture>(*device_, api_, named->dim, pictures, sampling);
+                  : std::make_shared<render::Texture>(*device_, api_, named->dim, given, sampling);
   } catch (const Error& e) {
     throw Error("sampler '" + std::string(path) + "': " + e.what());
   }

@@ -85,7 +85,8 @@ TEST_F(CgDrawTest, TexturedQuadShowsEachTexelAtItsPixel) {
 
 // A samplerCUBE from six 1x1 layers in OpenGL's face order: a direction
 // along each axis reads its face's texel (the face's centre, where linear
-// filtering is the texel); five layers fail the draw, naming the sampler.
+// filtering is the texel); one picture is a strip or cross of the faces;
+// five layers fail the draw, naming the sampler.
 TEST_F(CgDrawTest, CubeTextureFromSixLayers) {
   CGprogram v = vertex(), f = fragment(R"(
 float4 main(float2 uv : TEXCOORD0, uniform samplerCUBE env, uniform float3 dir) : COLOR { return texCUBE(env, dir); })");
@@ -111,6 +112,14 @@ float4 main(float2 uv : TEXCOORD0, uniform samplerCUBE env, uniform float3 dir) 
     cgVKReadPixelsub(ctx, got);
     for (int c = 0; c < 4; ++c) EXPECT_EQ(got[c], faces[i * 4 + c]) << "face " << i << " byte " << c;
   }
+  // One picture: a 6x1 strip of the same faces, cut into them.
+  cgVKSetTextureParameterub(named(f, "env"), 6, 1, faces);
+  cgSetParameter3fv(named(f, "dir"), axes[3]);
+  cgVKDrawProgramsIndexed(v, f, 6, kQuadIndices, CG_TRIANGLE);
+  EXPECT_NO_CG_ERROR();
+  unsigned char got[2 * 2 * 4];
+  cgVKReadPixelsub(ctx, got);
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(got[c], faces[3 * 4 + c]) << "the strip's -Y byte " << c;
   cgVKSetTextureParameterLayersub(named(f, "env"), 1, 1, 5, faces);
   EXPECT_NO_CG_ERROR();
   CGerror e = CG_NO_ERROR;

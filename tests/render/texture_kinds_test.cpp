@@ -47,6 +47,53 @@ TEST(TextureKinds, CubeFacesInOpenGlOrder) {
     for (uint32_t x = 0; x < 6; ++x) EXPECT_EQ(img.pixel8(x, y), colour(int(x))) << x << "," << y;
 }
 
+// One picture for a cube: a cross or a strip of 2x2 faces, each texel its
+// own colour, sampled nearest at each quadrant's centre. The faces come out
+// as cube_faces.h lays them out (the vertical cross's -Z turned half a
+// turn), each texel where OpenGL's table puts it.
+Rgba8 texelColour(int face, int quadrant) {
+  return Rgba8{uint8_t(40 * face + 10 * quadrant), uint8_t(250 - 40 * face), uint8_t(20 + 60 * quadrant), 255};
+}
+
+void expectCubeQuadrants(const Image& picture, const char* layout) {
+  auto p = kinds("cubeQuadrantsF");
+  Sampling nearest;
+  nearest.filter = Filter::Nearest;
+  p->setTexture("env", picture, nearest);
+  Image img = p->draw(Primitive::Triangles, 6, 24, 1);
+  for (uint32_t x = 0; x < 24; ++x) EXPECT_EQ(img.pixel8(x, 0), texelColour(int(x / 4), int(x % 4))) << layout << " " << x;
+}
+
+// Paints face f of `picture` at cell (column, row) of 2x2 texels, quadrant q
+// at (q % 2, q / 2) of the face as OpenGL orients it, or turned half a turn.
+void paintFace(Image& picture, int f, uint32_t column, uint32_t row, bool halfTurn) {
+  for (int q = 0; q < 4; ++q) {
+    uint32_t x = uint32_t(q % 2), y = uint32_t(q / 2);
+    if (halfTurn) x = 1 - x, y = 1 - y;
+    Rgba8 c = texelColour(f, q);
+    picture.setPixel(column * 2 + x, row * 2 + y, {c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1});
+  }
+}
+
+TEST(TextureKinds, CubeFromACrossOrAStrip) {
+  const uint32_t cross[6][2] = {{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}};
+  Image horizontal(8, 6, {1, 0, 1, 1});
+  for (int f = 0; f < 6; ++f) paintFace(horizontal, f, cross[f][0], cross[f][1], false);
+  expectCubeQuadrants(horizontal, "horizontal cross");
+  Image vertical(6, 8, {1, 0, 1, 1});
+  for (int f = 0; f < 5; ++f) paintFace(vertical, f, cross[f][0], cross[f][1], false);
+  paintFace(vertical, 5, 1, 3, true);
+  expectCubeQuadrants(vertical, "vertical cross");
+  Image strip(12, 2), column(2, 12);
+  for (int f = 0; f < 6; ++f) paintFace(strip, f, uint32_t(f), 0, false), paintFace(column, f, 0, uint32_t(f), false);
+  expectCubeQuadrants(strip, "horizontal strip");
+  expectCubeQuadrants(column, "vertical strip");
+  auto p = kinds("cubeF");
+  CGVK_EXPECT_RENDER_ERROR(p->setTexture("env", Image(8, 5)),
+                           "sampler 'env': a samplerCUBE from one picture takes a cross (4x3 or 3x4 square faces) "
+                           "or a strip (6x1 or 1x6); the picture is 8x5");
+}
+
 TEST(TextureKinds, VolumeSlicesNearestFirst) {
   auto p = kinds("volumeF");
   std::vector<Image> slices;
