@@ -8,6 +8,13 @@ cgvk_layer(tool_cgvk_preset FOLDER ${t}/cgvk-preset DEPS preset tool_options INC
 unset(t)
 
 cgvk_tool(cgc tool_cgc cgvk_compiler nlohmann_json::nlohmann_json)
+# cgc's own operator new (tools/cgc/allocator.cpp), where no sanitizer needs
+# the C++ allocations to go through its allocator. The unit tests link the
+# same objects, so they run on it too.
+option(CGVK_CGC_ALLOCATOR "cgc's size-class allocator for C++ objects" ON)
+if(CGVK_CGC_ALLOCATOR AND NOT CGVK_SANITIZE AND NOT CGVK_FUZZ)
+  target_compile_definitions(cgvk_layer_tool_cgc PRIVATE CGVK_CGC_ALLOCATOR=1)
+endif()
 cgvk_tool(cgvk-run tool_cgvk_run cgvk_job nlohmann_json::nlohmann_json)
 cgvk_tool(cgvk-preset tool_cgvk_preset cgvk_preset)
 
