@@ -193,15 +193,23 @@ VkBufferImageCopy levelZero(VkImageAspectFlags aspect, uint32_t width, uint32_t 
 }
 
 // Copies `staging` into `image` by `regions`, fills the levels below the
-// first (generateMipmaps) and waits: the image ends in SHADER_READ_ONLY_OPTIMAL.
+// first (generateMipmaps) unless the regions gave them, and waits: the image
+// ends in SHADER_READ_ONLY_OPTIMAL.
 void copyStaged(vk::VulkanDevice& device, const RenderApi& api, const GpuImage& image, const vk::Buffer& staging,
-                const std::vector<VkBufferImageCopy>& regions) {
+                const std::vector<VkBufferImageCopy>& regions, bool levelsGiven = false) {
   const vk::Api& vk = device.api();
   device.submitAndWait([&](VkCommandBuffer cmd) {
     image.transition(vk, cmd, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                      VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
     api.vkCmdCopyBufferToImage(cmd, staging.handle(), image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                uint32_t(regions.size()), regions.data());
+    if (levelsGiven) {
+      image.transition(vk, cmd, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                       VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+                       VK_ACCESS_SHADER_READ_BIT);
+      return;
+    }
     generateMipmaps(vk, api, cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
                     VK_ACCESS_TRANSFER_WRITE_BIT);
   });
@@ -317,6 +325,41 @@ Texture::Texture(vk::VulkanDevice& device, const RenderApi& api, const Image& so
                     VK_IMAGE_ASPECT_COLOR_BIT, levels);
   uploadImage(device, api, image_, source);
   sampler_ = samplers_.get(sampling);
+}
+
+std::shared_ptr<Texture> Texture::withLevels(vk::VulkanDevice& device, const RenderApi& api,
+                                             const std::vector<Image>& levels, Sampling sampling) {
+  if (levels.empty()) throw Error("a texture needs at least one picture");
+  const uint32_t w = levels[0].width(), h = levels[0].height();
+  if (levels.size() > mipLevelsFor(w, h))
+    throw Error("a " + std::to_string(w) + "x" + std::to_string(h) + " sampler2D has " +
+                std::to_string(mipLevelsFor(w, h)) + " mipmap levels; " + std::to_string(levels.size()) + " given");
+  auto t = std::shared_ptr<Texture>(new Texture(device, api));
+  t->image_ = GpuImage(device, api, VK_FORMAT_R8G8B8A8_UNORM, w, h,
+                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+                       uint32_t(levels.size()));
+  VkDeviceSize bytes = 0;
+  for (const Image& l : levels) bytes += VkDeviceSize(l.width()) * l.height() * 4;
+  vk::Buffer staging(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::Buffer::Access::Upload);
+  auto* out = reinterpret_cast<uint8_t*>(staging.data());
+  std::vector<VkBufferImageCopy> regions;
+  for (uint32_t i = 0; i < levels.size(); ++i) {
+    // Level i of a w x h image is max(1, w >> i) x max(1, h >> i).
+    const uint32_t lw = std::max(1u, w >> i), lh = std::max(1u, h >> i);
+    if (levels[i].width() != lw || levels[i].height() != lh)
+      throw Error("mipmap level " + std::to_string(i) + " of a " + std::to_string(w) + "x" + std::to_string(h) +
+                  " sampler2D is " + std::to_string(lw) + "x" + std::to_string(lh) + "; the picture is " +
+                  std::to_string(levels[i].width()) + "x" + std::to_string(levels[i].height()));
+    VkBufferImageCopy region = levelZero(VK_IMAGE_ASPECT_COLOR_BIT, lw, lh, 1, 0,
+                                         VkDeviceSize(out - reinterpret_cast<uint8_t*>(staging.data())));
+    region.imageSubresource.mipLevel = i;
+    regions.push_back(region);
+    out = packRgba8(levels[i], out);
+  }
+  copyStaged(device, api, t->image_, staging, regions, true);
+  sampling.mipmaps = true;  // the sampler reads every level given
+  t->sampler_ = t->samplers_.get(sampling);
+  return t;
 }
 
 std::shared_ptr<Texture> Texture::shadowMap(vk::VulkanDevice& device, const RenderApi& api, const Image& depths,

@@ -127,6 +127,11 @@ class Texture {
   Texture(vk::VulkanDevice& device, const RenderApi& api, const Image& source, Sampling sampling = {});
   Texture(vk::VulkanDevice& device, const RenderApi& api, SamplerDim dim, const std::vector<Image>& sources,
           Sampling sampling = {});
+  // A sampler2D whose mipmap levels are given, level 0 first, each half the
+  // one before (rounded down, at least 1): sampled with mipmaps whatever
+  // `sampling` says.
+  static std::shared_ptr<Texture> withLevels(vk::VulkanDevice& device, const RenderApi& api,
+                                             const std::vector<Image>& levels, Sampling sampling = {});
   // A shadow map for a depth-compare sampler: a 32-bit depth image holding
   // each pixel's red value, sampled with comparison (SamplerCache::get).
   static std::shared_ptr<Texture> shadowMap(vk::VulkanDevice& device, const RenderApi& api, const Image& depths,
@@ -138,7 +143,7 @@ class Texture {
   VkSampler sampler() const { return sampler_; }
 
  private:
-  Texture(vk::VulkanDevice& device, const RenderApi& api) : samplers_(device, api) {}  // shadowMap fills it
+  Texture(vk::VulkanDevice& device, const RenderApi& api) : samplers_(device, api) {}  // the factories fill it
   GpuImage image_;
   SamplerCache samplers_;
   VkSampler sampler_ = VK_NULL_HANDLE;

@@ -311,9 +311,12 @@ void VulkanRenderProgram::setTexture(std::string_view path, const std::vector<Im
     std::vector<Image> cut;
     if (named->dim == SamplerDim::Cube && pictures.size() == 1) cut = render::cubeFaces(pictures[0]);
     const std::vector<Image>& given = cut.empty() ? pictures : cut;
-    render::samplerShape(named->dim, given.size(), given[0].width(), given[0].height());
+    // A sampler2D given several pictures: its mipmap levels, level 0 first.
+    const bool levels = named->dim == SamplerDim::Dim2D && !named->shadow && given.size() > 1;
+    if (!levels) render::samplerShape(named->dim, given.size(), given[0].width(), given[0].height());
     // A depth-compare sampler's picture holds depths in its red channel.
-    texture = named->shadow ? render::Texture::shadowMap(*device_, api_, pictures[0], sampling)
+    texture = levels          ? render::Texture::withLevels(*device_, api_, given, sampling)
+              : named->shadow ? render::Texture::shadowMap(*device_, api_, pictures[0], sampling)
               : named->dim == SamplerDim::Dim2D || named->dim == SamplerDim::Rect
                   ? std::make_shared<render::Texture>(*device_, api_, pictures[0], sampling)
                   : std::make_shared<render::Texture>(*device_, api_, named->dim, given, sampling);

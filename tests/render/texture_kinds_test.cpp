@@ -147,6 +147,14 @@ TEST(TextureKinds, PicturesThatDoNotFitAreNamed) {
   std::vector<Image> mixed = {Image(1, 1), Image(2, 2)};
   CGVK_EXPECT_RENDER_ERROR(volume->setTexture("volume", mixed, Sampling{}), "a texture's pictures have one size: 2x2 after 1x1");
   CGVK_EXPECT_RENDER_ERROR(volume->setTexture("volume", std::vector<Image>{}, Sampling{}), "a texture needs at least one picture");
+  // A sampler2D's pictures are its mipmap levels, each half the one before.
+  auto decal = kinds("decalF");
+  std::vector<Image> badLevel = {Image(4, 4), Image(3, 3)};
+  CGVK_EXPECT_RENDER_ERROR(decal->setTexture("decal", badLevel, Sampling{}),
+                           "sampler 'decal': mipmap level 1 of a 4x4 sampler2D is 2x2; the picture is 3x3");
+  std::vector<Image> tooMany = {Image(2, 1), Image(1, 1), Image(1, 1)};
+  CGVK_EXPECT_RENDER_ERROR(decal->setTexture("decal", tooMany, Sampling{}),
+                           "sampler 'decal': a 2x1 sampler2D has 2 mipmap levels; 3 given");
 }
 
 }  // namespace

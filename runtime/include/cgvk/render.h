@@ -173,8 +173,11 @@ class RenderProgram {
   // Binds a sampler of any dimension to pictures of one size: a sampler3D's
   // slices (the first at r = 0), a samplerCUBE's six faces in OpenGL's order
   // (+X, -X, +Y, -Y, +Z, -Z; each face's top row first, as OpenGL uploads
-  // them), an array's layers, or the one picture of the others. A shadow
-  // (depth-compare) sampler's picture holds depths in its red channel.
+  // them) or one picture of them all (a cross or a strip: render/cube_faces.h),
+  // an array's layers, or the one picture of the others. Several pictures
+  // for a sampler2D are its mipmap levels, level 0 first, each half the one
+  // before. A shadow (depth-compare) sampler's picture holds depths in its
+  // red channel.
   virtual void setTexture(std::string_view samplerPath, const std::vector<Image>& pictures, Sampling sampling) = 0;
   // Binds a sampler to a target (kept alive while bound), as it is when
   // drawn: later draws into the target show in this program's next draw.
