@@ -94,23 +94,14 @@ void addLeaves(const Type* t, const std::string& path, uint32_t offset, bool ref
   out->push_back(std::move(m));
 }
 
-// A uniform's buffer semantic: BUFFER[n] gives n, BUFFER -1 (the lowest
-// index free); nothing for any other semantic.
-std::optional<int64_t> bufferSemantic(std::string_view sem) {
-  std::string up(sem);
-  for (char& c : up) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  if (up == "BUFFER") return -1;
-  if (up.size() < 9 || up.compare(0, 7, "BUFFER[") != 0 || up.back() != ']') return std::nullopt;
-  std::string digits = up.substr(7, up.size() - 8);
-  int64_t n = 0;
-  int base = digits.size() > 2 && digits[0] == '0' && digits[1] == 'X' ? 16 : 10;
-  for (size_t i = base == 16 ? 2 : 0; i < digits.size(); ++i) {
-    char c = digits[i];
-    int d = std::isdigit(static_cast<unsigned char>(c)) ? c - '0' : base == 16 && c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
-    if (d < 0) break;  // a suffix (`2u`)
-    n = std::min<int64_t>(n * base + d, int64_t(1) << 32);
-  }
-  return n;
+// A uniform's buffer semantic: BUFFER[n] gives n (the parser read it),
+// BUFFER -1 (the lowest index free); nothing for any other semantic.
+std::optional<int64_t> bufferSemantic(const SemanticSpec& sem) {
+  std::string_view text = sem.text;
+  std::string name(text.substr(0, sem.index >= 0 ? text.find('[') : text.size()));
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (name != "BUFFER") return std::nullopt;
+  return sem.index;
 }
 
 // Whether a sampler of `t` sits in an array (arrays of samplers have no binding scheme here).
@@ -575,7 +566,7 @@ bool InterfaceBuilder::assignBuffers() {
   };
   for (UniformRoot& r : iface_->uniforms) {
     if (!r.fieldPath.empty()) continue;  // a connector's uniform member: the uniform block
-    std::optional<int64_t> index = bufferSemantic(r.var->semantic.text);
+    std::optional<int64_t> index = bufferSemantic(r.var->semantic);
     if (!index && !r.var->uniformBlock.empty()) {
       if (r.var->semantic.present()) {
         bad(r, "uniform block '" + std::string(r.var->uniformBlock) + "' is bound to '" +
@@ -627,15 +618,12 @@ bool InterfaceBuilder::assignBuffers() {
     }
     r->buffer = static_cast<int>(open(next, *r));
   }
-  // By index: the bindings follow it.
-  std::vector<size_t> order(buffers.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return buffers[a].index < buffers[b].index; });
+  // By index (byIndex's order): the bindings follow it.
   std::vector<int> place(buffers.size());
   std::vector<BufferBlock> sorted;
-  for (size_t i = 0; i < order.size(); ++i) {
-    place[order[i]] = static_cast<int>(i);
-    sorted.push_back(std::move(buffers[order[i]]));
+  for (const auto& [index, at] : byIndex) {
+    place[at] = static_cast<int>(sorted.size());
+    sorted.push_back(std::move(buffers[at]));
   }
   buffers = std::move(sorted);
   for (UniformRoot& r : iface_->uniforms)

@@ -388,20 +388,13 @@ bool validateAndOptimize(std::vector<uint32_t>& spirv, int level, TargetEnv env,
   // is at fault. spirv-opt assumes valid input, as glslang gives it its
   // modules unvalidated; the fuzzers hold the front end's modules valid
   // (docs/robustness.md).
+  // Either way `spirv` stays the front end's module unless the result passes.
   std::vector<uint32_t> out;
   std::string why;
-  bool ran = ownPasses(spirv, level, &out);
-  if (!ran) {
-    out = spirv;
-    ran = spirvOpt(out, level, env, &why, false);
-  }
-  if (ran && validate(out, env, &why)) {
-    spirv = std::move(out);
+  if (ownPasses(spirv, level, &out) ? validOptimized(spirv, out, level, env, &why) : spirvOpt(spirv, level, env, &why))
     return true;
-  }
   *invalidInput = !validate(spirv, env, message);
-  if (!*invalidInput)
-    setMessage(message, ran ? "module is invalid after optimization at -O" + std::to_string(level) + ": " + why : why);
+  if (!*invalidInput) setMessage(message, why);
   return false;
 }
 

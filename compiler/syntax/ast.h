@@ -169,6 +169,7 @@ struct SemanticSpec {
   std::string_view text;  // as written (in the node arena); canonicalised by sema
   Interpolation interpolation = Interpolation::Default;  // a suffix `.FLAT`, ...
   std::string_view suffix;  // the suffix as written, for messages; empty if none
+  int64_t index = -1;       // `BUFFER[2]`: the index, read as an integer literal; -1 if none
   bool present() const { return !text.empty(); }
 };
 
@@ -188,7 +189,6 @@ struct VarDecl {
   // Declared by a named uniform block (`uniform Lights { ... } lights :
   // BUFFER[1];`): the block's name, empty otherwise.
   std::string_view uniformBlock;
-  Loc blockLoc;
   Interpolation interpolation = Interpolation::Default;  // `flat`, ... as a qualifier
   ParamDir dir = ParamDir::In;
   bool dirWritten = false;   // `in`, `out` or `inout` was written

@@ -1,5 +1,6 @@
 // The parser's core (token stream, recovery) and its declaration rules.
 #include <cctype>
+#include <cstdint>
 #include <utility>
 
 #include "lex/type_names.h"
@@ -217,13 +218,19 @@ StructDecl* Parser::structDecl() {
     syntaxError("'{'");
     return nullptr;
   }
+  return structBody(std::move(s), "'}'");
+}
+
+// The members after '{', the closing '}' (`closing` names it in the error),
+// and the struct kept in the translation unit; null after a syntax error.
+StructDecl* Parser::structBody(std::unique_ptr<StructDecl> s, const char* closing) {
   while (!at(Tok::RBrace) && !at(Tok::Eof) && !diags_.full()) {
     size_t before = pos_;
     fieldDecl(s.get());
     if (pos_ == before) advance();
   }
   if (!accept(Tok::RBrace)) {
-    syntaxError("'}'");
+    syntaxError(closing);
     return nullptr;
   }
   StructDecl* raw = s.get();
@@ -437,8 +444,9 @@ void Parser::semantic(SemanticSpec& sem) {
   // An index (a Cg buffer's, `BUFFER[2]`): the semantic names it whole.
   if (at(Tok::LBracket) && kind(1) == Tok::IntLiteral) {
     advance();
-    if (!at(Tok::IntLiteral)) return syntaxError("an index after '['");
-    std::string text = std::string(name) + "[" + std::string(advance().text) + "]";
+    std::string text = std::string(name) + "[" + std::string(peek().text) + "]";
+    int64_t index = literal()->intValue;
+    sem.index = index < 0 ? INT64_MAX : index;  // past 2^63: far out of any range
     if (!accept(Tok::RBracket)) return syntaxError("']'");
     sem.text = keep(text);
     return;
@@ -624,15 +632,8 @@ void Parser::uniformBlock(const Qualifiers& q) {
     st->loc = loc;
     st->name = std::string(blockName);
     advance();  // '{'
-    while (!at(Tok::RBrace) && !at(Tok::Eof) && !diags_.full()) {
-      size_t before = pos_;
-      fieldDecl(st.get());
-      if (pos_ == before) advance();
-    }
-    if (!accept(Tok::RBrace)) return syntaxError("'}' closing the uniform block");
-    StructDecl* raw = st.get();
-    tu_->order.push_back({TopLevel::Kind::Struct, nullptr, nullptr, raw});
-    tu_->structs.push_back(std::move(st));
+    StructDecl* raw = structBody(std::move(st), "'}' closing the uniform block");
+    if (!raw) return;
     TypeSpec spec;
     spec.loc = loc;
     spec.inlineStruct = raw;
@@ -665,15 +666,14 @@ void Parser::uniformBlock(const Qualifiers& q) {
       }
     }
     if (!accept(Tok::RBrace)) return syntaxError("'}' closing the uniform block");
+    // Without an instance the block's semantic is each member's.
+    SemanticSpec sem;
+    semantic(sem);
+    for (VarDecl* v : made) v->semantic = sem;
   }
-  SemanticSpec sem;
-  semantic(sem);
-  if (!sem.present() && instance && !made.empty()) sem = made.front()->semantic;
   for (VarDecl* v : made) {
     v->isGlobal = true;
     v->uniformBlock = blockName;
-    v->blockLoc = loc;
-    if (!instance || !v->semantic.present()) v->semantic = sem;
   }
   if (!accept(Tok::Semicolon)) {
     syntaxError("';' after the uniform block");

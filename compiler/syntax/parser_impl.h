@@ -53,6 +53,7 @@ class Parser {
   // ---- declarations (parser_decl.cpp)
   void topLevel();
   StructDecl* structDecl();
+  StructDecl* structBody(std::unique_ptr<StructDecl> s, const char* closing);
   void fieldDecl(StructDecl* s);
   void typedefDecl();
   void functionOrVariable();

@@ -34,6 +34,24 @@ bool checkIndex(int index, Context* ctx) {
   return false;
 }
 
+// Whether `size` bytes fit a buffer; `what` ends the message ("given").
+bool checkSize(int size, Context* ctx, const char* what) {
+  if (size >= 0 && size <= kMaxBufferBytes) return true;
+  setError(CG_INVALID_VALUE_TYPE_ERROR,
+           "a buffer holds 0 to " + std::to_string(kMaxBufferBytes) + " bytes; " + std::to_string(size) + " " + what, ctx);
+  return false;
+}
+
+// The index of the buffer holding parameter `q`; -1, with the error
+// recorded, for one outside buffers (or none).
+int32_t bufferOf(Param* q) {
+  if (!q) return -1;
+  const UniformMember* m = memberOf(q);
+  if (m && m->buffer >= 0) return m->buffer;
+  setError(CG_INVALID_PARAMETER_ERROR, "parameter " + q->name + " is not in a buffer", q->program->context);
+  return -1;
+}
+
 // A buffer to change: not mapped.
 Buffer* writable(CGbuffer handle) {
   Buffer* b = findBuffer(handle);
@@ -77,12 +95,7 @@ extern "C" {
 CGbuffer cgCreateBuffer(CGcontext context, int size, const void* data, CGbufferusage bufferUsage) {
   Guard g(apiMutex());
   Context* c = findContext(context);
-  if (!c) return nullptr;
-  if (size < 0 || size > kMaxBufferBytes) {
-    setError(CG_INVALID_VALUE_TYPE_ERROR, "a buffer holds 0 to " + std::to_string(kMaxBufferBytes) + " bytes; " +
-                                              std::to_string(size) + " asked for", c);
-    return nullptr;
-  }
+  if (!c || !checkSize(size, c, "asked for")) return nullptr;
   if (bufferUsage < CG_BUFFER_USAGE_STREAM_DRAW || bufferUsage > CG_BUFFER_USAGE_DYNAMIC_COPY) {
     setError(CG_INVALID_ENUMERANT_ERROR, "unknown buffer usage " + std::to_string(int(bufferUsage)), c);
     return nullptr;
@@ -105,12 +118,7 @@ CGbool cgIsBuffer(CGbuffer buffer) {
 void cgSetBufferData(CGbuffer buffer, int size, const void* data) {
   Guard g(apiMutex());
   Buffer* b = writable(buffer);
-  if (!b) return;
-  if (size < 0 || size > kMaxBufferBytes) {
-    setError(CG_INVALID_VALUE_TYPE_ERROR, "a buffer holds 0 to " + std::to_string(kMaxBufferBytes) + " bytes; " +
-                                              std::to_string(size) + " given", b->context);
-    return;
-  }
+  if (!b || !checkSize(size, b->context, "given")) return;
   b->bytes.assign(size_t(size), std::byte{0});
   if (data) std::memcpy(b->bytes.data(), data, size_t(size));
   b->stamp = nextStamp();
@@ -205,9 +213,8 @@ int cgGetParameterBufferIndex(CGparameter param) {
 
 int cgGetParameterBufferOffset(CGparameter param) {
   Guard g(apiMutex());
-  Param* q = findParam(param);
-  const Param* leaf = firstLeaf(q);
-  const UniformMember* m = memberOf(q);
+  const Param* leaf = firstLeaf(findParam(param));
+  const UniformMember* m = memberOf(leaf);
   if (!m || m->buffer < 0) return -1;
   return int(m->offset + (leaf->element > 0 ? uint32_t(leaf->element) * m->arrayStride : 0));
 }
@@ -236,37 +243,21 @@ CGparameter cgGetNamedProgramUniformBuffer(CGprogram program, const char* blockN
 const char* cgGetUniformBufferBlockName(CGparameter param) {
   Guard g(apiMutex());
   Param* q = findParam(param);
-  const UniformMember* m = memberOf(q);
-  const UniformBuffer* b = m ? q->program->reflection().buffer(m->buffer) : nullptr;
-  if (!b) {
-    if (q) setError(CG_INVALID_PARAMETER_ERROR, "parameter " + q->name + " is not in a buffer", q->program->context);
-    return nullptr;
-  }
-  return b->name.c_str();
+  const int32_t index = bufferOf(q);
+  return index < 0 ? nullptr : q->program->reflection().buffer(index)->name.c_str();
 }
 
 void cgSetUniformBufferParameter(CGparameter param, CGbuffer buffer) {
   Guard g(apiMutex());
   Param* q = findParam(param);
-  const UniformMember* m = memberOf(q);
-  if (!q) return;
-  if (!m || m->buffer < 0) {
-    setError(CG_INVALID_PARAMETER_ERROR, "parameter " + q->name + " is not in a buffer", q->program->context);
-    return;
-  }
-  cgSetProgramBuffer(toHandle(q->program), m->buffer, buffer);
+  if (const int32_t index = bufferOf(q); index >= 0) cgSetProgramBuffer(toHandle(q->program), index, buffer);
 }
 
 CGbuffer cgGetUniformBufferParameter(CGparameter param) {
   Guard g(apiMutex());
   Param* q = findParam(param);
-  const UniformMember* m = memberOf(q);
-  if (!q) return nullptr;
-  if (!m || m->buffer < 0) {
-    setError(CG_INVALID_PARAMETER_ERROR, "parameter " + q->name + " is not in a buffer", q->program->context);
-    return nullptr;
-  }
-  return cgGetProgramBuffer(toHandle(q->program), m->buffer);
+  const int32_t index = bufferOf(q);
+  return index < 0 ? nullptr : cgGetProgramBuffer(toHandle(q->program), index);
 }
 
 }  // extern "C"

@@ -142,11 +142,7 @@ void ComputeProgram::checkInterface() {
   if (r.computeInt64 && !device_->int64())
     throw Error("the program stores 64-bit words (CompileOptions::computeWideStores) and Vulkan device '" +
                 device_->info().name + "' lacks shaderInt64; compile it without computeWideStores");
-  if (!r.samplers.empty())
-    throw Error("the program uses sampler '" + r.samplers[0].path + "'; textures are not supported by vertex runs yet");
-  if (!r.buffers.empty())
-    throw Error("the program reads buffer '" + r.buffers[0].name + "' (BUFFER[" + std::to_string(r.buffers[0].index) +
-                "]); Cg buffers are drawn by the graphics path (RenderProgram), not by vertex runs yet");
+  refuseGraphicsOnly();
   if (r.outputs.empty()) throw Error("the program has no outputs");
   if (r.computeLocalSize > limits.maxComputeWorkGroupSize[0] ||
       r.computeLocalSize > limits.maxComputeWorkGroupInvocations)

@@ -26,6 +26,17 @@ class DeviceProgram : public VertexProgram {
     device_->checkValidation("a previous call");
   }
 
+  // What the graphics path draws and vertex runs do not take yet: samplers
+  // and Cg buffers. Throws naming the first.
+  void refuseGraphicsOnly() const {
+    const Reflection& r = module_.reflection;
+    if (!r.samplers.empty())
+      throw Error("the program uses sampler '" + r.samplers[0].path + "'; textures are not supported by vertex runs yet");
+    if (!r.buffers.empty())
+      throw Error("the program reads buffer '" + r.buffers[0].name + "' (BUFFER[" + std::to_string(r.buffers[0].index) +
+                  "]); Cg buffers are drawn by the graphics path (RenderProgram), not by vertex runs yet");
+  }
+
   // Copies the uniform values into `buffer` (if the program has one) when
   // they changed since the last copy; runs wait for the device, so it is idle.
   void uploadUniforms(vk::Buffer& buffer) {

@@ -92,10 +92,15 @@ std::string describeValueCount(const UniformTarget& t) {
   return out;
 }
 
+size_t UniformBlock::bufferSlot(int64_t index) const {
+  size_t i = 0;
+  while (i < bufferInfo_.size() && int64_t(bufferInfo_[i].index) != index) ++i;
+  return i;
+}
+
 std::vector<std::byte>& UniformBlock::storage(const UniformMember& m) {
   if (m.buffer < 0) return bytes_;
-  for (size_t i = 0; i < bufferInfo_.size(); ++i)
-    if (int32_t(bufferInfo_[i].index) == m.buffer) return buffers_[i];
+  if (size_t i = bufferSlot(m.buffer); i < buffers_.size()) return buffers_[i];
   throw Error("reflection of uniform '" + m.path + "' names buffer " + std::to_string(m.buffer) +
               ", which the reflection does not list");
 }
@@ -171,8 +176,7 @@ void UniformBlock::write(const UniformTarget& target, size_t count, std::string_
 }
 
 void UniformBlock::setBuffer(std::string_view stage, uint32_t index, std::span<const std::byte> bytes) {
-  for (size_t i = 0; i < bufferInfo_.size(); ++i) {
-    if (bufferInfo_[i].index != index) continue;
+  if (size_t i = bufferSlot(index); i < buffers_.size()) {
     std::vector<std::byte>& to = buffers_[i];
     if (bytes.size() < to.size())
       throw Error("buffer " + std::to_string(index) + " ('" + bufferInfo_[i].name + "') of the " + std::string(stage) +

@@ -75,6 +75,8 @@ class UniformBlock {
 
   // Where a member's bytes are: the uniform block's, or its buffer's.
   std::vector<std::byte>& storage(const UniformMember& m);
+  // The position of Cg buffer `index` in bufferInfo_; its size if none.
+  size_t bufferSlot(int64_t index) const;
 
   std::vector<UniformMember> members_;
   std::vector<std::byte> bytes_;

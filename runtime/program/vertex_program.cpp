@@ -131,11 +131,7 @@ void VulkanVertexProgram::checkInterface() {
   if (r.stage != Stage::Vertex) throw Error("the program is a fragment program; VertexProgram runs vertex programs");
   if (!facts_.transformFeedback)
     throw Error("the program was not compiled for capture: compile it with VertexOutputMode::TransformFeedback");
-  if (!r.samplers.empty())
-    throw Error("the program uses sampler '" + r.samplers[0].path + "'; textures are not supported by vertex runs yet");
-  if (!r.buffers.empty())
-    throw Error("the program reads buffer '" + r.buffers[0].name + "' (BUFFER[" + std::to_string(r.buffers[0].index) +
-                "]); Cg buffers are drawn by the graphics path (RenderProgram), not by vertex runs yet");
+  refuseGraphicsOnly();
 
   std::map<uint32_t, size_t> byLocation;
   slotOf_.resize(r.inputs.size());
