@@ -24,8 +24,10 @@ cgvk_layer(job FOLDER ${r}/job DEPS program PUBLIC job.h render_job.h spirv_modu
 cgvk_layer(capi FOLDER ${r}/capi DEPS program cgc_args INCLUDES ${CGVK_RUNTIME_INCLUDES})
 target_compile_definitions(cgvk_layer_capi PRIVATE CGVK_VERSION_STRING="${PROJECT_VERSION}")
 # libretro presets: .cgp parsing, pass planning, the runner.
-cgvk_layer(preset FOLDER ${r}/preset PUBLIC bindings.h config.h names.h parameters.h plan.h preset.h runner.h stock.h
+cgvk_layer(preset FOLDER ${r}/preset PUBLIC bindings.h config.h names.h parameters.h passes.h plan.h preset.h runner.h stock.h
   INCLUDES ${CGVK_RUNTIME_INCLUDES})
+# libretro's slang and RetroArch's GLSL presets from Cg presets (cgvk-convert).
+cgvk_layer(convert FOLDER ${r}/convert DEPS preset spirv_tools PUBLIC convert.h INCLUDES ${CGVK_RUNTIME_INCLUDES})
 unset(r)
 foreach(layer vulkan program render job)
   target_compile_definitions(cgvk_layer_${layer} PRIVATE VK_NO_PROTOTYPES)
@@ -55,3 +57,5 @@ cgvk_runtime_library(cgvk_job job cgvk-job job)
 target_link_libraries(cgvk_job PUBLIC cgvk_render PRIVATE cgvk_warnings nlohmann_json::nlohmann_json)
 cgvk_runtime_library(cgvk_preset preset cgvk-preset-lib preset)
 target_link_libraries(cgvk_preset PUBLIC cgvk_render PRIVATE cgvk_warnings)
+cgvk_runtime_library(cgvk_convert convert cgvk-convert-lib convert)
+target_link_libraries(cgvk_convert PUBLIC cgvk_preset PRIVATE cgvk_warnings)

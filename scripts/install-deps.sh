@@ -9,6 +9,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   libgtest-dev libbenchmark-dev llvm-14-tools clang-14 libclang-rt-14-dev
   nlohmann-json3-dev libpng-dev libassimp-dev assimp-testmodels libstb-dev zlib1g-dev
+  retroarch retroarch-dev xvfb
 )
 
 missing=()

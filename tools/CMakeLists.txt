@@ -5,6 +5,7 @@ cgvk_layer(tool_cgc FOLDER ${t}/cgc DEPS cgc_args diag INCLUDES ${CGVK_COMPILER_
 cgvk_layer(tool_options FOLDER ${t}/options PUBLIC options.h)
 cgvk_layer(tool_cgvk_run FOLDER ${t}/cgvk-run DEPS job tool_options INCLUDES ${CGVK_RUNTIME_INCLUDES})
 cgvk_layer(tool_cgvk_preset FOLDER ${t}/cgvk-preset DEPS preset tool_options INCLUDES ${CGVK_RUNTIME_INCLUDES})
+cgvk_layer(tool_cgvk_convert FOLDER ${t}/cgvk-convert DEPS convert tool_options INCLUDES ${CGVK_RUNTIME_INCLUDES})
 unset(t)
 
 cgvk_tool(cgc tool_cgc cgvk_compiler nlohmann_json::nlohmann_json)
@@ -17,6 +18,7 @@ if(CGVK_CGC_ALLOCATOR AND NOT CGVK_SANITIZE AND NOT CGVK_FUZZ)
 endif()
 cgvk_tool(cgvk-run tool_cgvk_run cgvk_job nlohmann_json::nlohmann_json)
 cgvk_tool(cgvk-preset tool_cgvk_preset cgvk_preset)
+cgvk_tool(cgvk-convert tool_cgvk_convert cgvk_convert)
 
 # cgc is linked statically where the toolchain allows (libc6-dev and
 # libstdc++-12-dev ship the archives): dynamically linked, the loader's

@@ -11,6 +11,7 @@
 #include <memory>
 #include <sstream>
 
+#include "spirv_tools/cross_names.h"
 #include "spirv_tools/spirv_tools.h"
 
 namespace cgvk::spirv_tools {
@@ -30,6 +31,8 @@ const std::vector<Varying>& interStageVaryings(const Reflection& r) {
   return r.stage == Stage::Vertex ? r.outputs : r.inputs;
 }
 
+}  // namespace
+
 // OpenGL links vertex outputs to fragment inputs by name, where Vulkan uses
 // locations. Naming each inter-stage varying after its Cg semantic
 // (cg_TEXCOORD0) makes glslv and glslf outputs of separately compiled
@@ -46,6 +49,8 @@ void nameVaryingsBySemantic(spirv_cross::Compiler& c, const Reflection& r) {
     c.set_name(v.id, "cg_" + it->second->semantic);
   }
 }
+
+namespace {
 
 // Replaces the ` : TEXCOORD<location>` semantics SPIRV-Cross gives
 // inter-stage varyings with the Cg semantics of `r`, inside the wrapper

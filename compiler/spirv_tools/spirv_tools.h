@@ -92,4 +92,56 @@ struct CrossOptions {
 bool crossCompile(const std::vector<uint32_t>& spirv, const CrossOptions& options, const Reflection* reflection,
                   std::string* text, std::string* message);
 
+// Makes each of `variables` (module-scope variable ids) a Private variable:
+// it and every access chain into it take Private pointer types, its
+// Location, Binding, DescriptorSet and Component decorations and its
+// block's Block decoration go, and the entry points no longer list it.
+// False, with `message` set and the words unchanged, for a module it cannot
+// rewrite (a pointer into such a variable passed to a function).
+bool makePrivate(std::vector<uint32_t>& spirv, const std::vector<uint32_t>& variables, std::string* message);
+
+// Replaces every use of variable `from` by variable `into` (of the same
+// type) and removes `from`: two samplers that a host binds to one texture.
+bool mergeVariable(std::vector<uint32_t>& spirv, uint32_t from, uint32_t into, std::string* message);
+
+// A host that declares a program's interface itself, as libretro's slang
+// and GLSL shader formats do (runtime/convert/): the program's uniform
+// block becomes a private global that `prologue` fills, at the start of
+// main, from the host's own uniforms in `declarations`.
+struct HostInterface {
+  bool vulkan = true;  // Vulkan GLSL (a slang stage), else OpenGL GLSL
+  uint32_t glslVersion = 450;
+  struct Name {
+    uint32_t location = 0;   // the Cg program's location
+    std::string name;        // the host's name
+    int32_t newLocation = -1;  // -1: no location
+  };
+  // Vertex inputs the host feeds; every other vertex input becomes private.
+  std::vector<Name> inputs;
+  // Fragment outputs, renamed.
+  std::vector<Name> outputs;
+  struct SamplerName {
+    uint32_t binding = 0;  // the Cg program's binding
+    std::string name;
+    int32_t newBinding = -1;  // -1: no binding
+  };
+  std::vector<SamplerName> samplers;
+  // GLSL after the #version and #extension lines.
+  std::string declarations;
+  // Statements at the start of main: `@PATH@` stands for the uniform of the
+  // Cg path PATH ("IN.video_size", "modelViewProj") and `@in:L@` for the
+  // private variable of vertex input location L.
+  std::string prologue;
+};
+
+// The members of the uniform block that the module reads (a leaf's path
+// starts with one of them: "IN" for "IN.video_size").
+std::vector<std::string> uniformRootsRead(const std::vector<uint32_t>& spirv, const Reflection& reflection);
+
+// The program as GLSL for such a host. False, with `message` naming the
+// construct, for what the host cannot hold (Cg buffers, a placeholder
+// naming no uniform, an interface the rewrite cannot reach).
+bool crossCompileForHost(const std::vector<uint32_t>& spirv, const Reflection& reflection, const HostInterface& host,
+                         std::string* text, std::string* message);
+
 }  // namespace cgvk::spirv_tools

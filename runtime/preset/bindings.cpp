@@ -138,8 +138,11 @@ PassBindings bindPass(const Reflection& vertex, const Reflection& fragment, uint
     b.name = v.name;
     b.components = v.type.components();
     auto split = splitMember(v.name);
-    if (split && split->member == "tex_coord" && resolveTextureName(split->owner, pass, aliases)) {
+    auto texture = split && split->member == "tex_coord" ? resolveTextureName(split->owner, pass, aliases) : std::nullopt;
+    if (texture) {
       b.what = InputBinding::What::TexCoord;
+      b.value.ofPass = false;
+      b.value.texture = *texture;
     } else if (bindUniform(asMember(v), pass, aliases, {}, b.value) && b.value.what != UW::ModelViewProj) {
       b.what = InputBinding::What::Constant;
     } else {

@@ -45,7 +45,7 @@ struct InputBinding {
   } what = What::Unbound;
   std::string name;  // the varying's parameter path
   uint32_t components = 4;
-  UniformBinding value;  // Constant: what it holds
+  UniformBinding value;  // Constant: what it holds; TexCoord: the texture (ofPass for the pass's input)
 };
 
 struct PassBindings {

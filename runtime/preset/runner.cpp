@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "preset/passes.h"
 #include "preset/stock.h"
 
 namespace cgvk::preset {
@@ -23,33 +24,6 @@ const std::vector<float> kUnbound = {0, 0, 0, 0};  // one component: the rest re
 // mul(modelViewProj, position) for position (x, y, 0, 1) is (2x - 1, 2y - 1, 0, 1):
 // RetroArch's ortho(0, 1, 0, 1, -1, 1), row by row.
 const std::vector<float> kModelViewProj = {2, 0, 0, -1, 0, 2, 0, -1, 0, 0, -1, 0, 0, 0, 0, 1};
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-CompileOptions passOptions(const std::string& path, Stage stage) {
-  CompileOptions o;
-  o.entry = stage == Stage::Vertex ? "main_vertex" : "main_fragment";
-  o.stage = stage;
-  o.vertexMode = VertexOutputMode::Graphics;
-  o.defines.push_back({"PARAMETER_UNIFORM", "1"});
-  o.includeDirs.push_back(std::filesystem::path(path).parent_path().string());
-  o.noWarnings = true;  // the collection's warnings are not the user's to fix
-  return o;
-}
-
-CompileResult compilePass(const std::string& source, const std::string& path, Stage stage, uint32_t index) {
-  CompileResult r = compile(source, path, passOptions(path, stage));
-  if (!r.ok())
-    throw CompileError("pass " + std::to_string(index) + ": cannot compile " +
-                           (stage == Stage::Vertex ? "main_vertex" : "main_fragment") + " of '" + path + "'",
-                       std::move(r.diagnostics));
-  return r;
-}
 
 // Sets a uniform to `values`, fitted to its leaf's size and kind.
 void setUniform(RenderProgram& program, const UniformMember& m, std::vector<float> values) {
@@ -95,33 +69,17 @@ struct PresetRunner::Frame {
 
 PresetRunner::PresetRunner(std::shared_ptr<Device> device, Preset preset)
     : device_(std::move(device)), preset_(std::move(preset)) {
-  struct Sources {
-    std::string text, path;
-  };
-  std::vector<Sources> sources;
-  for (size_t i = 0; i < preset_.passes.size(); ++i) {
-    const Pass& p = preset_.passes[i];
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(p.shaderPath, ec))
-      throw PresetError(preset_.file, p.shaderLine, "shader" + std::to_string(i) + ": cannot open '" + p.shaderPath + "'");
-    Sources s{readText(p.shaderPath), p.shaderPath};
-    mergeParameters(parameters_, scanParameters(s.text, s.path));
-    sources.push_back(std::move(s));
-  }
-  for (std::string& w : applyPresetValues(parameters_, preset_)) warnings_.push_back(std::move(w));
-
-  std::vector<std::string> aliases, lookupNames;
-  for (const Pass& p : preset_.passes) aliases.push_back(p.alias);
-  for (const LookupTexture& t : preset_.textures) lookupNames.push_back(t.name);
+  std::vector<PassSource> sources = readPassSources(preset_, parameters_, warnings_);
+  const std::vector<std::string> aliases = passAliases(preset_), lookups = lookupNames(preset_);
   // The stock pass of the final blit comes last, reading the last pass's output.
   sources.push_back({std::string(kStockSource), "stock.cg"});
   for (uint32_t i = 0; i < sources.size(); ++i) {
     const bool stock = i == preset_.passes.size();
-    CompileResult v = compilePass(sources[i].text, sources[i].path, Stage::Vertex, i);
-    CompileResult f = compilePass(sources[i].text, sources[i].path, Stage::Fragment, i);
+    CompileResult v = compilePass(sources[i], Stage::Vertex, i);
+    CompileResult f = compilePass(sources[i], Stage::Fragment, i);
     auto pass = std::make_unique<CompiledPass>();
     try {
-      pass->bindings = bindPass(v.reflection, f.reflection, i, aliases, lookupNames, parameters_);
+      pass->bindings = bindPass(v.reflection, f.reflection, i, aliases, lookups, parameters_);
     } catch (const Error& e) {
       throw PresetError(sources[i].path, 0, e.what());
     }
