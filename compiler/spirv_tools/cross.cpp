@@ -9,6 +9,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "spirv_tools/cross_names.h"
@@ -47,6 +48,27 @@ void nameVaryingsBySemantic(spirv_cross::Compiler& c, const Reflection& r) {
     if (it == semantics.end() || it->second->semantic.empty()) continue;
     if (c.get_type(v.type_id).basetype == spirv_cross::SPIRType::Struct) continue;
     c.set_name(v.id, "cg_" + it->second->semantic);
+  }
+}
+
+void avoidReservedWords(spirv_cross::Compiler& c, const std::vector<uint32_t>& spirv) {
+  static const std::set<std::string, std::less<>> reserved = {
+#define CGVK_GLSL_RESERVED(word) #word,
+#include "spirv_tools/glsl_reserved.def"
+#undef CGVK_GLSL_RESERVED
+  };
+  // The names are the module's OpName and OpMemberName instructions.
+  for (size_t at = 5; at < spirv.size();) {
+    const uint32_t count = spirv[at] >> 16, op = spirv[at] & 0xffff;
+    if (count == 0) break;
+    if (op == spv::OpName && count >= 2) {
+      const std::string& name = c.get_name(spirv[at + 1]);
+      if (reserved.count(name)) c.set_name(spirv[at + 1], name + "_");
+    } else if (op == spv::OpMemberName && count >= 3) {
+      const std::string& name = c.get_member_name(spirv[at + 1], spirv[at + 2]);
+      if (reserved.count(name)) c.set_member_name(spirv[at + 1], spirv[at + 2], name + "_");
+    }
+    at += count;
   }
 }
 
@@ -99,7 +121,7 @@ void useCgEntryName(spirv_cross::Compiler& c, const Reflection* r) {
 }
 
 std::string compileGlsl(std::vector<uint32_t> spirv, const CrossOptions& o, const Reflection* r) {
-  spirv_cross::CompilerGLSL c(std::move(spirv));
+  spirv_cross::CompilerGLSL c(spirv);
   auto opts = c.get_common_options();
   opts.version = o.glslVersion;
   opts.es = o.glslEs;
@@ -108,6 +130,7 @@ std::string compileGlsl(std::vector<uint32_t> spirv, const CrossOptions& o, cons
   opts.separate_shader_objects = false;
   c.set_common_options(opts);
   if (r) nameVaryingsBySemantic(c, *r);
+  avoidReservedWords(c, spirv);
   return c.compile();
 }
 

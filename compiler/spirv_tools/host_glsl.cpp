@@ -181,7 +181,7 @@ std::string host(std::vector<uint32_t> words, const Reflection& r, const HostInt
   if (!validate(words, TargetEnv::Vulkan1_0, &why))
     throw HostError{"internal compiler error: the module with its interface rewritten is invalid: " + why};
 
-  spirv_cross::CompilerGLSL c(std::move(words));
+  spirv_cross::CompilerGLSL c(words);
   auto opts = c.get_common_options();
   opts.version = h.glslVersion;
   opts.es = false;
@@ -212,6 +212,7 @@ std::string host(std::vector<uint32_t> words, const Reflection& r, const HostInt
   }
   if (!h.vulkan) nameVaryingsBySemantic(c, r);
   Prologue prologue = parsePrologue(c, h.prologue, block, privateInputs);
+  avoidReservedWords(c, words);
 
   std::string glsl = c.compile();
   const std::string mainStart = "void main()\n{\n";

@@ -5,6 +5,7 @@
 //          --passFileText / presetText--> files
 #include "convert/convert.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -124,6 +125,10 @@ Summary convertPreset(const std::string& cgp, const Options& options) {
       textures.push_back(fs::relative(fs::absolute(t.path), fs::absolute(dir)).generic_string());
     }
   }
+  // Values of parameters no pass declares stay behind (the runner warned of them).
+  std::erase_if(p.parameters, [&](const preset::ParameterValue& v) {
+    return std::none_of(parameters.begin(), parameters.end(), [&](const preset::Parameter& q) { return q.name == v.name; });
+  });
   summary.preset = (dir / (name + extension(options.format, true))).string();
   writeFile(summary.preset, presetText(p, shaders, textures));
   return summary;

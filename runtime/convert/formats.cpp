@@ -42,7 +42,7 @@ std::string glslDeclarations(const std::vector<HostValue>& values) {
 
 std::string passFileText(Format format, const PassFile& file, const PassText& text) {
   const bool slang = format == Format::Slang;
-  std::string s = slang ? "#version 450\n" : "#version 130\n";
+  std::string s = slang ? "#version 450\n" : "#version 330\n";
   s += "// " + file.source + ", converted by cgvk-convert (" + (slang ? "libretro slang" : "RetroArch GLSL") + ")\n";
   if (slang && !file.alias.empty()) s += "#pragma name " + file.alias + "\n";
   for (const preset::Parameter& p : file.parameters)

@@ -204,7 +204,7 @@ PassText convertPass(Format format, const CompileResult& vertex, const CompileRe
   PassText out;
   Stage v, f;
   v.host.vulkan = f.host.vulkan = format == Format::Slang;
-  v.host.glslVersion = f.host.glslVersion = format == Format::Slang ? 450 : 130;
+  v.host.glslVersion = f.host.glslVersion = format == Format::Slang ? 450 : 330;
   inputsOf(format, vertex.reflection, bindings, v, out);
   uniformsOf(format, vertex, bindings, v, out);
   uniformsOf(format, fragment, bindings, f, out);
