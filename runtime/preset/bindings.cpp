@@ -37,7 +37,7 @@ constexpr InputRole kInputRoles[] = {
 bool bindUniform(const UniformMember& m, uint32_t pass, const std::vector<std::string>& aliases,
                  const std::vector<Parameter>& parameters, UniformBinding& b) {
   b.member = m;
-  if (m.path == "modelViewProj") {
+  if (m.path == "modelViewProj" || m.path == "IN.mvp_matrix") {
     b.what = UW::ModelViewProj;
     return true;
   }
@@ -139,7 +139,11 @@ PassBindings bindPass(const Reflection& vertex, const Reflection& fragment, uint
     b.components = v.type.components();
     auto split = splitMember(v.name);
     auto texture = split && split->member == "tex_coord" ? resolveTextureName(split->owner, pass, aliases) : std::nullopt;
-    if (texture) {
+    if (v.name == "IN.vertex_coord") {
+      b.what = InputBinding::What::Position;
+    } else if (v.name == "IN.tex_coord") {
+      b.what = InputBinding::What::TexCoord;
+    } else if (texture) {
       b.what = InputBinding::What::TexCoord;
       b.value.ofPass = false;
       b.value.texture = *texture;

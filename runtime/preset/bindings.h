@@ -17,7 +17,7 @@ struct UniformBinding {
   enum class What : uint8_t {
     VideoSize, TextureSize, OutputSize,  // of `texture` (or of the pass's input and output, for IN)
     FrameCount, FrameDirection,          // IN.frame_count (after frame_count_mod), IN.frame_direction
-    ModelViewProj,                       // the full-screen quad's projection
+    ModelViewProj,                       // modelViewProj or IN.mvp_matrix: the full-screen quad's projection
     Parameter,                           // parameters[index]
   } what = What::Parameter;
   bool ofPass = true;  // IN.*: sizes of this pass; otherwise of `texture`
@@ -35,8 +35,8 @@ struct SamplerBinding {
 
 struct InputBinding {
   enum class What : uint8_t {
-    Position,     // POSITION: the quad's corners, (0,0)..(1,1)
-    TexCoord,     // TEXCOORD0 and every X.tex_coord: where the corner is in the texture
+    Position,     // POSITION or IN.vertex_coord: the quad's corners, (0,0)..(1,1)
+    TexCoord,     // TEXCOORD0, IN.tex_coord and every X.tex_coord: where the corner is in the texture
     LutTexCoord,  // TEXCOORD1: 0..1 over the quad
     Color,        // COLOR0: opaque white
     Constant,     // a libretro value (IN.video_size, PASSPREV5.texture_size, ...) in every vertex: RetroArch set

@@ -190,6 +190,14 @@ TEST(PresetRun, LibretroValuesInVaryingStructMembers) {
   EXPECT_EQ(rgb(run("vertex-sizes.cgp", flat(5, 3, {0, 0, 0, 1}), o), 1, 1), (Rgb{5, 3, 0}));
 }
 
+TEST(PresetRun, ConnectorStructGivesPositionMvpAndTexture) {
+  RunOptions o;
+  o.viewport = Size{2, 1};
+  Image out = run("connector.cgp", blackWhite(), o);
+  EXPECT_EQ(rgb(out, 0, 0), (Rgb{0, 0, 0}));
+  EXPECT_EQ(rgb(out, 1, 0), (Rgb{255, 255, 255}));
+}
+
 TEST(PresetRun, LookupTexture) {
   RunOptions o;
   o.viewport = Size{4, 1};
