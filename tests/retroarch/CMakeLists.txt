@@ -50,7 +50,7 @@ gtest_discover_tests(cgvk_retroarch_tests PROPERTIES LABELS harness DISCOVERY_TI
 # a sanitizer build (RetroArch cannot load an instrumented core).
 find_program(CGVK_RETROARCH retroarch)
 find_program(CGVK_XVFB_RUN xvfb-run)
-if(NOT TARGET cgvk_testimage_libretro OR NOT TARGET cgvk-preset OR NOT CGVK_RETROARCH OR NOT CGVK_XVFB_RUN)
+if(NOT TARGET cgvk_testimage_libretro OR NOT TARGET cgvk-preset OR NOT TARGET cgvk-convert OR NOT CGVK_RETROARCH OR NOT CGVK_XVFB_RUN)
   message(STATUS "tests/retroarch: retroarch, xvfb-run or the test core missing, the RetroArch comparison skipped")
   return()
 endif()
@@ -69,6 +69,17 @@ add_test(NAME retroarch_compare_pairs
 add_test(NAME retroarch_compare_detects_differences
   COMMAND env ${CGVK_RETROARCH_TOOLS} ${CGVK_RETROARCH_COMPARE} --frames 7
     ${CMAKE_CURRENT_SOURCE_DIR}/presets/passthrough.cgp ${CMAKE_CURRENT_SOURCE_DIR}/presets/framecount.glslp)
+# cgvk-convert's GLSL presets of the project's own Cg presets, in RetroArch
+# against cgvk-preset (the converter, checked by the real host).
+set(CGVK_CONVERTED_PRESETS
+  ${CMAKE_CURRENT_SOURCE_DIR}/presets/passthrough.cgp ${CMAKE_CURRENT_SOURCE_DIR}/presets/framecount.cgp
+  ${CMAKE_CURRENT_SOURCE_DIR}/presets/twopass.cgp ${CMAKE_CURRENT_SOURCE_DIR}/presets/history.cgp
+  ${PROJECT_SOURCE_DIR}/tests/convert/cases/interface.cgp ${PROJECT_SOURCE_DIR}/tests/preset/presets/parameters.cgp
+  ${PROJECT_SOURCE_DIR}/tests/preset/presets/axes.cgp)
+add_test(NAME retroarch_converted_presets
+  COMMAND env ${CGVK_RETROARCH_TOOLS} CGVK_CONVERT=$<TARGET_FILE:cgvk-convert>
+    ${CMAKE_CURRENT_SOURCE_DIR}/converted.sh --frames 7 -- ${CGVK_CONVERTED_PRESETS})
+set_tests_properties(retroarch_converted_presets PROPERTIES LABELS "retroarch;convert" TIMEOUT 300 RUN_SERIAL TRUE)
 set_tests_properties(retroarch_compare_pairs retroarch_compare_detects_differences PROPERTIES
   LABELS retroarch TIMEOUT 300 RUN_SERIAL TRUE)
 set_tests_properties(retroarch_compare_detects_differences PROPERTIES
