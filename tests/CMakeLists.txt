@@ -41,6 +41,7 @@ add_subdirectory(fuzz)  # libFuzzer targets and their smoke runs, with -DCGVK_FU
 add_subdirectory(conformance)
 add_subdirectory(render)  # rendering tests (ctest -L render)
 add_subdirectory(preset)  # the libretro preset runner (ctest -L preset)
+add_subdirectory(slang_check)  # cgvk-slang-check, the slang spec's oracle (ctest -L slang_check)
 add_subdirectory(convert)  # cgvk-convert: slang and GLSL presets (ctest -L convert)
 add_subdirectory(retroarch)  # RetroArch as the oracle of GLSL presets (ctest -L retroarch, -L harness)
 add_subdirectory(capi)  # the Cg C API and the installed package (ctest -L capi, -L package)

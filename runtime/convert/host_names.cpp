@@ -7,13 +7,13 @@ namespace {
 using preset::TextureRef;
 using UW = preset::UniformBinding::What;
 
-// slang: Original, OriginalHistory1.., PassOutput0.. (its texture and, with
-// "Size", its vec4 size).
-std::string slangTexture(const TextureRef& t) {
+// slang: Original, OriginalHistory1.., PassOutput0.., and its vec4 size,
+// the number after "Size": OriginalSize, OriginalHistorySize1, PassOutputSize0.
+std::string slangTexture(const TextureRef& t, const char* suffix = "") {
   switch (t.kind) {
-    case TextureRef::Kind::Original: return "Original";
-    case TextureRef::Kind::Previous: return "OriginalHistory" + std::to_string(t.index + 1);
-    case TextureRef::Kind::PassOutput: return "PassOutput" + std::to_string(t.index);
+    case TextureRef::Kind::Original: return std::string("Original") + suffix;
+    case TextureRef::Kind::Previous: return "OriginalHistory" + std::string(suffix) + std::to_string(t.index + 1);
+    case TextureRef::Kind::PassOutput: return "PassOutput" + std::string(suffix) + std::to_string(t.index);
   }
   return "Original";
 }
@@ -39,7 +39,7 @@ HostValue slangValue(const preset::UniformBinding& b) {
     case UW::OutputSize: break;
   }
   // A slang texture is as large as its picture: its video and texture sizes agree.
-  std::string name = b.ofPass ? (b.what == UW::OutputSize ? "OutputSize" : "SourceSize") : slangTexture(b.texture) + "Size";
+  std::string name = b.ofPass ? (b.what == UW::OutputSize ? "OutputSize" : "SourceSize") : slangTexture(b.texture, "Size");
   return {name, "vec4", "global." + name + ".xy", 2};
 }
 

@@ -1,6 +1,6 @@
 // libretro's names for what a pass reads (preset/bindings.h), as the two
 // host formats spell them: libretro's slang semantics (the slang-shaders
-// README: SourceSize, OriginalHistory1, PassOutput0, ...) and the uniform
+// README: SourceSize, OriginalHistory1, PassOutputSize0, ...) and the uniform
 // and attribute names of RetroArch's GLSL driver (InputSize, OrigTexture,
 // Pass1TexCoord, ...).
 #pragma once

@@ -1,0 +1,32 @@
+#version 450
+// A #pragma parameter with only the initial value: RetroArch needs the
+// initial value, the minimum and the maximum.
+
+layout(set = 0, binding = 0, std140) uniform UBO
+{
+   mat4 MVP;
+   float Strength;
+} global;
+
+#pragma parameter Strength "Strength" 0.5
+
+#pragma stage vertex
+layout(location = 0) in vec4 Position;
+layout(location = 1) in vec2 TexCoord;
+layout(location = 0) out vec2 vTexCoord;
+
+void main()
+{
+   gl_Position = global.MVP * Position;
+   vTexCoord = TexCoord;
+}
+
+#pragma stage fragment
+layout(location = 0) in vec2 vTexCoord;
+layout(location = 0) out vec4 FragColor;
+layout(set = 0, binding = 1) uniform sampler2D Source;
+
+void main()
+{
+   FragColor = texture(Source, vTexCoord) * global.Strength;
+}
