@@ -225,20 +225,24 @@ std::string host(std::vector<uint32_t> words, const Reflection& r, const HostInt
 
 }  // namespace
 
-std::vector<std::string> uniformRootsRead(const std::vector<uint32_t>& spirv, const Reflection& r) {
-  std::vector<std::string> out;
+InterfaceUse interfaceUse(const std::vector<uint32_t>& spirv, const Reflection& r) {
+  InterfaceUse out;
   try {
     spirv_cross::Compiler c(spirv);
-    for (const auto& u : c.get_shader_resources().uniform_buffers) {
+    auto res = c.get_shader_resources();
+    for (const auto& u : res.uniform_buffers) {
       if (c.get_decoration(u.id, spv::DecorationDescriptorSet) != r.uniformSet ||
           c.get_decoration(u.id, spv::DecorationBinding) != r.uniformBinding)
         continue;
       const uint32_t type = c.get_type_from_variable(u.id).self;
       for (const spirv_cross::BufferRange& range : c.get_active_buffer_ranges(u.id))
-        out.push_back(c.get_member_name(type, range.index));
+        out.uniformRoots.push_back(c.get_member_name(type, range.index));
     }
+    for (const auto& in : res.stage_inputs)
+      if (c.has_decoration(in.id, spv::DecorationLocation))
+        out.inputLocations.push_back(c.get_decoration(in.id, spv::DecorationLocation));
   } catch (const std::exception&) {
-    out.clear();  // not a module SPIRV-Cross reads: crossCompileForHost says why
+    out = {};  // not a module SPIRV-Cross reads: crossCompileForHost says why
   }
   return out;
 }

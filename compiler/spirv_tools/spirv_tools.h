@@ -134,9 +134,14 @@ struct HostInterface {
   std::string prologue;
 };
 
-// The members of the uniform block that the module reads (a leaf's path
-// starts with one of them: "IN" for "IN.video_size").
-std::vector<std::string> uniformRootsRead(const std::vector<uint32_t>& spirv, const Reflection& reflection);
+// What of its interface a module still uses after optimization: the
+// members of the uniform block it reads (a leaf's path starts with one of
+// them: "IN" for "IN.video_size") and the locations of its inputs.
+struct InterfaceUse {
+  std::vector<std::string> uniformRoots;
+  std::vector<uint32_t> inputLocations;
+};
+InterfaceUse interfaceUse(const std::vector<uint32_t>& spirv, const Reflection& reflection);
 
 // The program as GLSL for such a host. False, with `message` naming the
 // construct, for what the host cannot hold (Cg buffers, a placeholder

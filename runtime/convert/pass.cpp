@@ -96,7 +96,7 @@ const preset::UniformBinding* bindingOf(const preset::PassBindings& b, const std
 
 // The prologue lines that give a stage's uniforms their values.
 void uniformsOf(Format format, const CompileResult& c, const preset::PassBindings& b, Stage& s, PassText& out) {
-  const std::vector<std::string> read = spirv_tools::uniformRootsRead(c.spirv, c.reflection);
+  const std::vector<std::string> read = spirv_tools::interfaceUse(c.spirv, c.reflection).uniformRoots;
   for (const UniformMember& m : c.reflection.uniforms) {
     const std::string root = m.path.substr(0, m.path.find_first_of(".["));
     if (std::find(read.begin(), read.end(), root) == read.end()) continue;
@@ -117,14 +117,18 @@ void uniformsOf(Format format, const CompileResult& c, const preset::PassBinding
   }
 }
 
-const Varying* inputNamed(const Reflection& r, const std::string& name) {
+// The input of that name that the optimized module still reads.
+const Varying* inputNamed(const Reflection& r, const std::vector<uint32_t>& used, const std::string& name) {
   for (const Varying& v : r.inputs)
-    if (v.name == name && v.location >= 0) return &v;
+    if (v.name == name && v.location >= 0 && std::find(used.begin(), used.end(), uint32_t(v.location)) != used.end())
+      return &v;
   return nullptr;
 }
 
 // The vertex inputs: kept under the host's names, or private and set.
-void inputsOf(Format format, const Reflection& r, const preset::PassBindings& b, Stage& s, PassText& out) {
+void inputsOf(Format format, const CompileResult& c, const preset::PassBindings& b, Stage& s, PassText& out) {
+  const Reflection& r = c.reflection;
+  const std::vector<uint32_t> used = spirv_tools::interfaceUse(c.spirv, r).inputLocations;
   std::vector<std::pair<std::string, uint32_t>> kept;  // host name, its components
   auto keep = [&](const Varying& v, const std::string& name, int32_t location) {
     for (const auto& [n, comps] : kept)
@@ -138,7 +142,7 @@ void inputsOf(Format format, const Reflection& r, const preset::PassBindings& b,
   const bool slang = format == Format::Slang;
   // The quad's texture coordinates first, so that every other input can read them.
   for (const preset::InputBinding& in : b.inputs) {
-    const Varying* v = inputNamed(r, in.name);
+    const Varying* v = inputNamed(r, used, in.name);
     if (!v) continue;
     if (in.what == IW::Position) keep(*v, slang ? "Position" : "VertexCoord", 0);
     if (in.what == IW::TexCoord || (slang && in.what == IW::LutTexCoord))
@@ -146,7 +150,7 @@ void inputsOf(Format format, const Reflection& r, const preset::PassBindings& b,
     if (!slang && in.what == IW::LutTexCoord) keep(*v, "LUTTexCoord", -1);
   }
   for (const preset::InputBinding& in : b.inputs) {
-    const Varying* v = inputNamed(r, in.name);
+    const Varying* v = inputNamed(r, used, in.name);
     if (!v) continue;
     const std::string place = "@in:" + std::to_string(v->location) + "@ = ";
     switch (in.what) {
@@ -205,7 +209,7 @@ PassText convertPass(Format format, const CompileResult& vertex, const CompileRe
   Stage v, f;
   v.host.vulkan = f.host.vulkan = format == Format::Slang;
   v.host.glslVersion = f.host.glslVersion = format == Format::Slang ? 450 : 330;
-  inputsOf(format, vertex.reflection, bindings, v, out);
+  inputsOf(format, vertex, bindings, v, out);
   uniformsOf(format, vertex, bindings, v, out);
   uniformsOf(format, fragment, bindings, f, out);
   samplersOf(format, fragment.reflection, bindings, f, out);

@@ -172,6 +172,17 @@ TEST(Convert, SlangPresetCarriesEveryKeyAndWritesTheSpecsInterface) {
   EXPECT_TRUE(stray);
 }
 
+TEST(Convert, TheHostsTexCoordFeedsWhicheverInputTheProgramStillReads) {
+  TempDir dir("convert");
+  convert::Options o;
+  o.output = dir.path("unused.slang");
+  convert::convertShader(test::sourcePath("tests/convert/cases/unused-texcoord.cg"), o);
+  const std::string text = dir.read("unused.slang");
+  const std::string vertex = text.substr(0, text.find("#pragma stage fragment"));
+  EXPECT_NE(vertex.find("layout(location = 1) in vec2 TexCoord;\n"), std::string::npos) << vertex;
+  EXPECT_NE(vertex.find("    out_oTex = TexCoord;\n"), std::string::npos) << vertex;
+}
+
 TEST(Convert, GlslPresetUsesTheGlDriversNames) {
   TempDir dir("convert");
   convert::Options o;
