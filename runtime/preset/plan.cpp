@@ -33,8 +33,12 @@ std::vector<Size> sizes(const Preset& preset, Size input, Size viewport) {
   std::vector<Size> out;
   Size source = input;
   for (const Pass& p : preset.passes) {
+    // Unscaled, a pass is its input's size (RetroArch's GL driver gives it
+    // source scale 1.0); the last one draws into the viewport itself.
+    const bool last = &p == &preset.passes.back();
     Size s = p.scaled ? Size{axisSize(p.x, source.width, viewport.width), axisSize(p.y, source.height, viewport.height)}
-                      : viewport;
+             : last   ? viewport
+                      : source;
     out.push_back(s);
     source = s;
   }

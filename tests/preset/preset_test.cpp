@@ -233,6 +233,18 @@ TEST(PresetPlan, SizesOfEveryScaleType) {
   EXPECT_FALSE(plan.finalBlit);
 }
 
+TEST(PresetPlan, AnUnscaledPassBeforeTheLastIsItsInputsSize) {
+  // tvout+interlacing: pass 0 scales x to the viewport, pass 1 has no scale
+  // (RetroArch's GL driver: source 1.0), the last draws into the viewport.
+  Plan plan = planPasses(read("shaders = 3\nshader0 = a\nscale_type_x0 = viewport\nscale_type_y0 = source\n"
+                              "shader1 = b\nshader2 = c\n"),
+                         {10, 6}, Size{40, 24});
+  ASSERT_EQ(plan.passes.size(), 3u);
+  EXPECT_EQ(plan.passes[0].size, (Size{40, 6}));
+  EXPECT_EQ(plan.passes[1].size, (Size{40, 6}));
+  EXPECT_EQ(plan.passes[2].size, (Size{40, 24}));
+}
+
 TEST(PresetPlan, DefaultViewport) {
   // Nothing depends on the viewport: the chain's own size, no blit.
   Plan own = planPasses(read("shaders = 1\nshader0 = a\nscale_type0 = source\nscale0 = 3\n"), {10, 6}, std::nullopt);
