@@ -49,12 +49,18 @@ Place resolvePath(const spirv_cross::Compiler& c, uint32_t block, const std::str
   uint32_t type = c.get_type_from_variable(block).self;
   size_t at = 0;
   while (at < path.size()) {
-    size_t end = path.find_first_of(".[", at);
-    std::string name = path.substr(at, end == std::string::npos ? std::string::npos : end - at);
     const spirv_cross::SPIRType& t = c.get_type(type);
     if (t.basetype != spirv_cross::SPIRType::Struct) throw HostError{"'" + path + "' goes into a value that has no members"};
-    uint32_t index = 0;
-    while (index < t.member_types.size() && c.get_member_name(t.self, index) != name) ++index;
+    // A member's name may hold dots itself (a connector's uniform member is
+    // the root "PASSPREV1.video_size"): the longest name that matches.
+    uint32_t index = uint32_t(t.member_types.size());
+    size_t end = std::string::npos;
+    for (size_t e = path.find_first_of(".[", at);; e = path.find_first_of(".[", e + 1)) {
+      const std::string name = path.substr(at, e == std::string::npos ? std::string::npos : e - at);
+      for (uint32_t i = 0; i < t.member_types.size(); ++i)
+        if (c.get_member_name(t.self, i) == name) index = i, end = e;
+      if (e == std::string::npos || path[e] == '[') break;
+    }
     if (index == t.member_types.size()) throw HostError{"the program's uniforms have no '" + path + "'"};
     p.steps.push_back({true, t.self, index, {}});
     type = t.member_types[index];

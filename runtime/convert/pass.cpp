@@ -97,9 +97,16 @@ const preset::UniformBinding* bindingOf(const preset::PassBindings& b, const std
 // The prologue lines that give a stage's uniforms their values.
 void uniformsOf(Format format, const CompileResult& c, const preset::PassBindings& b, Stage& s, PassText& out) {
   const std::vector<std::string> read = spirv_tools::interfaceUse(c.spirv, c.reflection).uniformRoots;
+  // A leaf is read when its path starts with a member the module reads
+  // (a member's own name may hold dots: a connector's "PASSPREV1.video_size").
+  auto isRead = [&read](const std::string& path) {
+    for (const std::string& root : read)
+      if (path.compare(0, root.size(), root) == 0 && (path.size() == root.size() || path[root.size()] == '.' || path[root.size()] == '['))
+        return true;
+    return false;
+  };
   for (const UniformMember& m : c.reflection.uniforms) {
-    const std::string root = m.path.substr(0, m.path.find_first_of(".["));
-    if (std::find(read.begin(), read.end(), root) == read.end()) continue;
+    if (!isRead(m.path)) continue;
     const std::string place = "@" + m.path + "@";
     if (const preset::UniformBinding* u = bindingOf(b, m.path)) {
       HostValue v = hostValue(format, *u);

@@ -183,6 +183,17 @@ TEST(Convert, TheHostsTexCoordFeedsWhicheverInputTheProgramStillReads) {
   EXPECT_NE(vertex.find("    out_oTex = TexCoord;\n"), std::string::npos) << vertex;
 }
 
+TEST(Convert, AConnectorsUniformMembersInTheFragmentProgramAreFilled) {
+  TempDir dir("convert");
+  convert::Options o;
+  o.output = dir.path("connector.slang");
+  convert::convertShader(test::sourcePath("tests/convert/cases/fragment-connector.cg"), o);
+  const std::string text = dir.read("connector.slang");
+  const std::string fragment = text.substr(text.find("#pragma stage fragment"));
+  EXPECT_NE(fragment.find("    uniforms.ORIG_video_size = global.OriginalSize.xy;\n"), std::string::npos) << fragment;
+  EXPECT_NE(fragment.find("    uniforms.ORIG_texture_size = global.OriginalSize.xy;\n"), std::string::npos) << fragment;
+}
+
 TEST(Convert, GlslPresetUsesTheGlDriversNames) {
   TempDir dir("convert");
   convert::Options o;
