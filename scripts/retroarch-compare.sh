@@ -19,6 +19,9 @@
 #   --max-fraction F    a pair matches when at most F of its pixels differ (default 0.01)
 #   --keep DIR          keep each pair's pictures, config and logs in DIR/NAME/
 #   --timeout S         seconds each program may run (default 120)
+#   --exact-textures    cgvk-preset without --gl-textures: by default it draws the Cg preset
+#                       with RetroArch's GL textures (power-of-two sizes), as RetroArch's Cg
+#                       driver showed it, which is what the GLSL preset is held to
 #   -v, --verbose       say what runs, and each pair's time
 # Environment: BUILD_DIR (default build/ of this checkout) holds bin/cgvk-preset,
 # bin/cgvk-png-compare and lib/cgvk_testimage_libretro.so; CGVK_PRESET,
@@ -73,6 +76,7 @@ read_list() {
   done < "$file"
 }
 
+gl_textures=(--gl-textures)
 while [ $# -gt 0 ]; do
   case "$1" in
     --input) [ $# -ge 2 ] || usage "--input needs a value"; input=$2; shift 2 ;;
@@ -83,6 +87,7 @@ while [ $# -gt 0 ]; do
     --keep) [ $# -ge 2 ] || usage "--keep needs a value"; keep=$2; shift 2 ;;
     --timeout) [ $# -ge 2 ] || usage "--timeout needs a value"; timeout_s=$2; shift 2 ;;
     --list) [ $# -ge 2 ] || usage "--list needs a value"; read_list "$2"; shift 2 ;;
+    --exact-textures) gl_textures=(); shift ;;
     -v|--verbose) verbose=1; shift ;;
     -h|--help) sed -n '2,/^set -uo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     -*) usage "unknown option $1" ;;
@@ -256,7 +261,8 @@ run_retroarch() {
 # prints why when it fails.
 run_cgvk() {
   local cgp=$1 dir=$2 rc
-  local command=("$cgvk_preset" "$cgp" "$input" "$dir/cgvk.png" --size "$size" --frames "$frames" --frame-count 0)
+  local command=("$cgvk_preset" "$cgp" "$input" "$dir/cgvk.png" --size "$size" --frames "$frames" --frame-count 0
+                 "${gl_textures[@]}")
   [ $verbose = 0 ] || echo "  ${command[*]}" >&2
   timeout "$timeout_s" "${command[@]}" > "$dir/cgvk-preset.log" 2>&1
   rc=$?

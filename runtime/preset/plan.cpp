@@ -1,6 +1,7 @@
 // Pass planning; see plan.h.
 #include "preset/plan.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cgvk::preset {
@@ -45,6 +46,43 @@ std::vector<Size> sizes(const Preset& preset, Size input, Size viewport) {
   return out;
 }
 
+uint32_t nextPowerOfTwo(uint32_t v) {
+  uint32_t p = 1;
+  while (p < v) p <<= 1;
+  return p;
+}
+
+// RetroArch's GL textures: the frame's (a square of 256 times the power of
+// two that holds the picture's larger side) and each pass's, a power of two
+// per axis over the largest picture the pass could draw (its scale applied
+// to the largest its input could be, from the frame texture on).
+std::vector<Size> glTextureSizes(const Preset& preset, Size input, Size viewport, Size* frame) {
+  const uint32_t side = std::max(256u, nextPowerOfTwo(std::max(input.width, input.height)));
+  *frame = {side, side};
+  auto axisMax = [](const AxisScale& a, uint32_t lastMax, uint32_t view) {
+    switch (a.type) {
+      case ScaleType::Source: return uint32_t(std::max(1.0, std::round(double(lastMax) * a.scale)));
+      case ScaleType::Viewport: return uint32_t(std::max(1.0, std::round(double(view) * a.scale)));
+      case ScaleType::Absolute: return a.size;
+    }
+    return lastMax;
+  };
+  std::vector<Size> out;
+  Size lastMax = *frame;
+  for (const Pass& p : preset.passes) {
+    const bool last = &p == &preset.passes.back();
+    if (last && !p.scaled) {
+      out.push_back(viewport);  // the screen itself
+      break;
+    }
+    AxisScale x = p.x, y = p.y;
+    if (!p.scaled) x = y = AxisScale{};  // source 1.0
+    lastMax = {axisMax(x, lastMax.width, viewport.width), axisMax(y, lastMax.height, viewport.height)};
+    out.push_back({nextPowerOfTwo(lastMax.width), nextPowerOfTwo(lastMax.height)});
+  }
+  return out;
+}
+
 }  // namespace
 
 ColorFormat outputFormat(const Preset& preset, size_t pass) {
@@ -55,9 +93,9 @@ ColorFormat outputFormat(const Preset& preset, size_t pass) {
   return p.srgbFramebuffer ? ColorFormat::SRGBA8 : ColorFormat::RGBA8;
 }
 
-Plan planPasses(const Preset& preset, Size input, std::optional<Size> viewport) {
+Plan planPasses(const Preset& preset, Size input, std::optional<Size> viewport, bool glTextures) {
   Plan plan;
-  plan.input = input;
+  plan.input = plan.inputTexture = input;
   if (viewport) {
     plan.viewport = *viewport;
   } else if (needsViewport(preset)) {
@@ -66,6 +104,7 @@ Plan planPasses(const Preset& preset, Size input, std::optional<Size> viewport) 
     plan.viewport = sizes(preset, input, {}).back();
   }
   std::vector<Size> sized = sizes(preset, input, plan.viewport);
+  std::vector<Size> textures = glTextures ? glTextureSizes(preset, input, plan.viewport, &plan.inputTexture) : sized;
   const size_t n = preset.passes.size();
   plan.originalSampling = samplingOf(preset.passes[0]);
   plan.originalMipmaps = preset.passes[0].mipmapInput;
@@ -73,10 +112,11 @@ Plan planPasses(const Preset& preset, Size input, std::optional<Size> viewport) 
     const Pass& p = preset.passes[i];
     PassPlan pp;
     pp.size = sized[i];
-    if (pp.size.width > kMaxPassSide || pp.size.height > kMaxPassSide)
+    pp.texture = textures[i];
+    if (pp.texture.width > kMaxPassSide || pp.texture.height > kMaxPassSide)
       throw PresetError(preset.file, p.shaderLine,
-                        "pass " + std::to_string(i) + " would be " + std::to_string(pp.size.width) + "x" +
-                            std::to_string(pp.size.height) + " pixels; at most " + std::to_string(kMaxPassSide) +
+                        "pass " + std::to_string(i) + " would be " + std::to_string(pp.texture.width) + "x" +
+                            std::to_string(pp.texture.height) + " pixels; at most " + std::to_string(kMaxPassSide) +
                             " are supported on a side");
     const bool last = i + 1 == n;
     pp.format = outputFormat(preset, i);
@@ -88,7 +128,7 @@ Plan planPasses(const Preset& preset, Size input, std::optional<Size> viewport) 
     }
     plan.passes.push_back(pp);
   }
-  plan.finalBlit = preset.passes.back().scaled && !(plan.passes.back().size == plan.viewport);
+  plan.finalBlit = preset.passes.back().scaled && (glTextures || !(plan.passes.back().size == plan.viewport));
   return plan;
 }
 

@@ -29,6 +29,11 @@ constexpr uint32_t kDefaultViewportScale = 3;
 
 struct PassPlan {
   Size size;
+  // The texture that holds the output: `size` itself, or with RetroArch's
+  // GL textures (planPasses' glTextures) a power of two on each side that
+  // holds the largest output the chain could make, the picture in its
+  // top-left corner (texture coordinates from 0 to size / texture).
+  Size texture;
   ColorFormat format = ColorFormat::RGBA8;
   bool mipmaps = false;  // the next pass asks for mipmap_input
   Sampling sampling;     // how every later pass samples this output
@@ -36,6 +41,7 @@ struct PassPlan {
 
 struct Plan {
   Size input, viewport;
+  Size inputTexture;  // `input`, or RetroArch's GL frame texture: a power of two of at least 256 on a side
   Sampling originalSampling;  // ORIG, PREV..PREV6 and pass 0's input
   bool originalMipmaps = false;
   std::vector<PassPlan> passes;
@@ -53,6 +59,14 @@ ColorFormat outputFormat(const Preset& preset, size_t pass);
 // `viewport`: the final output size; unset, the chain's own size when no
 // pass depends on the viewport, else kDefaultViewportScale times the input.
 // Throws PresetError (at the pass's shader line) for a size over kMaxPassSide.
-Plan planPasses(const Preset& preset, Size input, std::optional<Size> viewport);
+//
+// `glTextures`: the textures RetroArch's GL driver (and its Cg driver)
+// made: the frame in a square power-of-two texture of at least 256 a side,
+// each pass's output in a power-of-two texture as large as the chain's
+// largest (gl2_renderchain's max_img sizes), so that IN.texture_size is not
+// IN.video_size and texture coordinates end short of 1, as Cg presets saw
+// them there. A last pass with a scale of its own then always goes through
+// the final blit.
+Plan planPasses(const Preset& preset, Size input, std::optional<Size> viewport, bool glTextures = false);
 
 }  // namespace cgvk::preset

@@ -107,13 +107,57 @@ PresetRunner::PresetRunner(std::shared_ptr<Device> device, Preset preset)
 
 PresetRunner::~PresetRunner() = default;
 
+namespace {
+
+// The quad's coordinates for a picture of `used` pixels in a texture of
+// `texture`: u from 0 to used / texture, v from 0 (the top row) down to
+// used / texture; the whole texture when the two agree.
+std::vector<float> texCoordsIn(Size used, Size texture) {
+  const float u = float(used.width) / float(texture.width), v = float(used.height) / float(texture.height);
+  std::vector<float> out = kTexCoords;
+  for (size_t i = 0; i < out.size(); i += 2) {
+    out[i] *= u;
+    out[i + 1] *= v;
+  }
+  return out;
+}
+
+// The quad's corners for drawing into the top-left `used` pixels of a
+// `texture`-sized target (its top rows: clip y = +1 is the top row).
+std::vector<float> positionsIn(Size used, Size texture) {
+  const float x = float(used.width) / float(texture.width), y = float(used.height) / float(texture.height);
+  std::vector<float> out = kPositions;
+  for (size_t i = 0; i < out.size(); i += 4) {
+    out[i] *= x;
+    out[i + 1] = 1.0f - (1.0f - out[i + 1]) * y;
+  }
+  return out;
+}
+
+// `image` in the top-left corner of a `texture`-sized one, the rest
+// transparent black; `image` itself when the sizes agree.
+Image inTopLeftCorner(const Image& image, Size texture) {
+  if (texture.width == image.width() && texture.height == image.height()) return image;
+  Image out(texture.width, texture.height);
+  for (uint32_t y = 0; y < image.height(); ++y)
+    for (uint32_t x = 0; x < image.width(); ++x) out.setPixel(x, y, image.pixel(x, y));
+  return out;
+}
+
+}  // namespace
+
 void PresetRunner::drawPass(const CompiledPass& pass, uint32_t index, const Frame& frame) {
   const Plan& plan = *frame.plan;
   RenderProgram& program = *pass.program;
   const Size source = index == 0 ? plan.input : plan.passes[index - 1].size;
+  const Size sourceTexture = index == 0 ? plan.inputTexture : plan.passes[index - 1].texture;
   const Size output = index < plan.passes.size() ? plan.passes[index].size : plan.viewport;
+  const Size outputTexture = index < plan.passes.size() ? plan.passes[index].texture : plan.viewport;
   auto sizeOf = [&](const TextureRef& t) {
     return t.kind == TextureRef::Kind::PassOutput ? plan.passes[t.index].size : plan.input;
+  };
+  auto textureSizeOf = [&](const TextureRef& t) {
+    return t.kind == TextureRef::Kind::PassOutput ? plan.passes[t.index].texture : plan.inputTexture;
   };
   auto targetOf = [&](const TextureRef& t) {
     if (t.kind == TextureRef::Kind::Original) return frame.original;
@@ -128,9 +172,11 @@ void PresetRunner::drawPass(const CompiledPass& pass, uint32_t index, const Fram
   auto valueOf = [&](const UniformBinding& u) -> std::vector<float> {
     Size s = u.ofPass ? source : sizeOf(u.texture);
     if (u.what == UW::OutputSize && u.ofPass) s = output;
+    // Textures are as large as their pictures, or RetroArch's GL textures.
+    if (u.what == UW::TextureSize) s = u.ofPass ? sourceTexture : textureSizeOf(u.texture);
     switch (u.what) {
       case UW::VideoSize:
-      case UW::TextureSize:  // textures are exactly as large as their pictures
+      case UW::TextureSize:
       case UW::OutputSize: return {float(s.width), float(s.height)};
       case UW::FrameCount: return {float(pass.frameCountMod ? frame.frameCount % pass.frameCountMod : frame.frameCount)};
       case UW::FrameDirection: return {1.0f};
@@ -153,8 +199,13 @@ void PresetRunner::drawPass(const CompiledPass& pass, uint32_t index, const Fram
   using IW = InputBinding::What;
   for (const InputBinding& in : pass.bindings.inputs) {
     switch (in.what) {
-      case IW::Position: setInput(program, in, kPositions, 4); break;
+      case IW::Position: setInput(program, in, positionsIn(output, outputTexture), 4); break;
       case IW::TexCoord:
+        setInput(program, in,
+                 in.value.ofPass ? texCoordsIn(source, sourceTexture)
+                                 : texCoordsIn(sizeOf(in.value.texture), textureSizeOf(in.value.texture)),
+                 2);
+        break;
       case IW::LutTexCoord: setInput(program, in, kTexCoords, 2); break;
       case IW::Color: setInput(program, in, kWhite, 4); break;
       case IW::Unbound: setInput(program, in, kUnbound, 1); break;
@@ -171,14 +222,15 @@ void PresetRunner::drawPass(const CompiledPass& pass, uint32_t index, const Fram
 }
 
 Image PresetRunner::run(const Image& input, const RunOptions& options) {
-  const Plan plan = planPasses(preset_, {input.width(), input.height()}, options.viewport);
+  const Plan plan = planPasses(preset_, {input.width(), input.height()}, options.viewport, options.glTextures);
   Frame frame;
   frame.plan = &plan;
-  frame.original = RenderTarget::fromImage(device_, input, ColorFormat::RGBA8, plan.originalMipmaps);
-  std::shared_ptr<RenderTarget> black =
-      RenderTarget::create(device_, input.width(), input.height(), ColorFormat::RGBA8, plan.originalMipmaps);
+  frame.original = RenderTarget::fromImage(device_, inTopLeftCorner(input, plan.inputTexture), ColorFormat::RGBA8,
+                                           plan.originalMipmaps);
+  std::shared_ptr<RenderTarget> black = RenderTarget::create(device_, plan.inputTexture.width, plan.inputTexture.height,
+                                                             ColorFormat::RGBA8, plan.originalMipmaps);
   for (uint32_t i = 0; i < plan.passes.size(); ++i)
-    frame.outputs.push_back(RenderTarget::create(device_, plan.passes[i].size.width, plan.passes[i].size.height,
+    frame.outputs.push_back(RenderTarget::create(device_, plan.passes[i].texture.width, plan.passes[i].texture.height,
                                                  plan.passes[i].format, plan.passes[i].mipmaps));
   if (plan.finalBlit)
     frame.outputs.push_back(RenderTarget::create(device_, plan.viewport.width, plan.viewport.height));

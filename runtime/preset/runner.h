@@ -21,6 +21,9 @@ struct RunOptions {
   std::optional<Size> viewport;  // --size; unset: plan.h's default
   uint32_t frames = 1;           // frames drawn; PREV.. hold the earlier ones
   uint32_t firstFrame = 0;       // IN.frame_count of the first frame
+  // RetroArch's GL textures (plan.h, planPasses): power-of-two textures,
+  // pictures in their top-left corners, as its GL and Cg drivers drew them.
+  bool glTextures = false;
 };
 
 class PresetRunner {

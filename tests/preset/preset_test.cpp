@@ -245,6 +245,31 @@ TEST(PresetPlan, AnUnscaledPassBeforeTheLastIsItsInputsSize) {
   EXPECT_EQ(plan.passes[2].size, (Size{40, 24}));
 }
 
+TEST(PresetPlan, GlTexturesFollowRetroArchsRenderChain) {
+  // A 64x48 frame: a 256x256 texture; source 2.0 holds 512 a side; viewport
+  // 1.0 (x) of a 300-wide viewport holds 512 (x) and source 1.0 (y) 512;
+  // absolute 100x10: 128x16; the last pass, unscaled, is the viewport.
+  Plan plan = planPasses(read("shaders = 4\nshader0 = a\nscale_type0 = source\nscale0 = 2\n"
+                              "shader1 = b\nscale_type_x1 = viewport\nscale_type_y1 = source\n"
+                              "shader2 = c\nscale_type2 = absolute\nscale_x2 = 100\nscale_y2 = 10\nshader3 = d\n"),
+                         {64, 48}, Size{300, 200}, true);
+  EXPECT_EQ(plan.inputTexture, (Size{256, 256}));
+  ASSERT_EQ(plan.passes.size(), 4u);
+  EXPECT_EQ(plan.passes[0].size, (Size{128, 96}));
+  EXPECT_EQ(plan.passes[0].texture, (Size{512, 512}));
+  EXPECT_EQ(plan.passes[1].size, (Size{300, 96}));
+  EXPECT_EQ(plan.passes[1].texture, (Size{512, 512}));
+  EXPECT_EQ(plan.passes[2].texture, (Size{128, 16}));
+  EXPECT_EQ(plan.passes[3].texture, (Size{300, 200}));
+  // A frame larger than 256: the next power of two over its larger side.
+  EXPECT_EQ(planPasses(read("shaders = 1\nshader0 = a\n"), {320, 240}, Size{640, 480}, true).inputTexture,
+            (Size{512, 512}));
+  // Without them, every texture is its picture's size.
+  Plan exact = planPasses(read("shaders = 1\nshader0 = a\nscale_type0 = source\nscale0 = 2\n"), {64, 48}, std::nullopt);
+  EXPECT_EQ(exact.passes[0].texture, (Size{128, 96}));
+  EXPECT_EQ(exact.inputTexture, (Size{64, 48}));
+}
+
 TEST(PresetPlan, DefaultViewport) {
   // Nothing depends on the viewport: the chain's own size, no blit.
   Plan own = planPasses(read("shaders = 1\nshader0 = a\nscale_type0 = source\nscale0 = 3\n"), {10, 6}, std::nullopt);

@@ -84,6 +84,27 @@ TEST(PresetRun, SourceScaleDoublesTheInput) {
     for (uint32_t x = 0; x < 6; ++x) EXPECT_EQ(out.pixel8(x, y), in.pixel8(x / 2, y / 2)) << x << "," << y;
 }
 
+TEST(PresetRun, GlTexturesArePowersOfTwoWithThePictureInTheirCorner) {
+  Image in(3, 2);
+  for (uint32_t y = 0; y < 2; ++y)
+    for (uint32_t x = 0; x < 3; ++x) in.setPixel(x, y, {x / 2.0f, y * 1.0f, 0.2f, 1});
+  RunOptions gl;
+  gl.glTextures = true;
+  // The picture is the same: the quad draws into the texture's corner and
+  // samples its input's corner.
+  Image out = run("double.cgp", in, gl);
+  ASSERT_EQ(out.width(), 6u);
+  ASSERT_EQ(out.height(), 4u);
+  for (uint32_t y = 0; y < 4; ++y)
+    for (uint32_t x = 0; x < 6; ++x) EXPECT_EQ(out.pixel8(x, y), in.pixel8(x / 2, y / 2)) << x << "," << y;
+  // The frame texture is 256x256 (RetroArch's smallest), pass 0's output
+  // texture 512x512 (twice the largest its input could be), its picture 6x4.
+  Image sizes = run("texture-sizes.cgp", in, gl);
+  EXPECT_TRUE(storesAs(rgb(sizes, 0, 0), {0.5, 0.5, 6 / 255.0}));
+  Image exact = run("texture-sizes.cgp", in);
+  EXPECT_TRUE(storesAs(rgb(exact, 0, 0), {6 / 1024.0, 4 / 1024.0, 6 / 255.0}));
+}
+
 TEST(PresetRun, AbsoluteScaleAndTheSizeUniforms) {
   Image out = run("absolute.cgp", flat(4, 4, {1, 1, 1, 1}));
   ASSERT_EQ(out.width(), 7u);

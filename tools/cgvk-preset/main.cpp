@@ -25,12 +25,14 @@ constexpr int kExitRuntime = 3;
 
 constexpr const char* kUsage =
     "usage: cgvk-preset PRESET.cgp IN.png OUT.png [--size WxH] [--frames N] [--frame-count N]\n"
-    "                   [--param NAME=VALUE]... [--list-parameters] [--device SEL] [--validation]\n"
+    "                   [--param NAME=VALUE]... [--gl-textures] [--list-parameters] [--device SEL] [--validation]\n"
     "  --size WxH           the viewport: the final output size (default: the preset's own size,\n"
     "                       or 3 times the input when a pass scales to the viewport)\n"
     "  --frames N           draw N frames of the image (default 1); PREV..PREV6 hold earlier frames\n"
     "  --frame-count N      IN.frame_count of the first frame (default 0)\n"
     "  --param NAME=VALUE   set a #pragma parameter, over its default and the preset's value\n"
+    "  --gl-textures        power-of-two textures, pictures in their top-left corners, as RetroArch's\n"
+    "                       GL and Cg drivers made them (IN.texture_size is then not IN.video_size)\n"
     "  --list-parameters    print every parameter (name, value, default, minimum, maximum, step)\n"
     "  --device SEL         Vulkan device: index or name substring (default lavapipe; also CGVK_DEVICE)\n"
     "  --validation         enable the Vulkan validation layer; any message fails the run\n"
@@ -79,6 +81,8 @@ Options parseCommandLine(const std::vector<std::string_view>& args) {
       if (eq == std::string::npos || eq == 0 || eq + 1 == p.size() || *end != '\0')
         throw UsageError{"--param takes NAME=VALUE with a number, not '" + p + "'"};
       o.parameters.emplace_back(p.substr(0, eq), v);
+    } else if (a == "--gl-textures") {
+      o.run.glTextures = true;
     } else if (a == "--list-parameters") {
       o.listParameters = true;
     } else if (isOption(a, "--device")) {
