@@ -59,8 +59,8 @@ struct Converted {
 Converted convertOne(Format format, const preset::Preset& p, const std::vector<preset::PassSource>& sources,
                      const std::vector<preset::Parameter>& parameters, uint32_t i) {
   const std::string where = "pass " + std::to_string(i) + " (" + sources[i].path + ")";
-  CompileResult v = preset::compilePass(sources[i], Stage::Vertex, i);
-  CompileResult f = preset::compilePass(sources[i], Stage::Fragment, i);
+  CompileResult v = preset::compilePass(sources[i], Stage::Vertex, i, preset::passAliases(p));
+  CompileResult f = preset::compilePass(sources[i], Stage::Fragment, i, preset::passAliases(p));
   preset::PassBindings b = preset::bindPass(v.reflection, f.reflection, i, preset::passAliases(p),
                                             preset::lookupNames(p), parameters);
   PassText text;

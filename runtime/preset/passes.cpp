@@ -46,8 +46,12 @@ std::vector<PassSource> readPassSources(const Preset& preset, std::vector<Parame
   return sources;
 }
 
-CompileResult compilePass(const PassSource& source, Stage stage, uint32_t index) {
-  CompileResult r = compile(source.text, source.path, passOptions(source.path, stage));
+CompileResult compilePass(const PassSource& source, Stage stage, uint32_t index,
+                          const std::vector<std::string>& aliases) {
+  CompileOptions o = passOptions(source.path, stage);
+  for (const std::string& a : aliases)
+    if (!a.empty()) o.defines.push_back({a + "_ALIAS", "1"});
+  CompileResult r = compile(source.text, source.path, o);
   if (!r.ok())
     throw CompileError("pass " + std::to_string(index) + ": cannot compile " +
                            (stage == Stage::Vertex ? "main_vertex" : "main_fragment") + " of '" + source.path + "'",

@@ -24,9 +24,12 @@ struct PassSource {
 std::vector<PassSource> readPassSources(const Preset& preset, std::vector<Parameter>& parameters,
                                         std::vector<std::string>& warnings);
 
-// One stage of pass `index`; throws cgvk::CompileError with the compiler's
-// messages when it does not compile.
-CompileResult compilePass(const PassSource& source, Stage stage, uint32_t index);
+// One stage of pass `index`, with `<ALIAS>_ALIAS` defined for every
+// pass's alias, as RetroArch defines them for each pass of a preset;
+// throws cgvk::CompileError with the compiler's messages when it does not
+// compile.
+CompileResult compilePass(const PassSource& source, Stage stage, uint32_t index,
+                          const std::vector<std::string>& aliases = {});
 
 // The pass names of a preset: each pass's alias ("" if none), each lookup texture's name.
 std::vector<std::string> passAliases(const Preset& preset);

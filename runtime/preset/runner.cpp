@@ -75,8 +75,8 @@ PresetRunner::PresetRunner(std::shared_ptr<Device> device, Preset preset)
   sources.push_back({std::string(kStockSource), "stock.cg"});
   for (uint32_t i = 0; i < sources.size(); ++i) {
     const bool stock = i == preset_.passes.size();
-    CompileResult v = compilePass(sources[i], Stage::Vertex, i);
-    CompileResult f = compilePass(sources[i], Stage::Fragment, i);
+    CompileResult v = compilePass(sources[i], Stage::Vertex, i, aliases);
+    CompileResult f = compilePass(sources[i], Stage::Fragment, i, aliases);
     auto pass = std::make_unique<CompiledPass>();
     try {
       pass->bindings = bindPass(v.reflection, f.reflection, i, aliases, lookups, parameters_);

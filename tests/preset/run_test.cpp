@@ -219,6 +219,12 @@ TEST(PresetRun, ConnectorStructGivesPositionMvpAndTexture) {
   EXPECT_EQ(rgb(out, 1, 0), (Rgb{255, 255, 255}));
 }
 
+TEST(PresetRun, AliasesAreDefinedAsRetroArchDefinesThem) {
+  RunOptions o;
+  o.viewport = Size{2, 2};
+  EXPECT_EQ(rgb(run("alias-define.cgp", flat(2, 2, {0, 0, 0, 1}), o), 1, 1), (Rgb{255, 255, 255}));
+}
+
 TEST(PresetRun, LookupTexture) {
   RunOptions o;
   o.viewport = Size{4, 1};
