@@ -58,18 +58,22 @@ void DiagList::demoteErrors(size_t from, size_t to, const std::string& why) {
   for (size_t i = from; i < to && i < diags_.size(); ++i) {
     Diagnostic& d = diags_[i];
     if (d.severity != Severity::Error || d.internal) continue;
-    if (noWarnings) {
-      d.code.clear();  // dropped below
-    } else {
-      d.severity = Severity::Warning;
-      d.message += why;
-    }
+    // Without warnings it goes when the list is taken: erased now, it would
+    // move the diagnostics after it, whose ranges the caller still holds.
+    d.severity = Severity::Warning;
+    d.message += why;
+    if (noWarnings) dropped_.push_back(i);
     --errors_;
   }
-  if (noWarnings)
-    diags_.erase(std::remove_if(diags_.begin() + std::min(from, diags_.size()), diags_.begin() + std::min(to, diags_.size()),
-                                [](const Diagnostic& d) { return d.code.empty(); }),
-                 diags_.begin() + std::min(to, diags_.size()));
+}
+
+std::vector<Diagnostic> DiagList::take() {
+  // Each index once (a demoted error is a warning, not demoted again), last first.
+  std::sort(dropped_.begin(), dropped_.end(), std::greater<>());
+  for (size_t i : dropped_)
+    if (i < diags_.size()) diags_.erase(diags_.begin() + long(i));
+  dropped_.clear();
+  return std::move(diags_);
 }
 
 void DiagList::note(size_t index, Loc loc, std::string message) {

@@ -65,12 +65,16 @@ class DiagList {
   bool noWarnings = false;
   bool warningsAsErrors = false;
 
-  std::vector<Diagnostic> take() { return std::move(diags_); }
+  // The diagnostics, without the demoted errors that noWarnings drops.
+  std::vector<Diagnostic> take();
   const std::vector<Diagnostic>& all() const { return diags_; }
 
  private:
   const SourceManager& sm_;
   std::vector<Diagnostic> diags_;
+  // Demoted errors that -nowarn drops: left in place (the callers hold
+  // index ranges into diags_) until take().
+  std::vector<size_t> dropped_;
   size_t errors_ = 0;
 };
 
