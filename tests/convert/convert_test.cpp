@@ -235,6 +235,24 @@ TEST(Convert, WhatTheHostCannotHoldIsAnErrorNamingThePassAndTheConstruct) {
   EXPECT_FALSE(std::filesystem::exists(o.output));
 }
 
+TEST(Convert, LookupTexturesByRelativePathOrCopied) {
+  TempDir dir("convert");
+  convert::Options o;
+  o.output = dir.path("out");
+  const std::string cgp = test::sourcePath("tests/preset/presets/lookup.cgp");
+  convert::convertPreset(cgp, o);
+  const std::string relative =
+      std::filesystem::relative(test::sourcePath("tests/preset/presets/lut.png"), dir.path("out")).generic_string();
+  EXPECT_NE(dir.read("out/lookup.slangp").find("LUT = \"" + relative + "\"\nLUT_linear = false\nLUT_wrap_mode = clamp_to_edge\n"),
+            std::string::npos)
+      << dir.read("out/lookup.slangp");
+  o.copyTextures = true;
+  o.output = dir.path("copied");
+  convert::convertPreset(cgp, o);
+  EXPECT_NE(dir.read("copied/lookup.slangp").find("LUT = \"lookup/lut.png\"\n"), std::string::npos);
+  EXPECT_EQ(dir.read("copied/lookup/lut.png"), test::readFile(test::sourcePath("tests/preset/presets/lut.png")));
+}
+
 TEST(ConvertTool, ExitStatusesAreCgcs) {
   TempDir dir("convert");
   const std::string tool = test::binPath("cgvk-convert");

@@ -73,19 +73,8 @@ Options parseCommandLine(const std::vector<std::string_view>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string_view> args(argv + 1, argv + argc);
-  for (std::string_view a : args)
-    if (a == "-h" || a == "--help") {
-      std::cout << kUsage;
-      return 0;
-    }
   Options o;
-  try {
-    o = parseCommandLine(args);
-  } catch (const UsageError& e) {
-    std::cerr << "cgvk-convert: " << e.message << "\n" << kUsage;
-    return kExitUsage;
-  }
+  if (auto status = cgvk::tools::readCommandLine(argc, argv, "cgvk-convert", kUsage, parseCommandLine, &o)) return *status;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(o.input, ec)) {
     std::cerr << "cgvk-convert: cannot open '" << o.input << "'\n";

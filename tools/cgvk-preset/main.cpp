@@ -112,19 +112,8 @@ void printParameters(const std::vector<cgvk::preset::Parameter>& parameters) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string_view> args(argv + 1, argv + argc);
-  for (std::string_view a : args)
-    if (a == "-h" || a == "--help") {
-      std::cout << kUsage;
-      return 0;
-    }
   Options o;
-  try {
-    o = parseCommandLine(args);
-  } catch (const UsageError& e) {
-    std::cerr << "cgvk-preset: " << e.message << "\n" << kUsage;
-    return kExitUsage;
-  }
+  if (auto status = cgvk::tools::readCommandLine(argc, argv, "cgvk-preset", kUsage, parseCommandLine, &o)) return *status;
 
   try {
     cgvk::preset::Preset preset = cgvk::preset::loadPreset(o.preset);
