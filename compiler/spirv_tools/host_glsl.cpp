@@ -35,6 +35,15 @@ struct Place {
   std::vector<Step> steps;
 };
 
+// The program's uniform block (Reflection::uniformSet/uniformBinding), 0 if the module has none.
+uint32_t uniformBlockOf(const spirv_cross::Compiler& c, const spirv_cross::ShaderResources& res, const Reflection& r) {
+  for (const auto& u : res.uniform_buffers)
+    if (c.get_decoration(u.id, spv::DecorationDescriptorSet) == r.uniformSet &&
+        c.get_decoration(u.id, spv::DecorationBinding) == r.uniformBinding)
+      return u.id;
+  return 0;
+}
+
 template <typename T>
 const T* findBy(const std::vector<T>& list, uint32_t key, uint32_t T::*field) {
   for (const T& x : list)
@@ -156,10 +165,7 @@ std::string host(std::vector<uint32_t> words, const Reflection& r, const HostInt
   {
     spirv_cross::Compiler scan(words);
     auto res = scan.get_shader_resources();
-    for (const auto& u : res.uniform_buffers)
-      if (scan.get_decoration(u.id, spv::DecorationDescriptorSet) == r.uniformSet &&
-          scan.get_decoration(u.id, spv::DecorationBinding) == r.uniformBinding)
-        block = u.id;
+    block = uniformBlockOf(scan, res, r);
     // Samplers the host binds to one texture become one.
     std::map<std::string, const spirv_cross::Resource*> byName;
     for (const auto& smp : res.sampled_images) {
@@ -236,12 +242,9 @@ InterfaceUse interfaceUse(const std::vector<uint32_t>& spirv, const Reflection& 
   try {
     spirv_cross::Compiler c(spirv);
     auto res = c.get_shader_resources();
-    for (const auto& u : res.uniform_buffers) {
-      if (c.get_decoration(u.id, spv::DecorationDescriptorSet) != r.uniformSet ||
-          c.get_decoration(u.id, spv::DecorationBinding) != r.uniformBinding)
-        continue;
-      const uint32_t type = c.get_type_from_variable(u.id).self;
-      for (const spirv_cross::BufferRange& range : c.get_active_buffer_ranges(u.id))
+    if (uint32_t block = uniformBlockOf(c, res, r)) {
+      const uint32_t type = c.get_type_from_variable(block).self;
+      for (const spirv_cross::BufferRange& range : c.get_active_buffer_ranges(block))
         out.uniformRoots.push_back(c.get_member_name(type, range.index));
     }
     for (const auto& in : res.stage_inputs)

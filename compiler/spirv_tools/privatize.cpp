@@ -9,6 +9,7 @@
 // interface no longer lists it.
 #include <spirv/unified1/spirv.hpp>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -42,6 +43,20 @@ bool isAccessChain(spv::Op op) {
 bool isInterfaceDecoration(uint32_t d) {
   return d == spv::DecorationLocation || d == spv::DecorationBinding || d == spv::DecorationDescriptorSet ||
          d == spv::DecorationComponent;
+}
+
+// Appends OpEntryPoint `i` (`count` words: model, id, the name's nul-padded
+// words, then the interface) to `out` without the interface ids `drop` names.
+template <typename Drop>
+void appendEntryPointWithout(const uint32_t* i, uint32_t count, Drop drop, std::vector<uint32_t>& out) {
+  const size_t first = out.size();
+  size_t k = 3;
+  while (k < count && (i[k] >> 24) != 0) ++k;
+  ++k;
+  out.insert(out.end(), i, i + std::min<size_t>(k, count));
+  for (; k < count; ++k)
+    if (!drop(i[k])) out.push_back(i[k]);
+  out[first] = uint32_t(out.size() - first) << 16 | spv::OpEntryPoint;
 }
 
 }  // namespace
@@ -110,18 +125,8 @@ bool makePrivate(std::vector<uint32_t>& spirv, const std::vector<uint32_t>& vari
       if (vars.count(i[1]) && isInterfaceDecoration(i[2])) return;
       if (blockTypes.count(i[1]) && i[2] == spv::DecorationBlock) return;
     }
+    if (op == spv::OpEntryPoint) return appendEntryPointWithout(i, count, [&](uint32_t id) { return vars.count(id) > 0; }, out);
     const size_t first = out.size();
-    if (op == spv::OpEntryPoint) {
-      // OpEntryPoint model id name... interface...: the name is a string of nul-padded words.
-      size_t k = 3;
-      while (k < count && (i[k] >> 24) != 0) ++k;
-      ++k;
-      out.insert(out.end(), i, i + std::min<size_t>(k, count));
-      for (; k < count; ++k)
-        if (!vars.count(i[k])) out.push_back(i[k]);
-      out[first] = uint32_t(out.size() - first) << 16 | spv::OpEntryPoint;
-      return;
-    }
     out.insert(out.end(), i, i + count);
     if (isAccessChain(op) && newType.count(i[2])) out[first + 1] = newType[i[2]];
   });
@@ -142,6 +147,7 @@ bool mergeVariable(std::vector<uint32_t>& spirv, uint32_t from, uint32_t into, s
     if ((op == spv::OpVariable && count >= 4 && i[2] == from) ||
         ((op == spv::OpName || op == spv::OpDecorate || op == spv::OpMemberName) && count >= 2 && i[1] == from))
       return;
+    if (op == spv::OpEntryPoint) return appendEntryPointWithout(i, count, [&](uint32_t id) { return id == from; }, out);
     const size_t first = out.size();
     out.insert(out.end(), i, i + count);
     uint32_t* o = &out[first];
@@ -151,16 +157,6 @@ bool mergeVariable(std::vector<uint32_t>& spirv, uint32_t from, uint32_t into, s
     if (op == spv::OpFunctionCall)
       for (uint32_t k = 4; k < count; ++k)
         if (o[k] == from) o[k] = into;
-    if (op == spv::OpEntryPoint) {
-      size_t k = 3;
-      while (k < count && (i[k] >> 24) != 0) ++k;
-      std::vector<uint32_t> kept(i, i + std::min<size_t>(k + 1, count));
-      for (++k; k < count; ++k)
-        if (i[k] != from) kept.push_back(i[k]);
-      kept[0] = uint32_t(kept.size()) << 16 | spv::OpEntryPoint;
-      out.resize(first);
-      out.insert(out.end(), kept.begin(), kept.end());
-    }
   });
   spirv = std::move(out);
   return true;

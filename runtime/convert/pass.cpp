@@ -95,8 +95,9 @@ const preset::UniformBinding* bindingOf(const preset::PassBindings& b, const std
 }
 
 // The prologue lines that give a stage's uniforms their values.
-void uniformsOf(Format format, const CompileResult& c, const preset::PassBindings& b, Stage& s, PassText& out) {
-  const std::vector<std::string> read = spirv_tools::interfaceUse(c.spirv, c.reflection).uniformRoots;
+void uniformsOf(Format format, const Reflection& r, const spirv_tools::InterfaceUse& use, const preset::PassBindings& b,
+                Stage& s, PassText& out) {
+  const std::vector<std::string>& read = use.uniformRoots;
   // A leaf is read when its path starts with a member the module reads
   // (a member's own name may hold dots: a connector's "PASSPREV1.video_size").
   auto isRead = [&read](const std::string& path) {
@@ -105,7 +106,7 @@ void uniformsOf(Format format, const CompileResult& c, const preset::PassBinding
         return true;
     return false;
   };
-  for (const UniformMember& m : c.reflection.uniforms) {
+  for (const UniformMember& m : r.uniforms) {
     if (!isRead(m.path)) continue;
     const std::string place = "@" + m.path + "@";
     if (const preset::UniformBinding* u = bindingOf(b, m.path)) {
@@ -133,9 +134,9 @@ const Varying* inputNamed(const Reflection& r, const std::vector<uint32_t>& used
 }
 
 // The vertex inputs: kept under the host's names, or private and set.
-void inputsOf(Format format, const CompileResult& c, const preset::PassBindings& b, Stage& s, PassText& out) {
-  const Reflection& r = c.reflection;
-  const std::vector<uint32_t> used = spirv_tools::interfaceUse(c.spirv, r).inputLocations;
+void inputsOf(Format format, const Reflection& r, const spirv_tools::InterfaceUse& use, const preset::PassBindings& b,
+              Stage& s, PassText& out) {
+  const std::vector<uint32_t>& used = use.inputLocations;
   std::vector<std::pair<std::string, uint32_t>> kept;  // host name, its components
   auto keep = [&](const Varying& v, const std::string& name, int32_t location) {
     for (const auto& [n, comps] : kept)
@@ -216,9 +217,12 @@ PassText convertPass(Format format, const CompileResult& vertex, const CompileRe
   Stage v, f;
   v.host.vulkan = f.host.vulkan = format == Format::Slang;
   v.host.glslVersion = f.host.glslVersion = format == Format::Slang ? 450 : 330;
-  inputsOf(format, vertex, bindings, v, out);
-  uniformsOf(format, vertex, bindings, v, out);
-  uniformsOf(format, fragment, bindings, f, out);
+  // What each optimized stage still reads, worked out once.
+  const spirv_tools::InterfaceUse vertexUse = spirv_tools::interfaceUse(vertex.spirv, vertex.reflection);
+  const spirv_tools::InterfaceUse fragmentUse = spirv_tools::interfaceUse(fragment.spirv, fragment.reflection);
+  inputsOf(format, vertex.reflection, vertexUse, bindings, v, out);
+  uniformsOf(format, vertex.reflection, vertexUse, bindings, v, out);
+  uniformsOf(format, fragment.reflection, fragmentUse, bindings, f, out);
   samplersOf(format, fragment.reflection, bindings, f, out);
   samplersOf(format, vertex.reflection, bindings, v, out);
   outputsOf(format, fragment.reflection, f);
