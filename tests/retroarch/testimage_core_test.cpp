@@ -58,24 +58,27 @@ void audioSample(int16_t, int16_t) {}
 void inputPoll() { ++frontend.polls; }
 int16_t inputState(unsigned, unsigned, unsigned, unsigned) { return 0; }
 
-// The core's entry points.
+// The core's entry points, once: X(name) for each.
+#define CGVK_CORE_FUNCTIONS(X) \
+  X(retro_api_version) \
+  X(retro_set_environment) \
+  X(retro_set_video_refresh) \
+  X(retro_set_audio_sample) \
+  X(retro_set_audio_sample_batch) \
+  X(retro_set_input_poll) \
+  X(retro_set_input_state) \
+  X(retro_init) \
+  X(retro_deinit) \
+  X(retro_get_system_info) \
+  X(retro_get_system_av_info) \
+  X(retro_load_game) \
+  X(retro_unload_game) \
+  X(retro_run)
+
 struct Core {
   void* handle = nullptr;
 #define CORE_FUNCTION(name) decltype(&::name) name = nullptr;
-  CORE_FUNCTION(retro_api_version)
-  CORE_FUNCTION(retro_set_environment)
-  CORE_FUNCTION(retro_set_video_refresh)
-  CORE_FUNCTION(retro_set_audio_sample)
-  CORE_FUNCTION(retro_set_audio_sample_batch)
-  CORE_FUNCTION(retro_set_input_poll)
-  CORE_FUNCTION(retro_set_input_state)
-  CORE_FUNCTION(retro_init)
-  CORE_FUNCTION(retro_deinit)
-  CORE_FUNCTION(retro_get_system_info)
-  CORE_FUNCTION(retro_get_system_av_info)
-  CORE_FUNCTION(retro_load_game)
-  CORE_FUNCTION(retro_unload_game)
-  CORE_FUNCTION(retro_run)
+  CGVK_CORE_FUNCTIONS(CORE_FUNCTION)
 #undef CORE_FUNCTION
 };
 
@@ -88,20 +91,7 @@ class TestImageCore : public ::testing::Test {
 #define CORE_FUNCTION(name)                                                          \
   core.name = reinterpret_cast<decltype(core.name)>(dlsym(core.handle, #name));     \
   ASSERT_NE(core.name, nullptr) << #name;
-    CORE_FUNCTION(retro_api_version)
-    CORE_FUNCTION(retro_set_environment)
-    CORE_FUNCTION(retro_set_video_refresh)
-    CORE_FUNCTION(retro_set_audio_sample)
-    CORE_FUNCTION(retro_set_audio_sample_batch)
-    CORE_FUNCTION(retro_set_input_poll)
-    CORE_FUNCTION(retro_set_input_state)
-    CORE_FUNCTION(retro_init)
-    CORE_FUNCTION(retro_deinit)
-    CORE_FUNCTION(retro_get_system_info)
-    CORE_FUNCTION(retro_get_system_av_info)
-    CORE_FUNCTION(retro_load_game)
-    CORE_FUNCTION(retro_unload_game)
-    CORE_FUNCTION(retro_run)
+    CGVK_CORE_FUNCTIONS(CORE_FUNCTION)
 #undef CORE_FUNCTION
     frontend = Frontend{};
     core.retro_set_environment(environment);
