@@ -31,9 +31,14 @@ const char* extension(Format f, bool presetFile) {
 }
 
 // The parameters a pass's file declares, and any other it reads (declared
-// by another pass's file: the host wants each declared where it is read).
+// by another pass's file: slang wants each declared where it is read).
+// RetroArch's GLSL driver lists a parameter once for each pass file that
+// declares it, gives the preset's value to the first entry only and sets
+// every entry by name in every pass, the last one winning: there each is
+// declared once, by the first pass that has it (`declared` holds those).
 std::vector<preset::Parameter> passParameters(const preset::PassSource& source,
-                                              const std::vector<preset::Parameter>& all, const PassText& text) {
+                                              const std::vector<preset::Parameter>& all, const PassText& text,
+                                              std::vector<std::string>* declared) {
   std::vector<preset::Parameter> out;
   for (const preset::Parameter& p : preset::scanParameters(source.text, source.path)) {
     bool dup = false;
@@ -47,6 +52,12 @@ std::vector<preset::Parameter> passParameters(const preset::PassSource& source,
       for (const preset::Parameter& q : out) have = have || q.name == p.name;
       if (!have) out.push_back(p);
     }
+  if (declared) {
+    std::erase_if(out, [&](const preset::Parameter& p) {
+      return std::find(declared->begin(), declared->end(), p.name) != declared->end();
+    });
+    for (const preset::Parameter& p : out) declared->push_back(p.name);
+  }
   return out;
 }
 
@@ -57,7 +68,8 @@ struct Converted {
 };
 
 Converted convertOne(Format format, const preset::Preset& p, const std::vector<preset::PassSource>& sources,
-                     const std::vector<preset::Parameter>& parameters, uint32_t i) {
+                     const std::vector<preset::Parameter>& parameters, uint32_t i,
+                     std::vector<std::string>* declared) {
   const std::string where = "pass " + std::to_string(i) + " (" + sources[i].path + ")";
   CompileResult v = preset::compilePass(sources[i], Stage::Vertex, i, preset::passAliases(p));
   CompileResult f = preset::compilePass(sources[i], Stage::Fragment, i, preset::passAliases(p));
@@ -76,7 +88,7 @@ Converted convertOne(Format format, const preset::Preset& p, const std::vector<p
     file.floatFramebuffer = p.passes[i].floatFramebuffer;
     file.srgbFramebuffer = p.passes[i].srgbFramebuffer;
   }
-  file.parameters = passParameters(sources[i], parameters, text);
+  file.parameters = passParameters(sources[i], parameters, text, format == Format::Glsl ? declared : nullptr);
   Converted out;
   out.text = passFileText(format, file, text);
   out.summary = std::to_string(text.values.size()) + " host values, " + std::to_string(text.samplers.size()) + " samplers";
@@ -101,9 +113,9 @@ Summary convertPreset(const std::string& cgp, const Options& options) {
   fs::create_directories(passDir, ec);
   if (ec) throw ConvertError("cannot create '" + passDir.string() + "': " + ec.message());
 
-  std::vector<std::string> shaders, textures;
+  std::vector<std::string> shaders, textures, declared;
   for (uint32_t i = 0; i < sources.size(); ++i) {
-    Converted c = convertOne(options.format, p, sources, parameters, i);
+    Converted c = convertOne(options.format, p, sources, parameters, i, &declared);
     // Each pass its own file: one shader used by two passes binds different names in each.
     std::string file = stem(sources[i].path);
     for (const std::string& s : shaders)
@@ -146,7 +158,7 @@ Summary convertShader(const std::string& cg, const Options& options) {
   Summary summary;
   std::vector<preset::Parameter> parameters;
   std::vector<preset::PassSource> sources = preset::readPassSources(p, parameters, summary.warnings);
-  Converted c = convertOne(options.format, p, sources, parameters, 0);
+  Converted c = convertOne(options.format, p, sources, parameters, 0, nullptr);
   writeFile(options.output, c.text);
   summary.passes.push_back("pass 0: " + pass.shader + " -> " + options.output + " (" + c.summary + ")");
   for (std::string& w : c.warnings) summary.warnings.push_back(std::move(w));

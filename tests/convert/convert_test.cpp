@@ -216,6 +216,29 @@ TEST(Convert, GlslPresetUsesTheGlDriversNames) {
   EXPECT_NE(dir.read("interface.glslp").find("shader0 = \"interface/interface.glsl\"\n"), std::string::npos);
 }
 
+// RetroArch's GLSL driver lists a parameter once for each pass file that
+// declares it and gives the preset's value to the first entry only, then
+// sets every entry in every pass by name, so a second declaration puts the
+// default back: each is declared once in the GLSL preset. Slang declares it
+// in each pass that reads it (its resolver keeps the first of equal ones).
+TEST(Convert, EachParameterIsDeclaredOnceInAGlslPresetAndWhereReadInSlang) {
+  const std::string pragma = "#pragma parameter DIM \"Dim\" 1 0 1 0.05\n";
+  for (convert::Format format : {convert::Format::Glsl, convert::Format::Slang}) {
+    TempDir dir("convert");
+    convert::Options o;
+    o.format = format;
+    o.output = dir.root();
+    convert::convertPreset(test::sourcePath("tests/convert/cases/shared-parameter.cgp"), o);
+    const bool glsl = format == convert::Format::Glsl;
+    const std::string ext = glsl ? ".glsl" : ".slang";
+    EXPECT_EQ(linesOf(dir.read("shared-parameter/dim" + ext), "#pragma parameter"), pragma);
+    EXPECT_EQ(linesOf(dir.read("shared-parameter/dim-pass1" + ext), "#pragma parameter"), glsl ? "" : pragma);
+    EXPECT_EQ(linesOf(dir.read("shared-parameter/dim-reader" + ext), "#pragma parameter"), glsl ? "" : pragma);
+    const std::string preset = dir.read(std::string("shared-parameter") + (glsl ? ".glslp" : ".slangp"));
+    EXPECT_NE(preset.find("parameters = \"DIM\"\nDIM = 0.5\n"), std::string::npos) << preset;
+  }
+}
+
 TEST(Convert, WhatTheHostCannotHoldIsAnErrorNamingThePassAndTheConstruct) {
   TempDir dir("convert");
   convert::Options o;

@@ -76,7 +76,7 @@ set(CGVK_CONVERTED_PRESETS
   ${CMAKE_CURRENT_SOURCE_DIR}/presets/twopass.cgp ${CMAKE_CURRENT_SOURCE_DIR}/presets/history.cgp
   ${PROJECT_SOURCE_DIR}/tests/convert/cases/interface.cgp ${PROJECT_SOURCE_DIR}/tests/preset/presets/parameters.cgp
   ${PROJECT_SOURCE_DIR}/tests/preset/presets/axes.cgp ${PROJECT_SOURCE_DIR}/tests/preset/presets/lookup.cgp
-  ${PROJECT_SOURCE_DIR}/tests/preset/presets/texture-sizes.cgp)
+  ${PROJECT_SOURCE_DIR}/tests/preset/presets/texture-sizes.cgp ${PROJECT_SOURCE_DIR}/tests/convert/cases/shared-parameter.cgp)
 add_test(NAME retroarch_converted_presets
   COMMAND env ${CGVK_RETROARCH_TOOLS} CGVK_CONVERT=$<TARGET_FILE:cgvk-convert>
     ${CMAKE_CURRENT_SOURCE_DIR}/converted.sh --frames 7 -- ${CGVK_CONVERTED_PRESETS})
