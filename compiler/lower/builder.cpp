@@ -75,6 +75,9 @@ void ModuleBuilder::executionMode(uint32_t fn, spv::ExecutionMode mode, Operands
 
 void ModuleBuilder::name(uint32_t target, std::string_view n) {
   markUsed({target});  // a named local is the program's own, kept at every level
+  if (named_.size() <= target) named_.resize(target + 1 + target / 2, 0);
+  if (named_[target]) return;  // a value another name already has (ModuleBuilder::rebuilt)
+  named_[target] = 1;
   emitWithString(debug_, spv::OpName, {target}, n);
 }
 
@@ -122,20 +125,29 @@ uint32_t ModuleBuilder::typeBool() { return cached(spv::OpTypeBool, false, {}); 
 uint32_t ModuleBuilder::typeInt(bool s) { return cached(spv::OpTypeInt, false, {32, s ? 1u : 0u}); }
 uint32_t ModuleBuilder::typeUint64() { return cached(spv::OpTypeInt, false, {64, 0}); }
 uint32_t ModuleBuilder::typeFloat() { return cached(spv::OpTypeFloat, false, {32}); }
-uint32_t ModuleBuilder::typeVector(uint32_t c, uint32_t n) { return cached(spv::OpTypeVector, false, {c, n}); }
+uint32_t ModuleBuilder::typeVector(uint32_t c, uint32_t n) {
+  uint32_t r = cached(spv::OpTypeVector, false, {c, n});
+  shapes_.try_emplace(r, n, c);
+  return r;
+}
 // Matrix needs no OpCapability of its own: Shader, which every module
 // declares, implicitly declares it.
 uint32_t ModuleBuilder::typeMatrix(uint32_t col, uint32_t n) {
-  return cached(spv::OpTypeMatrix, false, {col, n});
+  uint32_t r = cached(spv::OpTypeMatrix, false, {col, n});
+  shapes_.try_emplace(r, n, col);
+  return r;
 }
 uint32_t ModuleBuilder::typeArray(uint32_t e, uint32_t length, bool unique) {
   uint32_t len = constUint(length);
+  uint32_t r;
   if (unique) {
-    uint32_t r = id();
+    r = id();
     emit(globals_, spv::OpTypeArray, {r, e, len});
-    return r;
+  } else {
+    r = cached(spv::OpTypeArray, false, {e, len});
   }
-  return cached(spv::OpTypeArray, false, {e, len});
+  if (length <= kMaxForwardedMembers) shapes_.try_emplace(r, length, e);
+  return r;
 }
 uint32_t ModuleBuilder::typeRuntimeArray(uint32_t e) {
   uint32_t r = id();
@@ -145,10 +157,13 @@ uint32_t ModuleBuilder::typeRuntimeArray(uint32_t e) {
 uint32_t ModuleBuilder::typeStruct(Operands members) {
   uint32_t r = id();
   emit(globals_, spv::OpTypeStruct, {r}, members);
+  if (members.size() <= kMaxForwardedMembers) shapes_[r].assign(members.begin(), members.end());
   return r;
 }
 uint32_t ModuleBuilder::typePointer(spv::StorageClass sc, uint32_t t) {
-  return cached(spv::OpTypePointer, false, {static_cast<uint32_t>(sc), t});
+  uint32_t r = cached(spv::OpTypePointer, false, {static_cast<uint32_t>(sc), t});
+  pointee_.try_emplace(r, t);
+  return r;
 }
 uint32_t ModuleBuilder::typeFunction(uint32_t ret, Operands params) {
   return cached(spv::OpTypeFunction, false, {ret}, params);
@@ -164,9 +179,15 @@ uint32_t ModuleBuilder::typeImage(spv::Dim dim, bool depth, bool arrayed, uint32
 uint32_t ModuleBuilder::typeSampledImage(uint32_t image) { return cached(spv::OpTypeSampledImage, false, {image}); }
 
 uint32_t ModuleBuilder::constInt(int32_t v) {
-  return cached(spv::OpConstant, true, {typeInt(true), static_cast<uint32_t>(v)});
+  uint32_t r = cached(spv::OpConstant, true, {typeInt(true), static_cast<uint32_t>(v)});
+  intConstants_.try_emplace(r, static_cast<uint32_t>(v));
+  return r;
 }
-uint32_t ModuleBuilder::constUint(uint32_t v) { return cached(spv::OpConstant, true, {typeInt(false), v}); }
+uint32_t ModuleBuilder::constUint(uint32_t v) {
+  uint32_t r = cached(spv::OpConstant, true, {typeInt(false), v});
+  intConstants_.try_emplace(r, v);
+  return r;
+}
 uint32_t ModuleBuilder::constFloat(float v) {
   uint32_t bits;
   std::memcpy(&bits, &v, 4);
@@ -178,7 +199,11 @@ uint32_t ModuleBuilder::constBool(bool v) {
 uint32_t ModuleBuilder::constComposite(uint32_t type, Operands parts) {
   return cached(spv::OpConstantComposite, true, {type}, parts);
 }
-uint32_t ModuleBuilder::constNull(uint32_t type) { return cached(spv::OpConstantNull, true, {type}); }
+uint32_t ModuleBuilder::constNull(uint32_t type) {
+  uint32_t r = cached(spv::OpConstantNull, true, {type});
+  nulls_.try_emplace(r, type);
+  return r;
+}
 
 uint32_t ModuleBuilder::globalVariable(uint32_t pointerType, spv::StorageClass sc, uint32_t init) {
   uint32_t r = id();
@@ -186,6 +211,11 @@ uint32_t ModuleBuilder::globalVariable(uint32_t pointerType, spv::StorageClass s
     emit(globals_, spv::OpVariable, {pointerType, r, static_cast<uint32_t>(sc), init});
   else
     emit(globals_, spv::OpVariable, {pointerType, r, static_cast<uint32_t>(sc)});
+  if (sc == spv::StorageClassPrivate) {
+    setRoot(r, r | kTouched);
+    privates_.push_back(r);
+    if (auto t = pointee_.find(pointerType); t != pointee_.end()) pointee_[r] = t->second;
+  }
   return r;
 }
 
@@ -197,6 +227,9 @@ void ModuleBuilder::beginFunction(uint32_t fn, uint32_t returnType, uint32_t fnT
   fnBody_.clear();
   known_.clear();
   splats_.clear();
+  chains_.clear();
+  constructs_.clear();
+  extracts_.clear();
   emit(fnHeader_, spv::OpFunction, {returnType, fn, static_cast<uint32_t>(spv::FunctionControlMaskNone), fnType});
 }
 
@@ -209,6 +242,7 @@ uint32_t ModuleBuilder::functionParameter(uint32_t type) {
 uint32_t ModuleBuilder::localVariable(uint32_t pointerType, uint32_t init) {
   uint32_t r = id();
   setRoot(r, r);
+  if (auto t = pointee_.find(pointerType); t != pointee_.end()) pointee_[r] = t->second;
   if (init)
     emit(fnLocals_, spv::OpVariable, {pointerType, r, static_cast<uint32_t>(spv::StorageClassFunction), init});
   else
@@ -245,7 +279,59 @@ void ModuleBuilder::forget(uint32_t variable) {
 
 void ModuleBuilder::markUsed(Operands operands) {
   for (uint32_t w : operands)
-    if (uint32_t v = rootOf(w)) roots_[v] |= kTouched;
+    if (uint32_t v = rootOf(w)) {
+      roots_[v] |= kTouched;
+      if (w != v && w < chainUsed_.size()) chainUsed_[w] = 1;
+    }
+}
+
+uint32_t ModuleBuilder::knownValue(uint32_t variable) const {
+  for (const auto& [v, known] : known_)
+    if (v == variable) return known;
+  return 0;
+}
+
+// Whether every index along `indices` names a member of a type with a shape.
+bool ModuleBuilder::forwardable(uint32_t type, const std::vector<uint32_t>& indices) const {
+  for (uint32_t k : indices) {
+    auto s = shapes_.find(type);
+    if (s == shapes_.end() || k >= s->second.size()) return false;
+    type = s->second[k];
+  }
+  return true;
+}
+
+// Member k of `whole`, a value of composite `type`: a constructor's operand,
+// a null member of a null, or an extract.
+uint32_t ModuleBuilder::memberOf(uint32_t whole, uint32_t type, uint32_t k) {
+  const uint32_t memberType = shapes_.at(type)[k];
+  if (auto c = constructs_.find(whole); c != constructs_.end() && c->second.size() == shapes_.at(type).size())
+    return c->second[k];
+  if (nulls_.count(whole)) return constNull(memberType);
+  return value(spv::OpCompositeExtract, memberType, {whole, k});
+}
+
+uint32_t ModuleBuilder::memberAt(uint32_t whole, uint32_t type, const std::vector<uint32_t>& indices) {
+  for (uint32_t k : indices) {
+    whole = memberOf(whole, type, k);
+    type = shapes_.at(type)[k];
+  }
+  return whole;
+}
+
+// `whole` with the member at indices[at...] replaced by `part`.
+uint32_t ModuleBuilder::withMember(uint32_t whole, uint32_t type, const std::vector<uint32_t>& indices, size_t at,
+                                   uint32_t part) {
+  if (at == indices.size()) return part;
+  const std::vector<uint32_t> members = shapes_.at(type);
+  std::vector<uint32_t> parts(members.size());
+  for (uint32_t k = 0; k < members.size(); ++k) {
+    if (k != indices[at])
+      parts[k] = memberOf(whole, type, k);
+    else
+      parts[k] = withMember(at + 1 == indices.size() ? 0 : memberOf(whole, type, k), members[k], indices, at + 1, part);
+  }
+  return value(spv::OpCompositeConstruct, type, parts);
 }
 
 void ModuleBuilder::forgetUsed(Operands operands) {
@@ -257,6 +343,17 @@ void ModuleBuilder::forgetUsed(Operands operands) {
 void ModuleBuilder::op(spv::Op o, Operands operands) {
   if (o == spv::OpStore && operands.size() >= 2) {
     uint32_t pointer = *operands.begin(), stored = *(operands.begin() + 1), v = rootOf(pointer);
+    if (v && v != pointer && operands.size() == 2)
+      if (auto c = chains_.find(pointer); c != chains_.end())
+        if (uint32_t known = knownValue(v)) {
+          uint32_t whole = withMember(known, pointee_.at(v), c->second.indices, 0, stored);
+          forget(v);
+          known_.push_back({v, whole});
+          markUsed({stored});
+          emit(fnBody_, spv::OpStore, {}, {v, whole});
+          return;
+        }
+    if (v && v != pointer && pointer < chainUsed_.size()) chainUsed_[pointer] = 1;
     if (v) forget(v);
     if (v && v == pointer && operands.size() == 2)
       known_.push_back({v, stored});
@@ -283,22 +380,73 @@ uint32_t ModuleBuilder::value(spv::Op o, uint32_t type, Operands operands) {
   uint32_t v = rootOf(first);
   bool wholeLoad = o == spv::OpLoad && v == first && v && operands.size() == 1;
   if (wholeLoad)
-    for (const auto& [variable, known] : known_)
-      if (variable == v) return known;
+    if (uint32_t known = knownValue(v)) return known;
+  if (o == spv::OpLoad && v && v != first && operands.size() == 1)
+    if (auto c = chains_.find(first); c != chains_.end())
+      if (uint32_t known = knownValue(v)) return memberAt(known, pointee_.at(v), c->second.indices);
+  if (o == spv::OpFunctionCall)  // the callee may write a private variable
+    std::erase_if(known_, [&](const std::pair<uint32_t, uint32_t>& k) {
+      return std::find(privates_.begin(), privates_.end(), k.first) != privates_.end();
+    });
   bool splat = o == spv::OpCompositeConstruct && operands.size() > 1 &&
                std::all_of(operands.begin(), operands.end(), [&](uint32_t x) { return x == first; });
   if (splat)
     for (const auto& [t, scalar, made] : splats_)
       if (t == type && scalar == first) return made;
+  if (o == spv::OpCompositeConstruct)
+    if (uint32_t whole = rebuilt(type, operands)) return whole;
   bool chain = (o == spv::OpAccessChain || o == spv::OpInBoundsAccessChain) && v;
+  // A chain into a variable with constant indices, straight or through
+  // another such chain: recorded, the variable not touched by it (yet).
+  Chain recorded;
+  auto base = chain && first != v ? chains_.find(first) : chains_.end();
+  if (chain && (first == v || base != chains_.end()) && pointee_.count(v)) {
+    recorded.variable = v;
+    if (base != chains_.end()) {
+      recorded.base = first;
+      recorded.indices = base->second.indices;
+    }
+    for (auto it = operands.begin() + 1; it != operands.end() && recorded.variable; ++it) {
+      auto c = intConstants_.find(*it);
+      if (c == intConstants_.end()) recorded.variable = 0;
+      else recorded.indices.push_back(c->second);
+    }
+    if (recorded.variable && !forwardable(pointee_.at(v), recorded.indices)) recorded.variable = 0;
+  }
   if (o != spv::OpLoad && !chain) forgetUsed(operands);
-  markUsed(operands);
+  if (recorded.variable)
+    markUsed(Operands(operands.begin() + 1, operands.end()));
+  else
+    markUsed(operands);
   uint32_t r = id();
   emit(fnBody_, o, {type, r}, operands);
   if (wholeLoad) known_.push_back({v, r});
   if (splat) splats_.push_back({type, first, r});
   if (chain) setRoot(r, v);
+  if (recorded.variable) {
+    if (chainUsed_.size() <= r) chainUsed_.resize(r + 1 + r / 2, 0);
+    chains_.emplace(r, std::move(recorded));
+  }
+  if (o == spv::OpCompositeConstruct) constructs_[r].assign(operands.begin(), operands.end());
+  if (o == spv::OpCompositeExtract && operands.size() == 2) extracts_[r] = {first, *(operands.begin() + 1)};
+  typeOf_[r] = type;
   return r;
+}
+
+uint32_t ModuleBuilder::rebuilt(uint32_t type, Operands operands) const {
+  if (operands.size() < 2) return 0;
+  auto e = extracts_.find(*operands.begin());
+  if (e == extracts_.end()) return 0;
+  const uint32_t whole = e->second.first;
+  auto t = typeOf_.find(whole);
+  auto s = shapes_.find(type);
+  if (t == typeOf_.end() || t->second != type || s == shapes_.end() || s->second.size() != operands.size()) return 0;
+  uint32_t k = 0;
+  for (uint32_t x : operands) {
+    auto m = extracts_.find(x);
+    if (m == extracts_.end() || m->second.first != whole || m->second.second != k++) return 0;
+  }
+  return whole;
 }
 
 uint32_t ModuleBuilder::ext(uint32_t type, uint32_t instruction, Operands operands) {
@@ -374,7 +522,30 @@ void ModuleBuilder::dropUnusedGlobals() {
   maybeUnused_.clear();
 }
 
+// Chains that every store and load through forwarded: nothing uses them.
+void ModuleBuilder::dropUnusedChains() {
+  if (chains_.empty()) return;
+  // A chain used keeps the chains it continues.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& [id, c] : chains_)
+      if (chainUsed_[id] && c.base && !chainUsed_[c.base]) {
+        chainUsed_[c.base] = 1;
+        changed = true;
+      }
+  }
+  keepOnly(fnBody_, [&](const uint32_t* i) {
+    auto o = static_cast<spv::Op>(i[0] & 0xffff);
+    if ((o != spv::OpAccessChain && o != spv::OpInBoundsAccessChain) || !chains_.count(i[2]) || chainUsed_[i[2]])
+      return true;
+    maybeUnused_.push_back(i[1]);  // the pointer type
+    for (uint32_t k = 4; k < (i[0] >> 16); ++k) maybeUnused_.push_back(i[k]);  // the indices
+    return false;
+  });
+}
+
 void ModuleBuilder::endFunction() {
+  dropUnusedChains();
   dropDeadLocals();
   functions_.insert(functions_.end(), fnHeader_.begin(), fnHeader_.end());
   functions_.insert(functions_.end(), fnLocals_.begin(), fnLocals_.end());

@@ -11,6 +11,7 @@
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 namespace cgvk {
@@ -31,6 +32,7 @@ class Operands {
 #pragma GCC diagnostic pop
 #endif
   Operands(const std::vector<uint32_t>& words) : data_(words.data()), size_(words.size()) {}
+  Operands(const uint32_t* begin, const uint32_t* end) : data_(begin), size_(static_cast<size_t>(end - begin)) {}
   const uint32_t* begin() const { return data_; }
   const uint32_t* end() const { return data_ + size_; }
   size_t size() const { return size_; }
@@ -150,6 +152,44 @@ class ModuleBuilder {
   void forgetUsed(Operands operands);  // forgets the variable under each operand
   std::vector<uint32_t> roots_;  // by id
   std::vector<std::pair<uint32_t, uint32_t>> known_;  // variable -> its value, in the open block
+  uint32_t knownValue(uint32_t variable) const;
+  // Private variables are roots too (forwarded within a block, forgotten at
+  // a call, which may write them), always touched: another function may
+  // read them, so only spirv-opt or spirv_tools/straight_line.cpp drops them.
+  std::vector<uint32_t> privates_;
+
+  // Members: a chain into a variable with constant indices is recorded
+  // (chains_); while the block knows the variable's value, a store through
+  // it stores the whole value with the member replaced, and a load takes
+  // the member from the value, so a struct or vector local (Cg's `OUT.color
+  // = ...; return OUT;`) needs no load, no chain and no variable after all.
+  // A chain used any other way touches the variable; one nothing used goes
+  // at endFunction. shapes_ holds each composite type's member types.
+  struct Chain {
+    uint32_t variable = 0;
+    uint32_t base = 0;  // the recorded chain this one continues, if any
+    std::vector<uint32_t> indices;
+  };
+  std::unordered_map<uint32_t, Chain> chains_;
+  std::vector<uint8_t> chainUsed_;  // by id
+  std::unordered_map<uint32_t, std::vector<uint32_t>> shapes_;  // composite type -> member types
+  std::unordered_map<uint32_t, uint32_t> pointee_;  // pointer type, and root variable -> the type pointed to
+  std::unordered_map<uint32_t, uint32_t> intConstants_;  // OpConstant of a 32-bit integer -> its value
+  std::unordered_map<uint32_t, std::vector<uint32_t>> constructs_;  // OpCompositeConstruct -> its operands
+  std::unordered_map<uint32_t, uint32_t> nulls_;  // OpConstantNull -> its type
+  // A constructor of every member of one value in order is that value
+  // (`float2(v.x, v.y)`): value() returns it. Each value's type, and each
+  // single extract's composite and index, tell it.
+  std::unordered_map<uint32_t, uint32_t> typeOf_;
+  std::unordered_map<uint32_t, std::pair<uint32_t, uint32_t>> extracts_;
+  uint32_t rebuilt(uint32_t type, Operands operands) const;
+  std::vector<uint8_t> named_;  // by id: the first name given stays the only one
+  static constexpr size_t kMaxForwardedMembers = 16;
+  bool forwardable(uint32_t type, const std::vector<uint32_t>& indices) const;
+  uint32_t memberOf(uint32_t whole, uint32_t type, uint32_t k);
+  uint32_t memberAt(uint32_t whole, uint32_t type, const std::vector<uint32_t>& indices);
+  uint32_t withMember(uint32_t whole, uint32_t type, const std::vector<uint32_t>& indices, size_t at, uint32_t part);
+  void dropUnusedChains();
   // (vector type, scalar, splat of it) made in the open block: a scalar widened
   // twice, as lerp's weight is in each of two lerps, is constructed once.
   std::vector<std::array<uint32_t, 3>> splats_;

@@ -74,9 +74,9 @@ struct ModuleShape {
   bool calls = false;          // OpFunctionCall: inlining, dead functions
   bool returns = false;        // a function with several returns: merged before inlining
   bool kills = false;          // OpKill: wrapped in a function before inlining
-  bool privates = false;       // Private variables: private-to-local
+  bool privates = false;       // Private variables read (loaded, chained into): private-to-local
   bool localLoads = false;     // loads of whole Function variables: stored values to forward
-  bool compositeLocals = false;  // Function pointers to structs or arrays, or functions returning them
+  bool compositeLocals = false;  // struct or array locals read, or functions returning them
   bool localChains = false;    // access chains into Function variables
   bool branches = false;       // more than one block in some function: SSA across blocks, dead branches
   bool inlineTooLarge = false;  // inlining every call would pass kMaxInlinedInstructions
@@ -103,7 +103,10 @@ uint64_t inlinedSize(uint32_t fn, const std::unordered_map<uint32_t, std::pair<u
 ModuleShape shapeOf(const std::vector<uint32_t>& words) {
   ModuleShape m;
   // By id: 1 for an OpTypeStruct or OpTypeArray, 2 for a pointer type into
-  // Function storage, 3 for a Function variable.
+  // Function storage, 3 for a Function variable, 4 for a Function pointer
+  // type to a struct or array, 5 for a variable of one, 6 for a Private
+  // variable. Variables only ever stored to are no work for the passes
+  // (straight_line.cpp drops them, as spirv-opt's dead-code pass does).
   std::vector<uint8_t> kind;
   auto is = [&](uint32_t id, uint8_t k) { return id < kind.size() && kind[id] == k; };
   if (words.size() >= 5) kind.resize(words[3]);
@@ -132,10 +135,7 @@ ModuleShape shapeOf(const std::vector<uint32_t>& words) {
         if (count >= 2 && w[1] < kind.size()) kind[w[1]] = 1;
         break;
       case spv::OpTypePointer:
-        if (count >= 4 && w[2] == spv::StorageClassFunction) {
-          m.compositeLocals |= is(w[3], 1);
-          if (w[1] < kind.size()) kind[w[1]] = 2;
-        }
+        if (count >= 4 && w[2] == spv::StorageClassFunction && w[1] < kind.size()) kind[w[1]] = is(w[3], 1) ? 4 : 2;
         break;
       case spv::OpFunction:
         if (count >= 3) current = w[2];
@@ -146,17 +146,25 @@ ModuleShape shapeOf(const std::vector<uint32_t>& words) {
       case spv::OpReturnValue: m.returns |= ++returnsHere > 1; break;
       case spv::OpAccessChain:
       case spv::OpInBoundsAccessChain:
-        if (count >= 2 && is(w[1], 2)) m.localChains = true;
+        if (count >= 2 && (is(w[1], 2) || is(w[1], 4))) m.localChains = true;
+        if (count >= 4) {
+          m.compositeLocals |= is(w[3], 5);
+          m.privates |= is(w[3], 6);
+        }
         break;
       case spv::OpBranchConditional:
       case spv::OpSwitch:
       case spv::OpLoopMerge: m.branches = true; break;
       case spv::OpVariable:
-        if (count >= 4 && w[3] == spv::StorageClassPrivate) m.privates = true;
-        if (count >= 4 && w[3] == spv::StorageClassFunction && w[2] < kind.size()) kind[w[2]] = 3;
+        if (count >= 4 && w[3] == spv::StorageClassPrivate && w[2] < kind.size()) kind[w[2]] = 6;
+        if (count >= 4 && w[3] == spv::StorageClassFunction && w[2] < kind.size()) kind[w[2]] = is(w[1], 4) ? 5 : 3;
         break;
       case spv::OpLoad:
-        if (count >= 4 && is(w[3], 3)) m.localLoads = true;
+        if (count >= 4) {
+          m.localLoads |= is(w[3], 3) || is(w[3], 5);
+          m.compositeLocals |= is(w[3], 5);
+          m.privates |= is(w[3], 6);
+        }
         break;
       default: break;
     }

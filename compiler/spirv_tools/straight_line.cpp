@@ -486,6 +486,31 @@ class StraightLine {
       for (uint32_t k = 0; k < n; ++k)
         if (!evaluate(op, a[k], b[k], &a[k])) return false;
       value = numericConstant(i.type, a);
+    } else if ((op == spv::OpConvertSToF || op == spv::OpConvertUToF || op == spv::OpConvertFToS ||
+                op == spv::OpConvertFToU) &&
+               i.count == 4) {
+      // Conversions of 32-bit constants, where the result is defined (a
+      // float in the integer's range; SPIR-V leaves the others undefined).
+      auto [n, isFloat] = numericShape(i.type);
+      if (!n || isFloat != (op == spv::OpConvertSToF || op == spv::OpConvertUToF)) return false;
+      std::vector<uint32_t> a = componentBits(m_.word(i, 3), n);
+      if (a.empty()) return false;
+      for (uint32_t& bits : a) {
+        float f;
+        std::memcpy(&f, &bits, 4);
+        if (op == spv::OpConvertSToF) f = static_cast<float>(static_cast<int32_t>(bits));
+        if (op == spv::OpConvertUToF) f = static_cast<float>(bits);
+        if (op == spv::OpConvertFToS) {
+          if (!(f > -2147483649.0f && f < 2147483648.0f)) return false;
+          bits = static_cast<uint32_t>(static_cast<int32_t>(f));
+        } else if (op == spv::OpConvertFToU) {
+          if (!(f > -1.0f && f < 4294967296.0f)) return false;
+          bits = static_cast<uint32_t>(f);
+        } else {
+          std::memcpy(&bits, &f, 4);
+        }
+      }
+      value = numericConstant(i.type, a);
     }
     if (!value) return false;
     repl_[i.result] = value;
@@ -654,12 +679,19 @@ class StraightLine {
     replace(e, out, positions);
   }
 
+  // Private variables are locals here too: a straight-line module has one
+  // function.
+  bool isLocal(const Inst& v) const {
+    return v.opcode == spv::OpVariable && (v.inFunction || (v.count >= 4 && m_.words[v.begin + 3] == spv::StorageClassPrivate));
+  }
+
   // Roots: everything but pure values, declarations, descriptions, Function
-  // variables and the stores to locals nothing reads. Then what they use.
+  // and Private variables and the stores to those nothing reads. Then what
+  // they use.
   void markLive() {
     size_t n = m_.insts.size();
     live_.assign(n, false);
-    // Function variables used by anything but the pointer of an OpStore.
+    // Variables used by anything but the pointer of an OpStore.
     std::vector<bool> read(m_.bound, false);
     for (const Inst& i : m_.insts)
       for (uint32_t k = 0; k < i.numUses; ++k) {
@@ -672,10 +704,10 @@ class StraightLine {
       const Inst& i = m_.insts[k];
       bool root = !(isDeclaration(i.opcode) && i.result) && !describes(i.opcode);
       if (i.inFunction && i.result && isPure(i, glsl_)) root = false;
-      if (i.opcode == spv::OpVariable && (i.inFunction || removableInterface(i))) root = false;
+      if (i.opcode == spv::OpVariable && (isLocal(i) || removableInterface(i))) root = false;
       if (i.opcode == spv::OpStore && i.count >= 3) {
         const Inst* p = defOf(m_.word(i, 1));
-        if (p && p->opcode == spv::OpVariable && p->inFunction && !read[p->result]) root = false;
+        if (p && isLocal(*p) && !read[p->result]) root = false;
       }
       if (root) {
         live_[k] = true;

@@ -464,13 +464,16 @@ TEST(BackendsOptimize, FrontEndInlinesFunctionsThatEndWithTheirOnlyReturn) {
 
 // Within a block the front end forwards a local's stored value to its loads
 // (ModuleBuilder), so -O1 needs no load-store pass for straight-line code; a
-// store through an access chain (v.y = 7) makes the next read a load again.
+// store through a chain with constant indices (v.y = 7) stores the whole
+// value with the member replaced, and is forwarded too; one through a
+// dynamic index (w[i] = 7) makes the next read a load again.
 TEST(BackendsOptimize, FrontEndForwardsStoredLocalsWithinABlock) {
   const char* source =
-      "float4 vs(float4 p : POSITION) : POSITION {\n"
+      "float4 vs(float4 p : POSITION, uniform int i) : POSITION {\n"
       "  float4 a = p; a = a * 2; float4 b = a + 1; b = b * a;\n"
       "  float4 v = p; v.y = 7; v = v * 2;\n"
-      "  return a + b + v;\n"
+      "  float4 w = p; w[i] = 7; w = w * 2;\n"
+      "  return a + b + v + w;\n"
       "}\n";
   for (bool inlineCalls : {false, true}) {
     std::vector<uint32_t> m = lowered(source, "vs", inlineCalls);
@@ -480,9 +483,35 @@ TEST(BackendsOptimize, FrontEndForwardsStoredLocalsWithinABlock) {
     std::string text = disassemble(m);
     EXPECT_EQ(count(text, "OpLoad %v4float %a"), 0u) << text;
     EXPECT_EQ(count(text, "OpLoad %v4float %b"), 0u) << text;
-    EXPECT_EQ(count(text, "OpLoad %v4float %v"), 1u) << text;  // after the store to v.y
-    EXPECT_EQ(count(text, "OpStore %v %"), 2u) << text;  // both whole stores stay (dead-code elimination's)
+    EXPECT_EQ(count(text, "OpLoad %v4float %v"), 0u) << text;
+    EXPECT_EQ(count(text, "OpAccessChain %_ptr_Function_float %v"), 0u) << text;
+    EXPECT_EQ(count(text, "OpStore %v %"), 3u) << text;  // whole stores stay (dead-code elimination's)
+    EXPECT_EQ(count(text, "OpLoad %v4float %w"), 1u) << text;  // after the store to w[i]
+    EXPECT_EQ(count(text, "OpAccessChain %_ptr_Function_float %w"), 1u) << text;
   }
+}
+
+// A struct local set member by member and returned (libretro's `out_vertex
+// OUT; OUT.color = ...; return OUT;`) is values only: no load, no chain, and
+// at -O1 no variable; the module is straight-line (cgvk's own passes).
+TEST(BackendsOptimize, StructLocalsSetByMemberAreForwarded) {
+  const char* source =
+      "struct vout { float4 pos : POSITION; float2 uv : TEXCOORD0; float4 col : COLOR0; };\n"
+      "vout vs(float4 p : POSITION, float2 t : TEXCOORD0) {\n"
+      "  vout o; o.pos = p; o.uv = t * 2; o.col = p.zyxw; o.col.w = 1; o.uv.y = o.uv.x;\n"
+      "  return o;\n"
+      "}\n";
+  std::vector<uint32_t> m = lowered(source, "vs", true);
+  ASSERT_FALSE(m.empty());
+  std::string why;
+  EXPECT_TRUE(validate(m, TargetEnv::Vulkan1_0, &why)) << why;
+  std::string text = disassemble(m);
+  EXPECT_EQ(count(text, "OpLoad %vout %o"), 0u) << text;
+  EXPECT_EQ(count(text, "OpAccessChain %_ptr_Function"), 0u) << text;
+  std::vector<uint32_t> o1 = m;
+  ASSERT_TRUE(optimize(o1, 1, TargetEnv::Vulkan1_0, &why)) << why;
+  std::string optimized = disassemble(o1);
+  EXPECT_EQ(count(optimized, "OpVariable %_ptr_Function"), 0u) << optimized;
 }
 
 // At -O0 the entry's out parameters are temporaries of the wrapper's own:
@@ -627,8 +656,8 @@ std::vector<uint32_t> spirvOptSimplifyAndDce(const std::vector<uint32_t>& words)
 // opcode: the seed programs, a struct of uniforms whose members are
 // forwarded, multiply-adds and both kinds of multiply-subtract fused into
 // Fma, an input and a uniform nothing reads, nested structs, and
-// arithmetic on constant vectors folded (with a constant negated into an
-// Fma's addend).
+// arithmetic on constant vectors and conversions of constants folded
+// (with a constant negated into an Fma's addend).
 TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
   std::string keyFrame = test::readFile(test::sourcePath("samples/keyframe/C6E3v_keyFrame.cg"));
   std::string litKeyFrame = test::readFile(test::sourcePath("samples/keyframe/C6E4v_litKeyFrame.cg"));
@@ -654,9 +683,17 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
       "  c = lerp(young, old, p.x);\n"
       "  o = float4(p.xy * 2 - 1, -p.z * 3, float2(2, 3).y - 1);\n"
       "}\n";
+  // Locals the front end forwards leave conversions of constants, which
+  // both fold (int(-2.75) is -2, uint(2.5) is 2).
+  const char* conversions =
+      "void vs(float4 p : POSITION, out float4 o : POSITION) {\n"
+      "  int k = 3; uint u = 7; float f = -2.75, g = 2.5;\n"
+      "  o = float4(p.x * k, p.y + u, int(f), uint(g));\n"
+      "}\n";
   struct Case { const std::string source; const char* entry; bool folds; };
   for (const Case& c : {Case{keyFrame, "C6E3v_keyFrame", false}, Case{litKeyFrame, "C6E4v_litKeyFrame", true},
-                        Case{fused, "vs", true}, Case{nested, "vs", true}, Case{constants, "vs", true}}) {
+                        Case{fused, "vs", true}, Case{nested, "vs", true}, Case{constants, "vs", true},
+                        Case{conversions, "vs", true}}) {
     SCOPED_TRACE(c.entry);
     std::vector<uint32_t> in = lowered(c.source, c.entry, true);
     ASSERT_FALSE(in.empty());
