@@ -4,9 +4,11 @@
 // "-O1"). The module is parsed once with SPIRV-Tools' binary parser, which
 // says which operands are ids; the passes then work on the words in place:
 //
-//   1. fold arithmetic on 32-bit constants, constructs of constants and
-//      extracts from them into constants (new ones go before the first
-//      function), and move a negation into a constant factor,
+//   1. fold arithmetic on 32-bit constants, constructs of constants,
+//      extracts from them and conversions of them into constants (new ones
+//      go before the first function), move a negation into a constant
+//      factor, turn a division by a constant into a product, and merge a
+//      constant factor or divisor into the product or quotient it scales,
 //   2. forward a member of a composite the module constructed or shuffled
 //      (OpCompositeExtract of OpCompositeConstruct or OpVectorShuffle),
 //   3. fuse a multiply with the add or subtract that uses it into
@@ -133,6 +135,7 @@ class StraightLine {
       if (!i.inFunction) continue;
       if (foldConstant(i)) continue;
       moveNegation(i);
+      mergeConstants(i);
       if (i.opcode == spv::OpCompositeExtract) forwardMember(i);
       else if (i.opcode == spv::OpFAdd || i.opcode == spv::OpFSub) fuseMultiply(n);
     }
@@ -444,6 +447,66 @@ class StraightLine {
     }
   }
 
+  // spirv-opt's float rules for a product or quotient with one constant
+  // operand: x / c is x * (1 / c) (ReciprocalFDiv), and a constant merges
+  // with the one of a product or quotient that feeds it (MergeMulMul,
+  // MergeMulDiv, MergeDivDiv, MergeDivMul): (x * a) * b is x * (a * b),
+  // (x / a) * b is x * (b / a), (a / x) * b is (a * b) / x, a / (x * b) is
+  // (a / b) / x, a / (x / b) is (a * b) / x, a / (b / x) is (a / b) * x.
+  // A rule applies only where its constant is finite and not subnormal,
+  // and to no instruction marked NoContraction (precise).
+  void mergeConstants(Inst& i) {
+    if ((i.opcode != spv::OpFMul && i.opcode != spv::OpFDiv) || i.count != 5 || !contractible(i.result)) return;
+    auto [n, isFloat] = numericShape(i.type);
+    if (!n || !isFloat) return;
+    auto combine = [&](uint16_t op, uint32_t x, uint32_t y) -> uint32_t {
+      std::vector<uint32_t> a = componentBits(x, n), b = componentBits(y, n);
+      if (a.empty() || b.empty()) return 0;
+      for (uint32_t k = 0; k < n; ++k)
+        if (!evaluate(op, a[k], b[k], &a[k])) return 0;
+      return numericConstant(i.type, a);
+    };
+    auto set = [&](uint16_t op, uint32_t x, uint32_t y) {
+      replace(i, {(5u << 16) | op, i.type, i.result, x, y}, {1, 3, 4});
+      i.opcode = op;
+    };
+    if (i.opcode == spv::OpFDiv && isConstant(m_.word(i, 4))) {
+      std::vector<uint32_t> ones(n, bitsOf(1.0f)), r = componentBits(m_.word(i, 4), n);
+      bool valid = !r.empty();
+      for (uint32_t k = 0; k < n && valid; ++k) valid = evaluate(spv::OpFDiv, ones[k], r[k], &r[k]);
+      if (valid) set(spv::OpFMul, m_.word(i, 3), numericConstant(i.type, r));
+    }
+    uint32_t a = m_.word(i, 3), b = m_.word(i, 4);
+    const bool ca = isConstant(a), cb = isConstant(b);
+    if (ca == cb || (i.opcode == spv::OpFDiv && !ca)) return;
+    const uint32_t c1 = ca ? a : b;
+    const Inst* o = defOf(ca ? b : a);
+    if (!o || !o->inFunction || o->count != 5 || (o->opcode != spv::OpFMul && o->opcode != spv::OpFDiv) ||
+        !contractible(o->result))
+      return;
+    const uint32_t oa = m_.words[o->begin + 3], ob = m_.words[o->begin + 4];
+    const bool oca = isConstant(oa), ocb = isConstant(ob);
+    if (oca == ocb) return;
+    const uint32_t c2 = oca ? oa : ob, x = oca ? ob : oa;
+    const bool oMul = o->opcode == spv::OpFMul;
+    uint32_t m = 0;
+    if (i.opcode == spv::OpFMul) {
+      if (oMul) {
+        if ((m = combine(spv::OpFMul, c1, c2))) set(spv::OpFMul, x, m);
+      } else if (!oca) {
+        if ((m = combine(spv::OpFDiv, c1, c2))) set(spv::OpFMul, x, m);
+      } else if ((m = combine(spv::OpFMul, c1, c2))) {
+        set(spv::OpFDiv, m, x);
+      }
+    } else if (oMul) {
+      if ((m = combine(spv::OpFDiv, c1, c2))) set(spv::OpFDiv, m, x);
+    } else if (!oca) {
+      if ((m = combine(spv::OpFMul, c1, c2))) set(spv::OpFDiv, m, x);
+    } else if ((m = combine(spv::OpFDiv, c1, c2))) {
+      set(spv::OpFMul, m, x);
+    }
+  }
+
   // Arithmetic on numeric constants, constructs of constants and extracts
   // from them become constants, as spirv-opt's folding makes them.
   bool foldConstant(Inst& i) {
@@ -595,8 +658,10 @@ class StraightLine {
       bool ca = isConstant(a), cb = isConstant(b);
       if (ca || cb) {
         const Inst* other = defOf(ca ? b : a);
+        // (Float products and quotients are mergeConstants'.)
+        auto floatScaling = [](uint16_t o) { return o == spv::OpFMul || o == spv::OpFDiv; };
         if (other && other->inFunction && arithmetic(other->opcode) && family(other->opcode) == family(op) &&
-            other->count == 5 &&
+            other->count == 5 && !(floatScaling(op) && floatScaling(other->opcode)) &&
             (isConstant(m_.words[other->begin + 3]) || isConstant(m_.words[other->begin + 4])))
           return true;
       }
@@ -606,7 +671,6 @@ class StraightLine {
       if (sub && (isSplat(b, 0) || a == b)) return true;
       if (mul && (isSplat(a, 0) || isSplat(b, 0) || isSplat(a, 1) || isSplat(b, 1))) return true;
       if (!add && !sub && !mul && isSplat(b, 1)) return true;
-      if (op == spv::OpFDiv && cb) return true;  // x / c is x * (1 / c) where that is exact
     }
     if ((op == spv::OpVectorTimesScalar || op == spv::OpMatrixTimesScalar) && i.count == 5 &&
         (isSplat(b, 0) || isSplat(b, 1)))

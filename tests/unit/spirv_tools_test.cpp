@@ -690,10 +690,17 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
       "  int k = 3; uint u = 7; float f = -2.75, g = 2.5;\n"
       "  o = float4(p.x * k, p.y + u, int(f), uint(g));\n"
       "}\n";
+  // Constant factors and divisors merged as spirv-opt's rules merge them,
+  // a division by a constant made a product.
+  const char* scaled =
+      "void vs(float4 p : POSITION, out float4 o : POSITION, out float4 t : TEXCOORD0) {\n"
+      "  o = float4(p.x / 4 * 3, 2 * (p.y * 5), 6 / (p.z * 2), 3 * (2 / p.w));\n"
+      "  t = float4(8 / (p.x / 2), 8 / (2 / p.y), (p.z / 3) * 6, p.w / 0.5);\n"
+      "}\n";
   struct Case { const std::string source; const char* entry; bool folds; };
   for (const Case& c : {Case{keyFrame, "C6E3v_keyFrame", false}, Case{litKeyFrame, "C6E4v_litKeyFrame", true},
                         Case{fused, "vs", true}, Case{nested, "vs", true}, Case{constants, "vs", true},
-                        Case{conversions, "vs", true}}) {
+                        Case{conversions, "vs", true}, Case{scaled, "vs", true}}) {
     SCOPED_TRACE(c.entry);
     std::vector<uint32_t> in = lowered(c.source, c.entry, true);
     ASSERT_FALSE(in.empty());
