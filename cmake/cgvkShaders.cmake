@@ -8,7 +8,7 @@
 #
 # Each SOURCE becomes OUTPUT_DIR/<name><extension>, the extension named by
 # the profile's language (cgvk_shader_extension below): .spv for spirvv and
-# spirvf, .vert and .frag for glslv and glslf, .hlsl and .metal for the HLSL
+# spirvf (and spirvg), .vert, .frag and .geom for glslv, glslf and glslg, .hlsl and .metal for the HLSL
 # and Metal profiles. cgc writes a gcc-style depfile (-MD -MF), so editing a
 # file the program #includes rebuilds it.
 #
@@ -26,28 +26,30 @@
 # cgvk_shader_extension(profile out_var): the extension of `profile`'s
 # output, or "" for a profile the rule does not know. A profile's name is
 # its language followed by its stage's letter (spirvv, glslf, mslv: v for
-# vertex, f for fragment), so the rule needs only the languages below, not
+# vertex, f for fragment, g for geometry), so the rule needs only the languages below, not
 # cgc's list of profiles; tests/shaders checks it against every profile
 # `cgc -help` lists.
 function(cgvk_shader_extension profile out_var)
-  # The extension of each language's output, for vertex and fragment
-  # programs: SPIR-V as spirv-as writes it; GLSL as glslangValidator reads
+  # The extension of each language's output, for vertex, fragment and
+  # geometry programs: SPIR-V as spirv-as writes it; GLSL as glslangValidator reads
   # the stage from it; HLSL and Metal by their languages' own extensions.
   # They are the suffixes cgc gives an output it names itself (the target
   # of -M without -o), so both tools agree. (In the function, not beside
   # it: the function is global, a variable only of find_package's folder.)
   set(languages
-    # language  vertex  fragment
-    "spirv      .spv    .spv"
-    "glsl       .vert   .frag"
-    "hlsl       .hlsl   .hlsl"
-    "msl        .metal  .metal")
+    # language  vertex  fragment  geometry
+    "spirv      .spv    .spv      .spv"
+    "glsl       .vert   .frag     .geom"
+    "hlsl       .hlsl   .hlsl     .hlsl"
+    "msl        .metal  .metal    .metal")
   set(extension "")
-  if(profile MATCHES "^([a-z]+)([vf])$")
+  if(profile MATCHES "^([a-z]+)([vfg])$")
     set(language ${CMAKE_MATCH_1})
     set(column 1)
     if(CMAKE_MATCH_2 STREQUAL "f")
       set(column 2)
+    elseif(CMAKE_MATCH_2 STREQUAL "g")
+      set(column 3)
     endif()
     foreach(row IN LISTS languages)
       string(REGEX REPLACE " +" ";" fields "${row}")

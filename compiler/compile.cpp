@@ -88,9 +88,13 @@ CompileResult compilePhases(std::string_view source, std::string_view fileName, 
 
   TypeTable types;
   SemaOptions sema{options.entry, options.stage, !options.noEntry && !syntaxErrors};
+  sema.geometryVertices = options.geometryVertices;
+  sema.geometryInvocations = options.geometryInvocations;
+  sema.geometryInput = options.geometryInput;
+  sema.geometryOutput = options.geometryOutput;
   std::unique_ptr<EntryInterface> iface = check(*tu, types, sema, s.diags);
   if (!iface || s.diags.hasErrors() || options.noEntry || syntaxErrors) return done();
-  if (options.stage == Stage::Fragment && options.vertexMode != VertexOutputMode::Graphics) {
+  if (options.stage != Stage::Vertex && options.vertexMode != VertexOutputMode::Graphics) {
     s.diags.report(DiagId::UnsupportedFeature, Loc{}, "transform feedback and compute batch modes are for vertex programs");
     return done();
   }

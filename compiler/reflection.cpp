@@ -9,7 +9,28 @@
 
 namespace cgvk {
 
-const char* stageName(Stage stage) { return stage == Stage::Vertex ? "vertex" : "fragment"; }
+const char* stageName(Stage stage) {
+  switch (stage) {
+    case Stage::Vertex: return "vertex";
+    case Stage::Fragment: return "fragment";
+    case Stage::Geometry: return "geometry";
+  }
+  return "vertex";
+}
+
+namespace {
+struct PrimitiveRow {
+  const char* name;
+  uint32_t vertices;
+};
+constexpr PrimitiveRow kInputPrimitives[] = {
+    {"POINT", 1}, {"LINE", 2}, {"LINE_ADJ", 4}, {"TRIANGLE", 3}, {"TRIANGLE_ADJ", 6}};
+constexpr const char* kOutputPrimitives[] = {"POINT_OUT", "LINE_OUT", "TRIANGLE_OUT"};
+}  // namespace
+
+const char* primitiveName(InputPrimitive p) { return kInputPrimitives[static_cast<size_t>(p)].name; }
+const char* primitiveName(OutputPrimitive p) { return kOutputPrimitives[static_cast<size_t>(p)]; }
+uint32_t primitiveVertices(InputPrimitive p) { return kInputPrimitives[static_cast<size_t>(p)].vertices; }
 
 const char* scalarName(ScalarKind kind) {
   // Cg spells the unsigned scalar `unsigned int`; the other scalars, and the

@@ -29,13 +29,20 @@ nlohmann::json varyingJson(const Varying& v) {
   nlohmann::json j = {{"name", v.name}, {"semantic", v.semantic}, {"type", typeName(v.type)}};
   j["location"] = v.location >= 0 ? nlohmann::json(v.location) : nlohmann::json(nullptr);
   j["builtin"] = v.builtin.empty() ? nlohmann::json(nullptr) : nlohmann::json(v.builtin);
+  if (v.vertices) j["vertices"] = v.vertices;
   return j;
 }
 
 const char* outputSuffix(const Target& target) {
   switch (target.profile ? target.profile->language : Language::Spirv) {
     case Language::Spirv: return ".spv";
-    case Language::Glsl: return target.profile->stage == Stage::Vertex ? ".vert" : ".frag";
+    case Language::Glsl:
+      switch (target.profile->stage) {
+        case Stage::Vertex: return ".vert";
+        case Stage::Fragment: return ".frag";
+        case Stage::Geometry: return ".geom";
+      }
+      return ".vert";
     case Language::Hlsl: return ".hlsl";
     case Language::Msl: return ".metal";
   }
@@ -123,6 +130,11 @@ std::string reflectionJson(const Reflection& r, const Options& options, const Ta
   for (const auto& smp : r.samplers)
     j["samplers"].push_back(
         {{"path", smp.path}, {"dimension", dimName(smp.dim)}, {"shadow", smp.shadow}, {"set", smp.set}, {"binding", smp.binding}});
+  if (r.stage == Stage::Geometry)
+    j["geometry"] = {{"inputPrimitive", primitiveName(r.inputPrimitive)},
+                     {"outputPrimitive", primitiveName(r.outputPrimitive)},
+                     {"maxVertices", r.maxVertices},
+                     {"invocations", r.invocations}};
   return j.dump(2) + "\n";
 }
 

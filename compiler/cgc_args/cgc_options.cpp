@@ -274,7 +274,12 @@ std::string helpText() {
        "                 hlsl: shader model 30, 40, 41, 50, 51, 60..66 or 5.0 (default 50)\n"
        "                 msl: Metal version 1.0..2.3 (default 2.0)\n"
        "  sm=N           hlsl: same as version=\n"
-       "\nNVIDIA's hardware profiles (arbvp1, vp40, fp40, gp4vp, vs_3_0, ps_3_0, ...) name GPU instruction\n"
+       "  Vertices=N     geometry: the most vertices an invocation emits, 1..1024 (default: the count of\n"
+       "                 emitVertex calls where it is constant, else 256)\n"
+       "  Invocations=N  geometry: instances of each primitive, 1..32 (gp5gp; default 1)\n"
+       "  POINT, LINE, LINE_ADJ, TRIANGLE, TRIANGLE_ADJ, POINT_OUT, LINE_OUT, TRIANGLE_OUT\n"
+       "                 geometry: the primitives, where the entry function names none\n"
+       "\nNVIDIA's hardware profiles (arbvp1, vp40, fp40, gp4vp, gp4gp, vs_3_0, ps_3_0, ...) name GPU instruction\n"
        "sets that Vulkan does not expose; cgc rejects them with the profile to use instead.\n"
        "\nexit status: 0 success, 1 errors in the program, 2 a malformed command line or unreadable input.\n";
   return s;

@@ -79,6 +79,11 @@ struct Target {
   const Profile* profile = nullptr;
   spirv_tools::TargetEnv env = spirv_tools::TargetEnv::Vulkan1_0;
   spirv_tools::CrossOptions cross;
+  // Geometry profiles: -po Vertices=, Invocations= and the primitive words.
+  uint32_t geometryVertices = 0;
+  uint32_t geometryInvocations = 1;
+  std::optional<InputPrimitive> geometryInput;
+  std::optional<OutputPrimitive> geometryOutput;
 };
 
 enum class TargetError : uint8_t { None, UnknownProfile, BadProfileOption };

@@ -11,7 +11,7 @@ namespace {
 
 // NVIDIA's hardware and DirectX profiles, which cgvk refuses with a hint
 // (grammar/profiles.def).
-enum class LegacyStage : uint8_t { Vertex, Fragment, Other };  // Other: geometry, tessellation
+enum class LegacyStage : uint8_t { Vertex, Fragment, Geometry, Other };  // Other: tessellation
 
 struct LegacyProfile {
   const char* name;
@@ -122,6 +122,46 @@ bool applyTargetEnv(Target& t, std::string_view v, std::string* error) {
   return true;
 }
 
+bool applyGeometryCount(Target& t, std::string_view key, std::string_view v, uint32_t low, uint32_t high,
+                        uint32_t* out, std::string* error) {
+  if (t.profile->stage != Stage::Geometry)
+    return fail(error, "-po " + std::string(key) + "= applies only to geometry profiles (" +
+                           profileNames([](const Profile& p) { return p.stage == Stage::Geometry; }, " and ") + ")");
+  auto n = parseNumber(v);
+  if (!n || *n < low || *n > high)
+    return fail(error, "-po " + std::string(key) + "=" + std::string(v) + ": a number from " + std::to_string(low) +
+                           " to " + std::to_string(high));
+  *out = *n;
+  return true;
+}
+
+// Vulkan's maxGeometryOutputVertices is at least 256 and at most 1024 on the drivers there are.
+bool applyVertices(Target& t, std::string_view v, std::string* error) {
+  return applyGeometryCount(t, "Vertices", v, 1, 1024, &t.geometryVertices, error);
+}
+
+bool applyInvocations(Target& t, std::string_view v, std::string* error) {
+  return applyGeometryCount(t, "Invocations", v, 1, kMaxGeometryInvocations, &t.geometryInvocations, error);
+}
+
+// gp4gp's primitive options (-po TRIANGLE, -po LINE_OUT): words without a value.
+bool applyPrimitive(Target& t, std::string_view word, std::string* error) {
+  for (auto p : {InputPrimitive::Point, InputPrimitive::Line, InputPrimitive::LineAdj, InputPrimitive::Triangle,
+                 InputPrimitive::TriangleAdj})
+    if (word == primitiveName(p)) {
+      if (t.profile->stage != Stage::Geometry) return fail(error, "-po " + std::string(word) + " applies only to geometry profiles");
+      t.geometryInput = p;
+      return true;
+    }
+  for (auto p : {OutputPrimitive::Point, OutputPrimitive::Line, OutputPrimitive::Triangle})
+    if (word == primitiveName(p)) {
+      if (t.profile->stage != Stage::Geometry) return fail(error, "-po " + std::string(word) + " applies only to geometry profiles");
+      t.geometryOutput = p;
+      return true;
+    }
+  return false;
+}
+
 struct ProfileOption {
   const char* key;
   bool (*apply)(Target&, std::string_view, std::string*);
@@ -132,6 +172,8 @@ constexpr ProfileOption kProfileOptions[] = {
     {"sm", applyShaderModel},
     {"shadermodel", applyShaderModel},
     {"target-env", applyTargetEnv},
+    {"Vertices", applyVertices},
+    {"Invocations", applyInvocations},
 };
 
 }  // namespace
@@ -166,13 +208,22 @@ TargetError resolveTarget(const Options& options, Target* target, std::string* e
     std::string hint;
     for (const auto& l : kLegacyProfiles) {
       if (options.profileName != l.name) continue;
-      const Stage stage = l.stage == LegacyStage::Vertex ? Stage::Vertex : Stage::Fragment;
+      const Stage stage = l.stage == LegacyStage::Vertex     ? Stage::Vertex
+                          : l.stage == LegacyStage::Fragment ? Stage::Fragment
+                                                             : Stage::Geometry;
       hint = l.stage == LegacyStage::Other
-                 ? "; cgvk compiles vertex and fragment programs only"
+                 ? "; cgvk compiles vertex, fragment and geometry programs only"
                  : std::string("; for ") + stageName(stage) + " programs use " +
                        profileNames([stage](const Profile& p) { return p.stage == stage; }, " or ");
       *error = "profile '" + options.profileName + "' is one of NVIDIA's hardware profiles, which cgvk does not generate" +
                hint + " (supported profiles: " + profileList() + ")";
+      return TargetError::UnknownProfile;
+    }
+    // Metal has no geometry stage, so SPIRV-Cross writes none.
+    if (options.profileName == "mslg") {
+      *error = "profile 'mslg' does not exist: Metal has no geometry stage; for geometry programs use " +
+               profileNames([](const Profile& p) { return p.stage == Stage::Geometry; }, " or ") +
+               " (supported profiles: " + profileList() + ")";
       return TargetError::UnknownProfile;
     }
     *error = "unknown profile '" + options.profileName + "' (supported profiles: " + profileList() + ")";
@@ -187,12 +238,20 @@ TargetError resolveTarget(const Options& options, Target* target, std::string* e
   }
   for (const auto& item : options.profileOptions) {
     size_t eq = item.find('=');
+    std::string why;
+    if (eq == std::string::npos && applyPrimitive(*target, item, &why)) continue;
+    if (!why.empty()) {
+      *error = why;
+      return TargetError::BadProfileOption;
+    }
     std::string_view key = std::string_view(item).substr(0, eq);
     const ProfileOption* opt = nullptr;
     for (const auto& po : kProfileOptions)
       if (key == po.key) opt = &po;
     if (!opt) {
-      *error = "unknown profile option '" + item + "' (known: version=, sm=, target-env=)";
+      *error = "unknown profile option '" + item +
+               "' (known: version=, sm=, target-env=; for geometry profiles Vertices=, Invocations=, POINT, LINE, "
+               "LINE_ADJ, TRIANGLE, TRIANGLE_ADJ, POINT_OUT, LINE_OUT, TRIANGLE_OUT)";
       return TargetError::BadProfileOption;
     }
     if (eq == std::string::npos || eq + 1 == item.size()) {
@@ -217,6 +276,10 @@ CompileOptions compileOptions(const Options& options, const Target& target) {
   c.noWarnings = options.noWarnings;
   c.targetEnv = spirv_tools::targetEnvName(target.env);
   c.noEntry = options.noEntry;
+  c.geometryVertices = target.geometryVertices;
+  c.geometryInvocations = target.geometryInvocations;
+  c.geometryInput = target.geometryInput;
+  c.geometryOutput = target.geometryOutput;
   return c;
 }
 

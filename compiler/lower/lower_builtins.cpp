@@ -78,6 +78,7 @@ uint32_t Lowerer::builtin(const Expr* e) {
   auto fn = static_cast<BuiltinFn>(e->builtin);
   if (fn == BuiltinFn::Mul) return mul(e);
   if (fn == BuiltinFn::Texture) return texture(e);
+  if (fn == BuiltinFn::EmitVertex || fn == BuiltinFn::RestartStrip) return emitVertex(e);
   using Family = uint32_t (Lowerer::*)(const BuiltinCall&);
   struct Row {
     BuiltinFn fn;

@@ -22,21 +22,52 @@ Varying reflectVarying(const InterfaceVar& v) {
   r.location = v.location;
   r.builtin = v.builtin;
   r.parameter = v.param;
+  r.vertices = v.vertices;
   return r;
 }
 
 namespace {
 
+}  // namespace
+
 spv::BuiltIn builtinOf(const std::string& name) {
-  if (name == "Position") return spv::BuiltInPosition;
-  if (name == "PointSize") return spv::BuiltInPointSize;
-  if (name == "ClipDistance") return spv::BuiltInClipDistance;
-  if (name == "FragCoord") return spv::BuiltInFragCoord;
-  if (name == "FrontFacing") return spv::BuiltInFrontFacing;
+  static const std::pair<const char*, spv::BuiltIn> kBuiltins[] = {
+      {"Position", spv::BuiltInPosition},       {"PointSize", spv::BuiltInPointSize},
+      {"ClipDistance", spv::BuiltInClipDistance}, {"FragCoord", spv::BuiltInFragCoord},
+      {"FrontFacing", spv::BuiltInFrontFacing}, {"FragDepth", spv::BuiltInFragDepth},
+      {"PrimitiveId", spv::BuiltInPrimitiveId}, {"InvocationId", spv::BuiltInInvocationId},
+      {"Layer", spv::BuiltInLayer},             {"ViewportIndex", spv::BuiltInViewportIndex},
+  };
+  for (const auto& [n, b] : kBuiltins)
+    if (name == n) return b;
   return spv::BuiltInFragDepth;
 }
 
-}  // namespace
+// The type an output is stored as: a built-in's own (Position a float4,
+// PointSize, FragDepth and each ClipDistance a float, the geometry indices
+// an int), else the varying's.
+const Type* Lowerer::outputStoreType(const InterfaceVar& v) {
+  if (v.builtin == "Position") return types_.vector(ScalarKind::Float, 4);
+  if (v.builtin == "PointSize" || v.builtin == "FragDepth" || v.builtin == "ClipDistance")
+    return types_.scalar(ScalarKind::Float);
+  if (v.builtin == "PrimitiveId" || v.builtin == "Layer" || v.builtin == "ViewportIndex")
+    return types_.scalar(ScalarKind::Int);
+  return v.type;
+}
+
+// `value` of type `from` as an output of `storeType` stores it: converted,
+// and a narrower position (float2 : POSITION) padded as attributes are,
+// z = 0 and w = 1 (convertValue only smears or truncates).
+uint32_t Lowerer::outputValue(uint32_t value, const Type* from, const std::string& builtin, const Type* storeType) {
+  if (builtin != "Position" || from->kind == TypeKind::Matrix || from->components() >= 4)
+    return convertValue(value, from, storeType);
+  uint32_t n = from->components();
+  const Type* ft = types_.scalar(ScalarKind::Float);
+  const Type* narrow = n == 1 ? ft : types_.vector(ScalarKind::Float, n);
+  std::vector<uint32_t> parts{convertValue(value, from, narrow)};
+  for (uint32_t c = n; c < 4; ++c) parts.push_back(constant(ft, c == 3 ? 1 : 0));
+  return b_.value(spv::OpCompositeConstruct, typeId(storeType), parts);
+}
 
 // The uniform block (binding 0, std140) and each Cg buffer's block (its
 // binding, the register layout), members in the order sema placed them.
@@ -226,21 +257,8 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
       value = b_.value(spv::OpCompositeExtract, typeId(top), {value, static_cast<uint32_t>(f)});
     }
     Varying r = reflectVarying(v);
-    const Type* storeType = v.type;
-    if (v.builtin == "Position") storeType = types_.vector(ScalarKind::Float, 4);
-    if (v.builtin == "PointSize" || v.builtin == "FragDepth" || v.builtin == "ClipDistance")
-      storeType = types_.scalar(ScalarKind::Float);
-    uint32_t stored = convertValue(value, v.type, storeType);
-    if (v.builtin == "Position" && v.type->kind != TypeKind::Matrix && v.type->components() < 4) {
-      // A narrower position (float2 : POSITION) is padded as attributes are,
-      // z = 0 and w = 1: convertValue only smears or truncates.
-      uint32_t n = v.type->components();
-      const Type* ft = types_.scalar(ScalarKind::Float);
-      const Type* narrow = n == 1 ? ft : types_.vector(ScalarKind::Float, n);
-      std::vector<uint32_t> parts{convertValue(value, v.type, narrow)};
-      for (uint32_t c = n; c < 4; ++c) parts.push_back(constant(ft, c == 3 ? 1 : 0));
-      stored = b_.value(spv::OpCompositeConstruct, typeId(storeType), parts);
-    }
+    const Type* storeType = outputStoreType(v);
+    uint32_t stored = outputValue(value, v.type, v.builtin, storeType);
     if (v.builtin == "ClipDistance") {
       const Type* ft = types_.scalar(ScalarKind::Float);
       if (!clipVar) {
@@ -342,6 +360,7 @@ std::vector<uint32_t> Lowerer::run(Reflection* refl) {
   }
   bool compute = iface_.stage == Stage::Vertex && opts_.vertexMode == VertexOutputMode::Compute;
   if (compute) computeWrapper(refl);
+  else if (iface_.stage == Stage::Geometry) geometryWrapper(refl);
   else graphicsWrapper(refl);
   while (!pendingFns_.empty() && !failed_) {
     const FunctionDecl* f = pendingFns_.front();

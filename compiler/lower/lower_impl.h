@@ -46,6 +46,9 @@ using SamplerKey = std::pair<const VarDecl*, std::vector<int>>;
 // An interface path as a SPIR-V name: "IN.position" -> "IN_position".
 std::string varName(const std::string& path);
 
+// A built-in's name (grammar/semantics.def) as SPIR-V's BuiltIn.
+spv::BuiltIn builtinOf(const std::string& name);
+
 // The reflection of an entry's varying: its name, semantic, type, location,
 // built-in and parameter (the compute form's fields left at their defaults).
 Varying reflectVarying(const InterfaceVar& v);
@@ -246,6 +249,21 @@ class Lowerer {
   std::vector<uint32_t> entryArguments(std::map<int, std::map<std::vector<int>, uint32_t>>& leaves);
   uint32_t assembleInput(const Type* t, int param, std::vector<int>& path,
                          const std::map<std::vector<int>, uint32_t>& leaves);
+
+  const Type* outputStoreType(const InterfaceVar& v);
+  uint32_t outputValue(uint32_t value, const Type* from, const std::string& builtin, const Type* storeType);
+
+  // ---- lower_geometry.cpp
+  void geometryWrapper(Reflection* refl);
+  void geometryOutputs(Reflection* refl);
+  uint32_t geometryInput(const InterfaceVar& v);
+  uint32_t emitVertex(const Expr* e);  // and restartStrip: builtin() calls it for both
+  struct GeometryOutput {
+    uint32_t var = 0;             // the Output variable (ClipDistance: the array)
+    const Type* storeType = nullptr;
+    int32_t clipIndex = -1;       // CLPn: n
+  };
+  std::vector<GeometryOutput> geometryOutputs_;  // by index in iface_.outputs
 
   // ---- lower_compute.cpp
   struct Stream;

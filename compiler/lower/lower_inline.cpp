@@ -110,6 +110,13 @@ const VarDecl* writtenVar(const Expr* e) {
   return e && e->kind == ExprKind::Name ? e->var : nullptr;
 }
 
+// emitVertex and restartStrip: they write a geometry program's outputs.
+bool emits(const Expr* e) {
+  auto fn = static_cast<BuiltinFn>(e->builtin);
+  return e->kind == ExprKind::Call && e->callKind == CallKind::Builtin &&
+         (fn == BuiltinFn::EmitVertex || fn == BuiltinFn::RestartStrip);
+}
+
 // `f`'s own variables: its parameters (in ones are copies) and non-static locals.
 bool ownVariable(const VarDecl* v) { return v && !v->isGlobal && !v->isStatic && (!v->isParam || v->dir == ParamDir::In); }
 
@@ -125,6 +132,7 @@ bool Lowerer::effectFree(const Expr* e) {
       if (e->callKind == CallKind::Function && e->callee &&
           !effectFree(e->callee->definition ? e->callee->definition : e->callee))
         return false;
+      if (emits(e)) return false;  // a geometry program's output
       break;
     default: break;
   }
@@ -148,6 +156,7 @@ bool Lowerer::effectFree(const FunctionDecl* f) {
       return true;
     }
     if (e->kind == ExprKind::Call && e->callKind == CallKind::Function) return effectFree(e);
+    if (emits(e)) return false;
     for (const ExprPtr& o : e->operands)
       if (!expr(o.get())) return false;
     return true;

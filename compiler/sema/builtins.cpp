@@ -17,6 +17,8 @@ const BuiltinInfo kTable[] = {
 #undef BUILTIN
     {BuiltinFn::Mul, "mul", "", NONE, 0, 0},
     {BuiltinFn::Texture, "", "", NONE, 0, 0},
+    {BuiltinFn::EmitVertex, "emitVertex", "", NONE, 0, 0},
+    {BuiltinFn::RestartStrip, "restartStrip", "", NONE, 0, 0},
 };
 
 BuiltinSignature splitSignature(std::string_view sig) {

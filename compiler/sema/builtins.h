@@ -15,6 +15,8 @@ enum class BuiltinFn : uint16_t {
 #undef BUILTIN
   Mul,      // resolved by hand: every vector/matrix shape pairing
   Texture,  // tex1D..texRECT with proj/lod/bias/grad and shadow forms (sema/check_texture.cpp)
+  EmitVertex,    // a geometry program's emitVertex(v : SEMANTIC, ...) (sema/check_geometry.cpp)
+  RestartStrip,  // and restartStrip()
   Count
 };
 

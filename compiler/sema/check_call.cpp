@@ -511,6 +511,7 @@ void Checker::checkCall(ExprPtr& ep) {
   }
   auto it = functions_.find(e->name);
   if (it != functions_.end() && !it->second.empty()) return resolveUserCall(e, it->second);
+  if (resolveGeometryCall(e)) return;
   if (resolveTexture(e)) return;
   if (resolvePrecisionTexture(ep)) return;
   if (resolveGlslShadow(e)) return;

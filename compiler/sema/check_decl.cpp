@@ -76,12 +76,13 @@ const Type* Checker::resolveType(TypeSpec& spec, ExprList* dims, Loc loc) {
     base = spec.inlineStruct->type ? spec.inlineStruct->type : resolveStruct(spec.inlineStruct);
   } else if (spec.name.size() > 13 && spec.name.substr(0, 12) == "AttribArray<") {
     // A geometry program's per-vertex inputs: an array as long as the
-    // primitive has vertices, so unsized here.
+    // primitive has vertices (findGeometryPrimitives); unsized in other
+    // programs, which may not use it (checkReachedUses).
     TypeSpec inner;
     inner.loc = spec.loc;
     inner.name = spec.name.substr(12, spec.name.size() - 13);
     const Type* element = resolveType(inner, nullptr, loc);
-    base = element->isError() ? element : types_.array(element, 0);
+    base = element->isError() ? element : types_.array(element, attribArrayLength_);
   } else if (auto it = typeNames_.find(spec.name); it != typeNames_.end()) {
     base = it->second;
   } else {
@@ -303,7 +304,7 @@ namespace {
 // grammar/profiles.def, a wildcard (Cg 3.1: `vs` matches any vertex profile,
 // `ps` any fragment one, `vs_1`, `vs_2`, `ps_1`, `ps_2` the DirectX
 // generations), or an attribute of a geometry or tessellation program.
-enum class WordStage { Vertex, Fragment, Other, Unknown };
+enum class WordStage { Vertex, Fragment, Geometry, Other, Unknown };
 struct ProfileWord {
   std::string_view word;
   WordStage stage;
@@ -317,6 +318,7 @@ constexpr ProfileWord kProfileWords[] = {
 #undef LEGACY_PROFILE
     {"vs", WordStage::Vertex, 1},   {"vs_1", WordStage::Vertex, 1},   {"vs_2", WordStage::Vertex, 1},
     {"ps", WordStage::Fragment, 1}, {"ps_1", WordStage::Fragment, 1}, {"ps_2", WordStage::Fragment, 1},
+    {"gs", WordStage::Geometry, 1},
 };
 // gp4gp's primitive qualifiers and gp5's tessellation attributes: the
 // function is another stage's program.
@@ -329,6 +331,14 @@ bool isStageAttribute(std::string_view w) {
     if (w == k) return true;
   return w.size() > 6 && w.substr(0, 6) == "PATCH_";
 }
+// gp4gp's primitive words: the function is a geometry program's.
+bool isPrimitiveWord(std::string_view w) {
+  static constexpr std::string_view kWords[] = {"POINT",        "LINE",      "LINE_ADJ", "TRIANGLE",
+                                                "TRIANGLE_ADJ", "POINT_OUT", "LINE_OUT", "TRIANGLE_OUT"};
+  for (std::string_view k : kWords)
+    if (w == k) return true;
+  return false;
+}
 
 }  // namespace
 
@@ -339,7 +349,10 @@ bool isStageAttribute(std::string_view w) {
 int Checker::profileFit(FunctionDecl* f) {
   int fit = 0;
   for (std::string_view w : f->prefixes) {
-    if (isStageAttribute(w)) return -1;
+    if (isStageAttribute(w)) {
+      if (opts_.stage == Stage::Geometry && isPrimitiveWord(w)) continue;
+      return -1;
+    }
     const ProfileWord* found = nullptr;
     for (const ProfileWord& p : kProfileWords)
       if (p.word == w) found = &p;
@@ -351,7 +364,8 @@ int Checker::profileFit(FunctionDecl* f) {
       return 0;
     }
     bool mine = (found->stage == WordStage::Vertex && opts_.stage == Stage::Vertex) ||
-                (found->stage == WordStage::Fragment && opts_.stage == Stage::Fragment);
+                (found->stage == WordStage::Fragment && opts_.stage == Stage::Fragment) ||
+                (found->stage == WordStage::Geometry && opts_.stage == Stage::Geometry);
     if (!mine) return -1;
     fit = std::max(fit, found->specificity);
   }
@@ -532,6 +546,7 @@ void Checker::checkDefinitions() {
 
 std::unique_ptr<EntryInterface> Checker::run() {
   push();  // the global scope
+  if (opts_.stage == Stage::Geometry && opts_.checkEntry) findGeometryPrimitives();
   for (TopLevel& top : tu_.order) {
     if (diags_.full()) break;
     switch (top.kind) {
@@ -587,8 +602,9 @@ std::unique_ptr<EntryInterface> Checker::run() {
                                               (defined.empty() ? "" : "; the file defines: " + defined));
     return nullptr;
   }
-  std::unique_ptr<EntryInterface> iface = buildInterface(entry);
   size_t errorsBefore = diags_.errorCount();
+  std::unique_ptr<EntryInterface> iface = buildInterface(entry);
+  if (iface && opts_.stage == Stage::Geometry) finishGeometry(entry, *iface);
   checkReachedUses(entry);
   if (diags_.errorCount() > errorsBefore) return nullptr;
   return iface;

@@ -67,6 +67,12 @@ void Checker::checkReachedCall(const Expr* e) {
   if (e->callKind != CallKind::Builtin) return;
   auto fn = static_cast<BuiltinFn>(e->builtin);
   if (fn == BuiltinFn::Mul) return;
+  if (fn == BuiltinFn::EmitVertex || fn == BuiltinFn::RestartStrip) {
+    if (opts_.stage != Stage::Geometry)
+      diags_.report(DiagId::GeometryOnly, e->loc,
+                    quoted(builtinInfo(fn).name) + " is only available in geometry programs (gp4gp, spirvg)", e->length);
+    return;
+  }
   if (fn == BuiltinFn::Texture) {
     if (!namesSampler(e->operands[0].get()))
       diags_.report(DiagId::UnsupportedFeature, e->operands[0]->loc, kSamplerExpression, 1);
@@ -105,7 +111,14 @@ void Checker::checkReachedUses(FunctionDecl* entry) {
   for (TopLevel& top : tu_.order)
     if (top.kind == TopLevel::Kind::Var && !top.var->isUniform) forEachExpr(top.var->init.get(), onExpr);
   const bool fragment = opts_.stage == Stage::Fragment;
-  for (size_t i = 0; i < pending.size(); ++i)
+  for (size_t i = 0; i < pending.size(); ++i) {
+    if (opts_.stage != Stage::Geometry)
+      for (const auto& p : pending[i]->params)
+        if (isAttribArray(p.get()))
+          diags_.report(DiagId::GeometryOnly, p->typeSpec.loc,
+                        "AttribArray<T> holds a geometry program's per-vertex inputs; '" + std::string(p->name) +
+                            "' of '" + pending[i]->name + "' is in a " + stageName(opts_.stage) + " program",
+                        static_cast<uint32_t>(p->typeSpec.name.size()));
     forEachStmt(pending[i]->body.get(), [&](const Stmt* s) {
       if (s->kind == StmtKind::Discard && !fragment)
         diags_.report(DiagId::DiscardInVertex, s->loc, "'discard' is only allowed in fragment programs", 7);
@@ -115,6 +128,7 @@ void Checker::checkReachedUses(FunctionDecl* entry) {
       }
       for (const Expr* x : {s->expr.get(), s->step.get()}) forEachExpr(x, onExpr);
     });
+  }
 }
 
 }  // namespace cgvk

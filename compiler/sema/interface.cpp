@@ -202,6 +202,7 @@ struct VaryingSite {
   // `flat`, `noperspective`, `centroid` on the parameter or a member, or a
   // semantic's suffix (TEXCOORD0.FLAT): the nearest one written applies.
   Interpolation interpolation = Interpolation::Default;
+  uint32_t vertices = 0;  // a geometry program's AttribArray: one value a vertex
 
   // The site of member or element `i`, with its own path, semantic and place.
   VaryingSite below(int i, std::string suffix, SemanticSpec sem, Loc at,
@@ -256,6 +257,19 @@ class InterfaceBuilder {
         continue;
       }
       VaryingSite site{std::string(p->name), p->semantic, pi, {}, false, p->loc, interpolationOf(p)};
+      if (iface_->stage == Stage::Geometry) {
+        // A geometry program's varyings are inputs: an AttribArray is one
+        // input of the primitive's vertices; its outputs are emitVertex's
+        // (an out parameter is reported with its parameters).
+        if (p->dir == ParamDir::Out) continue;
+        if (isAttribArray(p) && p->type->kind == TypeKind::Array) {
+          site.vertices = p->type->arraySize;
+          addVarying(p->type->element, site);
+        } else {
+          addVarying(p->type, site);
+        }
+        continue;
+      }
       if (p->dir != ParamDir::Out) addVarying(p->type, site);
       site.output = true;
       if (p->dir != ParamDir::In) addVarying(p->type, site);
@@ -263,7 +277,7 @@ class InterfaceBuilder {
   }
 
   void addResult() {
-    if (entry_->type->kind != TypeKind::Void)
+    if (entry_->type->kind != TypeKind::Void && iface_->stage != Stage::Geometry)
       addVarying(entry_->type, {"return", entry_->semantic, -1, {}, true, entry_->loc, entry_->semantic.interpolation});
   }
 
@@ -459,6 +473,7 @@ void InterfaceBuilder::addLeaf(const Type* t, const VaryingSite& site) {
   v.interpolation = site.interpolation;
   v.param = site.param;
   v.fieldPath = site.fields;
+  v.vertices = site.vertices;
   v.loc = site.loc;
   (site.output ? iface_->outputs : iface_->inputs).push_back(std::move(v));
 }

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "cgvk/reflection.h"
@@ -24,8 +26,9 @@ struct InterfaceVar {
   std::string builtin;         // "Position", "FragCoord"... or ""
   bool implicitSemantic = false;  // written without one: given the next free TEXCOORDn
   Interpolation interpolation = Interpolation::Default;  // flat, noperspective, centroid
-  int param = -1;              // entry parameter index; -1 for the result
+  int param = -1;              // entry parameter index; -1 for the result (and emitVertex's)
   std::vector<int> fieldPath;  // fields from the parameter (or result) down to this leaf
+  uint32_t vertices = 0;       // a geometry program's AttribArray input: one value a vertex, this many
   Loc loc;
 };
 
@@ -76,12 +79,26 @@ struct EntryInterface {
   std::vector<SamplerBinding> samplers;
   std::vector<UniformMember> uniformLeaves;  // for reflection
   std::vector<VarDecl*> staticGlobals;        // static globals, in declaration order
+
+  // Geometry programs: the primitives, the output vertices and instances
+  // (OutputVertices, Invocations), and for each emitVertex call the entry
+  // reaches, the output (an index in `outputs`) each argument writes.
+  InputPrimitive inputPrimitive = InputPrimitive::Triangle;
+  OutputPrimitive outputPrimitive = OutputPrimitive::Triangle;
+  uint32_t maxVertices = 0;
+  uint32_t invocations = 1;
+  std::unordered_map<const Expr*, std::vector<int>> emitOutputs;
 };
 
 struct SemaOptions {
   std::string entry = "main";
   Stage stage = Stage::Vertex;
   bool checkEntry = true;  // false: check the whole file (cgc -noentry)
+  // Geometry programs: CompileOptions' geometry fields.
+  uint32_t geometryVertices = 0;
+  uint32_t geometryInvocations = 1;
+  std::optional<InputPrimitive> geometryInput;
+  std::optional<OutputPrimitive> geometryOutput;
 };
 
 // Checks the program; returns the entry interface, or null after errors.

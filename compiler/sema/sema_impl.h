@@ -7,6 +7,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -16,6 +17,16 @@
 #include "sema/sema.h"
 
 namespace cgvk {
+
+// Whether `v` is declared AttribArray<T> (a geometry program's per-vertex input).
+bool isAttribArray(const VarDecl* v);
+
+// The emitVertex calls `f` runs at least and at most (sema/emit_count.cpp);
+// `most` is UINT64_MAX where a loop of unknown trips emits.
+struct EmitCount {
+  uint64_t least = 0, most = 0;
+};
+EmitCount countEmits(const FunctionDecl* f);
 
 // Cost of an implicit conversion, for overload ranking; kNoConversion if none.
 constexpr int kNoConversion = 1 << 20;
@@ -98,6 +109,30 @@ class Checker {
   void checkReachedUses(FunctionDecl* entry);
   void checkReachedCall(const Expr* e);
   void checkSamplerValue(const Expr* target, const Expr* value);  // target null: a local's initializer
+
+  // ---- check_geometry.cpp
+  // The entry's primitives (the words before it, else -po), which give
+  // AttribArray its length; emitVertex and restartStrip; the outputs the
+  // calls the entry reaches write, and the vertices it emits.
+  void findGeometryPrimitives();
+  bool resolveGeometryCall(Expr* e);
+  void finishGeometry(FunctionDecl* entry, EntryInterface& iface);
+  void checkGeometryParameters(FunctionDecl* entry, const EntryInterface& iface);
+  void placeEmittedOutputs(const std::set<const FunctionDecl*>& reached, EntryInterface& iface);
+  std::optional<InputPrimitive> geometryInput_;
+  OutputPrimitive geometryOutput_ = OutputPrimitive::Triangle;
+  uint32_t attribArrayLength_ = 0;  // 0 outside geometry programs: AttribArray stays unsized
+  struct EmitArg {
+    std::string semantic;  // as written, or the argument's variable's
+    Loc loc;
+    uint32_t length = 1;
+  };
+  struct EmitCall {
+    Expr* call;
+    FunctionDecl* function;
+    std::vector<EmitArg> args;
+  };
+  std::vector<EmitCall> emitCalls_;  // in check order
 
   // ---- scopes
   void push() { scopes_.emplace_back(); }

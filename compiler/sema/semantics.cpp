@@ -49,6 +49,8 @@ const char* semanticUseName(SemanticUse use) {
     case SemanticUse::VertexOut: return "a vertex program output";
     case SemanticUse::FragmentIn: return "a fragment program input";
     case SemanticUse::FragmentOut: return "a fragment program output";
+    case SemanticUse::GeometryIn: return "a geometry program input";
+    case SemanticUse::GeometryOut: return "a geometry program output";
   }
   return "";
 }

@@ -27,9 +27,26 @@ std::map<uint32_t, const Varying*> byLocation(const std::vector<Varying>& varyin
   return m;
 }
 
-// The varyings that connect the vertex stage to the fragment stage.
+// The varyings that connect the vertex stage to the fragment stage: a
+// geometry program's outputs, which the fragment program reads. (Its inputs
+// keep SPIRV-Cross's names: GLSL cannot give an input and an output one
+// name, and OpenGL links a geometry program's inputs by location where the
+// GLSL version has them.)
 const std::vector<Varying>& interStageVaryings(const Reflection& r) {
-  return r.stage == Stage::Vertex ? r.outputs : r.inputs;
+  return r.stage == Stage::Fragment ? r.inputs : r.outputs;
+}
+
+bool outputsLink(const Reflection& r) { return r.stage != Stage::Fragment; }
+
+// Whether the module's entry point is a geometry shader.
+bool geometryModule(const std::vector<uint32_t>& spirv) {
+  for (size_t at = 5; at < spirv.size();) {
+    const uint32_t count = spirv[at] >> 16, op = spirv[at] & 0xffff;
+    if (count == 0) break;
+    if (op == spv::OpEntryPoint && count >= 2) return spirv[at + 1] == spv::ExecutionModelGeometry;
+    at += count;
+  }
+  return false;
 }
 
 }  // namespace
@@ -41,7 +58,7 @@ const std::vector<Varying>& interStageVaryings(const Reflection& r) {
 void nameVaryingsBySemantic(spirv_cross::Compiler& c, const Reflection& r) {
   auto semantics = byLocation(interStageVaryings(r));
   auto res = c.get_shader_resources();
-  const auto& vars = r.stage == Stage::Vertex ? res.stage_outputs : res.stage_inputs;
+  const auto& vars = outputsLink(r) ? res.stage_outputs : res.stage_inputs;
   for (const auto& v : vars) {
     if (!c.has_decoration(v.id, spv::DecorationLocation)) continue;
     auto it = semantics.find(c.get_decoration(v.id, spv::DecorationLocation));
@@ -82,7 +99,7 @@ namespace {
 std::string applyHlslSemantics(const std::string& hlsl, const Reflection& r) {
   auto semantics = byLocation(interStageVaryings(r));
   const std::string structLine =
-      r.stage == Stage::Vertex ? "struct SPIRV_Cross_Output" : "struct SPIRV_Cross_Input";
+      outputsLink(r) ? "struct SPIRV_Cross_Output" : "struct SPIRV_Cross_Input";
   std::istringstream in(hlsl);
   std::string out, line;
   bool inStruct = false;
@@ -173,6 +190,10 @@ bool crossCompile(const std::vector<uint32_t>& spirv, const CrossOptions& option
   // Vulkan 1.3 accepts the modules of every earlier target environment.
   if (!validate(spirv, TargetEnv::Vulkan1_3, &why)) {
     if (message) *message = "cannot cross-compile an invalid module: " + why;
+    return false;
+  }
+  if (options.target == CrossTarget::Msl && geometryModule(spirv)) {
+    if (message) *message = "Metal has no geometry stage: SPIRV-Cross cannot write a geometry program as Metal";
     return false;
   }
   try {

@@ -80,6 +80,7 @@ struct ModuleShape {
   bool localChains = false;    // access chains into Function variables
   bool branches = false;       // more than one block in some function: SSA across blocks, dead branches
   bool inlineTooLarge = false;  // inlining every call would pass kMaxInlinedInstructions
+  bool emits = false;          // OpEmitVertex, OpEndPrimitive: a geometry program's outputs are stored more than once
 };
 
 // The most instructions -O1's inliner may make of a module: calls nested two
@@ -127,6 +128,8 @@ ModuleShape shapeOf(const std::vector<uint32_t>& words) {
         if (current && count >= 4) body[current].second.push_back(w[3]);
         break;
       case spv::OpKill: m.kills = true; break;
+      case spv::OpEmitVertex:
+      case spv::OpEndPrimitive: m.emits = true; break;
       case spv::OpTypeStruct:
       case spv::OpTypeArray:
         if (count >= 2 && w[1] < kind.size()) kind[w[1]] = 1;
@@ -209,7 +212,7 @@ void registerLightPasses(spvtools::Optimizer& opt, const std::vector<uint32_t>& 
 // simplifyStraightLine does their work on such a module.
 bool straightLine(const ModuleShape& m) {
   return !m.calls && !m.returns && !m.kills && !m.privates && !m.localLoads && !m.compositeLocals &&
-         !m.localChains && !m.branches;
+         !m.localChains && !m.branches && !m.emits;
 }
 
 // spirv-opt's loop unroller only unrolls loops that carry the Unroll hint

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 #include "source/source.h"
@@ -275,6 +276,10 @@ struct TranslationUnit {
   std::vector<std::unique_ptr<StructDecl>> structs;
   std::vector<std::unique_ptr<TypedefDecl>> typedefs;
   std::vector<TopLevel> order;
+  // The semantics written on emitVertex's arguments (`emitVertex(p :
+  // POSITION, c)`, gp4gp), by call: one per argument up to the last that
+  // has one, empty (not present()) for an argument without.
+  std::unordered_map<const Expr*, std::vector<SemanticSpec>> argumentSemantics;
 };
 
 // Prints the tree as indented text, one node a line (golden tests). A checked

@@ -202,12 +202,11 @@ void Parser::arguments(Expr* call) {
     if (!a) return;
     call->operands.push_back(std::move(a));
     // A geometry program's `emitVertex(p : POSITION, c : COLOR)` binds each
-    // argument to a semantic (gp4gp). Geometry programs are not compiled
-    // yet: the semantics are parsed so that a file holding one compiles its
-    // other programs, and sema refuses emitVertex where a program reaches it.
+    // argument to a semantic (gp4gp), kept beside the call for sema.
     if (call->name == "emitVertex" && at(Tok::Colon) && kind(1) == Tok::Identifier) {
-      advance();
-      advance();
+      std::vector<SemanticSpec>& sems = tu_->argumentSemantics[call];
+      sems.resize(call->operands.size());
+      semantic(sems.back());
     }
   } while (accept(Tok::Comma));
 }

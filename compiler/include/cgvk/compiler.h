@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -66,7 +67,18 @@ struct CompileOptions {
   // limit, where each workgroup is one task of lavapipe's thread pool; 64
   // on GPUs). The runtime checks it against the device's limits.
   uint32_t computeLocalSize = 0;
+  // Geometry programs (Stage::Geometry), cgc's -po options of gp4gp and
+  // gp5gp: the most vertices an invocation emits (Vertices=N; 0 takes the
+  // count the compiler finds where emitVertex's calls are countable, else
+  // kMaxGeometryVertices), the instances of each primitive (Invocations=N,
+  // 1..32), and the primitives when the entry names none (-po TRIANGLE,
+  // -po LINE_OUT): the words before the entry function take precedence.
+  uint32_t geometryVertices = 0;
+  uint32_t geometryInvocations = 1;
+  std::optional<InputPrimitive> geometryInput;
+  std::optional<OutputPrimitive> geometryOutput;
 };
+
 
 struct CompileResult {
   std::vector<uint32_t> spirv;  // empty when compilation failed

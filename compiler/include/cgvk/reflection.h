@@ -11,7 +11,13 @@
 
 namespace cgvk {
 
-enum class Stage : uint8_t { Vertex, Fragment };
+enum class Stage : uint8_t { Vertex, Fragment, Geometry };
+
+// A geometry program's primitives (gp4gp: the words before its entry
+// function): what it reads (each AttribArray holds the primitive's vertices:
+// 1, 2, 4, 3 or 6) and what it emits (strips of them).
+enum class InputPrimitive : uint8_t { Point, Line, LineAdj, Triangle, TriangleAdj };
+enum class OutputPrimitive : uint8_t { Point, Line, Triangle };
 
 enum class ScalarKind : uint8_t { Float, Half, Fixed, Int, UInt, Bool };
 
@@ -34,6 +40,9 @@ struct Varying {
   int32_t location = -1;  // Vulkan location; -1 for a built-in
   std::string builtin;    // "Position", "PointSize", "FragCoord", "FrontFacing", "FragDepth", "" if none
   int32_t parameter = -1; // the entry parameter it belongs to, in declaration order; -1 for the result
+  // A geometry program's per-vertex input (an AttribArray): one value for
+  // each vertex of the input primitive, this many; 0 for any other varying.
+  uint32_t vertices = 0;
   // Transform-feedback capture (VertexOutputMode::TransformFeedback): byte
   // offset of this output in each captured vertex record.
   uint32_t captureOffset = 0;
@@ -142,9 +151,28 @@ struct Reflection {
   // of the run).
   uint32_t computeVertices = 1;
   bool computeInt64 = false;
+
+  // Geometry programs: the primitive read and the strips emitted, the most
+  // vertices one invocation emits (OutputVertices) and the instanced
+  // invocations of each primitive (Invocations, gp5gp).
+  InputPrimitive inputPrimitive = InputPrimitive::Triangle;
+  OutputPrimitive outputPrimitive = OutputPrimitive::Triangle;
+  uint32_t maxVertices = 0;
+  uint32_t invocations = 1;
 };
 
 const char* stageName(Stage stage);
+// Cg's words for them: "TRIANGLE", "LINE_ADJ"; "TRIANGLE_OUT".
+const char* primitiveName(InputPrimitive p);
+const char* primitiveName(OutputPrimitive p);
+// The vertices of one input primitive: 1, 2, 4, 3, 6.
+uint32_t primitiveVertices(InputPrimitive p);
+// The output vertices a geometry program declares when neither -po
+// Vertices=N nor a count of its emitVertex calls gives one (NVIDIA: "the
+// maximum supported number"): Vulkan's smallest maxGeometryOutputVertices.
+constexpr uint32_t kMaxGeometryVertices = 256;
+// gp5gp's Invocations=N: Vulkan's smallest maxGeometryShaderInvocations.
+constexpr uint32_t kMaxGeometryInvocations = 32;
 const char* scalarName(ScalarKind kind);
 // The value type Cg spells `name` ("float", "half3", "float4x4", "uint2":
 // grammar/types.def); false for any other name (a sampler, a struct, a typo).

@@ -13,7 +13,7 @@
 namespace cgvk {
 
 // Where a semantic is used: a stage and a direction.
-enum class SemanticUse : uint8_t { VertexIn, VertexOut, FragmentIn, FragmentOut };
+enum class SemanticUse : uint8_t { VertexIn, VertexOut, FragmentIn, FragmentOut, GeometryIn, GeometryOut };
 
 // The use of a varying of `stage`, an output or an input: what its semantic is
 // resolved for (grammar/semantics.def). A new stage adds its case here.
@@ -21,6 +21,7 @@ inline SemanticUse semanticUse(Stage stage, bool output) {
   switch (stage) {
     case Stage::Vertex: return output ? SemanticUse::VertexOut : SemanticUse::VertexIn;
     case Stage::Fragment: return output ? SemanticUse::FragmentOut : SemanticUse::FragmentIn;
+    case Stage::Geometry: return output ? SemanticUse::GeometryOut : SemanticUse::GeometryIn;
   }
   return SemanticUse::VertexIn;
 }
