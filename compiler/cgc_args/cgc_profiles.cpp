@@ -21,9 +21,28 @@ struct LegacyProfile {
 constexpr LegacyProfile kLegacyProfiles[] = {
 #define PROFILE(name, language, stage, summary)
 #define LEGACY_PROFILE(name, stage) {name, LegacyStage::stage},
+#define UNAVAILABLE_PROFILE(name, stage, why)
 #include "profiles.def"
 #undef PROFILE
 #undef LEGACY_PROFILE
+#undef UNAVAILABLE_PROFILE
+};
+
+// Names in the profiles' scheme for programs the cross-compiler cannot write.
+struct UnavailableProfile {
+  const char* name;
+  Stage stage;
+  const char* why;
+};
+
+constexpr UnavailableProfile kUnavailableProfiles[] = {
+#define PROFILE(name, language, stage, summary)
+#define LEGACY_PROFILE(name, stage)
+#define UNAVAILABLE_PROFILE(name, stage, why) {name, Stage::stage, why},
+#include "profiles.def"
+#undef PROFILE
+#undef LEGACY_PROFILE
+#undef UNAVAILABLE_PROFILE
 };
 
 // The names of the profiles `pick` accepts, as a sentence lists them:
@@ -182,9 +201,11 @@ const std::vector<Profile>& profiles() {
   static const std::vector<Profile> table = {
 #define PROFILE(name, language, stage, summary) {name, Language::language, Stage::stage, summary},
 #define LEGACY_PROFILE(name, stage)
+#define UNAVAILABLE_PROFILE(name, stage, why)
 #include "profiles.def"
 #undef PROFILE
 #undef LEGACY_PROFILE
+#undef UNAVAILABLE_PROFILE
   };
   return table;
 }
@@ -219,10 +240,10 @@ TargetError resolveTarget(const Options& options, Target* target, std::string* e
                hint + " (supported profiles: " + profileList() + ")";
       return TargetError::UnknownProfile;
     }
-    // Metal has no geometry stage, so SPIRV-Cross writes none.
-    if (options.profileName == "mslg") {
-      *error = "profile 'mslg' does not exist: Metal has no geometry stage; for geometry programs use " +
-               profileNames([](const Profile& p) { return p.stage == Stage::Geometry; }, " or ") +
+    for (const auto& u : kUnavailableProfiles) {
+      if (options.profileName != u.name) continue;
+      *error = "profile '" + options.profileName + "' is not available: " + u.why + "; for " + stageName(u.stage) +
+               " programs use " + profileNames([&u](const Profile& p) { return p.stage == u.stage; }, " or ") +
                " (supported profiles: " + profileList() + ")";
       return TargetError::UnknownProfile;
     }

@@ -313,9 +313,11 @@ struct ProfileWord {
 constexpr ProfileWord kProfileWords[] = {
 #define PROFILE(name, language, stage, help) {name, WordStage::stage, 2},
 #define LEGACY_PROFILE(name, stage) {name, WordStage::stage, 2},
+#define UNAVAILABLE_PROFILE(name, stage, why) {name, WordStage::stage, 2},
 #include "profiles.def"
 #undef PROFILE
 #undef LEGACY_PROFILE
+#undef UNAVAILABLE_PROFILE
     {"vs", WordStage::Vertex, 1},   {"vs_1", WordStage::Vertex, 1},   {"vs_2", WordStage::Vertex, 1},
     {"ps", WordStage::Fragment, 1}, {"ps_1", WordStage::Fragment, 1}, {"ps_2", WordStage::Fragment, 1},
     {"gs", WordStage::Geometry, 1},

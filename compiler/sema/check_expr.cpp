@@ -431,7 +431,9 @@ void Checker::checkIndex(Expr* e) {
       diags_.report(DiagId::BadIndex, e->loc, "'" + t->name + "' cannot be indexed", 1);
       return;
   }
-  if (e->operands[1]->constant) {
+  // An unsized array is an AttribArray outside a geometry program, which
+  // is an error where the entry reaches it (check_stage.cpp).
+  if (e->operands[1]->constant && !(t->kind == TypeKind::Array && bound == 0)) {
     double i = e->operands[1]->constValue;
     if (i < 0 || i >= bound)
       diags_.report(DiagId::BadIndex, e->operands[1]->loc,

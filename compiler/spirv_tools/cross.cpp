@@ -192,8 +192,12 @@ bool crossCompile(const std::vector<uint32_t>& spirv, const CrossOptions& option
     if (message) *message = "cannot cross-compile an invalid module: " + why;
     return false;
   }
-  if (options.target == CrossTarget::Msl && geometryModule(spirv)) {
-    if (message) *message = "Metal has no geometry stage: SPIRV-Cross cannot write a geometry program as Metal";
+  // The geometry stages SPIRV-Cross 2021.01 writes: GLSL's alone.
+  if (options.target != CrossTarget::Glsl && geometryModule(spirv)) {
+    if (message)
+      *message = options.target == CrossTarget::Msl
+                     ? "Metal has no geometry stage: a geometry program cannot be written as Metal"
+                     : "SPIRV-Cross 2021.01, which cgvk is built with, writes no HLSL geometry shaders";
     return false;
   }
   try {

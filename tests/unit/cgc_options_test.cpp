@@ -156,7 +156,7 @@ TEST(CgcOptions, HelpListsEveryOptionAndProfile) {
                           "-nowarn=", "-Werror", "-fastmath", "-nofastmath", "-fdiagnostics-format=", "-M ", "-MM ",
                           "-MD ", "-MMD", "-MP", "-MF", "-MT", "-MQ", "-v ", "--version", "-h ", "-help"})
     EXPECT_NE(help.find(std::string("\n  ") + opt), std::string::npos) << opt;
-  for (const char* p : {"spirvv", "spirvf", "glslv", "glslf", "hlslv", "hlslf", "mslv", "mslf"})
+  for (const char* p : {"spirvv", "spirvf", "spirvg", "glslv", "glslf", "glslg", "hlslv", "hlslf", "mslv", "mslf"})
     EXPECT_NE(help.find(std::string("\n  ") + p + " "), std::string::npos) << p;
 }
 
@@ -181,7 +181,8 @@ TEST(CgcProfiles, EachProfileHasItsLanguageAndStage) {
   for (Case c : {Case{"spirvv", Language::Spirv, Stage::Vertex}, {"spirvf", Language::Spirv, Stage::Fragment},
                  {"glslv", Language::Glsl, Stage::Vertex}, {"glslf", Language::Glsl, Stage::Fragment},
                  {"hlslv", Language::Hlsl, Stage::Vertex}, {"hlslf", Language::Hlsl, Stage::Fragment},
-                 {"mslv", Language::Msl, Stage::Vertex}, {"mslf", Language::Msl, Stage::Fragment}}) {
+                 {"mslv", Language::Msl, Stage::Vertex}, {"mslf", Language::Msl, Stage::Fragment},
+                 {"spirvg", Language::Spirv, Stage::Geometry}, {"glslg", Language::Glsl, Stage::Geometry}}) {
     Target t = resolve({"-profile", c.name});
     ASSERT_NE(t.profile, nullptr) << c.name;
     EXPECT_EQ(t.profile->language, c.language) << c.name;
@@ -190,22 +191,63 @@ TEST(CgcProfiles, EachProfileHasItsLanguageAndStage) {
 }
 
 TEST(CgcProfiles, NvidiaProfilesAreRefusedWithTheList) {
-  for (const char* name : {"arbvp1", "vp40", "fp40", "gp4vp", "vs_3_0", "ps_3_0", "gp5tcp"}) {
+  for (const char* name : {"arbvp1", "vp40", "fp40", "gp4vp", "vs_3_0", "ps_3_0", "gp4gp", "gp5gp", "gs_4_0", "gp5tcp"}) {
     std::string e;
     resolve({"-profile", name}, TargetError::UnknownProfile, &e);
     EXPECT_NE(e.find(std::string("'") + name + "'"), std::string::npos) << e;
     EXPECT_NE(e.find("NVIDIA's hardware profiles"), std::string::npos) << e;
-    EXPECT_NE(e.find("spirvv, spirvf, glslv, glslf, hlslv, hlslf, mslv, mslf"), std::string::npos) << e;
+    EXPECT_NE(e.find("spirvv, spirvf, spirvg, glslv, glslf, glslg, hlslv, hlslf, mslv, mslf"), std::string::npos) << e;
   }
   std::string e;
   resolve({"-profile", "vp40"}, TargetError::UnknownProfile, &e);
   EXPECT_NE(e.find("for vertex programs use spirvv"), std::string::npos) << e;
   resolve({"-profile", "ps_3_0"}, TargetError::UnknownProfile, &e);
   EXPECT_NE(e.find("for fragment programs use spirvf"), std::string::npos) << e;
+  resolve({"-profile", "gp4gp"}, TargetError::UnknownProfile, &e);
+  EXPECT_NE(e.find("for geometry programs use spirvg or glslg"), std::string::npos) << e;
   resolve({"-profile", "gp5tcp"}, TargetError::UnknownProfile, &e);
-  EXPECT_NE(e.find("vertex and fragment programs only"), std::string::npos) << e;
+  EXPECT_NE(e.find("vertex, fragment and geometry programs only"), std::string::npos) << e;
   resolve({"-profile", "SPIRVV"}, TargetError::UnknownProfile, &e);
   EXPECT_NE(e.find("unknown profile 'SPIRVV'"), std::string::npos) << e;
+}
+
+// Geometry names SPIRV-Cross 2021.01 cannot write: said so, with the profiles that can.
+TEST(CgcProfiles, UnavailableGeometryProfilesSayWhy) {
+  std::string e;
+  resolve({"-profile", "hlslg"}, TargetError::UnknownProfile, &e);
+  EXPECT_NE(e.find("writes no HLSL geometry shaders"), std::string::npos) << e;
+  EXPECT_NE(e.find("use spirvg or glslg"), std::string::npos) << e;
+  resolve({"-profile", "mslg"}, TargetError::UnknownProfile, &e);
+  EXPECT_NE(e.find("Metal has no geometry stage"), std::string::npos) << e;
+}
+
+// gp4gp's and gp5gp's -po options: Vertices=N (1..1024), Invocations=N
+// (1..32) and the primitive words, for geometry profiles only.
+TEST(CgcProfiles, GeometryOptions) {
+  Target t = resolve({"-profile", "spirvg", "-po", "Vertices=12,Invocations=4,LINE_ADJ,POINT_OUT"});
+  EXPECT_EQ(t.geometryVertices, 12u);
+  EXPECT_EQ(t.geometryInvocations, 4u);
+  ASSERT_TRUE(t.geometryInput.has_value());
+  EXPECT_EQ(*t.geometryInput, InputPrimitive::LineAdj);
+  ASSERT_TRUE(t.geometryOutput.has_value());
+  EXPECT_EQ(*t.geometryOutput, OutputPrimitive::Point);
+  CompileOptions c = compileOptions(parse({"-profile", "spirvg", "-po", "Vertices=12", "x.cg"}),
+                                    resolve({"-profile", "spirvg", "-po", "Vertices=12"}));
+  EXPECT_EQ(c.stage, Stage::Geometry);
+  EXPECT_EQ(c.geometryVertices, 12u);
+  Target d = resolve({"-profile", "glslg"});
+  EXPECT_EQ(d.geometryVertices, 0u);  // counted from the program
+  EXPECT_EQ(d.geometryInvocations, 1u);
+  EXPECT_FALSE(d.geometryInput.has_value());
+  std::string e;
+  for (const char* bad : {"Vertices=0", "Vertices=1025", "Vertices=x", "Invocations=0", "Invocations=33"}) {
+    resolve({"-profile", "spirvg", "-po", bad}, TargetError::BadProfileOption, &e);
+    EXPECT_FALSE(e.empty()) << bad;
+  }
+  resolve({"-profile", "spirvv", "-po", "Vertices=3"}, TargetError::BadProfileOption, &e);
+  EXPECT_NE(e.find("applies only to geometry profiles"), std::string::npos) << e;
+  resolve({"-profile", "glslf", "-po", "TRIANGLE"}, TargetError::BadProfileOption, &e);
+  EXPECT_NE(e.find("applies only to geometry profiles"), std::string::npos) << e;
 }
 
 TEST(CgcProfiles, Defaults) {
