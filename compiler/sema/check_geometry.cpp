@@ -100,10 +100,9 @@ bool Checker::resolveGeometryCall(Expr* e) {
   for (size_t i = 0; i < e->operands.size(); ++i) {
     const Expr* a = e->operands[i].get();
     const SemanticSpec* sem = nullptr;
-    if (written != tu_.argumentSemantics.end() && i < written->second.size() && written->second[i].present())
-      sem = &written->second[i];
-    else
-      sem = carriedSemantic(a);
+    const bool carried =
+        written == tu_.argumentSemantics.end() || i >= written->second.size() || !written->second[i].present();
+    sem = carried ? carriedSemantic(a) : &written->second[i];
     const std::string which = "argument " + std::to_string(i + 1) + " of emitVertex";
     if (!sem) {
       diags_.report(DiagId::EmitArguments, a->loc,
@@ -121,7 +120,10 @@ bool Checker::resolveGeometryCall(Expr* e) {
       if (canonicalSemantic(before.semantic) == canonical)
         diags_.report(DiagId::EmitArguments, sem->loc, which + " repeats semantic " + canonical,
                       static_cast<uint32_t>(sem->text.size()));
-    call.args.push_back({std::string(sem->text), sem->loc, static_cast<uint32_t>(sem->text.size())});
+    // The suffix (TEXCOORD0.FLAT), else a carried semantic's variable's qualifier (`flat float4 c : COLOR`).
+    Interpolation how = sem->interpolation;
+    if (how == Interpolation::Default && carried && a->kind == ExprKind::Name) how = a->var->interpolation;
+    call.args.push_back({std::string(sem->text), sem->loc, static_cast<uint32_t>(sem->text.size()), how});
   }
   if (call.args.size() == e->operands.size()) emitCalls_.push_back(std::move(call));
   return true;
@@ -199,6 +201,7 @@ void Checker::placeEmittedOutputs(const std::set<const FunctionDecl*>& reached, 
         if (v.builtin == "PointSize" || v.builtin == "ClipDistance") v.type = types_.scalar(ScalarKind::Float);
         if (v.builtin == "PrimitiveId" || v.builtin == "Layer" || v.builtin == "ViewportIndex")
           v.type = types_.scalar(ScalarKind::Int);
+        v.interpolation = a.interpolation;
         v.loc = a.loc;
         found = static_cast<int>(iface.outputs.size());
         iface.outputs.push_back(std::move(v));
@@ -218,15 +221,15 @@ void Checker::finishGeometry(FunctionDecl* entry, EntryInterface& iface) {
   iface.outputPrimitive = geometryOutput_;
   iface.invocations = opts_.geometryInvocations;
   checkGeometryParameters(entry, iface);
+  // The functions the entry reaches: their emitVertex calls are the program's.
   std::set<const FunctionDecl*> reached = {entry};
-  std::vector<const FunctionDecl*> pending = {entry};
+  std::vector<FunctionDecl*> pending = {entry};
   while (!pending.empty()) {
-    const FunctionDecl* f = pending.back();
+    auto it = calls_.find(pending.back());
     pending.pop_back();
-    auto it = calls_.find(const_cast<FunctionDecl*>(f));
     if (it == calls_.end()) continue;
     for (const Call& c : it->second) {
-      const FunctionDecl* g = c.callee->definition ? c.callee->definition : c.callee;
+      FunctionDecl* g = c.callee->definition ? c.callee->definition : c.callee;
       if (reached.insert(g).second) pending.push_back(g);
     }
   }

@@ -126,6 +126,7 @@ class Checker {
     std::string semantic;  // as written, or the argument's variable's
     Loc loc;
     uint32_t length = 1;
+    Interpolation interpolation = Interpolation::Default;  // TEXCOORD0.FLAT, or the variable's `flat`
   };
   struct EmitCall {
     Expr* call;
