@@ -236,21 +236,22 @@ void Checker::finishGeometry(FunctionDecl* entry, EntryInterface& iface) {
   placeEmittedOutputs(reached, iface);
   const EmitCount n = countEmits(entry);
   const uint32_t limit = opts_.geometryVertices;
+  constexpr uint64_t kMost = 1024;  // the largest maxGeometryOutputVertices of Vulkan's drivers
   if (limit != 0 && n.least > limit) {
     diags_.report(DiagId::TooManyVertices, entry->loc,
                   "geometry entry '" + entry->name + "' emits " + std::to_string(n.least) +
                       " vertices, more than its maximum of " + std::to_string(limit) + " (-po Vertices=" +
                       std::to_string(limit) + ")",
                   static_cast<uint32_t>(entry->name.size()));
-  } else if (limit == 0 && n.most != UINT64_MAX && n.most > 1024) {
+  } else if (limit == 0 && n.least > kMost) {
     diags_.report(DiagId::TooManyVertices, entry->loc,
-                  "geometry entry '" + entry->name + "' emits up to " + std::to_string(n.most) +
-                      " vertices; Vulkan devices emit at most 1024 (a primitive's vertices past -po Vertices=N are "
-                      "discarded)",
+                  "geometry entry '" + entry->name + "' emits " + std::to_string(n.least) +
+                      " vertices; Vulkan devices emit at most " + std::to_string(kMost) + " an invocation",
                   static_cast<uint32_t>(entry->name.size()));
   }
+  // Past what any device emits, the bound found is no better than none.
   if (limit != 0) iface.maxVertices = limit;
-  else if (n.most != UINT64_MAX) iface.maxVertices = static_cast<uint32_t>(std::max<uint64_t>(n.most, 1));
+  else if (n.most <= kMost) iface.maxVertices = static_cast<uint32_t>(std::max<uint64_t>(n.most, 1));
   else iface.maxVertices = kMaxGeometryVertices;
 }
 

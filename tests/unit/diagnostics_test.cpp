@@ -80,7 +80,7 @@ const Case kCases[] = {
      "names no input primitive", Stage::Geometry},
     {"CV112", "TRIANGLE void main(AttribArray<float4> p : POSITION) {\n"
               "  for (int i = 0; i < 1025; i++) emitVertex(p[0] : POSITION);\n}\n", 1,
-     "emits up to 1025 vertices", Stage::Geometry},
+     "emits 1025 vertices; Vulkan devices emit at most 1024", Stage::Geometry},
     {"CV113", "TRIANGLE void main(AttribArray<float4> p : POSITION) {\n  float4 q = p[0];\n  emitVertex(q);\n}\n",
      3, "has no semantic", Stage::Geometry},
     {"CV114", "TRIANGLE void main(float4 p : POSITION) {\n  emitVertex(p : POSITION);\n}\n", 1,
