@@ -5,6 +5,7 @@
 // calls it reaches write, by semantic; and the vertices it emits.
 #include "sema/sema_impl.h"
 #include "sema/semantics.h"
+#include "sema/walk.h"
 
 namespace cgvk {
 
@@ -36,14 +37,31 @@ OutputPrimitive defaultOutput(InputPrimitive in) {
   }
 }
 
-// The semantic an argument of emitVertex carries without one written: that
-// of the variable it names (`float3 v : TEXCOORD1 = ...; emitVertex(v)`),
-// or of the AttribArray it indexes (`emitVertex(position[i])`).
-const SemanticSpec* carriedSemantic(const Expr* a) {
+// The semantic a value names directly: that of the varying variable it
+// names (`float3 v : TEXCOORD1 = ...`, an AttribArray passed whole) or of
+// the AttribArray it indexes (`position[i]`).
+const SemanticSpec* namedSemantic(const Expr* a) {
   const Expr* b = a->kind == ExprKind::Index ? a->operands[0].get() : a;
-  if (b->kind != ExprKind::Name || !b->var || !b->var->semantic.present()) return nullptr;
+  if (b->kind != ExprKind::Name || !b->var || !b->var->semantic.present() || b->var->isUniform) return nullptr;
   if (a != b && !isAttribArray(b->var)) return nullptr;
   return &b->var->semantic;
+}
+
+// The semantic an argument of emitVertex carries without one written: the
+// one it names, else the one semantic of the varyings it is computed from
+// (`position[i] / position[i].w` is POSITION), where they have one alone.
+const SemanticSpec* carriedSemantic(const Expr* a) {
+  if (const SemanticSpec* s = namedSemantic(a)) return s;
+  const SemanticSpec* only = nullptr;
+  bool several = false;
+  forEachExpr(a, [&](const Expr* e) {
+    const SemanticSpec* s = namedSemantic(e);
+    if (!s) return true;
+    if (only && canonicalSemantic(only->text) != canonicalSemantic(s->text)) several = true;
+    if (!only) only = s;
+    return false;
+  });
+  return several ? nullptr : only;
 }
 
 bool perPrimitiveBuiltin(const std::string& builtin) { return builtin == "PrimitiveId" || builtin == "InvocationId"; }
@@ -106,7 +124,11 @@ bool Checker::resolveGeometryCall(Expr* e) {
     const std::string which = "argument " + std::to_string(i + 1) + " of emitVertex";
     if (!sem) {
       diags_.report(DiagId::EmitArguments, a->loc,
-                    which + " has no semantic; write it after the value (emitVertex(v : TEXCOORD0))", a->length);
+                    which + " has no semantic; write it after the value (emitVertex(v : TEXCOORD0))" +
+                        (a->kind == ExprKind::Name || a->kind == ExprKind::Index
+                             ? ""
+                             : " (it is computed from no varying of one semantic)"),
+                    a->length);
       continue;
     }
     const Type* t = a->type;
