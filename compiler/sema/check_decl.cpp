@@ -320,7 +320,6 @@ constexpr ProfileWord kProfileWords[] = {
 #undef UNAVAILABLE_PROFILE
     {"vs", WordStage::Vertex, 1},   {"vs_1", WordStage::Vertex, 1},   {"vs_2", WordStage::Vertex, 1},
     {"ps", WordStage::Fragment, 1}, {"ps_1", WordStage::Fragment, 1}, {"ps_2", WordStage::Fragment, 1},
-    {"gs", WordStage::Geometry, 1},
 };
 // gp4gp's primitive qualifiers and gp5's tessellation attributes: the
 // function is another stage's program.
