@@ -87,7 +87,10 @@ CompileResult compilePhases(std::string_view source, std::string_view fileName, 
   bool syntaxErrors = s.diags.hasErrors();
 
   TypeTable types;
-  SemaOptions sema{options.entry, options.stage, !options.noEntry && !syntaxErrors};
+  SemaOptions sema;
+  sema.entry = options.entry;
+  sema.stage = options.stage;
+  sema.checkEntry = !options.noEntry && !syntaxErrors;
   sema.geometryVertices = options.geometryVertices;
   sema.geometryInvocations = options.geometryInvocations;
   sema.geometryInput = options.geometryInput;

@@ -408,7 +408,9 @@ std::vector<uint32_t> lowered(const std::string& source, const char* entry, bool
   PreprocessResult pp = preprocess(sm, id, {}, diags);
   std::unique_ptr<TranslationUnit> tu = parse(pp.tokens, diags);
   TypeTable types;
-  std::unique_ptr<EntryInterface> iface = check(*tu, types, {entry, Stage::Vertex, true}, diags);
+  SemaOptions sema;
+  sema.entry = entry;
+  std::unique_ptr<EntryInterface> iface = check(*tu, types, sema, diags);
   if (!iface || diags.hasErrors()) return {};
   LowerOptions options;
   options.inlineCalls = inlineCalls;
