@@ -59,7 +59,8 @@ Sampling samplingNamed(const std::string& name, const json& j) {
 struct RenderArgs {
   std::string vertexFile, fragmentFile, job, png, pixels, device;
   std::string fragmentSpirv, fragmentReflect, rewritten;  // --fragment-spirv, --fragment-reflect, --rewritten
-  std::string vertexEntry = "main", fragmentEntry = "main";
+  std::string geometryFile, geometrySpirv, geometryReflect;  // --geometry, --geometry-spirv, --geometry-reflect
+  std::string vertexEntry = "main", fragmentEntry = "main", geometryEntry = "main";
   uint32_t width = 256, height = 256;
   int level = 1;  // -O0 .. -O3, for both programs
   bool validation = false;
@@ -82,6 +83,10 @@ RenderArgs parse(const std::vector<std::string_view>& args) {
     if (a == "-entry" || a == "--entry") r.vertexEntry = next(i);
     else if (a == "-fentry" || a == "--fentry") r.fragmentEntry = next(i);
     else if (a == "--fragment") r.fragmentFile = next(i);
+    else if (a == "-gentry" || a == "--gentry") r.geometryEntry = next(i);
+    else if (a == "--geometry") r.geometryFile = next(i);
+    else if (a == "--geometry-spirv") r.geometrySpirv = next(i);
+    else if (a == "--geometry-reflect") r.geometryReflect = next(i);
     else if (a == "--fragment-spirv") r.fragmentSpirv = next(i);
     else if (a == "--fragment-reflect") r.fragmentReflect = next(i);
     else if (a == "--rewritten") r.rewritten = next(i);
@@ -122,6 +127,10 @@ RenderArgs parse(const std::vector<std::string_view>& args) {
     throw Usage{"rendering needs one fragment program: --fragment F.cg or --fragment-spirv F.spv"};
   if ((!r.fragmentReflect.empty() || !r.rewritten.empty()) && r.fragmentSpirv.empty())
     throw Usage{std::string(r.rewritten.empty() ? "--fragment-reflect" : "--rewritten") + " goes with --fragment-spirv"};
+  if (!r.geometryFile.empty() && !r.geometrySpirv.empty())
+    throw Usage{"one geometry program: --geometry G.cg or --geometry-spirv G.spv, not both"};
+  if (!r.geometryReflect.empty() && r.geometrySpirv.empty())
+    throw Usage{"--geometry-reflect goes with --geometry-spirv"};
   if (r.job.empty()) throw Usage{"no job given (--job JOB.json)"};
   if (r.png.empty() && r.pixels.empty()) throw Usage{"rendering needs --png OUT.png or --pixels OUT.json"};
   return r;
@@ -143,19 +152,23 @@ void savePixels(const Image& image, const std::string& path) {
 }
 
 Primitive primitiveNamed(const json& j) {
-  if (!j.is_string()) throw JobError("'primitive' expects \"triangles\", \"points\" or \"lines\"");
+  constexpr const char* kExpects =
+      "'primitive' expects \"triangles\", \"points\", \"lines\", \"lines_adjacency\" or \"triangles_adjacency\"";
+  if (!j.is_string()) throw JobError(kExpects);
   std::string s = j.get<std::string>();
   if (s == "triangles") return Primitive::Triangles;
   if (s == "points") return Primitive::Points;
   if (s == "lines") return Primitive::Lines;
-  throw JobError("'primitive' expects \"triangles\", \"points\" or \"lines\", got \"" + s + "\"");
+  if (s == "lines_adjacency") return Primitive::LinesAdjacency;
+  if (s == "triangles_adjacency") return Primitive::TrianglesAdjacency;
+  throw JobError(std::string(kExpects) + ", got \"" + s + "\"");
 }
 
 }  // namespace
 
 bool wantsRender(const std::vector<std::string_view>& args) {
   for (std::string_view a : args)
-    if (a == "--fragment" || a == "--fragment-spirv") return true;
+    if (a == "--fragment" || a == "--fragment-spirv" || a == "--geometry" || a == "--geometry-spirv") return true;
   return false;
 }
 
@@ -167,38 +180,50 @@ int renderMain(const std::vector<std::string_view>& argv) {
     std::cerr << "cgvk-run: " << e.message << "\n";
     return kExitUsage;
   }
-  CompileOptions vo, fo;
+  CompileOptions vo, fo, go;
   vo.entry = args.vertexEntry;
   fo.entry = args.fragmentEntry;
-  vo.optimizationLevel = fo.optimizationLevel = args.level;
+  go.entry = args.geometryEntry;
+  vo.optimizationLevel = fo.optimizationLevel = go.optimizationLevel = args.level;
   fo.stage = Stage::Fragment;
-  vo.defines = fo.defines = args.defines;
-  vo.includeDirs = fo.includeDirs = args.includeDirs;
+  go.stage = Stage::Geometry;
+  vo.defines = fo.defines = go.defines = args.defines;
+  vo.includeDirs = fo.includeDirs = go.includeDirs = args.includeDirs;
+  const bool hasGeometry = !args.geometryFile.empty() || !args.geometrySpirv.empty();
   CompileResult v = compileFile(args.vertexFile, vo);
-  CompileResult f;
+  CompileResult g, f;
+  try {
+    if (!args.geometryFile.empty()) g = compileFile(args.geometryFile, go);
+    else if (!args.geometrySpirv.empty()) g = geometryModule(args.geometrySpirv, args.geometryReflect);
+  } catch (const Error& e) {
+    std::cerr << "cgvk-run: " << e.what() << "\n";
+    return kExitUsage;
+  }
   if (args.fragmentSpirv.empty()) {
     f = compileFile(args.fragmentFile, fo);
-  } else if (v.ok()) {
+  } else if (v.ok() && (!hasGeometry || g.ok())) {
     try {
-      f = fragmentModule(args.fragmentSpirv, args.fragmentReflect, v.reflection);  // job/spirv_module.h
+      // Its inputs move to the locations of what the stage before it writes.
+      f = fragmentModule(args.fragmentSpirv, args.fragmentReflect, hasGeometry ? g.reflection : v.reflection);
       if (!args.rewritten.empty()) writeSpirv(args.rewritten, f.spirv);
     } catch (const Error& e) {
       std::cerr << "cgvk-run: " << e.what() << "\n";
       return kExitUsage;
     }
   }
-  for (const CompileResult* r : {&v, &f})
+  for (const CompileResult* r : {&v, &g, &f})
     if (!r->diagnostics.empty()) std::cerr << renderDiagnostics(r->diagnostics, DiagnosticFormat::Cgc);
-  if (!v.ok() || !f.ok()) return kExitCompile;
+  if (!v.ok() || !f.ok() || (hasGeometry && !g.ok())) return kExitCompile;
 
-  // The job's uniforms may belong to either program: check them against
-  // a reflection holding both programs' uniform leaves.
+  // The job's uniforms may belong to any of the programs: check them
+  // against a reflection holding all their uniform leaves.
   Reflection both = v.reflection;
-  for (const UniformMember& m : f.reflection.uniforms) {
-    bool dup = false;
-    for (const UniformMember& u : both.uniforms) dup = dup || u.path == m.path;
-    if (!dup) both.uniforms.push_back(m);
-  }
+  for (const CompileResult* other : {&f, &g})
+    for (const UniformMember& m : other->reflection.uniforms) {
+      bool dup = false;
+      for (const UniformMember& u : both.uniforms) dup = dup || u.path == m.path;
+      if (!dup) both.uniforms.push_back(m);
+    }
   Job job;
   Primitive primitive = Primitive::Triangles;
   std::vector<uint32_t> indices;
@@ -274,7 +299,8 @@ int renderMain(const std::vector<std::string_view>& argv) {
     auto device = Device::create(d);
     RenderOptions options;
     if (!args.pixels.empty()) options.color = ColorFormat::RGBA32F;  // the values themselves, for --pixels
-    auto program = RenderProgram::fromCompiled(device, std::move(v), std::move(f), options);
+    auto program = hasGeometry ? RenderProgram::fromCompiled(device, std::move(v), std::move(g), std::move(f), options)
+                               : RenderProgram::fromCompiled(device, std::move(v), std::move(f), options);
     for (const UniformValue& u : job.uniforms) {
       if (u.unsignedInts) program->setUniform(u.path, asUnsigned(u.ints));
       else if (u.integers) program->setUniform(u.path, std::span<const int32_t>(u.ints));

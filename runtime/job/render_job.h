@@ -3,13 +3,18 @@
 //
 //   cgvk-run V.cg -entry VNAME --fragment F.cg -fentry FNAME --job JOB.json --png OUT.png --size WxH
 //
+// With --geometry G.cg -gentry GNAME (or --geometry-spirv G.spv
+// [--geometry-reflect G.json]) a geometry program runs between them; the
+// job's primitive is then the one it reads.
+//
 // With --pixels OUT.json (instead of or beside --png) the target holds
 // 32-bit floats and every pixel is written as JSON: {"width", "height",
 // "pixels": [[r, g, b, a], ...]}, top row first; the conformance suite's
 // fragment tests compare those values with host references.
 //
 // The job is cgvk-run's (uniforms of either program, inputs, vertexCount)
-// plus "primitive" ("triangles", "points", "lines"; default triangles),
+// plus "primitive" ("triangles", "points", "lines", "lines_adjacency",
+// "triangles_adjacency"; default triangles),
 // "indices" (a list of vertex indices), "textures" (sampler name -> image
 // file, PNG or BMP, relative to the job's folder) and "clear" (RGBA,
 // default transparent black).
@@ -27,7 +32,7 @@ inline std::optional<int> optimizationLevel(std::string_view a) {
   return std::nullopt;
 }
 
-// Whether the command line asks for rendering (it names --fragment).
+// Whether the command line asks for rendering (it names --fragment or --geometry).
 bool wantsRender(const std::vector<std::string_view>& args);
 
 // Runs the rendering path; returns cgvk-run's exit status.

@@ -156,7 +156,8 @@ Reflection readReflection(const std::string& path) {
     if (!doc.is_object()) throw Error("a reflection is a JSON object");
     Reflection r;
     r.entry = doc.value("entry", "");
-    r.stage = doc.value("stage", "vertex") == "fragment" ? Stage::Fragment : Stage::Vertex;
+    const std::string stage = doc.value("stage", "vertex");
+    r.stage = stage == "fragment" ? Stage::Fragment : stage == "geometry" ? Stage::Geometry : Stage::Vertex;
     if (doc.contains("inputs")) r.inputs = varyingsOf(doc["inputs"], "inputs");
     if (doc.contains("outputs")) r.outputs = varyingsOf(doc["outputs"], "outputs");
     if (doc.contains("buffers") && !(doc["buffers"].is_array() && doc["buffers"].empty()))
@@ -235,6 +236,8 @@ CompileResult readExternal(const std::string& spirvPath, const std::string& refl
   Reflection given;
   if (!reflectPath.empty()) given = readReflection(reflectPath);
   result.reflection = reflectExternal(result.spirv, reflectPath.empty() ? nullptr : &given);
+  if (result.reflection.stage != stage && result.reflection.stage == Stage::Geometry)
+    throw Error(spirvPath + ": the module's entry point is a geometry shader; draw it with --geometry-spirv");
   if (result.reflection.stage != stage) throw Error(spirvPath + ": " + refusal);
   return result;
 }
@@ -247,6 +250,11 @@ CompileResult captureModule(const std::string& spirvPath, const std::string& ref
                                       "(draw fragment modules with --fragment-spirv)");
   result.spirv = program::addCapture(result.spirv, result.reflection);
   return result;
+}
+
+CompileResult geometryModule(const std::string& spirvPath, const std::string& reflectPath) {
+  return readExternal(spirvPath, reflectPath, Stage::Geometry,
+                      "the module's entry point is not a geometry shader; --geometry-spirv draws geometry modules");
 }
 
 CompileResult fragmentModule(const std::string& spirvPath, const std::string& reflectPath, const Reflection& vertex) {

@@ -39,8 +39,13 @@ Reflection reflectExternal(const std::vector<uint32_t>& words, const Reflection*
 // (as reflectExternal) and its outputs captured by transform feedback.
 CompileResult captureModule(const std::string& spirvPath, const std::string& reflectPath);
 
+// A geometry module (--geometry-spirv) as it is, with its reflection (as
+// reflectExternal): its varyings must be at the locations of Cg's semantics
+// (a module cgc made, say), since the renderer links by location.
+CompileResult geometryModule(const std::string& spirvPath, const std::string& reflectPath);
+
 // A fragment module ready for RenderProgram::fromCompiled beside a vertex
-// program with reflection `vertex`: its reflection (as reflectExternal),
+// (or geometry) program with reflection `vertex`: its reflection (as reflectExternal),
 // each input with a semantic moved to the location of the vertex output of
 // that semantic (another compiler numbers them its own way), each COLORn
 // output at location n, and no UserSemantic decorations. An input no vertex output has stays where it is,

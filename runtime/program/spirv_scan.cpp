@@ -36,6 +36,7 @@ struct Module {
   uint32_t model = ~0u, entryId = 0;
   std::string entryName;
   std::set<uint32_t> interface;
+  std::map<uint32_t, uint32_t> modes;  // the entry's execution modes -> their first operand (0 if none)
 };
 
 Module gather(const std::vector<uint32_t>& w) {
@@ -47,7 +48,8 @@ Module gather(const std::vector<uint32_t>& w) {
     switch (in.op()) {
       case spv::OpEntryPoint:
         if (!haveEntry && n >= 4 &&
-            (in.word(1) == spv::ExecutionModelVertex || in.word(1) == spv::ExecutionModelFragment)) {
+            (in.word(1) == spv::ExecutionModelVertex || in.word(1) == spv::ExecutionModelFragment ||
+             in.word(1) == spv::ExecutionModelGeometry)) {
           haveEntry = true;
           m.model = in.word(1);
           m.entryId = in.word(2);
@@ -55,6 +57,9 @@ Module gather(const std::vector<uint32_t>& w) {
           m.entryName = in.string(3, &first);
           for (uint32_t k = first; k < n; ++k) m.interface.insert(in.word(k));
         }
+        break;
+      case spv::OpExecutionMode:
+        if (n >= 3) m.modes[in.word(2)] = n >= 4 ? in.word(3) : 0;  // one entry: cgvk's modules have one
         break;
       case spv::OpName:
         if (n >= 3) m.names[in.word(1)] = in.string(2);
@@ -89,7 +94,7 @@ Module gather(const std::vector<uint32_t>& w) {
         }
     }
   });
-  if (!haveEntry) throw Error("the SPIR-V module has no vertex or fragment entry point");
+  if (!haveEntry) throw Error("the SPIR-V module has no vertex, fragment or geometry entry point");
   return m;
 }
 
@@ -246,7 +251,14 @@ std::vector<Varying> varyings(const Module& m, uint32_t storage, Stage stage) {
     }
     std::optional<uint32_t> b = decoration(m, var.id, spv::DecorationBuiltIn);
     if (b && !builtinName(*b)) continue;  // VertexIndex and the like
-    Varying v = varyingOf(m, var.pointee, name, what);
+    // A geometry program's per-vertex input: an array of the primitive's vertices.
+    uint32_t valueTypeId = var.pointee, vertices = 0;
+    if (use == SemanticUse::GeometryIn && t[0] == spv::OpTypeArray && t.size() == 3 && m.constants.count(t[2])) {
+      valueTypeId = t[1];
+      vertices = m.constants.at(t[2]);
+    }
+    Varying v = varyingOf(m, valueTypeId, name, what);
+    v.vertices = vertices;
     if (b) {
       v.builtin = builtinName(*b);
       v.semantic = builtinSemantic(v.builtin, use);
@@ -293,10 +305,32 @@ ModuleFacts scanModule(const std::vector<uint32_t>& words) {
   return facts;
 }
 
+// A Geometry entry's primitives, OutputVertices and Invocations.
+void readGeometryModes(const Module& m, Reflection& r) {
+  auto has = [&](spv::ExecutionMode mode) { return m.modes.count(uint32_t(mode)) > 0; };
+  if (has(spv::ExecutionModeInputPoints)) r.inputPrimitive = InputPrimitive::Point;
+  else if (has(spv::ExecutionModeInputLines)) r.inputPrimitive = InputPrimitive::Line;
+  else if (has(spv::ExecutionModeInputLinesAdjacency)) r.inputPrimitive = InputPrimitive::LineAdj;
+  else if (has(spv::ExecutionModeTriangles)) r.inputPrimitive = InputPrimitive::Triangle;
+  else if (has(spv::ExecutionModeInputTrianglesAdjacency)) r.inputPrimitive = InputPrimitive::TriangleAdj;
+  else throw Error("the geometry entry point declares no input primitive (InputPoints .. InputTrianglesAdjacency)");
+  if (has(spv::ExecutionModeOutputPoints)) r.outputPrimitive = OutputPrimitive::Point;
+  else if (has(spv::ExecutionModeOutputLineStrip)) r.outputPrimitive = OutputPrimitive::Line;
+  else if (has(spv::ExecutionModeOutputTriangleStrip)) r.outputPrimitive = OutputPrimitive::Triangle;
+  else throw Error("the geometry entry point declares no output primitive (OutputPoints, OutputLineStrip, "
+                   "OutputTriangleStrip)");
+  if (!has(spv::ExecutionModeOutputVertices)) throw Error("the geometry entry point declares no OutputVertices");
+  r.maxVertices = m.modes.at(uint32_t(spv::ExecutionModeOutputVertices));
+  r.invocations = has(spv::ExecutionModeInvocations) ? m.modes.at(uint32_t(spv::ExecutionModeInvocations)) : 1;
+}
+
 Reflection reflectModule(const std::vector<uint32_t>& words) {
   Module m = gather(words);
   Reflection r;
-  r.stage = m.model == spv::ExecutionModelVertex ? Stage::Vertex : Stage::Fragment;
+  r.stage = m.model == spv::ExecutionModelVertex     ? Stage::Vertex
+            : m.model == spv::ExecutionModelGeometry ? Stage::Geometry
+                                                     : Stage::Fragment;
+  if (r.stage == Stage::Geometry) readGeometryModes(m, r);
   r.entry = m.entryName;
   r.inputs = varyings(m, spv::StorageClassInput, r.stage);
   r.outputs = varyings(m, spv::StorageClassOutput, r.stage);

@@ -28,8 +28,11 @@ struct ModuleFacts {
 // entry point.
 ModuleFacts scanModule(const std::vector<uint32_t>& words);
 
-// The interface of a module's first vertex or fragment entry point, read
-// from its names and decorations (SPIR-V 1.6, 2.16 and 3.20):
+// The interface of a module's first vertex, fragment or geometry entry
+// point, read from its names and decorations (SPIR-V 1.6, 2.16 and 3.20);
+// a geometry entry's Input arrays are its AttribArray inputs (the element
+// type, `vertices` the array's length), and its execution modes give the
+// primitives, maxVertices and invocations:
 // - varyings: Location or BuiltIn, the variable's OpName as name, and as
 //   semantic the HLSL semantic string (SPV_GOOGLE_hlsl_functionality1's
 //   UserSemantic, canonically spelled) if present, else the one the

@@ -9,44 +9,82 @@ namespace {
 
 bool isFloatLike(ScalarKind k) { return k == ScalarKind::Float || k == ScalarKind::Half || k == ScalarKind::Fixed; }
 
-}  // namespace
+bool writesPosition(const Reflection& r) {
+  for (const Varying& o : r.outputs)
+    if (o.builtin == "Position") return true;
+  return false;
+}
 
-void checkLink(const Reflection& vertex, const Reflection& fragment) {
-  if (vertex.stage != Stage::Vertex) throw Error("the first program of a render pair must be a vertex program");
-  if (fragment.stage != Stage::Fragment)
-    throw Error("the second program of a render pair must be a fragment program (compile it with Stage::Fragment)");
-  if (vertex.captureStride != 0 || vertex.computeLocalSize != 0)
-    throw Error("the vertex program was compiled for capture or compute; render with VertexOutputMode::Graphics");
-  bool position = false;
-  for (const Varying& o : vertex.outputs) position = position || o.builtin == "Position";
-  if (!position) throw Error("the vertex program writes no POSITION, so nothing can be rasterized");
-
-  for (const Varying& in : fragment.inputs) {
-    if (in.location < 0) continue;  // WPOS, FACE: built-ins the rasterizer provides
+// Every input of `consumer` with a location finds an output of `producer`
+// there of the same scalar kind and shape. `narrowOnly`: an input wider
+// than its output is an error (between vertex and geometry stages Vulkan
+// fills no missing components).
+void checkVaryings(const Reflection& producer, const std::string& producerName, const std::vector<Varying>& inputs,
+                   const std::string& consumerName, bool narrowOnly) {
+  for (const Varying& in : inputs) {
+    if (in.location < 0) continue;  // WPOS, FACE, PRIMITIVEID: built-ins the pipeline provides
     const Varying* match = nullptr;
-    for (const Varying& o : vertex.outputs) match = o.location == in.location ? &o : match;
+    for (const Varying& o : producer.outputs) match = o.location == in.location ? &o : match;
     if (!match)
-      throw Error("fragment input " + program::describeVarying(in) + " has no vertex output with semantic " +
-                  in.semantic + " (location " + std::to_string(in.location) + "); the vertex program writes " +
-                  program::describeVaryings(vertex.outputs));
+      throw Error(consumerName + " input " + program::describeVarying(in) + " has no " + producerName +
+                  " output with semantic " + in.semantic + " (location " + std::to_string(in.location) + "); the " +
+                  producerName + " program writes " + program::describeVaryings(producer.outputs));
     if (isFloatLike(match->type.scalar) != isFloatLike(in.type.scalar) ||
         (!isFloatLike(in.type.scalar) && match->type.scalar != in.type.scalar))
-      throw Error("fragment input " + program::describeVarying(in) + " and vertex output " +
+      throw Error(consumerName + " input " + program::describeVarying(in) + " and " + producerName + " output " +
                   program::describeVarying(*match) + " differ in scalar type");
     // A vector may be wider or narrower than what is written: the missing
     // components read (0, 0, 0, 1) as in OpenGL (4.6, 11.1.2.1), and the
     // extra ones are dropped (Vulkan 1.3, 15.1.3). Matrices match whole.
     if (match->type.matrix != in.type.matrix ||
         (in.type.matrix && (match->type.rows != in.type.rows || match->type.columns != in.type.columns)))
-      throw Error("fragment input " + program::describeVarying(in) + " and vertex output " +
+      throw Error(consumerName + " input " + program::describeVarying(in) + " and " + producerName + " output " +
                   program::describeVarying(*match) + " differ in shape: a matrix varying links only to a matrix "
                   "of the same size");
+    if (narrowOnly && !in.type.matrix && in.type.components() > match->type.components())
+      throw Error(consumerName + " input " + program::describeVarying(in) + " is wider than " + producerName +
+                  " output " + program::describeVarying(*match) + "; a geometry program's inputs read no more "
+                  "components than the vertex program writes");
   }
+}
+
+void checkVertex(const Reflection& vertex) {
+  if (vertex.stage != Stage::Vertex) throw Error("the first program of a render pair must be a vertex program");
+  if (vertex.captureStride != 0 || vertex.computeLocalSize != 0)
+    throw Error("the vertex program was compiled for capture or compute; render with VertexOutputMode::Graphics");
+}
+
+void checkFragment(const Reflection& fragment, const std::string& producerName, const Reflection& producer) {
+  if (fragment.stage != Stage::Fragment)
+    throw Error("the last program of a render pair must be a fragment program (compile it with Stage::Fragment)");
+  checkVaryings(producer, producerName, fragment.inputs, "fragment", false);
   for (const Varying& o : fragment.outputs) {
     if (o.location > 0)
       throw Error("fragment output " + program::describeVarying(o) +
                   ": the renderer has one colour target, so only COLOR0 (and DEPTH) are drawn");
   }
+}
+
+}  // namespace
+
+void checkLink(const Reflection& vertex, const Reflection& fragment) {
+  checkVertex(vertex);
+  if (!writesPosition(vertex)) throw Error("the vertex program writes no POSITION, so nothing can be rasterized");
+  checkFragment(fragment, "vertex", vertex);
+}
+
+void checkLink(const Reflection& vertex, const Reflection& geometry, const Reflection& fragment) {
+  checkVertex(vertex);
+  if (geometry.stage != Stage::Geometry)
+    throw Error("the middle program of a render triple must be a geometry program (compile it with Stage::Geometry)");
+  for (const Varying& in : geometry.inputs)
+    if (in.builtin == "Position" && !writesPosition(vertex))
+      throw Error("geometry input " + program::describeVarying(in) + " reads POSITION, which the vertex program "
+                  "does not write");
+  checkVaryings(vertex, "vertex", geometry.inputs, "geometry", true);
+  if (!writesPosition(geometry))
+    throw Error("the geometry program emits no POSITION, so nothing can be rasterized");
+  checkFragment(fragment, "geometry", geometry);
 }
 
 }  // namespace cgvk::render

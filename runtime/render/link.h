@@ -12,5 +12,9 @@ namespace cgvk::render {
 // fills what a wider input misses) or matrices of one size. Throws
 // cgvk::Error naming the first fragment input that does not.
 void checkLink(const Reflection& vertex, const Reflection& fragment);
+// With a geometry program between them: its AttribArray inputs link to the
+// vertex outputs the same way (none wider than what is written), and the
+// fragment inputs to what it emits.
+void checkLink(const Reflection& vertex, const Reflection& geometry, const Reflection& fragment);
 
 }  // namespace cgvk::render

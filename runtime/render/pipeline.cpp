@@ -20,6 +20,8 @@ VkPrimitiveTopology topology(Primitive p) {
   switch (p) {
     case Primitive::Points: return VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
     case Primitive::Lines: return VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+    case Primitive::LinesAdjacency: return VK_PRIMITIVE_TOPOLOGY_LINE_LIST_WITH_ADJACENCY;
+    case Primitive::TrianglesAdjacency: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY;
     default: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   }
 }
@@ -89,11 +91,12 @@ RenderPipelines::RenderPipelines(vk::VulkanDevice& device, const RenderApi& api,
     }
     vk::check(vk.vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
     vertexModule_ = makeModule(vk, dev, *desc_.vertexSpirv);
-    // Vulkan leaves the components of a fragment input that the vertex
-    // stage does not write undefined; OpenGL reads them as (0, 0, 0, 1).
+    if (desc_.geometrySpirv) geometryModule_ = makeModule(vk, dev, *desc_.geometrySpirv);
+    // Vulkan leaves the components of a fragment input that the stage
+    // before it does not write undefined; OpenGL reads them as (0, 0, 0, 1).
+    const std::vector<uint32_t>& before = desc_.geometrySpirv ? *desc_.geometrySpirv : *desc_.vertexSpirv;
     fragmentModule_ = makeModule(
-        vk, dev,
-        fitFragmentInputs(*desc_.fragmentSpirv, interfaceComponents(*desc_.vertexSpirv, spv::StorageClassOutput)));
+        vk, dev, fitFragmentInputs(*desc_.fragmentSpirv, interfaceComponents(before, spv::StorageClassOutput)));
     // The optimizer may have removed inputs the reflection lists; an
     // attribute for one of them draws the validation layer's warning.
     for (auto [location, components] : interfaceComponents(*desc_.vertexSpirv, spv::StorageClassInput))
@@ -113,10 +116,11 @@ void RenderPipelines::destroy() noexcept {
   }
   if (vertexModule_) vk.vkDestroyShaderModule(dev, vertexModule_, nullptr);
   if (fragmentModule_) vk.vkDestroyShaderModule(dev, fragmentModule_, nullptr);
+  if (geometryModule_) vk.vkDestroyShaderModule(dev, geometryModule_, nullptr);
   if (layout_) vk.vkDestroyPipelineLayout(dev, layout_, nullptr);
   if (pool_) vk.vkDestroyDescriptorPool(dev, pool_, nullptr);
   for (VkDescriptorSetLayout l : setLayouts_) vk.vkDestroyDescriptorSetLayout(dev, l, nullptr);
-  vertexModule_ = fragmentModule_ = VK_NULL_HANDLE;
+  vertexModule_ = fragmentModule_ = geometryModule_ = VK_NULL_HANDLE;
   layout_ = VK_NULL_HANDLE;
   pool_ = VK_NULL_HANDLE;
   setLayouts_.clear();
@@ -149,14 +153,17 @@ void RenderPipelines::bindTexture(uint32_t set, uint32_t binding, VkImageView vi
 VkPipeline RenderPipelines::pipeline(Primitive primitive) {
   VkPipeline& slot = pipelines_[size_t(primitive)];
   if (slot) return slot;
-  VkPipelineShaderStageCreateInfo stages[2]{};
-  stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+  VkPipelineShaderStageCreateInfo stages[3]{};
+  stages[0].sType = stages[1].sType = stages[2].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
   stages[0].module = vertexModule_;
   stages[0].pName = desc_.vertexEntry.c_str();
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fragmentModule_;
   stages[1].pName = desc_.fragmentEntry.c_str();
+  stages[2].stage = VK_SHADER_STAGE_GEOMETRY_BIT;
+  stages[2].module = geometryModule_;
+  stages[2].pName = desc_.geometryEntry.c_str();
 
   std::vector<VkVertexInputBindingDescription> bindings;
   std::vector<VkVertexInputAttributeDescription> attributes;
@@ -236,7 +243,7 @@ VkPipeline RenderPipelines::pipeline(Primitive primitive) {
   VkGraphicsPipelineCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
   info.pNext = &rendering;
-  info.stageCount = 2;
+  info.stageCount = geometryModule_ ? 3 : 2;
   info.pStages = stages;
   info.pVertexInputState = &vertexInput;
   info.pInputAssemblyState = &assembly;

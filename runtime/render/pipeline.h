@@ -31,8 +31,9 @@ struct AttributeDesc {
 struct PipelineDesc {
   const std::vector<uint32_t>* vertexSpirv = nullptr;
   const std::vector<uint32_t>* fragmentSpirv = nullptr;
-  std::string vertexEntry, fragmentEntry;
-  std::vector<SetDesc> sets;  // set 0: vertex, set 1: fragment
+  const std::vector<uint32_t>* geometrySpirv = nullptr;  // null: no geometry stage
+  std::string vertexEntry, fragmentEntry, geometryEntry;
+  std::vector<SetDesc> sets;  // set 0: vertex, set 1: fragment, set 2: geometry
   // Attribute i reads vertex buffer binding i; one at a location the vertex
   // module does not declare (the optimizer removed it) is left out.
   std::vector<AttributeDesc> attributes;
@@ -82,8 +83,8 @@ class RenderPipelines {
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   std::vector<VkDescriptorSet> sets_;
-  VkShaderModule vertexModule_ = VK_NULL_HANDLE, fragmentModule_ = VK_NULL_HANDLE;
-  std::array<VkPipeline, 3> pipelines_{};  // by Primitive
+  VkShaderModule vertexModule_ = VK_NULL_HANDLE, fragmentModule_ = VK_NULL_HANDLE, geometryModule_ = VK_NULL_HANDLE;
+  std::array<VkPipeline, 5> pipelines_{};  // by Primitive
   std::set<uint32_t> vertexInputs_;  // locations the vertex module declares as inputs
 };
 

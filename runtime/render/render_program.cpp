@@ -1,11 +1,13 @@
-// RenderProgram over Vulkan: a vertex and a fragment module linked by
-// varying location, drawn with dynamic rendering into offscreen targets and
-// read back. The vertex program's descriptors stay in set 0; the fragment
-// program's move to set 1 (both are compiled to set 0).
+// RenderProgram over Vulkan: a vertex and a fragment module (and a geometry
+// module between them) linked by varying location, drawn with dynamic
+// rendering into offscreen targets and read back. The vertex program's
+// descriptors stay in set 0; the fragment program's move to set 1 and the
+// geometry program's to set 2 (all are compiled to set 0).
 #include <type_traits>
 #include <cstring>
 #include <map>
 #include <set>
+#include <span>
 
 #include "cgvk/render.h"
 #include "program/spirv_scan.h"
@@ -25,6 +27,38 @@ using program::describeVarying;
 using program::describeVaryings;
 
 constexpr uint32_t kFragmentSet = 1;
+constexpr uint32_t kGeometrySet = 2;
+
+// The stage each input primitive of a geometry program is drawn with.
+Primitive drawnPrimitive(InputPrimitive p) {
+  switch (p) {
+    case InputPrimitive::Point: return Primitive::Points;
+    case InputPrimitive::Line: return Primitive::Lines;
+    case InputPrimitive::LineAdj: return Primitive::LinesAdjacency;
+    case InputPrimitive::TriangleAdj: return Primitive::TrianglesAdjacency;
+    case InputPrimitive::Triangle: break;
+  }
+  return Primitive::Triangles;
+}
+
+const char* primitiveWord(Primitive p) {
+  switch (p) {
+    case Primitive::Points: return "Points";
+    case Primitive::Lines: return "Lines";
+    case Primitive::LinesAdjacency: return "LinesAdjacency";
+    case Primitive::TrianglesAdjacency: return "TrianglesAdjacency";
+    case Primitive::Triangles: break;
+  }
+  return "Triangles";
+}
+
+// The locations a module's entry reads (a geometry module's input arrays too).
+std::set<uint32_t> inputLocations(const std::vector<uint32_t>& spirv) {
+  std::set<uint32_t> locations;
+  for (auto [location, components] : render::interfaceComponents(spirv, spv::StorageClassInput))
+    locations.insert(location);
+  return locations;
+}
 
 std::vector<Varying> fragmentInputs(const CompileResult& fragment) {
   try {
@@ -59,15 +93,21 @@ struct StageState {
 
 class VulkanRenderProgram final : public RenderProgram {
  public:
-  VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult vertex, CompileResult fragment,
-                      RenderOptions options);
+  // `geometry` empty (no SPIR-V) for a pair.
+  VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult vertex, CompileResult geometry,
+                      CompileResult fragment, RenderOptions options);
   ~VulkanRenderProgram() override { device_->api().vkDeviceWaitIdle(device_->handle()); }
 
   const Reflection& vertexReflection() const override { return stages_[0].module.reflection; }
   const Reflection& fragmentReflection() const override { return stages_[1].module.reflection; }
+  const Reflection* geometryReflection() const override {
+    return stageCount_ == 3 ? &stages_[kGeometrySet].module.reflection : nullptr;
+  }
   void setUniform(std::string_view path, std::span<const float> values) override { setUniformAny(path, values); }
   void setBuffer(Stage stage, uint32_t index, std::span<const std::byte> bytes) override {
-    stages_[stage == Stage::Vertex ? 0 : 1].uniforms.setBuffer(stageName(stage), index, bytes);
+    if (stage == Stage::Geometry && stageCount_ < 3) throw Error("setBuffer: the program has no geometry stage");
+    const uint32_t s = stage == Stage::Vertex ? 0 : stage == Stage::Fragment ? kFragmentSet : kGeometrySet;
+    stages_[s].uniforms.setBuffer(stageName(stage), index, bytes);
   }
   void setUniform(std::string_view path, std::span<const int32_t> values) override { setUniformAny(path, values); }
   void setUniform(std::string_view path, std::span<const uint32_t> values) override { setUniformAny(path, values); }
@@ -109,7 +149,8 @@ class VulkanRenderProgram final : public RenderProgram {
   render::RenderApi api_;
   render::SamplerCache samplers_{*device_, api_};
   RenderOptions options_;
-  StageState stages_[2];
+  StageState stages_[3];  // by descriptor set: vertex, fragment, geometry
+  uint32_t stageCount_ = 2;
   std::vector<InputSlot> slots_;
   vk::Buffer indexBuffer_;
   uint32_t indexCount_ = 0;
@@ -120,20 +161,37 @@ class VulkanRenderProgram final : public RenderProgram {
 };
 
 VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult vertex,
-                                         CompileResult fragment, RenderOptions options)
+                                         CompileResult geometry, CompileResult fragment, RenderOptions options)
     : device_(std::move(device)), api_(*device_), options_(std::move(options)) {
   device_->checkValidation("a previous call");
+  const bool hasGeometry = !geometry.spirv.empty();
+  if (hasGeometry && geometry.reflection.stage == Stage::Geometry && !device_->geometryShader())
+    throw Error("the device lacks the geometryShader feature, which drawing a geometry program needs");
   // The inputs the fragment module declares: the optimizer may have removed
   // some that the reflection lists (unused in the program). Those need no
-  // vertex output, and vertex outputs nothing reads become private.
+  // output before them, and outputs nothing reads become private.
   std::set<uint32_t> consumed;
   for (const Varying& in : fragmentInputs(fragment))
     if (in.location >= 0) consumed.insert(uint32_t(in.location));
   Reflection read = fragment.reflection;
   std::erase_if(read.inputs, [&](const Varying& v) { return v.location >= 0 && !consumed.count(uint32_t(v.location)); });
-  render::checkLink(vertex.reflection, read);
-  if (options_.convention == ClipConvention::OpenGL) vertex.spirv = render::remapClipDepth(vertex.spirv);
-  vertex.spirv = render::privatizeOutputs(vertex.spirv, consumed);
+  if (hasGeometry) {
+    // Likewise the geometry module's inputs: what it declares is what the
+    // vertex program must write.
+    const std::set<uint32_t> gathered = inputLocations(geometry.spirv);
+    Reflection middle = geometry.reflection;
+    std::erase_if(middle.inputs,
+                  [&](const Varying& v) { return v.location >= 0 && !gathered.count(uint32_t(v.location)); });
+    render::checkLink(vertex.reflection, middle, read);
+    if (options_.convention == ClipConvention::OpenGL) geometry.spirv = render::remapClipDepth(geometry.spirv);
+    geometry.spirv = render::privatizeOutputs(geometry.spirv, consumed);
+    geometry.spirv = render::moveDescriptorSet(geometry.spirv, 0, kGeometrySet);
+    vertex.spirv = render::privatizeOutputs(vertex.spirv, gathered);
+  } else {
+    render::checkLink(vertex.reflection, read);
+    if (options_.convention == ClipConvention::OpenGL) vertex.spirv = render::remapClipDepth(vertex.spirv);
+    vertex.spirv = render::privatizeOutputs(vertex.spirv, consumed);
+  }
   fragment.spirv = render::moveDescriptorSet(fragment.spirv, 0, kFragmentSet);
   // What the fragment program observes follows OpenGL's picture too: WPOS
   // counts rows from the bottom, ddy grows upwards.
@@ -142,8 +200,16 @@ VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> devic
     fragment.spirv = render::openGLWindowY(fragment.spirv, &pushesHeight);
   stages_[0].module = std::move(vertex);
   stages_[1].module = std::move(fragment);
+  if (hasGeometry) {
+    stages_[kGeometrySet].module = std::move(geometry);
+    stageCount_ = 3;
+  }
 
   render::PipelineDesc desc;
+  if (hasGeometry) {
+    desc.geometrySpirv = &stages_[kGeometrySet].module.spirv;
+    desc.geometryEntry = render::entryPointName(stages_[kGeometrySet].module.spirv);
+  }
   desc.vertexSpirv = &stages_[0].module.spirv;
   desc.fragmentSpirv = &stages_[1].module.spirv;
   desc.vertexEntry = render::entryPointName(stages_[0].module.spirv);
@@ -153,10 +219,12 @@ VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> devic
   desc.blend = options_.blend;
   desc.flipY = options_.convention == ClipConvention::OpenGL;
   desc.fragmentPushesHeight = pushesHeight;
-  for (int s = 0; s < 2; ++s) {
+  for (uint32_t s = 0; s < stageCount_; ++s) {
     const Reflection& r = stages_[s].module.reflection;
     render::SetDesc set;
-    set.stage = s == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
+    set.stage = s == 0 ? VK_SHADER_STAGE_VERTEX_BIT
+                : s == kFragmentSet ? VK_SHADER_STAGE_FRAGMENT_BIT
+                                    : VK_SHADER_STAGE_GEOMETRY_BIT;
     if (r.uniformBlockSize > 0) set.uniformBinding = int32_t(r.uniformBinding);
     for (const Sampler& smp : r.samplers) {
       if (smp.shadow && smp.dim != SamplerDim::Dim2D && smp.dim != SamplerDim::Rect)
@@ -196,7 +264,7 @@ VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> devic
   for (const InputSlot& s : slots_) desc.attributes.push_back({s.location, s.components, s.scalar});
   pipelines_ = std::make_unique<render::RenderPipelines>(*device_, api_, desc);
 
-  for (int s = 0; s < 2; ++s) {
+  for (uint32_t s = 0; s < stageCount_; ++s) {
     const Reflection& r = stages_[s].module.reflection;
     for (const UniformBuffer& b : r.buffers) {
       VkDeviceSize size = std::max<VkDeviceSize>((VkDeviceSize(b.size) + 15) / 16 * 16, 16);
@@ -217,7 +285,7 @@ template <typename T>
 void VulkanRenderProgram::setUniformAny(std::string_view path, std::span<const T> values) {
   device_->checkValidation("a previous call");
   bool found = false;
-  for (StageState& s : stages_) {
+  for (StageState& s : std::span(stages_, stageCount_)) {
     bool names = true;
     try {
       program::locateUniform(s.uniforms.members(), path);
@@ -229,9 +297,10 @@ void VulkanRenderProgram::setUniformAny(std::string_view path, std::span<const T
     found = true;
   }
   if (found) return;
-  std::vector<UniformMember> all = stages_[0].uniforms.members();
-  all.insert(all.end(), stages_[1].uniforms.members().begin(), stages_[1].uniforms.members().end());
-  throw Error("unknown uniform '" + std::string(path) + "' in either program; " +
+  std::vector<UniformMember> all;
+  for (const StageState& s : std::span(stages_, stageCount_))
+    all.insert(all.end(), s.uniforms.members().begin(), s.uniforms.members().end());
+  throw Error("unknown uniform '" + std::string(path) + "' in any of the programs; " +
               program::nearbyUniformNames(all, path));
 }
 
@@ -275,7 +344,7 @@ void VulkanRenderProgram::setIndices(std::span<const uint32_t> indices) {
 void VulkanRenderProgram::bindSampler(std::string_view path, const std::shared_ptr<const void>& texture,
                                       VkImageView view, VkSampler sampler) {
   bool found = false;
-  for (uint32_t s = 0; s < 2; ++s) {
+  for (uint32_t s = 0; s < stageCount_; ++s) {
     const auto& samplers = stages_[s].module.reflection.samplers;
     for (size_t i = 0; i < samplers.size(); ++i) {
       if (samplers[i].path != path) continue;
@@ -286,7 +355,7 @@ void VulkanRenderProgram::bindSampler(std::string_view path, const std::shared_p
   }
   if (found) return;
   std::string names;
-  for (const StageState& s : stages_)
+  for (const StageState& s : std::span(stages_, stageCount_))
     for (const Sampler& smp : s.module.reflection.samplers) names += (names.empty() ? "'" : ", '") + smp.path + "'";
   throw Error("unknown sampler '" + std::string(path) + "'; the samplers are " +
               (names.empty() ? std::string("none") : names));
@@ -299,7 +368,7 @@ void VulkanRenderProgram::setTexture(std::string_view path, const Image& image, 
 void VulkanRenderProgram::setTexture(std::string_view path, const std::vector<Image>& pictures, Sampling sampling) {
   device_->checkValidation("a previous call");
   const Sampler* named = nullptr;
-  for (const StageState& s : stages_)
+  for (const StageState& s : std::span(stages_, stageCount_))
     for (const Sampler& smp : s.module.reflection.samplers)
       if (smp.path == path && !named) named = &smp;
   if (!named) bindSampler(path, nullptr, VK_NULL_HANDLE, VK_NULL_HANDLE);  // throws, naming the samplers
@@ -333,7 +402,7 @@ void VulkanRenderProgram::setTexture(std::string_view path, std::shared_ptr<Rend
   if (!vkTarget) throw Error("sampler '" + std::string(path) + "': no render target given");
   if (&vkTarget->device() != device_.get())
     throw Error("sampler '" + std::string(path) + "': the render target belongs to another device");
-  for (const StageState& s : stages_)
+  for (const StageState& s : std::span(stages_, stageCount_))
     for (const Sampler& smp : s.module.reflection.samplers)
       if (smp.path == path && ((smp.dim != SamplerDim::Dim2D && smp.dim != SamplerDim::Rect) || smp.shadow))
         throw Error("sampler '" + std::string(path) +
@@ -354,9 +423,24 @@ void VulkanRenderProgram::checkReady(Primitive primitive, uint32_t count) const 
       throw Error("varying input " + s.what + " has " + std::to_string(s.vertices) + " vertices; the draw reads " +
                   std::to_string(needed));
   }
-  for (const StageState& st : stages_)
+  for (const StageState& st : std::span(stages_, stageCount_))
     for (size_t i = 0; i < st.textures.size(); ++i)
       if (!st.textures[i]) throw Error("sampler '" + st.module.reflection.samplers[i].path + "' has no texture (setTexture)");
+  if (const Reflection* g = geometryReflection()) {
+    const Primitive wanted = drawnPrimitive(g->inputPrimitive);
+    if (primitive != wanted)
+      throw Error(std::string("the geometry program reads ") + primitiveName(g->inputPrimitive) +
+                  " primitives, so it is drawn with Primitive::" + primitiveWord(wanted) + ", not Primitive::" +
+                  primitiveWord(primitive));
+    bool size = false;
+    for (const Varying& o : g->outputs) size = size || o.builtin == "PointSize";
+    if (g->outputPrimitive == OutputPrimitive::Point && !size)
+      throw Error("a geometry program that emits points must emit PSIZE (Vulkan has no default point size)");
+    return;
+  }
+  if (primitive == Primitive::LinesAdjacency || primitive == Primitive::TrianglesAdjacency)
+    throw Error(std::string("Primitive::") + primitiveWord(primitive) + " feeds a geometry program (LINE_ADJ or "
+                "TRIANGLE_ADJ); this program has none");
   if (primitive == Primitive::Points) {
     bool size = false;
     for (const Varying& o : vertexReflection().outputs) size = size || o.builtin == "PointSize";
@@ -382,7 +466,7 @@ void VulkanRenderProgram::resizeTargets(uint32_t width, uint32_t height) {
 }
 
 void VulkanRenderProgram::uploadUniforms() {
-  for (StageState& s : stages_) {
+  for (StageState& s : std::span(stages_, stageCount_)) {
     if (!s.uniforms.dirty()) continue;
     if (s.uniformBuffer) std::memcpy(s.uniformBuffer.data(), s.uniforms.bytes().data(), s.uniforms.bytes().size());
     for (size_t i = 0; i < s.bufferBuffers.size(); ++i)
@@ -399,7 +483,7 @@ void VulkanRenderProgram::drawInto(RenderTarget& target, Primitive primitive, ui
     throw Error("drawInto: the render target belongs to another device");
   if (target.format() != options_.color)
     throw Error("drawInto: the render target's format is not the program's colour format (RenderOptions::color)");
-  for (const StageState& st : stages_)
+  for (const StageState& st : std::span(stages_, stageCount_))
     for (const auto& bound : st.textures)
       if (bound.get() == static_cast<const void*>(&target))
         throw Error("drawInto: the program samples the target it would draw into");
@@ -450,8 +534,18 @@ std::shared_ptr<RenderProgram> RenderProgram::fromCompiled(std::shared_ptr<Devic
                                                            CompileResult fragment, RenderOptions options) {
   auto vkDevice = std::dynamic_pointer_cast<vk::VulkanDevice>(device);
   if (!vkDevice) throw Error("internal error: the device is not a cgvk Vulkan device");
-  return std::make_shared<VulkanRenderProgram>(std::move(vkDevice), std::move(vertex), std::move(fragment),
-                                               std::move(options));
+  return std::make_shared<VulkanRenderProgram>(std::move(vkDevice), std::move(vertex), CompileResult{},
+                                               std::move(fragment), std::move(options));
+}
+
+std::shared_ptr<RenderProgram> RenderProgram::fromCompiled(std::shared_ptr<Device> device, CompileResult vertex,
+                                                           CompileResult geometry, CompileResult fragment,
+                                                           RenderOptions options) {
+  auto vkDevice = std::dynamic_pointer_cast<vk::VulkanDevice>(device);
+  if (!vkDevice) throw Error("internal error: the device is not a cgvk Vulkan device");
+  if (geometry.spirv.empty()) throw Error("the geometry program has no SPIR-V module");
+  return std::make_shared<VulkanRenderProgram>(std::move(vkDevice), std::move(vertex), std::move(geometry),
+                                               std::move(fragment), std::move(options));
 }
 
 std::shared_ptr<RenderProgram> RenderProgram::fromFiles(std::shared_ptr<Device> device, const std::string& vertexPath,
@@ -469,6 +563,28 @@ std::shared_ptr<RenderProgram> RenderProgram::fromFiles(std::shared_ptr<Device> 
   CompileResult f = compileFile(fragmentPath, fo);
   if (!f.ok()) throw CompileError("cannot compile fragment program '" + fragmentPath + "'", f.diagnostics);
   return fromCompiled(std::move(device), std::move(v), std::move(f), std::move(options));
+}
+
+std::shared_ptr<RenderProgram> RenderProgram::fromFiles(std::shared_ptr<Device> device, const std::string& vertexPath,
+                                                        const std::string& vertexEntry, const std::string& geometryPath,
+                                                        const std::string& geometryEntry,
+                                                        const std::string& fragmentPath,
+                                                        const std::string& fragmentEntry, RenderOptions options) {
+  CompileOptions vo = options.vertex, go = options.geometry, fo = options.fragment;
+  vo.entry = vertexEntry;
+  vo.stage = Stage::Vertex;
+  vo.vertexMode = VertexOutputMode::Graphics;
+  go.entry = geometryEntry;
+  go.stage = Stage::Geometry;
+  fo.entry = fragmentEntry;
+  fo.stage = Stage::Fragment;
+  CompileResult v = compileFile(vertexPath, vo);
+  if (!v.ok()) throw CompileError("cannot compile vertex program '" + vertexPath + "'", v.diagnostics);
+  CompileResult g = compileFile(geometryPath, go);
+  if (!g.ok()) throw CompileError("cannot compile geometry program '" + geometryPath + "'", g.diagnostics);
+  CompileResult f = compileFile(fragmentPath, fo);
+  if (!f.ok()) throw CompileError("cannot compile fragment program '" + fragmentPath + "'", f.diagnostics);
+  return fromCompiled(std::move(device), std::move(v), std::move(g), std::move(f), std::move(options));
 }
 
 }  // namespace cgvk

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <bit>
 #include <map>
+#include <set>
 
 #include "cgvk/runtime.h"
 #include "program/spirv_words.h"
@@ -23,13 +24,14 @@ constexpr program::SpirvErrors kErrors = {"internal error: not a SPIR-V module",
 
 std::vector<uint32_t> remapClipDepth(const std::vector<uint32_t>& w) {
   uint32_t position = 0, floatType = 0;
+  std::set<uint32_t> positions;  // every variable decorated Position: a geometry module's input array too
   std::map<uint32_t, uint32_t> pointee;  // pointer type -> pointee type
   std::map<uint32_t, uint32_t> varType;  // variable -> pointer type
   forEachInstruction(w, kErrors, [&](const Instruction& in) {
     const spv::Op op = in.op();
     const uint32_t n = in.count();
     if (op == spv::OpDecorate && n >= 4 && in.word(2) == spv::DecorationBuiltIn && in.word(3) == spv::BuiltInPosition)
-      position = in.word(1);
+      positions.insert(in.word(1));
     if (op == spv::OpMemberDecorate && n >= 5 && in.word(3) == spv::DecorationBuiltIn &&
         in.word(4) == spv::BuiltInPosition)
       throw Error("internal error: the vertex module writes Position through a block; the OpenGL depth "
@@ -37,6 +39,9 @@ std::vector<uint32_t> remapClipDepth(const std::vector<uint32_t>& w) {
     if (op == spv::OpTypeFloat && n == 3 && in.word(2) == 32) floatType = in.word(1);
     if (op == spv::OpTypePointer && n == 4) pointee[in.word(1)] = in.word(3);
     if (op == spv::OpVariable && n >= 4) varType[in.word(2)] = in.word(1);
+    // The Output one is what the rasterizer reads.
+    if (op == spv::OpVariable && n >= 4 && in.word(3) == spv::StorageClassOutput && positions.count(in.word(2)))
+      position = in.word(2);
   });
   if (!position) return w;  // nothing reaches the rasterizer's depth; nothing to do
   if (!floatType || !varType.count(position))

@@ -214,6 +214,7 @@ void VulkanDevice::choosePhysicalDevice() {
                 "outputs back");
   if (!v13.dynamicRendering) throw Error(who + " lacks dynamicRendering");
   int64_ = features.features.shaderInt64 == VK_TRUE;
+  geometry_ = features.features.geometryShader == VK_TRUE;
 
   uint32_t familyCount = 0;
   api_.vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
@@ -255,6 +256,7 @@ void VulkanDevice::createDevice() {
   features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
   features.pNext = &v13;
   features.features.shaderInt64 = int64_ ? VK_TRUE : VK_FALSE;
+  features.features.geometryShader = geometry_ ? VK_TRUE : VK_FALSE;
 
   const char* extensions[] = {VK_EXT_TRANSFORM_FEEDBACK_EXTENSION_NAME};
   VkDeviceCreateInfo info{};

@@ -43,6 +43,8 @@ class VulkanDevice final : public Device {
   const VkPhysicalDeviceTransformFeedbackPropertiesEXT& captureLimits() const { return xfb_; }
   // shaderInt64, enabled when the device has it (compute batches' 64-bit stores).
   bool int64() const { return int64_; }
+  // The geometryShader feature (enabled where the device has it).
+  bool geometryShader() const { return geometry_; }
   // What buffers of `format` may be used for (vkGetPhysicalDeviceFormatProperties).
   VkFormatFeatureFlags bufferFeatures(VkFormat format) const;
 
@@ -96,6 +98,7 @@ class VulkanDevice final : public Device {
   VkPhysicalDeviceMemoryProperties memory_{};
   uint32_t queueFamily_ = 0;
   bool int64_ = false;
+  bool geometry_ = false;
   bool stageReadback_ = false;
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;

@@ -70,7 +70,9 @@ TEST(RenderTarget, SampledWithFilterAndWrap) {
 }
 
 TEST(RenderTarget, DrawIntoRefusesAWrongFormatOrASampledTarget) {
-  auto p = flatPair("texturedF", RenderOptions{{}, {}, ColorFormat::RGBA8, false});
+  RenderOptions noDepth;
+  noDepth.depthTest = false;
+  auto p = flatPair("texturedF", noDepth);
   p->setInput("POSITION", rect(-1, -1, 1, 1), 4);
   p->setInput("COLOR0", repeat({1, 1, 1, 1}, 6), 4);
   p->setInput("TEXCOORD0", repeat({0, 0}, 6), 2);

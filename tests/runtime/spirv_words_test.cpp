@@ -237,5 +237,47 @@ TEST(SpirvWalk, InstructionsReadOnlyTheirOwnWords) {
   EXPECT_EQ(program::instructionWord(spv::OpCapability, 2), 0x00020011u);  // OpCapability: opcode 17
 }
 
+
+// A geometry module as cgc writes it: the Geometry model is a stage of its
+// own, each AttribArray an Input array whose element is the varying, and
+// the execution modes give the primitives and counts. The OpenGL depth
+// rewrite touches only the Position output (the input array is decorated
+// Position too).
+TEST(SpirvScan, GeometryModulesReadAsGeometryPrograms) {
+  CompileOptions o;
+  o.entry = "g";
+  o.stage = Stage::Geometry;
+  CompileResult c = compile(
+      "LINE LINE_OUT void g(AttribArray<float4> p : POSITION, AttribArray<float2> uv : TEXCOORD1) {\n"
+      "  for (int i = 0; i < 2; i++) emitVertex(p[i] : POSITION, uv[i] : TEXCOORD1);\n"
+      "}\n",
+      "g.cg", o);
+  ASSERT_TRUE(c.ok());
+  Reflection r = program::reflectModule(c.spirv);
+  EXPECT_EQ(r.stage, Stage::Geometry);
+  EXPECT_EQ(r.inputPrimitive, InputPrimitive::Line);
+  EXPECT_EQ(r.outputPrimitive, OutputPrimitive::Line);
+  EXPECT_EQ(r.maxVertices, 2u);
+  EXPECT_EQ(r.invocations, 1u);
+  const Varying* uv = nullptr;
+  for (const Varying& in : r.inputs) uv = in.location == 3 ? &in : uv;  // TEXCOORD1
+  ASSERT_TRUE(uv);
+  EXPECT_EQ(uv->vertices, 2u);
+  EXPECT_EQ(uv->type.components(), 2u);
+  bool position = false;
+  for (const Varying& out : r.outputs) position = position || out.builtin == "Position";
+  EXPECT_TRUE(position);
+
+  auto adds = [](const std::vector<uint32_t>& w) {
+    size_t n = 0;
+    program::forEachInstruction(w, {"not a module", "malformed"},
+                                [&](const program::Instruction& in) { n += in.op() == spv::OpFAdd; });
+    return n;
+  };
+  const std::vector<uint32_t> remapped = render::remapClipDepth(c.spirv);
+  EXPECT_GT(adds(remapped), adds(c.spirv));  // a (z + w) / 2 before each store of the output
+  EXPECT_EQ(program::reflectModule(remapped).inputs.size(), r.inputs.size());
+}
+
 }  // namespace
 }  // namespace cgvk

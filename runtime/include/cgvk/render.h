@@ -1,4 +1,5 @@
-// Rendering with a vertex+fragment pair of Cg programs, offscreen.
+// Rendering with a vertex+fragment pair of Cg programs (or a vertex,
+// geometry and fragment triple), offscreen.
 //
 //   auto device = cgvk::Device::create();
 //   auto prog = cgvk::RenderProgram::fromFiles(device, "litKeyFrame.cg", "C6E4v_litKeyFrame",
@@ -62,7 +63,9 @@ class Image {
 // show the first frame.
 void saveAnimatedPng(const std::string& path, const std::vector<Image>& frames, uint32_t delayMs);
 
-enum class Primitive : uint8_t { Triangles, Points, Lines };
+// The adjacency lists feed a geometry program that reads LINE_ADJ or
+// TRIANGLE_ADJ (4 or 6 vertices a primitive); they draw nothing without one.
+enum class Primitive : uint8_t { Triangles, Points, Lines, LinesAdjacency, TrianglesAdjacency };
 // RGBA8: 8-bit UNORM; RGBA32F: 32-bit float; SRGBA8: 8-bit sRGB-encoded
 // (drawing encodes linear values, sampling decodes them).
 enum class ColorFormat : uint8_t { RGBA8, RGBA32F, SRGBA8 };
@@ -118,6 +121,7 @@ struct RenderOptions {
   bool depthTest = true;    // a D32 depth target, cleared to 1, LESS
   ClipConvention convention = ClipConvention::OpenGL;
   Blend blend = Blend::None;
+  CompileOptions geometry;  // a triple's geometry program (last, to keep the members' order above)
 };
 
 // A linked vertex+fragment pair with its pipelines, uniforms, inputs and
@@ -134,13 +138,31 @@ class RenderProgram {
   // semantic.
   static std::shared_ptr<RenderProgram> fromCompiled(std::shared_ptr<Device> device, CompileResult vertex,
                                                      CompileResult fragment, RenderOptions options = {});
+  // A vertex, geometry and fragment triple: the geometry program (compiled
+  // with Stage::Geometry) reads the vertex outputs as its AttribArray inputs
+  // and its emitted vertices are rasterized. Its inputs link to the vertex
+  // outputs and the fragment inputs to its outputs as above; draws take the
+  // Primitive of its input primitive (POINT: Points, LINE: Lines, LINE_ADJ:
+  // LinesAdjacency, TRIANGLE: Triangles, TRIANGLE_ADJ: TrianglesAdjacency).
+  // Needs the device's geometryShader feature. Its uniforms and samplers
+  // are set as the other programs' (setUniform, setTexture,
+  // setBuffer(Stage::Geometry, ...)).
+  static std::shared_ptr<RenderProgram> fromFiles(std::shared_ptr<Device> device, const std::string& vertexPath,
+                                                  const std::string& vertexEntry, const std::string& geometryPath,
+                                                  const std::string& geometryEntry, const std::string& fragmentPath,
+                                                  const std::string& fragmentEntry, RenderOptions options = {});
+  static std::shared_ptr<RenderProgram> fromCompiled(std::shared_ptr<Device> device, CompileResult vertex,
+                                                     CompileResult geometry, CompileResult fragment,
+                                                     RenderOptions options = {});
   virtual ~RenderProgram() = default;
 
   virtual const Reflection& vertexReflection() const = 0;
   virtual const Reflection& fragmentReflection() const = 0;
+  // The geometry program's, or null for a pair.
+  virtual const Reflection* geometryReflection() const = 0;
 
-  // Sets a uniform in whichever programs declare `path` (both, if both
-  // do); paths and value order as VertexProgram::setUniform.
+  // Sets a uniform in whichever programs declare `path` (all that do);
+  // paths and value order as VertexProgram::setUniform.
   virtual void setUniform(std::string_view path, std::span<const float> values) = 0;
   virtual void setUniform(std::string_view path, std::span<const int32_t> values) = 0;
   virtual void setUniform(std::string_view path, std::span<const uint32_t> values) = 0;  // uint above 2^31 - 1
