@@ -47,5 +47,65 @@ TEST(CgvkRunRender, BadPrimitiveIsAJobError) {
   EXPECT_EQ(runCommand(drawFlat("flatF", "--job " + job + " --png " + dir.path("x.png") + " 2> /dev/null")), 2);
 }
 
+// squares.job.json through geometry_points.cg's squareG: squares of
+// half-size 0.25 about (-0.5, 0.5) (red) and (0.5, -0.5) (green). In 8x8
+// pixels the centres are at clip +-1/8, 3/8, 5/8, 7/8, so the first covers
+// columns 1..2 (x -0.625, -0.375) of rows 1..2 (y 0.625, 0.375), the second
+// columns 5..6 of rows 5..6; the rest is the clear colour, blue.
+void expectSquares(const Image& img) {
+  ASSERT_EQ(img.width(), 8u);
+  for (uint32_t y = 0; y < 8; ++y)
+    for (uint32_t x = 0; x < 8; ++x) {
+      std::array<uint8_t, 4> want{0, 0, 255, 255};
+      if (x >= 1 && x <= 2 && y >= 1 && y <= 2) want = {255, 0, 0, 255};
+      if (x >= 5 && x <= 6 && y >= 5 && y <= 6) want = {0, 255, 0, 255};
+      EXPECT_EQ(img.pixel8(x, y), want) << "pixel " << x << "," << y;
+    }
+}
+
+TEST(CgvkRunRender, GeometryProgramGrowsPointsIntoSquares) {
+  TempDir dir("cgvk-run-render");
+  std::string png = dir.path("squares.png");
+  ASSERT_EQ(runCommand(drawFlat("flatF", "--geometry " + programPath("geometry_points.cg") + " -gentry squareG --job " +
+                                             programPath("squares.job.json") + " --png " + png +
+                                             " --size 8x8 --validation > /dev/null")),
+            0);
+  expectSquares(Image::load(png));
+}
+
+TEST(CgvkRunRender, GeometryModuleFromCgcDrawsTheSame) {
+  TempDir dir("cgvk-run-render");
+  std::string spv = dir.path("squares.spv"), png = dir.path("squares.png");
+  ASSERT_EQ(runCommand(binPath("cgc") + " -profile spirvg -entry squareG -o " + spv + " " +
+                       programPath("geometry_points.cg")),
+            0);
+  ASSERT_EQ(runCommand(drawFlat("flatF", "--geometry-spirv " + spv + " --job " + programPath("squares.job.json") +
+                                             " --png " + png + " --size 8x8 --validation > /dev/null")),
+            0);
+  expectSquares(Image::load(png));
+}
+
+TEST(CgvkRunRender, GeometryPrimitiveMismatchIsARunError) {
+  TempDir dir("cgvk-run-render");
+  std::string job = dir.write("triangles.json",
+                              "{\"primitive\": \"triangles\", \"uniforms\": {\"tint\": [1, 1, 1, 1]}, \"inputs\": "
+                              "{\"POSITION\": [[0, 0, 0, 1], [1, 0, 0, 1], [0, 1, 0, 1]], \"COLOR0\": [[1, 0, 0, 1], "
+                              "[1, 0, 0, 1], [1, 0, 0, 1]], \"TEXCOORD0\": [[0, 0], [0, 0], [0, 0]]}}");
+  std::string err = dir.path("err.txt");
+  EXPECT_EQ(runCommand(drawFlat("flatF", "--geometry " + programPath("geometry_points.cg") + " -gentry squareG --job " +
+                                             job + " --png " + dir.path("x.png") + " > /dev/null 2> " + err)),
+            3);
+  EXPECT_NE(readFile(err).find("reads POINT primitives, so it is drawn with Primitive::Points, not "
+                               "Primitive::Triangles"),
+            std::string::npos)
+      << readFile(err);
+}
+
+TEST(CgvkRunRender, GeometryWithoutFragmentIsAUsageError) {
+  EXPECT_EQ(runCommand(binPath("cgvk-run") + " " + programPath("flat.cg") + " -entry flatV --geometry " +
+                       programPath("geometry_points.cg") + " -gentry squareG --job x.json --png x.png 2> /dev/null"),
+            2);
+}
+
 }  // namespace
 }  // namespace cgvk::test

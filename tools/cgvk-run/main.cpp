@@ -1,6 +1,7 @@
 // cgvk-run: compiles a Cg vertex program (or takes a SPIR-V module another
 // compiler made, --spirv), runs it over a job's vertices on a Vulkan device
-// (lavapipe by default) and prints every output as JSON.
+// (lavapipe by default) and prints every output as JSON; with --fragment
+// (and --geometry) it draws them to a picture instead.
 //
 // Exit status: 0 success, 1 compile error, 2 bad command line or bad job,
 // 3 device or run failure.
@@ -36,12 +37,15 @@ constexpr const char* kUsage =
     "                (--fragment-spirv F.spv [--fragment-reflect F.json] instead of --fragment F.cg -fentry F:\n"
     "                a fragment module another compiler made, its inputs moved to the vertex outputs'\n"
     "                locations by semantic)\n"
+    "                [--geometry G.cg -gentry G] (a geometry program between them; or --geometry-spirv G.spv\n"
+    "                [--geometry-reflect G.json], a module with Cg's locations; the job's primitive is\n"
+    "                the one it reads: points, lines, lines_adjacency, triangles, triangles_adjacency)\n"
     "                (draws the pair into a PNG; the job gains primitive, indices, textures, clear:\n"
     "                docs/jobs.md)\n"
     "  -entry NAME       the vertex program's entry function (default main)\n"
     "  -DNAME[=VALUE]    define a preprocessor macro; -UNAME undefines one\n"
     "  -IDIR             add an include directory\n"
-    "  -O0 .. -O3        optimization level, as cgc's (default -O1); with --fragment for both programs\n"
+    "  -O0 .. -O3        optimization level, as cgc's (default -O1); with --fragment for every program\n"
     "  --spirv FILE.spv  run a vertex module another compiler made (glslang, say) instead of a Cg file;\n"
     "                    its interface comes from its decorations: inputs by OpName or HLSL semantic\n"
     "                    (glslang -fhlsl_functionality1), uniforms by block member name\n"
