@@ -1,0 +1,83 @@
+// samples/shrink: a UV sphere drawn through a geometry program (shrink.cg)
+// that shrinks every triangle toward its centroid and lights it by its face
+// normal. Over --frames pictures the factor goes from 1 (the whole sphere)
+// down to 0.1 and back: shrink = 0.55 + 0.45 cos(2 pi f / frames).
+// Writes OUT/strip.png and OUT/animation.png.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "cgvk/render.h"
+#include "scene.h"
+
+namespace {
+
+constexpr float kPi = 3.14159265f;
+
+// A unit sphere: (rings + 1) x (segments + 1) vertices, two triangles per
+// quad (those at the poles degenerate to nothing).
+void sphere(uint32_t rings, uint32_t segments, std::vector<float>& pos, std::vector<uint32_t>& idx) {
+  for (uint32_t r = 0; r <= rings; ++r) {
+    float phi = kPi * float(r) / float(rings);
+    for (uint32_t s = 0; s <= segments; ++s) {
+      float theta = 2 * kPi * float(s) / float(segments);
+      pos.insert(pos.end(), {std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta)});
+    }
+  }
+  for (uint32_t r = 0; r < rings; ++r)
+    for (uint32_t s = 0; s < segments; ++s) {
+      uint32_t a = r * (segments + 1) + s, b = a + segments + 1;
+      idx.insert(idx.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const samples::StripOptions opts = samples::parseStripOptions(argc, argv, "shrink");
+    const std::string& out = opts.out;
+    const uint32_t size = opts.size, frames = opts.frames, strip = opts.strip;
+    cgvk::DeviceOptions d;
+    d.validation = opts.validation;
+    auto device = cgvk::Device::create(d);
+    const std::string file = std::string(CGVK_SAMPLE_DIR) + "/shrink.cg";
+    auto program = cgvk::RenderProgram::fromFiles(device, file, "sphereV", file, "shrinkG", file, "colorF");
+    std::vector<float> pos;
+    std::vector<uint32_t> idx;
+    sphere(12, 16, pos, idx);
+    program->setInput("POSITION", pos, 3);
+    program->setIndices(idx);
+    samples::Mat4 view{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, -4.2f, 0, 0, 0, 1};
+    samples::Mat4 mvp = samples::mul(samples::perspective(40, 1, 1, 10), view);
+    program->setUniform("modelViewProj", std::span<const float>(mvp));
+    program->setUniform("lightDirection", {0.4f, 0.6f, 1});
+    program->setUniform("Kd", {0.3f, 0.6f, 0.95f, 1});
+
+    std::vector<cgvk::Image> pictures;
+    cgvk::Image stripImage(size * strip, size);
+    double ms = 0;
+    for (uint32_t f = 0; f < frames; ++f) {
+      program->setUniform("shrink", {0.55f + 0.45f * std::cos(2 * kPi * float(f) / float(frames))});
+      auto start = std::chrono::steady_clock::now();
+      cgvk::Image img =
+          program->draw(cgvk::Primitive::Triangles, uint32_t(idx.size()), size, size, {0.05f, 0.05f, 0.08f, 1});
+      ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      if (f % (frames / strip) == 0 && f / (frames / strip) < strip) stripImage.blit(img, (f / (frames / strip)) * size, 0);
+      pictures.push_back(std::move(img));
+    }
+    stripImage.savePng(out + "/strip.png");
+    cgvk::saveAnimatedPng(out + "/animation.png", pictures, 60);
+    std::printf("rendered a sphere of shrinking triangles (%zu), %u pictures of %ux%u: %.2f ms per picture on %s\n",
+                idx.size() / 3, frames, size, size, ms / frames, device->info().name.c_str());
+    std::printf("wrote %s/strip.png and %s/animation.png\n", out.c_str(), out.c_str());
+    return 0;
+  } catch (const cgvk::CompileError& e) {
+    std::cerr << "shrink: " << e.what() << "\n" << cgvk::renderDiagnostics(e.diagnostics, cgvk::DiagnosticFormat::Cgc);
+  } catch (const std::exception& e) {
+    std::cerr << "shrink: " << e.what() << "\n";
+  }
+  return 1;
+}
