@@ -165,6 +165,34 @@ TEST(RenderGeometry, PointsGrowIntoSquares) {
   EXPECT_EQ(lit, 3u * 8 * 4);
 }
 
+// Six vertices a primitive: vertices 0, 2 and 4 make the triangle
+// (-1, -1), (0.5, -1), (-1, 0.5) in the lower left; 1, 3 and 5 lie at
+// (0.9, 0.9), outside it. Vertex 1 is green, the others red: a plain
+// triangle list would draw other, red, triangles.
+TEST(RenderGeometry, TrianglesWithAdjacencyReachTheProgramWhole) {
+  const Triangle t = {{{-1, -1}, {0.5, -1}, {-1, 0.5}}};
+  const std::vector<float> positions = {-1, -1, 0, 1, 0.9f, 0.9f, 0, 1, 0.5f, -1, 0, 1,
+                                        0.9f, 0.9f, 0, 1, -1, 0.5f, 0, 1, 0.9f, 0.9f, 0, 1};
+  std::vector<float> colors = repeat({1, 0, 0, 1}, 6);
+  colors[4] = 0, colors[5] = 1;  // vertex 1: (0, 1, 0, 1)
+  auto p = triple("geometry_adjacency.cg", "adjacentG");
+  EXPECT_EQ(p->geometryReflection()->inputPrimitive, InputPrimitive::TriangleAdj);
+  setVertices(*p, positions, colors);
+  p->setUniform("tint", {1, 1, 1, 1});
+  Image img = p->draw(Primitive::TrianglesAdjacency, 6, 32, 32);
+  uint32_t lit = 0;
+  for (uint32_t y = 0; y < 32; ++y)
+    for (uint32_t x = 0; x < 32; ++x) {
+      bool near = false;
+      const bool in = inside(t, {centreX(x, 32), centreY(y, 32)}, &near);
+      if (near) continue;
+      lit += in;
+      const Rgba8 want = in ? Rgba8{0, 255, 0, 255} : Rgba8{0, 0, 0, 0};
+      ASSERT_EQ(img.pixel8(x, y), want) << "pixel " << x << "," << y;
+    }
+  EXPECT_GT(lit, 200u);
+}
+
 std::string errorOf(const std::function<void()>& f) {
   try {
     f();
