@@ -74,6 +74,7 @@ struct Usage {
 
 RenderArgs parse(const std::vector<std::string_view>& args) {
   RenderArgs r;
+  bool gentryGiven = false;
   auto next = [&](size_t& i) -> std::string {
     if (i + 1 >= args.size()) throw Usage{std::string(args[i]) + " needs a value"};
     return std::string(args[++i]);
@@ -83,7 +84,10 @@ RenderArgs parse(const std::vector<std::string_view>& args) {
     if (a == "-entry" || a == "--entry") r.vertexEntry = next(i);
     else if (a == "-fentry" || a == "--fentry") r.fragmentEntry = next(i);
     else if (a == "--fragment") r.fragmentFile = next(i);
-    else if (a == "-gentry" || a == "--gentry") r.geometryEntry = next(i);
+    else if (a == "-gentry" || a == "--gentry") {
+      r.geometryEntry = next(i);
+      gentryGiven = true;
+    }
     else if (a == "--geometry") r.geometryFile = next(i);
     else if (a == "--geometry-spirv") r.geometrySpirv = next(i);
     else if (a == "--geometry-reflect") r.geometryReflect = next(i);
@@ -129,6 +133,7 @@ RenderArgs parse(const std::vector<std::string_view>& args) {
     throw Usage{std::string(r.rewritten.empty() ? "--fragment-reflect" : "--rewritten") + " goes with --fragment-spirv"};
   if (!r.geometryFile.empty() && !r.geometrySpirv.empty())
     throw Usage{"one geometry program: --geometry G.cg or --geometry-spirv G.spv, not both"};
+  if (gentryGiven && r.geometryFile.empty()) throw Usage{"-gentry names the entry of --geometry G.cg"};
   if (!r.geometryReflect.empty() && r.geometrySpirv.empty())
     throw Usage{"--geometry-reflect goes with --geometry-spirv"};
   if (r.job.empty()) throw Usage{"no job given (--job JOB.json)"};

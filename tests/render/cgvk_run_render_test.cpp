@@ -105,6 +105,7 @@ TEST(CgvkRunRender, GeometryWithoutFragmentIsAUsageError) {
   EXPECT_EQ(runCommand(binPath("cgvk-run") + " " + programPath("flat.cg") + " -entry flatV --geometry " +
                        programPath("geometry_points.cg") + " -gentry squareG --job x.json --png x.png 2> /dev/null"),
             2);
+  EXPECT_EQ(runCommand(drawFlat("flatF", "-gentry squareG --job x.json --png x.png 2> /dev/null")), 2);
 }
 
 }  // namespace
