@@ -548,20 +548,28 @@ std::shared_ptr<RenderProgram> RenderProgram::fromCompiled(std::shared_ptr<Devic
                                                std::move(fragment), std::move(options));
 }
 
+namespace {
+
+// One stage of fromFiles: the file compiled with the stage's options, or a
+// CompileError naming the stage and the file.
+CompileResult compileStage(const std::string& path, const std::string& entry, Stage stage, CompileOptions o) {
+  o.entry = entry;
+  o.stage = stage;
+  if (stage == Stage::Vertex) o.vertexMode = VertexOutputMode::Graphics;
+  CompileResult r = compileFile(path, o);
+  const char* name = stage == Stage::Vertex ? "vertex" : stage == Stage::Geometry ? "geometry" : "fragment";
+  if (!r.ok()) throw CompileError(std::string("cannot compile ") + name + " program '" + path + "'", r.diagnostics);
+  return r;
+}
+
+}  // namespace
+
 std::shared_ptr<RenderProgram> RenderProgram::fromFiles(std::shared_ptr<Device> device, const std::string& vertexPath,
                                                         const std::string& vertexEntry,
                                                         const std::string& fragmentPath,
                                                         const std::string& fragmentEntry, RenderOptions options) {
-  CompileOptions vo = options.vertex, fo = options.fragment;
-  vo.entry = vertexEntry;
-  vo.stage = Stage::Vertex;
-  vo.vertexMode = VertexOutputMode::Graphics;
-  fo.entry = fragmentEntry;
-  fo.stage = Stage::Fragment;
-  CompileResult v = compileFile(vertexPath, vo);
-  if (!v.ok()) throw CompileError("cannot compile vertex program '" + vertexPath + "'", v.diagnostics);
-  CompileResult f = compileFile(fragmentPath, fo);
-  if (!f.ok()) throw CompileError("cannot compile fragment program '" + fragmentPath + "'", f.diagnostics);
+  CompileResult v = compileStage(vertexPath, vertexEntry, Stage::Vertex, options.vertex);
+  CompileResult f = compileStage(fragmentPath, fragmentEntry, Stage::Fragment, options.fragment);
   return fromCompiled(std::move(device), std::move(v), std::move(f), std::move(options));
 }
 
@@ -570,20 +578,9 @@ std::shared_ptr<RenderProgram> RenderProgram::fromFiles(std::shared_ptr<Device> 
                                                         const std::string& geometryEntry,
                                                         const std::string& fragmentPath,
                                                         const std::string& fragmentEntry, RenderOptions options) {
-  CompileOptions vo = options.vertex, go = options.geometry, fo = options.fragment;
-  vo.entry = vertexEntry;
-  vo.stage = Stage::Vertex;
-  vo.vertexMode = VertexOutputMode::Graphics;
-  go.entry = geometryEntry;
-  go.stage = Stage::Geometry;
-  fo.entry = fragmentEntry;
-  fo.stage = Stage::Fragment;
-  CompileResult v = compileFile(vertexPath, vo);
-  if (!v.ok()) throw CompileError("cannot compile vertex program '" + vertexPath + "'", v.diagnostics);
-  CompileResult g = compileFile(geometryPath, go);
-  if (!g.ok()) throw CompileError("cannot compile geometry program '" + geometryPath + "'", g.diagnostics);
-  CompileResult f = compileFile(fragmentPath, fo);
-  if (!f.ok()) throw CompileError("cannot compile fragment program '" + fragmentPath + "'", f.diagnostics);
+  CompileResult v = compileStage(vertexPath, vertexEntry, Stage::Vertex, options.vertex);
+  CompileResult g = compileStage(geometryPath, geometryEntry, Stage::Geometry, options.geometry);
+  CompileResult f = compileStage(fragmentPath, fragmentEntry, Stage::Fragment, options.fragment);
   return fromCompiled(std::move(device), std::move(v), std::move(g), std::move(f), std::move(options));
 }
 

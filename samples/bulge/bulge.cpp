@@ -2,7 +2,6 @@
 // (bulge.cg), drawn at --frames moments of one period. The mesh is a UV
 // sphere made here, indexed; only the time uniform changes per picture.
 // Writes OUT/strip.png and OUT/animation.png.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -42,7 +41,7 @@ int main(int argc, char** argv) {
   try {
     const samples::StripOptions opts = samples::parseStripOptions(argc, argv, "bulge");
     const std::string& out = opts.out;
-    const uint32_t size = opts.size, frames = opts.frames, strip = opts.strip;
+    const uint32_t size = opts.size, frames = opts.frames;
     const bool validation = opts.validation;
     cgvk::DeviceOptions d;
     d.validation = validation;
@@ -66,21 +65,11 @@ int main(int argc, char** argv) {
     program->setUniform("lightPosition", {3, 4, 5});
     program->setUniform("lightColor", {1, 1, 1});
 
-    std::vector<cgvk::Image> pictures;
-    cgvk::Image stripImage(size * strip, size);
-    double ms = 0;
-    for (uint32_t f = 0; f < frames; ++f) {
+    const double ms = samples::renderStrip(*program, opts, uint32_t(idx.size()), [&](uint32_t f) {
       program->setUniform("time", {2 * kPi * float(f) / float(frames)});
-      auto start = std::chrono::steady_clock::now();
-      cgvk::Image img = program->draw(cgvk::Primitive::Triangles, uint32_t(idx.size()), size, size, {0.05f, 0.05f, 0.08f, 1});
-      ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      if (f % (frames / strip) == 0 && f / (frames / strip) < strip) stripImage.blit(img, (f / (frames / strip)) * size, 0);
-      pictures.push_back(std::move(img));
-    }
-    stripImage.savePng(out + "/strip.png");
-    cgvk::saveAnimatedPng(out + "/animation.png", pictures, 60);
+    });
     std::printf("rendered a bulging sphere (%zu triangles), %u pictures of %ux%u: %.2f ms per picture on %s\n",
-                idx.size() / 3, frames, size, size, ms / frames, device->info().name.c_str());
+                idx.size() / 3, frames, size, size, ms, device->info().name.c_str());
     std::printf("wrote %s/strip.png and %s/animation.png\n", out.c_str(), out.c_str());
     return 0;
   } catch (const cgvk::CompileError& e) {

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,6 +40,28 @@ inline StripOptions parseStripOptions(int argc, char** argv, const std::string& 
     throw std::runtime_error("--size 16..2048, --frames 4..1000");
   std::filesystem::create_directories(o.out);
   return o;
+}
+
+// Draws o.frames pictures of an indexed triangle list (setFrame(f) before
+// picture f), writes o.out/strip.png (o.strip of them side by side) and
+// o.out/animation.png; returns the mean milliseconds a picture took.
+inline double renderStrip(cgvk::RenderProgram& program, const StripOptions& o, uint32_t indices,
+                          const std::function<void(uint32_t)>& setFrame) {
+  std::vector<cgvk::Image> pictures;
+  cgvk::Image stripImage(o.size * o.strip, o.size);
+  const uint32_t every = o.frames / o.strip;
+  double ms = 0;
+  for (uint32_t f = 0; f < o.frames; ++f) {
+    setFrame(f);
+    auto start = std::chrono::steady_clock::now();
+    cgvk::Image img = program.draw(cgvk::Primitive::Triangles, indices, o.size, o.size, {0.05f, 0.05f, 0.08f, 1});
+    ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (f % every == 0 && f / every < o.strip) stripImage.blit(img, (f / every) * o.size, 0);
+    pictures.push_back(std::move(img));
+  }
+  stripImage.savePng(o.out + "/strip.png");
+  cgvk::saveAnimatedPng(o.out + "/animation.png", pictures, 60);
+  return ms / o.frames;
 }
 
 using Mat4 = std::array<float, 16>;

@@ -3,7 +3,6 @@
 // normal. Over --frames pictures the factor goes from 1 (the whole sphere)
 // down to 0.1 and back: shrink = 0.55 + 0.45 cos(2 pi f / frames).
 // Writes OUT/strip.png and OUT/animation.png.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -39,7 +38,7 @@ int main(int argc, char** argv) {
   try {
     const samples::StripOptions opts = samples::parseStripOptions(argc, argv, "shrink");
     const std::string& out = opts.out;
-    const uint32_t size = opts.size, frames = opts.frames, strip = opts.strip;
+    const uint32_t size = opts.size, frames = opts.frames;
     cgvk::DeviceOptions d;
     d.validation = opts.validation;
     auto device = cgvk::Device::create(d);
@@ -56,22 +55,11 @@ int main(int argc, char** argv) {
     program->setUniform("lightDirection", {0.4f, 0.6f, 1});
     program->setUniform("Kd", {0.3f, 0.6f, 0.95f, 1});
 
-    std::vector<cgvk::Image> pictures;
-    cgvk::Image stripImage(size * strip, size);
-    double ms = 0;
-    for (uint32_t f = 0; f < frames; ++f) {
+    const double ms = samples::renderStrip(*program, opts, uint32_t(idx.size()), [&](uint32_t f) {
       program->setUniform("shrink", {0.55f + 0.45f * std::cos(2 * kPi * float(f) / float(frames))});
-      auto start = std::chrono::steady_clock::now();
-      cgvk::Image img =
-          program->draw(cgvk::Primitive::Triangles, uint32_t(idx.size()), size, size, {0.05f, 0.05f, 0.08f, 1});
-      ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      if (f % (frames / strip) == 0 && f / (frames / strip) < strip) stripImage.blit(img, (f / (frames / strip)) * size, 0);
-      pictures.push_back(std::move(img));
-    }
-    stripImage.savePng(out + "/strip.png");
-    cgvk::saveAnimatedPng(out + "/animation.png", pictures, 60);
+    });
     std::printf("rendered a sphere of shrinking triangles (%zu), %u pictures of %ux%u: %.2f ms per picture on %s\n",
-                idx.size() / 3, frames, size, size, ms / frames, device->info().name.c_str());
+                idx.size() / 3, frames, size, size, ms, device->info().name.c_str());
     std::printf("wrote %s/strip.png and %s/animation.png\n", out.c_str(), out.c_str());
     return 0;
   } catch (const cgvk::CompileError& e) {
