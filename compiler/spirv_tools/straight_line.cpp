@@ -457,8 +457,9 @@ class StraightLine {
   // and to no instruction marked NoContraction (precise).
   void mergeConstants(Inst& i) {
     if ((i.opcode != spv::OpFMul && i.opcode != spv::OpFDiv) || i.count != 5 || !contractible(i.result)) return;
-    auto [n, isFloat] = numericShape(i.type);
-    if (!n || !isFloat) return;
+    const std::pair<uint32_t, bool> shape = numericShape(i.type);
+    const uint32_t n = shape.first;  // (a lambda below uses it: no structured binding for clang 14)
+    if (!n || !shape.second) return;
     auto combine = [&](uint16_t op, uint32_t x, uint32_t y) -> uint32_t {
       std::vector<uint32_t> a = componentBits(x, n), b = componentBits(y, n);
       if (a.empty() || b.empty()) return 0;
