@@ -15,26 +15,6 @@ namespace {
 
 constexpr float kPi = 3.14159265f;
 
-// A unit sphere: (rings + 1) x (segments + 1) vertices, normals equal to
-// positions, two triangles per quad.
-void sphere(uint32_t rings, uint32_t segments, std::vector<float>& pos, std::vector<float>& nrm,
-            std::vector<uint32_t>& idx) {
-  for (uint32_t r = 0; r <= rings; ++r) {
-    float phi = kPi * float(r) / float(rings);
-    for (uint32_t s = 0; s <= segments; ++s) {
-      float theta = 2 * kPi * float(s) / float(segments);
-      float x = std::sin(phi) * std::cos(theta), y = std::cos(phi), z = std::sin(phi) * std::sin(theta);
-      pos.insert(pos.end(), {x, y, z});
-      nrm.insert(nrm.end(), {x, y, z});
-    }
-  }
-  for (uint32_t r = 0; r < rings; ++r)
-    for (uint32_t s = 0; s < segments; ++s) {
-      uint32_t a = r * (segments + 1) + s, b = a + segments + 1;
-      idx.insert(idx.end(), {a, b, a + 1, a + 1, b, b + 1});
-    }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -50,7 +30,8 @@ int main(int argc, char** argv) {
     auto program = cgvk::RenderProgram::fromFiles(device, dir + "/bulge.cg", "bulgeV", dir + "/bulge.cg", "colorF");
     std::vector<float> pos, nrm;
     std::vector<uint32_t> idx;
-    sphere(48, 64, pos, nrm, idx);
+    samples::sphere(48, 64, pos, idx);
+    nrm = pos;  // a unit sphere's normals
     program->setInput("POSITION", pos, 3);
     program->setInput("NORMAL", nrm, 3);
     program->setIndices(idx);

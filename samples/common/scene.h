@@ -64,6 +64,25 @@ inline double renderStrip(cgvk::RenderProgram& program, const StripOptions& o, u
   return ms / o.frames;
 }
 
+// A unit sphere (its positions are its normals): (rings + 1) x (segments +
+// 1) vertices, two triangles per quad (those at the poles degenerate to
+// nothing).
+inline void sphere(uint32_t rings, uint32_t segments, std::vector<float>& pos, std::vector<uint32_t>& idx) {
+  const float pi = 3.14159265f;
+  for (uint32_t r = 0; r <= rings; ++r) {
+    float phi = pi * float(r) / float(rings);
+    for (uint32_t s = 0; s <= segments; ++s) {
+      float theta = 2 * pi * float(s) / float(segments);
+      pos.insert(pos.end(), {std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta)});
+    }
+  }
+  for (uint32_t r = 0; r < rings; ++r)
+    for (uint32_t s = 0; s < segments; ++s) {
+      uint32_t a = r * (segments + 1) + s, b = a + segments + 1;
+      idx.insert(idx.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+}
+
 using Mat4 = std::array<float, 16>;
 
 inline Mat4 mul(const Mat4& a, const Mat4& b) {

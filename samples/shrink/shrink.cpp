@@ -15,23 +15,6 @@ namespace {
 
 constexpr float kPi = 3.14159265f;
 
-// A unit sphere: (rings + 1) x (segments + 1) vertices, two triangles per
-// quad (those at the poles degenerate to nothing).
-void sphere(uint32_t rings, uint32_t segments, std::vector<float>& pos, std::vector<uint32_t>& idx) {
-  for (uint32_t r = 0; r <= rings; ++r) {
-    float phi = kPi * float(r) / float(rings);
-    for (uint32_t s = 0; s <= segments; ++s) {
-      float theta = 2 * kPi * float(s) / float(segments);
-      pos.insert(pos.end(), {std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta)});
-    }
-  }
-  for (uint32_t r = 0; r < rings; ++r)
-    for (uint32_t s = 0; s < segments; ++s) {
-      uint32_t a = r * (segments + 1) + s, b = a + segments + 1;
-      idx.insert(idx.end(), {a, b, a + 1, a + 1, b, b + 1});
-    }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -46,7 +29,7 @@ int main(int argc, char** argv) {
     auto program = cgvk::RenderProgram::fromFiles(device, file, "sphereV", file, "shrinkG", file, "colorF");
     std::vector<float> pos;
     std::vector<uint32_t> idx;
-    sphere(12, 16, pos, idx);
+    samples::sphere(12, 16, pos, idx);
     program->setInput("POSITION", pos, 3);
     program->setIndices(idx);
     samples::Mat4 view{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, -4.2f, 0, 0, 0, 1};
