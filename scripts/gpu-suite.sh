@@ -24,10 +24,12 @@ mode=${1:?usage: scripts/gpu-suite.sh pack|run}
 if [[ $mode == pack ]]; then
   set -e
   build=${BUILD_DIR:-build}
-  rm -rf .gpu && mkdir -p .gpu/bin .gpu/tools .gpu/lib .gpu/layer
+  rm -rf .gpu && mkdir -p .gpu/bin .gpu/tools .gpu/lib .gpu/layer .gpu/modules
   bins=()  # every program of the build: the tools, the test binaries and the samples the tests run
   for t in "$build"/bin/*; do [[ -f $t && -x $t ]] && bins+=("$(basename "$t")"); done
   for b in "${bins[@]}"; do strip -o ".gpu/bin/$b" "$build/bin/$b"; done
+  # The modules tests dlopen by their build path (build/lib: the RetroArch test core).
+  for m in "$build"/lib/*.so; do [[ -f $m ]] && strip -o ".gpu/modules/$(basename "$m")" "$m"; done
   for t in FileCheck not; do cp "$(command -v "$t" || echo /usr/lib/llvm-14/bin/$t)" .gpu/tools/; done
   for t in spirv-val spirv-dis spirv-opt spirv-as glslangValidator; do cp "$(command -v "$t")" .gpu/tools/; done
   cp -r /usr/lib/llvm-14/build/utils/lit .gpu/tools/lit
@@ -61,7 +63,7 @@ export VK_DRIVER_FILES=${VK_DRIVER_FILES:-/usr/local/nvidia/share/vulkan/icd.d/n
 export __EGL_VENDOR_LIBRARY_FILENAMES=${__EGL_VENDOR_LIBRARY_FILENAMES:-/usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json}
 export CGVK_DEVICE=${CGVK_DEVICE:-NVIDIA}
 # The suite's paths name build/bin and the checkout's root as it was built.
-mkdir -p build && rm -rf build/bin && ln -s "$G/bin" build/bin
+mkdir -p build && rm -rf build/bin build/lib && ln -s "$G/bin" build/bin && ln -s "$G/modules" build/lib
 src=$(cat "$G/source_dir")
 if [[ $src != "$PWD" ]]; then mkdir -p "$(dirname "$src")" && ln -sfn "$PWD" "$src"; fi
 summary=$OUT/summary.txt
