@@ -68,7 +68,24 @@ void dropDeviceState(Program& p) {
   p.last = nullptr;
   p.vertexCount = 0;
   p.pairs.clear();
-  for (const auto& other : p.context->programs) other->pairs.erase(p.handle);
+  forEachProgram(*p.context, [&](Program& other) {
+    std::erase_if(other.pairs, [&](const auto& entry) {
+      return entry.first.first == p.handle || entry.first.second == p.handle;
+    });
+  });
+}
+
+void forEachProgram(Context& c, const std::function<void(Program&)>& f) {
+  for (const auto& p : c.programs) {
+    f(*p);
+    for (const auto& d : p->domains) f(*d);
+  }
+}
+
+Program* domainOf(Program& combined, Stage stage) {
+  for (const auto& d : combined.domains)
+    if (d->compiled && d->reflection().stage == stage) return d.get();
+  return nullptr;
 }
 
 namespace {
@@ -224,8 +241,12 @@ void cgVKRunVertexProgram(CGprogram program, int vertexCount) {
     if (!p->compiled) setError(CG_PROGRAM_NOT_LOADED_ERROR, "the program is not compiled: call cgCompileProgram", ctx);
     return;
   }
-  if (p->reflection().stage != Stage::Vertex) {
-    setError(CG_INVALID_PROFILE_ERROR, "only vertex programs (spirvv) run with cgVKRunVertexProgram", ctx);
+  if (p->isCombined() || p->reflection().stage != Stage::Vertex) {
+    setError(CG_INVALID_PROFILE_ERROR,
+             p->isCombined() ? "a combined program is drawn (cgVKDrawPrograms); its vertex domain program "
+                               "(cgGetProgramDomainProgram) runs with cgVKRunVertexProgram"
+                             : "only vertex programs (spirvv) run with cgVKRunVertexProgram",
+             ctx);
     return;
   }
   if (vertexCount < 0) {

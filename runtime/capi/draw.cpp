@@ -1,11 +1,12 @@
-// Cg/cgVK.h: drawing a vertex+fragment pair into the context's framebuffer
-// and reading its pixels, over cgvk::RenderProgram (runtime/render).
+// Cg/cgVK.h: drawing a vertex+fragment pair (or a combined program's
+// vertex, geometry and fragment domains) into the context's framebuffer and
+// reading its pixels, over cgvk::RenderProgram (runtime/render).
 //
-// A vertex program keeps one RenderProgram per fragment program it was
-// drawn with (DrawPair), made at the pair's first draw; later draws send it
-// only the uniforms, inputs and textures whose stamps changed. A uniform or
-// sampler that both programs declare by one name is one binding in the
-// RenderProgram, so of the two values the one set last is sent.
+// A vertex program keeps one RenderProgram per geometry and fragment
+// program it was drawn with (DrawPair), made at the first draw; later draws
+// send it only the uniforms, inputs and textures whose stamps changed. A
+// uniform or sampler that several programs declare by one name is one
+// binding in the RenderProgram, so of their values the one set last is sent.
 #include <algorithm>
 #include <cstring>
 
@@ -20,12 +21,19 @@ namespace {
 // images (maxImageDimension2D); lavapipe and desktop GPUs allow 16384.
 constexpr int kMaxImageSide = 16384;
 
+// The primitives of a draw, and the geometry program input each feeds.
 struct PrimitiveEntry {
   CGenum cg;
   Primitive primitive;
+  InputPrimitive reads;
+  const char* name;
 };
 constexpr PrimitiveEntry kPrimitives[] = {
-    {CG_TRIANGLE, Primitive::Triangles}, {CG_LINE, Primitive::Lines}, {CG_POINT, Primitive::Points}};
+    {CG_TRIANGLE, Primitive::Triangles, InputPrimitive::Triangle, "CG_TRIANGLE"},
+    {CG_LINE, Primitive::Lines, InputPrimitive::Line, "CG_LINE"},
+    {CG_POINT, Primitive::Points, InputPrimitive::Point, "CG_POINT"},
+    {CG_LINE_ADJ, Primitive::LinesAdjacency, InputPrimitive::LineAdj, "CG_LINE_ADJ"},
+    {CG_TRIANGLE_ADJ, Primitive::TrianglesAdjacency, InputPrimitive::TriangleAdj, "CG_TRIANGLE_ADJ"}};
 
 bool checkSize(int width, int height, const char* what, Context* ctx) {
   if (width >= 1 && height >= 1 && width <= kMaxImageSide && height <= kMaxImageSide) return true;
@@ -94,38 +102,59 @@ std::map<size_t, size_t> sharedUniforms(const Program& p, const Program& other) 
   return shared;
 }
 
-// Sends `p`'s uniforms to the pair, leaving out those whose namesake in
-// `other` was set later.
-void sendPairUniforms(const Program& p, const Program& other, RenderProgram& render, Uploaded& held) {
-  const std::map<size_t, size_t> shared = sharedUniforms(p, other);
+// The programs of one draw: vertex, geometry (or none) and fragment.
+struct DrawStages {
+  Program* vertex = nullptr;
+  Program* geometry = nullptr;
+  Program* fragment = nullptr;
+  std::vector<const Program*> all() const {
+    std::vector<const Program*> list{vertex, fragment};
+    if (geometry) list.insert(list.begin() + 1, geometry);
+    return list;
+  }
+};
+
+// Sends `p`'s uniforms to the draw, leaving out those whose namesake in
+// another program of it was set later.
+void sendDrawUniforms(const Program& p, const DrawStages& stages, RenderProgram& render, Uploaded& held) {
+  std::vector<std::pair<const Program*, std::map<size_t, size_t>>> shared;
+  for (const Program* other : stages.all())
+    if (other != &p) shared.emplace_back(other, sharedUniforms(p, *other));
   sendUniforms(p, render, held, [&](size_t i) {
-    auto it = shared.find(i);
-    return it != shared.end() && other.valueStamps[it->second] > p.valueStamps[i];
+    for (const auto& [other, map] : shared) {
+      auto it = map.find(i);
+      if (it != map.end() && other->valueStamps[it->second] > p.valueStamps[i]) return true;
+    }
+    return false;
   });
 }
 
-// Sends `p`'s textures set since the pair's last draw, the same way.
-void sendTextures(const Program& p, const Program& other, RenderProgram& render, Uploaded& held) {
+// Sends `p`'s textures set since the draw's last one, the same way.
+void sendTextures(const Program& p, const DrawStages& stages, RenderProgram& render, Uploaded& held) {
   const auto& samplers = p.reflection().samplers;
   held.textures.resize(samplers.size(), 0);
   for (size_t i = 0; i < samplers.size(); ++i) {
     const TextureData& t = p.textures[i];
     if (t.stamp == held.textures[i]) continue;
-    const auto& theirs = other.reflection().samplers;
     bool newerThere = false;
-    for (size_t j = 0; j < theirs.size(); ++j)
-      newerThere = newerThere || (theirs[j].path == samplers[i].path && other.textures[j].stamp > t.stamp);
+    for (const Program* other : stages.all()) {
+      if (other == &p) continue;
+      const auto& theirs = other->reflection().samplers;
+      for (size_t j = 0; j < theirs.size(); ++j)
+        newerThere = newerThere || (theirs[j].path == samplers[i].path && other->textures[j].stamp > t.stamp);
+    }
     if (newerThere) continue;
     render.setTexture(samplers[i].path, t.pictures, t.sampling);
     held.textures[i] = t.stamp;
   }
 }
 
-// The pair of `v` and `f`, made at its first draw (or again when the
-// framebuffer format changed).
-DrawPair& pairFor(Program& v, Program& f) {
+// The draw of `s`, made at its first draw (or again when the framebuffer
+// format changed), kept by the vertex program.
+DrawPair& pairFor(const DrawStages& s) {
+  Program& v = *s.vertex;
   Context& ctx = *v.context;
-  std::unique_ptr<DrawPair>& slot = v.pairs[f.handle];
+  std::unique_ptr<DrawPair>& slot = v.pairs[{s.geometry ? s.geometry->handle : 0, s.fragment->handle}];
   if (slot && slot->format == ctx.format) return *slot;
   slot.reset();
   const std::shared_ptr<Device>& device = contextDevice(ctx);
@@ -138,7 +167,9 @@ DrawPair& pairFor(Program& v, Program& f) {
   RenderOptions render;
   render.color = ctx.format == CG_VK_RGBA32F ? ColorFormat::RGBA32F : ColorFormat::RGBA8;
   auto pair = std::make_unique<DrawPair>();
-  pair->render = RenderProgram::fromCompiled(device, std::move(vertex), f.result, render);
+  pair->render = s.geometry ? RenderProgram::fromCompiled(device, std::move(vertex), s.geometry->result,
+                                                          s.fragment->result, render)
+                            : RenderProgram::fromCompiled(device, std::move(vertex), s.fragment->result, render);
   pair->format = ctx.format;
   slot = std::move(pair);
   return *slot;
@@ -153,30 +184,99 @@ bool drawable(Program& p, Stage stage) {
   }
   if (p.reflection().stage == stage) return true;
   setError(CG_INVALID_PROFILE_ERROR,
-           stage == Stage::Vertex ? "the first program of a draw must be a vertex program (spirvv)"
+           stage == Stage::Vertex ? "the first program of a draw must be a vertex program (spirvv) or a combined "
+                                    "program with one"
                                   : "the second program of a draw must be a fragment program (spirvf)",
            p.context);
   return false;
 }
 
-void draw(CGprogram vertex, CGprogram fragment, int count, const unsigned int* indices, bool indexed,
-          CGenum primitive) {
-  Program* v = findProgram(vertex);
-  if (!v) return;
-  Program* f = findProgram(fragment);
-  if (!f) return;
+// The programs that cgVKDrawPrograms's two arguments name: a vertex
+// program and a fragment program, or a combined program (its vertex,
+// geometry and fragment domains) and NULL, or a combined program without a
+// fragment domain and a fragment program. False, with the error recorded,
+// for any other set.
+bool drawStages(CGprogram first, CGprogram second, DrawStages* s) {
+  Program* v = findProgram(first);
+  if (!v) return false;
   Context* ctx = v->context;
+  if (v->isCombined()) {
+    s->vertex = domainOf(*v, Stage::Vertex);
+    s->geometry = domainOf(*v, Stage::Geometry);
+    s->fragment = domainOf(*v, Stage::Fragment);
+    if (!s->vertex) {
+      setError(CG_INVALID_PROFILE_ERROR, "the combined program has no vertex domain program to draw with", ctx);
+      return false;
+    }
+    if (s->fragment && second) {
+      setError(CG_INVALID_PARAMETER_ERROR,
+               "the combined program has a fragment domain program: pass NULL as the fragment program", ctx);
+      return false;
+    }
+    if (s->fragment) return true;
+    if (!second) {
+      setError(CG_INVALID_PARAMETER_ERROR,
+               "the combined program has no fragment domain program: name a fragment program to draw with", ctx);
+      return false;
+    }
+  } else {
+    s->vertex = v;
+  }
+  Program* f = findProgram(second);
+  if (!f) return false;
   if (f->context != ctx) {
     setError(CG_INVALID_PARAMETER_ERROR, "the vertex and fragment programs belong to different contexts", ctx);
-    return;
+    return false;
   }
-  if (!drawable(*v, Stage::Vertex) || !drawable(*f, Stage::Fragment)) return;
+  if (f->isCombined()) {
+    setError(CG_INVALID_PROFILE_ERROR,
+             "the second program of a draw must be a fragment program (spirvf); a combined program goes first", ctx);
+    return false;
+  }
+  s->fragment = f;
+  return drawable(*s->vertex, Stage::Vertex) && drawable(*f, Stage::Fragment);
+}
+
+// Whether `primitive` may feed the draw's stages; if not, records the error.
+bool primitiveFits(const DrawStages& s, Primitive primitive, CGenum cg) {
+  Context* ctx = s.vertex->context;
+  if (s.geometry) {
+    const InputPrimitive reads = s.geometry->reflection().inputPrimitive;
+    for (const PrimitiveEntry& e : kPrimitives)
+      if (e.reads == reads && e.primitive != primitive) {
+        setError(CG_INVALID_ENUMERANT_ERROR,
+                 std::string("the geometry program reads ") + primitiveName(reads) + " primitives: draw it with " +
+                     e.name,
+                 ctx);
+        return false;
+      }
+    return true;
+  }
+  if (cg == CG_LINE_ADJ || cg == CG_TRIANGLE_ADJ) {
+    setError(CG_INVALID_ENUMERANT_ERROR,
+             "CG_LINE_ADJ and CG_TRIANGLE_ADJ feed a geometry program: draw them with a combined program that has one",
+             ctx);
+    return false;
+  }
+  return true;
+}
+
+void draw(CGprogram vertex, CGprogram fragment, int count, const unsigned int* indices, bool indexed,
+          CGenum primitive) {
+  DrawStages stages;
+  if (!drawStages(vertex, fragment, &stages)) return;
+  Program* v = stages.vertex;
+  Context* ctx = v->context;
   const PrimitiveEntry* prim = nullptr;
   for (const PrimitiveEntry& e : kPrimitives) prim = e.cg == primitive ? &e : prim;
   if (!prim) {
-    setError(CG_INVALID_ENUMERANT_ERROR, "the primitive must be CG_TRIANGLE, CG_LINE or CG_POINT", ctx);
+    setError(CG_INVALID_ENUMERANT_ERROR,
+             "the primitive must be CG_TRIANGLE, CG_LINE or CG_POINT (or, for a geometry program, CG_TRIANGLE_ADJ or "
+             "CG_LINE_ADJ)",
+             ctx);
     return;
   }
+  if (!primitiveFits(stages, prim->primitive, primitive)) return;
   if (count < 1) {
     setError(CG_INVALID_PARAMETER_ERROR,
              std::string(indexed ? "the index count " : "the vertex count ") + std::to_string(count) +
@@ -193,7 +293,7 @@ void draw(CGprogram vertex, CGprogram fragment, int count, const unsigned int* i
     return;
   }
   if (!inputsBound(*v)) return;
-  for (const Program* p : {v, f})
+  for (const Program* p : stages.all())
     for (size_t i = 0; i < p->textures.size(); ++i)
       if (p->textures[i].stamp == 0) {
         setError(CG_INVALID_PARAMETER_ERROR,
@@ -204,15 +304,17 @@ void draw(CGprogram vertex, CGprogram fragment, int count, const unsigned int* i
   const uint32_t vertices = indexed ? *std::max_element(indices, indices + count) + 1u : uint32_t(count);
   ctx->havePicture = false;
   guarded(ctx, [&] {
-    DrawPair& pair = pairFor(*v, *f);
+    DrawPair& pair = pairFor(stages);
     RenderProgram& render = *pair.render;
     render.setIndices(indexed ? std::span<const uint32_t>(indices, size_t(count)) : std::span<const uint32_t>());
-    sendPairUniforms(*v, *f, render, pair.vertex);
-    sendPairUniforms(*f, *v, render, pair.fragment);
-    sendTextures(*v, *f, render, pair.vertex);
-    sendTextures(*f, *v, render, pair.fragment);
-    sendBuffers(*v, Stage::Vertex, render, pair.vertex);
-    sendBuffers(*f, Stage::Fragment, render, pair.fragment);
+    const std::pair<Program*, Uploaded*> held[] = {
+        {stages.vertex, &pair.vertex}, {stages.geometry, &pair.geometry}, {stages.fragment, &pair.fragment}};
+    for (const auto& [p, uploaded] : held) {
+      if (!p) continue;
+      sendDrawUniforms(*p, stages, render, *uploaded);
+      sendTextures(*p, stages, render, *uploaded);
+      sendBuffers(*p, p->reflection().stage, render, *uploaded);
+    }
     sendInputs(*v, render, pair.vertex, vertices);
     ctx->picture = render.draw(prim->primitive, uint32_t(count), uint32_t(ctx->width), uint32_t(ctx->height), ctx->clear);
     ctx->havePicture = true;

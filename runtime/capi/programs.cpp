@@ -18,7 +18,8 @@ struct ProfileEntry {
   CGprofile profile;
   Stage stage;
 };
-constexpr ProfileEntry kProfiles[] = {{CG_PROFILE_SPIRVV, Stage::Vertex}, {CG_PROFILE_SPIRVF, Stage::Fragment}};
+constexpr ProfileEntry kProfiles[] = {
+    {CG_PROFILE_SPIRVV, Stage::Vertex}, {CG_PROFILE_SPIRVF, Stage::Fragment}, {CG_PROFILE_SPIRVG, Stage::Geometry}};
 
 const char* profileName(CGprofile profile) {
   for (const ProfileEntry& e : kProfiles)
@@ -50,13 +51,6 @@ bool compileFailed(Program& p, const std::string& message) {
   return false;
 }
 
-void destroyProgram(Program* p) {
-  dropDeviceState(*p);
-  dropParams(*p);
-  unregisterObject(p->handle);
-  auto& list = p->context->programs;
-  list.erase(std::remove_if(list.begin(), list.end(), [&](const auto& q) { return q.get() == p; }), list.end());
-}
 
 CGprogram createProgram(CGcontext context, CGenum type, std::string source, std::string fileName, CGprofile profile,
                         const char* entry, const char** args) {
@@ -65,7 +59,10 @@ CGprogram createProgram(CGcontext context, CGenum type, std::string source, std:
   const char* name = profileName(profile);
   if (!name) {
     std::string names;
-    for (const ProfileEntry& e : kProfiles) names += std::string(names.empty() ? "" : " and ") + profileName(e.profile);
+    for (const ProfileEntry& e : kProfiles) {
+      const bool last = &e == std::end(kProfiles) - 1;
+      names += std::string(names.empty() ? "" : last ? " and " : ", ") + profileName(e.profile);
+    }
     setError(CG_UNKNOWN_PROFILE_ERROR, "cgvk's profiles are " + names, ctx);
     return nullptr;
   }
@@ -99,9 +96,19 @@ bool checkProgramType(CGenum type, Context* ctx) {
 
 }  // namespace
 
+void destroyProgram(Program* p) {
+  while (!p->domains.empty()) destroyProgram(p->domains.back().get());
+  dropDeviceState(*p);
+  dropParams(*p);
+  unregisterObject(p->handle);
+  auto& list = p->combinedIn ? p->combinedIn->domains : p->context->programs;
+  list.erase(std::remove_if(list.begin(), list.end(), [&](const auto& q) { return q.get() == p; }), list.end());
+}
+
 bool compileProgram(Program& p) {
   // The user's args first, so that the profile and entry the call names win.
   std::vector<std::string> argv = p.args;
+  if (p.outputVertices > 0) argv.insert(argv.end(), {"-po", "Vertices=" + std::to_string(p.outputVertices)});
   argv.insert(argv.end(), {"-profile", p.profileName, "-entry", p.entry, p.fileName});
   std::string why;
   std::optional<cgc::Options> options = cgc::parseCommandLine(argv, &why);
@@ -244,7 +251,13 @@ CGprogram cgCreateProgramFromFile(CGcontext context, CGenum program_type, const 
 
 void cgDestroyProgram(CGprogram program) {
   Guard g(apiMutex());
-  if (Program* p = findProgram(program)) destroyProgram(p);
+  Program* p = findProgram(program);
+  if (p && p->combinedIn) {
+    setError(CG_INVALID_PARAMETER_ERROR, "a domain program goes with its combined program: destroy that one",
+             p->context);
+    return;
+  }
+  if (p) destroyProgram(p);
 }
 
 CGbool cgIsProgram(CGprogram program) {
@@ -255,7 +268,7 @@ CGbool cgIsProgram(CGprogram program) {
 void cgCompileProgram(CGprogram program) {
   Guard g(apiMutex());
   Program* p = findProgram(program);
-  if (p && !p->compiled) compileProgram(*p);
+  if (p && !p->compiled) compileProgram(*p);  // a combined program's domains are compiled when combined
 }
 
 CGbool cgIsProgramCompiled(CGprogram program) {
@@ -268,6 +281,11 @@ const char* cgGetProgramString(CGprogram program, CGenum pname) {
   Guard g(apiMutex());
   Program* p = findProgram(program);
   if (!p) return "";
+  if (p->isCombined() && pname == CG_COMPILED_PROGRAM && p->compiledText.empty()) {
+    // Each domain's listing in turn.
+    for (const auto& d : p->domains) p->compiledText += cgGetProgramString(toHandle(d.get()), CG_COMPILED_PROGRAM);
+    return p->compiledText.c_str();
+  }
   switch (pname) {
     case CG_PROGRAM_SOURCE: return p->source.c_str();
     case CG_PROGRAM_ENTRY: return p->entry.c_str();

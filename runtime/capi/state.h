@@ -103,13 +103,15 @@ struct Runner {
   std::string failure;  // why the form cannot be made, once that is known
 };
 
-// A vertex+fragment pair as drawn by cgVKDrawPrograms, kept by the vertex
-// program under the fragment program's handle.
+// A vertex+fragment pair, or a vertex+geometry+fragment triple, as drawn by
+// cgVKDrawPrograms, kept by the vertex program under the geometry (0 for a
+// pair) and fragment programs' handles.
 struct DrawPair {
   std::shared_ptr<RenderProgram> render;
   CGVKenum format = CG_VK_RGBA8;
-  Uploaded vertex, fragment;
+  Uploaded vertex, geometry, fragment;
 };
+using DrawKey = std::pair<uintptr_t, uintptr_t>;  // geometry (or 0), fragment
 
 struct Program {
   uintptr_t handle = 0;
@@ -119,6 +121,14 @@ struct Program {
   CGprofile profile = CG_PROFILE_UNKNOWN;
   std::string entry;
   std::vector<std::string> args;
+  int outputVertices = -1;  // cgSetProgramOutputVertices: -po Vertices=N, or -1
+
+  // A combined program (cgCombinePrograms) has no source of its own: its
+  // domain programs, copies of those combined, in the order given. A
+  // domain program points to the combined program that owns it.
+  std::vector<std::unique_ptr<Program>> domains;
+  Program* combinedIn = nullptr;
+  bool isCombined() const { return !domains.empty(); }
 
   bool compiled = false;
   cgc::Options options;      // cgc's view of args, for the listing header
@@ -140,7 +150,7 @@ struct Program {
   Runner graphics, compute;            // the two forms a run may take
   Runner* last = nullptr;              // the form of the last successful run
   int vertexCount = 0;                 // of the last run
-  std::map<uintptr_t, std::unique_ptr<DrawPair>> pairs;  // by fragment program handle
+  std::map<DrawKey, std::unique_ptr<DrawPair>> pairs;
 
   const Reflection& reflection() const { return result.reflection; }
 };
@@ -201,6 +211,13 @@ void setError(CGerror error, const std::string& detail = {}, Context* context = 
 void dropParams(Program& program);
 // Drops a program's runners and the draw pairs it takes part in (cgvk.cpp).
 void dropDeviceState(Program& program);
+// Calls `f` on each program of the context, domain programs included.
+void forEachProgram(Context& context, const std::function<void(Program&)>& f);
+// A combined program's domain program of `stage`, or nullptr.
+Program* domainOf(Program& combined, Stage stage);
+// Destroys a program (and a combined program's domains), unregistering it
+// (programs.cpp).
+void destroyProgram(Program* program);
 // The context's device, made at first use; throws cgvk::Error (cgvk.cpp).
 const std::shared_ptr<Device>& contextDevice(Context& context);
 // Runs `body`, turning the runtime's exceptions into Cg errors; false when

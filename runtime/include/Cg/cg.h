@@ -5,9 +5,11 @@
  * reference, so that programs written against it compile unchanged: create a
  * context, create (compile) programs from source, look parameters up by name
  * or walk them, set uniform values, read errors with cgGetError. The profiles
- * are cgvk's: CG_PROFILE_SPIRVV ("spirvv") and CG_PROFILE_SPIRVF ("spirvf");
- * any other profile is CG_PROFILE_UNKNOWN. Running programs on Vulkan is
- * Cg/cgVK.h's part, as OpenGL was cgGL.h's.
+ * are cgvk's: CG_PROFILE_SPIRVV ("spirvv"), CG_PROFILE_SPIRVF ("spirvf") and
+ * CG_PROFILE_SPIRVG ("spirvg", geometry programs); any other profile is
+ * CG_PROFILE_UNKNOWN. Programs of different domains combine into one
+ * (cgCombinePrograms, Cg 2). Running programs on Vulkan is Cg/cgVK.h's
+ * part, as OpenGL was cgGL.h's.
  *
  * Misuse never crashes: a NULL, destroyed or foreign handle, a wrong type or
  * an unknown name records a CG_*_ERROR (read it with cgGetError) and the call
@@ -125,12 +127,19 @@ typedef enum {
   CG_FACE = 4410, CG_INSTANCEID = 4412, CG_VERTEXID = 4414
 } CGresource;
 
-/* Profiles: NVIDIA's CG_PROFILE_UNKNOWN and cgvk's two. */
+/* Profiles: NVIDIA's CG_PROFILE_UNKNOWN and cgvk's three. */
 typedef enum {
   CG_PROFILE_UNKNOWN = 6145,
   CG_PROFILE_SPIRVV = 7300, /* SPIR-V vertex shader for Vulkan (cgvk) */
-  CG_PROFILE_SPIRVF = 7301  /* SPIR-V fragment shader for Vulkan (cgvk) */
+  CG_PROFILE_SPIRVF = 7301, /* SPIR-V fragment shader for Vulkan (cgvk) */
+  CG_PROFILE_SPIRVG = 7302  /* SPIR-V geometry shader for Vulkan (cgvk) */
 } CGprofile;
+
+/* The stage a profile (and so a program) belongs to (NVIDIA's values). */
+typedef enum {
+  CG_UNKNOWN_DOMAIN = 0, CG_FIRST_DOMAIN = 1, CG_VERTEX_DOMAIN = 1, CG_FRAGMENT_DOMAIN = 2,
+  CG_GEOMETRY_DOMAIN = 3, CG_TESSELLATION_CONTROL_DOMAIN = 4, CG_TESSELLATION_EVALUATION_DOMAIN = 5
+} CGdomain;
 
 typedef enum {
   CG_NO_ERROR = 0, CG_COMPILER_ERROR = 1, CG_INVALID_PARAMETER_ERROR = 2,
@@ -227,6 +236,47 @@ CG_API CGprofile CGENTRY cgGetProgramProfile(CGprogram program);
 CG_API CGcontext CGENTRY cgGetProgramContext(CGprogram program);
 CG_API CGprogram CGENTRY cgGetFirstProgram(CGcontext context);
 CG_API CGprogram CGENTRY cgGetNextProgram(CGprogram current);
+
+/* Domains and geometry programs (Cg 2). cgGetProgramDomain: the domain of
+ * the program's profile (CG_UNKNOWN_DOMAIN for a combined program).
+ * cgGetProgramInput: CG_VERTEX or CG_FRAGMENT, or a geometry program's
+ * input primitive (CG_POINT, CG_LINE, CG_LINE_ADJ, CG_TRIANGLE,
+ * CG_TRIANGLE_ADJ); cgGetProgramOutput: CG_VERTEX, CG_FRAGMENT or
+ * CG_POINT_OUT, CG_LINE_OUT, CG_TRIANGLE_OUT; CG_UNKNOWN for a combined or
+ * uncompiled program. cgSetProgramOutputVertices sets the most vertices a
+ * geometry program emits (cgc's -po Vertices=N; -1: what the compiler
+ * finds), compiling it again if it was compiled; cgGetProgramOutputVertices
+ * returns the count set, or -1. Either on another program:
+ * CG_INVALID_PROGRAM_HANDLE_ERROR for a bad handle, CG_INVALID_PROFILE_ERROR
+ * for a program that is not a geometry program. */
+CG_API CGdomain CGENTRY cgGetProgramDomain(CGprogram program);
+CG_API CGdomain CGENTRY cgGetProfileDomain(CGprofile profile);
+CG_API CGenum CGENTRY cgGetProgramInput(CGprogram program);
+CG_API CGenum CGENTRY cgGetProgramOutput(CGprogram program);
+CG_API void CGENTRY cgSetProgramOutputVertices(CGprogram program, int vertices);
+CG_API int CGENTRY cgGetProgramOutputVertices(CGprogram program);
+
+/* Combined programs: one program of each of 2 or 3 domains (vertex,
+ * geometry, fragment) of one context, kept as copies (the programs given
+ * may be destroyed after), each with the uniform values, bindings and
+ * textures its original had. Domain programs are read and set through
+ * cgGetProgramDomainProgram; cgGetNamedParameter on the combined program
+ * finds a name in the first domain that declares it in draw order (vertex,
+ * geometry, fragment). Draw one with
+ * cgVKDrawPrograms. Errors: CG_INVALID_DIMENSION_ERROR for n not 2 or 3,
+ * CG_INVALID_PARAMETER_ERROR for a NULL list, two programs of one domain,
+ * programs of different contexts or a combined program among them,
+ * CG_INVALID_PROGRAM_HANDLE_ERROR for a bad handle, and cgCreateProgram's
+ * compile errors for an uncompiled program that does not compile. A domain
+ * program goes with its combined program (cgDestroyProgram on it:
+ * CG_INVALID_PARAMETER_ERROR). cgGetNumProgramDomains is 1 for any other
+ * program, whose domain 0 is itself. */
+CG_API CGprogram CGENTRY cgCombinePrograms(int n, const CGprogram *exeList);
+CG_API CGprogram CGENTRY cgCombinePrograms2(const CGprogram exe1, const CGprogram exe2);
+CG_API CGprogram CGENTRY cgCombinePrograms3(const CGprogram exe1, const CGprogram exe2, const CGprogram exe3);
+CG_API int CGENTRY cgGetNumProgramDomains(CGprogram program);
+CG_API CGprofile CGENTRY cgGetProgramDomainProfile(CGprogram program, int index);
+CG_API CGprogram CGENTRY cgGetProgramDomainProgram(CGprogram program, int index);
 
 /* Profiles. */
 CG_API CGprofile CGENTRY cgGetProfile(const char *profile_string);

@@ -19,6 +19,11 @@
  *   cgVKDrawPrograms(vert, frag, 3, CG_TRIANGLE);
  *   cgVKReadPixelsub(ctx, rgba);                       64 * 64 * 4 bytes
  *
+ * and a vertex, geometry and fragment program, combined, the same way:
+ *
+ *   CGprogram all = cgCombinePrograms3(vert, geom, frag);
+ *   cgVKDrawPrograms(all, NULL, 3, CG_TRIANGLE);
+ *
  * Runs and draws read each bound array once: at the first run or draw after
  * cgVKSetParameterPointer, and again only when a later one needs more
  * vertices than were read. To have changed data read again, call
@@ -173,7 +178,23 @@ CG_API void CGENTRY cgVKSetSamplerState(CGparameter param, CGVKenum filter, CGVK
  * same name is one value in the draw, the one set last in either program.
  * The pair's pipelines are built at its first draw and reused. A draw
  * rejected for its arguments changes nothing; one that fails on the device
- * (CG_PROGRAM_LOAD_ERROR) leaves no picture. */
+ * (CG_PROGRAM_LOAD_ERROR) leaves no picture.
+ *
+ * With a geometry program between them: `vertex` is a combined program
+ * (cgCombinePrograms) of a vertex, a geometry (spirvg) and a fragment
+ * program, and `fragment` NULL; or a combined vertex+geometry program and
+ * `fragment` a fragment program. The geometry program's inputs link to the
+ * vertex outputs and the fragment inputs to its outputs, by semantic; its
+ * uniforms, samplers and buffers are set through its domain program
+ * (cgGetProgramDomainProgram). `primitive` is the one it reads: CG_POINT,
+ * CG_LINE, CG_TRIANGLE, CG_LINE_ADJ (4 vertices a line) or CG_TRIANGLE_ADJ
+ * (6 a triangle); another is CG_INVALID_ENUMERANT_ERROR, as are the two
+ * adjacency primitives without a geometry program. A combined program
+ * without a vertex domain, or a second argument that is a combined program,
+ * is CG_INVALID_PROFILE_ERROR; a combined program with a fragment domain
+ * and a fragment program too, or one without and NULL, is
+ * CG_INVALID_PARAMETER_ERROR. The device must have the geometryShader
+ * feature (lavapipe has it). */
 CG_API void CGENTRY cgVKDrawPrograms(CGprogram vertex, CGprogram fragment, int vertexCount, CGenum primitive);
 /* The same through `indexCount` indices into the bound vertex arrays,
  * which are read up to the largest index. */
