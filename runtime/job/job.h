@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -83,5 +84,16 @@ std::span<const uint32_t> asUnsigned(const std::vector<int32_t>& ints);
 // shortest decimal that reads back as the same float; NaN and infinities,
 // which JSON lacks, print as the strings "nan", "inf" and "-inf".
 std::string renderOutputs(const VertexProgram& program);
+
+// The same document for outputs read another way (a geometry program's,
+// job/emitted.h): `count` vertices of each of `outputs`, read by `read`;
+// `members` holds more members (each `  "key": value,\n`) that come before
+// "outputs".
+struct OutputReader {
+  std::function<std::vector<float>(const Varying&)> floats;
+  std::function<std::vector<int32_t>(const Varying&)> ints;
+};
+std::string renderOutputs(const std::string& device, const std::vector<Varying>& outputs, uint32_t count,
+                          const OutputReader& read, const std::string& members = {});
 
 }  // namespace cgvk::run

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cgvk/render.h"
+#include "job/emitted.h"
 #include "job/job.h"
 #include "job/spirv_module.h"
 
@@ -63,6 +64,7 @@ struct RenderArgs {
   std::string vertexEntry = "main", fragmentEntry = "main", geometryEntry = "main";
   uint32_t width = 256, height = 256;
   int level = 1;  // -O0 .. -O3, for both programs
+  bool printEmitted = false;  // a geometry program, no fragment program, no picture: job/emitted.h
   bool validation = false;
   std::vector<Define> defines;
   std::vector<std::string> includeDirs;
@@ -127,7 +129,9 @@ RenderArgs parse(const std::vector<std::string_view>& args) {
     }
   }
   if (r.vertexFile.empty()) throw Usage{"no vertex source file given"};
-  if (r.fragmentFile.empty() == r.fragmentSpirv.empty())
+  r.printEmitted = (!r.geometryFile.empty() || !r.geometrySpirv.empty()) && r.fragmentFile.empty() &&
+                   r.fragmentSpirv.empty() && r.png.empty() && r.pixels.empty();
+  if (!r.printEmitted && r.fragmentFile.empty() == r.fragmentSpirv.empty())
     throw Usage{"rendering needs one fragment program: --fragment F.cg or --fragment-spirv F.spv"};
   if ((!r.fragmentReflect.empty() || !r.rewritten.empty()) && r.fragmentSpirv.empty())
     throw Usage{std::string(r.rewritten.empty() ? "--fragment-reflect" : "--rewritten") + " goes with --fragment-spirv"};
@@ -137,7 +141,8 @@ RenderArgs parse(const std::vector<std::string_view>& args) {
   if (!r.geometryReflect.empty() && r.geometrySpirv.empty())
     throw Usage{"--geometry-reflect goes with --geometry-spirv"};
   if (r.job.empty()) throw Usage{"no job given (--job JOB.json)"};
-  if (r.png.empty() && r.pixels.empty()) throw Usage{"rendering needs --png OUT.png or --pixels OUT.json"};
+  if (!r.printEmitted && r.png.empty() && r.pixels.empty())
+    throw Usage{"rendering needs --png OUT.png or --pixels OUT.json"};
   return r;
 }
 
@@ -204,7 +209,9 @@ int renderMain(const std::vector<std::string_view>& argv) {
     std::cerr << "cgvk-run: " << e.what() << "\n";
     return kExitUsage;
   }
-  if (args.fragmentSpirv.empty()) {
+  if (args.printEmitted) {
+    // No fragment program: what the geometry program emits is printed.
+  } else if (args.fragmentSpirv.empty()) {
     f = compileFile(args.fragmentFile, fo);
   } else if (v.ok() && (!hasGeometry || g.ok())) {
     try {
@@ -218,7 +225,7 @@ int renderMain(const std::vector<std::string_view>& argv) {
   }
   for (const CompileResult* r : {&v, &g, &f})
     if (!r->diagnostics.empty()) std::cerr << renderDiagnostics(r->diagnostics, DiagnosticFormat::Cgc);
-  if (!v.ok() || !f.ok() || (hasGeometry && !g.ok())) return kExitCompile;
+  if (!v.ok() || (!args.printEmitted && !f.ok()) || (hasGeometry && !g.ok())) return kExitCompile;
 
   // The job's uniforms may belong to any of the programs: check them
   // against a reflection holding all their uniform leaves.
@@ -297,6 +304,19 @@ int renderMain(const std::vector<std::string_view>& argv) {
     return kExitUsage;
   }
 
+  if (args.printEmitted) {
+    try {
+      DeviceOptions d;
+      d.select = args.device;
+      d.validation = args.validation;
+      std::cout << runEmitted(Device::create(d), std::move(v), std::move(g), job, primitive, indices);
+      std::cout.flush();
+    } catch (const Error& e) {
+      std::cerr << "cgvk-run: " << e.what() << "\n";
+      return kExitRuntime;
+    }
+    return std::cout ? 0 : kExitRuntime;
+  }
   try {
     DeviceOptions d;
     d.select = args.device;

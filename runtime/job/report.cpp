@@ -50,29 +50,35 @@ json vertexValue(const Varying& out, const std::vector<float>& floats, const std
 
 }  // namespace
 
-std::string renderOutputs(const VertexProgram& program) {
-  const Reflection& r = program.reflection();
-  std::string text = "{\n  \"device\": " + json(program.device()->info().name).dump() + ",\n  \"outputs\": [";
-  for (size_t i = 0; i < r.outputs.size(); ++i) {
-    const Varying& out = r.outputs[i];
-    // By name: an output's name is unique, its semantic need not be
-    // spelled the way findVaryings would pick it first.
+std::string renderOutputs(const std::string& device, const std::vector<Varying>& outputs, uint32_t count,
+                          const OutputReader& read, const std::string& members) {
+  std::string text = "{\n  \"device\": " + json(device).dump() + ",\n" + members + "  \"outputs\": [";
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    const Varying& out = outputs[i];
     std::vector<float> floats;
     std::vector<int32_t> ints;
-    if (program::isIntegerKind(out.type.scalar)) ints = program.outputInts(out.name);
-    else floats = program.output(out.name);
+    if (program::isIntegerKind(out.type.scalar)) ints = read.ints(out);
+    else floats = read.floats(out);
     text += i ? ",\n" : "\n";
     text += "    {\"name\": " + json(out.name).dump() + ", \"semantic\": " + json(out.semantic).dump() +
             ", \"type\": " + json(typeName(out.type)).dump() + ", \"values\": [";
     uint32_t comps = out.type.components();
-    for (uint32_t v = 0; v < program.vertexCount(); ++v) {
+    for (uint32_t v = 0; v < count; ++v) {
       text += v ? ",\n      " : "\n      ";
       text += vertexValue(out, floats, ints, size_t(v) * comps).dump();
     }
-    text += program.vertexCount() ? "\n    ]}" : "]}";
+    text += count ? "\n    ]}" : "]}";
   }
-  text += r.outputs.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  text += outputs.empty() ? "]\n}\n" : "\n  ]\n}\n";
   return text;
+}
+
+std::string renderOutputs(const VertexProgram& program) {
+  // By name: an output's name is unique, its semantic need not be spelled
+  // the way findVaryings would pick it first.
+  OutputReader read{[&](const Varying& out) { return program.output(out.name); },
+                    [&](const Varying& out) { return program.outputInts(out.name); }};
+  return renderOutputs(program.device()->info().name, program.reflection().outputs, program.vertexCount(), read);
 }
 
 }  // namespace cgvk::run

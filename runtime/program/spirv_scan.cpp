@@ -423,7 +423,10 @@ std::vector<uint32_t> relocateVaryings(const std::vector<uint32_t>& words, const
 std::vector<uint32_t> addCapture(const std::vector<uint32_t>& words, Reflection& reflection) {
   const std::vector<uint32_t> w = withoutUserSemantics(words);
   Module m = gather(w);
-  if (m.model != spv::ExecutionModelVertex) throw Error("only a vertex module's outputs can be captured");
+  // A geometry module's too: transform feedback captures the last stage
+  // before rasterization, each vertex it emits.
+  if (m.model != spv::ExecutionModelVertex && m.model != spv::ExecutionModelGeometry)
+    throw Error("only a vertex or geometry module's outputs can be captured");
   // Where each output lives: a variable by location or built-in, or a
   // built-in member of the gl_PerVertex block.
   std::map<int32_t, uint32_t> byLocation;

@@ -51,8 +51,8 @@ ModuleFacts scanModule(const std::vector<uint32_t>& words);
 // second uniform block, a push constant block).
 Reflection reflectModule(const std::vector<uint32_t>& words);
 
-// The module with every output in `reflection` captured by transform
-// feedback into buffer 0, packed in reflection order (4 bytes a component):
+// The module (a vertex or geometry one) with every output in `reflection`
+// captured by transform feedback into buffer 0, packed in reflection order (4 bytes a component):
 // it gains the TransformFeedback capability, ExecutionMode Xfb, and
 // XfbBuffer, XfbStride and Offset decorations; `reflection` gains the
 // captureOffset of each output and the captureStride. UserSemantic

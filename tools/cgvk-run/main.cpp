@@ -1,7 +1,8 @@
 // cgvk-run: compiles a Cg vertex program (or takes a SPIR-V module another
 // compiler made, --spirv), runs it over a job's vertices on a Vulkan device
 // (lavapipe by default) and prints every output as JSON; with --fragment
-// (and --geometry) it draws them to a picture instead.
+// (and --geometry) it draws them to a picture instead, and with --geometry
+// alone prints what the geometry program emits.
 //
 // Exit status: 0 success, 1 compile error, 2 bad command line or bad job,
 // 3 device or run failure.
@@ -42,6 +43,9 @@ constexpr const char* kUsage =
     "                the one it reads: points, lines, lines_adjacency, triangles, triangles_adjacency)\n"
     "                (draws the pair into a PNG; the job gains primitive, indices, textures, clear:\n"
     "                docs/jobs.md)\n"
+    "       cgvk-run V.cg -entry V --geometry G.cg -gentry G --job JOB.json\n"
+    "                (no --fragment, no --png: prints what the geometry program emits, each vertex's\n"
+    "                outputs as below, with \"primitive\" and \"primitives\": docs/jobs.md)\n"
     "  -entry NAME       the vertex program's entry function (default main)\n"
     "  -DNAME[=VALUE]    define a preprocessor macro; -UNAME undefines one\n"
     "  -IDIR             add an include directory\n"
