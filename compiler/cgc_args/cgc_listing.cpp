@@ -94,6 +94,15 @@ std::string listingHeader(const Reflection& r, const Options& options, std::stri
   for (const auto& smp : r.samplers)
     var(std::string("sampler") + dimName(smp.dim), smp.path, "",
         "set " + std::to_string(smp.set) + " binding " + std::to_string(smp.binding), smp.parameter, true);
+  // A geometry program's primitives, in Cg's words, its most vertices
+  // emitted and its invocations (gp4gp's PRIMITIVE_IN, PRIMITIVE_OUT,
+  // VERTICES_OUT; gp5gp's INVOCATIONS).
+  if (r.stage == Stage::Geometry) {
+    s += leader + "primitive_in " + primitiveName(r.inputPrimitive) + "\n";
+    s += leader + "primitive_out " + primitiveName(r.outputPrimitive) + "\n";
+    s += leader + "vertices_out " + std::to_string(r.maxVertices) + "\n";
+    s += leader + "invocations " + std::to_string(r.invocations) + "\n";
+  }
   return s;
 }
 
