@@ -498,21 +498,28 @@ void Checker::checkRecursion() {
 // ones). The semantic errors in the bodies of functions the entry does not
 // reach become warnings naming the function; syntax errors and errors in a
 // function's declaration (its name, parameters, defaults) stay errors.
-void Checker::demoteUnreached() {
-  if (!opts_.checkEntry) return;
+namespace {
+
+// The function a declaration's calls reach: its definition.
+FunctionDecl* defined(FunctionDecl* f) { return f->definition ? f->definition : f; }
+
+}  // namespace
+
+std::optional<std::set<FunctionDecl*>> Checker::reachedFromEntry() {
+  if (!opts_.checkEntry) return std::nullopt;
   auto it = functions_.find(opts_.entry);
-  if (it == functions_.end()) return;
+  if (it == functions_.end()) return std::nullopt;
   FunctionDecl* entry = nullptr;
   for (FunctionDecl* f : it->second)
     if (f->body) {
-      if (entry) return;  // overloaded: reported later
+      if (entry) return std::nullopt;  // overloaded: reported later
       entry = f;
     }
-  if (!entry) return;
+  if (!entry) return std::nullopt;
   std::set<FunctionDecl*> reached;
   std::vector<FunctionDecl*> pending;
   auto reach = [&](FunctionDecl* f) {
-    if (f->definition) f = f->definition;
+    f = defined(f);
     if (reached.insert(f).second) pending.push_back(f);
   };
   reach(entry);
@@ -527,9 +534,17 @@ void Checker::demoteUnreached() {
     pending.pop_back();
     for (const Call& c : calls_[f]) reach(c.callee);
   }
+  return reached;
+}
+
+void Checker::demoteUnreached() {
+  const std::optional<std::set<FunctionDecl*>> reached = reachedFromEntry();
+  for (const AttribIndex& a : attribIndexes_)
+    if (!reached || reached->count(defined(a.function)) || reached->count(a.function))
+      diags_.report(DiagId::BadIndex, a.loc, a.message, 1);
+  if (!reached) return;
   for (const FunctionDiags& d : functionDiags_) {
-    FunctionDecl* f = d.function->definition ? d.function->definition : d.function;
-    if (reached.count(f) || reached.count(d.function)) continue;
+    if (reached->count(defined(d.function)) || reached->count(d.function)) continue;
     diags_.demoteErrors(d.begin, d.end,
                         " (in '" + d.function->name + "', which entry '" + opts_.entry +
                             "' does not use: cgc reported only what the entry uses)");

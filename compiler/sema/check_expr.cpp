@@ -435,9 +435,14 @@ void Checker::checkIndex(Expr* e) {
   // is an error where the entry reaches it (check_stage.cpp).
   if (e->operands[1]->constant && !(t->kind == TypeKind::Array && bound == 0)) {
     double i = e->operands[1]->constValue;
-    if (i < 0 || i >= bound)
-      diags_.report(DiagId::BadIndex, e->operands[1]->loc,
-                    "index " + std::to_string(static_cast<int64_t>(i)) + " is out of range for '" + t->name + "'", 1);
+    const Expr* base = e->operands[0].get();
+    const bool attribArray = base->kind == ExprKind::Name && base->var && isAttribArray(base->var);
+    std::string message =
+        "index " + std::to_string(static_cast<int64_t>(i)) + " is out of range for '" + t->name + "'";
+    if ((i < 0 || i >= bound) && attribArray && current_)
+      attribIndexes_.push_back({current_, e->operands[1]->loc, std::move(message)});  // demoteUnreached
+    else if (i < 0 || i >= bound)
+      diags_.report(DiagId::BadIndex, e->operands[1]->loc, message, 1);
   }
   e->isLValue = e->operands[0]->isLValue;
 }

@@ -163,6 +163,17 @@ class Checker {
     size_t begin, end;
   };
   std::vector<FunctionDiags> functionDiags_;
+  // A constant index past an AttribArray's length, which is the entry's
+  // primitive's: reported only where the entry reaches it (another
+  // entry's function may be written for another primitive).
+  struct AttribIndex {
+    FunctionDecl* function;
+    Loc loc;
+    std::string message;
+  };
+  std::vector<AttribIndex> attribIndexes_;
+  // The functions the entry reaches; none when there is no single entry.
+  std::optional<std::set<FunctionDecl*>> reachedFromEntry();
   void demoteUnreached();
   std::set<std::pair<uint32_t, uint32_t>> undefinedTypesReported_;  // C1010 places (file, offset)
 };
