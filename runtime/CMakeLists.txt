@@ -12,12 +12,13 @@ cgvk_layer(program FOLDER ${r}/program DEPS vulkan
   PUBLIC compute_program.h device_program.h spirv_scan.h spirv_words.h uniform_block.h varyings.h
   INCLUDES ${CGVK_RUNTIME_INCLUDES} LINK Vulkan::Headers SPIRV-Headers::SPIRV-Headers)
 # Rendering: vertex+fragment pairs drawn offscreen, textures, PNG files.
-cgvk_layer(render FOLDER ${r}/render DEPS program INCLUDES ${CGVK_RUNTIME_INCLUDES}
+cgvk_layer(render FOLDER ${r}/render DEPS program PUBLIC spirv_patch.h INCLUDES ${CGVK_RUNTIME_INCLUDES}
   LINK Vulkan::Headers ZLIB::ZLIB SPIRV-Headers::SPIRV-Headers)
 # stb_image is third-party code: built once, without our warning flags.
 set_source_files_properties(${r}/render/stb_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
-# cgvk-run's job: reading it, running it, the output document, foreign modules.
-cgvk_layer(job FOLDER ${r}/job DEPS program PUBLIC job.h render_job.h spirv_module.h
+# cgvk-run's job: reading it, running it, the output document, foreign modules;
+# what a geometry program emits, its modules linked as rendering links them.
+cgvk_layer(job FOLDER ${r}/job DEPS program render PUBLIC job.h render_job.h spirv_module.h
   INCLUDES ${CGVK_RUNTIME_INCLUDES} LINK Vulkan::Headers nlohmann_json::nlohmann_json)
 # NVIDIA's Cg runtime API (Cg/cg.h, Cg/cgVK.h): cgCreateProgram's args and
 # CG_COMPILED_PROGRAM mean what they mean to cgc (cgc_args).

@@ -4,7 +4,8 @@
 // discard on, drawn inside a render pass instance without attachments: the
 // vertex program's uniforms at descriptor set 0, the geometry program's
 // moved to set 1, the geometry module's outputs decorated for capture
-// (program::addCapture), and the count of captured bytes written by
+// (program::addCapture), the vertex outputs it does not read private (as
+// rendering links them), and the count of captured bytes written by
 // vkCmdEndTransformFeedbackEXT into a counter buffer.
 #include "job/emitted.h"
 
@@ -12,12 +13,13 @@
 #include <cstring>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "program/compute_program.h"
 #include "program/spirv_scan.h"
-#include "program/spirv_words.h"
 #include "program/uniform_block.h"
 #include "program/varyings.h"
+#include "render/spirv_patch.h"
 #include "vulkan/buffer.h"
 #include "vulkan/device.h"
 
@@ -25,9 +27,6 @@ namespace cgvk::run {
 namespace {
 
 using program::describeVarying;
-
-constexpr program::SpirvErrors kErrors = {"the geometry program's code is not a SPIR-V module",
-                                          "the geometry program's SPIR-V module is malformed"};
 
 // The geometry program's descriptor set: its uniform block's.
 constexpr uint32_t kGeometrySet = 1;
@@ -51,27 +50,6 @@ constexpr TopologyEntry kTopologies[] = {
 uint32_t verticesOf(OutputPrimitive p) { return p == OutputPrimitive::Triangle ? 3 : p == OutputPrimitive::Line ? 2 : 1; }
 const char* nameOf(OutputPrimitive p) {
   return p == OutputPrimitive::Triangle ? "triangles" : p == OutputPrimitive::Line ? "lines" : "points";
-}
-
-// The module with its descriptor set `from` decorations moved to `to`.
-std::vector<uint32_t> moveSet(std::vector<uint32_t> words, uint32_t from, uint32_t to) {
-  std::vector<size_t> at;
-  program::forEachInstruction(words, kErrors, [&](const program::Instruction& in) {
-    if (in.op() == spv::OpDecorate && in.count() == 4 && in.word(2) == spv::DecorationDescriptorSet &&
-        in.word(3) == from)
-      at.push_back(in.offset() + 3);
-  });
-  for (size_t k : at) words[k] = to;
-  return words;
-}
-
-// The name of the module's entry point.
-std::string entryName(const std::vector<uint32_t>& words) {
-  std::string name;
-  program::forEachInstruction(words, kErrors, [&](const program::Instruction& in) {
-    if (in.op() == spv::OpEntryPoint && name.empty()) name = in.string(3);
-  });
-  return name;
 }
 
 // What the capture refuses in either program.
@@ -120,7 +98,13 @@ class Capture {
     if (g.outputPrimitive == OutputPrimitive::Point &&
         std::none_of(g.outputs.begin(), g.outputs.end(), [](const Varying& o) { return o.builtin == "PointSize"; }))
       throw Error("a geometry program that emits points must emit PSIZE (Vulkan has no default point size)");
-    geometry_.spirv = program::addCapture(moveSet(geometry_.spirv, g.uniformSet, kGeometrySet), geometry_.reflection);
+    geometry_.spirv =
+        program::addCapture(render::moveDescriptorSet(geometry_.spirv, g.uniformSet, kGeometrySet), geometry_.reflection);
+    // The vertex outputs the geometry module does not read become private
+    // variables, as rendering links them (else the validation layer warns).
+    std::set<uint32_t> read;
+    for (const auto& entry : render::interfaceComponents(geometry_.spirv, spv::StorageClassInput)) read.insert(entry.first);
+    vertex_.spirv = render::privatizeOutputs(vertex_.spirv, read);
     vertexUniforms_ = program::UniformBlock(v);
     geometryUniforms_ = program::UniformBlock(g);
   }
@@ -324,7 +308,8 @@ std::string Capture::run(const Job& job, Primitive primitive, const std::vector<
   auto destroyModule = [&](VkShaderModule m) { api.vkDestroyShaderModule(dev, m, nullptr); };
   Owned<VkShaderModule> vertexModule{module(vertex_.spirv), destroyModule};
   Owned<VkShaderModule> geometryModule{module(geometry_.spirv), destroyModule};
-  const std::string vertexEntry = entryName(vertex_.spirv), geometryEntry = entryName(geometry_.spirv);
+  const std::string vertexEntry = render::entryPointName(vertex_.spirv),
+                    geometryEntry = render::entryPointName(geometry_.spirv);
   VkPipelineShaderStageCreateInfo stages[2] = {};
   for (auto& s : stages) s.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
