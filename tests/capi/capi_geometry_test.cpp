@@ -150,6 +150,15 @@ TEST_F(CgGeometryTest, GeometryProfileAndItsDomain) {
   EXPECT_EQ(cgGetProgramOutput(squares), CG_TRIANGLE_OUT);
   EXPECT_NO_CG_ERROR();
 
+  // From a file: a geometry entry of a file that holds a vertex, a geometry
+  // and a fragment program.
+  CGprogram fromFile = cgCreateProgramFromFile(ctx, CG_SOURCE, sourcePath("samples/shrink/shrink.cg").c_str(),
+                                               CG_PROFILE_SPIRVG, "shrinkG", nullptr);
+  ASSERT_NE(fromFile, nullptr) << cgGetLastErrorString(nullptr);
+  EXPECT_EQ(cgGetProgramDomain(fromFile), CG_GEOMETRY_DOMAIN);
+  EXPECT_EQ(cgGetProgramInput(fromFile), CG_TRIANGLE);
+  EXPECT_STREQ(cgGetProgramString(fromFile, CG_PROGRAM_PROFILE), "spirvg");
+
   // A geometry program's parameters: its AttribArray inputs and uniforms.
   CGparameter shrink = named(g, "shrink");
   EXPECT_EQ(cgGetParameterVariability(shrink), CG_UNIFORM);

@@ -194,7 +194,8 @@ CG_API void CGENTRY cgVKSetSamplerState(CGparameter param, CGVKenum filter, CGVK
  * is CG_INVALID_PROFILE_ERROR; a combined program with a fragment domain
  * and a fragment program too, or one without and NULL, is
  * CG_INVALID_PARAMETER_ERROR. The device must have the geometryShader
- * feature (lavapipe has it). */
+ * feature (lavapipe has it). cgVKDrawProgramsIndexed takes the same
+ * programs. */
 CG_API void CGENTRY cgVKDrawPrograms(CGprogram vertex, CGprogram fragment, int vertexCount, CGenum primitive);
 /* The same through `indexCount` indices into the bound vertex arrays,
  * which are read up to the largest index. */
