@@ -421,3 +421,45 @@ TEST_F(CgGeometryTest, DrawsThatDoNotFitTheGeometryProgramAreRefused) {
   cgVKReadPixelsub(ctx, rgba);
   EXPECT_NO_CG_ERROR();  // the first draw's picture: the refused ones changed nothing
 }
+
+// Six vertices a primitive (CG_TRIANGLE_ADJ): 0, 2 and 4 make the triangle
+// (-1, -1), (0.5, -1), (-1, 0.5) in the lower left; 1, 3 and 5, at
+// (0.9, 0.9), are its neighbours' far corners. adjacentG emits the
+// triangle in vertex 1's colour, green; the others are red, so a plain
+// triangle list would draw other, red, triangles.
+TEST_F(CgGeometryTest, TrianglesWithAdjacencyReachTheGeometryProgram) {
+  CGprogram v = program(kPassVertex, CG_PROFILE_SPIRVV), f = program(kFlat, CG_PROFILE_SPIRVF);
+  CGprogram g = cgCreateProgramFromFile(ctx, CG_SOURCE, sourcePath("tests/render/programs/geometry_adjacency.cg").c_str(),
+                                        CG_PROFILE_SPIRVG, "adjacentG", nullptr);
+  ASSERT_TRUE(v && g && f) << cgGetLastErrorString(nullptr);
+  EXPECT_EQ(cgGetProgramInput(g), CG_TRIANGLE_ADJ);
+  const CGprogram list[] = {v, g, f};
+  CGprogram all = cgCombinePrograms(3, list);
+  ASSERT_NE(all, nullptr);
+  const float positions[] = {-1, -1, 0, 1, 0.9f, 0.9f, 0, 1, 0.5f, -1, 0, 1,
+                             0.9f, 0.9f, 0, 1, -1, 0.5f, 0, 1, 0.9f, 0.9f, 0, 1};
+  float colors[24];
+  for (int i = 0; i < 6; ++i) {
+    const float c[4] = {float(i != 1), float(i == 1), 0, 1};
+    std::copy(c, c + 4, colors + i * 4);
+  }
+  cgVKSetParameterPointer(named(all, "position"), 4, 0, positions);
+  cgVKSetParameterPointer(named(all, "color"), 4, 0, colors);
+  cgVKSetFramebufferSize(ctx, 32, 32);
+  cgVKDrawPrograms(all, nullptr, 6, CG_TRIANGLE);
+  EXPECT_CG_ERROR(CG_INVALID_ENUMERANT_ERROR);  // it reads CG_TRIANGLE_ADJ
+  cgVKDrawPrograms(all, nullptr, 6, CG_TRIANGLE_ADJ);
+  EXPECT_NO_CG_ERROR();
+  const Triangle t = {{{-1, -1}, {0.5, -1}, {-1, 0.5}}};
+  const std::vector<Rgba8> got = pixels(32, 32);
+  int lit = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      bool near = false;
+      const bool in = inside(t, {centreX(x, 32), centreY(y, 32)}, &near);
+      if (near) continue;
+      lit += in;
+      ASSERT_EQ(got[size_t(y * 32 + x)], (in ? Rgba8{0, 255, 0, 255} : Rgba8{0, 0, 0, 0})) << "pixel " << x << "," << y;
+    }
+  EXPECT_GT(lit, 200);
+}
