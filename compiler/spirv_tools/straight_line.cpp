@@ -7,8 +7,10 @@
 //   1. fold arithmetic on 32-bit constants, constructs of constants,
 //      extracts from them and conversions of them into constants (new ones
 //      go before the first function), move a negation into a constant
-//      factor, turn a division by a constant into a product, and merge a
-//      constant factor or divisor into the product or quotient it scales,
+//      factor (and into the constant of a product, quotient, sum or
+//      difference it negates), turn a division by a constant into a
+//      product, and merge a constant factor or divisor into the product or
+//      quotient it scales,
 //   2. forward a member of a composite the module constructed or shuffled
 //      (OpCompositeExtract of OpCompositeConstruct or OpVectorShuffle),
 //   3. fuse a multiply with the add or subtract that uses it into
@@ -134,6 +136,8 @@ class StraightLine {
       Inst& i = m_.insts[n];
       if (!i.inFunction) continue;
       if (foldConstant(i)) continue;
+      if (identity(i)) continue;
+      negateInto(i);
       moveNegation(i);
       mergeConstants(i);
       if (i.opcode == spv::OpCompositeExtract) forwardMember(i);
@@ -263,7 +267,7 @@ class StraightLine {
   // spirv-opt's MergeMulAddArithmetic and MergeMulSubArithmetic.
   void fuseMultiply(size_t n) {
     Inst& i = m_.insts[n];
-    if (i.count != 5 || !contractible(i.result)) return;
+    if (i.count != 5 || !contractible(i.result) || sharesFactor(i)) return;
     for (int k = 0; k < 2; ++k) {
       const Inst* mul = defOf(m_.word(i, 3 + k));
       if (!mul || mul->opcode != spv::OpFMul || mul->count != 5 || !contractible(mul->result)) continue;
@@ -277,6 +281,14 @@ class StraightLine {
         return replaceWithFma(i, negateAddend ? x : c, y, negateAddend ? c : a);
       uint32_t neg = newId();
       uint32_t nx = negateAddend ? x : neg, na = negateAddend ? neg : a;
+      // The negation spirv-opt makes is folded in turn (negateInto).
+      if (Negation r; contractible(result) && negationOf(negateAddend ? a : x, &r)) {
+        replace(i,
+                {(5u << 16) | r.op, type, neg, r.first, r.second, (8u << 16) | spv::OpExtInst, type, result, set,
+                 GLSLstd450Fma, nx, y, na},
+                {1, 3, 4, 6, 8, 10, 11, 12});
+        return;
+      }
       replace(i,
               {(4u << 16) | spv::OpFNegate, type, neg, negateAddend ? a : x, (8u << 16) | spv::OpExtInst, type, result,
                set, GLSLstd450Fma, nx, y, na},
@@ -429,6 +441,78 @@ class StraightLine {
     for (uint32_t& b : bits)
       if (!evaluate(spv::OpFNegate, b, 0, &b)) return 0;
     return numericConstant(d->type, bits);
+  }
+
+  // spirv-opt's RedundantFAdd, RedundantFSub, RedundantFMul and
+  // RedundantFDiv: x + 0, 0 + x, x - 0, x * 1, 1 * x and x / 1 are x; x * 0
+  // and 0 * x are the 0, and 0 / x is the 0; 0 - x is -x. True where `i` is
+  // gone into one of its operands.
+  bool identity(Inst& i) {
+    const uint16_t op = i.opcode;
+    if ((op != spv::OpFAdd && op != spv::OpFSub && op != spv::OpFMul && op != spv::OpFDiv) || i.count != 5 ||
+        !contractible(i.result))
+      return false;
+    const uint32_t a = m_.word(i, 3), b = m_.word(i, 4);
+    uint32_t to = 0;
+    if (op == spv::OpFAdd) to = isSplat(a, 0) ? b : isSplat(b, 0) ? a : 0;
+    if (op == spv::OpFMul) to = isSplat(a, 0) ? a : isSplat(b, 0) ? b : isSplat(a, 1) ? b : isSplat(b, 1) ? a : 0;
+    if (op == spv::OpFDiv) to = isSplat(a, 0) || isSplat(b, 1) ? a : 0;
+    if (op == spv::OpFSub) {
+      if (isSplat(a, 0)) {
+        replace(i, {(4u << 16) | spv::OpFNegate, i.type, i.result, b}, {1, 3});
+        i.opcode = spv::OpFNegate;
+        negateInto(i);  // folded in turn
+        return false;
+      }
+      to = isSplat(b, 0) ? a : 0;
+    }
+    if (!to) return false;
+    repl_[i.result] = to;
+    return true;
+  }
+
+  // A negation of a product, quotient, sum or difference with a constant
+  // operand: -(x * c) and -(c * x) are x * -c, -(x / c) is x / -c, -(c / x)
+  // is -c / x, -(x + c) and -(c + x) are -c - x, -(x - c) is c - x and
+  // -(c - x) is x - c (spirv-opt's MergeNegateMulDivArithmetic and
+  // MergeNegateAddSubArithmetic), where neither is marked NoContraction.
+  void negateInto(Inst& i) {
+    if (i.opcode != spv::OpFNegate || i.count != 4 || !contractible(i.result)) return;
+    Negation r;
+    if (!negationOf(m_.word(i, 3), &r)) return;
+    replace(i, {(5u << 16) | r.op, i.type, i.result, r.first, r.second}, {1, 3, 4});
+    i.opcode = r.op;
+  }
+
+  struct Negation {
+    uint16_t op = 0;
+    uint32_t first = 0, second = 0;
+  };
+
+  // What -id becomes under those rules, where it has one of the forms.
+  bool negationOf(uint32_t id, Negation* r) {
+    const Inst* d = defOf(id);
+    if (!d || !d->inFunction || d->count != 5 || !contractible(d->result)) return false;
+    const uint16_t op = d->opcode;
+    if (op != spv::OpFMul && op != spv::OpFDiv && op != spv::OpFAdd && op != spv::OpFSub) return false;
+    const uint32_t a = m_.words[d->begin + 3], b = m_.words[d->begin + 4];
+    const bool constantFirst = isConstant(a);
+    if (!constantFirst && !isConstant(b)) return false;
+    const uint32_t c = constantFirst ? a : b, x = constantFirst ? b : a;
+    if (op == spv::OpFMul || op == spv::OpFDiv) {
+      const uint32_t negated = negatedConstant(c);
+      if (!negated) return false;
+      const bool variableFirst = op == spv::OpFMul || !constantFirst;
+      *r = {op, variableFirst ? x : negated, variableFirst ? negated : x};
+      return true;
+    }
+    const bool add = op == spv::OpFAdd;
+    const uint32_t k = add ? negatedConstant(c) : c;
+    if (!k) return false;
+    uint32_t first = constantFirst ? k : x, second = constantFirst ? x : k;
+    if (!add || !constantFirst) std::swap(first, second);
+    *r = {spv::OpFSub, first, second};
+    return true;
   }
 
   // -x * c and -x / c: x * -c and x / -c; c / -x: -c / x (spirv-opt's
@@ -668,16 +752,28 @@ class StraightLine {
       }
       bool add = op == spv::OpFAdd || op == spv::OpIAdd, sub = op == spv::OpFSub || op == spv::OpISub;
       bool mul = op == spv::OpFMul || op == spv::OpIMul;
-      if (add && (isSplat(a, 0) || isSplat(b, 0))) return true;
-      if (sub && (isSplat(b, 0) || a == b)) return true;
-      if (mul && (isSplat(a, 0) || isSplat(b, 0) || isSplat(a, 1) || isSplat(b, 1))) return true;
-      if (!add && !sub && !mul && isSplat(b, 1)) return true;
+      // (identity's for floats.)
+      const bool floats = op == spv::OpFAdd || op == spv::OpFSub || op == spv::OpFMul || op == spv::OpFDiv;
+      const bool redundant = (add && (isSplat(a, 0) || isSplat(b, 0))) || (sub && isSplat(b, 0)) ||
+                             (mul && (isSplat(a, 0) || isSplat(b, 0) || isSplat(a, 1) || isSplat(b, 1))) ||
+                             (!add && !sub && !mul && isSplat(b, 1));
+      if (redundant) return floats ? onConstants : true;
+      if (sub && a == b) return true;
+      if (add && sharesFactor(i)) return true;
     }
     if ((op == spv::OpVectorTimesScalar || op == spv::OpMatrixTimesScalar) && i.count == 5 &&
         (isSplat(b, 0) || isSplat(b, 1)))
       return true;
     if ((op == spv::OpFNegate || op == spv::OpSNegate || op == spv::OpNot || op == spv::OpLogicalNot) && opOf(a) == op)
       return true;
+    // A negated product, quotient, sum or difference with a constant
+    // operand: negateInto's for floats.
+    if ((op == spv::OpFNegate || op == spv::OpSNegate) && i.count == 4) {
+      const Inst* d = defOf(a);
+      if (d && d->inFunction && d->count == 5 && arithmetic(d->opcode) &&
+          (isConstant(m_.words[d->begin + 3]) || isConstant(m_.words[d->begin + 4])))
+        return op == spv::OpFNegate ? onConstants : true;
+    }
     // -a + b is b - a; a - -b is a + b.
     bool negated = opOf(a) == spv::OpFNegate || opOf(a) == spv::OpSNegate || opOf(b) == spv::OpFNegate ||
                    opOf(b) == spv::OpSNegate;
@@ -687,10 +783,10 @@ class StraightLine {
         (isConstant(a) || isConstant(b)))
       return onConstants;  // moveNegation's, or an integer one spirv-opt merges
     if (op == spv::OpSelect && isConstant(a)) return true;
-    // (An extract of a construct or a shuffle is forwardMember's.)
+    // (An extract of a construct or a shuffle is forwardMember's; a shuffle
+    // of constructs spirv-opt leaves, as it folds shuffles of shuffles only.)
     if (op == spv::OpCompositeExtract && opOf(a) == spv::OpCompositeInsert) return true;
-    if (op == spv::OpVectorShuffle && (opOf(a) == spv::OpVectorShuffle || opOf(b) == spv::OpVectorShuffle ||
-                                       opOf(a) == spv::OpCompositeConstruct))
+    if (op == spv::OpVectorShuffle && (opOf(a) == spv::OpVectorShuffle || opOf(b) == spv::OpVectorShuffle))
       return true;
     if (op == spv::OpCompositeConstruct && i.count > 3) {
       // Every operand an extract of the same composite at the same indices
@@ -710,6 +806,20 @@ class StraightLine {
       }
       return true;
     }
+    return false;
+  }
+
+  // An addition of two products with a factor in common, which spirv-opt
+  // makes (a + b) * c (FactorAddMuls): left unfused, and to spirv-opt.
+  bool sharesFactor(const Inst& i) const {
+    if ((i.opcode != spv::OpFAdd && i.opcode != spv::OpIAdd) || i.count != 5) return false;
+    const Inst *ma = defOf(m_.words[i.begin + 3]), *mb = defOf(m_.words[i.begin + 4]);
+    if (!ma || !mb || !ma->inFunction || !mb->inFunction || ma->opcode != mb->opcode || ma->count != 5 ||
+        mb->count != 5 || (ma->opcode != spv::OpFMul && ma->opcode != spv::OpIMul))
+      return false;
+    for (uint32_t x = 3; x < 5; ++x)
+      for (uint32_t y = 3; y < 5; ++y)
+        if (m_.words[ma->begin + x] == m_.words[mb->begin + y]) return true;
     return false;
   }
 

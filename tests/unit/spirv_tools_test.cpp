@@ -699,10 +699,28 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
       "  o = float4(p.x / 4 * 3, 2 * (p.y * 5), 6 / (p.z * 2), 3 * (2 / p.w));\n"
       "  t = float4(8 / (p.x / 2), 8 / (2 / p.y), (p.z / 3) * 6, p.w / 0.5);\n"
       "}\n";
+  // Negations merged into a constant operand (of a product, quotient, sum
+  // or difference, and the one a fused multiply-subtract makes), and
+  // shuffles of a vector built from parts, which spirv-opt leaves.
+  const char* negated =
+      "float4 parts(float2 a, float2 b) { return float4(sin(a), cos(b)); }\n"
+      "void vs(float4 p : POSITION, out float4 o : POSITION, out float4 t : TEXCOORD0, out float4 s : TEXCOORD1) {\n"
+      "  o = float4(-(p.x * 3), -(2 / p.y), -(p.z + 2), -(p.w - 5));\n"
+      "  t = float4(-(4 - p.x), -(3 + p.y), p.x * p.y - 2 / p.z, p.w - (p.x + 1) * p.y);\n"
+      "  float4 sc = parts(p.xy, p.zw);\n"
+      "  s = float4(sc.xy * sc.zw, sc.zw);\n"
+      "}\n";
+  // Sums with 0, products with 1 and 0, quotients by 1: spirv-opt's Redundant* rules.
+  const char* identities =
+      "void vs(float4 p : POSITION, float4 q : TEXCOORD0, out float4 o : POSITION, out float4 t : TEXCOORD0) {\n"
+      "  o = float4(2 * 3, p.y * 1, p.z + 0, 1 * p.w);\n"
+      "  t = float4(0 + q.x, q.y - 0, q.z / 1, (q.w * p.x) * 0) + float4(0, 0, 0, 1) * q;\n"
+      "}\n";
   struct Case { const std::string source; const char* entry; bool folds; };
   for (const Case& c : {Case{keyFrame, "C6E3v_keyFrame", false}, Case{litKeyFrame, "C6E4v_litKeyFrame", true},
                         Case{fused, "vs", true}, Case{nested, "vs", true}, Case{constants, "vs", true},
-                        Case{conversions, "vs", true}, Case{scaled, "vs", true}}) {
+                        Case{conversions, "vs", true}, Case{scaled, "vs", true}, Case{negated, "vs", true},
+                        Case{identities, "vs", true}}) {
     SCOPED_TRACE(c.entry);
     std::vector<uint32_t> in = lowered(c.source, c.entry, true);
     ASSERT_FALSE(in.empty());
@@ -733,6 +751,15 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
   EXPECT_EQ(count(after, "OpVariable %_ptr_Function"), 0u) << after;
   EXPECT_EQ(count(after, "in_unused"), 0u) << after;
   EXPECT_GT(count(text, "in_unused"), 0u) << text;
+  // The negations are gone into constants; the shuffles of the built vector stay.
+  std::string before = disassemble(lowered(negated, "vs", true));
+  std::vector<uint32_t> folded = lowered(negated, "vs", true);
+  ASSERT_TRUE(simplifyStraightLine(folded));
+  std::string negatedAfter = disassemble(folded);
+  EXPECT_GE(count(before, "OpFNegate"), 6u) << before;
+  EXPECT_EQ(count(negatedAfter, "OpFNegate"), 0u) << negatedAfter;
+  EXPECT_GT(count(before, "OpVectorShuffle"), 0u) << before;
+  EXPECT_GT(count(negatedAfter, "OpVectorShuffle"), 0u) << negatedAfter;
 }
 
 // An extract with several indices (the front end emits chains of single
@@ -782,8 +809,10 @@ OpFunctionEnd
 // the passes decline the module, and compile() gives spirv-opt's result.
 TEST(BackendsOptimize, StraightLinePassesLeaveFoldingToSpirvOpt) {
   const char* sources[] = {
-      "float4 vs(float4 p : POSITION) : POSITION { return float4(2 * 3, p.y * 1, p.z + 0, 1); }\n",
       "float4 vs(float4 p : POSITION) : POSITION { return p + 1 + 2; }\n",
+      // Products with a factor in common, added, also once a member is forwarded.
+      "float4 vs(float4 p : POSITION) : POSITION { float s = p.x; return float4(s * p.y + s * p.z, p.w, 1, 0); }\n",
+      "float4 vs(float4 p : POSITION) : POSITION { float2 c = float2(2, 2); return float4(c.x * p.y + c.y * p.z, 0, 0, 1); }\n",
       "float4 vs(float4 p : POSITION) : POSITION { return -(-p); }\n",
       "float4 vs(float4 p : POSITION) : POSITION { float4 v = p.wzyx; return v.wzyx; }\n",
   };
