@@ -8,7 +8,8 @@
 #
 # Each SOURCE becomes OUTPUT_DIR/<name><extension>, the extension named by
 # the profile's language (cgvk_shader_extension below): .spv for spirvv and
-# spirvf (and spirvg), .vert, .frag and .geom for glslv, glslf and glslg, .hlsl and .metal for the HLSL
+# spirvf (and spirvg, spirvtc, spirvte), .vert, .frag, .geom, .tesc and .tese for glslv, glslf, glslg,
+# glsltc and glslte, .hlsl and .metal for the HLSL
 # and Metal profiles. cgc writes a gcc-style depfile (-MD -MF), so editing a
 # file the program #includes rebuilds it.
 #
@@ -26,7 +27,8 @@
 # cgvk_shader_extension(profile out_var): the extension of `profile`'s
 # output, or "" for a profile the rule does not know. A profile's name is
 # its language followed by its stage's letter (spirvv, glslf, mslv: v for
-# vertex, f for fragment, g for geometry), so the rule needs only the languages below, not
+# vertex, f for fragment, g for geometry, tc and te for tessellation control
+# and evaluation), so the rule needs only the languages below, not
 # cgc's list of profiles; tests/shaders checks it against every profile
 # `cgc -help` lists.
 function(cgvk_shader_extension profile out_var)
@@ -37,19 +39,23 @@ function(cgvk_shader_extension profile out_var)
   # of -M without -o), so both tools agree. (In the function, not beside
   # it: the function is global, a variable only of find_package's folder.)
   set(languages
-    # language  vertex  fragment  geometry
-    "spirv      .spv    .spv      .spv"
-    "glsl       .vert   .frag     .geom"
-    "hlsl       .hlsl   .hlsl     .hlsl"
-    "msl        .metal  .metal    .metal")
+    # language  vertex  fragment  geometry  tess control  tess evaluation
+    "spirv      .spv    .spv      .spv      .spv          .spv"
+    "glsl       .vert   .frag     .geom     .tesc         .tese"
+    "hlsl       .hlsl   .hlsl     .hlsl     .hlsl         .hlsl"
+    "msl        .metal  .metal    .metal    .metal        .metal")
   set(extension "")
-  if(profile MATCHES "^([a-z]+)([vfg])$")
+  if(profile MATCHES "^([a-z]+)(tc|te)$" OR profile MATCHES "^([a-z]+)([vfg])$")
     set(language ${CMAKE_MATCH_1})
     set(column 1)
     if(CMAKE_MATCH_2 STREQUAL "f")
       set(column 2)
     elseif(CMAKE_MATCH_2 STREQUAL "g")
       set(column 3)
+    elseif(CMAKE_MATCH_2 STREQUAL "tc")
+      set(column 4)
+    elseif(CMAKE_MATCH_2 STREQUAL "te")
+      set(column 5)
     endif()
     foreach(row IN LISTS languages)
       string(REGEX REPLACE " +" ";" fields "${row}")

@@ -95,6 +95,8 @@ CompileResult compilePhases(std::string_view source, std::string_view fileName, 
   sema.geometryInvocations = options.geometryInvocations;
   sema.geometryInput = options.geometryInput;
   sema.geometryOutput = options.geometryOutput;
+  sema.tessVertices = options.tessVertices;
+  sema.tessellationWords = options.tessellationWords;
   std::unique_ptr<EntryInterface> iface = check(*tu, types, sema, s.diags);
   if (!iface || s.diags.hasErrors() || options.noEntry || syntaxErrors) return done();
   if (options.stage != Stage::Vertex && options.vertexMode != VertexOutputMode::Graphics) {

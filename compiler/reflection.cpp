@@ -14,6 +14,8 @@ const char* stageName(Stage stage) {
     case Stage::Vertex: return "vertex";
     case Stage::Fragment: return "fragment";
     case Stage::Geometry: return "geometry";
+    case Stage::TessControl: return "tessellation control";
+    case Stage::TessEval: return "tessellation evaluation";
   }
   return "vertex";
 }
@@ -30,6 +32,15 @@ constexpr const char* kOutputPrimitives[] = {"POINT_OUT", "LINE_OUT", "TRIANGLE_
 
 const char* primitiveName(InputPrimitive p) { return kInputPrimitives[static_cast<size_t>(p)].name; }
 const char* primitiveName(OutputPrimitive p) { return kOutputPrimitives[static_cast<size_t>(p)]; }
+const char* tessWord(TessDomain d) {
+  static constexpr const char* kWords[] = {"QUADS", "TRIANGLES", "ISOLINES"};
+  return kWords[static_cast<size_t>(d)];
+}
+const char* tessWord(TessSpacing s) {
+  static constexpr const char* kWords[] = {"SPACE_EQUAL", "SPACE_FRACTIONAL_ODD", "SPACE_FRACTIONAL_EVEN"};
+  return kWords[static_cast<size_t>(s)];
+}
+const char* tessWord(TessOrder o) { return o == TessOrder::Cw ? "ORDER_CW" : "ORDER_CCW"; }
 uint32_t primitiveVertices(InputPrimitive p) { return kInputPrimitives[static_cast<size_t>(p)].vertices; }
 
 const char* scalarName(ScalarKind kind) {

@@ -41,6 +41,8 @@ const char* outputSuffix(const Target& target) {
         case Stage::Vertex: return ".vert";
         case Stage::Fragment: return ".frag";
         case Stage::Geometry: return ".geom";
+        case Stage::TessControl: return ".tesc";
+        case Stage::TessEval: return ".tese";
       }
       return ".vert";
     case Language::Hlsl: return ".hlsl";
@@ -135,6 +137,14 @@ std::string reflectionJson(const Reflection& r, const Options& options, const Ta
                      {"outputPrimitive", primitiveName(r.outputPrimitive)},
                      {"maxVertices", r.maxVertices},
                      {"invocations", r.invocations}};
+  if (r.stage == Stage::TessControl)
+    j["tessellation"] = {{"patchVertices", r.patchVertices}, {"outputControlPoints", r.outputControlPoints}};
+  if (r.stage == Stage::TessEval)
+    j["tessellation"] = {{"patchVertices", r.patchVertices},
+                         {"domain", tessWord(r.domain)},
+                         {"spacing", tessWord(r.spacing)},
+                         {"order", tessWord(r.order)},
+                         {"pointMode", r.pointMode}};
   return j.dump(2) + "\n";
 }
 

@@ -279,7 +279,13 @@ std::string helpText() {
        "  Invocations=N  geometry: instances of each primitive, 1..32 (gp5gp; default 1)\n"
        "  POINT, LINE, LINE_ADJ, TRIANGLE, TRIANGLE_ADJ, POINT_OUT, LINE_OUT, TRIANGLE_OUT\n"
        "                 geometry: the primitives, where the entry function names none\n"
-       "\nNVIDIA's hardware profiles (arbvp1, vp40, fp40, gp4vp, gp4gp, vs_3_0, ps_3_0, ...) name GPU instruction\n"
+       "  Vertices=N     tessellation control: the control points it writes, 1..32 (default: PATCH_n)\n"
+       "  PATCH_n        tessellation: the control points of each patch read, 1..32\n"
+       "  QUADS, TRIANGLES, ISOLINES, SPACE_EQUAL, SPACE_FRACTIONAL_ODD, SPACE_FRACTIONAL_EVEN,\n"
+       "  ORDER_CW, ORDER_CCW, POINT_MODE\n"
+       "                 tessellation evaluation: the domain, spacing, winding and point mode, where\n"
+       "                 the entry function names none\n"
+       "\nNVIDIA's hardware profiles (arbvp1, vp40, fp40, gp4vp, gp4gp, gp5tcp, vs_3_0, ps_3_0, ...) name GPU instruction\n"
        "sets that Vulkan does not expose; cgc rejects them with the profile to use instead.\n"
        "\nexit status: 0 success, 1 errors in the program, 2 a malformed command line or unreadable input.\n";
   return s;

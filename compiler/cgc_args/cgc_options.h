@@ -84,6 +84,10 @@ struct Target {
   uint32_t geometryInvocations = 1;
   std::optional<InputPrimitive> geometryInput;
   std::optional<OutputPrimitive> geometryOutput;
+  // Tessellation profiles: -po Vertices= (a control program's output
+  // control points) and the words (-po PATCH_16, -po QUADS).
+  uint32_t tessVertices = 0;
+  std::vector<std::string> tessellationWords;
 };
 
 enum class TargetError : uint8_t { None, UnknownProfile, BadProfileOption };

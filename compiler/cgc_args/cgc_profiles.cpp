@@ -11,16 +11,14 @@ namespace {
 
 // NVIDIA's hardware and DirectX profiles, which cgvk refuses with a hint
 // (grammar/profiles.def).
-enum class LegacyStage : uint8_t { Vertex, Fragment, Geometry, Other };  // Other: tessellation
-
 struct LegacyProfile {
   const char* name;
-  LegacyStage stage;
+  Stage stage;
 };
 
 constexpr LegacyProfile kLegacyProfiles[] = {
 #define PROFILE(name, language, stage, summary)
-#define LEGACY_PROFILE(name, stage) {name, LegacyStage::stage},
+#define LEGACY_PROFILE(name, stage) {name, Stage::stage},
 #define UNAVAILABLE_PROFILE(name, stage, why)
 #include "profiles.def"
 #undef PROFILE
@@ -143,6 +141,20 @@ bool applyTargetEnv(Target& t, std::string_view v, std::string* error) {
 
 bool applyGeometryCount(Target& t, std::string_view key, std::string_view v, uint32_t low, uint32_t high,
                         uint32_t* out, std::string* error) {
+  if (key == "Vertices" && t.profile->stage == Stage::TessControl) {
+    // A tessellation control program's output control points.
+    auto n = parseNumber(v);
+    if (!n || *n < 1 || *n > kMaxPatchVertices)
+      return fail(error, "-po Vertices=" + std::string(v) + ": a number from 1 to " + std::to_string(kMaxPatchVertices) +
+                             " (the control points a tessellation control program writes)");
+    t.tessVertices = *n;
+    return true;
+  }
+  if (t.profile->stage != Stage::Geometry && key == "Vertices")
+    return fail(error, "-po Vertices= applies only to geometry and tessellation control profiles (" +
+                           profileNames([](const Profile& p) {
+                             return p.stage == Stage::Geometry || p.stage == Stage::TessControl;
+                           }, " and ") + ")");
   if (t.profile->stage != Stage::Geometry)
     return fail(error, "-po " + std::string(key) + "= applies only to geometry profiles (" +
                            profileNames([](const Profile& p) { return p.stage == Stage::Geometry; }, " and ") + ")");
@@ -179,6 +191,31 @@ bool applyPrimitive(Target& t, std::string_view word, std::string* error) {
       return true;
     }
   return false;
+}
+
+// gp5tcp's and gp5tep's words (-po PATCH_16, -po QUADS): kept for sema,
+// which reads them as it reads the words before the entry function.
+bool applyTessellationWord(Target& t, std::string_view word, std::string* error) {
+  static constexpr std::string_view kWords[] = {"QUADS",    "TRIANGLES",  "ISOLINES",
+                                                "LINES",    "SPACE_EQUAL", "SPACE_FRACTIONAL_ODD",
+                                                "SPACE_FRACTIONAL_EVEN", "ORDER_CW", "ORDER_CCW", "POINT_MODE"};
+  bool known = word.substr(0, 6) == "PATCH_" && word.size() > 6;
+  const bool patchOnly = known;
+  for (std::string_view k : kWords) known = known || word == k;
+  if (!known) return false;
+  const Stage s = t.profile->stage;
+  if (s == Stage::TessEval || (s == Stage::TessControl && patchOnly)) {
+    t.tessellationWords.emplace_back(word);
+    return true;
+  }
+  return fail(error, "-po " + std::string(word) + " applies only to tessellation " +
+                         (patchOnly ? "profiles (" +
+                                          profileNames([](const Profile& p) {
+                                            return p.stage == Stage::TessControl || p.stage == Stage::TessEval;
+                                          }, " and ") + ")"
+                                    : "evaluation profiles (" +
+                                          profileNames([](const Profile& p) { return p.stage == Stage::TessEval; },
+                                                       " and ") + ")"));
 }
 
 struct ProfileOption {
@@ -229,13 +266,9 @@ TargetError resolveTarget(const Options& options, Target* target, std::string* e
     std::string hint;
     for (const auto& l : kLegacyProfiles) {
       if (options.profileName != l.name) continue;
-      const Stage stage = l.stage == LegacyStage::Vertex     ? Stage::Vertex
-                          : l.stage == LegacyStage::Fragment ? Stage::Fragment
-                                                             : Stage::Geometry;
-      hint = l.stage == LegacyStage::Other
-                 ? "; cgvk compiles vertex, fragment and geometry programs only"
-                 : std::string("; for ") + stageName(stage) + " programs use " +
-                       profileNames([stage](const Profile& p) { return p.stage == stage; }, " or ");
+      const Stage stage = l.stage;
+      hint = std::string("; for ") + stageName(stage) + " programs use " +
+             profileNames([stage](const Profile& p) { return p.stage == stage; }, " or ");
       *error = "profile '" + options.profileName + "' is one of NVIDIA's hardware profiles, which cgvk does not generate" +
                hint + " (supported profiles: " + profileList() + ")";
       return TargetError::UnknownProfile;
@@ -261,6 +294,7 @@ TargetError resolveTarget(const Options& options, Target* target, std::string* e
     size_t eq = item.find('=');
     std::string why;
     if (eq == std::string::npos && applyPrimitive(*target, item, &why)) continue;
+    if (why.empty() && eq == std::string::npos && applyTessellationWord(*target, item, &why)) continue;
     if (!why.empty()) {
       *error = why;
       return TargetError::BadProfileOption;
@@ -272,7 +306,9 @@ TargetError resolveTarget(const Options& options, Target* target, std::string* e
     if (!opt) {
       *error = "unknown profile option '" + item +
                "' (known: version=, sm=, target-env=; for geometry profiles Vertices=, Invocations=, POINT, LINE, "
-               "LINE_ADJ, TRIANGLE, TRIANGLE_ADJ, POINT_OUT, LINE_OUT, TRIANGLE_OUT)";
+               "LINE_ADJ, TRIANGLE, TRIANGLE_ADJ, POINT_OUT, LINE_OUT, TRIANGLE_OUT; for tessellation profiles PATCH_n, "
+               "Vertices=, QUADS, TRIANGLES, ISOLINES, SPACE_EQUAL, SPACE_FRACTIONAL_ODD, SPACE_FRACTIONAL_EVEN, "
+               "ORDER_CW, ORDER_CCW, POINT_MODE)";
       return TargetError::BadProfileOption;
     }
     if (eq == std::string::npos || eq + 1 == item.size()) {
@@ -298,6 +334,8 @@ CompileOptions compileOptions(const Options& options, const Target& target) {
   c.targetEnv = spirv_tools::targetEnvName(target.env);
   c.noEntry = options.noEntry;
   c.geometryVertices = target.geometryVertices;
+  c.tessVertices = target.tessVertices;
+  c.tessellationWords = target.tessellationWords;
   c.geometryInvocations = target.geometryInvocations;
   c.geometryInput = target.geometryInput;
   c.geometryOutput = target.geometryOutput;

@@ -37,6 +37,8 @@ spv::BuiltIn builtinOf(const std::string& name) {
       {"FrontFacing", spv::BuiltInFrontFacing}, {"FragDepth", spv::BuiltInFragDepth},
       {"PrimitiveId", spv::BuiltInPrimitiveId}, {"InvocationId", spv::BuiltInInvocationId},
       {"Layer", spv::BuiltInLayer},             {"ViewportIndex", spv::BuiltInViewportIndex},
+      {"TessLevelOuter", spv::BuiltInTessLevelOuter}, {"TessLevelInner", spv::BuiltInTessLevelInner},
+      {"TessCoord", spv::BuiltInTessCoord},
   };
   for (const auto& [n, b] : kBuiltins)
     if (name == n) return b;
@@ -188,7 +190,9 @@ uint32_t Lowerer::callEntry(const std::vector<uint32_t>& inValues, std::vector<u
 }
 
 void Lowerer::graphicsWrapper(Reflection* refl) {
-  bool vertex = iface_.stage == Stage::Vertex;
+  // A tessellation evaluation program writes what a vertex program writes.
+  const bool tessEval = iface_.stage == Stage::TessEval;
+  bool vertex = iface_.stage == Stage::Vertex || tessEval;
   bool capture = vertex && opts_.vertexMode == VertexOutputMode::TransformFeedback;
   const FunctionDecl* entry = iface_.entry;
   uint32_t mainId = b_.id();
@@ -203,6 +207,10 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
   for (const InterfaceVar& v : iface_.inputs) {
     Varying r = reflectVarying(v);
     refl->inputs.push_back(r);
+    if (tessEval) {
+      leaves[v.param][v.fieldPath] = tessEvalInput(v);
+      continue;
+    }
     const Type* vt = v.type;
     const Type* storeType = vt;
     if (v.builtin == "FragCoord") storeType = types_.vector(ScalarKind::Float, 4);
@@ -314,8 +322,12 @@ void Lowerer::graphicsWrapper(Reflection* refl) {
     // Every captured output shares buffer 0 and its stride.
     for (uint32_t id : captured) b_.decorate(id, spv::DecorationXfbStride, {captureOffset});
   }
-  b_.entryPoint(vertex ? spv::ExecutionModelVertex : spv::ExecutionModelFragment, mainId, "main", interfaceIds_);
+  b_.entryPoint(tessEval ? spv::ExecutionModelTessellationEvaluation
+                : vertex ? spv::ExecutionModelVertex
+                         : spv::ExecutionModelFragment,
+                mainId, "main", interfaceIds_);
   if (!vertex) b_.executionMode(mainId, spv::ExecutionModeOriginUpperLeft);
+  if (tessEval) tessEvalModes(mainId, refl);
 }
 
 std::vector<uint32_t> Lowerer::run(Reflection* refl) {
@@ -361,6 +373,7 @@ std::vector<uint32_t> Lowerer::run(Reflection* refl) {
   bool compute = iface_.stage == Stage::Vertex && opts_.vertexMode == VertexOutputMode::Compute;
   if (compute) computeWrapper(refl);
   else if (iface_.stage == Stage::Geometry) geometryWrapper(refl);
+  else if (iface_.stage == Stage::TessControl) tessControlWrapper(refl);
   else graphicsWrapper(refl);
   while (!pendingFns_.empty() && !failed_) {
     const FunctionDecl* f = pendingFns_.front();

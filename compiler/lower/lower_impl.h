@@ -265,6 +265,13 @@ class Lowerer {
   };
   std::vector<GeometryOutput> geometryOutputs_;  // by index in iface_.outputs
 
+  // ---- lower_tessellation.cpp
+  void tessControlWrapper(Reflection* refl);
+  void tessEvalModes(uint32_t mainId, Reflection* refl);
+  uint32_t tessEvalInput(const InterfaceVar& v);
+  uint32_t levelVariable(const InterfaceVar& v, spv::StorageClass sc);
+  uint32_t patchVariable(const InterfaceVar& v, spv::StorageClass sc, const Type* t);
+
   // ---- lower_compute.cpp
   struct Stream;
   void computeWrapper(Reflection* refl);

@@ -304,7 +304,7 @@ namespace {
 // grammar/profiles.def, a wildcard (Cg 3.1: `vs` matches any vertex profile,
 // `ps` any fragment one, `vs_1`, `vs_2`, `ps_1`, `ps_2` the DirectX
 // generations), or an attribute of a geometry or tessellation program.
-enum class WordStage { Vertex, Fragment, Geometry, Other, Unknown };
+enum class WordStage { Vertex, Fragment, Geometry, TessControl, TessEval, Unknown };
 struct ProfileWord {
   std::string_view word;
   WordStage stage;
@@ -347,17 +347,21 @@ bool isPrimitiveWord(std::string_view w) {
 // matching rule 6): -1 another stage's (not this program's), 0 none (an
 // open-profile function), 1 a wildcard of this stage, 2 a profile of it.
 // An unknown word is C1010, as an unknown type there was.
-int Checker::profileFit(FunctionDecl* f) {
+int Checker::profileFit(FunctionDecl* f, bool report) {
   int fit = 0;
+  const bool tessellation = opts_.stage == Stage::TessControl || opts_.stage == Stage::TessEval;
   for (std::string_view w : f->prefixes) {
     if (isStageAttribute(w)) {
       if (opts_.stage == Stage::Geometry && isPrimitiveWord(w)) continue;
+      // Which words a control program may have is checked on its entry (check_tessellation.cpp).
+      if (tessellation && !isPrimitiveWord(w)) continue;
       return -1;
     }
     const ProfileWord* found = nullptr;
     for (const ProfileWord& p : kProfileWords)
       if (p.word == w) found = &p;
     if (!found) {
+      if (!report) return 0;
       diags_.report(DiagId::UndefinedType, f->prefixLoc,
                     "'" + std::string(w) + "' before function '" + f->name +
                         "' is neither a profile nor a geometry or tessellation attribute",
@@ -366,7 +370,9 @@ int Checker::profileFit(FunctionDecl* f) {
     }
     bool mine = (found->stage == WordStage::Vertex && opts_.stage == Stage::Vertex) ||
                 (found->stage == WordStage::Fragment && opts_.stage == Stage::Fragment) ||
-                (found->stage == WordStage::Geometry && opts_.stage == Stage::Geometry);
+                (found->stage == WordStage::Geometry && opts_.stage == Stage::Geometry) ||
+                (found->stage == WordStage::TessControl && opts_.stage == Stage::TessControl) ||
+                (found->stage == WordStage::TessEval && opts_.stage == Stage::TessEval);
     if (!mine) return -1;
     fit = std::max(fit, found->specificity);
   }
@@ -548,6 +554,8 @@ void Checker::checkDefinitions() {
 std::unique_ptr<EntryInterface> Checker::run() {
   push();  // the global scope
   if (opts_.stage == Stage::Geometry && opts_.checkEntry) findGeometryPrimitives();
+  if ((opts_.stage == Stage::TessControl || opts_.stage == Stage::TessEval) && opts_.checkEntry)
+    findTessellationWords();
   for (TopLevel& top : tu_.order) {
     if (diags_.full()) break;
     switch (top.kind) {
@@ -606,6 +614,7 @@ std::unique_ptr<EntryInterface> Checker::run() {
   size_t errorsBefore = diags_.errorCount();
   std::unique_ptr<EntryInterface> iface = buildInterface(entry);
   if (iface && opts_.stage == Stage::Geometry) finishGeometry(entry, *iface);
+  if (iface && (opts_.stage == Stage::TessControl || opts_.stage == Stage::TessEval)) finishTessellation(entry, *iface);
   checkReachedUses(entry);
   if (diags_.errorCount() > errorsBefore) return nullptr;
   return iface;

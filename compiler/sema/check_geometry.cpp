@@ -69,9 +69,7 @@ bool perPrimitiveBuiltin(const std::string& builtin) { return builtin == "Primit
 }  // namespace
 
 void Checker::findGeometryPrimitives() {
-  FunctionDecl* entry = nullptr;
-  for (auto& f : tu_.functions)
-    if (f->name == opts_.entry && f->body) entry = f.get();
+  FunctionDecl* entry = stageEntry();
   if (!entry) return;  // reported with the entry
   std::optional<OutputPrimitive> out = opts_.geometryOutput;
   for (std::string_view w : entry->prefixes) {

@@ -112,11 +112,11 @@ void Checker::checkReachedUses(FunctionDecl* entry) {
     if (top.kind == TopLevel::Kind::Var && !top.var->isUniform) forEachExpr(top.var->init.get(), onExpr);
   const bool fragment = opts_.stage == Stage::Fragment;
   for (size_t i = 0; i < pending.size(); ++i) {
-    if (opts_.stage != Stage::Geometry)
+    if (opts_.stage == Stage::Vertex || opts_.stage == Stage::Fragment)
       for (const auto& p : pending[i]->params)
         if (isAttribArray(p.get()))
           diags_.report(DiagId::GeometryOnly, p->typeSpec.loc,
-                        "AttribArray<T> holds a geometry program's per-vertex inputs; '" + std::string(p->name) +
+                        "AttribArray<T> holds a geometry or tessellation program's per-vertex inputs; '" + std::string(p->name) +
                             "' of '" + pending[i]->name + "' is in a " + stageName(opts_.stage) + " program",
                         static_cast<uint32_t>(p->typeSpec.name.size()));
     forEachStmt(pending[i]->body.get(), [&](const Stmt* s) {

@@ -270,6 +270,13 @@ class InterfaceBuilder {
         }
         continue;
       }
+      const bool tessellation = iface_->stage == Stage::TessControl || iface_->stage == Stage::TessEval;
+      if (tessellation && p->dir == ParamDir::In && isAttribArray(p) && p->type->kind == TypeKind::Array) {
+        // The patch's control points: one input of them all.
+        site.vertices = p->type->arraySize;
+        addVarying(p->type->element, site);
+        continue;
+      }
       if (p->dir != ParamDir::Out) addVarying(p->type, site);
       site.output = true;
       if (p->dir != ParamDir::In) addVarying(p->type, site);
@@ -355,6 +362,11 @@ class InterfaceBuilder {
 // takes one semantic an element.
 void InterfaceBuilder::addVarying(const Type* t, const VaryingSite& site) {
   if (t->kind == TypeKind::Struct) return addConnector(t, site);
+  // The tessellation levels are one array each (`float e[4] : EDGETESS`).
+  if (t->kind == TypeKind::Array && site.semantic.present()) {
+    const std::string c = canonicalSemantic(site.semantic.text);
+    if (c == "EDGETESS" || c == "INNERTESS") return addLeaf(t, site);
+  }
   if (t->kind == TypeKind::Array && (site.semantic.present() ? t->element->isNumeric()
                                                              : t->element->isNumeric() || t->element->kind == TypeKind::Struct))
     return addArrayElements(t, site);
@@ -451,8 +463,10 @@ void InterfaceBuilder::addLeaf(const Type* t, const VaryingSite& site) {
   // TEXCOORD4 takes TEXCOORD4..7), as on NVIDIA's profiles.
   bool matrixOk = t->kind == TypeKind::Matrix && t->isFloatLike() && info.builtin.empty() && t->rows >= 2 &&
                   t->cols >= 2;
-  if (!t->isNumeric() || (t->kind == TypeKind::Matrix && !matrixOk) ||
-      (t->kind != TypeKind::Matrix && t->components() > 4)) {
+  // EDGETESS and INNERTESS: arrays of levels (sema/check_tessellation.cpp checks their shape).
+  const bool levels = info.builtin == "TessLevelOuter" || info.builtin == "TessLevelInner";
+  if (!levels && (!t->isNumeric() || (t->kind == TypeKind::Matrix && !matrixOk) ||
+                  (t->kind != TypeKind::Matrix && t->components() > 4))) {
     diags_.report(DiagId::UnsupportedFeature, site.loc,
                   "varying '" + path + "' of type '" + t->name +
                       "' is not supported; use a scalar, a vector or a float matrix with a located semantic",

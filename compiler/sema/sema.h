@@ -88,6 +88,15 @@ struct EntryInterface {
   uint32_t maxVertices = 0;
   uint32_t invocations = 1;
   std::unordered_map<const Expr*, std::vector<int>> emitOutputs;
+
+  // Tessellation programs: the control points read (PATCH_n) and, of a
+  // control program, written; an evaluation program's patch words.
+  uint32_t patchVertices = 0;
+  uint32_t outputControlPoints = 0;
+  TessDomain domain = TessDomain::Triangles;
+  TessSpacing spacing = TessSpacing::Equal;
+  TessOrder order = TessOrder::Cw;
+  bool pointMode = false;
 };
 
 struct SemaOptions {
@@ -99,6 +108,9 @@ struct SemaOptions {
   uint32_t geometryInvocations = 1;
   std::optional<InputPrimitive> geometryInput;
   std::optional<OutputPrimitive> geometryOutput;
+  // Tessellation programs: CompileOptions' tessellation fields.
+  uint32_t tessVertices = 0;
+  std::vector<std::string> tessellationWords;
 };
 
 // Checks the program; returns the entry interface, or null after errors.

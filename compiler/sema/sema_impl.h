@@ -51,7 +51,7 @@ class Checker {
   const Type* resolveStruct(StructDecl* s);
   void declareGlobal(VarDecl* v);
   void declareFunction(FunctionDecl* f);
-  int profileFit(FunctionDecl* f);
+  int profileFit(FunctionDecl* f, bool report = true);
   std::map<const FunctionDecl*, int> fits_;  // profileFit of each declared function
   void checkFunctionBody(FunctionDecl* f);
   void checkVarDecl(VarDecl* v);
@@ -134,6 +134,22 @@ class Checker {
     std::vector<EmitArg> args;
   };
   std::vector<EmitCall> emitCalls_;  // in check order
+
+  // ---- check_tessellation.cpp
+  // The entry's patch words (PATCH_n, the domain, spacing, winding, point
+  // mode: before it, else -po), which give AttribArray its length; its
+  // parameters and outputs.
+  FunctionDecl* stageEntry();  // the entry function this compile's profile picks, or null
+  void findTessellationWords();
+  void finishTessellation(FunctionDecl* entry, EntryInterface& iface);
+  struct TessWords {
+    uint32_t patch = 0;
+    std::optional<TessDomain> domain;
+    TessSpacing spacing = TessSpacing::Equal;
+    TessOrder order = TessOrder::Cw;
+    bool pointMode = false;
+  };
+  std::optional<TessWords> tessWords_;
 
   // ---- scopes
   void push() { scopes_.emplace_back(); }

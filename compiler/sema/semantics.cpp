@@ -51,6 +51,10 @@ const char* semanticUseName(SemanticUse use) {
     case SemanticUse::FragmentOut: return "a fragment program output";
     case SemanticUse::GeometryIn: return "a geometry program input";
     case SemanticUse::GeometryOut: return "a geometry program output";
+    case SemanticUse::TessControlIn: return "a tessellation control program input";
+    case SemanticUse::TessControlOut: return "a tessellation control program output";
+    case SemanticUse::TessEvalIn: return "a tessellation evaluation program input";
+    case SemanticUse::TessEvalOut: return "a tessellation evaluation program output";
   }
   return "";
 }

@@ -156,7 +156,8 @@ TEST(CgcOptions, HelpListsEveryOptionAndProfile) {
                           "-nowarn=", "-Werror", "-fastmath", "-nofastmath", "-fdiagnostics-format=", "-M ", "-MM ",
                           "-MD ", "-MMD", "-MP", "-MF", "-MT", "-MQ", "-v ", "--version", "-h ", "-help"})
     EXPECT_NE(help.find(std::string("\n  ") + opt), std::string::npos) << opt;
-  for (const char* p : {"spirvv", "spirvf", "spirvg", "glslv", "glslf", "glslg", "hlslv", "hlslf", "mslv", "mslf"})
+  for (const char* p : {"spirvv", "spirvf", "spirvg", "spirvtc", "spirvte", "glslv", "glslf", "glslg", "glsltc",
+                        "glslte", "hlslv", "hlslf", "mslv", "mslf"})
     EXPECT_NE(help.find(std::string("\n  ") + p + " "), std::string::npos) << p;
 }
 
@@ -182,7 +183,9 @@ TEST(CgcProfiles, EachProfileHasItsLanguageAndStage) {
                  {"glslv", Language::Glsl, Stage::Vertex}, {"glslf", Language::Glsl, Stage::Fragment},
                  {"hlslv", Language::Hlsl, Stage::Vertex}, {"hlslf", Language::Hlsl, Stage::Fragment},
                  {"mslv", Language::Msl, Stage::Vertex}, {"mslf", Language::Msl, Stage::Fragment},
-                 {"spirvg", Language::Spirv, Stage::Geometry}, {"glslg", Language::Glsl, Stage::Geometry}}) {
+                 {"spirvg", Language::Spirv, Stage::Geometry}, {"glslg", Language::Glsl, Stage::Geometry},
+                 {"spirvtc", Language::Spirv, Stage::TessControl}, {"spirvte", Language::Spirv, Stage::TessEval},
+                 {"glsltc", Language::Glsl, Stage::TessControl}, {"glslte", Language::Glsl, Stage::TessEval}}) {
     Target t = resolve({"-profile", c.name});
     ASSERT_NE(t.profile, nullptr) << c.name;
     EXPECT_EQ(t.profile->language, c.language) << c.name;
@@ -196,7 +199,10 @@ TEST(CgcProfiles, NvidiaProfilesAreRefusedWithTheList) {
     resolve({"-profile", name}, TargetError::UnknownProfile, &e);
     EXPECT_NE(e.find(std::string("'") + name + "'"), std::string::npos) << e;
     EXPECT_NE(e.find("NVIDIA's hardware profiles"), std::string::npos) << e;
-    EXPECT_NE(e.find("spirvv, spirvf, spirvg, glslv, glslf, glslg, hlslv, hlslf, mslv, mslf"), std::string::npos) << e;
+    EXPECT_NE(e.find("spirvv, spirvf, spirvg, spirvtc, spirvte, glslv, glslf, glslg, glsltc, glslte, hlslv, hlslf, "
+                     "mslv, mslf"),
+              std::string::npos)
+        << e;
   }
   std::string e;
   resolve({"-profile", "vp40"}, TargetError::UnknownProfile, &e);
@@ -206,7 +212,9 @@ TEST(CgcProfiles, NvidiaProfilesAreRefusedWithTheList) {
   resolve({"-profile", "gp4gp"}, TargetError::UnknownProfile, &e);
   EXPECT_NE(e.find("for geometry programs use spirvg or glslg"), std::string::npos) << e;
   resolve({"-profile", "gp5tcp"}, TargetError::UnknownProfile, &e);
-  EXPECT_NE(e.find("vertex, fragment and geometry programs only"), std::string::npos) << e;
+  EXPECT_NE(e.find("for tessellation control programs use spirvtc or glsltc"), std::string::npos) << e;
+  resolve({"-profile", "gp5tep"}, TargetError::UnknownProfile, &e);
+  EXPECT_NE(e.find("for tessellation evaluation programs use spirvte or glslte"), std::string::npos) << e;
   resolve({"-profile", "SPIRVV"}, TargetError::UnknownProfile, &e);
   EXPECT_NE(e.find("unknown profile 'SPIRVV'"), std::string::npos) << e;
 }

@@ -85,6 +85,16 @@ const Case kCases[] = {
      3, "has no semantic", Stage::Geometry},
     {"CV114", "TRIANGLE void main(float4 p : POSITION) {\n  emitVertex(p : POSITION);\n}\n", 1,
      "declare it AttribArray<float4>", Stage::Geometry},
+    {"CV115", "void main(in AttribArray<float4> p : POSITION, out float4 o : POSITION) {\n  o = p[0];\n}\n", 1,
+     "names no patch size", Stage::TessControl},
+    {"CV116", "PATCH_40\nvoid main(in AttribArray<float4> p : POSITION, out float4 o : POSITION) {\n  o = p[0];\n}\n", 1,
+     "a patch has 1 to 32 control points", Stage::TessControl},
+    {"CV117", "PATCH_3\nfloat4 main(float3 c : TESSCOORD, AttribArray<float4> p : POSITION) : POSITION {\n"
+              "  return p[0] * c.x;\n}\n", 2, "names no domain", Stage::TessEval},
+    {"CV118", "PATCH_3 ORDER_CW\nvoid main(in AttribArray<float4> p : POSITION, out float4 o : POSITION) {\n"
+              "  o = p[0];\n}\n", 1, "is an evaluation program's winding", Stage::TessControl},
+    {"CV119", "TRIANGLES PATCH_3\nfloat4 main(float3 c : TESSCOORD, float4 p : POSITION) : POSITION {\n"
+              "  return p * c.x;\n}\n", 2, "declare it AttribArray<float4>", Stage::TessEval},
     {"C7011", ENTRY "  float3 v = p;\n  return p;\n}\n", 2, "truncates"},
     {"CV100", ENTRY "  return fract(p);\n}\n", 2, "Cg calls it frac"},
     {"CV101", ENTRY "  int i = (int)p.x;\n  return p * bitfieldExtract(i, 30, 4);\n}\n", 3, "offset 30 and count 4"},

@@ -77,6 +77,13 @@ struct CompileOptions {
   uint32_t geometryInvocations = 1;
   std::optional<InputPrimitive> geometryInput;
   std::optional<OutputPrimitive> geometryOutput;
+  // Tessellation programs (Stage::TessControl, Stage::TessEval): the
+  // control points a control program writes (cgc's -po Vertices=N; 0: as
+  // many as it reads, PATCH_n), and words that stand in for those before
+  // the entry function where it has none of their kind (-po PATCH_16, -po
+  // QUADS, SPACE_FRACTIONAL_ODD, ORDER_CCW, POINT_MODE).
+  uint32_t tessVertices = 0;
+  std::vector<std::string> tessellationWords;
 };
 
 

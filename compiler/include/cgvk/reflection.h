@@ -11,7 +11,14 @@
 
 namespace cgvk {
 
-enum class Stage : uint8_t { Vertex, Fragment, Geometry };
+enum class Stage : uint8_t { Vertex, Fragment, Geometry, TessControl, TessEval };
+
+// A tessellation evaluation program's patch (gp5tep's words before its
+// entry): the domain the tessellator subdivides, the spacing of its
+// vertices and the winding of the triangles it makes.
+enum class TessDomain : uint8_t { Quads, Triangles, Isolines };
+enum class TessSpacing : uint8_t { Equal, FractionalOdd, FractionalEven };
+enum class TessOrder : uint8_t { Cw, Ccw };
 
 // A geometry program's primitives (gp4gp: the words before its entry
 // function): what it reads (each AttribArray holds the primitive's vertices:
@@ -159,12 +166,30 @@ struct Reflection {
   OutputPrimitive outputPrimitive = OutputPrimitive::Triangle;
   uint32_t maxVertices = 0;
   uint32_t invocations = 1;
+
+  // Tessellation programs: the control points of each patch read
+  // (PATCH_n), the control points a control program writes (its
+  // OutputVertices: PATCH_n or -po Vertices=N), and an evaluation
+  // program's domain, spacing, winding and point mode.
+  uint32_t patchVertices = 0;
+  uint32_t outputControlPoints = 0;
+  TessDomain domain = TessDomain::Triangles;
+  TessSpacing spacing = TessSpacing::Equal;
+  TessOrder order = TessOrder::Cw;
+  bool pointMode = false;
 };
 
 const char* stageName(Stage stage);
 // Cg's words for them: "TRIANGLE", "LINE_ADJ"; "TRIANGLE_OUT".
 const char* primitiveName(InputPrimitive p);
 const char* primitiveName(OutputPrimitive p);
+// Cg's words for them: "QUADS", "TRIANGLES", "ISOLINES"; "SPACE_EQUAL",
+// "SPACE_FRACTIONAL_ODD", "SPACE_FRACTIONAL_EVEN"; "ORDER_CW", "ORDER_CCW".
+const char* tessWord(TessDomain d);
+const char* tessWord(TessSpacing s);
+const char* tessWord(TessOrder o);
+// The largest PATCH_n (gp5tcp, gp5tep: 1..32; Vulkan's smallest maxTessellationPatchSize).
+constexpr uint32_t kMaxPatchVertices = 32;
 // The vertices of one input primitive: 1, 2, 4, 3, 6.
 uint32_t primitiveVertices(InputPrimitive p);
 // The output vertices a geometry program declares when neither -po

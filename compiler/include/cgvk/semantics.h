@@ -13,7 +13,10 @@
 namespace cgvk {
 
 // Where a semantic is used: a stage and a direction.
-enum class SemanticUse : uint8_t { VertexIn, VertexOut, FragmentIn, FragmentOut, GeometryIn, GeometryOut };
+enum class SemanticUse : uint8_t {
+  VertexIn, VertexOut, FragmentIn, FragmentOut, GeometryIn, GeometryOut,
+  TessControlIn, TessControlOut, TessEvalIn, TessEvalOut
+};
 
 // The use of a varying of `stage`, an output or an input: what its semantic is
 // resolved for (grammar/semantics.def). A new stage adds its case here.
@@ -22,6 +25,8 @@ inline SemanticUse semanticUse(Stage stage, bool output) {
     case Stage::Vertex: return output ? SemanticUse::VertexOut : SemanticUse::VertexIn;
     case Stage::Fragment: return output ? SemanticUse::FragmentOut : SemanticUse::FragmentIn;
     case Stage::Geometry: return output ? SemanticUse::GeometryOut : SemanticUse::GeometryIn;
+    case Stage::TessControl: return output ? SemanticUse::TessControlOut : SemanticUse::TessControlIn;
+    case Stage::TessEval: return output ? SemanticUse::TessEvalOut : SemanticUse::TessEvalIn;
   }
   return SemanticUse::VertexIn;
 }
