@@ -61,6 +61,8 @@ struct RenderArgs {
   std::string fragmentSpirv, fragmentReflect, rewritten;  // --fragment-spirv, --fragment-reflect, --rewritten
   std::string geometryFile, geometrySpirv, geometryReflect;  // --geometry, --geometry-spirv, --geometry-reflect
   std::string vertexEntry = "main", fragmentEntry = "main", geometryEntry = "main";
+  // --tess-control C.cg -tcentry NAME, --tess-eval E.cg -teentry NAME
+  std::string tessControlFile, tessEvalFile, tessControlEntry = "main", tessEvalEntry = "main";
   uint32_t width = 256, height = 256;
   int level = 1;  // -O0 .. -O3, for both programs
   bool validation = false;
@@ -74,7 +76,7 @@ struct Usage {
 
 RenderArgs parse(const std::vector<std::string_view>& args) {
   RenderArgs r;
-  bool gentryGiven = false;
+  bool gentryGiven = false, tcentryGiven = false, teentryGiven = false;
   auto next = [&](size_t& i) -> std::string {
     if (i + 1 >= args.size()) throw Usage{std::string(args[i]) + " needs a value"};
     return std::string(args[++i]);
@@ -89,6 +91,15 @@ RenderArgs parse(const std::vector<std::string_view>& args) {
       gentryGiven = true;
     }
     else if (a == "--geometry") r.geometryFile = next(i);
+    else if (a == "--tess-control") r.tessControlFile = next(i);
+    else if (a == "--tess-eval") r.tessEvalFile = next(i);
+    else if (a == "-tcentry" || a == "--tcentry") {
+      r.tessControlEntry = next(i);
+      tcentryGiven = true;
+    } else if (a == "-teentry" || a == "--teentry") {
+      r.tessEvalEntry = next(i);
+      teentryGiven = true;
+    }
     else if (a == "--geometry-spirv") r.geometrySpirv = next(i);
     else if (a == "--geometry-reflect") r.geometryReflect = next(i);
     else if (a == "--fragment-spirv") r.fragmentSpirv = next(i);
@@ -134,6 +145,10 @@ RenderArgs parse(const std::vector<std::string_view>& args) {
   if (!r.geometryFile.empty() && !r.geometrySpirv.empty())
     throw Usage{"one geometry program: --geometry G.cg or --geometry-spirv G.spv, not both"};
   if (gentryGiven && r.geometryFile.empty()) throw Usage{"-gentry names the entry of --geometry G.cg"};
+  if (tcentryGiven && r.tessControlFile.empty()) throw Usage{"-tcentry names the entry of --tess-control C.cg"};
+  if (teentryGiven && r.tessEvalFile.empty()) throw Usage{"-teentry names the entry of --tess-eval E.cg"};
+  if (r.tessControlFile.empty() != r.tessEvalFile.empty())
+    throw Usage{"tessellation takes both programs: --tess-control C.cg and --tess-eval E.cg"};
   if (!r.geometryReflect.empty() && r.geometrySpirv.empty())
     throw Usage{"--geometry-reflect goes with --geometry-spirv"};
   if (r.job.empty()) throw Usage{"no job given (--job JOB.json)"};
@@ -158,7 +173,8 @@ void savePixels(const Image& image, const std::string& path) {
 
 Primitive primitiveNamed(const json& j) {
   constexpr const char* kExpects =
-      "'primitive' expects \"triangles\", \"points\", \"lines\", \"lines_adjacency\" or \"triangles_adjacency\"";
+      "'primitive' expects \"triangles\", \"points\", \"lines\", \"lines_adjacency\", \"triangles_adjacency\" or "
+      "\"patches\"";
   if (!j.is_string()) throw JobError(kExpects);
   std::string s = j.get<std::string>();
   if (s == "triangles") return Primitive::Triangles;
@@ -166,6 +182,7 @@ Primitive primitiveNamed(const json& j) {
   if (s == "lines") return Primitive::Lines;
   if (s == "lines_adjacency") return Primitive::LinesAdjacency;
   if (s == "triangles_adjacency") return Primitive::TrianglesAdjacency;
+  if (s == "patches") return Primitive::Patches;
   throw JobError(std::string(kExpects) + ", got \"" + s + "\"");
 }
 
@@ -173,7 +190,9 @@ Primitive primitiveNamed(const json& j) {
 
 bool wantsRender(const std::vector<std::string_view>& args) {
   for (std::string_view a : args)
-    if (a == "--fragment" || a == "--fragment-spirv" || a == "--geometry" || a == "--geometry-spirv") return true;
+    if (a == "--fragment" || a == "--fragment-spirv" || a == "--geometry" || a == "--geometry-spirv" ||
+        a == "--tess-control" || a == "--tess-eval")
+      return true;
   return false;
 }
 
@@ -196,7 +215,17 @@ int renderMain(const std::vector<std::string_view>& argv) {
   vo.includeDirs = fo.includeDirs = go.includeDirs = args.includeDirs;
   const bool hasGeometry = !args.geometryFile.empty() || !args.geometrySpirv.empty();
   CompileResult v = compileFile(args.vertexFile, vo);
-  CompileResult g, f;
+  CompileResult g, f, tc, te;
+  const bool hasTess = !args.tessControlFile.empty();
+  if (hasTess) {
+    CompileOptions o = go;
+    o.entry = args.tessControlEntry;
+    o.stage = Stage::TessControl;
+    tc = compileFile(args.tessControlFile, o);
+    o.entry = args.tessEvalEntry;
+    o.stage = Stage::TessEval;
+    te = compileFile(args.tessEvalFile, o);
+  }
   try {
     if (!args.geometryFile.empty()) g = compileFile(args.geometryFile, go);
     else if (!args.geometrySpirv.empty()) g = geometryModule(args.geometrySpirv, args.geometryReflect);
@@ -206,24 +235,25 @@ int renderMain(const std::vector<std::string_view>& argv) {
   }
   if (args.fragmentSpirv.empty()) {
     f = compileFile(args.fragmentFile, fo);
-  } else if (v.ok() && (!hasGeometry || g.ok())) {
+  } else if (v.ok() && (!hasGeometry || g.ok()) && (!hasTess || (tc.ok() && te.ok()))) {
     try {
       // Its inputs move to the locations of what the stage before it writes.
-      f = fragmentModule(args.fragmentSpirv, args.fragmentReflect, hasGeometry ? g.reflection : v.reflection);
+      f = fragmentModule(args.fragmentSpirv, args.fragmentReflect,
+                         hasGeometry ? g.reflection : hasTess ? te.reflection : v.reflection);
       if (!args.rewritten.empty()) writeSpirv(args.rewritten, f.spirv);
     } catch (const Error& e) {
       std::cerr << "cgvk-run: " << e.what() << "\n";
       return kExitUsage;
     }
   }
-  for (const CompileResult* r : {&v, &g, &f})
+  for (const CompileResult* r : {&v, &tc, &te, &g, &f})
     if (!r->diagnostics.empty()) std::cerr << renderDiagnostics(r->diagnostics, DiagnosticFormat::Cgc);
-  if (!v.ok() || !f.ok() || (hasGeometry && !g.ok())) return kExitCompile;
+  if (!v.ok() || !f.ok() || (hasGeometry && !g.ok()) || (hasTess && (!tc.ok() || !te.ok()))) return kExitCompile;
 
   // The job's uniforms may belong to any of the programs: check them
   // against a reflection holding all their uniform leaves.
   Reflection both = v.reflection;
-  for (const CompileResult* other : {&f, &g})
+  for (const CompileResult* other : {&f, &g, &tc, &te})
     for (const UniformMember& m : other->reflection.uniforms) {
       bool dup = false;
       for (const UniformMember& u : both.uniforms) dup = dup || u.path == m.path;
@@ -304,8 +334,13 @@ int renderMain(const std::vector<std::string_view>& argv) {
     auto device = Device::create(d);
     RenderOptions options;
     if (!args.pixels.empty()) options.color = ColorFormat::RGBA32F;  // the values themselves, for --pixels
-    auto program = hasGeometry ? RenderProgram::fromCompiled(device, std::move(v), std::move(g), std::move(f), options)
-                               : RenderProgram::fromCompiled(device, std::move(v), std::move(f), options);
+    RenderStages stages;
+    stages.vertex = std::move(v);
+    stages.tessControl = std::move(tc);
+    stages.tessEval = std::move(te);
+    stages.geometry = std::move(g);
+    stages.fragment = std::move(f);
+    auto program = RenderProgram::fromCompiled(device, std::move(stages), options);
     for (const UniformValue& u : job.uniforms) {
       if (u.unsignedInts) program->setUniform(u.path, asUnsigned(u.ints));
       else if (u.integers) program->setUniform(u.path, std::span<const int32_t>(u.ints));

@@ -1,6 +1,8 @@
 // Linking a vertex program's outputs to a fragment program's inputs.
 #pragma once
 
+#include <vector>
+
 #include "cgvk/reflection.h"
 
 namespace cgvk::render {
@@ -16,5 +18,11 @@ void checkLink(const Reflection& vertex, const Reflection& fragment);
 // vertex outputs the same way (none wider than what is written), and the
 // fragment inputs to what it emits.
 void checkLink(const Reflection& vertex, const Reflection& geometry, const Reflection& fragment);
+// Any set, in pipeline order: vertex, then tessellation control and
+// evaluation (both or neither; the evaluation program's PATCH_n the control
+// points the control program writes), geometry, and fragment last; each
+// program's inputs link to the outputs of the one before as above (PATCHn
+// values to PATCHn values).
+void checkLink(const std::vector<const Reflection*>& stages);
 
 }  // namespace cgvk::render

@@ -22,6 +22,7 @@ VkPrimitiveTopology topology(Primitive p) {
     case Primitive::Lines: return VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
     case Primitive::LinesAdjacency: return VK_PRIMITIVE_TOPOLOGY_LINE_LIST_WITH_ADJACENCY;
     case Primitive::TrianglesAdjacency: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY;
+    case Primitive::Patches: return VK_PRIMITIVE_TOPOLOGY_PATCH_LIST;
     default: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   }
 }
@@ -92,9 +93,13 @@ RenderPipelines::RenderPipelines(vk::VulkanDevice& device, const RenderApi& api,
     vk::check(vk.vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
     vertexModule_ = makeModule(vk, dev, *desc_.vertexSpirv);
     if (desc_.geometrySpirv) geometryModule_ = makeModule(vk, dev, *desc_.geometrySpirv);
+    if (desc_.tessControlSpirv) tessControlModule_ = makeModule(vk, dev, *desc_.tessControlSpirv);
+    if (desc_.tessEvalSpirv) tessEvalModule_ = makeModule(vk, dev, *desc_.tessEvalSpirv);
     // Vulkan leaves the components of a fragment input that the stage
     // before it does not write undefined; OpenGL reads them as (0, 0, 0, 1).
-    const std::vector<uint32_t>& before = desc_.geometrySpirv ? *desc_.geometrySpirv : *desc_.vertexSpirv;
+    const std::vector<uint32_t>& before = desc_.geometrySpirv   ? *desc_.geometrySpirv
+                                          : desc_.tessEvalSpirv ? *desc_.tessEvalSpirv
+                                                                : *desc_.vertexSpirv;
     fragmentModule_ = makeModule(
         vk, dev, fitFragmentInputs(*desc_.fragmentSpirv, interfaceComponents(before, spv::StorageClassOutput)));
     // The optimizer may have removed inputs the reflection lists; an
@@ -117,10 +122,12 @@ void RenderPipelines::destroy() noexcept {
   if (vertexModule_) vk.vkDestroyShaderModule(dev, vertexModule_, nullptr);
   if (fragmentModule_) vk.vkDestroyShaderModule(dev, fragmentModule_, nullptr);
   if (geometryModule_) vk.vkDestroyShaderModule(dev, geometryModule_, nullptr);
+  if (tessControlModule_) vk.vkDestroyShaderModule(dev, tessControlModule_, nullptr);
+  if (tessEvalModule_) vk.vkDestroyShaderModule(dev, tessEvalModule_, nullptr);
   if (layout_) vk.vkDestroyPipelineLayout(dev, layout_, nullptr);
   if (pool_) vk.vkDestroyDescriptorPool(dev, pool_, nullptr);
   for (VkDescriptorSetLayout l : setLayouts_) vk.vkDestroyDescriptorSetLayout(dev, l, nullptr);
-  vertexModule_ = fragmentModule_ = geometryModule_ = VK_NULL_HANDLE;
+  vertexModule_ = fragmentModule_ = geometryModule_ = tessControlModule_ = tessEvalModule_ = VK_NULL_HANDLE;
   layout_ = VK_NULL_HANDLE;
   pool_ = VK_NULL_HANDLE;
   setLayouts_.clear();
@@ -153,17 +160,21 @@ void RenderPipelines::bindTexture(uint32_t set, uint32_t binding, VkImageView vi
 VkPipeline RenderPipelines::pipeline(Primitive primitive) {
   VkPipeline& slot = pipelines_[size_t(primitive)];
   if (slot) return slot;
-  VkPipelineShaderStageCreateInfo stages[3]{};
-  stages[0].sType = stages[1].sType = stages[2].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vertexModule_;
-  stages[0].pName = desc_.vertexEntry.c_str();
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = fragmentModule_;
-  stages[1].pName = desc_.fragmentEntry.c_str();
-  stages[2].stage = VK_SHADER_STAGE_GEOMETRY_BIT;
-  stages[2].module = geometryModule_;
-  stages[2].pName = desc_.geometryEntry.c_str();
+  std::vector<VkPipelineShaderStageCreateInfo> stages;
+  auto addStage = [&](VkShaderStageFlagBits stage, VkShaderModule module, const std::string& entry) {
+    if (!module) return;
+    VkPipelineShaderStageCreateInfo s{};
+    s.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    s.stage = stage;
+    s.module = module;
+    s.pName = entry.c_str();
+    stages.push_back(s);
+  };
+  addStage(VK_SHADER_STAGE_VERTEX_BIT, vertexModule_, desc_.vertexEntry);
+  addStage(VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, tessControlModule_, desc_.tessControlEntry);
+  addStage(VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, tessEvalModule_, desc_.tessEvalEntry);
+  addStage(VK_SHADER_STAGE_GEOMETRY_BIT, geometryModule_, desc_.geometryEntry);
+  addStage(VK_SHADER_STAGE_FRAGMENT_BIT, fragmentModule_, desc_.fragmentEntry);
 
   std::vector<VkVertexInputBindingDescription> bindings;
   std::vector<VkVertexInputAttributeDescription> attributes;
@@ -185,6 +196,15 @@ VkPipeline RenderPipelines::pipeline(Primitive primitive) {
   VkPipelineInputAssemblyStateCreateInfo assembly{};
   assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
   assembly.topology = topology(primitive);
+
+  VkPipelineTessellationDomainOriginStateCreateInfo origin{};
+  origin.sType = VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_DOMAIN_ORIGIN_STATE_CREATE_INFO;
+  origin.domainOrigin = desc_.lowerLeftDomain ? VK_TESSELLATION_DOMAIN_ORIGIN_LOWER_LEFT
+                                              : VK_TESSELLATION_DOMAIN_ORIGIN_UPPER_LEFT;
+  VkPipelineTessellationStateCreateInfo tessellation{};
+  tessellation.sType = VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO;
+  tessellation.pNext = &origin;
+  tessellation.patchControlPoints = desc_.patchControlPoints;
 
   VkPipelineViewportStateCreateInfo viewport{};
   viewport.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
@@ -243,8 +263,9 @@ VkPipeline RenderPipelines::pipeline(Primitive primitive) {
   VkGraphicsPipelineCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
   info.pNext = &rendering;
-  info.stageCount = geometryModule_ ? 3 : 2;
-  info.pStages = stages;
+  info.stageCount = uint32_t(stages.size());
+  info.pStages = stages.data();
+  info.pTessellationState = tessControlModule_ ? &tessellation : nullptr;
   info.pVertexInputState = &vertexInput;
   info.pInputAssemblyState = &assembly;
   info.pViewportState = &viewport;

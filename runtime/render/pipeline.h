@@ -32,8 +32,17 @@ struct PipelineDesc {
   const std::vector<uint32_t>* vertexSpirv = nullptr;
   const std::vector<uint32_t>* fragmentSpirv = nullptr;
   const std::vector<uint32_t>* geometrySpirv = nullptr;  // null: no geometry stage
-  std::string vertexEntry, fragmentEntry, geometryEntry;
-  std::vector<SetDesc> sets;  // set 0: vertex, set 1: fragment, set 2: geometry
+  // Null: no tessellation stages; both or neither.
+  const std::vector<uint32_t>* tessControlSpirv = nullptr;
+  const std::vector<uint32_t>* tessEvalSpirv = nullptr;
+  std::string vertexEntry, fragmentEntry, geometryEntry, tessControlEntry, tessEvalEntry;
+  uint32_t patchControlPoints = 0;  // Primitive::Patches: the control points of each patch
+  // Tessellation coordinates with OpenGL's origin (lower left), so that
+  // ORDER_CW and ORDER_CCW wind as they do there.
+  bool lowerLeftDomain = true;
+  // Set 0: vertex, set 1: fragment, then geometry, tessellation control and
+  // evaluation, those present, in that order.
+  std::vector<SetDesc> sets;
   // Attribute i reads vertex buffer binding i; one at a location the vertex
   // module does not declare (the optimizer removed it) is left out.
   std::vector<AttributeDesc> attributes;
@@ -84,7 +93,8 @@ class RenderPipelines {
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   std::vector<VkDescriptorSet> sets_;
   VkShaderModule vertexModule_ = VK_NULL_HANDLE, fragmentModule_ = VK_NULL_HANDLE, geometryModule_ = VK_NULL_HANDLE;
-  std::array<VkPipeline, 5> pipelines_{};  // by Primitive
+  VkShaderModule tessControlModule_ = VK_NULL_HANDLE, tessEvalModule_ = VK_NULL_HANDLE;
+  std::array<VkPipeline, 6> pipelines_{};  // by Primitive
   std::set<uint32_t> vertexInputs_;  // locations the vertex module declares as inputs
 };
 

@@ -1,8 +1,10 @@
-// RenderProgram over Vulkan: a vertex and a fragment module (and a geometry
-// module between them) linked by varying location, drawn with dynamic
-// rendering into offscreen targets and read back. The vertex program's
-// descriptors stay in set 0; the fragment program's move to set 1 and the
-// geometry program's to set 2 (all are compiled to set 0).
+// RenderProgram over Vulkan: a vertex and a fragment module (and between
+// them tessellation control and evaluation modules, a geometry module, or
+// both) linked by varying location, drawn with dynamic rendering into
+// offscreen targets and read back. The vertex program's descriptors stay in
+// set 0; the fragment program's move to set 1, and those of the stages
+// present of geometry, tessellation control and evaluation to 2, 3, ... in
+// that order (all are compiled to set 0).
 #include <type_traits>
 #include <cstring>
 #include <map>
@@ -26,8 +28,6 @@ namespace {
 using program::describeVarying;
 using program::describeVaryings;
 
-constexpr uint32_t kFragmentSet = 1;
-constexpr uint32_t kGeometrySet = 2;
 
 // The stage each input primitive of a geometry program is drawn with.
 Primitive drawnPrimitive(InputPrimitive p) {
@@ -47,6 +47,7 @@ const char* primitiveWord(Primitive p) {
     case Primitive::Lines: return "Lines";
     case Primitive::LinesAdjacency: return "LinesAdjacency";
     case Primitive::TrianglesAdjacency: return "TrianglesAdjacency";
+    case Primitive::Patches: return "Patches";
     case Primitive::Triangles: break;
   }
   return "Triangles";
@@ -80,8 +81,27 @@ struct InputSlot {
   std::string what;  // for messages
 };
 
+// The primitive a tessellation evaluation program makes, which a geometry
+// program after it reads.
+InputPrimitive tessellatedPrimitive(const Reflection& e) {
+  if (e.pointMode) return InputPrimitive::Point;
+  return e.domain == TessDomain::Isolines ? InputPrimitive::Line : InputPrimitive::Triangle;
+}
+
+VkShaderStageFlags stageBit(Stage s) {
+  switch (s) {
+    case Stage::Vertex: return VK_SHADER_STAGE_VERTEX_BIT;
+    case Stage::Fragment: return VK_SHADER_STAGE_FRAGMENT_BIT;
+    case Stage::Geometry: return VK_SHADER_STAGE_GEOMETRY_BIT;
+    case Stage::TessControl: return VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT;
+    case Stage::TessEval: return VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT;
+  }
+  return VK_SHADER_STAGE_VERTEX_BIT;
+}
+
 // One stage's uniforms and samplers.
 struct StageState {
+  Stage stage = Stage::Vertex;
   CompileResult module;
   program::UniformBlock uniforms;
   vk::Buffer uniformBuffer;
@@ -93,21 +113,25 @@ struct StageState {
 
 class VulkanRenderProgram final : public RenderProgram {
  public:
-  // `geometry` empty (no SPIR-V) for a pair.
-  VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult vertex, CompileResult geometry,
-                      CompileResult fragment, RenderOptions options);
+  // Stages without SPIR-V are absent.
+  VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> device, RenderStages stages, RenderOptions options);
   ~VulkanRenderProgram() override { device_->api().vkDeviceWaitIdle(device_->handle()); }
 
   const Reflection& vertexReflection() const override { return stages_[0].module.reflection; }
   const Reflection& fragmentReflection() const override { return stages_[1].module.reflection; }
-  const Reflection* geometryReflection() const override {
-    return stageCount_ == 3 ? &stages_[kGeometrySet].module.reflection : nullptr;
+  const Reflection* geometryReflection() const override { return reflectionOf(Stage::Geometry); }
+  const Reflection* tessControlReflection() const override { return reflectionOf(Stage::TessControl); }
+  const Reflection* tessEvalReflection() const override { return reflectionOf(Stage::TessEval); }
+  const Reflection* reflectionOf(Stage stage) const {
+    for (const StageState& s : stages_)
+      if (s.stage == stage) return &s.module.reflection;
+    return nullptr;
   }
   void setUniform(std::string_view path, std::span<const float> values) override { setUniformAny(path, values); }
   void setBuffer(Stage stage, uint32_t index, std::span<const std::byte> bytes) override {
-    if (stage == Stage::Geometry && stageCount_ < 3) throw Error("setBuffer: the program has no geometry stage");
-    const uint32_t s = stage == Stage::Vertex ? 0 : stage == Stage::Fragment ? kFragmentSet : kGeometrySet;
-    stages_[s].uniforms.setBuffer(stageName(stage), index, bytes);
+    for (StageState& s : stages_)
+      if (s.stage == stage) return s.uniforms.setBuffer(stageName(stage), index, bytes);
+    throw Error(std::string("setBuffer: the program has no ") + stageName(stage) + " stage");
   }
   void setUniform(std::string_view path, std::span<const int32_t> values) override { setUniformAny(path, values); }
   void setUniform(std::string_view path, std::span<const uint32_t> values) override { setUniformAny(path, values); }
@@ -149,8 +173,7 @@ class VulkanRenderProgram final : public RenderProgram {
   render::RenderApi api_;
   render::SamplerCache samplers_{*device_, api_};
   RenderOptions options_;
-  StageState stages_[3];  // by descriptor set: vertex, fragment, geometry
-  uint32_t stageCount_ = 2;
+  std::vector<StageState> stages_;  // by descriptor set: vertex, fragment, then geometry, tess control, tess eval
   std::vector<InputSlot> slots_;
   vk::Buffer indexBuffer_;
   uint32_t indexCount_ = 0;
@@ -160,71 +183,107 @@ class VulkanRenderProgram final : public RenderProgram {
   vk::Buffer readback_;
 };
 
-VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> device, CompileResult vertex,
-                                         CompileResult geometry, CompileResult fragment, RenderOptions options)
+VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> device, RenderStages st,
+                                         RenderOptions options)
     : device_(std::move(device)), api_(*device_), options_(std::move(options)) {
   device_->checkValidation("a previous call");
-  const bool hasGeometry = !geometry.spirv.empty();
-  if (hasGeometry && geometry.reflection.stage == Stage::Geometry && !device_->geometryShader())
+  const bool hasGeometry = !st.geometry.spirv.empty();
+  const bool hasTess = !st.tessControl.spirv.empty() || !st.tessEval.spirv.empty();
+  if (hasGeometry && st.geometry.reflection.stage == Stage::Geometry && !device_->geometryShader())
     throw Error("the device lacks the geometryShader feature, which drawing a geometry program needs");
+  if (hasTess && (st.tessControl.spirv.empty() || st.tessEval.spirv.empty()))
+    throw Error(std::string("the tessellation ") + (st.tessEval.spirv.empty() ? "control" : "evaluation") +
+                " program has no " + (st.tessEval.spirv.empty() ? "evaluation" : "control") +
+                " program beside it; tessellation takes both");
+  if (hasTess && !device_->tessellationShader())
+    throw Error("the device lacks the tessellationShader feature, which drawing tessellation programs needs");
   // The inputs the fragment module declares: the optimizer may have removed
   // some that the reflection lists (unused in the program). Those need no
   // output before them, and outputs nothing reads become private.
   std::set<uint32_t> consumed;
-  for (const Varying& in : fragmentInputs(fragment))
+  for (const Varying& in : fragmentInputs(st.fragment))
     if (in.location >= 0) consumed.insert(uint32_t(in.location));
-  Reflection read = fragment.reflection;
+  Reflection read = st.fragment.reflection;
   std::erase_if(read.inputs, [&](const Varying& v) { return v.location >= 0 && !consumed.count(uint32_t(v.location)); });
-  if (hasGeometry) {
-    // Likewise the geometry module's inputs: what it declares is what the
-    // vertex program must write.
-    const std::set<uint32_t> gathered = inputLocations(geometry.spirv);
-    Reflection middle = geometry.reflection;
-    std::erase_if(middle.inputs,
-                  [&](const Varying& v) { return v.location >= 0 && !gathered.count(uint32_t(v.location)); });
-    render::checkLink(vertex.reflection, middle, read);
-    if (options_.convention == ClipConvention::OpenGL) geometry.spirv = render::remapClipDepth(geometry.spirv);
-    geometry.spirv = render::privatizeOutputs(geometry.spirv, consumed);
-    geometry.spirv = render::moveDescriptorSet(geometry.spirv, 0, kGeometrySet);
-    vertex.spirv = render::privatizeOutputs(vertex.spirv, gathered);
-  } else {
-    render::checkLink(vertex.reflection, read);
-    if (options_.convention == ClipConvention::OpenGL) vertex.spirv = render::remapClipDepth(vertex.spirv);
-    vertex.spirv = render::privatizeOutputs(vertex.spirv, consumed);
+  // The stages before the fragment program, in pipeline order. Likewise
+  // each later one's inputs: what its module declares is what the stage
+  // before must write.
+  std::vector<CompileResult*> chain = {&st.vertex};
+  if (hasTess) chain.insert(chain.end(), {&st.tessControl, &st.tessEval});
+  if (hasGeometry) chain.push_back(&st.geometry);
+  std::vector<Reflection> declared;
+  declared.reserve(chain.size());
+  std::vector<const Reflection*> links;
+  for (size_t i = 0; i < chain.size(); ++i) {
+    declared.push_back(chain[i]->reflection);
+    if (i > 0) {
+      const std::set<uint32_t> gathered = inputLocations(chain[i]->spirv);
+      std::erase_if(declared.back().inputs,
+                    [&](const Varying& v) { return v.location >= 0 && !gathered.count(uint32_t(v.location)); });
+    }
+    links.push_back(&declared.back());
   }
-  fragment.spirv = render::moveDescriptorSet(fragment.spirv, 0, kFragmentSet);
+  links.push_back(&read);
+  if (chain.size() == 1) render::checkLink(*links[0], *links[1]);
+  else if (chain.size() == 2 && hasGeometry) render::checkLink(*links[0], *links[1], *links[2]);
+  else render::checkLink(links);
+  if (hasTess && hasGeometry && st.geometry.reflection.inputPrimitive != tessellatedPrimitive(st.tessEval.reflection))
+    throw Error(std::string("the geometry program reads ") + primitiveName(st.geometry.reflection.inputPrimitive) +
+                " primitives; the tessellation evaluation program makes " +
+                primitiveName(tessellatedPrimitive(st.tessEval.reflection)) + " ones");
+  CompileResult& last = *chain.back();
+  if (options_.convention == ClipConvention::OpenGL) last.spirv = render::remapClipDepth(last.spirv);
+  last.spirv = render::privatizeOutputs(last.spirv, consumed);
+  // A vertex or evaluation program's outputs the next stage does not read
+  // become private (a control program's are arrays of the patch: kept).
+  for (size_t i = 0; i + 1 < chain.size(); ++i)
+    if (chain[i]->reflection.stage != Stage::TessControl)
+      chain[i]->spirv = render::privatizeOutputs(chain[i]->spirv, inputLocations(chain[i + 1]->spirv));
   // What the fragment program observes follows OpenGL's picture too: WPOS
   // counts rows from the bottom, ddy grows upwards.
   bool pushesHeight = false;
   if (options_.convention == ClipConvention::OpenGL)
-    fragment.spirv = render::openGLWindowY(fragment.spirv, &pushesHeight);
-  stages_[0].module = std::move(vertex);
-  stages_[1].module = std::move(fragment);
-  if (hasGeometry) {
-    stages_[kGeometrySet].module = std::move(geometry);
-    stageCount_ = 3;
+    st.fragment.spirv = render::openGLWindowY(st.fragment.spirv, &pushesHeight);
+  stages_.reserve(5);
+  auto addStage = [&](Stage stage, CompileResult& module) {
+    if (!stages_.empty()) module.spirv = render::moveDescriptorSet(module.spirv, 0, uint32_t(stages_.size()));
+    stages_.emplace_back();
+    stages_.back().stage = stage;
+    stages_.back().module = std::move(module);
+  };
+  addStage(Stage::Vertex, st.vertex);
+  addStage(Stage::Fragment, st.fragment);
+  if (hasGeometry) addStage(Stage::Geometry, st.geometry);
+  if (hasTess) {
+    addStage(Stage::TessControl, st.tessControl);
+    addStage(Stage::TessEval, st.tessEval);
   }
 
   render::PipelineDesc desc;
-  if (hasGeometry) {
-    desc.geometrySpirv = &stages_[kGeometrySet].module.spirv;
-    desc.geometryEntry = render::entryPointName(stages_[kGeometrySet].module.spirv);
+  for (StageState& s : stages_) {
+    const std::vector<uint32_t>* spirv = &s.module.spirv;
+    const std::string entry = render::entryPointName(s.module.spirv);
+    switch (s.stage) {
+      case Stage::Vertex: desc.vertexSpirv = spirv, desc.vertexEntry = entry; break;
+      case Stage::Fragment: desc.fragmentSpirv = spirv, desc.fragmentEntry = entry; break;
+      case Stage::Geometry: desc.geometrySpirv = spirv, desc.geometryEntry = entry; break;
+      case Stage::TessControl:
+        desc.tessControlSpirv = spirv, desc.tessControlEntry = entry;
+        desc.patchControlPoints = s.module.reflection.patchVertices;
+        break;
+      case Stage::TessEval: desc.tessEvalSpirv = spirv, desc.tessEvalEntry = entry; break;
+    }
   }
-  desc.vertexSpirv = &stages_[0].module.spirv;
-  desc.fragmentSpirv = &stages_[1].module.spirv;
-  desc.vertexEntry = render::entryPointName(stages_[0].module.spirv);
-  desc.fragmentEntry = render::entryPointName(stages_[1].module.spirv);
+  desc.lowerLeftDomain = options_.convention == ClipConvention::OpenGL;
   desc.colorFormat = render::vulkanFormat(options_.color);
   desc.depthTest = options_.depthTest;
   desc.blend = options_.blend;
   desc.flipY = options_.convention == ClipConvention::OpenGL;
   desc.fragmentPushesHeight = pushesHeight;
-  for (uint32_t s = 0; s < stageCount_; ++s) {
+  for (uint32_t s = 0; s < stages_.size(); ++s) {
     const Reflection& r = stages_[s].module.reflection;
     render::SetDesc set;
-    set.stage = s == 0 ? VK_SHADER_STAGE_VERTEX_BIT
-                : s == kFragmentSet ? VK_SHADER_STAGE_FRAGMENT_BIT
-                                    : VK_SHADER_STAGE_GEOMETRY_BIT;
+    set.stage = stageBit(stages_[s].stage);
     if (r.uniformBlockSize > 0) set.uniformBinding = int32_t(r.uniformBinding);
     for (const Sampler& smp : r.samplers) {
       if (smp.shadow && smp.dim != SamplerDim::Dim2D && smp.dim != SamplerDim::Rect)
@@ -264,7 +323,7 @@ VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> devic
   for (const InputSlot& s : slots_) desc.attributes.push_back({s.location, s.components, s.scalar});
   pipelines_ = std::make_unique<render::RenderPipelines>(*device_, api_, desc);
 
-  for (uint32_t s = 0; s < stageCount_; ++s) {
+  for (uint32_t s = 0; s < stages_.size(); ++s) {
     const Reflection& r = stages_[s].module.reflection;
     for (const UniformBuffer& b : r.buffers) {
       VkDeviceSize size = std::max<VkDeviceSize>((VkDeviceSize(b.size) + 15) / 16 * 16, 16);
@@ -285,7 +344,7 @@ template <typename T>
 void VulkanRenderProgram::setUniformAny(std::string_view path, std::span<const T> values) {
   device_->checkValidation("a previous call");
   bool found = false;
-  for (StageState& s : std::span(stages_, stageCount_)) {
+  for (StageState& s : stages_) {
     bool names = true;
     try {
       program::locateUniform(s.uniforms.members(), path);
@@ -298,7 +357,7 @@ void VulkanRenderProgram::setUniformAny(std::string_view path, std::span<const T
   }
   if (found) return;
   std::vector<UniformMember> all;
-  for (const StageState& s : std::span(stages_, stageCount_))
+  for (const StageState& s : stages_)
     all.insert(all.end(), s.uniforms.members().begin(), s.uniforms.members().end());
   throw Error("unknown uniform '" + std::string(path) + "' in any of the programs; " +
               program::nearbyUniformNames(all, path));
@@ -344,7 +403,7 @@ void VulkanRenderProgram::setIndices(std::span<const uint32_t> indices) {
 void VulkanRenderProgram::bindSampler(std::string_view path, const std::shared_ptr<const void>& texture,
                                       VkImageView view, VkSampler sampler) {
   bool found = false;
-  for (uint32_t s = 0; s < stageCount_; ++s) {
+  for (uint32_t s = 0; s < stages_.size(); ++s) {
     const auto& samplers = stages_[s].module.reflection.samplers;
     for (size_t i = 0; i < samplers.size(); ++i) {
       if (samplers[i].path != path) continue;
@@ -355,7 +414,7 @@ void VulkanRenderProgram::bindSampler(std::string_view path, const std::shared_p
   }
   if (found) return;
   std::string names;
-  for (const StageState& s : std::span(stages_, stageCount_))
+  for (const StageState& s : stages_)
     for (const Sampler& smp : s.module.reflection.samplers) names += (names.empty() ? "'" : ", '") + smp.path + "'";
   throw Error("unknown sampler '" + std::string(path) + "'; the samplers are " +
               (names.empty() ? std::string("none") : names));
@@ -368,7 +427,7 @@ void VulkanRenderProgram::setTexture(std::string_view path, const Image& image, 
 void VulkanRenderProgram::setTexture(std::string_view path, const std::vector<Image>& pictures, Sampling sampling) {
   device_->checkValidation("a previous call");
   const Sampler* named = nullptr;
-  for (const StageState& s : std::span(stages_, stageCount_))
+  for (const StageState& s : stages_)
     for (const Sampler& smp : s.module.reflection.samplers)
       if (smp.path == path && !named) named = &smp;
   if (!named) bindSampler(path, nullptr, VK_NULL_HANDLE, VK_NULL_HANDLE);  // throws, naming the samplers
@@ -402,7 +461,7 @@ void VulkanRenderProgram::setTexture(std::string_view path, std::shared_ptr<Rend
   if (!vkTarget) throw Error("sampler '" + std::string(path) + "': no render target given");
   if (&vkTarget->device() != device_.get())
     throw Error("sampler '" + std::string(path) + "': the render target belongs to another device");
-  for (const StageState& s : std::span(stages_, stageCount_))
+  for (const StageState& s : stages_)
     for (const Sampler& smp : s.module.reflection.samplers)
       if (smp.path == path && ((smp.dim != SamplerDim::Dim2D && smp.dim != SamplerDim::Rect) || smp.shadow))
         throw Error("sampler '" + std::string(path) +
@@ -423,9 +482,21 @@ void VulkanRenderProgram::checkReady(Primitive primitive, uint32_t count) const 
       throw Error("varying input " + s.what + " has " + std::to_string(s.vertices) + " vertices; the draw reads " +
                   std::to_string(needed));
   }
-  for (const StageState& st : std::span(stages_, stageCount_))
+  for (const StageState& st : stages_)
     for (size_t i = 0; i < st.textures.size(); ++i)
       if (!st.textures[i]) throw Error("sampler '" + st.module.reflection.samplers[i].path + "' has no texture (setTexture)");
+  if (const Reflection* c = tessControlReflection()) {
+    if (primitive != Primitive::Patches)
+      throw Error(std::string("a program with tessellation stages is drawn with Primitive::Patches (of the control "
+                              "program's ") + std::to_string(c->patchVertices) + " control points), not Primitive::" +
+                  primitiveWord(primitive));
+    if (count % c->patchVertices != 0)
+      throw Error("draw of " + std::to_string(count) + " vertices: patches of " + std::to_string(c->patchVertices) +
+                  " control points take a multiple of " + std::to_string(c->patchVertices));
+    return;
+  }
+  if (primitive == Primitive::Patches)
+    throw Error("Primitive::Patches feeds tessellation programs; this program has none");
   if (const Reflection* g = geometryReflection()) {
     const Primitive wanted = drawnPrimitive(g->inputPrimitive);
     if (primitive != wanted)
@@ -466,7 +537,7 @@ void VulkanRenderProgram::resizeTargets(uint32_t width, uint32_t height) {
 }
 
 void VulkanRenderProgram::uploadUniforms() {
-  for (StageState& s : std::span(stages_, stageCount_)) {
+  for (StageState& s : stages_) {
     if (!s.uniforms.dirty()) continue;
     if (s.uniformBuffer) std::memcpy(s.uniformBuffer.data(), s.uniforms.bytes().data(), s.uniforms.bytes().size());
     for (size_t i = 0; i < s.bufferBuffers.size(); ++i)
@@ -483,7 +554,7 @@ void VulkanRenderProgram::drawInto(RenderTarget& target, Primitive primitive, ui
     throw Error("drawInto: the render target belongs to another device");
   if (target.format() != options_.color)
     throw Error("drawInto: the render target's format is not the program's colour format (RenderOptions::color)");
-  for (const StageState& st : std::span(stages_, stageCount_))
+  for (const StageState& st : stages_)
     for (const auto& bound : st.textures)
       if (bound.get() == static_cast<const void*>(&target))
         throw Error("drawInto: the program samples the target it would draw into");
@@ -534,8 +605,10 @@ std::shared_ptr<RenderProgram> RenderProgram::fromCompiled(std::shared_ptr<Devic
                                                            CompileResult fragment, RenderOptions options) {
   auto vkDevice = std::dynamic_pointer_cast<vk::VulkanDevice>(device);
   if (!vkDevice) throw Error("internal error: the device is not a cgvk Vulkan device");
-  return std::make_shared<VulkanRenderProgram>(std::move(vkDevice), std::move(vertex), CompileResult{},
-                                               std::move(fragment), std::move(options));
+  RenderStages stages;
+  stages.vertex = std::move(vertex);
+  stages.fragment = std::move(fragment);
+  return std::make_shared<VulkanRenderProgram>(std::move(vkDevice), std::move(stages), std::move(options));
 }
 
 std::shared_ptr<RenderProgram> RenderProgram::fromCompiled(std::shared_ptr<Device> device, CompileResult vertex,
@@ -544,8 +617,18 @@ std::shared_ptr<RenderProgram> RenderProgram::fromCompiled(std::shared_ptr<Devic
   auto vkDevice = std::dynamic_pointer_cast<vk::VulkanDevice>(device);
   if (!vkDevice) throw Error("internal error: the device is not a cgvk Vulkan device");
   if (geometry.spirv.empty()) throw Error("the geometry program has no SPIR-V module");
-  return std::make_shared<VulkanRenderProgram>(std::move(vkDevice), std::move(vertex), std::move(geometry),
-                                               std::move(fragment), std::move(options));
+  RenderStages stages;
+  stages.vertex = std::move(vertex);
+  stages.geometry = std::move(geometry);
+  stages.fragment = std::move(fragment);
+  return std::make_shared<VulkanRenderProgram>(std::move(vkDevice), std::move(stages), std::move(options));
+}
+
+std::shared_ptr<RenderProgram> RenderProgram::fromCompiled(std::shared_ptr<Device> device, RenderStages stages,
+                                                           RenderOptions options) {
+  auto vkDevice = std::dynamic_pointer_cast<vk::VulkanDevice>(device);
+  if (!vkDevice) throw Error("internal error: the device is not a cgvk Vulkan device");
+  return std::make_shared<VulkanRenderProgram>(std::move(vkDevice), std::move(stages), std::move(options));
 }
 
 namespace {
@@ -557,8 +640,8 @@ CompileResult compileStage(const std::string& path, const std::string& entry, St
   o.stage = stage;
   if (stage == Stage::Vertex) o.vertexMode = VertexOutputMode::Graphics;
   CompileResult r = compileFile(path, o);
-  const char* name = stage == Stage::Vertex ? "vertex" : stage == Stage::Geometry ? "geometry" : "fragment";
-  if (!r.ok()) throw CompileError(std::string("cannot compile ") + name + " program '" + path + "'", r.diagnostics);
+  if (!r.ok())
+    throw CompileError(std::string("cannot compile ") + stageName(stage) + " program '" + path + "'", r.diagnostics);
   return r;
 }
 
@@ -582,6 +665,22 @@ std::shared_ptr<RenderProgram> RenderProgram::fromFiles(std::shared_ptr<Device> 
   CompileResult g = compileStage(geometryPath, geometryEntry, Stage::Geometry, options.geometry);
   CompileResult f = compileStage(fragmentPath, fragmentEntry, Stage::Fragment, options.fragment);
   return fromCompiled(std::move(device), std::move(v), std::move(g), std::move(f), std::move(options));
+}
+
+std::shared_ptr<RenderProgram> RenderProgram::fromFiles(std::shared_ptr<Device> device, const RenderFiles& files,
+                                                        RenderOptions options) {
+  RenderStages stages;
+  auto compileIf = [](const StageFile& f, Stage stage, const CompileOptions& o) {
+    return f.path.empty() ? CompileResult{} : compileStage(f.path, f.entry, stage, o);
+  };
+  if (files.vertex.path.empty() || files.fragment.path.empty())
+    throw Error("RenderProgram::fromFiles: a vertex and a fragment program are needed");
+  stages.vertex = compileIf(files.vertex, Stage::Vertex, options.vertex);
+  stages.tessControl = compileIf(files.tessControl, Stage::TessControl, options.tessControl);
+  stages.tessEval = compileIf(files.tessEval, Stage::TessEval, options.tessEval);
+  stages.geometry = compileIf(files.geometry, Stage::Geometry, options.geometry);
+  stages.fragment = compileIf(files.fragment, Stage::Fragment, options.fragment);
+  return fromCompiled(std::move(device), std::move(stages), std::move(options));
 }
 
 }  // namespace cgvk

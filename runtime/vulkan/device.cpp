@@ -215,6 +215,7 @@ void VulkanDevice::choosePhysicalDevice() {
   if (!v13.dynamicRendering) throw Error(who + " lacks dynamicRendering");
   int64_ = features.features.shaderInt64 == VK_TRUE;
   geometry_ = features.features.geometryShader == VK_TRUE;
+  tessellation_ = features.features.tessellationShader == VK_TRUE;
 
   uint32_t familyCount = 0;
   api_.vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
@@ -257,6 +258,7 @@ void VulkanDevice::createDevice() {
   features.pNext = &v13;
   features.features.shaderInt64 = int64_ ? VK_TRUE : VK_FALSE;
   features.features.geometryShader = geometry_ ? VK_TRUE : VK_FALSE;
+  features.features.tessellationShader = tessellation_ ? VK_TRUE : VK_FALSE;
 
   const char* extensions[] = {VK_EXT_TRANSFORM_FEEDBACK_EXTENSION_NAME};
   VkDeviceCreateInfo info{};

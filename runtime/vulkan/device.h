@@ -45,6 +45,8 @@ class VulkanDevice final : public Device {
   bool int64() const { return int64_; }
   // The geometryShader feature (enabled where the device has it).
   bool geometryShader() const { return geometry_; }
+  // The tessellationShader feature (enabled where the device has it).
+  bool tessellationShader() const { return tessellation_; }
   // What buffers of `format` may be used for (vkGetPhysicalDeviceFormatProperties).
   VkFormatFeatureFlags bufferFeatures(VkFormat format) const;
 
@@ -99,6 +101,7 @@ class VulkanDevice final : public Device {
   uint32_t queueFamily_ = 0;
   bool int64_ = false;
   bool geometry_ = false;
+  bool tessellation_ = false;
   bool stageReadback_ = false;
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;

@@ -108,5 +108,36 @@ TEST(CgvkRunRender, GeometryWithoutFragmentIsAUsageError) {
   EXPECT_EQ(runCommand(drawFlat("flatF", "-gentry squareG --job x.json --png x.png 2> /dev/null")), 2);
 }
 
+// quad_patch.job.json through tessellation.cg's quadTC and quadTE at level 1:
+// one patch, the square -0.5..0.5, whose grid is its 4 corners, where
+// wave(0) = wave(1) = 1 (red and green) and whose PATCH0 blue is 0.25 (its
+// corner 0 is left of x = 0): (255, 255, 64). In 8x8 pixels it covers the
+// centres at +-1/8 and +-3/8, columns and rows 2..5; the rest is the clear
+// colour, blue.
+TEST(CgvkRunRender, TessellationProgramsDrawAPatch) {
+  TempDir dir("cgvk-run-render");
+  std::string png = dir.path("patch.png");
+  const std::string tess = programPath("tessellation.cg");
+  ASSERT_EQ(runCommand(drawFlat("flatF", "--tess-control " + tess + " -tcentry quadTC --tess-eval " + tess +
+                                             " -teentry quadTE --job " + programPath("quad_patch.job.json") +
+                                             " --png " + png + " --size 8x8 --validation > /dev/null")),
+            0);
+  Image img = Image::load(png);
+  ASSERT_EQ(img.width(), 8u);
+  for (uint32_t y = 0; y < 8; ++y)
+    for (uint32_t x = 0; x < 8; ++x) {
+      std::array<uint8_t, 4> want{0, 0, 255, 255};
+      if (x >= 2 && x <= 5 && y >= 2 && y <= 5) want = {255, 255, 64, 255};
+      EXPECT_EQ(img.pixel8(x, y), want) << "pixel " << x << "," << y;
+    }
+}
+
+TEST(CgvkRunRender, TessellationTakesBothPrograms) {
+  const std::string tess = programPath("tessellation.cg");
+  EXPECT_EQ(runCommand(drawFlat("flatF", "--tess-control " + tess + " -tcentry quadTC --job x.json --png x.png 2> /dev/null")),
+            2);
+  EXPECT_EQ(runCommand(drawFlat("flatF", "-tcentry quadTC --job x.json --png x.png 2> /dev/null")), 2);
+}
+
 }  // namespace
 }  // namespace cgvk::test

@@ -65,7 +65,8 @@ void saveAnimatedPng(const std::string& path, const std::vector<Image>& frames, 
 
 // The adjacency lists feed a geometry program that reads LINE_ADJ or
 // TRIANGLE_ADJ (4 or 6 vertices a primitive); they draw nothing without one.
-enum class Primitive : uint8_t { Triangles, Points, Lines, LinesAdjacency, TrianglesAdjacency };
+// Patches: lists of a tessellation control program's PATCH_n control points.
+enum class Primitive : uint8_t { Triangles, Points, Lines, LinesAdjacency, TrianglesAdjacency, Patches };
 // RGBA8: 8-bit UNORM; RGBA32F: 32-bit float; SRGBA8: 8-bit sRGB-encoded
 // (drawing encodes linear values, sampling decodes them).
 enum class ColorFormat : uint8_t { RGBA8, RGBA32F, SRGBA8 };
@@ -122,6 +123,22 @@ struct RenderOptions {
   ClipConvention convention = ClipConvention::OpenGL;
   Blend blend = Blend::None;
   CompileOptions geometry;  // a triple's geometry program (last, to keep the members' order above)
+  CompileOptions tessControl, tessEval;  // the tessellation programs of RenderFiles
+};
+
+// The programs of a render set: a vertex and a fragment program, and
+// between them any of a tessellation control and evaluation pair and a
+// geometry program (each absent where its module is empty).
+struct RenderStages {
+  CompileResult vertex, tessControl, tessEval, geometry, fragment;
+};
+// Their files and entries (an empty path: no such stage), compiled with
+// RenderOptions' options of each stage.
+struct StageFile {
+  std::string path, entry;
+};
+struct RenderFiles {
+  StageFile vertex, tessControl, tessEval, geometry, fragment;
 };
 
 // A linked vertex+fragment pair with its pipelines, uniforms, inputs and
@@ -154,12 +171,30 @@ class RenderProgram {
   static std::shared_ptr<RenderProgram> fromCompiled(std::shared_ptr<Device> device, CompileResult vertex,
                                                      CompileResult geometry, CompileResult fragment,
                                                      RenderOptions options = {});
+  // Any set of stages (RenderStages), tessellation included: the control
+  // program (Stage::TessControl) reads the vertex outputs as its
+  // AttribArray inputs, the evaluation program (Stage::TessEval) reads the
+  // control points it writes (its PATCH_n must be their number) and its
+  // PATCHn values, and the stage after it (geometry or fragment) links to
+  // its outputs. Draws take Primitive::Patches of the control program's
+  // PATCH_n vertices each. Needs the device's tessellationShader feature
+  // (geometryShader for a geometry stage); each stage's uniforms and
+  // samplers are set as the others' (setBuffer(Stage::TessControl, ...)).
+  // The stages after the fragment program take descriptor sets 2 and up in
+  // the order geometry, tessellation control, tessellation evaluation.
+  static std::shared_ptr<RenderProgram> fromCompiled(std::shared_ptr<Device> device, RenderStages stages,
+                                                     RenderOptions options = {});
+  static std::shared_ptr<RenderProgram> fromFiles(std::shared_ptr<Device> device, const RenderFiles& files,
+                                                  RenderOptions options = {});
   virtual ~RenderProgram() = default;
 
   virtual const Reflection& vertexReflection() const = 0;
   virtual const Reflection& fragmentReflection() const = 0;
   // The geometry program's, or null for a pair.
   virtual const Reflection* geometryReflection() const = 0;
+  // The tessellation programs', or null without them.
+  virtual const Reflection* tessControlReflection() const = 0;
+  virtual const Reflection* tessEvalReflection() const = 0;
 
   // Sets a uniform in whichever programs declare `path` (all that do);
   // paths and value order as VertexProgram::setUniform.
