@@ -42,11 +42,13 @@ inline StripOptions parseStripOptions(int argc, char** argv, const std::string& 
   return o;
 }
 
-// Draws o.frames pictures of an indexed triangle list (setFrame(f) before
-// picture f), writes o.out/strip.png (o.strip of them side by side) and
-// o.out/animation.png; returns the mean milliseconds a picture took.
+// Draws o.frames pictures of an indexed triangle list, or `count` vertices
+// of another primitive (setFrame(f) before picture f), writes
+// o.out/strip.png (o.strip of them side by side) and o.out/animation.png;
+// returns the mean milliseconds a picture took.
 inline double renderStrip(cgvk::RenderProgram& program, const StripOptions& o, uint32_t indices,
-                          const std::function<void(uint32_t)>& setFrame) {
+                          const std::function<void(uint32_t)>& setFrame,
+                          cgvk::Primitive primitive = cgvk::Primitive::Triangles) {
   std::vector<cgvk::Image> pictures;
   cgvk::Image stripImage(o.size * o.strip, o.size);
   const uint32_t every = o.frames / o.strip;
@@ -54,7 +56,7 @@ inline double renderStrip(cgvk::RenderProgram& program, const StripOptions& o, u
   for (uint32_t f = 0; f < o.frames; ++f) {
     setFrame(f);
     auto start = std::chrono::steady_clock::now();
-    cgvk::Image img = program.draw(cgvk::Primitive::Triangles, indices, o.size, o.size, {0.05f, 0.05f, 0.08f, 1});
+    cgvk::Image img = program.draw(primitive, indices, o.size, o.size, {0.05f, 0.05f, 0.08f, 1});
     ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (f % every == 0 && f / every < o.strip) stripImage.blit(img, (f / every) * o.size, 0);
     pictures.push_back(std::move(img));
