@@ -7,5 +7,5 @@ target_link_libraries(cgvk_render_tests PRIVATE cgvk_render cgvk_test_support cg
 gtest_discover_tests(cgvk_render_tests PROPERTIES LABELS render ENVIRONMENT "${CGVK_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 add_dependencies(cgvk_render_tests cgvk-run)
 if(TARGET cgvk_keyframe)  # absent with -DCGVK_BUILD_SAMPLES=OFF; its test then skips
-  add_dependencies(cgvk_render_tests cgvk_keyframe cgvk_interpolation cgvk_particles cgvk_bulge cgvk_skinning cgvk_shrink)
+  add_dependencies(cgvk_render_tests cgvk_keyframe cgvk_interpolation cgvk_particles cgvk_bulge cgvk_skinning cgvk_shrink cgvk_bezier)
 endif()
