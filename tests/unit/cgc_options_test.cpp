@@ -253,7 +253,7 @@ TEST(CgcProfiles, GeometryOptions) {
     EXPECT_FALSE(e.empty()) << bad;
   }
   resolve({"-profile", "spirvv", "-po", "Vertices=3"}, TargetError::BadProfileOption, &e);
-  EXPECT_NE(e.find("applies only to geometry profiles"), std::string::npos) << e;
+  EXPECT_NE(e.find("applies only to geometry and tessellation control profiles"), std::string::npos) << e;
   resolve({"-profile", "glslf", "-po", "TRIANGLE"}, TargetError::BadProfileOption, &e);
   EXPECT_NE(e.find("applies only to geometry profiles"), std::string::npos) << e;
 }
