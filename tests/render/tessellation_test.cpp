@@ -160,6 +160,36 @@ TEST(RenderTessellation, TrianglePatchIsColouredByItsBarycentricCoordinates) {
   EXPECT_GT(checked, 300u);
 }
 
+// With geometry.cg's passG after the evaluation program (the five stages),
+// each tessellated triangle goes through unchanged: the same picture.
+TEST(RenderTessellation, AGeometryProgramAfterTheEvaluationProgramSeesItsTriangles) {
+  RenderFiles files;
+  files.vertex = {programPath("flat.cg"), "flatV"};
+  files.tessControl = {programPath("tessellation.cg"), "quadTC"};
+  files.tessEval = {programPath("tessellation.cg"), "quadTE"};
+  files.fragment = {programPath("flat.cg"), "flatF"};
+  auto without = RenderProgram::fromFiles(renderDevice(), files);
+  files.geometry = {programPath("geometry.cg"), "passG"};
+  auto with = RenderProgram::fromFiles(renderDevice(), files);
+  ASSERT_NE(with->geometryReflection(), nullptr);
+  std::vector<float> positions;
+  addPatch(positions, {-0.8, -0.9, 0.7, 0.6});
+  Image want, got;
+  for (auto* p : {without.get(), with.get()}) {
+    setVertices(*p, positions);
+    p->setUniform("tint", {1, 1, 1, 1});
+    p->setUniform("level", {4.0f});
+    (p == without.get() ? want : got) = p->draw(Primitive::Patches, 4, 32, 32, {0, 0, 0, 1});
+  }
+  uint32_t drawn = 0;
+  for (uint32_t y = 0; y < 32; ++y)
+    for (uint32_t x = 0; x < 32; ++x) {
+      ASSERT_EQ(got.pixel8(x, y), want.pixel8(x, y)) << "pixel " << x << "," << y;
+      drawn += want.pixel8(x, y) != Rgba8{0, 0, 0, 255};
+    }
+  EXPECT_GT(drawn, 400u);
+}
+
 TEST(RenderTessellation, DrawsTakePatchesOfTheControlPointCount) {
   auto p = tessellated("quadTC", "quadTE");
   std::vector<float> positions;
