@@ -30,9 +30,13 @@ target_compile_definitions(cgvk_layer_compile PRIVATE CGVK_VERSION="${PROJECT_VE
 # the Cg runtime's cgCreateProgram arguments and CG_COMPILED_PROGRAM.
 cgvk_layer(cgc_args FOLDER ${c}/cgc_args DEPS spirv_tools PUBLIC cgc_options.h cgc_listing.h
   INCLUDES ${CGVK_COMPILER_INCLUDES} LINK nlohmann_json::nlohmann_json)
+# CgFX effect files: techniques, passes, state and compile statements around
+# the program's declarations, which compile through the layers above.
+cgvk_layer(effects FOLDER ${c}/effects DEPS preprocess PUBLIC effect.h
+  INCLUDES ${CGVK_COMPILER_INCLUDES} LINK nlohmann_json::nlohmann_json)
 unset(c)
 
-set(CGVK_COMPILER_LAYERS source diag lex preprocess syntax sema lower spirv_tools compile cgc_args)
+set(CGVK_COMPILER_LAYERS source diag lex preprocess syntax sema lower spirv_tools compile cgc_args effects)
 cgvk_layer_objects(CGVK_COMPILER_OBJECTS ${CGVK_COMPILER_LAYERS})
 add_library(cgvk_compiler STATIC ${CGVK_COMPILER_OBJECTS})
 add_library(cgvk::compiler ALIAS cgvk_compiler)

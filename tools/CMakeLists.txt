@@ -1,6 +1,6 @@
 # The command-line tools: each a main and its options over the libraries.
 set(t ${CMAKE_CURRENT_SOURCE_DIR})
-cgvk_layer(tool_cgc FOLDER ${t}/cgc DEPS cgc_args diag INCLUDES ${CGVK_COMPILER_INCLUDES})
+cgvk_layer(tool_cgc FOLDER ${t}/cgc DEPS cgc_args diag effects INCLUDES ${CGVK_COMPILER_INCLUDES})
 # The --opt VALUE / --opt=VALUE reading of cgvk-run and cgvk-preset (a header).
 cgvk_layer(tool_options FOLDER ${t}/options PUBLIC options.h)
 cgvk_layer(tool_cgvk_run FOLDER ${t}/cgvk-run DEPS job tool_options INCLUDES ${CGVK_RUNTIME_INCLUDES})

@@ -23,7 +23,7 @@ from conformance_format import ConformanceTest, read_known_failures  # noqa: E40
 known = read_known_failures(os.path.join(here, 'known-failures.txt'))
 config.name = 'conformance'
 config.test_format = ConformanceTest(known)
-config.suffixes = ['.cg']
+config.suffixes = ['.cg', '.cgfx']
 config.excludes = ['Inputs', 'tools']
 config.test_source_root = here
 

@@ -116,9 +116,11 @@ TEST(Diagnostics, EveryCodeIsTestedAndDocumented) {
   ASSERT_FALSE(text.empty()) << "docs/diagnostics.md is missing";
   size_t n = 0;
   const DiagInfo* table = diagTable(&n);
-  // Codes tested elsewhere: limits (robustness tests), internal errors, unreadable files (cgc tests).
+  // Codes tested elsewhere: limits (robustness tests), internal errors, unreadable files (cgc tests),
+  // the effect reader's (effects_test.cpp, one case each).
   const std::set<std::string> elsewhere = {"C0100", "C0105", "C0106", "C0108", "C5041", "C7012", "C7013",
-                                           "C7014", "CV001", "CV900"};
+                                           "C7014", "CV001", "CV900", "CV200", "CV201", "CV202", "CV203",
+                                           "CV204", "CV205", "CV206", "CV207"};
   for (size_t i = 0; i < n; ++i) {
     std::string code = table[i].code;
     EXPECT_NE(text.find("| " + code + " |"), std::string::npos) << code << " is not in docs/diagnostics.md";

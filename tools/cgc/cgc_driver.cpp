@@ -4,6 +4,7 @@
 #include "cgc_driver.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "cgc_args/cgc_listing.h"
 #include "cgc_args/cgc_options.h"
 #include "diag/diag.h"
+#include "effects/effect.h"
 #include "source/source.h"
 
 namespace cgvk::cgc {
@@ -93,6 +95,9 @@ Diagnostic driverError(const Options& o, DiagId id, std::string message, bool in
 class Run {
  public:
   Run(const Options& o, const Target& t, std::ostream& out, std::ostream& err) : o_(o), t_(t), out_(out), err_(err) {}
+  // Diagnostics found before the compile (an effect's), reported with its own.
+  Run(const Options& o, const Target& t, std::ostream& out, std::ostream& err, std::vector<Diagnostic> earlier)
+      : o_(o), t_(t), out_(out), err_(err), earlier_(std::move(earlier)) {}
 
   int preprocess(const std::string& source) {
     cgvk::PreprocessOutput pp = cgvk::preprocessOnly(source, displayName(o_), compileOptions(o_, t_), !o_.noLineMarkers);
@@ -193,9 +198,12 @@ class Run {
 
   // Diagnostics on standard error; JSON always prints its array so tools can parse it.
   bool report(const std::vector<Diagnostic>& diags) {
-    if (!diags.empty() || o_.diagnosticFormat == DiagnosticFormat::Json)
-      err_ << renderDiagnostics(diags, o_.diagnosticFormat);
-    return !hasErrors(diags);
+    std::vector<Diagnostic> all = std::move(earlier_);
+    earlier_.clear();
+    all.insert(all.end(), diags.begin(), diags.end());
+    if (!all.empty() || o_.diagnosticFormat == DiagnosticFormat::Json)
+      err_ << renderDiagnostics(all, o_.diagnosticFormat);
+    return !hasErrors(all);
   }
 
   bool writeDependencies(const std::vector<std::string>& included, bool toStdoutByDefault) {
@@ -219,7 +227,153 @@ class Run {
   const Target& t_;
   std::ostream& out_;
   std::ostream& err_;
+  std::vector<Diagnostic> earlier_;
 };
+
+// A .cgfx file (docs/cgc.md, "Effects"): -reflect writes the effect as JSON
+// with each compile statement's program compiled; -entry NAME compiles the
+// program of the first pass (in technique order, or the pass -po
+// technique=T,pass=P names) whose compile statement calls NAME, with its
+// arguments bound; an entry no compile statement calls is compiled as the
+// profile (-profile) says, from the effect's declarations.
+class EffectRun {
+ public:
+  EffectRun(const Options& o, std::string technique, std::string pass, std::ostream& out, std::ostream& err)
+      : o_(o), technique_(std::move(technique)), pass_(std::move(pass)), out_(out), err_(err) {}
+
+  int run(const std::string& source) {
+    Target plain;
+    std::string why;
+    if (resolveTarget(o_, &plain, &why) != TargetError::None) return commandError(err_, why), kExitUsage;
+    fx_ = effects::readEffect(source, displayName(o_), compileOptions(o_, plain));
+    filterDiagnostics(o_, fx_.diagnostics);
+    // Reported with the program's, in one list (one JSON array); alone where no program follows.
+    bool entryGiven = std::find(o_.args.begin(), o_.args.end(), "-entry") != o_.args.end();
+    bool programFollows = !hasErrors(fx_.diagnostics) && (o_.reflect.empty() || entryGiven);
+    if (!programFollows && (!fx_.diagnostics.empty() || o_.diagnosticFormat == DiagnosticFormat::Json))
+      err_ << renderDiagnostics(fx_.diagnostics, o_.diagnosticFormat);
+    if (hasErrors(fx_.diagnostics)) return kExitProgramError;
+    int status = kExitSuccess;
+    if (!o_.reflect.empty()) status = reflect();
+    if (status != kExitSuccess || (!o_.reflect.empty() && !entryGiven)) return status;
+    return compileEntry();
+  }
+
+ private:
+  // The program of compile statement `k` as cgc's options for it.
+  bool programOptions(size_t k, Options* o, std::string* text, std::string* why) {
+    effects::ProgramSource ps;
+    if (!effects::programSource(fx_, k, &ps, why)) return false;
+    *o = plainOptions(ps.entry, ps.profile);
+    *text = std::move(ps.text);
+    return true;
+  }
+
+  // The effect's text is preprocessed already: no -D or -I again.
+  Options plainOptions(const std::string& entry, const std::string& profile) const {
+    Options o = o_;
+    o.entry = entry;
+    o.profileName = profile;
+    o.defines.clear();
+    o.includeDirs.clear();
+    o.reflect.clear();
+    return o;
+  }
+
+  int reflect() {
+    std::vector<std::string> reflections, errors;
+    bool ok = true;
+    for (size_t k = 0; k < fx_.effect.programs.size(); ++k) {
+      Options o;
+      Target t;
+      std::string text, why;
+      if (!programOptions(k, &o, &text, &why) || resolveTarget(o, &t, &why) != TargetError::None) {
+        reflections.emplace_back();
+        errors.push_back(why);
+        ok = false;
+        continue;
+      }
+      CompileResult r = cgvk::compile(text, displayName(o_), compileOptions(o, t));
+      filterDiagnostics(o_, r.diagnostics);
+      if (!r.ok()) {
+        err_ << renderDiagnostics(r.diagnostics, o_.diagnosticFormat);
+        reflections.emplace_back();
+        std::string first;
+        for (const Diagnostic& d : r.diagnostics)
+          if (d.severity == Severity::Error && first.empty()) first = d.code + ": " + d.message;
+        errors.push_back(first);
+        ok = false;
+        continue;
+      }
+      reflections.push_back(reflectionJson(r.reflection, o, t));
+      errors.emplace_back();
+    }
+    std::string doc = effects::effectJson(fx_, reflections, errors);
+    std::string why;
+    if (o_.reflect == "-") out_ << doc;
+    else if (!writeFile(o_.reflect, doc, &why)) return commandError(err_, why), kExitUsage;
+    return ok ? kExitSuccess : kExitProgramError;
+  }
+
+  int compileEntry() {
+    std::string why;
+    const effects::Technique* tech = nullptr;
+    for (const effects::Technique& t : fx_.effect.techniques)
+      if (technique_.empty() || t.name == technique_) {
+        tech = &t;
+        break;
+      }
+    if (!technique_.empty() && !tech)
+      return commandError(err_, "the effect has no technique '" + technique_ + "'"), kExitProgramError;
+    bool passFound = pass_.empty();
+    for (const effects::Technique& t : fx_.effect.techniques) {
+      if (!technique_.empty() && &t != tech) continue;
+      for (size_t n = 0; n < t.passes.size(); ++n) {
+        const effects::Pass& p = t.passes[n];
+        if (!pass_.empty() && p.name != pass_ && std::to_string(n) != pass_) continue;
+        passFound = true;
+        for (const effects::StateAssignment& s : p.states) {
+          if (s.program < 0) continue;
+          auto k = static_cast<size_t>(s.program);
+          if (fx_.effect.programs[k].entry != o_.entry) continue;
+          Options o;
+          std::string text;
+          if (!programOptions(k, &o, &text, &why)) return commandError(err_, why), kExitProgramError;
+          return compileWith(o, text);
+        }
+      }
+    }
+    if (!passFound)
+      return commandError(err_, "technique '" + tech->name + "' has no pass '" + pass_ + "'"), kExitProgramError;
+    if (!technique_.empty() || !pass_.empty())
+      return commandError(err_, "no compile statement of the pass chosen calls '" + o_.entry + "'"), kExitProgramError;
+    return compileWith(plainOptions(o_.entry, o_.profileName), fx_.programText);
+  }
+
+  int compileWith(const Options& o, const std::string& text) {
+    Target t;
+    std::string why;
+    switch (resolveTarget(o, &t, &why)) {
+      case TargetError::None: break;
+      case TargetError::UnknownProfile: commandError(err_, why); return kExitProgramError;
+      case TargetError::BadProfileOption: commandError(err_, why); return kExitUsage;
+    }
+    return Run(o, t, out_, err_, fx_.diagnostics).compile(text);
+  }
+
+  const Options& o_;
+  std::string technique_, pass_;
+  std::ostream& out_;
+  std::ostream& err_;
+  effects::EffectResult fx_;
+};
+
+bool isEffectFile(const std::string& path) {
+  if (path.size() < 5) return false;
+  std::string ext = path.substr(path.size() - 5);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".cgfx";
+}
 
 }  // namespace
 
@@ -229,6 +383,15 @@ int runCgc(const std::vector<std::string>& args, std::istream& in, std::ostream&
   if (!options) {
     commandError(err, error);
     return kExitUsage;
+  }
+  // An effect's -po technique=T and pass=P choose its pass; the rest are the profile's.
+  std::string technique, pass;
+  if (isEffectFile(options->input)) {
+    std::erase_if(options->profileOptions, [&](const std::string& item) {
+      if (item.rfind("technique=", 0) == 0) return technique = item.substr(10), true;
+      if (item.rfind("pass=", 0) == 0) return pass = item.substr(5), true;
+      return false;
+    });
   }
   const Options& o = *options;
   if (o.help) {
@@ -252,6 +415,7 @@ int runCgc(const std::vector<std::string>& args, std::istream& in, std::ostream&
   }
   Run run(o, target, out, err);
   if (o.preprocessOnly || o.deps.only) return run.preprocess(source);
+  if (isEffectFile(o.input)) return EffectRun(o, technique, pass, out, err).run(source);
   return run.compile(source);
 }
 
