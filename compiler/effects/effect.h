@@ -83,6 +83,10 @@ struct StateAssignment {
   Expr expression;            // the value as written
   Value value;                // evaluated with the parameters' defaults
   int program = -1;           // a compile statement (Effect::programs) or -1
+  // `VertexProgram = Torus[select];`: the program array, and its compile
+  // statements the index chooses from (`program` is the one the defaults choose).
+  std::string programArray;
+  std::vector<int> choices;
   Place place;
 };
 
@@ -107,7 +111,8 @@ struct Parameter {
   std::optional<Expr> initializer;
   Value value;                   // the default, evaluated where constant
   std::vector<StateAssignment> samplerStates;  // `= sampler_state { ... }`
-  bool effectOnly = false;       // texture and string parameters: not seen by programs
+  std::vector<int> programs;     // vertexshader, pixelshader, ...: its compile statements, in order
+  bool effectOnly = false;       // texture, string and program parameters: not seen by programs
   Place place;
 };
 
@@ -154,7 +159,7 @@ struct EffectResult {
   // (techniques, annotations, sampler_state blocks, texture and string
   // parameters).
   std::string programText;
-  std::vector<Function> functions;  // the first definition of each name
+  std::vector<Function> functions;  // every function (overloads and profile-qualified ones too), in order
   std::vector<Diagnostic> diagnostics;
   std::vector<std::string> includedFiles;
   bool ok() const { return !hasErrors(diagnostics); }

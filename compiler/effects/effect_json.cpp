@@ -55,6 +55,10 @@ Json statesJson(const std::vector<StateAssignment>& list) {
     if (!s.known) j["application"] = true;
     if (s.index) j["index"] = s.index->source;
     j["expression"] = s.expression.source;
+    if (!s.programArray.empty()) {
+      j["programArray"] = s.programArray;
+      j["choices"] = s.choices;
+    }
     if (s.program >= 0) j["program"] = s.program;
     else j["value"] = valueJson(s.value);
     j["line"] = s.place.line;
@@ -79,6 +83,7 @@ std::string effectJson(const EffectResult& r, const std::vector<std::string>& re
     j["default"] = p.initializer ? valueJson(p.value) : Json(nullptr);
     if (p.initializer) j["initializer"] = p.initializer->source;
     if (p.type.rfind("sampler", 0) == 0) j["samplerState"] = statesJson(p.samplerStates);
+    if (!p.programs.empty()) j["programs"] = p.programs;
     j["line"] = p.place.line;
     params.push_back(std::move(j));
   }
@@ -124,6 +129,7 @@ std::string effectJson(const EffectResult& r, const std::vector<std::string>& re
                           {"line", t.place.line}});
   }
   doc["techniques"] = std::move(techniques);
+  doc["programs"] = std::move(programs);
   return doc.dump(2) + "\n";
 }
 

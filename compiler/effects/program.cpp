@@ -97,9 +97,16 @@ bool programSource(const EffectResult& effect, size_t index, ProgramSource* out,
     *error = c.refused.empty() ? "profile '" + c.profile + "' cannot be compiled" : c.refused;
     return false;
   }
-  auto f = std::find_if(effect.functions.begin(), effect.functions.end(),
-                        [&](const Function& g) { return g.name == c.entry; });
-  if (f == effect.functions.end()) {
+  // The entry: a definition whose head names the statement's profile
+  // (`gp5tcp PATCH_16 void main(...)`, Cg's profile-qualified functions), else the first.
+  const Function* f = nullptr;
+  for (const Function& g : effect.functions) {
+    if (g.name != c.entry) continue;
+    bool qualified = (" " + g.head + " ").find(" " + c.profile + " ") != std::string::npos;
+    if (!f || qualified) f = &g;
+    if (qualified) break;
+  }
+  if (!f) {
     *error = "compile of '" + c.entry + "', which the effect does not define";
     return false;
   }

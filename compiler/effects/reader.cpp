@@ -23,6 +23,22 @@ constexpr std::string_view kQualifiers[] = {"uniform", "static", "const", "exter
 constexpr std::string_view kEffectTypes[] = {"texture", "texture1D", "texture2D", "texture3D", "textureCUBE",
                                              "textureRECT", "string"};
 
+// Program parameters (`vertexshader Torus[6] = { compile ..., ... };`) and the
+// domain their compile statements compile for.
+struct ProgramType {
+  std::string_view name;
+  Domain domain;
+};
+constexpr ProgramType kProgramTypes[] = {
+    {"vertexshader", Domain::Vertex},     {"vertexprogram", Domain::Vertex},   {"pixelshader", Domain::Fragment},
+    {"fragmentprogram", Domain::Fragment}, {"geometryshader", Domain::Geometry}, {"geometryprogram", Domain::Geometry}};
+
+const ProgramType* programType(std::string_view w) {
+  for (const ProgramType& p : kProgramTypes)
+    if (p.name == w) return &p;
+  return nullptr;
+}
+
 template <size_t N>
 bool oneOf(std::string_view word, const std::string_view (&list)[N]) {
   return std::find(std::begin(list), std::end(list), word) != std::end(list);
@@ -351,9 +367,7 @@ void Reader::function(size_t start, size_t name) {
   size_t end = t_[k].text == "{" ? skipBalanced(k) : k + 1;
   keep(start, end);
   i_ = std::min(end, t_.size() - 1);
-  bool known = false;
-  for (const Function& g : out_.functions) known |= g.name == f.name;
-  if (!known) out_.functions.push_back(std::move(f));
+  out_.functions.push_back(std::move(f));
 }
 
 // effect_variables = effect_declarator { "," effect_declarator } ";" ;
@@ -362,10 +376,12 @@ void Reader::function(size_t start, size_t name) {
 void Reader::variables(size_t start, size_t name) {
   std::string type;
   bool uniform = true, effectOnly = false;
+  const ProgramType* program = nullptr;
   for (size_t k = start; k < name; ++k) {
     std::string_view w = t_[k].text;
     uniform &= w != "static" && w != "const";
-    effectOnly |= oneOf(w, kEffectTypes);
+    if (!program) program = programType(w);
+    effectOnly |= oneOf(w, kEffectTypes) || program;
     if (!oneOf(w, kQualifiers)) type += std::string(w) + (t_[k].kind == Tok::Identifier && k + 1 < name && t_[k + 1].kind == Tok::Identifier ? " " : "");
   }
   if (!effectOnly) keep(start, name);
@@ -398,7 +414,9 @@ void Reader::variables(size_t start, size_t name) {
     if (!effectOnly) keep(keepFrom, i_);
     if (is("<")) p.annotations = annotations();
     if (accept("=")) {
-      if (is("sampler_state")) {
+      if (program) {
+        programInitializer(p, program->domain);
+      } else if (is("sampler_state")) {
         advance();
         samplerState(p);
       } else {
@@ -440,6 +458,20 @@ void Reader::variables(size_t start, size_t name) {
     if (!effectOnly) kept.push_back(semi);
     break;
   }
+}
+
+// program_initializer = compile_statement | "{" compile_statement { "," compile_statement } [ "," ] "}" ;
+void Reader::programInitializer(Parameter& p, Domain domain) {
+  if (!accept("{")) {
+    p.programs.push_back(compileStatement(domain));
+    return;
+  }
+  while (!is("}")) {
+    if (!is("compile")) syntaxError("a compile statement");
+    p.programs.push_back(compileStatement(domain));
+    if (!accept(",")) break;
+  }
+  expect("}", "'}' to close the programs");
 }
 
 // sampler_state = "{" { state_assignment } "}" ;

@@ -53,6 +53,7 @@ class Reader {
   void function(size_t start, size_t name);
   void variables(size_t start, size_t name);
   void samplerState(Parameter& p);
+  void programInitializer(Parameter& p, Domain domain);
 
   // expression = conditional expression over effect parameters (grammar/cg.ebnf, effect_expr).
   Expr expression(int minPrecedence = 1);
@@ -63,6 +64,7 @@ class Reader {
 
   // Checks (after reading).
   void checkState(StateAssignment& s, const Token& name, bool samplerState);
+  bool programChoice(StateAssignment& s, const StateInfo& info, const ParameterLookup& lookup, Loc at);
   void checkPrograms();
   void defaultValue(Parameter& p) const;
 

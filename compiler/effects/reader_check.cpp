@@ -245,6 +245,7 @@ void Reader::checkState(StateAssignment& s, const Token& name, bool samplerState
       s.value.type = Value::Type::Null;
       return;
     }
+    if (programChoice(s, *info, lookup, at)) return;
     diags_.report(DiagId::StateValueType, at, "state '" + s.state + "' takes a compile statement or NULL, not '" +
                                                   s.expression.source + "'");
     return;
@@ -286,6 +287,43 @@ void Reader::checkState(StateAssignment& s, const Token& name, bool samplerState
   }
   if (n != 1 && value.rows == 1) value.columns = static_cast<uint8_t>(n);
   s.value = std::move(value);
+}
+
+// `VertexProgram = Torus[select];` (or `= Torus;`): a program parameter of
+// the state's domain, its element chosen by the index's value with the
+// parameters' defaults; a runtime chooses again when the index changes.
+bool Reader::programChoice(StateAssignment& s, const StateInfo& info, const ParameterLookup& lookup, Loc at) {
+  const Expr* e = &s.expression;
+  const Expr* index = nullptr;
+  if (e->kind == Expr::Kind::Index) {
+    index = &e->operands[1];
+    e = &e->operands[0];
+  }
+  if (e->kind != Expr::Kind::Name) return false;
+  const Parameter* p = out_.effect.parameter(e->text);
+  if (!p || p->programs.empty()) return false;
+  Domain d = out_.effect.programs[static_cast<size_t>(p->programs[0])].domain;
+  if (d != info.domain) {
+    diags_.report(DiagId::StateValueType, at, "state '" + s.state + "' takes " + domainName(info.domain) +
+                                                      " programs; '" + p->name + "' holds " + domainName(d) + " programs");
+    return true;
+  }
+  s.programArray = p->name;
+  s.choices = p->programs;
+  if (!index) {
+    s.program = p->programs[0];
+    return true;
+  }
+  Evaluation x = evaluate(*index, nullptr, lookup);
+  if (!x.error.empty() || x.value.scalars.size() != 1) return true;  // chosen when the index has a value
+  auto k = static_cast<int64_t>(x.value.scalars[0].number);
+  if (k < 0 || static_cast<size_t>(k) >= p->programs.size()) {
+    diags_.report(DiagId::UnknownStateValue, at, "index " + std::to_string(k) + " is outside '" + p->name +
+                                                         "', which holds " + std::to_string(p->programs.size()) + " programs");
+    return true;
+  }
+  s.program = p->programs[static_cast<size_t>(k)];
+  return true;
 }
 
 // Each compile statement names a function of the effect (CV204) with at least

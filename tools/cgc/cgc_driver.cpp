@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -234,12 +235,17 @@ class Run {
 // with each compile statement's program compiled; -entry NAME compiles the
 // program of the first pass (in technique order, or the pass -po
 // technique=T,pass=P names) whose compile statement calls NAME, with its
-// arguments bound; an entry no compile statement calls is compiled as the
-// profile (-profile) says, from the effect's declarations.
+// arguments bound, or -po program=K's compile statement (its index in the
+// JSON); an entry no compile statement calls is compiled as the profile
+// (-profile) says, from the effect's declarations.
 class EffectRun {
  public:
-  EffectRun(const Options& o, std::string technique, std::string pass, std::ostream& out, std::ostream& err)
-      : o_(o), technique_(std::move(technique)), pass_(std::move(pass)), out_(out), err_(err) {}
+  struct Choice {
+    std::string technique, pass, program;  // -po technique=, pass=, program=
+  };
+  EffectRun(const Options& o, Choice choice, std::ostream& out, std::ostream& err)
+      : o_(o), technique_(std::move(choice.technique)), pass_(std::move(choice.pass)),
+        program_(std::move(choice.program)), out_(out), err_(err) {}
 
   int run(const std::string& source) {
     Target plain;
@@ -317,6 +323,17 @@ class EffectRun {
 
   int compileEntry() {
     std::string why;
+    if (!program_.empty()) {
+      size_t k = 0;
+      auto [end, ec] = std::from_chars(program_.data(), program_.data() + program_.size(), k);
+      if (ec != std::errc() || end != program_.data() + program_.size() || k >= fx_.effect.programs.size())
+        return commandError(err_, "-po program=" + program_ + ": the effect has " +
+                                      std::to_string(fx_.effect.programs.size()) + " compile statements"), kExitUsage;
+      Options o;
+      std::string text;
+      if (!programOptions(k, &o, &text, &why)) return commandError(err_, why), kExitProgramError;
+      return compileWith(o, text);
+    }
     const effects::Technique* tech = nullptr;
     for (const effects::Technique& t : fx_.effect.techniques)
       if (technique_.empty() || t.name == technique_) {
@@ -362,7 +379,7 @@ class EffectRun {
   }
 
   const Options& o_;
-  std::string technique_, pass_;
+  std::string technique_, pass_, program_;
   std::ostream& out_;
   std::ostream& err_;
   effects::EffectResult fx_;
@@ -384,12 +401,13 @@ int runCgc(const std::vector<std::string>& args, std::istream& in, std::ostream&
     commandError(err, error);
     return kExitUsage;
   }
-  // An effect's -po technique=T and pass=P choose its pass; the rest are the profile's.
-  std::string technique, pass;
+  // An effect's -po technique=T, pass=P and program=K choose its program; the rest are the profile's.
+  EffectRun::Choice choice;
   if (isEffectFile(options->input)) {
     std::erase_if(options->profileOptions, [&](const std::string& item) {
-      if (item.rfind("technique=", 0) == 0) return technique = item.substr(10), true;
-      if (item.rfind("pass=", 0) == 0) return pass = item.substr(5), true;
+      if (item.rfind("technique=", 0) == 0) return choice.technique = item.substr(10), true;
+      if (item.rfind("pass=", 0) == 0) return choice.pass = item.substr(5), true;
+      if (item.rfind("program=", 0) == 0) return choice.program = item.substr(8), true;
       return false;
     });
   }
@@ -415,7 +433,7 @@ int runCgc(const std::vector<std::string>& args, std::istream& in, std::ostream&
   }
   Run run(o, target, out, err);
   if (o.preprocessOnly || o.deps.only) return run.preprocess(source);
-  if (isEffectFile(o.input)) return EffectRun(o, technique, pass, out, err).run(source);
+  if (isEffectFile(o.input)) return EffectRun(o, choice, out, err).run(source);
   return run.compile(source);
 }
 
