@@ -12,7 +12,8 @@ from the profile (cgGLGetLatestProfile(CG_GL_VERTEX), cgD3D10GetLatestPixelProfi
 Literal compiler arguments are passed on where they are cgc options (-I, -D, -U); NVIDIA's
 profile options (-po) are left out. Identical (file, entry, stage) triples count once.
 Programs given as strings are written to files (with the context's cgSetCompilerIncludeString
-files beside them) and named SOURCE.c#LLINE. Effects (.cgfx) are counted, not compiled.
+files beside them) and named SOURCE.c#LLINE. Effects (.cgfx) are counted, not compiled: their
+programs are scripts/toolkit-effects-coverage.py's measure.
 
 Each program is compiled with `CGC -quiet -profile P -entry ENTRY -I<its folder> FILE -o OUT.spv`,
 P spirvv, spirvf, spirvg, spirvtc or spirvte by stage, and succeeds when cgc exits 0 and
