@@ -25,7 +25,7 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:?usage: scripts/fuzz-many.sh pack|run SECONDS|unpack DIR}
 build=${CGVK_FUZZ_BUILD:-build-fuzz}
-targets=(compile preprocess_parse job capi_names preset)
+targets=(compile preprocess_parse job capi_names preset effect)
 
 if [[ $mode == pack ]]; then
   set -e
@@ -72,7 +72,7 @@ F=$PWD/.fuzz
 export LD_LIBRARY_PATH=$F/lib
 src=$(cat "$F/source_dir")
 if [[ $src != "$PWD" && ! -e $src ]]; then mkdir -p "$(dirname "$src")" && ln -s "$PWD" "$src"; fi
-declare -A weight=([compile]=6 [preprocess_parse]=3 [job]=2 [capi_names]=3 [preset]=2)
+declare -A weight=([compile]=6 [preprocess_parse]=3 [job]=2 [capi_names]=3 [preset]=2 [effect]=2)
 for w in ${CGVK_FUZZ_WEIGHTS:-}; do weight[${w%%=*}]=${w#*=}; done
 cores=$(nproc) total=0
 for t in "${targets[@]}"; do total=$((total + weight[$t])); done

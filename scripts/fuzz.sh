@@ -30,7 +30,7 @@ else
   if [[ $# -gt 0 ]]; then shift; fi
 fi
 targets=("$@")
-if [[ ${#targets[@]} -eq 0 ]]; then targets=(preprocess_parse compile job capi_names preset); fi
+if [[ ${#targets[@]} -eq 0 ]]; then targets=(preprocess_parse compile job capi_names preset effect); fi
 build=${CGVK_FUZZ_BUILD:-build-fuzz}
 
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCGVK_FUZZ=ON >/dev/null

@@ -130,7 +130,8 @@ std::string effectJson(const EffectResult& r, const std::vector<std::string>& re
   }
   doc["techniques"] = std::move(techniques);
   doc["programs"] = std::move(programs);
-  return doc.dump(2) + "\n";
+  // Strings of the file need not be UTF-8: invalid bytes become U+FFFD, not an exception.
+  return doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace cgvk::effects

@@ -14,6 +14,11 @@ namespace cgvk::effects {
 
 struct StateInfo;
 
+// How deeply an effect expression may nest (parentheses, braces, unary
+// operators, indices): the parser recurses once a level, so a bound keeps a
+// hostile file from exhausting the stack; the program parser's bound is the same.
+constexpr int kMaxExpressionDepth = 256;
+
 class Reader {
  public:
   Reader(const std::vector<Token>& tokens, const SourceManager& sm, DiagList& diags, EffectResult& out)
@@ -73,6 +78,7 @@ class Reader {
   DiagList& diags_;
   EffectResult& out_;
   size_t i_ = 0;
+  int depth_ = 0;              // expression nesting, against kMaxExpressionDepth
   bool quiet_ = false;         // an initializer tried as an effect expression: no syntax errors
   bool inAnnotation_ = false;  // '>' ends an annotation block, not a comparison
   std::vector<Loc> programLocs_;  // where each compile statement's entry is named

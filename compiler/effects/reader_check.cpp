@@ -96,6 +96,17 @@ Expr Reader::expression(int minPrecedence) {
 
 // effect_unary = ( "-" | "+" | "!" | "~" ) effect_unary | effect_primary { "[" effect_expr "]" } ;
 Expr Reader::unaryExpression() {
+  struct Level {
+    int& depth;
+    explicit Level(int& d) : depth(++d) {}
+    ~Level() { --depth; }
+  } level(depth_);
+  if (depth_ > kMaxExpressionDepth) {
+    if (!quiet_)
+      diags_.report(DiagId::LimitExceeded, peek().where(),
+                    "effect expression nested deeper than the limit of " + std::to_string(kMaxExpressionDepth));
+    throw SyntaxError{};
+  }
   size_t from = i_;
   if (is("-") || is("+") || is("!") || is("~")) {
     const Token& op = advance();
@@ -202,6 +213,16 @@ void Reader::defaultValue(Parameter& p) const {
   bool numeric = p.value.type == Value::Type::Bool || p.value.type == Value::Type::Int || p.value.type == Value::Type::Float;
   if (base == Value::Type::None || !numeric) return;
   p.value.type = base;
+  // A matrix's default, written as a flat list, is kept row by row: float2x3 = {1, 2, 3, 4, 5, 6}.
+  size_t x = p.type.find('x');
+  if (x != std::string::npos && x >= 1 && x + 1 < p.type.size() && std::isdigit(static_cast<unsigned char>(p.type[x - 1])) &&
+      std::isdigit(static_cast<unsigned char>(p.type[x + 1]))) {
+    size_t rows = static_cast<size_t>(p.type[x - 1] - '0'), columns = static_cast<size_t>(p.type[x + 1] - '0');
+    if (p.value.scalars.size() == rows * columns) {
+      p.value.rows = static_cast<uint8_t>(rows);
+      p.value.columns = static_cast<uint8_t>(columns);
+    }
+  }
   for (Scalar& s : p.value.scalars) {
     if (base == Value::Type::Bool) s.number = s.number != 0 ? 1 : 0;
     if (base == Value::Type::Int) s.number = static_cast<double>(static_cast<int64_t>(s.number));

@@ -6,6 +6,7 @@
 #   fuzz_job               raw bytes -> cgvk-run's job reader
 #   fuzz_capi_names        raw bytes -> the C API's name lookup and parameter iteration
 #   fuzz_preset            raw bytes -> the .cgp reader and the #pragma parameter scanner
+#   fuzz_effect            raw bytes -> the CgFX effect reader, its evaluations, programs and JSON
 #
 # Each gets a seed corpus and the Cg dictionary, both made here at configure
 # time from the project's own files, and a smoke run in the test suite
@@ -56,6 +57,19 @@ foreach(word "#define" "#undef" "#include" "#if" "#ifdef" "#ifndef" "#elif" "#el
     "main" ": POSITION" "1.0f" "0x1F" "1e38" "/*" "*/" "//")
   cgvk_dict_add("${word}")
 endforeach()
+# The effect reader's words and the state table's names (grammar/effect_states.def).
+foreach(word "technique" "pass" "compile" "sampler_state" "latest" "NULL" "texture" "string" "vertexshader"
+    "pixelshader" "<string UIName = \"x\";>")
+  cgvk_dict_add("${word}")
+endforeach()
+set(file ${PROJECT_SOURCE_DIR}/grammar/effect_states.def)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+file(READ ${file} text)
+string(REGEX MATCHALL "\n(STATE|SAMPLER_STATE|PROGRAM_STATE)\\(\"[A-Za-z0-9_]+\"" entries "${text}")
+foreach(entry IN LISTS entries)
+  string(REGEX MATCH "\"([^\"]+)\"$" _ "${entry}")
+  cgvk_dict_add("${CMAKE_MATCH_1}")
+endforeach()
 string(REPLACE "@SEMI@" ";" dict "${dict}")
 string(REPLACE "@LBRACKET@" "[" dict "${dict}")
 string(REPLACE "@RBRACKET@" "]" dict "${dict}")
@@ -85,6 +99,13 @@ foreach(cg IN LISTS cg_files)
   endif()
   file(WRITE ${CGVK_FUZZ_DIR}/seeds/compile/${name} "${prefix}${text}")
   file(WRITE ${CGVK_FUZZ_DIR}/seeds/preprocess_parse/${name} "${text}")
+endforeach()
+# Effects: the project's .cgfx files.
+file(GLOB_RECURSE cgfx_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cgfx)
+foreach(fx IN LISTS cgfx_files)
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${fx})
+  string(REPLACE "/" "_" name ${rel})
+  configure_file(${fx} ${CGVK_FUZZ_DIR}/seeds/effect/${name} COPYONLY)
 endforeach()
 file(GLOB extra_seeds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/*.cg)
 foreach(seed IN LISTS extra_seeds)
@@ -126,6 +147,7 @@ cgvk_fuzz_target(fuzz_compile cgvk_compiler SPIRV-Tools-static)
 cgvk_fuzz_target(fuzz_job cgvk_job)
 cgvk_fuzz_target(fuzz_capi_names cgvk_cg)
 cgvk_fuzz_target(fuzz_preset cgvk_preset)
+cgvk_fuzz_target(fuzz_effect cgvk_compiler)
 
 # ---- Tests. Each target replays the inputs that once crashed it
 # (tests/fuzz/regressions/<target>/; the normal build replays them too, through
@@ -134,7 +156,7 @@ cgvk_fuzz_target(fuzz_preset cgvk_preset)
 # macro-expansion limit takes some 10 s under ASan on a loaded machine) or
 # 2 GiB of memory fails.
 set(common_flags -timeout=30 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1)
-foreach(target preprocess_parse compile job capi_names preset)
+foreach(target preprocess_parse compile job capi_names preset effect)
   set(dict ${CGVK_FUZZ_DIR}/cg.dict)
   if(target STREQUAL capi_names)
     set(dict ${CGVK_FUZZ_DIR}/capi_names.dict)

@@ -6,8 +6,11 @@
 
 #include <string>
 
+#include <filesystem>
+
 #include "cgvk/compiler.h"
 #include "effects/effect.h"
+#include "support/files.h"
 
 namespace cgvk::effects {
 namespace {
@@ -171,6 +174,42 @@ TEST(Effects, TruncatedInputsEndInDiagnostics) {
     EffectResult r = read(text.substr(0, cut));
     for (const Diagnostic& d : r.diagnostics) EXPECT_FALSE(d.internal) << cut << ": " << d.message;
   }
+}
+
+// The inputs that once crashed fuzz_effect (tests/fuzz/regressions/effect/),
+// through what the target runs: no exception, no internal error.
+TEST(Effects, FuzzRegressionsReadWithoutCrashing) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(test::sourcePath("tests/fuzz/regressions/effect"));
+  size_t n = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EffectResult r = read(test::readFile(entry.path().string()));
+    for (const Diagnostic& d : r.diagnostics) EXPECT_FALSE(d.internal) << entry.path() << ": " << d.message;
+    std::vector<std::string> none(r.effect.programs.size());
+    for (size_t k = 0; k < r.effect.programs.size(); ++k) {
+      ProgramSource ps;
+      std::string error;
+      (void)programSource(r, k, &ps, &error);
+    }
+    EXPECT_FALSE(effectJson(r, none, none).empty()) << entry.path();
+    ++n;
+  }
+  EXPECT_GT(n, 0u);
+}
+
+// kMaxExpressionDepth: an expression nested past the limit is C0108, not a
+// stack overflow; one at the limit reads.
+TEST(Effects, ExpressionNestingLimit) {
+  auto nested = [](int levels) {
+    return "technique t { pass { DepthBias = " + std::string(static_cast<size_t>(levels), '(') + "1" +
+           std::string(static_cast<size_t>(levels), ')') + "; } }\n";
+  };
+  EffectResult ok = read(nested(200));
+  EXPECT_TRUE(ok.ok()) << renderDiagnostics(ok.diagnostics, DiagnosticFormat::Cgc);
+  EffectResult deep = read(nested(100000));
+  bool limit = false;
+  for (const Diagnostic& d : deep.diagnostics) limit |= d.code == "C0108";
+  EXPECT_TRUE(limit) << renderDiagnostics(deep.diagnostics, DiagnosticFormat::Cgc);
 }
 
 }  // namespace
