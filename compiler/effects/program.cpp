@@ -64,6 +64,17 @@ std::string quoted(const std::string& file) {
 
 }  // namespace
 
+const Function* entryFunction(const std::vector<Function>& functions, const CompileStatement& c) {
+  const Function* f = nullptr;
+  for (const Function& g : functions) {
+    if (g.name != c.entry) continue;
+    bool qualified = (" " + g.head + " ").find(" " + c.profile + " ") != std::string::npos;
+    if (!f || qualified) f = &g;
+    if (qualified) break;
+  }
+  return f;
+}
+
 bool resolveProfile(CompileStatement& c, std::string* error) {
   c.targetProfile.clear();
   c.refused.clear();
@@ -97,15 +108,7 @@ bool programSource(const EffectResult& effect, size_t index, ProgramSource* out,
     *error = c.refused.empty() ? "profile '" + c.profile + "' cannot be compiled" : c.refused;
     return false;
   }
-  // The entry: a definition whose head names the statement's profile
-  // (`gp5tcp PATCH_16 void main(...)`, Cg's profile-qualified functions), else the first.
-  const Function* f = nullptr;
-  for (const Function& g : effect.functions) {
-    if (g.name != c.entry) continue;
-    bool qualified = (" " + g.head + " ").find(" " + c.profile + " ") != std::string::npos;
-    if (!f || qualified) f = &g;
-    if (qualified) break;
-  }
+  const Function* f = entryFunction(effect.functions, c);
   if (!f) {
     *error = "compile of '" + c.entry + "', which the effect does not define";
     return false;

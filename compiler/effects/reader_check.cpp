@@ -356,9 +356,7 @@ void Reader::checkPrograms() {
     Loc at = programLocs_[k];
     std::string error;
     if (!resolveProfile(c, &error)) diags_.report(DiagId::EffectProfile, at, error);
-    const Function* f = nullptr;
-    for (const Function& g : out_.functions)
-      if (g.name == c.entry) f = &g;
+    const Function* f = entryFunction(out_.functions, c);
     if (!f) {
       diags_.report(DiagId::UndefinedEntry, at, "compile of '" + c.entry + "', which the effect does not define",
                     static_cast<uint32_t>(c.entry.size()));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string_view>
+#include <vector>
 
 #include "effects/effect.h"
 
@@ -35,6 +36,11 @@ std::string stateTypeName(const StateInfo& state);
 // another domain, or one nobody knows, is an error; a domain cgvk has no
 // profile for leaves targetProfile empty and says why in `refused`.
 bool resolveProfile(CompileStatement& c, std::string* error);
+
+// The function compile statement `c` calls: a definition whose head names the
+// statement's profile (`gp5tcp PATCH_16 void main(...)`, Cg's profile-qualified
+// functions), else the first of its name; nullptr for none.
+const Function* entryFunction(const std::vector<Function>& functions, const CompileStatement& c);
 
 bool equalsNoCase(std::string_view a, std::string_view b);
 
