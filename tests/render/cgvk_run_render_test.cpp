@@ -137,6 +137,17 @@ TEST(CgvkRunRender, TessellationTakesBothPrograms) {
   EXPECT_EQ(runCommand(drawFlat("flatF", "--tess-control " + tess + " -tcentry quadTC --job x.json --png x.png 2> /dev/null")),
             2);
   EXPECT_EQ(runCommand(drawFlat("flatF", "-tcentry quadTC --job x.json --png x.png 2> /dev/null")), 2);
+  // Printing what a geometry program emits (no fragment program, no
+  // picture) runs the vertex and geometry programs only: with tessellation
+  // programs it is refused rather than run without them.
+  TempDir dir("cgvk-run-render");
+  std::string err = dir.path("err.txt");
+  EXPECT_EQ(runCommand(binPath("cgvk-run") + " " + programPath("flat.cg") + " -entry flatV --geometry " +
+                       programPath("geometry_points.cg") + " -gentry squareG --tess-control " + tess +
+                       " -tcentry quadTC --tess-eval " + tess + " -teentry quadTE --job " +
+                       programPath("quad_patch.job.json") + " 2> " + err),
+            2);
+  EXPECT_NE(readFile(err).find("no tessellation programs"), std::string::npos) << readFile(err);
 }
 
 }  // namespace
