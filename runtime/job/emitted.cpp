@@ -22,6 +22,7 @@
 #include "render/spirv_patch.h"
 #include "vulkan/buffer.h"
 #include "vulkan/device.h"
+#include "vulkan/pipeline.h"
 
 namespace cgvk::run {
 namespace {
@@ -334,14 +335,7 @@ std::string Capture::run(const Job& job, Primitive primitive, const std::vector<
   VkPipelineInputAssemblyStateCreateInfo assembly{};
   assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
   assembly.topology = topology->topology;
-  // Nothing is rasterized: viewport, multisample, depth and blend state
-  // may be left out (Vulkan 1.3, 10.2).
-  VkPipelineRasterizationStateCreateInfo raster{};
-  raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
-  raster.rasterizerDiscardEnable = VK_TRUE;
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_NONE;
-  raster.lineWidth = 1.0f;
+  VkPipelineRasterizationStateCreateInfo raster = vk::discardedRasterization();
   VkPipelineRenderingCreateInfo rendering{};
   rendering.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO;
   VkGraphicsPipelineCreateInfo info{};

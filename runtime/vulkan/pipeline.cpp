@@ -3,6 +3,16 @@
 
 namespace cgvk::vk {
 
+VkPipelineRasterizationStateCreateInfo discardedRasterization() {
+  VkPipelineRasterizationStateCreateInfo raster{};
+  raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
+  raster.rasterizerDiscardEnable = VK_TRUE;
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = VK_CULL_MODE_NONE;
+  raster.lineWidth = 1.0f;
+  return raster;
+}
+
 CapturePipeline::CapturePipeline(VulkanDevice& device, const CapturePipelineDesc& desc)
     : device_(device), desc_(desc) {
   const Api& vk = device_.api();
@@ -80,14 +90,7 @@ CapturePipeline::CapturePipeline(VulkanDevice& device, const CapturePipelineDesc
     // the same order, two per primitive (see captureVertexCount).
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
 
-    // Nothing is rasterized: with discard on, viewport, multisample, depth
-    // and blend state are ignored and may be left out (Vulkan 1.3, 10.2).
-    VkPipelineRasterizationStateCreateInfo raster{};
-    raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
-    raster.rasterizerDiscardEnable = VK_TRUE;
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_NONE;
-    raster.lineWidth = 1.0f;
+    VkPipelineRasterizationStateCreateInfo raster = discardedRasterization();
 
     VkPipelineRenderingCreateInfo rendering{};
     rendering.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO;

@@ -33,6 +33,11 @@ struct CapturePipelineDesc {
 // ignored. Vertex and capture buffers are sized for this count.
 inline uint32_t captureVertexCount(uint32_t vertexCount) { return vertexCount + (vertexCount & 1u); }
 
+// The rasterization state of a pipeline that only captures: discarded, so
+// that viewport, multisample, depth and blend state may be left out (Vulkan
+// 1.3, 10.2).
+VkPipelineRasterizationStateCreateInfo discardedRasterization();
+
 class CapturePipeline {
  public:
   CapturePipeline(VulkanDevice& device, const CapturePipelineDesc& desc);
