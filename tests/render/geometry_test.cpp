@@ -193,15 +193,6 @@ TEST(RenderGeometry, TrianglesWithAdjacencyReachTheProgramWhole) {
   EXPECT_GT(lit, 200u);
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 TEST(RenderGeometry, GeometryInputWithoutVertexOutputNamesTheSemantic) {
   const std::string m = errorOf([] { triple("geometry.cg", "unlinkedG"); });
   EXPECT_NE(m.find("geometry input t (TEXCOORD3"), std::string::npos) << m;

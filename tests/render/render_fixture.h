@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,16 @@ inline std::shared_ptr<RenderProgram> flatPair(const char* fragmentEntry, Render
 // Two triangles covering the clip-space rectangle x0..x1, y0..y1 at depth z.
 inline std::vector<float> rect(float x0, float y0, float x1, float y1, float z = 0.0f) {
   return {x0, y0, z, 1, x1, y0, z, 1, x1, y1, z, 1, x0, y0, z, 1, x1, y1, z, 1, x0, y1, z, 1};
+}
+
+// The message of the cgvk::Error `f` throws, or "(no error)".
+inline std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
 }
 
 inline std::vector<float> repeat(std::vector<float> one, size_t times) {

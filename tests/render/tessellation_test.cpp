@@ -64,15 +64,6 @@ void setVertices(RenderProgram& p, const std::vector<float>& positions) {
   p.setInput("TEXCOORD0", repeat({0, 0}, n), 2);
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 int channel(double v) { return int(std::lround(std::clamp(v, 0.0, 1.0) * 255)); }
 
 TEST(RenderTessellation, QuadPatchesColourTheirGridAsTheHostComputes) {
