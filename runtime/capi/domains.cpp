@@ -1,8 +1,10 @@
-// Domains (Cg 2): the stage of each profile and program, a geometry
-// program's primitives and output vertex count, and combined programs
-// (cgCombinePrograms): copies of programs of different domains kept under
-// one handle, drawn together by cgVKDrawPrograms (draw.cpp).
+// Domains (Cg 2, Cg 3): the stage of each profile and program, a geometry
+// program's primitives and output vertex count, a tessellation program's
+// patches, and combined programs (cgCombinePrograms): copies of programs of
+// different domains kept under one handle, drawn together by
+// cgVKDrawPrograms (draw.cpp).
 #include <algorithm>
+#include <iterator>
 
 #include "capi/state.h"
 
@@ -13,13 +15,18 @@ struct DomainEntry {
   CGprofile profile;
   Stage stage;
   CGdomain domain;
-  CGenum input, output;  // cgGetProgramInput/Output of a program that is not a geometry program
+  CGenum input, output;  // cgGetProgramInput/Output of a program that is not a geometry or evaluation program
 };
 constexpr DomainEntry kDomains[] = {
     {CG_PROFILE_SPIRVV, Stage::Vertex, CG_VERTEX_DOMAIN, CG_VERTEX, CG_VERTEX},
     {CG_PROFILE_SPIRVF, Stage::Fragment, CG_FRAGMENT_DOMAIN, CG_FRAGMENT, CG_FRAGMENT},
     {CG_PROFILE_SPIRVG, Stage::Geometry, CG_GEOMETRY_DOMAIN, CG_UNKNOWN, CG_UNKNOWN},
+    {CG_PROFILE_SPIRVTC, Stage::TessControl, CG_TESSELLATION_CONTROL_DOMAIN, CG_PATCH, CG_PATCH},
+    {CG_PROFILE_SPIRVTE, Stage::TessEval, CG_TESSELLATION_EVALUATION_DOMAIN, CG_PATCH, CG_UNKNOWN},
 };
+
+// The most programs a combined program holds: one of each domain.
+constexpr int kMaxDomains = int(std::size(kDomains));
 
 const DomainEntry* entryOf(CGprofile profile) {
   for (const DomainEntry& e : kDomains)
@@ -99,8 +106,9 @@ Program* addDomain(Program& combined, const Program& src) {
 }
 
 CGprogram combine(int n, const CGprogram* list) {
-  if (n <= 1 || n > 3) {
-    setError(CG_INVALID_DIMENSION_ERROR, "a combined program has 2 or 3 programs; " + std::to_string(n) + " given");
+  if (n <= 1 || n > kMaxDomains) {
+    setError(CG_INVALID_DIMENSION_ERROR, "a combined program has 2 to " + std::to_string(kMaxDomains) +
+                                             " programs; " + std::to_string(n) + " given");
     return nullptr;
   }
   if (!list) {
@@ -176,7 +184,11 @@ CGenum cgGetProgramOutput(CGprogram program) {
   Guard g(apiMutex());
   Program* p = compiledSingle(program);
   if (!p) return CG_UNKNOWN;
-  if (p->reflection().stage != Stage::Geometry) return entryOf(p->profile)->output;
+  const Reflection& r = p->reflection();
+  // An evaluation program: the primitives its tessellator makes.
+  if (r.stage == Stage::TessEval)
+    return r.pointMode ? CG_POINT_OUT : r.domain == TessDomain::Isolines ? CG_LINE_OUT : CG_TRIANGLE_OUT;
+  if (r.stage != Stage::Geometry) return entryOf(p->profile)->output;
   for (const OutputEntry& e : kOutputs)
     if (e.primitive == p->reflection().outputPrimitive) return e.cg;
   return CG_UNKNOWN;
@@ -217,6 +229,17 @@ CGprogram cgCombinePrograms2(const CGprogram exe1, const CGprogram exe2) {
 CGprogram cgCombinePrograms3(const CGprogram exe1, const CGprogram exe2, const CGprogram exe3) {
   const CGprogram list[] = {exe1, exe2, exe3};
   return cgCombinePrograms(3, list);
+}
+
+CGprogram cgCombinePrograms4(const CGprogram exe1, const CGprogram exe2, const CGprogram exe3, const CGprogram exe4) {
+  const CGprogram list[] = {exe1, exe2, exe3, exe4};
+  return cgCombinePrograms(4, list);
+}
+
+CGprogram cgCombinePrograms5(const CGprogram exe1, const CGprogram exe2, const CGprogram exe3, const CGprogram exe4,
+                             const CGprogram exe5) {
+  const CGprogram list[] = {exe1, exe2, exe3, exe4, exe5};
+  return cgCombinePrograms(5, list);
 }
 
 int cgGetNumProgramDomains(CGprogram program) {

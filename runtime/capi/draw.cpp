@@ -1,6 +1,7 @@
 // Cg/cgVK.h: drawing a vertex+fragment pair (or a combined program's
-// vertex, geometry and fragment domains) into the context's framebuffer and
-// reading its pixels, over cgvk::RenderProgram (runtime/render).
+// vertex, tessellation, geometry and fragment domains) into the context's
+// framebuffer and reading its pixels, over cgvk::RenderProgram
+// (runtime/render).
 //
 // A vertex program keeps one RenderProgram per geometry and fragment
 // program it was drawn with (DrawPair), made at the first draw; later draws
@@ -21,7 +22,8 @@ namespace {
 // images (maxImageDimension2D); lavapipe and desktop GPUs allow 16384.
 constexpr int kMaxImageSide = 16384;
 
-// The primitives of a draw, and the geometry program input each feeds.
+// The primitives of a draw, and the geometry program input each feeds
+// (CG_PATCH feeds tessellation programs, never a geometry program).
 struct PrimitiveEntry {
   CGenum cg;
   Primitive primitive;
@@ -33,7 +35,8 @@ constexpr PrimitiveEntry kPrimitives[] = {
     {CG_LINE, Primitive::Lines, InputPrimitive::Line, "CG_LINE"},
     {CG_POINT, Primitive::Points, InputPrimitive::Point, "CG_POINT"},
     {CG_LINE_ADJ, Primitive::LinesAdjacency, InputPrimitive::LineAdj, "CG_LINE_ADJ"},
-    {CG_TRIANGLE_ADJ, Primitive::TrianglesAdjacency, InputPrimitive::TriangleAdj, "CG_TRIANGLE_ADJ"}};
+    {CG_TRIANGLE_ADJ, Primitive::TrianglesAdjacency, InputPrimitive::TriangleAdj, "CG_TRIANGLE_ADJ"},
+    {CG_PATCH, Primitive::Patches, InputPrimitive::Triangle, "CG_PATCH"}};
 
 bool checkSize(int width, int height, const char* what, Context* ctx) {
   if (width >= 1 && height >= 1 && width <= kMaxImageSide && height <= kMaxImageSide) return true;
@@ -102,14 +105,19 @@ std::map<size_t, size_t> sharedUniforms(const Program& p, const Program& other) 
   return shared;
 }
 
-// The programs of one draw: vertex, geometry (or none) and fragment.
+// The programs of one draw: vertex, tessellation control and evaluation
+// (or none), geometry (or none) and fragment.
 struct DrawStages {
   Program* vertex = nullptr;
+  Program* tessControl = nullptr;
+  Program* tessEval = nullptr;
   Program* geometry = nullptr;
   Program* fragment = nullptr;
+  bool tessellated() const { return tessControl != nullptr; }
   std::vector<const Program*> all() const {
-    std::vector<const Program*> list{vertex, fragment};
-    if (geometry) list.insert(list.begin() + 1, geometry);
+    std::vector<const Program*> list;
+    for (const Program* p : {vertex, tessControl, tessEval, geometry, fragment})
+      if (p) list.push_back(p);
     return list;
   }
 };
@@ -167,9 +175,19 @@ DrawPair& pairFor(const DrawStages& s) {
   RenderOptions render;
   render.color = ctx.format == CG_VK_RGBA32F ? ColorFormat::RGBA32F : ColorFormat::RGBA8;
   auto pair = std::make_unique<DrawPair>();
-  pair->render = s.geometry ? RenderProgram::fromCompiled(device, std::move(vertex), s.geometry->result,
-                                                          s.fragment->result, render)
-                            : RenderProgram::fromCompiled(device, std::move(vertex), s.fragment->result, render);
+  if (s.tessellated()) {
+    RenderStages stages;
+    stages.vertex = std::move(vertex);
+    stages.tessControl = s.tessControl->result;
+    stages.tessEval = s.tessEval->result;
+    if (s.geometry) stages.geometry = s.geometry->result;
+    stages.fragment = s.fragment->result;
+    pair->render = RenderProgram::fromCompiled(device, std::move(stages), render);
+  } else {
+    pair->render = s.geometry ? RenderProgram::fromCompiled(device, std::move(vertex), s.geometry->result,
+                                                            s.fragment->result, render)
+                              : RenderProgram::fromCompiled(device, std::move(vertex), s.fragment->result, render);
+  }
   pair->format = ctx.format;
   slot = std::move(pair);
   return *slot;
@@ -193,19 +211,30 @@ bool drawable(Program& p, Stage stage) {
 
 // The programs that cgVKDrawPrograms's two arguments name: a vertex
 // program and a fragment program, or a combined program (its vertex,
-// geometry and fragment domains) and NULL, or a combined program without a
-// fragment domain and a fragment program. False, with the error recorded,
-// for any other set.
+// tessellation, geometry and fragment domains) and NULL, or a combined
+// program without a fragment domain and a fragment program. False, with the
+// error recorded, for any other set.
 bool drawStages(CGprogram first, CGprogram second, DrawStages* s) {
   Program* v = findProgram(first);
   if (!v) return false;
   Context* ctx = v->context;
   if (v->isCombined()) {
     s->vertex = domainOf(*v, Stage::Vertex);
+    s->tessControl = domainOf(*v, Stage::TessControl);
+    s->tessEval = domainOf(*v, Stage::TessEval);
     s->geometry = domainOf(*v, Stage::Geometry);
     s->fragment = domainOf(*v, Stage::Fragment);
     if (!s->vertex) {
       setError(CG_INVALID_PROFILE_ERROR, "the combined program has no vertex domain program to draw with", ctx);
+      return false;
+    }
+    if (!s->tessControl != !s->tessEval) {
+      setError(CG_INVALID_PROFILE_ERROR,
+               std::string("the combined program has a tessellation ") +
+                   (s->tessControl ? "control program (spirvtc) but no evaluation program (spirvte)"
+                                   : "evaluation program (spirvte) but no control program (spirvtc)") +
+                   ": tessellation takes both",
+               ctx);
       return false;
     }
     if (s->fragment && second) {
@@ -237,13 +266,40 @@ bool drawStages(CGprogram first, CGprogram second, DrawStages* s) {
   return drawable(*s->vertex, Stage::Vertex) && drawable(*f, Stage::Fragment);
 }
 
-// Whether `primitive` may feed the draw's stages; if not, records the error.
-bool primitiveFits(const DrawStages& s, Primitive primitive, CGenum cg) {
+// Whether `count` vertices of `primitive` may feed the draw's stages; if
+// not, records the error. After tessellation programs the runtime checks
+// that a geometry program reads the primitives the tessellator makes.
+bool primitiveFits(const DrawStages& s, Primitive primitive, CGenum cg, int count) {
   Context* ctx = s.vertex->context;
+  if (s.tessellated()) {
+    const uint32_t n = s.tessControl->reflection().patchVertices;
+    if (primitive != Primitive::Patches) {
+      setError(CG_INVALID_ENUMERANT_ERROR,
+               "a draw with tessellation programs takes CG_PATCH (patches of the control program's " +
+                   std::to_string(n) + " control points)",
+               ctx);
+      return false;
+    }
+    if (count % int(n) != 0) {
+      setError(CG_INVALID_PARAMETER_ERROR,
+               "patches of " + std::to_string(n) + " control points (PATCH_" + std::to_string(n) +
+                   ") take a multiple of " + std::to_string(n) + " vertices; " + std::to_string(count) + " given",
+               ctx);
+      return false;
+    }
+    return true;
+  }
+  if (primitive == Primitive::Patches) {
+    setError(CG_INVALID_ENUMERANT_ERROR,
+             "CG_PATCH feeds tessellation programs: draw it with a combined program that has a control (spirvtc) "
+             "and an evaluation (spirvte) program",
+             ctx);
+    return false;
+  }
   if (s.geometry) {
     const InputPrimitive reads = s.geometry->reflection().inputPrimitive;
     for (const PrimitiveEntry& e : kPrimitives)
-      if (e.reads == reads && e.primitive != primitive) {
+      if (e.primitive != Primitive::Patches && e.reads == reads && e.primitive != primitive) {
         setError(CG_INVALID_ENUMERANT_ERROR,
                  std::string("the geometry program reads ") + primitiveName(reads) + " primitives: draw it with " +
                      e.name,
@@ -272,11 +328,10 @@ void draw(CGprogram vertex, CGprogram fragment, int count, const unsigned int* i
   if (!prim) {
     setError(CG_INVALID_ENUMERANT_ERROR,
              "the primitive must be CG_TRIANGLE, CG_LINE or CG_POINT (or, for a geometry program, CG_TRIANGLE_ADJ or "
-             "CG_LINE_ADJ)",
+             "CG_LINE_ADJ; for tessellation programs, CG_PATCH)",
              ctx);
     return;
   }
-  if (!primitiveFits(stages, prim->primitive, primitive)) return;
   if (count < 1) {
     setError(CG_INVALID_PARAMETER_ERROR,
              std::string(indexed ? "the index count " : "the vertex count ") + std::to_string(count) +
@@ -284,6 +339,7 @@ void draw(CGprogram vertex, CGprogram fragment, int count, const unsigned int* i
              ctx);
     return;
   }
+  if (!primitiveFits(stages, prim->primitive, primitive, count)) return;
   if (indexed && !indices) {
     setError(CG_INVALID_POINTER_ERROR, "the index pointer is NULL", ctx);
     return;
@@ -307,8 +363,11 @@ void draw(CGprogram vertex, CGprogram fragment, int count, const unsigned int* i
     DrawPair& pair = pairFor(stages);
     RenderProgram& render = *pair.render;
     render.setIndices(indexed ? std::span<const uint32_t>(indices, size_t(count)) : std::span<const uint32_t>());
-    const std::pair<Program*, Uploaded*> held[] = {
-        {stages.vertex, &pair.vertex}, {stages.geometry, &pair.geometry}, {stages.fragment, &pair.fragment}};
+    const std::pair<Program*, Uploaded*> held[] = {{stages.vertex, &pair.vertex},
+                                                   {stages.tessControl, &pair.tessControl},
+                                                   {stages.tessEval, &pair.tessEval},
+                                                   {stages.geometry, &pair.geometry},
+                                                   {stages.fragment, &pair.fragment}};
     for (const auto& [p, uploaded] : held) {
       if (!p) continue;
       sendDrawUniforms(*p, stages, render, *uploaded);

@@ -228,7 +228,7 @@ CGparameter cgGetNamedParameter(CGprogram program, const char* name) {
   }
   if (!ensureCompiled(*p)) return nullptr;
   // A combined program: the first domain in draw order that declares it.
-  for (Stage stage : {Stage::Vertex, Stage::Geometry, Stage::Fragment})
+  for (Stage stage : {Stage::Vertex, Stage::TessControl, Stage::TessEval, Stage::Geometry, Stage::Fragment})
     if (Program* d = p->isCombined() ? domainOf(*p, stage) : nullptr)
       if (Param* q = findByName(*d, name)) return toHandle(q);
   return toHandle(findByName(*p, name));  // NULL for an unknown name, with no error (NVIDIA's behaviour)

@@ -18,8 +18,11 @@ struct ProfileEntry {
   CGprofile profile;
   Stage stage;
 };
-constexpr ProfileEntry kProfiles[] = {
-    {CG_PROFILE_SPIRVV, Stage::Vertex}, {CG_PROFILE_SPIRVF, Stage::Fragment}, {CG_PROFILE_SPIRVG, Stage::Geometry}};
+constexpr ProfileEntry kProfiles[] = {{CG_PROFILE_SPIRVV, Stage::Vertex},
+                                      {CG_PROFILE_SPIRVF, Stage::Fragment},
+                                      {CG_PROFILE_SPIRVG, Stage::Geometry},
+                                      {CG_PROFILE_SPIRVTC, Stage::TessControl},
+                                      {CG_PROFILE_SPIRVTE, Stage::TessEval}};
 
 const char* profileName(CGprofile profile) {
   for (const ProfileEntry& e : kProfiles)

@@ -103,13 +103,15 @@ struct Runner {
   std::string failure;  // why the form cannot be made, once that is known
 };
 
-// A vertex+fragment pair, or a vertex+geometry+fragment triple, as drawn by
-// cgVKDrawPrograms, kept by the vertex program under the geometry (0 for a
-// pair) and fragment programs' handles.
+// A vertex+fragment pair, or a set with geometry and/or tessellation
+// programs between them, as drawn by cgVKDrawPrograms, kept by the vertex
+// program under the geometry (0 for none) and fragment programs' handles
+// (a vertex domain program's tessellation programs are its combined
+// program's).
 struct DrawPair {
   std::shared_ptr<RenderProgram> render;
   CGVKenum format = CG_VK_RGBA8;
-  Uploaded vertex, geometry, fragment;
+  Uploaded vertex, geometry, fragment, tessControl, tessEval;
 };
 using DrawKey = std::pair<uintptr_t, uintptr_t>;  // geometry (or 0), fragment
 

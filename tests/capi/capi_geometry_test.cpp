@@ -250,11 +250,14 @@ TEST_F(CgGeometryTest, CombiningRefusesWhatTheReferenceRefuses) {
             g = program(kShrink, CG_PROFILE_SPIRVG), f = program(kFlat, CG_PROFILE_SPIRVF);
   ASSERT_TRUE(v && v2 && g && f);
   const CGprogram list[] = {v, g, f, v2};
-  // n must be 2 or 3 (cgCombinePrograms: CG_INVALID_DIMENSION_ERROR).
+  // n must be 2 to 5, one program a domain (cgCombinePrograms:
+  // CG_INVALID_DIMENSION_ERROR; the count is checked before the list is read).
   EXPECT_EQ(cgCombinePrograms(1, list), nullptr);
   EXPECT_CG_ERROR(CG_INVALID_DIMENSION_ERROR);
-  EXPECT_EQ(cgCombinePrograms(4, list), nullptr);
+  EXPECT_EQ(cgCombinePrograms(6, list), nullptr);
   EXPECT_CG_ERROR(CG_INVALID_DIMENSION_ERROR);
+  EXPECT_EQ(cgCombinePrograms(4, list), nullptr);  // two vertex programs
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
   EXPECT_EQ(cgCombinePrograms(2, nullptr), nullptr);
   EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
   const CGprogram stale[] = {v, reinterpret_cast<CGprogram>(uintptr_t(0x7777))};

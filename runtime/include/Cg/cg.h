@@ -5,9 +5,10 @@
  * reference, so that programs written against it compile unchanged: create a
  * context, create (compile) programs from source, look parameters up by name
  * or walk them, set uniform values, read errors with cgGetError. The profiles
- * are cgvk's: CG_PROFILE_SPIRVV ("spirvv"), CG_PROFILE_SPIRVF ("spirvf") and
- * CG_PROFILE_SPIRVG ("spirvg", geometry programs); any other profile is
- * CG_PROFILE_UNKNOWN. Programs of different domains combine into one
+ * are cgvk's: CG_PROFILE_SPIRVV ("spirvv"), CG_PROFILE_SPIRVF ("spirvf"),
+ * CG_PROFILE_SPIRVG ("spirvg", geometry programs), CG_PROFILE_SPIRVTC
+ * ("spirvtc", tessellation control) and CG_PROFILE_SPIRVTE ("spirvte",
+ * tessellation evaluation); any other profile is CG_PROFILE_UNKNOWN. Programs of different domains combine into one
  * (cgCombinePrograms, Cg 2). Running programs on Vulkan is Cg/cgVK.h's
  * part, as OpenGL was cgGL.h's.
  *
@@ -127,12 +128,14 @@ typedef enum {
   CG_FACE = 4410, CG_INSTANCEID = 4412, CG_VERTEXID = 4414
 } CGresource;
 
-/* Profiles: NVIDIA's CG_PROFILE_UNKNOWN and cgvk's three. */
+/* Profiles: NVIDIA's CG_PROFILE_UNKNOWN and cgvk's five. */
 typedef enum {
   CG_PROFILE_UNKNOWN = 6145,
   CG_PROFILE_SPIRVV = 7300, /* SPIR-V vertex shader for Vulkan (cgvk) */
   CG_PROFILE_SPIRVF = 7301, /* SPIR-V fragment shader for Vulkan (cgvk) */
-  CG_PROFILE_SPIRVG = 7302  /* SPIR-V geometry shader for Vulkan (cgvk) */
+  CG_PROFILE_SPIRVG = 7302, /* SPIR-V geometry shader for Vulkan (cgvk) */
+  CG_PROFILE_SPIRVTC = 7303, /* SPIR-V tessellation control shader for Vulkan (cgvk) */
+  CG_PROFILE_SPIRVTE = 7304  /* SPIR-V tessellation evaluation shader for Vulkan (cgvk) */
 } CGprofile;
 
 /* The stage a profile (and so a program) belongs to (NVIDIA's values). */
@@ -182,7 +185,7 @@ typedef enum {
   CG_LITERAL = 4118, CG_VERSION = 4119, CG_ROW_MAJOR = 4120, CG_COLUMN_MAJOR = 4121,
   CG_FRAGMENT = 4122, CG_VERTEX = 4123, CG_POINT = 4124, CG_LINE = 4125, CG_LINE_ADJ = 4126,
   CG_TRIANGLE = 4127, CG_TRIANGLE_ADJ = 4128, CG_POINT_OUT = 4129, CG_LINE_OUT = 4130,
-  CG_TRIANGLE_OUT = 4131
+  CG_TRIANGLE_OUT = 4131, CG_PATCH = 4152
 } CGenum;
 
 typedef enum {
@@ -237,13 +240,19 @@ CG_API CGcontext CGENTRY cgGetProgramContext(CGprogram program);
 CG_API CGprogram CGENTRY cgGetFirstProgram(CGcontext context);
 CG_API CGprogram CGENTRY cgGetNextProgram(CGprogram current);
 
-/* Domains and geometry programs (Cg 2). cgGetProgramDomain: the domain of
- * the program's profile (CG_UNKNOWN_DOMAIN for a combined program).
- * cgGetProgramInput: CG_VERTEX or CG_FRAGMENT, or a geometry program's
- * input primitive (CG_POINT, CG_LINE, CG_LINE_ADJ, CG_TRIANGLE,
- * CG_TRIANGLE_ADJ); cgGetProgramOutput: CG_VERTEX, CG_FRAGMENT or
- * CG_POINT_OUT, CG_LINE_OUT, CG_TRIANGLE_OUT; CG_UNKNOWN for a combined or
- * uncompiled program. cgSetProgramOutputVertices sets the most vertices a
+/* Domains, geometry and tessellation programs (Cg 2, Cg 3).
+ * cgGetProgramDomain: the domain of the program's profile
+ * (CG_UNKNOWN_DOMAIN for a combined program): CG_VERTEX_DOMAIN,
+ * CG_FRAGMENT_DOMAIN, CG_GEOMETRY_DOMAIN, CG_TESSELLATION_CONTROL_DOMAIN
+ * (spirvtc) or CG_TESSELLATION_EVALUATION_DOMAIN (spirvte).
+ * cgGetProgramInput: CG_VERTEX or CG_FRAGMENT, a geometry program's input
+ * primitive (CG_POINT, CG_LINE, CG_LINE_ADJ, CG_TRIANGLE, CG_TRIANGLE_ADJ),
+ * or CG_PATCH for a tessellation program; cgGetProgramOutput: CG_VERTEX,
+ * CG_FRAGMENT, CG_POINT_OUT, CG_LINE_OUT, CG_TRIANGLE_OUT, CG_PATCH for a
+ * tessellation control program, and for an evaluation program the
+ * primitives its tessellator makes (CG_TRIANGLE_OUT for QUADS and
+ * TRIANGLES, CG_LINE_OUT for ISOLINES, CG_POINT_OUT in point mode);
+ * CG_UNKNOWN for a combined or uncompiled program. cgSetProgramOutputVertices sets the most vertices a
  * geometry program emits (cgc's -po Vertices=N; -1: what the compiler
  * finds), compiling it again if it was compiled; cgGetProgramOutputVertices
  * returns the count set, or -1. Either on another program:
@@ -256,14 +265,16 @@ CG_API CGenum CGENTRY cgGetProgramOutput(CGprogram program);
 CG_API void CGENTRY cgSetProgramOutputVertices(CGprogram program, int vertices);
 CG_API int CGENTRY cgGetProgramOutputVertices(CGprogram program);
 
-/* Combined programs: one program of each of 2 or 3 domains (vertex,
- * geometry, fragment) of one context, kept as copies (the programs given
+/* Combined programs: one program of each of 2 to 5 domains (vertex,
+ * tessellation control, tessellation evaluation, geometry, fragment) of
+ * one context, kept as copies (the programs given
  * may be destroyed after), each with the uniform values, bindings and
  * textures its original had. Domain programs are read and set through
  * cgGetProgramDomainProgram; cgGetNamedParameter on the combined program
  * finds a name in the first domain that declares it in draw order (vertex,
- * geometry, fragment). Draw one with
- * cgVKDrawPrograms. Errors: CG_INVALID_DIMENSION_ERROR for n not 2 or 3,
+ * tessellation control, tessellation evaluation, geometry, fragment). Draw
+ * one with cgVKDrawPrograms. Errors: CG_INVALID_DIMENSION_ERROR for n not
+ * 2 to 5,
  * CG_INVALID_PARAMETER_ERROR for a NULL list, two programs of one domain,
  * programs of different contexts or a combined program among them,
  * CG_INVALID_PROGRAM_HANDLE_ERROR for a bad handle, and cgCreateProgram's
@@ -274,6 +285,10 @@ CG_API int CGENTRY cgGetProgramOutputVertices(CGprogram program);
 CG_API CGprogram CGENTRY cgCombinePrograms(int n, const CGprogram *exeList);
 CG_API CGprogram CGENTRY cgCombinePrograms2(const CGprogram exe1, const CGprogram exe2);
 CG_API CGprogram CGENTRY cgCombinePrograms3(const CGprogram exe1, const CGprogram exe2, const CGprogram exe3);
+CG_API CGprogram CGENTRY cgCombinePrograms4(const CGprogram exe1, const CGprogram exe2, const CGprogram exe3,
+                                            const CGprogram exe4);
+CG_API CGprogram CGENTRY cgCombinePrograms5(const CGprogram exe1, const CGprogram exe2, const CGprogram exe3,
+                                            const CGprogram exe4, const CGprogram exe5);
 CG_API int CGENTRY cgGetNumProgramDomains(CGprogram program);
 CG_API CGprofile CGENTRY cgGetProgramDomainProfile(CGprogram program, int index);
 CG_API CGprogram CGENTRY cgGetProgramDomainProgram(CGprogram program, int index);

@@ -24,6 +24,11 @@
  *   CGprogram all = cgCombinePrograms3(vert, geom, frag);
  *   cgVKDrawPrograms(all, NULL, 3, CG_TRIANGLE);
  *
+ * and with tessellation programs, patches of PATCH_n control points:
+ *
+ *   CGprogram all = cgCombinePrograms4(vert, control, eval, frag);
+ *   cgVKDrawPrograms(all, NULL, 8, CG_PATCH);          two PATCH_4 patches
+ *
  * Runs and draws read each bound array once: at the first run or draw after
  * cgVKSetParameterPointer, and again only when a later one needs more
  * vertices than were read. To have changed data read again, call
@@ -194,8 +199,26 @@ CG_API void CGENTRY cgVKSetSamplerState(CGparameter param, CGVKenum filter, CGVK
  * is CG_INVALID_PROFILE_ERROR; a combined program with a fragment domain
  * and a fragment program too, or one without and NULL, is
  * CG_INVALID_PARAMETER_ERROR. The device must have the geometryShader
- * feature (lavapipe has it). cgVKDrawProgramsIndexed takes the same
- * programs. */
+ * feature (lavapipe has it).
+ *
+ * With tessellation programs: `vertex` is a combined program of a vertex,
+ * a tessellation control (spirvtc) and evaluation (spirvte) program, and
+ * optionally a geometry program after them, with a fragment program or
+ * with `fragment` naming one, as above. The control program reads the
+ * vertex outputs, the evaluation program its control points and patch
+ * values, and the stage after it its outputs, by semantic. `primitive` is
+ * CG_PATCH (NVIDIA's enumerant; the role of OpenGL's GL_PATCHES) and the
+ * count a multiple of the control program's PATCH_n. Another primitive
+ * with tessellation programs, or CG_PATCH without them, is
+ * CG_INVALID_ENUMERANT_ERROR; a count that is not a multiple of the patch
+ * size is CG_INVALID_PARAMETER_ERROR; a combined program with a control
+ * program but no evaluation program (or the other way round) is
+ * CG_INVALID_PROFILE_ERROR. A set that does not link (an evaluation
+ * program's PATCH_n other than the control points written, a geometry
+ * program that does not read the tessellator's primitives, an input no
+ * stage before writes) fails at the first draw with CG_PROGRAM_LOAD_ERROR.
+ * The device must have the tessellationShader feature (lavapipe has it).
+ * cgVKDrawProgramsIndexed takes the same programs. */
 CG_API void CGENTRY cgVKDrawPrograms(CGprogram vertex, CGprogram fragment, int vertexCount, CGenum primitive);
 /* The same through `indexCount` indices into the bound vertex arrays,
  * which are read up to the largest index. */
