@@ -68,9 +68,6 @@ void dropDeviceState(Program& p) {
   p.last = nullptr;
   p.vertexCount = 0;
   p.pairs.clear();
-  // A domain program's draws are its vertex sibling's.
-  if (p.combinedIn)
-    for (const auto& sibling : p.combinedIn->domains) sibling->pairs.clear();
   forEachProgram(*p.context, [&](Program& other) {
     std::erase_if(other.pairs, [&](const auto& entry) {
       return entry.first.first == p.handle || entry.first.second == p.handle;
