@@ -22,7 +22,7 @@ cgvk_layer(job FOLDER ${r}/job DEPS program render PUBLIC job.h render_job.h spi
   INCLUDES ${CGVK_RUNTIME_INCLUDES} LINK Vulkan::Headers nlohmann_json::nlohmann_json)
 # NVIDIA's Cg runtime API (Cg/cg.h, Cg/cgVK.h): cgCreateProgram's args and
 # CG_COMPILED_PROGRAM mean what they mean to cgc (cgc_args).
-cgvk_layer(capi FOLDER ${r}/capi DEPS program cgc_args INCLUDES ${CGVK_RUNTIME_INCLUDES})
+cgvk_layer(capi FOLDER ${r}/capi DEPS program cgc_args effects INCLUDES ${CGVK_RUNTIME_INCLUDES})
 target_compile_definitions(cgvk_layer_capi PRIVATE CGVK_VERSION_STRING="${PROJECT_VERSION}")
 # libretro presets: .cgp parsing, pass planning, the runner.
 cgvk_layer(preset FOLDER ${r}/preset PUBLIC bindings.h config.h names.h parameters.h passes.h plan.h preset.h runner.h stock.h

@@ -103,9 +103,9 @@ const char* errorText(CGerror error) {
   return nullptr;
 }
 
-uintptr_t encode(uintptr_t id, Kind kind) { return (id << 3) | static_cast<uintptr_t>(kind); }
+uintptr_t encode(uintptr_t id, Kind kind) { return (id << 4) | static_cast<uintptr_t>(kind); }
 
-Kind kindOf(uintptr_t handle) { return static_cast<Kind>(handle & 7); }
+Kind kindOf(uintptr_t handle) { return static_cast<Kind>(handle & 15); }
 
 }  // namespace
 
@@ -154,6 +154,28 @@ Buffer* findBuffer(CGbuffer handle) {
   auto* b = static_cast<Buffer*>(peek(reinterpret_cast<uintptr_t>(handle), Kind::Buffer));
   if (!b) setError(CG_INVALID_BUFFER_HANDLE_ERROR, handle ? "the buffer was destroyed or never made" : "the buffer is NULL");
   return b;
+}
+
+Effect* findEffect(CGeffect handle) {
+  auto* e = static_cast<Effect*>(peek(reinterpret_cast<uintptr_t>(handle), Kind::Effect));
+  if (!e) setError(CG_INVALID_EFFECT_HANDLE_ERROR, handle ? "the effect was destroyed or never made" : "the effect is NULL");
+  return e;
+}
+
+Technique* findTechnique(CGtechnique handle) {
+  auto* t = static_cast<Technique*>(peek(reinterpret_cast<uintptr_t>(handle), Kind::Technique));
+  if (!t)
+    setError(CG_INVALID_TECHNIQUE_HANDLE_ERROR,
+             handle ? "the technique's effect was destroyed, or the handle was never made" : "the technique is NULL");
+  return t;
+}
+
+Pass* findPass(CGpass handle) {
+  auto* p = static_cast<Pass*>(peek(reinterpret_cast<uintptr_t>(handle), Kind::Pass));
+  if (!p)
+    setError(CG_INVALID_PASS_HANDLE_ERROR,
+             handle ? "the pass's effect was destroyed, or the handle was never made" : "the pass is NULL");
+  return p;
 }
 
 void setError(CGerror error, const std::string& detail, Context* context) {

@@ -181,6 +181,7 @@ void cgDestroyContext(CGcontext context) {
   Guard g(apiMutex());
   Context* c = findContext(context);
   if (!c) return;
+  while (!c->effects.empty()) destroyEffect(c->effects.back().get());
   while (!c->programs.empty()) destroyProgram(c->programs.back().get());
   while (!c->buffers.empty()) destroyBuffer(c->buffers.back().get());
   unregisterObject(c->handle);
@@ -255,6 +256,10 @@ void cgDestroyProgram(CGprogram program) {
   if (p && p->combinedIn) {
     setError(CG_INVALID_PARAMETER_ERROR, "a domain program goes with its combined program: destroy that one",
              p->context);
+    return;
+  }
+  if (p && p->effect) {
+    setError(CG_INVALID_PARAMETER_ERROR, "an effect's program goes with its effect: destroy that one", p->context);
     return;
   }
   if (p) destroyProgram(p);

@@ -21,13 +21,18 @@
 #include "cgvk/render.h"
 #include "cgvk/runtime.h"
 #include "cgc_args/cgc_options.h"
+#include "effects/effect.h"
 
 namespace cgvk::capi {
 
-enum class Kind : uintptr_t { Context = 1, Program = 2, Parameter = 3, Buffer = 4 };
+enum class Kind : uintptr_t {
+  Context = 1, Program = 2, Parameter = 3, Buffer = 4, Effect = 5, Technique = 6, Pass = 7, Annotation = 8,
+  StateAssignment = 9, State = 10
+};
 
 struct Context;
 struct Program;
+struct Effect;
 
 // One parameter: a leaf (scalar, vector, matrix or sampler) or an aggregate
 // (struct or array) rebuilt from the reflection's leaf paths.
@@ -129,6 +134,8 @@ struct Program {
   std::vector<std::unique_ptr<Program>> domains;
   Program* combinedIn = nullptr;
   bool isCombined() const { return !domains.empty(); }
+  // A program of an effect's compile statement: the effect owns it.
+  Effect* effect = nullptr;
 
   bool compiled = false;
   cgc::Options options;      // cgc's view of args, for the listing header
@@ -155,9 +162,38 @@ struct Program {
   const Reflection& reflection() const { return result.reflection; }
 };
 
+// An effect (cgCreateEffect): the file as the effect reader read it, its
+// techniques and passes as handles, and the program of each compile
+// statement, made when a technique is validated or a pass's program is asked
+// for (effects.cpp).
+struct Technique;
+struct Pass {
+  uintptr_t handle = 0;
+  Technique* technique = nullptr;
+  size_t index = 0;  // in the technique's passes
+  const effects::Pass& pass() const;
+};
+struct Technique {
+  uintptr_t handle = 0;
+  Effect* effect = nullptr;
+  size_t index = 0;  // in the effect's techniques
+  bool validated = false;
+  std::vector<std::unique_ptr<Pass>> passes;
+  const effects::Technique& technique() const;
+};
+struct Effect {
+  uintptr_t handle = 0;
+  Context* context = nullptr;
+  std::string fileName;
+  effects::EffectResult read;
+  std::vector<std::unique_ptr<Technique>> techniques;
+  std::vector<Program*> programs;  // by compile statement; nullptr until made
+};
+
 struct Context {
   uintptr_t handle = 0;
   std::vector<std::unique_ptr<Program>> programs;
+  std::vector<std::unique_ptr<Effect>> effects;
   std::vector<std::unique_ptr<Buffer>> buffers;
   std::string lastListing;
   bool haveListing = false;
@@ -190,6 +226,9 @@ Context* findContext(CGcontext handle);
 Program* findProgram(CGprogram handle);
 Param* findParam(CGparameter handle);
 Buffer* findBuffer(CGbuffer handle);
+Effect* findEffect(CGeffect handle);
+Technique* findTechnique(CGtechnique handle);
+Pass* findPass(CGpass handle);
 // The same without recording an error (cgIsContext and friends).
 void* peek(uintptr_t handle, Kind kind);
 
@@ -197,6 +236,9 @@ inline CGcontext toHandle(const Context* c) { return c ? reinterpret_cast<CGcont
 inline CGprogram toHandle(const Program* p) { return p ? reinterpret_cast<CGprogram>(p->handle) : nullptr; }
 inline CGparameter toHandle(const Param* p) { return p ? reinterpret_cast<CGparameter>(p->handle) : nullptr; }
 inline CGbuffer toHandle(const Buffer* b) { return b ? reinterpret_cast<CGbuffer>(b->handle) : nullptr; }
+inline CGeffect toHandle(const Effect* e) { return e ? reinterpret_cast<CGeffect>(e->handle) : nullptr; }
+inline CGtechnique toHandle(const Technique* t) { return t ? reinterpret_cast<CGtechnique>(t->handle) : nullptr; }
+inline CGpass toHandle(const Pass* p) { return p ? reinterpret_cast<CGpass>(p->handle) : nullptr; }
 // Sends the buffers bound to `p` (cgSetProgramBuffer) whose bytes changed
 // since `held` was given them to `stage` of `render` (buffers.cpp).
 void sendBuffers(const Program& p, Stage stage, RenderProgram& render, Uploaded& held);
@@ -218,6 +260,8 @@ Program* domainOf(Program& combined, Stage stage);
 // Destroys a program (and a combined program's domains), unregistering it
 // (programs.cpp).
 void destroyProgram(Program* program);
+// Destroys an effect with its programs, techniques and passes (effects.cpp).
+void destroyEffect(Effect* effect);
 // The context's device, made at first use; throws cgvk::Error (cgvk.cpp).
 const std::shared_ptr<Device>& contextDevice(Context& context);
 // Runs `body`, turning the runtime's exceptions into Cg errors; false when

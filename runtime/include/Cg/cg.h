@@ -47,6 +47,12 @@ typedef struct _CGcontext *CGcontext;
 typedef struct _CGprogram *CGprogram;
 typedef struct _CGparameter *CGparameter;
 typedef struct _CGbuffer *CGbuffer;
+typedef struct _CGeffect *CGeffect;
+typedef struct _CGtechnique *CGtechnique;
+typedef struct _CGpass *CGpass;
+typedef struct _CGstate *CGstate;
+typedef struct _CGstateassignment *CGstateassignment;
+typedef struct _CGannotation *CGannotation;
 
 /* Parameter and value types (NVIDIA's values). */
 typedef enum {
@@ -277,6 +283,47 @@ CG_API CGprogram CGENTRY cgCombinePrograms3(const CGprogram exe1, const CGprogra
 CG_API int CGENTRY cgGetNumProgramDomains(CGprogram program);
 CG_API CGprofile CGENTRY cgGetProgramDomainProfile(CGprogram program, int index);
 CG_API CGprogram CGENTRY cgGetProgramDomainProgram(CGprogram program, int index);
+
+/* Effects (CgFX, .cgfx files; docs/effects.md). cgCreateEffect reads the
+ * effect (`args`: cgc's -D and -I, ending with NULL); a file that does not
+ * read gives NULL with CG_COMPILER_ERROR and the reader's messages in
+ * cgGetLastListing. The programs of its compile statements are compiled
+ * when a technique is validated or a pass's program is first asked for;
+ * they belong to the effect (cgDestroyEffect destroys them; cgDestroyProgram
+ * on one: CG_INVALID_PARAMETER_ERROR). cgValidateTechnique compiles every
+ * program of the technique's passes and is CG_TRUE when all compile (a
+ * compile that fails records CG_COMPILER_ERROR with its listing);
+ * cgIsTechniqueValidated tells the last validation's result.
+ * cgGetPassProgram gives the pass's program of CG_VERTEX_DOMAIN,
+ * CG_FRAGMENT_DOMAIN or CG_GEOMETRY_DOMAIN (NULL if it has none; another
+ * domain: CG_INVALID_ENUMERANT_ERROR), a program of the ordinary program API
+ * (parameters, cgVKDrawPrograms); it may be uncompiled where its compile
+ * failed. Bad handles: CG_INVALID_CONTEXT_HANDLE_ERROR,
+ * CG_INVALID_EFFECT_HANDLE_ERROR, CG_INVALID_TECHNIQUE_HANDLE_ERROR,
+ * CG_INVALID_PASS_HANDLE_ERROR; a NULL name or source:
+ * CG_INVALID_PARAMETER_ERROR. */
+CG_API CGeffect CGENTRY cgCreateEffect(CGcontext context, const char *code, const char **args);
+CG_API CGeffect CGENTRY cgCreateEffectFromFile(CGcontext context, const char *filename, const char **args);
+CG_API void CGENTRY cgDestroyEffect(CGeffect effect);
+CG_API CGcontext CGENTRY cgGetEffectContext(CGeffect effect);
+CG_API CGbool CGENTRY cgIsEffect(CGeffect effect);
+CG_API CGeffect CGENTRY cgGetFirstEffect(CGcontext context);
+CG_API CGeffect CGENTRY cgGetNextEffect(CGeffect effect);
+CG_API CGtechnique CGENTRY cgGetFirstTechnique(CGeffect effect);
+CG_API CGtechnique CGENTRY cgGetNextTechnique(CGtechnique tech);
+CG_API CGtechnique CGENTRY cgGetNamedTechnique(CGeffect effect, const char *name);
+CG_API const char *CGENTRY cgGetTechniqueName(CGtechnique tech);
+CG_API CGbool CGENTRY cgIsTechnique(CGtechnique tech);
+CG_API CGbool CGENTRY cgValidateTechnique(CGtechnique tech);
+CG_API CGbool CGENTRY cgIsTechniqueValidated(CGtechnique tech);
+CG_API CGeffect CGENTRY cgGetTechniqueEffect(CGtechnique tech);
+CG_API CGpass CGENTRY cgGetFirstPass(CGtechnique tech);
+CG_API CGpass CGENTRY cgGetNamedPass(CGtechnique tech, const char *name);
+CG_API CGpass CGENTRY cgGetNextPass(CGpass pass);
+CG_API CGbool CGENTRY cgIsPass(CGpass pass);
+CG_API const char *CGENTRY cgGetPassName(CGpass pass);
+CG_API CGtechnique CGENTRY cgGetPassTechnique(CGpass pass);
+CG_API CGprogram CGENTRY cgGetPassProgram(CGpass pass, CGdomain domain);
 
 /* Profiles. */
 CG_API CGprofile CGENTRY cgGetProfile(const char *profile_string);
