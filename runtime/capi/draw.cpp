@@ -86,6 +86,7 @@ void setTexture(CGparameter param, int width, int height, int layers, const T* r
       texture.pictures.push_back(std::move(picture));
     }
     q->program->textures[size_t(q->sampler)] = std::move(texture);
+    if (isEffectParameter(*q)) shareEffectValue(*q);
   });
 }
 
@@ -415,6 +416,7 @@ void cgVKSetSamplerState(CGparameter param, CGVKenum filter, CGVKenum wrap, CGVK
   TextureData& t = q->program->textures[size_t(q->sampler)];
   t.sampling = s;
   if (t.stamp) t.stamp = nextStamp();  // the pictures go again, with the new state
+  if (isEffectParameter(*q)) shareEffectValue(*q);
 }
 
 void cgVKSetTextureParameterLayers(CGparameter param, int width, int height, int layers, const float* rgba) {

@@ -53,6 +53,7 @@ CGeffect createEffect(Context* ctx, const std::string& source, const std::string
   e->read = std::move(read);
   e->programs.assign(e->read.effect.programs.size(), nullptr);
   e->handle = registerObject(Kind::Effect, e.get());
+  buildEffectParams(*e);
   for (size_t t = 0; t < e->read.effect.techniques.size(); ++t) {
     auto tech = std::make_unique<Technique>();
     tech->effect = e.get();
@@ -104,7 +105,8 @@ Program* statementProgram(Effect& e, size_t k) {
   Program* raw = p.get();
   e.context->programs.push_back(std::move(p));
   e.programs[k] = raw;
-  compileProgram(*raw);  // a failure is kept: the program stays, uncompiled
+  // A failure is kept: the program stays, uncompiled.
+  if (compileProgram(*raw)) shareEffectValues(e, *raw);
   return raw;
 }
 
@@ -140,6 +142,7 @@ void destroyEffect(Effect* e) {
     for (const auto& p : t->passes) unregisterObject(p->handle);
     unregisterObject(t->handle);
   }
+  dropEffectParams(*e);
   unregisterObject(e->handle);
   auto& list = e->context->effects;
   list.erase(std::remove_if(list.begin(), list.end(), [&](const auto& x) { return x.get() == e; }), list.end());

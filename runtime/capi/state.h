@@ -188,6 +188,9 @@ struct Effect {
   effects::EffectResult read;
   std::vector<std::unique_ptr<Technique>> techniques;
   std::vector<Program*> programs;  // by compile statement; nullptr until made
+  // The effect's parameters: a program no compile made and no handle names,
+  // its reflection made from the effect's uniform globals (effect_params.cpp).
+  std::unique_ptr<Program> parameters;
 };
 
 struct Context {
@@ -262,6 +265,15 @@ Program* domainOf(Program& combined, Stage stage);
 void destroyProgram(Program* program);
 // Destroys an effect with its programs, techniques and passes (effects.cpp).
 void destroyEffect(Effect* effect);
+// Effect parameters (effect_params.cpp): made from the effect's globals,
+// dropped with it; whether a parameter is one; a value or texture set on one
+// given to the same-named uniforms and samplers of the effect's programs;
+// all of them given to a program of the effect just compiled.
+void buildEffectParams(Effect& effect);
+void dropEffectParams(Effect& effect);
+bool isEffectParameter(const Param& param);
+void shareEffectValue(const Param& param);
+void shareEffectValues(Effect& effect, Program& program);
 // The context's device, made at first use; throws cgvk::Error (cgvk.cpp).
 const std::shared_ptr<Device>& contextDevice(Context& context);
 // Runs `body`, turning the runtime's exceptions into Cg errors; false when

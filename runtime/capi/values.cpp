@@ -50,7 +50,10 @@ double* slot(Param* q) {
   return q->program->values[size_t(q->uniform)].data() + size_t(std::max(q->element, 0)) * q->type.components();
 }
 
-void touched(Param* q) { q->program->valueStamps[size_t(q->uniform)] = nextStamp(); }
+void touched(Param* q) {
+  q->program->valueStamps[size_t(q->uniform)] = nextStamp();
+  if (isEffectParameter(*q)) shareEffectValue(*q);
+}
 
 template <typename T>
 void setVector(CGparameter param, const T* v, int n) {

@@ -331,3 +331,188 @@ TEST_F(CgEffectTest, ToolkitBumpDemoValidatesEveryTechnique) {
                                              "bumpdemo_nv20"}));
   EXPECT_NO_CG_ERROR();
 }
+
+namespace {
+
+// Parameters of every kind the effect API offers, and some it does not
+// (string, texture, static); two passes of programs that read the same
+// parameters, and a textured pass.
+constexpr const char* kShared = R"(
+float4x4 mvp : WorldViewProjection;
+float scale <string UIName = "Scale";> = 2.0;
+float4 tint : DIFFUSE = {0.25, 0.5, 1, 1};
+int3 counts = {1, 2, 3};
+bool flag = true;
+float weights[3] = {0.5, 0.25, 0.125};
+string label = "unused";
+texture decalTexture;
+sampler2D decal = sampler_state { MinFilter = Linear; };
+static float hidden = 3;
+
+void vmain(float4 p : POSITION, out float4 pos : POSITION) { pos = float4(p.xy * scale, 0, 1); }
+float4 fmain() : COLOR { return tint; }
+float4 fhalf() : COLOR { return tint * 0.5; }
+float4 ftex() : COLOR { return tex2D(decal, float2(0.5, 0.5)); }
+
+technique Two {
+  pass a { VertexProgram = compile vp40 vmain(); FragmentProgram = compile fp40 fmain(); }
+  pass b { VertexProgram = compile vp40 vmain(); FragmentProgram = compile fp40 fhalf(); }
+}
+technique Textured {
+  pass { VertexProgram = compile vp40 vmain(); FragmentProgram = compile fp40 ftex(); }
+}
+)";
+
+// A quad over [-0.25, 0.25]^2 as two triangles.
+const float kSmallQuad[] = {-0.25f, -0.25f, 0, 1, 0.25f, -0.25f, 0, 1, 0.25f, 0.25f, 0, 1,
+                            -0.25f, -0.25f, 0, 1, 0.25f, 0.25f,  0, 1, -0.25f, 0.25f, 0, 1};
+
+std::vector<float> value(CGparameter q, int n) {
+  std::vector<float> v(size_t(n), -1.0f);
+  EXPECT_EQ(cgGetParameterValuefr(q, n, v.data()), n);
+  return v;
+}
+
+}  // namespace
+
+TEST_F(CgEffectTest, EffectParametersAreTheUniformGlobalsWithTheirDefaults) {
+  CGeffect e = effect(kShared);
+  ASSERT_TRUE(e);
+  std::vector<std::string> names;
+  for (CGparameter q = cgGetFirstEffectParameter(e); q; q = cgGetNextParameter(q)) names.push_back(cgGetParameterName(q));
+  EXPECT_EQ(names, (std::vector<std::string>{"mvp", "scale", "tint", "counts", "flag", "weights", "decal"}));
+  EXPECT_NO_CG_ERROR();
+
+  CGparameter mvp = cgGetNamedEffectParameter(e, "mvp"), scale = cgGetNamedEffectParameter(e, "scale"),
+              tint = cgGetNamedEffectParameter(e, "tint"), counts = cgGetNamedEffectParameter(e, "counts"),
+              flag = cgGetNamedEffectParameter(e, "flag"), weights = cgGetNamedEffectParameter(e, "weights"),
+              decal = cgGetNamedEffectParameter(e, "decal");
+  ASSERT_TRUE(mvp && scale && tint && counts && flag && weights && decal);
+  EXPECT_EQ(cgGetParameterType(mvp), CG_FLOAT4x4);
+  EXPECT_EQ(cgGetParameterType(scale), CG_FLOAT);
+  EXPECT_EQ(cgGetParameterType(tint), CG_FLOAT4);
+  EXPECT_EQ(cgGetParameterType(counts), CG_INT3);
+  EXPECT_EQ(cgGetParameterType(flag), CG_BOOL);
+  EXPECT_EQ(cgGetParameterType(weights), CG_ARRAY);
+  EXPECT_EQ(cgGetArraySize(weights, 0), 3);
+  EXPECT_EQ(cgGetParameterType(decal), CG_SAMPLER2D);
+  EXPECT_EQ(cgGetParameterClass(mvp), CG_PARAMETERCLASS_MATRIX);
+  EXPECT_EQ(cgGetParameterVariability(scale), CG_UNIFORM);
+  EXPECT_EQ(cgGetParameterProgram(scale), nullptr);
+  EXPECT_EQ(cgGetParameterEffect(scale), e);
+  EXPECT_EQ(cgGetParameterContext(scale), ctx);
+  EXPECT_NO_CG_ERROR();
+
+  // Semantics as written, found without case.
+  EXPECT_STREQ(cgGetParameterSemantic(tint), "DIFFUSE");
+  EXPECT_STREQ(cgGetParameterSemantic(scale), "");
+  EXPECT_EQ(cgGetEffectParameterBySemantic(e, "WORLDVIEWPROJECTION"), mvp);
+  EXPECT_EQ(cgGetEffectParameterBySemantic(e, "diffuse"), tint);
+  EXPECT_EQ(cgGetEffectParameterBySemantic(e, "POSITION"), nullptr);
+  EXPECT_EQ(cgGetEffectParameterBySemantic(e, ""), nullptr);
+  EXPECT_EQ(cgGetNamedEffectParameter(e, "label"), nullptr);   // a string
+  EXPECT_EQ(cgGetNamedEffectParameter(e, "hidden"), nullptr);  // static
+  EXPECT_EQ(cgGetNamedEffectParameter(e, "nothing"), nullptr);
+  EXPECT_NO_CG_ERROR();
+
+  // The defaults, as values and as defaults.
+  EXPECT_EQ(value(scale, 1), (std::vector<float>{2.0f}));
+  EXPECT_EQ(value(tint, 4), (std::vector<float>{0.25f, 0.5f, 1, 1}));
+  EXPECT_EQ(value(weights, 3), (std::vector<float>{0.5f, 0.25f, 0.125f}));
+  int ints[3] = {};
+  EXPECT_EQ(cgGetParameterValueir(counts, 3, ints), 3);
+  EXPECT_EQ(std::vector<int>(ints, ints + 3), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(cgGetParameterValueir(flag, 1, ints), 1);
+  EXPECT_EQ(ints[0], 1);
+  float d[4] = {};
+  EXPECT_EQ(cgGetParameterDefaultValuefr(tint, 4, d), 4);
+  EXPECT_EQ(std::vector<float>(d, d + 4), (std::vector<float>{0.25f, 0.5f, 1, 1}));
+  cgSetParameter1f(scale, 3.0f);
+  EXPECT_EQ(value(scale, 1), (std::vector<float>{3.0f}));
+  EXPECT_NO_CG_ERROR();
+
+  cgGetNamedEffectParameter(e, nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+  cgGetEffectParameterBySemantic(e, nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+  cgDestroyEffect(e);
+  EXPECT_FALSE(cgIsParameter(scale));
+  EXPECT_EQ(cgGetParameterName(scale), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAM_HANDLE_ERROR);
+  for (CGeffect bad : {e, static_cast<CGeffect>(nullptr)}) {
+    EXPECT_EQ(cgGetFirstEffectParameter(bad), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_EFFECT_HANDLE_ERROR);
+    EXPECT_EQ(cgGetNamedEffectParameter(bad, "scale"), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_EFFECT_HANDLE_ERROR);
+    EXPECT_EQ(cgGetEffectParameterBySemantic(bad, "DIFFUSE"), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_EFFECT_HANDLE_ERROR);
+  }
+  EXPECT_EQ(cgGetParameterEffect(nullptr), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAM_HANDLE_ERROR);
+}
+
+TEST_F(CgEffectTest, AnEffectParameterSetOnceReachesEveryPassProgram) {
+  CGeffect e = effect(kShared);
+  ASSERT_TRUE(e);
+  CGparameter tint = cgGetNamedEffectParameter(e, "tint"), scale = cgGetNamedEffectParameter(e, "scale");
+  cgSetParameter4f(tint, 1, 0, 0.5f, 1);  // before the programs are made
+  CGtechnique two = cgGetNamedTechnique(e, "Two");
+  ASSERT_TRUE(cgValidateTechnique(two)) << cgGetLastListing(ctx);
+  CGpass a = cgGetNamedPass(two, "a"), b = cgGetNamedPass(two, "b");
+  CGprogram fa = cgGetPassProgram(a, CG_FRAGMENT_DOMAIN), fb = cgGetPassProgram(b, CG_FRAGMENT_DOMAIN);
+  CGprogram va = cgGetPassProgram(a, CG_VERTEX_DOMAIN), vb = cgGetPassProgram(b, CG_VERTEX_DOMAIN);
+  ASSERT_TRUE(fa && fb && va && vb);
+  EXPECT_NE(va, vb);  // two compile statements, two programs
+  EXPECT_EQ(value(named(fa, "tint"), 4), (std::vector<float>{1, 0, 0.5f, 1}));
+  EXPECT_EQ(value(named(fb, "tint"), 4), (std::vector<float>{1, 0, 0.5f, 1}));
+
+  // Set again once they exist: both see it. A program's own value stays its own.
+  cgSetParameter4f(tint, 0.5f, 1, 0, 1);
+  cgSetParameter1f(scale, 4.0f);  // the quad grows over the whole framebuffer
+  EXPECT_EQ(value(named(fa, "tint"), 4), (std::vector<float>{0.5f, 1, 0, 1}));
+  EXPECT_EQ(value(named(vb, "scale"), 1), (std::vector<float>{4.0f}));
+  cgSetParameter4f(named(fa, "tint"), 0, 0, 1, 1);
+  EXPECT_EQ(value(tint, 4), (std::vector<float>{0.5f, 1, 0, 1}));
+  EXPECT_EQ(value(named(fb, "tint"), 4), (std::vector<float>{0.5f, 1, 0, 1}));
+  EXPECT_NO_CG_ERROR();
+
+  // Pass b drawn: fhalf's tint * 0.5 over every pixel, scale 4 reaching its
+  // vertex program. Each program declares the effect's globals, decal among
+  // them, and a draw needs a texture on every sampler its programs declare.
+  const unsigned char texel[4] = {0, 0, 0, 0};
+  cgVKSetTextureParameterub(cgGetNamedEffectParameter(e, "decal"), 1, 1, texel);
+  cgVKSetParameterPointer(named(vb, "p"), 4, 0, kSmallQuad);
+  cgVKSetFramebufferSize(ctx, 4, 4);
+  cgVKSetFramebufferFormat(ctx, CG_VK_RGBA32F);
+  cgVKDrawPrograms(vb, fb, 6, CG_TRIANGLE);
+  EXPECT_NO_CG_ERROR();
+  std::vector<float> got(64, -1.0f);
+  cgVKReadPixels(ctx, got.data());
+  const float half[4] = {0.25f, 0.5f, 0, 0.5f};
+  for (int i = 0; i < 16; ++i)
+    for (int c = 0; c < 4; ++c) EXPECT_FLOAT_EQ(got[size_t(i) * 4 + c], half[c]) << "pixel " << i << " channel " << c;
+}
+
+TEST_F(CgEffectTest, ATextureOnAnEffectSamplerReachesThePassProgram) {
+  CGeffect e = effect(kShared);
+  ASSERT_TRUE(e);
+  CGpass pass = cgGetFirstPass(cgGetNamedTechnique(e, "Textured"));
+  CGprogram v = cgGetPassProgram(pass, CG_VERTEX_DOMAIN);
+  const unsigned char texel[4] = {51, 102, 204, 255};
+  cgVKSetTextureParameterub(cgGetNamedEffectParameter(e, "decal"), 1, 1, texel);
+  CGprogram f = cgGetPassProgram(pass, CG_FRAGMENT_DOMAIN);  // made after the texture was given
+  ASSERT_TRUE(v && f);
+  cgVKSetParameterPointer(named(v, "p"), 4, 0, kSmallQuad);
+  cgVKSetFramebufferSize(ctx, 4, 4);
+  cgVKDrawPrograms(v, f, 6, CG_TRIANGLE);
+  EXPECT_NO_CG_ERROR();
+  unsigned char got[64] = {};
+  cgVKReadPixelsub(ctx, got);
+  // scale's default 2 puts the quad over pixels 1 and 2 of each row and column.
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x) {
+      bool inside = x >= 1 && x <= 2 && y >= 1 && y <= 2;
+      for (int c = 0; c < 4; ++c)
+        EXPECT_NEAR(got[(y * 4 + x) * 4 + c], inside ? texel[c] : 0, 1) << x << "," << y << " channel " << c;
+    }
+}

@@ -324,6 +324,18 @@ CG_API CGbool CGENTRY cgIsPass(CGpass pass);
 CG_API const char *CGENTRY cgGetPassName(CGpass pass);
 CG_API CGtechnique CGENTRY cgGetPassTechnique(CGpass pass);
 CG_API CGprogram CGENTRY cgGetPassProgram(CGpass pass, CGdomain domain);
+/* Effect parameters: the effect's uniform globals of numeric and sampler
+ * types, in file order (string and texture globals, and arrays of samplers
+ * or structs, are not offered), with their semantics and defaults. Every
+ * parameter call works on them (cgGetParameterProgram gives NULL). They are
+ * shared: a value or texture set on one is given to the uniform or sampler
+ * of that name of each of the effect's programs, now and when one is
+ * compiled later; a value set on a program's own parameter stays that
+ * program's. cgGetEffectParameterBySemantic compares without case. */
+CG_API CGparameter CGENTRY cgGetFirstEffectParameter(CGeffect effect);
+CG_API CGparameter CGENTRY cgGetNamedEffectParameter(CGeffect effect, const char *name);
+CG_API CGparameter CGENTRY cgGetEffectParameterBySemantic(CGeffect effect, const char *semantic);
+CG_API CGeffect CGENTRY cgGetParameterEffect(CGparameter param);
 
 /* Profiles. */
 CG_API CGprofile CGENTRY cgGetProfile(const char *profile_string);
