@@ -68,6 +68,7 @@ CGeffect createEffect(Context* ctx, const std::string& source, const std::string
     }
     e->techniques.push_back(std::move(tech));
   }
+  buildAnnotations(*e);
   ctx->effects.push_back(std::move(e));
   return toHandle(ctx->effects.back().get());
 }
@@ -142,6 +143,7 @@ void destroyEffect(Effect* e) {
     for (const auto& p : t->passes) unregisterObject(p->handle);
     unregisterObject(t->handle);
   }
+  dropAnnotations(*e);
   dropEffectParams(*e);
   unregisterObject(e->handle);
   auto& list = e->context->effects;

@@ -167,10 +167,22 @@ struct Program {
 // statement, made when a technique is validated or a pass's program is asked
 // for (effects.cpp).
 struct Technique;
+// An annotation of an effect parameter, technique or pass (annotations.cpp),
+// its values kept in each type a getter returns.
+struct Annotation {
+  uintptr_t handle = 0;
+  Effect* effect = nullptr;
+  const effects::Annotation* read = nullptr;
+  const std::vector<Annotation*>* siblings = nullptr;  // the list it is in
+  std::vector<float> floats;
+  std::vector<int> ints;
+  std::vector<CGbool> bools;
+};
 struct Pass {
   uintptr_t handle = 0;
   Technique* technique = nullptr;
   size_t index = 0;  // in the technique's passes
+  std::vector<Annotation*> annotations;
   const effects::Pass& pass() const;
 };
 struct Technique {
@@ -179,6 +191,7 @@ struct Technique {
   size_t index = 0;  // in the effect's techniques
   bool validated = false;
   std::vector<std::unique_ptr<Pass>> passes;
+  std::vector<Annotation*> annotations;
   const effects::Technique& technique() const;
 };
 struct Effect {
@@ -191,6 +204,8 @@ struct Effect {
   // The effect's parameters: a program no compile made and no handle names,
   // its reflection made from the effect's uniform globals (effect_params.cpp).
   std::unique_ptr<Program> parameters;
+  std::vector<std::unique_ptr<Annotation>> annotations;  // every one of the effect
+  std::map<std::string, std::vector<Annotation*>> parameterAnnotations;  // by effect parameter
 };
 
 struct Context {
@@ -242,6 +257,7 @@ inline CGbuffer toHandle(const Buffer* b) { return b ? reinterpret_cast<CGbuffer
 inline CGeffect toHandle(const Effect* e) { return e ? reinterpret_cast<CGeffect>(e->handle) : nullptr; }
 inline CGtechnique toHandle(const Technique* t) { return t ? reinterpret_cast<CGtechnique>(t->handle) : nullptr; }
 inline CGpass toHandle(const Pass* p) { return p ? reinterpret_cast<CGpass>(p->handle) : nullptr; }
+inline CGannotation toHandle(const Annotation* a) { return a ? reinterpret_cast<CGannotation>(a->handle) : nullptr; }
 // Sends the buffers bound to `p` (cgSetProgramBuffer) whose bytes changed
 // since `held` was given them to `stage` of `render` (buffers.cpp).
 void sendBuffers(const Program& p, Stage stage, RenderProgram& render, Uploaded& held);
@@ -274,6 +290,10 @@ void dropEffectParams(Effect& effect);
 bool isEffectParameter(const Param& param);
 void shareEffectValue(const Param& param);
 void shareEffectValues(Effect& effect, Program& program);
+// The annotations of an effect's parameters, techniques and passes, made
+// once they are, and dropped with them (annotations.cpp).
+void buildAnnotations(Effect& effect);
+void dropAnnotations(Effect& effect);
 // The context's device, made at first use; throws cgvk::Error (cgvk.cpp).
 const std::shared_ptr<Device>& contextDevice(Context& context);
 // Runs `body`, turning the runtime's exceptions into Cg errors; false when

@@ -308,30 +308,6 @@ TEST_F(CgEffectTest, DestroyingTheContextDestroysItsEffects) {
   EXPECT_FALSE(cgIsProgram(v));
 }
 
-// The Cg Tutorial's bump-mapping effect from the Toolkit: five techniques of
-// one pass each, for five generations of NVIDIA's profiles; every one
-// compiles for Vulkan, as the profiles map onto cgvk's.
-TEST_F(CgEffectTest, ToolkitBumpDemoValidatesEveryTechnique) {
-  std::string file = toolkitExample("OpenGL/advanced/cgfx_bumpdemo/bumpdemo.cgfx");
-  if (file.empty()) GTEST_SKIP() << "the Cg Toolkit examples are not present";
-  CGeffect e = cgCreateEffectFromFile(ctx, file.c_str(), nullptr);
-  ASSERT_TRUE(e) << cgGetLastListing(ctx);
-  std::vector<std::string> names;
-  for (CGtechnique t = cgGetFirstTechnique(e); t; t = cgGetNextTechnique(t)) {
-    names.push_back(cgGetTechniqueName(t));
-    EXPECT_TRUE(cgValidateTechnique(t)) << names.back() << "\n" << cgGetLastListing(ctx);
-    CGpass pass = cgGetFirstPass(t);
-    ASSERT_TRUE(pass);
-    EXPECT_STREQ(cgGetPassName(pass), "");  // the passes have no names
-    EXPECT_EQ(cgGetNextPass(pass), nullptr);
-    EXPECT_TRUE(cgGetPassProgram(pass, CG_VERTEX_DOMAIN));
-    EXPECT_TRUE(cgGetPassProgram(pass, CG_FRAGMENT_DOMAIN));
-  }
-  EXPECT_EQ(names, (std::vector<std::string>{"bumpdemo_glsl", "bumpdemo_nv40", "bumpdemo_nv30", "bumpdemo_arb",
-                                             "bumpdemo_nv20"}));
-  EXPECT_NO_CG_ERROR();
-}
-
 namespace {
 
 // Parameters of every kind the effect API offers, and some it does not
@@ -515,4 +491,186 @@ TEST_F(CgEffectTest, ATextureOnAnEffectSamplerReachesThePassProgram) {
       for (int c = 0; c < 4; ++c)
         EXPECT_NEAR(got[(y * 4 + x) * 4 + c], inside ? texel[c] : 0, 1) << x << "," << y << " channel " << c;
     }
+}
+
+namespace {
+
+constexpr const char* kAnnotated = R"(
+float4 tint <
+  string UIName = "Tint";
+  float UIMin = 0;
+  float3 range = float3(0, 0.5, 1);
+  int steps = 4;
+  bool visible = true;
+  int2 grid = int2(3, -2);
+> = {1, 1, 1, 1};
+float plain = 1;
+float4 fmain() : COLOR { return tint * plain; }
+technique T <string Script = "Technique=T;"; int version = 2;> {
+  pass P <float weight = 0.75; bool enabled = false;> { FragmentProgram = compile fp40 fmain(); }
+  pass Q { }
+}
+)";
+
+template <typename T>
+std::vector<T> annotationValues(const T* (*get)(CGannotation, int*), CGannotation a) {
+  int n = -1;
+  const T* v = get(a, &n);
+  return v ? std::vector<T>(v, v + n) : std::vector<T>{};
+}
+
+}  // namespace
+
+TEST_F(CgEffectTest, AnnotationsOfParametersTechniquesAndPasses) {
+  CGeffect e = effect(kAnnotated);
+  ASSERT_TRUE(e);
+  CGparameter tint = cgGetNamedEffectParameter(e, "tint");
+  ASSERT_TRUE(tint);
+  std::vector<std::string> names;
+  for (CGannotation a = cgGetFirstParameterAnnotation(tint); a; a = cgGetNextAnnotation(a)) {
+    EXPECT_TRUE(cgIsAnnotation(a));
+    names.push_back(cgGetAnnotationName(a));
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"UIName", "UIMin", "range", "steps", "visible", "grid"}));
+  EXPECT_NO_CG_ERROR();
+
+  CGannotation uiName = cgGetNamedParameterAnnotation(tint, "UIName"),
+               uiMin = cgGetNamedParameterAnnotation(tint, "UIMin"),
+               range = cgGetNamedParameterAnnotation(tint, "range"),
+               steps = cgGetNamedParameterAnnotation(tint, "steps"),
+               visible = cgGetNamedParameterAnnotation(tint, "visible"),
+               grid = cgGetNamedParameterAnnotation(tint, "grid");
+  ASSERT_TRUE(uiName && uiMin && range && steps && visible && grid);
+  EXPECT_EQ(cgGetAnnotationType(uiName), CG_STRING);
+  EXPECT_EQ(cgGetAnnotationType(uiMin), CG_FLOAT);
+  EXPECT_EQ(cgGetAnnotationType(range), CG_FLOAT3);
+  EXPECT_EQ(cgGetAnnotationType(steps), CG_INT);
+  EXPECT_EQ(cgGetAnnotationType(visible), CG_BOOL);
+  EXPECT_EQ(cgGetAnnotationType(grid), CG_INT2);
+  EXPECT_STREQ(cgGetStringAnnotationValue(uiName), "Tint");
+  EXPECT_EQ(annotationValues(cgGetFloatAnnotationValues, uiMin), (std::vector<float>{0.0f}));  // a float, written 0
+  EXPECT_EQ(annotationValues(cgGetFloatAnnotationValues, range), (std::vector<float>{0, 0.5f, 1}));
+  EXPECT_EQ(annotationValues(cgGetIntAnnotationValues, steps), (std::vector<int>{4}));
+  EXPECT_EQ(annotationValues(cgGetBoolAnnotationValues, visible), (std::vector<CGbool>{CG_TRUE}));
+  EXPECT_EQ(annotationValues(cgGetIntAnnotationValues, grid), (std::vector<int>{3, -2}));
+  EXPECT_NO_CG_ERROR();
+
+  // Another type's getter has nothing.
+  int n = -1;
+  EXPECT_EQ(cgGetIntAnnotationValues(range, &n), nullptr);
+  EXPECT_EQ(n, 0);
+  EXPECT_EQ(cgGetFloatAnnotationValues(steps, &n), nullptr);
+  EXPECT_EQ(cgGetBoolAnnotationValues(uiName, &n), nullptr);
+  EXPECT_EQ(cgGetStringAnnotationValue(uiMin), nullptr);
+  EXPECT_NO_CG_ERROR();
+  EXPECT_EQ(cgGetFloatAnnotationValues(range, nullptr), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+  EXPECT_EQ(cgGetNamedParameterAnnotation(tint, nullptr), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+  EXPECT_EQ(cgGetNamedParameterAnnotation(tint, "uiname"), nullptr);  // names keep their case
+  EXPECT_EQ(cgGetFirstParameterAnnotation(cgGetNamedEffectParameter(e, "plain")), nullptr);
+  EXPECT_NO_CG_ERROR();
+
+  CGtechnique t = cgGetFirstTechnique(e);
+  CGannotation script = cgGetFirstTechniqueAnnotation(t);
+  ASSERT_TRUE(script);
+  EXPECT_STREQ(cgGetAnnotationName(script), "Script");
+  EXPECT_STREQ(cgGetStringAnnotationValue(script), "Technique=T;");
+  CGannotation version = cgGetNextAnnotation(script);
+  EXPECT_EQ(version, cgGetNamedTechniqueAnnotation(t, "version"));
+  EXPECT_EQ(annotationValues(cgGetIntAnnotationValues, version), (std::vector<int>{2}));
+  EXPECT_EQ(cgGetNextAnnotation(version), nullptr);
+  EXPECT_EQ(cgGetNamedTechniqueAnnotation(t, "weight"), nullptr);  // a pass's, not the technique's
+
+  CGpass p = cgGetNamedPass(t, "P"), q = cgGetNamedPass(t, "Q");
+  CGannotation weight = cgGetFirstPassAnnotation(p);
+  ASSERT_TRUE(weight);
+  EXPECT_EQ(annotationValues(cgGetFloatAnnotationValues, weight), (std::vector<float>{0.75f}));
+  EXPECT_EQ(annotationValues(cgGetBoolAnnotationValues, cgGetNamedPassAnnotation(p, "enabled")),
+            (std::vector<CGbool>{CG_FALSE}));
+  EXPECT_EQ(cgGetFirstPassAnnotation(q), nullptr);
+  EXPECT_EQ(cgGetNamedPassAnnotation(q, "weight"), nullptr);
+  EXPECT_EQ(cgGetFirstEffectAnnotation(e), nullptr);
+  EXPECT_EQ(cgGetNamedEffectAnnotation(e, "Script"), nullptr);
+  EXPECT_NO_CG_ERROR();
+
+  // A program's parameter has none, even one of the effect's names.
+  CGprogram f = cgGetPassProgram(p, CG_FRAGMENT_DOMAIN);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(cgGetFirstParameterAnnotation(named(f, "tint")), nullptr);
+  EXPECT_NO_CG_ERROR();
+
+  cgDestroyEffect(e);
+  for (CGannotation bad : {uiName, static_cast<CGannotation>(nullptr)}) {
+    EXPECT_FALSE(cgIsAnnotation(bad));
+    EXPECT_NO_CG_ERROR();
+    EXPECT_EQ(cgGetNextAnnotation(bad), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_ANNOTATION_HANDLE_ERROR);
+    EXPECT_EQ(cgGetAnnotationName(bad), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_ANNOTATION_HANDLE_ERROR);
+    EXPECT_EQ(cgGetAnnotationType(bad), CG_UNKNOWN_TYPE);
+    EXPECT_CG_ERROR(CG_INVALID_ANNOTATION_HANDLE_ERROR);
+    EXPECT_EQ(cgGetStringAnnotationValue(bad), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_ANNOTATION_HANDLE_ERROR);
+    EXPECT_EQ(cgGetFloatAnnotationValues(bad, &n), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_ANNOTATION_HANDLE_ERROR);
+    EXPECT_EQ(cgGetIntAnnotationValues(bad, &n), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_ANNOTATION_HANDLE_ERROR);
+    EXPECT_EQ(cgGetBoolAnnotationValues(bad, &n), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_ANNOTATION_HANDLE_ERROR);
+  }
+  EXPECT_EQ(cgGetFirstParameterAnnotation(tint), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAM_HANDLE_ERROR);
+  EXPECT_EQ(cgGetNamedParameterAnnotation(tint, "UIName"), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAM_HANDLE_ERROR);
+  EXPECT_EQ(cgGetFirstTechniqueAnnotation(t), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_TECHNIQUE_HANDLE_ERROR);
+  EXPECT_EQ(cgGetNamedTechniqueAnnotation(t, "Script"), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_TECHNIQUE_HANDLE_ERROR);
+  EXPECT_EQ(cgGetFirstPassAnnotation(p), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
+  EXPECT_EQ(cgGetNamedPassAnnotation(p, "weight"), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
+  EXPECT_EQ(cgGetFirstEffectAnnotation(e), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_EFFECT_HANDLE_ERROR);
+  EXPECT_EQ(cgGetNamedEffectAnnotation(e, "x"), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_EFFECT_HANDLE_ERROR);
+}
+
+// The Cg Tutorial's bump-mapping effect from the Toolkit: five techniques of
+// one pass each, for five generations of NVIDIA's profiles; every one
+// compiles for Vulkan, as the profiles map onto cgvk's.
+TEST_F(CgEffectTest, ToolkitBumpDemoValidatesEveryTechnique) {
+  std::string file = toolkitExample("OpenGL/advanced/cgfx_bumpdemo/bumpdemo.cgfx");
+  if (file.empty()) GTEST_SKIP() << "the Cg Toolkit examples are not present";
+  CGeffect e = cgCreateEffectFromFile(ctx, file.c_str(), nullptr);
+  ASSERT_TRUE(e) << cgGetLastListing(ctx);
+  std::vector<std::string> names;
+  for (CGtechnique t = cgGetFirstTechnique(e); t; t = cgGetNextTechnique(t)) {
+    names.push_back(cgGetTechniqueName(t));
+    EXPECT_TRUE(cgValidateTechnique(t)) << names.back() << "\n" << cgGetLastListing(ctx);
+    CGpass pass = cgGetFirstPass(t);
+    ASSERT_TRUE(pass);
+    EXPECT_STREQ(cgGetPassName(pass), "");  // the passes have no names
+    EXPECT_EQ(cgGetNextPass(pass), nullptr);
+    EXPECT_TRUE(cgGetPassProgram(pass, CG_VERTEX_DOMAIN));
+    EXPECT_TRUE(cgGetPassProgram(pass, CG_FRAGMENT_DOMAIN));
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"bumpdemo_glsl", "bumpdemo_nv40", "bumpdemo_nv30", "bumpdemo_arb",
+                                             "bumpdemo_nv20"}));
+  EXPECT_NO_CG_ERROR();
+
+  // Its parameters, with the semantic, defaults and annotations it writes.
+  EXPECT_EQ(cgGetEffectParameterBySemantic(e, "MODELVIEWPROJECTION"), cgGetNamedEffectParameter(e, "ModelViewProj"));
+  CGparameter ambient = cgGetNamedEffectParameter(e, "Ambient"), diffuse = cgGetNamedEffectParameter(e, "DiffuseMaterial");
+  ASSERT_TRUE(ambient && diffuse);
+  EXPECT_EQ(value(ambient, 1), (std::vector<float>{0.3f}));
+  EXPECT_EQ(value(diffuse, 3), (std::vector<float>{0.9f, 0.6f, 0.3f}));
+  EXPECT_STREQ(cgGetStringAnnotationValue(cgGetNamedParameterAnnotation(ambient, "type")), "ambient");
+  EXPECT_EQ(annotationValues(cgGetFloatAnnotationValues, cgGetNamedParameterAnnotation(ambient, "maxValue")),
+            (std::vector<float>{1.0f}));
+  EXPECT_EQ(annotationValues(cgGetFloatAnnotationValues, cgGetNamedParameterAnnotation(diffuse, "maxValue")),
+            (std::vector<float>{1, 1, 1}));
+  EXPECT_EQ(cgGetParameterType(cgGetNamedEffectParameter(e, "normalizeCube")), CG_SAMPLERCUBE);
+  EXPECT_NO_CG_ERROR();
 }

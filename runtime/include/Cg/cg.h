@@ -336,6 +336,30 @@ CG_API CGparameter CGENTRY cgGetFirstEffectParameter(CGeffect effect);
 CG_API CGparameter CGENTRY cgGetNamedEffectParameter(CGeffect effect, const char *name);
 CG_API CGparameter CGENTRY cgGetEffectParameterBySemantic(CGeffect effect, const char *semantic);
 CG_API CGeffect CGENTRY cgGetParameterEffect(CGparameter param);
+/* Annotations of effect parameters, techniques and passes, in file order.
+ * A getter answers for the annotation's declared type: floats for float,
+ * half and fixed types, ints for int types, CGbools for bool types, the
+ * string for string (`float UIMin = 0;` holds the float 0); another type's
+ * getter gives NULL with *nvalues 0. An effect read from a file has no
+ * annotations of its own (cgGetFirstEffectAnnotation: NULL); a program's
+ * parameters have none. Errors: CG_INVALID_ANNOTATION_HANDLE_ERROR, a NULL
+ * name or nvalues CG_INVALID_PARAMETER_ERROR, and the owner's handle error. */
+CG_API CGannotation CGENTRY cgGetFirstParameterAnnotation(CGparameter param);
+CG_API CGannotation CGENTRY cgGetNamedParameterAnnotation(CGparameter param, const char *name);
+CG_API CGannotation CGENTRY cgGetFirstTechniqueAnnotation(CGtechnique tech);
+CG_API CGannotation CGENTRY cgGetNamedTechniqueAnnotation(CGtechnique tech, const char *name);
+CG_API CGannotation CGENTRY cgGetFirstPassAnnotation(CGpass pass);
+CG_API CGannotation CGENTRY cgGetNamedPassAnnotation(CGpass pass, const char *name);
+CG_API CGannotation CGENTRY cgGetFirstEffectAnnotation(CGeffect effect);
+CG_API CGannotation CGENTRY cgGetNamedEffectAnnotation(CGeffect effect, const char *name);
+CG_API CGannotation CGENTRY cgGetNextAnnotation(CGannotation ann);
+CG_API CGbool CGENTRY cgIsAnnotation(CGannotation ann);
+CG_API const char *CGENTRY cgGetAnnotationName(CGannotation ann);
+CG_API CGtype CGENTRY cgGetAnnotationType(CGannotation ann);
+CG_API const char *CGENTRY cgGetStringAnnotationValue(CGannotation ann);
+CG_API const float *CGENTRY cgGetFloatAnnotationValues(CGannotation ann, int *nvalues);
+CG_API const int *CGENTRY cgGetIntAnnotationValues(CGannotation ann, int *nvalues);
+CG_API const CGbool *CGENTRY cgGetBoolAnnotationValues(CGannotation ann, int *nvalues);
 
 /* Profiles. */
 CG_API CGprofile CGENTRY cgGetProfile(const char *profile_string);
