@@ -32,7 +32,7 @@ cgvk_layer(cgc_args FOLDER ${c}/cgc_args DEPS spirv_tools PUBLIC cgc_options.h c
   INCLUDES ${CGVK_COMPILER_INCLUDES} LINK nlohmann_json::nlohmann_json)
 # CgFX effect files: techniques, passes, state and compile statements around
 # the program's declarations, which compile through the layers above.
-cgvk_layer(effects FOLDER ${c}/effects DEPS preprocess PUBLIC effect.h
+cgvk_layer(effects FOLDER ${c}/effects DEPS preprocess PUBLIC effect.h states.h
   INCLUDES ${CGVK_COMPILER_INCLUDES} LINK nlohmann_json::nlohmann_json)
 unset(c)
 

@@ -69,13 +69,16 @@ CGeffect createEffect(Context* ctx, const std::string& source, const std::string
     e->techniques.push_back(std::move(tech));
   }
   buildAnnotations(*e);
+  buildStateAssignments(*e);
   ctx->effects.push_back(std::move(e));
   return toHandle(ctx->effects.back().get());
 }
 
 // The program of compile statement `k`, made and compiled at its first use;
 // nullptr (with the reason recorded) where cgvk cannot make one.
-Program* statementProgram(Effect& e, size_t k) {
+}  // namespace
+
+Program* effectProgram(Effect& e, size_t k) {
   if (e.programs[k]) return e.programs[k];
   const effects::CompileStatement& cs = e.read.effect.programs[k];
   if (!cs.refused.empty() || static_cast<size_t>(cs.domain) >= std::size(kDomainProfiles)) {
@@ -111,6 +114,8 @@ Program* statementProgram(Effect& e, size_t k) {
   return raw;
 }
 
+namespace {
+
 // The compile statement a pass assigns to `domain`, or -1.
 int passStatement(const Pass& pass, effects::Domain domain) {
   const effects::Effect& fx = pass.technique->effect->read.effect;
@@ -143,6 +148,7 @@ void destroyEffect(Effect* e) {
     for (const auto& p : t->passes) unregisterObject(p->handle);
     unregisterObject(t->handle);
   }
+  dropStateAssignments(*e);
   dropAnnotations(*e);
   dropEffectParams(*e);
   unregisterObject(e->handle);
@@ -256,7 +262,7 @@ CGbool cgValidateTechnique(CGtechnique tech) {
   for (const effects::Pass& pass : t->technique().passes)
     for (const effects::StateAssignment& s : pass.states) {
       if (s.program < 0) continue;
-      Program* p = statementProgram(*t->effect, static_cast<size_t>(s.program));
+      Program* p = effectProgram(*t->effect, static_cast<size_t>(s.program));
       ok = ok && p && p->compiled;
     }
   t->validated = ok;
@@ -332,7 +338,7 @@ CGprogram cgGetPassProgram(CGpass pass, CGdomain domain) {
       return nullptr;
   }
   int k = passStatement(*p, d);
-  return k < 0 ? nullptr : toHandle(statementProgram(*p->technique->effect, static_cast<size_t>(k)));
+  return k < 0 ? nullptr : toHandle(effectProgram(*p->technique->effect, static_cast<size_t>(k)));
 }
 
 }  // extern "C"

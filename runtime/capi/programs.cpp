@@ -184,6 +184,7 @@ void cgDestroyContext(CGcontext context) {
   while (!c->effects.empty()) destroyEffect(c->effects.back().get());
   while (!c->programs.empty()) destroyProgram(c->programs.back().get());
   while (!c->buffers.empty()) destroyBuffer(c->buffers.back().get());
+  dropStates(*c);
   unregisterObject(c->handle);
   delete c;
 }

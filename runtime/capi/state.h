@@ -178,11 +178,36 @@ struct Annotation {
   std::vector<int> ints;
   std::vector<CGbool> bools;
 };
+// A state a pass or sampler_state assigns (one per name and kind in a
+// context; `info` null for a state outside the standard table), and one
+// assignment of it (state_assignments.cpp), the values of its last read kept
+// for the pointer a getter returns.
+struct State {
+  uintptr_t handle = 0;
+  Context* context = nullptr;
+  std::string name;
+  const effects::StateInfo* info = nullptr;
+  bool sampler = false;
+};
+struct Pass;
+struct StateAssignment {
+  uintptr_t handle = 0;
+  Effect* effect = nullptr;
+  Pass* pass = nullptr;      // a pass's, or
+  Param* sampler = nullptr;  // a sampler parameter's
+  const effects::StateAssignment* read = nullptr;
+  State* state = nullptr;
+  const std::vector<StateAssignment*>* siblings = nullptr;
+  std::vector<float> floats;
+  std::vector<int> ints;
+  std::vector<CGbool> bools;
+};
 struct Pass {
   uintptr_t handle = 0;
   Technique* technique = nullptr;
   size_t index = 0;  // in the technique's passes
   std::vector<Annotation*> annotations;
+  std::vector<StateAssignment*> states;
   const effects::Pass& pass() const;
 };
 struct Technique {
@@ -206,12 +231,15 @@ struct Effect {
   std::unique_ptr<Program> parameters;
   std::vector<std::unique_ptr<Annotation>> annotations;  // every one of the effect
   std::map<std::string, std::vector<Annotation*>> parameterAnnotations;  // by effect parameter
+  std::vector<std::unique_ptr<StateAssignment>> stateAssignments;       // every one of the effect
+  std::map<std::string, std::vector<StateAssignment*>> samplerStates;   // by effect sampler parameter
 };
 
 struct Context {
   uintptr_t handle = 0;
   std::vector<std::unique_ptr<Program>> programs;
   std::vector<std::unique_ptr<Effect>> effects;
+  std::vector<std::unique_ptr<State>> states;  // those the effects' assignments assign
   std::vector<std::unique_ptr<Buffer>> buffers;
   std::string lastListing;
   bool haveListing = false;
@@ -258,6 +286,10 @@ inline CGeffect toHandle(const Effect* e) { return e ? reinterpret_cast<CGeffect
 inline CGtechnique toHandle(const Technique* t) { return t ? reinterpret_cast<CGtechnique>(t->handle) : nullptr; }
 inline CGpass toHandle(const Pass* p) { return p ? reinterpret_cast<CGpass>(p->handle) : nullptr; }
 inline CGannotation toHandle(const Annotation* a) { return a ? reinterpret_cast<CGannotation>(a->handle) : nullptr; }
+inline CGstate toHandle(const State* s) { return s ? reinterpret_cast<CGstate>(s->handle) : nullptr; }
+inline CGstateassignment toHandle(const StateAssignment* s) {
+  return s ? reinterpret_cast<CGstateassignment>(s->handle) : nullptr;
+}
 // Sends the buffers bound to `p` (cgSetProgramBuffer) whose bytes changed
 // since `held` was given them to `stage` of `render` (buffers.cpp).
 void sendBuffers(const Program& p, Stage stage, RenderProgram& render, Uploaded& held);
@@ -294,6 +326,16 @@ void shareEffectValues(Effect& effect, Program& program);
 // once they are, and dropped with them (annotations.cpp).
 void buildAnnotations(Effect& effect);
 void dropAnnotations(Effect& effect);
+// The state assignments of an effect's passes and samplers, made once they
+// are and dropped with them; the context's states, dropped with it
+// (state_assignments.cpp).
+void buildStateAssignments(Effect& effect);
+void dropStateAssignments(Effect& effect);
+void dropStates(Context& context);
+// The program of compile statement `index` of the effect, made and compiled
+// at its first use; nullptr, with the error recorded, where cgvk cannot make
+// one (effects.cpp).
+Program* effectProgram(Effect& effect, size_t index);
 // The context's device, made at first use; throws cgvk::Error (cgvk.cpp).
 const std::shared_ptr<Device>& contextDevice(Context& context);
 // Runs `body`, turning the runtime's exceptions into Cg errors; false when

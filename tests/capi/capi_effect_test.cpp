@@ -637,6 +637,234 @@ TEST_F(CgEffectTest, AnnotationsOfParametersTechniquesAndPasses) {
   EXPECT_CG_ERROR(CG_INVALID_EFFECT_HANDLE_ERROR);
 }
 
+namespace {
+
+// Pass states of each kind, written with literals, enumerants, an index and
+// effect parameters; a sampler with its sampler_state.
+constexpr const char* kStates = R"(
+bool blendOn = true;
+float4 blendColour = {0.5, 0.25, 0, 1};
+texture decalTexture;
+sampler2D decal = sampler_state {
+  Texture = <decalTexture>;
+  MinFilter = Nearest;
+  magFilter = Nearest;
+  WrapS = ClampToEdge;
+};
+void vmain(float4 p : POSITION, out float4 pos : POSITION, out float2 uv : TEXCOORD0) { pos = p; uv = p.xy * 0.5 + 0.5; }
+float4 fmain(float2 uv : TEXCOORD0) : COLOR { return tex2D(decal, uv); }
+technique T {
+  pass P {
+    VertexProgram = compile vp40 vmain();
+    FragmentProgram = compile fp40 fmain();
+    DepthTestEnable = true;
+    DepthFunc = LEqual;
+    BlendEnable = blendOn;
+    BlendFunc = int2(SrcAlpha, OneMinusSrcAlpha);
+    BlendColor = blendColour * 2;
+    LightPosition[1] = float4(1, 2, 3, 0);
+    PointSize = 2.5;
+  }
+  pass Empty { GeometryProgram = NULL; }
+}
+)";
+
+}  // namespace
+
+TEST_F(CgEffectTest, StateAssignmentsGiveTheirStatesAndValues) {
+  CGeffect e = effect(kStates);
+  ASSERT_TRUE(e);
+  CGpass p = cgGetFirstPass(cgGetFirstTechnique(e));
+  std::vector<std::string> names;
+  for (CGstateassignment sa = cgGetFirstStateAssignment(p); sa; sa = cgGetNextStateAssignment(sa)) {
+    EXPECT_TRUE(cgIsStateAssignment(sa));
+    EXPECT_EQ(cgGetStateAssignmentPass(sa), p);
+    names.push_back(cgGetStateName(cgGetStateAssignmentState(sa)));
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"VertexProgram", "FragmentProgram", "DepthTestEnable", "DepthFunc",
+                                             "BlendEnable", "BlendFunc", "BlendColor", "LightPosition", "PointSize"}));
+  EXPECT_NO_CG_ERROR();
+
+  auto sa = [&](const char* name) {
+    CGstateassignment a = cgGetNamedStateAssignment(p, name);
+    if (!a) ADD_FAILURE() << "no state " << name;
+    return a;
+  };
+  auto floats = [](CGstateassignment a) {
+    int n = -1;
+    const float* v = cgGetFloatStateAssignmentValues(a, &n);
+    return v ? std::vector<float>(v, v + n) : std::vector<float>{};
+  };
+  auto ints = [](CGstateassignment a) {
+    int n = -1;
+    const int* v = cgGetIntStateAssignmentValues(a, &n);
+    return v ? std::vector<int>(v, v + n) : std::vector<int>{};
+  };
+  auto bools = [](CGstateassignment a) {
+    int n = -1;
+    const CGbool* v = cgGetBoolStateAssignmentValues(a, &n);
+    return v ? std::vector<CGbool>(v, v + n) : std::vector<CGbool>{};
+  };
+  // OpenGL's numbers: GL_LEQUAL 0x0203, GL_SRC_ALPHA 0x0302, GL_ONE_MINUS_SRC_ALPHA 0x0303.
+  EXPECT_EQ(ints(sa("DepthFunc")), (std::vector<int>{0x0203}));
+  EXPECT_EQ(ints(sa("blendfunc")), (std::vector<int>{0x0302, 0x0303}));  // names without case
+  EXPECT_EQ(bools(sa("DepthTestEnable")), (std::vector<CGbool>{CG_TRUE}));
+  EXPECT_EQ(bools(sa("BlendEnable")), (std::vector<CGbool>{CG_TRUE}));
+  EXPECT_EQ(floats(sa("BlendColor")), (std::vector<float>{1, 0.5f, 0, 2}));
+  EXPECT_EQ(floats(sa("LightPosition")), (std::vector<float>{1, 2, 3, 0}));
+  EXPECT_EQ(cgGetStateAssignmentIndex(sa("LightPosition")), 1);
+  EXPECT_EQ(cgGetStateAssignmentIndex(sa("PointSize")), 0);
+  EXPECT_EQ(floats(sa("PointSize")), (std::vector<float>{2.5f}));
+  EXPECT_EQ(cgGetNamedStateAssignment(p, "CullFace"), nullptr);
+  EXPECT_NO_CG_ERROR();
+
+  // The states' types, from the state table; one state per name in the context.
+  EXPECT_EQ(cgGetStateType(cgGetStateAssignmentState(sa("DepthFunc"))), CG_INT);
+  EXPECT_EQ(cgGetStateType(cgGetStateAssignmentState(sa("BlendFunc"))), CG_INT2);
+  EXPECT_EQ(cgGetStateType(cgGetStateAssignmentState(sa("BlendEnable"))), CG_BOOL);
+  EXPECT_EQ(cgGetStateType(cgGetStateAssignmentState(sa("BlendColor"))), CG_FLOAT4);
+  EXPECT_EQ(cgGetStateType(cgGetStateAssignmentState(sa("VertexProgram"))), CG_PROGRAM_TYPE);
+  CGstate depthFunc = cgGetStateAssignmentState(sa("DepthFunc"));
+  EXPECT_TRUE(cgIsState(depthFunc));
+  EXPECT_EQ(cgGetStateContext(depthFunc), ctx);
+  CGeffect again = effect(kStates);
+  EXPECT_EQ(cgGetStateAssignmentState(cgGetNamedStateAssignment(cgGetFirstPass(cgGetFirstTechnique(again)), "DepthFunc")),
+            depthFunc);
+  EXPECT_NO_CG_ERROR();
+
+  // A state written with a parameter follows it.
+  cgSetParameter1i(cgGetNamedEffectParameter(e, "blendOn"), 0);
+  EXPECT_EQ(bools(sa("BlendEnable")), (std::vector<CGbool>{CG_FALSE}));
+  cgSetParameter4f(cgGetNamedEffectParameter(e, "blendColour"), 0.25f, 0, 1, 0.5f);
+  EXPECT_EQ(floats(sa("BlendColor")), (std::vector<float>{0.5f, 0, 2, 1}));
+  EXPECT_NO_CG_ERROR();
+
+  // Program states give the pass's programs.
+  EXPECT_EQ(cgGetProgramStateAssignmentValue(sa("VertexProgram")), cgGetPassProgram(p, CG_VERTEX_DOMAIN));
+  EXPECT_EQ(cgGetProgramStateAssignmentValue(sa("FragmentProgram")), cgGetPassProgram(p, CG_FRAGMENT_DOMAIN));
+  EXPECT_NE(cgGetProgramStateAssignmentValue(sa("VertexProgram")), nullptr);
+  CGstateassignment none = cgGetFirstStateAssignment(cgGetNextPass(p));
+  ASSERT_TRUE(none);
+  EXPECT_EQ(cgGetProgramStateAssignmentValue(none), nullptr);  // `GeometryProgram = NULL;`
+  EXPECT_NO_CG_ERROR();
+
+  // Another type's getter.
+  int n = -1;
+  EXPECT_EQ(cgGetFloatStateAssignmentValues(sa("DepthFunc"), &n), nullptr);
+  EXPECT_EQ(n, 0);
+  EXPECT_CG_ERROR(CG_STATE_ASSIGNMENT_TYPE_MISMATCH_ERROR);
+  EXPECT_EQ(cgGetBoolStateAssignmentValues(sa("BlendColor"), &n), nullptr);
+  EXPECT_CG_ERROR(CG_STATE_ASSIGNMENT_TYPE_MISMATCH_ERROR);
+  EXPECT_EQ(cgGetStringStateAssignmentValue(sa("BlendColor")), nullptr);
+  EXPECT_CG_ERROR(CG_STATE_ASSIGNMENT_TYPE_MISMATCH_ERROR);
+  EXPECT_EQ(cgGetProgramStateAssignmentValue(sa("DepthFunc")), nullptr);
+  EXPECT_CG_ERROR(CG_STATE_ASSIGNMENT_TYPE_MISMATCH_ERROR);
+  EXPECT_EQ(cgGetIntStateAssignmentValues(sa("DepthFunc"), nullptr), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+  EXPECT_EQ(cgGetNamedStateAssignment(p, nullptr), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+  EXPECT_EQ(cgGetSamplerStateAssignmentState(sa("DepthFunc")), nullptr);  // a pass's, not a sampler's
+  EXPECT_EQ(cgGetSamplerStateAssignmentParameter(sa("DepthFunc")), nullptr);
+  EXPECT_NO_CG_ERROR();
+
+  CGstateassignment stale = sa("DepthFunc");
+  cgDestroyEffect(e);
+  for (CGstateassignment bad : {stale, static_cast<CGstateassignment>(nullptr)}) {
+    EXPECT_FALSE(cgIsStateAssignment(bad));
+    EXPECT_EQ(cgGetNextStateAssignment(bad), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_STATE_ASSIGNMENT_HANDLE_ERROR);
+    EXPECT_EQ(cgGetStateAssignmentState(bad), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_STATE_ASSIGNMENT_HANDLE_ERROR);
+    EXPECT_EQ(cgGetStateAssignmentPass(bad), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_STATE_ASSIGNMENT_HANDLE_ERROR);
+    EXPECT_EQ(cgGetStateAssignmentIndex(bad), 0);
+    EXPECT_CG_ERROR(CG_INVALID_STATE_ASSIGNMENT_HANDLE_ERROR);
+    EXPECT_EQ(cgGetIntStateAssignmentValues(bad, &n), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_STATE_ASSIGNMENT_HANDLE_ERROR);
+    EXPECT_EQ(cgGetProgramStateAssignmentValue(bad), nullptr);
+    EXPECT_CG_ERROR(CG_INVALID_STATE_ASSIGNMENT_HANDLE_ERROR);
+  }
+  EXPECT_EQ(cgGetFirstStateAssignment(p), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
+  EXPECT_TRUE(cgIsState(depthFunc));  // the context's, used by the other effect
+  EXPECT_EQ(cgGetStateName(nullptr), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_STATE_HANDLE_ERROR);
+  EXPECT_EQ(cgGetStateType(nullptr), CG_UNKNOWN_TYPE);
+  EXPECT_CG_ERROR(CG_INVALID_STATE_HANDLE_ERROR);
+  cgDestroyContext(ctx);
+  EXPECT_FALSE(cgIsState(depthFunc));
+}
+
+TEST_F(CgEffectTest, SamplerStatesAreReadAndSetOnTheSampler) {
+  CGeffect e = effect(kStates);
+  ASSERT_TRUE(e);
+  CGparameter decal = cgGetNamedEffectParameter(e, "decal");
+  ASSERT_TRUE(decal);
+  std::vector<std::string> names;
+  for (CGstateassignment sa = cgGetFirstSamplerStateAssignment(decal); sa; sa = cgGetNextStateAssignment(sa)) {
+    EXPECT_EQ(cgGetSamplerStateAssignmentParameter(sa), decal);
+    EXPECT_EQ(cgGetStateAssignmentPass(sa), nullptr);
+    EXPECT_EQ(cgGetStateAssignmentState(sa), nullptr);  // a sampler's: cgGetSamplerStateAssignmentState
+    names.push_back(cgGetStateName(cgGetSamplerStateAssignmentState(sa)));
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"Texture", "MinFilter", "MagFilter", "WrapS"}));
+  CGstateassignment min = cgGetNamedSamplerStateAssignment(decal, "minfilter");
+  ASSERT_TRUE(min);
+  int n = -1;
+  const int* v = cgGetIntStateAssignmentValues(min, &n);
+  ASSERT_EQ(n, 1);
+  EXPECT_EQ(v[0], 0x2600);  // GL_NEAREST
+  v = cgGetIntStateAssignmentValues(cgGetNamedSamplerStateAssignment(decal, "WrapS"), &n);
+  ASSERT_EQ(n, 1);
+  EXPECT_EQ(v[0], 0x812F);  // GL_CLAMP_TO_EDGE
+  CGstateassignment texture = cgGetNamedSamplerStateAssignment(decal, "Texture");
+  EXPECT_EQ(cgGetStateType(cgGetSamplerStateAssignmentState(texture)), CG_TEXTURE);
+  EXPECT_EQ(cgGetTextureStateAssignmentValue(texture), nullptr);  // texture globals are no parameters
+  EXPECT_NO_CG_ERROR();
+  EXPECT_EQ(cgGetNamedSamplerStateAssignment(decal, "MipFilter"), nullptr);
+  EXPECT_EQ(cgGetFirstSamplerStateAssignment(cgGetNamedEffectParameter(e, "blendOn")), nullptr);
+  EXPECT_NO_CG_ERROR();
+
+  // A 2x1 texture drawn over a 4x1 framebuffer: pixel centres at u = 1/8,
+  // 3/8, 5/8, 7/8. Linear filtering (the default) blends the texels at the
+  // pixels; the sampler's Nearest, once set, shows each texel whole.
+  CGpass p = cgGetFirstPass(cgGetFirstTechnique(e));
+  CGprogram vp = cgGetPassProgram(p, CG_VERTEX_DOMAIN), fp = cgGetPassProgram(p, CG_FRAGMENT_DOMAIN);
+  ASSERT_TRUE(vp && fp);
+  const float quad[] = {-1, -1, 0, 1, 1, -1, 0, 1, 1, 1, 0, 1, -1, -1, 0, 1, 1, 1, 0, 1, -1, 1, 0, 1};
+  cgVKSetParameterPointer(named(vp, "p"), 4, 0, quad);
+  const float texels[8] = {0, 0, 0, 1, 1, 1, 1, 1};
+  cgVKSetTextureParameter(decal, 2, 1, texels);
+  cgVKSetFramebufferSize(ctx, 4, 1);
+  cgVKSetFramebufferFormat(ctx, CG_VK_RGBA32F);
+  auto reds = [&] {
+    cgVKDrawPrograms(vp, fp, 6, CG_TRIANGLE);
+    std::vector<float> got(16, -1.0f);
+    cgVKReadPixels(ctx, got.data());
+    return std::vector<float>{got[0], got[4], got[8], got[12]};
+  };
+  // Repeating (the default), u = 1/8 is a quarter of the way from texel
+  // 0's centre (1/4) back to texel 1's (-1/4): 0.25; u = 3/8 a quarter of the
+  // way on to texel 1's (3/4): 0.25; and the other half alike, 0.75.
+  std::vector<float> linear = reds();
+  EXPECT_NO_CG_ERROR();
+  const float expectLinear[4] = {0.25f, 0.25f, 0.75f, 0.75f};
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(linear[size_t(i)], expectLinear[i], 1e-2) << "pixel " << i;
+  cgSetSamplerState(decal);
+  EXPECT_NO_CG_ERROR();
+  EXPECT_EQ(reds(), (std::vector<float>{0, 0, 1, 1}));
+  EXPECT_NO_CG_ERROR();
+
+  cgSetSamplerState(cgGetNamedEffectParameter(e, "blendOn"));
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_TYPE_ERROR);
+  cgSetSamplerState(nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAM_HANDLE_ERROR);
+  EXPECT_EQ(cgGetFirstSamplerStateAssignment(nullptr), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAM_HANDLE_ERROR);
+  EXPECT_EQ(cgGetNamedSamplerStateAssignment(decal, nullptr), nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+}
+
 // The Cg Tutorial's bump-mapping effect from the Toolkit: five techniques of
 // one pass each, for five generations of NVIDIA's profiles; every one
 // compiles for Vulkan, as the profiles map onto cgvk's.

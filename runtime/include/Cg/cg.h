@@ -85,7 +85,7 @@ typedef enum {
   CG_BOOL2x1 = 1123, CG_BOOL2x2 = 1124, CG_BOOL2x3 = 1125, CG_BOOL2x4 = 1126,
   CG_BOOL3x1 = 1127, CG_BOOL3x2 = 1128, CG_BOOL3x3 = 1129, CG_BOOL3x4 = 1130,
   CG_BOOL4x1 = 1131, CG_BOOL4x2 = 1132, CG_BOOL4x3 = 1133, CG_BOOL4x4 = 1134,
-  CG_STRING = 1135,
+  CG_STRING = 1135, CG_PROGRAM_TYPE = 1136, CG_TEXTURE = 1137, CG_SAMPLER = 1143,
   CG_DOUBLE = 1145, CG_DOUBLE1 = 1146, CG_DOUBLE2 = 1147, CG_DOUBLE3 = 1148, CG_DOUBLE4 = 1149,
   CG_DOUBLE1x1 = 1150, CG_DOUBLE1x2 = 1151, CG_DOUBLE1x3 = 1152, CG_DOUBLE1x4 = 1153,
   CG_DOUBLE2x1 = 1154, CG_DOUBLE2x2 = 1155, CG_DOUBLE2x3 = 1156, CG_DOUBLE2x4 = 1157,
@@ -360,6 +360,49 @@ CG_API const char *CGENTRY cgGetStringAnnotationValue(CGannotation ann);
 CG_API const float *CGENTRY cgGetFloatAnnotationValues(CGannotation ann, int *nvalues);
 CG_API const int *CGENTRY cgGetIntAnnotationValues(CGannotation ann, int *nvalues);
 CG_API const CGbool *CGENTRY cgGetBoolAnnotationValues(CGannotation ann, int *nvalues);
+/* State assignments of passes and of effect samplers' sampler_state blocks,
+ * in file order; cgGetNamed... compare the state's name without case, as
+ * the format does. A CGstate is the context's, one per state name (pass and
+ * sampler states apart); its type is the state table's (CG_BOOL, CG_INT2,
+ * CG_FLOAT4, CG_FLOAT4x4, CG_PROGRAM_TYPE, CG_SAMPLER, CG_TEXTURE;
+ * CG_UNKNOWN_TYPE for a state outside the table). Values are evaluated
+ * with the effect parameters' current values (`DepthFunc = myFunc;` follows
+ * myFunc); enumerants give their OpenGL or Direct3D numbers. A getter of
+ * another type: NULL, 0 values, CG_STATE_ASSIGNMENT_TYPE_MISMATCH_ERROR.
+ * cgGetProgramStateAssignmentValue gives the pass's program (made as by
+ * cgGetPassProgram; NULL for `= NULL`); cgGetTextureStateAssignmentValue
+ * gives NULL (texture globals are no parameters). cgSetSamplerState
+ * applies a sampler's states to its sampling, as cgVKSetSamplerState would:
+ * MinFilter's filter and mipmaps, MipFilter's mipmaps, WrapS's or
+ * AddressU's wrap mode (the rest has no place in a Vulkan sampler of one
+ * filter and one wrap mode), and gives it to the effect's programs.
+ * Errors: CG_INVALID_STATE_ASSIGNMENT_HANDLE_ERROR,
+ * CG_INVALID_STATE_HANDLE_ERROR, a NULL name or nvalues
+ * CG_INVALID_PARAMETER_ERROR, a non-sampler to cgSetSamplerState
+ * CG_INVALID_PARAMETER_TYPE_ERROR. */
+CG_API CGstateassignment CGENTRY cgGetFirstStateAssignment(CGpass pass);
+CG_API CGstateassignment CGENTRY cgGetNamedStateAssignment(CGpass pass, const char *name);
+CG_API CGstateassignment CGENTRY cgGetNextStateAssignment(CGstateassignment sa);
+CG_API CGbool CGENTRY cgIsStateAssignment(CGstateassignment sa);
+CG_API CGpass CGENTRY cgGetStateAssignmentPass(CGstateassignment sa);
+CG_API CGparameter CGENTRY cgGetSamplerStateAssignmentParameter(CGstateassignment sa);
+CG_API CGstate CGENTRY cgGetStateAssignmentState(CGstateassignment sa);
+CG_API CGstate CGENTRY cgGetSamplerStateAssignmentState(CGstateassignment sa);
+CG_API int CGENTRY cgGetStateAssignmentIndex(CGstateassignment sa);
+CG_API const float *CGENTRY cgGetFloatStateAssignmentValues(CGstateassignment sa, int *nvalues);
+CG_API const int *CGENTRY cgGetIntStateAssignmentValues(CGstateassignment sa, int *nvalues);
+CG_API const CGbool *CGENTRY cgGetBoolStateAssignmentValues(CGstateassignment sa, int *nvalues);
+CG_API const char *CGENTRY cgGetStringStateAssignmentValue(CGstateassignment sa);
+CG_API CGprogram CGENTRY cgGetProgramStateAssignmentValue(CGstateassignment sa);
+CG_API CGparameter CGENTRY cgGetSamplerStateAssignmentValue(CGstateassignment sa);
+CG_API CGparameter CGENTRY cgGetTextureStateAssignmentValue(CGstateassignment sa);
+CG_API CGbool CGENTRY cgIsState(CGstate state);
+CG_API const char *CGENTRY cgGetStateName(CGstate state);
+CG_API CGtype CGENTRY cgGetStateType(CGstate state);
+CG_API CGcontext CGENTRY cgGetStateContext(CGstate state);
+CG_API CGstateassignment CGENTRY cgGetFirstSamplerStateAssignment(CGparameter param);
+CG_API CGstateassignment CGENTRY cgGetNamedSamplerStateAssignment(CGparameter param, const char *name);
+CG_API void CGENTRY cgSetSamplerState(CGparameter param);
 
 /* Profiles. */
 CG_API CGprofile CGENTRY cgGetProfile(const char *profile_string);
