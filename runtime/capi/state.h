@@ -21,13 +21,18 @@
 #include "cgvk/render.h"
 #include "cgvk/runtime.h"
 #include "cgc_args/cgc_options.h"
+#include "effects/effect.h"
 
 namespace cgvk::capi {
 
-enum class Kind : uintptr_t { Context = 1, Program = 2, Parameter = 3, Buffer = 4 };
+enum class Kind : uintptr_t {
+  Context = 1, Program = 2, Parameter = 3, Buffer = 4, Effect = 5, Technique = 6, Pass = 7, Annotation = 8,
+  StateAssignment = 9, State = 10
+};
 
 struct Context;
 struct Program;
+struct Effect;
 
 // One parameter: a leaf (scalar, vector, matrix or sampler) or an aggregate
 // (struct or array) rebuilt from the reflection's leaf paths.
@@ -131,6 +136,8 @@ struct Program {
   std::vector<std::unique_ptr<Program>> domains;
   Program* combinedIn = nullptr;
   bool isCombined() const { return !domains.empty(); }
+  // A program of an effect's compile statement: the effect owns it.
+  Effect* effect = nullptr;
 
   bool compiled = false;
   cgc::Options options;      // cgc's view of args, for the listing header
@@ -157,9 +164,84 @@ struct Program {
   const Reflection& reflection() const { return result.reflection; }
 };
 
+// An effect (cgCreateEffect): the file as the effect reader read it, its
+// techniques and passes as handles, and the program of each compile
+// statement, made when a technique is validated or a pass's program is asked
+// for (effects.cpp).
+struct Technique;
+// An annotation of an effect parameter, technique or pass (annotations.cpp),
+// its values kept in each type a getter returns.
+struct Annotation {
+  uintptr_t handle = 0;
+  Effect* effect = nullptr;
+  const effects::Annotation* read = nullptr;
+  const std::vector<Annotation*>* siblings = nullptr;  // the list it is in
+  std::vector<float> floats;
+  std::vector<int> ints;
+  std::vector<CGbool> bools;
+};
+// A state a pass or sampler_state assigns (one per name and kind in a
+// context; `info` null for a state outside the standard table), and one
+// assignment of it (state_assignments.cpp), the values of its last read kept
+// for the pointer a getter returns.
+struct State {
+  uintptr_t handle = 0;
+  Context* context = nullptr;
+  std::string name;
+  const effects::StateInfo* info = nullptr;
+  bool sampler = false;
+};
+struct Pass;
+struct StateAssignment {
+  uintptr_t handle = 0;
+  Effect* effect = nullptr;
+  Pass* pass = nullptr;      // a pass's, or
+  Param* sampler = nullptr;  // a sampler parameter's
+  const effects::StateAssignment* read = nullptr;
+  State* state = nullptr;
+  const std::vector<StateAssignment*>* siblings = nullptr;
+  std::vector<float> floats;
+  std::vector<int> ints;
+  std::vector<CGbool> bools;
+};
+struct Pass {
+  uintptr_t handle = 0;
+  Technique* technique = nullptr;
+  size_t index = 0;  // in the technique's passes
+  std::vector<Annotation*> annotations;
+  std::vector<StateAssignment*> states;
+  const effects::Pass& pass() const;
+};
+struct Technique {
+  uintptr_t handle = 0;
+  Effect* effect = nullptr;
+  size_t index = 0;  // in the effect's techniques
+  bool validated = false;
+  std::vector<std::unique_ptr<Pass>> passes;
+  std::vector<Annotation*> annotations;
+  const effects::Technique& technique() const;
+};
+struct Effect {
+  uintptr_t handle = 0;
+  Context* context = nullptr;
+  std::string fileName;
+  effects::EffectResult read;
+  std::vector<std::unique_ptr<Technique>> techniques;
+  std::vector<Program*> programs;  // by compile statement; nullptr until made
+  // The effect's parameters: a program no compile made and no handle names,
+  // its reflection made from the effect's uniform globals (effect_params.cpp).
+  std::unique_ptr<Program> parameters;
+  std::vector<std::unique_ptr<Annotation>> annotations;  // every one of the effect
+  std::map<std::string, std::vector<Annotation*>> parameterAnnotations;  // by effect parameter
+  std::vector<std::unique_ptr<StateAssignment>> stateAssignments;       // every one of the effect
+  std::map<std::string, std::vector<StateAssignment*>> samplerStates;   // by effect sampler parameter
+};
+
 struct Context {
   uintptr_t handle = 0;
   std::vector<std::unique_ptr<Program>> programs;
+  std::vector<std::unique_ptr<Effect>> effects;
+  std::vector<std::unique_ptr<State>> states;  // those the effects' assignments assign
   std::vector<std::unique_ptr<Buffer>> buffers;
   std::string lastListing;
   bool haveListing = false;
@@ -192,6 +274,9 @@ Context* findContext(CGcontext handle);
 Program* findProgram(CGprogram handle);
 Param* findParam(CGparameter handle);
 Buffer* findBuffer(CGbuffer handle);
+Effect* findEffect(CGeffect handle);
+Technique* findTechnique(CGtechnique handle);
+Pass* findPass(CGpass handle);
 // The same without recording an error (cgIsContext and friends).
 void* peek(uintptr_t handle, Kind kind);
 
@@ -199,6 +284,14 @@ inline CGcontext toHandle(const Context* c) { return c ? reinterpret_cast<CGcont
 inline CGprogram toHandle(const Program* p) { return p ? reinterpret_cast<CGprogram>(p->handle) : nullptr; }
 inline CGparameter toHandle(const Param* p) { return p ? reinterpret_cast<CGparameter>(p->handle) : nullptr; }
 inline CGbuffer toHandle(const Buffer* b) { return b ? reinterpret_cast<CGbuffer>(b->handle) : nullptr; }
+inline CGeffect toHandle(const Effect* e) { return e ? reinterpret_cast<CGeffect>(e->handle) : nullptr; }
+inline CGtechnique toHandle(const Technique* t) { return t ? reinterpret_cast<CGtechnique>(t->handle) : nullptr; }
+inline CGpass toHandle(const Pass* p) { return p ? reinterpret_cast<CGpass>(p->handle) : nullptr; }
+inline CGannotation toHandle(const Annotation* a) { return a ? reinterpret_cast<CGannotation>(a->handle) : nullptr; }
+inline CGstate toHandle(const State* s) { return s ? reinterpret_cast<CGstate>(s->handle) : nullptr; }
+inline CGstateassignment toHandle(const StateAssignment* s) {
+  return s ? reinterpret_cast<CGstateassignment>(s->handle) : nullptr;
+}
 // Sends the buffers bound to `p` (cgSetProgramBuffer) whose bytes changed
 // since `held` was given them to `stage` of `render` (buffers.cpp).
 void sendBuffers(const Program& p, Stage stage, RenderProgram& render, Uploaded& held);
@@ -220,6 +313,31 @@ Program* domainOf(Program& combined, Stage stage);
 // Destroys a program (and a combined program's domains), unregistering it
 // (programs.cpp).
 void destroyProgram(Program* program);
+// Destroys an effect with its programs, techniques and passes (effects.cpp).
+void destroyEffect(Effect* effect);
+// Effect parameters (effect_params.cpp): made from the effect's globals,
+// dropped with it; whether a parameter is one; a value or texture set on one
+// given to the same-named uniforms and samplers of the effect's programs;
+// all of them given to a program of the effect just compiled.
+void buildEffectParams(Effect& effect);
+void dropEffectParams(Effect& effect);
+bool isEffectParameter(const Param& param);
+void shareEffectValue(const Param& param);
+void shareEffectValues(Effect& effect, Program& program);
+// The annotations of an effect's parameters, techniques and passes, made
+// once they are, and dropped with them (annotations.cpp).
+void buildAnnotations(Effect& effect);
+void dropAnnotations(Effect& effect);
+// The state assignments of an effect's passes and samplers, made once they
+// are and dropped with them; the context's states, dropped with it
+// (state_assignments.cpp).
+void buildStateAssignments(Effect& effect);
+void dropStateAssignments(Effect& effect);
+void dropStates(Context& context);
+// The program of compile statement `index` of the effect, made and compiled
+// at its first use; nullptr, with the error recorded, where cgvk cannot make
+// one (effects.cpp).
+Program* effectProgram(Effect& effect, size_t index);
 // The context's device, made at first use; throws cgvk::Error (cgvk.cpp).
 const std::shared_ptr<Device>& contextDevice(Context& context);
 // Runs `body`, turning the runtime's exceptions into Cg errors; false when

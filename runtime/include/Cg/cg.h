@@ -48,6 +48,12 @@ typedef struct _CGcontext *CGcontext;
 typedef struct _CGprogram *CGprogram;
 typedef struct _CGparameter *CGparameter;
 typedef struct _CGbuffer *CGbuffer;
+typedef struct _CGeffect *CGeffect;
+typedef struct _CGtechnique *CGtechnique;
+typedef struct _CGpass *CGpass;
+typedef struct _CGstate *CGstate;
+typedef struct _CGstateassignment *CGstateassignment;
+typedef struct _CGannotation *CGannotation;
 
 /* Parameter and value types (NVIDIA's values). */
 typedef enum {
@@ -80,7 +86,7 @@ typedef enum {
   CG_BOOL2x1 = 1123, CG_BOOL2x2 = 1124, CG_BOOL2x3 = 1125, CG_BOOL2x4 = 1126,
   CG_BOOL3x1 = 1127, CG_BOOL3x2 = 1128, CG_BOOL3x3 = 1129, CG_BOOL3x4 = 1130,
   CG_BOOL4x1 = 1131, CG_BOOL4x2 = 1132, CG_BOOL4x3 = 1133, CG_BOOL4x4 = 1134,
-  CG_STRING = 1135,
+  CG_STRING = 1135, CG_PROGRAM_TYPE = 1136, CG_TEXTURE = 1137, CG_SAMPLER = 1143,
   CG_DOUBLE = 1145, CG_DOUBLE1 = 1146, CG_DOUBLE2 = 1147, CG_DOUBLE3 = 1148, CG_DOUBLE4 = 1149,
   CG_DOUBLE1x1 = 1150, CG_DOUBLE1x2 = 1151, CG_DOUBLE1x3 = 1152, CG_DOUBLE1x4 = 1153,
   CG_DOUBLE2x1 = 1154, CG_DOUBLE2x2 = 1155, CG_DOUBLE2x3 = 1156, CG_DOUBLE2x4 = 1157,
@@ -292,6 +298,126 @@ CG_API CGprogram CGENTRY cgCombinePrograms5(const CGprogram exe1, const CGprogra
 CG_API int CGENTRY cgGetNumProgramDomains(CGprogram program);
 CG_API CGprofile CGENTRY cgGetProgramDomainProfile(CGprogram program, int index);
 CG_API CGprogram CGENTRY cgGetProgramDomainProgram(CGprogram program, int index);
+
+/* Effects (CgFX, .cgfx files; docs/effects.md). cgCreateEffect reads the
+ * effect (`args`: cgc's -D and -I, ending with NULL); a file that does not
+ * read gives NULL with CG_COMPILER_ERROR and the reader's messages in
+ * cgGetLastListing. The programs of its compile statements are compiled
+ * when a technique is validated or a pass's program is first asked for;
+ * they belong to the effect (cgDestroyEffect destroys them; cgDestroyProgram
+ * on one: CG_INVALID_PARAMETER_ERROR). cgValidateTechnique compiles every
+ * program of the technique's passes and is CG_TRUE when all compile (a
+ * compile that fails records CG_COMPILER_ERROR with its listing);
+ * cgIsTechniqueValidated tells the last validation's result.
+ * cgGetPassProgram gives the pass's program of CG_VERTEX_DOMAIN,
+ * CG_FRAGMENT_DOMAIN or CG_GEOMETRY_DOMAIN (NULL if it has none; another
+ * domain: CG_INVALID_ENUMERANT_ERROR), a program of the ordinary program API
+ * (parameters, cgVKDrawPrograms); it may be uncompiled where its compile
+ * failed. Bad handles: CG_INVALID_CONTEXT_HANDLE_ERROR,
+ * CG_INVALID_EFFECT_HANDLE_ERROR, CG_INVALID_TECHNIQUE_HANDLE_ERROR,
+ * CG_INVALID_PASS_HANDLE_ERROR; a NULL name or source:
+ * CG_INVALID_PARAMETER_ERROR. */
+CG_API CGeffect CGENTRY cgCreateEffect(CGcontext context, const char *code, const char **args);
+CG_API CGeffect CGENTRY cgCreateEffectFromFile(CGcontext context, const char *filename, const char **args);
+CG_API void CGENTRY cgDestroyEffect(CGeffect effect);
+CG_API CGcontext CGENTRY cgGetEffectContext(CGeffect effect);
+CG_API CGbool CGENTRY cgIsEffect(CGeffect effect);
+CG_API CGeffect CGENTRY cgGetFirstEffect(CGcontext context);
+CG_API CGeffect CGENTRY cgGetNextEffect(CGeffect effect);
+CG_API CGtechnique CGENTRY cgGetFirstTechnique(CGeffect effect);
+CG_API CGtechnique CGENTRY cgGetNextTechnique(CGtechnique tech);
+CG_API CGtechnique CGENTRY cgGetNamedTechnique(CGeffect effect, const char *name);
+CG_API const char *CGENTRY cgGetTechniqueName(CGtechnique tech);
+CG_API CGbool CGENTRY cgIsTechnique(CGtechnique tech);
+CG_API CGbool CGENTRY cgValidateTechnique(CGtechnique tech);
+CG_API CGbool CGENTRY cgIsTechniqueValidated(CGtechnique tech);
+CG_API CGeffect CGENTRY cgGetTechniqueEffect(CGtechnique tech);
+CG_API CGpass CGENTRY cgGetFirstPass(CGtechnique tech);
+CG_API CGpass CGENTRY cgGetNamedPass(CGtechnique tech, const char *name);
+CG_API CGpass CGENTRY cgGetNextPass(CGpass pass);
+CG_API CGbool CGENTRY cgIsPass(CGpass pass);
+CG_API const char *CGENTRY cgGetPassName(CGpass pass);
+CG_API CGtechnique CGENTRY cgGetPassTechnique(CGpass pass);
+CG_API CGprogram CGENTRY cgGetPassProgram(CGpass pass, CGdomain domain);
+/* Effect parameters: the effect's uniform globals of numeric and sampler
+ * types, in file order (string and texture globals, and arrays of samplers
+ * or structs, are not offered), with their semantics and defaults. Every
+ * parameter call works on them (cgGetParameterProgram gives NULL). They are
+ * shared: a value or texture set on one is given to the uniform or sampler
+ * of that name of each of the effect's programs, now and when one is
+ * compiled later; a value set on a program's own parameter stays that
+ * program's. cgGetEffectParameterBySemantic compares without case. */
+CG_API CGparameter CGENTRY cgGetFirstEffectParameter(CGeffect effect);
+CG_API CGparameter CGENTRY cgGetNamedEffectParameter(CGeffect effect, const char *name);
+CG_API CGparameter CGENTRY cgGetEffectParameterBySemantic(CGeffect effect, const char *semantic);
+CG_API CGeffect CGENTRY cgGetParameterEffect(CGparameter param);
+/* Annotations of effect parameters, techniques and passes, in file order.
+ * A getter answers for the annotation's declared type: floats for float,
+ * half and fixed types, ints for int types, CGbools for bool types, the
+ * string for string (`float UIMin = 0;` holds the float 0); another type's
+ * getter gives NULL with *nvalues 0. An effect read from a file has no
+ * annotations of its own (cgGetFirstEffectAnnotation: NULL); a program's
+ * parameters have none. Errors: CG_INVALID_ANNOTATION_HANDLE_ERROR, a NULL
+ * name or nvalues CG_INVALID_PARAMETER_ERROR, and the owner's handle error. */
+CG_API CGannotation CGENTRY cgGetFirstParameterAnnotation(CGparameter param);
+CG_API CGannotation CGENTRY cgGetNamedParameterAnnotation(CGparameter param, const char *name);
+CG_API CGannotation CGENTRY cgGetFirstTechniqueAnnotation(CGtechnique tech);
+CG_API CGannotation CGENTRY cgGetNamedTechniqueAnnotation(CGtechnique tech, const char *name);
+CG_API CGannotation CGENTRY cgGetFirstPassAnnotation(CGpass pass);
+CG_API CGannotation CGENTRY cgGetNamedPassAnnotation(CGpass pass, const char *name);
+CG_API CGannotation CGENTRY cgGetFirstEffectAnnotation(CGeffect effect);
+CG_API CGannotation CGENTRY cgGetNamedEffectAnnotation(CGeffect effect, const char *name);
+CG_API CGannotation CGENTRY cgGetNextAnnotation(CGannotation ann);
+CG_API CGbool CGENTRY cgIsAnnotation(CGannotation ann);
+CG_API const char *CGENTRY cgGetAnnotationName(CGannotation ann);
+CG_API CGtype CGENTRY cgGetAnnotationType(CGannotation ann);
+CG_API const char *CGENTRY cgGetStringAnnotationValue(CGannotation ann);
+CG_API const float *CGENTRY cgGetFloatAnnotationValues(CGannotation ann, int *nvalues);
+CG_API const int *CGENTRY cgGetIntAnnotationValues(CGannotation ann, int *nvalues);
+CG_API const CGbool *CGENTRY cgGetBoolAnnotationValues(CGannotation ann, int *nvalues);
+/* State assignments of passes and of effect samplers' sampler_state blocks,
+ * in file order; cgGetNamed... compare the state's name without case, as
+ * the format does. A CGstate is the context's, one per state name (pass and
+ * sampler states apart); its type is the state table's (CG_BOOL, CG_INT2,
+ * CG_FLOAT4, CG_FLOAT4x4, CG_PROGRAM_TYPE, CG_SAMPLER, CG_TEXTURE;
+ * CG_UNKNOWN_TYPE for a state outside the table). Values are evaluated
+ * with the effect parameters' current values (`DepthFunc = myFunc;` follows
+ * myFunc); enumerants give their OpenGL or Direct3D numbers. A getter of
+ * another type: NULL, 0 values, CG_STATE_ASSIGNMENT_TYPE_MISMATCH_ERROR.
+ * cgGetProgramStateAssignmentValue gives the pass's program (made as by
+ * cgGetPassProgram; NULL for `= NULL`); cgGetTextureStateAssignmentValue
+ * gives NULL (texture globals are no parameters). cgSetSamplerState
+ * applies a sampler's states to its sampling, as cgVKSetSamplerState would:
+ * MinFilter's filter and mipmaps, MipFilter's mipmaps, WrapS's or
+ * AddressU's wrap mode (the rest has no place in a Vulkan sampler of one
+ * filter and one wrap mode), and gives it to the effect's programs.
+ * Errors: CG_INVALID_STATE_ASSIGNMENT_HANDLE_ERROR,
+ * CG_INVALID_STATE_HANDLE_ERROR, a NULL name or nvalues
+ * CG_INVALID_PARAMETER_ERROR, a non-sampler to cgSetSamplerState
+ * CG_INVALID_PARAMETER_TYPE_ERROR. */
+CG_API CGstateassignment CGENTRY cgGetFirstStateAssignment(CGpass pass);
+CG_API CGstateassignment CGENTRY cgGetNamedStateAssignment(CGpass pass, const char *name);
+CG_API CGstateassignment CGENTRY cgGetNextStateAssignment(CGstateassignment sa);
+CG_API CGbool CGENTRY cgIsStateAssignment(CGstateassignment sa);
+CG_API CGpass CGENTRY cgGetStateAssignmentPass(CGstateassignment sa);
+CG_API CGparameter CGENTRY cgGetSamplerStateAssignmentParameter(CGstateassignment sa);
+CG_API CGstate CGENTRY cgGetStateAssignmentState(CGstateassignment sa);
+CG_API CGstate CGENTRY cgGetSamplerStateAssignmentState(CGstateassignment sa);
+CG_API int CGENTRY cgGetStateAssignmentIndex(CGstateassignment sa);
+CG_API const float *CGENTRY cgGetFloatStateAssignmentValues(CGstateassignment sa, int *nvalues);
+CG_API const int *CGENTRY cgGetIntStateAssignmentValues(CGstateassignment sa, int *nvalues);
+CG_API const CGbool *CGENTRY cgGetBoolStateAssignmentValues(CGstateassignment sa, int *nvalues);
+CG_API const char *CGENTRY cgGetStringStateAssignmentValue(CGstateassignment sa);
+CG_API CGprogram CGENTRY cgGetProgramStateAssignmentValue(CGstateassignment sa);
+CG_API CGparameter CGENTRY cgGetSamplerStateAssignmentValue(CGstateassignment sa);
+CG_API CGparameter CGENTRY cgGetTextureStateAssignmentValue(CGstateassignment sa);
+CG_API CGbool CGENTRY cgIsState(CGstate state);
+CG_API const char *CGENTRY cgGetStateName(CGstate state);
+CG_API CGtype CGENTRY cgGetStateType(CGstate state);
+CG_API CGcontext CGENTRY cgGetStateContext(CGstate state);
+CG_API CGstateassignment CGENTRY cgGetFirstSamplerStateAssignment(CGparameter param);
+CG_API CGstateassignment CGENTRY cgGetNamedSamplerStateAssignment(CGparameter param, const char *name);
+CG_API void CGENTRY cgSetSamplerState(CGparameter param);
 
 /* Profiles. */
 CG_API CGprofile CGENTRY cgGetProfile(const char *profile_string);
