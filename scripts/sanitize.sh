@@ -25,7 +25,7 @@ fuzz=OFF
 if command -v clang++-14 >/dev/null; then
   export CC=clang-14 CXX=clang++-14
   fuzz=ON
-  if [[ ${#targets[@]} -gt 0 ]]; then targets+=(fuzz_preprocess_parse fuzz_compile fuzz_job fuzz_capi_names fuzz_preset); fi
+  if [[ ${#targets[@]} -gt 0 ]]; then targets+=(fuzz_preprocess_parse fuzz_compile fuzz_job fuzz_capi_names fuzz_preset fuzz_effect); fi
 fi
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCGVK_SANITIZE=ON -DCGVK_FUZZ=$fuzz >/dev/null
 cmake --build "$build" -j2 "${targets[@]}"
