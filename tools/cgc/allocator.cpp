@@ -11,11 +11,12 @@
 //
 // The blocks are carved from one region reserved at the first allocation
 // and marked for transparent huge pages (madvise): a first touch of a 4 KiB
-// page costs some 11 us where the kernel maps pages one by one (the
+// page costs 10 to 13 us where the kernel maps pages one by one (the
 // paravirtualized machines here), which made page faults a third of a
-// small compile; a 2 MiB page is one fault. The first MiB comes from malloc
-// (a small program needs no more); without huge pages, or past the region,
-// the behaviour is malloc's. Only cgc has it, and not in sanitized
+// small compile; a 2 MiB page is one fault of about 0.15 ms. A libretro
+// program's compile touched some 120 pages of heap, the smallest compile 20,
+// so the region serves from the first block (docs/performance.md); without huge pages, or
+// past the region, the behaviour is malloc's. Only cgc has it, and not in sanitized
 // builds, whose allocators check every block.
 #if CGVK_CGC_ALLOCATOR
 #include <sys/mman.h>
@@ -76,18 +77,8 @@ void reserveRegion() {
   regionEnd.store(p + kRegion, std::memory_order_release);
 }
 
-// What a small compile needs comes from malloc: reserving the region and
-// its first huge page cost more than the few page faults they save there.
-constexpr size_t kBeforeRegion = size_t(1) << 20;
-std::atomic<size_t> carvedBefore{0};
-
-// n bytes (a multiple of 16) from the region, or from malloc before and
-// past it.
+// n bytes (a multiple of 16) from the region, or from malloc past it.
 char* carve(size_t n) {
-  if (carvedBefore.load(std::memory_order_relaxed) < kBeforeRegion) {
-    carvedBefore.fetch_add(n, std::memory_order_relaxed);
-    return static_cast<char*>(std::malloc(n));
-  }
   char* end = regionEnd.load(std::memory_order_acquire);
   if (!end) {
     reserveRegion();
