@@ -107,6 +107,56 @@ bool describes(uint16_t op) {
   return op == spv::OpName || op == spv::OpMemberName || op == spv::OpDecorate || op == spv::OpMemberDecorate;
 }
 
+// The GLSL.std.450 calls spirv-opt folds on float constants
+// (const_folding_rules.cpp, FoldFTranscendentalUnary and ...Binary): each
+// component computed in double and rounded to float.
+struct Transcendental {
+  uint32_t number;
+  double (*unary)(double);
+  double (*binary)(double, double);
+};
+constexpr Transcendental kTranscendentals[] = {
+    {GLSLstd450Sin, [](double x) { return std::sin(x); }, nullptr},
+    {GLSLstd450Cos, [](double x) { return std::cos(x); }, nullptr},
+    {GLSLstd450Tan, [](double x) { return std::tan(x); }, nullptr},
+    {GLSLstd450Asin, [](double x) { return std::asin(x); }, nullptr},
+    {GLSLstd450Acos, [](double x) { return std::acos(x); }, nullptr},
+    {GLSLstd450Atan, [](double x) { return std::atan(x); }, nullptr},
+    {GLSLstd450Exp, [](double x) { return std::exp(x); }, nullptr},
+    {GLSLstd450Log, [](double x) { return std::log(x); }, nullptr},
+    {GLSLstd450Exp2, [](double x) { return std::exp2(x); }, nullptr},
+    {GLSLstd450Log2, [](double x) { return std::log2(x); }, nullptr},
+    {GLSLstd450Sqrt, [](double x) { return std::sqrt(x); }, nullptr},
+    {GLSLstd450Atan2, nullptr, [](double y, double x) { return std::atan2(y, x); }},
+    {GLSLstd450Pow, nullptr, [](double x, double y) { return std::pow(x, y); }},
+};
+
+// What spirv-opt leaves as it is even when every operand is a constant:
+// a module with these on constants is no reason to give it spirv-opt.
+bool keptOnConstants(const Inst& i, const std::vector<uint32_t>& words) {
+  switch (i.opcode) {
+    case spv::OpMatrixTimesMatrix:
+    case spv::OpMatrixTimesScalar:
+    case spv::OpOuterProduct:
+    case spv::OpFMod:
+    case spv::OpFRem:
+      return true;
+    case spv::OpExtInst: {
+      // Of GLSL.std.450 (isPure checked the set): the transcendentals
+      // above, FMix and the minimum, maximum and clamp functions fold.
+      const uint32_t number = words[i.begin + 4];
+      for (const Transcendental& t : kTranscendentals)
+        if (t.number == number) return false;
+      return number != GLSLstd450FMix && number != GLSLstd450FMin && number != GLSLstd450UMin &&
+             number != GLSLstd450SMin && number != GLSLstd450FMax && number != GLSLstd450UMax &&
+             number != GLSLstd450SMax && number != GLSLstd450FClamp && number != GLSLstd450UClamp &&
+             number != GLSLstd450SClamp;
+    }
+    default:
+      return false;
+  }
+}
+
 class StraightLine {
  public:
   explicit StraightLine(Module& m) : m_(m), def_(m.bound, -1), repl_(m.bound, 0) {
@@ -425,6 +475,16 @@ class StraightLine {
       case spv::OpISub: *out = a - b; return true;
       case spv::OpIMul: *out = a * b; return true;
       case spv::OpSNegate: *out = 0u - a; return true;
+      // Division by 0 and INT_MIN / -1 are undefined (SPIR-V 3.52.13):
+      // left as they are. Both divisions round toward zero, as C++'s do.
+      case spv::OpSDiv:
+        if (b == 0 || (a == 0x80000000u && b == 0xffffffffu)) return false;
+        *out = static_cast<uint32_t>(static_cast<int32_t>(a) / static_cast<int32_t>(b));
+        return true;
+      case spv::OpUDiv:
+        if (b == 0) return false;
+        *out = a / b;
+        return true;
       default: return false;
     }
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(r) || (r != 0 && !std::isnormal(r))) return false;
@@ -622,7 +682,7 @@ class StraightLine {
                  : 0;
       }
       value = id;
-    } else if ((arithmetic(op) && op != spv::OpSDiv && op != spv::OpUDiv && i.count == 5) ||
+    } else if ((arithmetic(op) && i.count == 5) ||
                ((op == spv::OpFNegate || op == spv::OpSNegate) && i.count == 4)) {
       auto [n, isFloat] = numericShape(i.type);
       bool floatOp = op == spv::OpFAdd || op == spv::OpFSub || op == spv::OpFMul || op == spv::OpFDiv ||
@@ -659,10 +719,35 @@ class StraightLine {
         }
       }
       value = numericConstant(i.type, a);
+    } else if (op == spv::OpExtInst && i.count >= 6 && m_.word(i, 3) == glsl_) {
+      value = foldTranscendental(i);
     }
     if (!value) return false;
     repl_[i.result] = value;
     return true;
+  }
+
+  // A transcendental GLSL.std.450 call on float constants, as spirv-opt
+  // folds it; 0 where the result is not a finite normal float (or zero),
+  // which is left to spirv-opt.
+  uint32_t foldTranscendental(const Inst& i) {
+    const uint32_t number = m_.word(i, 4);
+    const Transcendental* t = nullptr;
+    for (const Transcendental& e : kTranscendentals)
+      if (e.number == number) t = &e;
+    auto [n, isFloat] = numericShape(i.type);
+    if (!t || !n || !isFloat || i.count != (t->unary ? 6u : 7u)) return 0;
+    std::vector<uint32_t> a = componentBits(m_.word(i, 5), n);
+    std::vector<uint32_t> b = t->binary ? componentBits(m_.word(i, 6), n) : std::vector<uint32_t>(n, 0);
+    if (a.empty() || b.empty()) return 0;
+    for (uint32_t k = 0; k < n; ++k) {
+      const float x = asFloat(a[k]), y = asFloat(b[k]);
+      if (!std::isfinite(x) || !std::isfinite(y)) return 0;
+      const float r = static_cast<float>(t->unary ? t->unary(x) : t->binary(x, y));
+      if (!std::isfinite(r) || (r != 0 && !std::isnormal(r))) return 0;
+      a[k] = bitsOf(r);
+    }
+    return numericConstant(i.type, a);
   }
 
   // Gives `i` the words `w`, with id operands at `idPositions`.
@@ -736,7 +821,11 @@ class StraightLine {
     uint32_t skip = op == spv::OpExtInst ? 2 : 1;
     bool allConstant = i.numUses > skip;
     for (uint32_t k = skip; k < i.numUses; ++k) allConstant &= isConstant(m_.words[i.begin + m_.uses[i.firstUse + k]]);
-    if (allConstant) return onConstants;
+    if (allConstant) return onConstants && !keptOnConstants(i, m_.words);
+    // mix(x, y, 0) is x and mix(x, y, 1) is y (spirv-opt's RedundantFMix).
+    if (op == spv::OpExtInst && i.count == 8 && m_.words[i.begin + 4] == GLSLstd450FMix &&
+        (isSplat(m_.words[i.begin + 7], 0) || isSplat(m_.words[i.begin + 7], 1)))
+      return true;
     if (i.count < 4) return false;
     uint32_t a = m_.words[i.begin + 3], b = i.count > 4 ? m_.words[i.begin + 4] : 0;
     if (arithmetic(op) && i.count == 5) {
@@ -774,10 +863,13 @@ class StraightLine {
           (isConstant(m_.words[d->begin + 3]) || isConstant(m_.words[d->begin + 4])))
         return op == spv::OpFNegate ? onConstants : true;
     }
-    // -a + b is b - a; a - -b is a + b.
+    // -a + c is c - a, -a - c is -c - a, c - -a is a + c (spirv-opt's
+    // MergeNegateAddSubArithmetic); with no constant operand the negation
+    // stays, as spirv-opt leaves it.
     bool negated = opOf(a) == spv::OpFNegate || opOf(a) == spv::OpSNegate || opOf(b) == spv::OpFNegate ||
                    opOf(b) == spv::OpSNegate;
-    if (negated && i.count == 5 && (op == spv::OpFAdd || op == spv::OpFSub || op == spv::OpIAdd || op == spv::OpISub))
+    if (negated && i.count == 5 && (op == spv::OpFAdd || op == spv::OpFSub || op == spv::OpIAdd || op == spv::OpISub) &&
+        (isConstant(a) || isConstant(b)))
       return true;
     if (negated && i.count == 5 && (op == spv::OpFMul || op == spv::OpFDiv || op == spv::OpIMul) &&
         (isConstant(a) || isConstant(b)))

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "spirv_tools/spirv_tools.h"
@@ -652,6 +653,15 @@ std::vector<uint32_t> spirvOptSimplifyAndDce(const std::vector<uint32_t>& words)
   return test::readWords(out);
 }
 
+// The values of a module's scalar constants, as spirv-dis spells them.
+std::multiset<std::string> constantValues(const std::vector<uint32_t>& words) {
+  std::multiset<std::string> values;
+  std::istringstream lines(disassemble(words));
+  for (std::string line; std::getline(lines, line);)
+    if (line.find("OpConstant ") != std::string::npos) values.insert(line.substr(line.rfind(' ') + 1));
+  return values;
+}
+
 // Where every function is one block and no local is read back, -O1 is
 // cgvk's own passes (straight_line.cpp). Their result has the
 // instructions spirv-opt's passes make of the same module, opcode for
@@ -716,11 +726,22 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
       "  o = float4(2 * 3, p.y * 1, p.z + 0, 1 * p.w);\n"
       "  t = float4(0 + q.x, q.y - 0, q.z / 1, (q.w * p.x) * 0) + float4(0, 0, 0, 1) * q;\n"
       "}\n";
+  // Transcendental calls and integer quotients on constants folded (each
+  // value computed in double and rounded, as spirv-opt does), products of
+  // constant matrices left as spirv-opt leaves them, and a negated operand
+  // with no constant beside it kept.
+  const char* calls =
+      "void vs(float4 p : POSITION, out float4 o : POSITION, out float4 t : TEXCOORD0, out float2 m : TEXCOORD1) {\n"
+      "  int half = 29 / 2; uint third = 31u / 3u;\n"
+      "  o = float4(sin(2.0) * p.x, pow(2.0, 0.5) * p.y, sqrt(3.0) + p.z, atan2(1.0, 2.0) * p.w);\n"
+      "  t = float4(p.x * (28 - half), exp(1.5) - p.y, -p.z - p.x * p.y, -p.w - p.z * cos(0.25) * float(third));\n"
+      "  m = mul(mul(float2x2(1, 2, 3, 4), float2x2(5, 6, 7, 8)), p.xy);\n"
+      "}\n";
   struct Case { const std::string source; const char* entry; bool folds; };
   for (const Case& c : {Case{keyFrame, "C6E3v_keyFrame", false}, Case{litKeyFrame, "C6E4v_litKeyFrame", true},
                         Case{fused, "vs", true}, Case{nested, "vs", true}, Case{constants, "vs", true},
                         Case{conversions, "vs", true}, Case{scaled, "vs", true}, Case{negated, "vs", true},
-                        Case{identities, "vs", true}}) {
+                        Case{identities, "vs", true}, Case{calls, "vs", true}}) {
     SCOPED_TRACE(c.entry);
     std::vector<uint32_t> in = lowered(c.source, c.entry, true);
     ASSERT_FALSE(in.empty());
@@ -731,6 +752,7 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
     EXPECT_TRUE(validate(own, TargetEnv::Vulkan1_0, &why)) << why << "\n" << disassemble(own);
     std::vector<uint32_t> peer = spirvOptSimplifyAndDce(in);
     EXPECT_EQ(opcodeCounts(own), opcodeCounts(peer)) << disassemble(own) << "\nspirv-opt:\n" << disassemble(peer);
+    EXPECT_EQ(constantValues(own), constantValues(peer)) << disassemble(own) << "\nspirv-opt:\n" << disassemble(peer);
     // Each case but C6E3v has something to fold; C6E3v's lerp is one FMix
     // already, and its module goes through unchanged.
     if (c.folds) EXPECT_NE(opcodeCounts(own), opcodeCounts(in));
@@ -815,6 +837,10 @@ TEST(BackendsOptimize, StraightLinePassesLeaveFoldingToSpirvOpt) {
       "float4 vs(float4 p : POSITION) : POSITION { float2 c = float2(2, 2); return float4(c.x * p.y + c.y * p.z, 0, 0, 1); }\n",
       "float4 vs(float4 p : POSITION) : POSITION { return -(-p); }\n",
       "float4 vs(float4 p : POSITION) : POSITION { float4 v = p.wzyx; return v.wzyx; }\n",
+      // mix(x, y, 0) is x: spirv-opt's RedundantFMix.
+      "float4 vs(float4 p : POSITION) : POSITION { return lerp(p, p.wzyx, 0.0); }\n",
+      // A constant beside a negated operand: -a + c is c - a.
+      "float4 vs(float4 p : POSITION) : POSITION { return float4(-p.x + 2, p.yzw); }\n",
   };
   for (const char* source : sources) {
     SCOPED_TRACE(source);
