@@ -190,6 +190,7 @@ class StraightLine {
       negateInto(i);
       moveNegation(i);
       mergeConstants(i);
+      mergeChain(i);
       if (i.opcode == spv::OpCompositeExtract) forwardMember(i);
       else if (i.opcode == spv::OpFAdd || i.opcode == spv::OpFSub) fuseMultiply(n);
     }
@@ -634,6 +635,14 @@ class StraightLine {
     if (oca == ocb) return;
     const uint32_t c2 = oca ? oa : ob, x = oca ? ob : oa;
     const bool oMul = o->opcode == spv::OpFMul;
+    // spirv-opt's MergeMulDiv, MergeDivMul and MergeDivDiv leave a quotient
+    // whose constant numerator has a zero component, and a constant divided
+    // by a product or quotient when either constant has one.
+    auto hasZero = [&](uint32_t id) {
+      std::vector<uint32_t> bits = componentBits(id, n);
+      return std::any_of(bits.begin(), bits.end(), [](uint32_t w) { return (w & 0x7fffffffu) == 0; });
+    };
+    if ((!oMul && oca && hasZero(c2)) || (i.opcode == spv::OpFDiv && (hasZero(c1) || hasZero(c2)))) return;
     uint32_t m = 0;
     if (i.opcode == spv::OpFMul) {
       if (oMul) {
@@ -650,6 +659,62 @@ class StraightLine {
     } else if ((m = combine(spv::OpFDiv, c1, c2))) {
       set(spv::OpFMul, m, x);
     }
+  }
+
+  // spirv-opt's MergeAddAdd, MergeAddSub, MergeSubAdd and MergeSubSub: a
+  // constant added to, subtracted from or less a sum or difference of x and
+  // a constant becomes x with one constant (additions in either order):
+  //   (x + k1) + k2 = x + (k1 + k2)   (x - k1) + k2 = x + (k2 - k1)   (k1 - x) + k2 = (k1 + k2) - x
+  //   (x + k1) - k2 = x + (k1 - k2)   (x - k1) - k2 = x - (k1 + k2)   (k1 - x) - k2 = (k1 - k2) - x
+  //   k2 - (x + k1) = (k2 - k1) - x   k2 - (x - k1) = (k2 + k1) - x   k2 - (k1 - x) = x + (k2 - k1)
+  // Where x is a product, a quotient or a negation spirv-opt's other rules
+  // come first (a multiply-add, a negation merged): left, for the final
+  // check to decline the module.
+  void mergeChain(Inst& i) {
+    const uint16_t op = i.opcode;
+    const bool isFloat = op == spv::OpFAdd || op == spv::OpFSub;
+    if ((!isFloat && op != spv::OpIAdd && op != spv::OpISub) || i.count != 5 || (isFloat && !contractible(i.result)))
+      return;
+    const uint16_t add = isFloat ? spv::OpFAdd : spv::OpIAdd, sub = isFloat ? spv::OpFSub : spv::OpISub;
+    const uint32_t a = m_.word(i, 3), b = m_.word(i, 4);
+    const bool ca = isConstant(a), cb = isConstant(b);
+    if (ca == cb) return;
+    const uint32_t k2 = ca ? a : b;
+    const Inst* d = defOf(ca ? b : a);
+    if (!d || !d->inFunction || d->count != 5 || (d->opcode != add && d->opcode != sub) ||
+        (isFloat && !contractible(d->result)))
+      return;
+    const uint32_t da = m_.words[d->begin + 3], db = m_.words[d->begin + 4];
+    const bool dca = isConstant(da), dcb = isConstant(db);
+    if (dca == dcb) return;
+    const uint32_t k1 = dca ? da : db, x = dca ? db : da;
+    const uint16_t xop = opOf(x);
+    if (xop == spv::OpFMul || xop == spv::OpFDiv || xop == spv::OpIMul || xop == spv::OpFNegate ||
+        xop == spv::OpSNegate)
+      return;
+    const uint32_t n = numericShape(i.type).first;
+    if (!n) return;
+    // The inner form: x + k1, x - k1 or k1 - x; the outer: d + k2, d - k2 or k2 - d.
+    const int inner = d->opcode == add ? 0 : dca ? 2 : 1;
+    const int outer = op == add ? 0 : ca ? 2 : 1;
+    // Result x + K, x - K or K - x, and K = p (op) q.
+    struct Form { int result; bool addConstants; bool k2First; };
+    static constexpr Form kForms[3][3] = {
+        {{0, true, false}, {0, false, true}, {2, true, false}},   // d + k2
+        {{0, false, false}, {1, true, false}, {2, false, false}},  // d - k2
+        {{2, false, true}, {2, true, true}, {0, false, true}},     // k2 - d
+    };
+    const Form f = kForms[outer][inner];
+    std::vector<uint32_t> p = componentBits(f.k2First ? k2 : k1, n), q = componentBits(f.k2First ? k1 : k2, n);
+    if (p.empty() || q.empty()) return;
+    for (uint32_t k = 0; k < n; ++k)
+      if (!evaluate(f.addConstants ? add : sub, p[k], q[k], &p[k])) return;
+    const uint32_t K = numericConstant(i.type, p);
+    if (!K) return;
+    const uint16_t to = f.result == 0 ? add : sub;
+    const uint32_t first = f.result == 2 ? K : x, second = f.result == 2 ? x : K;
+    replace(i, {(5u << 16) | to, i.type, i.result, first, second}, {1, 3, 4});
+    i.opcode = to;
   }
 
   // Arithmetic on numeric constants, constructs of constants and extracts
@@ -836,8 +901,12 @@ class StraightLine {
         auto floatScaling = [](uint16_t o) { return o == spv::OpFMul || o == spv::OpFDiv; };
         if (other && other->inFunction && arithmetic(other->opcode) && family(other->opcode) == family(op) &&
             other->count == 5 && !(floatScaling(op) && floatScaling(other->opcode)) &&
-            (isConstant(m_.words[other->begin + 3]) || isConstant(m_.words[other->begin + 4])))
-          return true;
+            (isConstant(m_.words[other->begin + 3]) || isConstant(m_.words[other->begin + 4]))) {
+          // Sums and differences are mergeChain's: a chain left after it
+          // is one it does not merge.
+          const bool additive = op == spv::OpFAdd || op == spv::OpFSub || op == spv::OpIAdd || op == spv::OpISub;
+          return additive ? onConstants : true;
+        }
       }
       bool add = op == spv::OpFAdd || op == spv::OpIAdd, sub = op == spv::OpFSub || op == spv::OpISub;
       bool mul = op == spv::OpFMul || op == spv::OpIMul;

@@ -737,11 +737,24 @@ TEST(BackendsOptimize, StraightLinePassesDoWhatSpirvOptDoes) {
       "  t = float4(p.x * (28 - half), exp(1.5) - p.y, -p.z - p.x * p.y, -p.w - p.z * cos(0.25) * float(third));\n"
       "  m = mul(mul(float2x2(1, 2, 3, 4), float2x2(5, 6, 7, 8)), p.xy);\n"
       "}\n";
+  // Constants along a chain of sums and differences merged into one
+  // (spirv-opt's MergeAddAdd, MergeAddSub, MergeSubAdd, MergeSubSub), for
+  // floats and integers; a constant with a zero component over a value,
+  // scaled, left as spirv-opt leaves it and fused into a multiply-add.
+  const char* chains =
+      "void vs(float4 p : POSITION, out float4 o : POSITION, out float4 t : TEXCOORD0, out float4 u : TEXCOORD1) {\n"
+      "  o = float4((p.x + 2) + 3, (p.y + 2) - 3, 3 - (p.z + 2), (p.w - 2) + 3);\n"
+      "  t = float4((2 - p.x) + 3, (p.y - 2) - 3, 3 - (p.z - 2), (2 - p.w) - 3);\n"
+      "  int k = int(p.x);\n"
+      "  float2 dx = float2(1, 0) / p.zw;\n"
+      "  u = float4(p.xy + 2.0 * dx, float((k - 2) - 3), float(5 - (7 - k)));\n"
+      "}\n";
   struct Case { const std::string source; const char* entry; bool folds; };
   for (const Case& c : {Case{keyFrame, "C6E3v_keyFrame", false}, Case{litKeyFrame, "C6E4v_litKeyFrame", true},
                         Case{fused, "vs", true}, Case{nested, "vs", true}, Case{constants, "vs", true},
                         Case{conversions, "vs", true}, Case{scaled, "vs", true}, Case{negated, "vs", true},
-                        Case{identities, "vs", true}, Case{calls, "vs", true}}) {
+                        Case{identities, "vs", true}, Case{calls, "vs", true},
+                        Case{chains, "vs", true}}) {
     SCOPED_TRACE(c.entry);
     std::vector<uint32_t> in = lowered(c.source, c.entry, true);
     ASSERT_FALSE(in.empty());
@@ -831,7 +844,8 @@ OpFunctionEnd
 // the passes decline the module, and compile() gives spirv-opt's result.
 TEST(BackendsOptimize, StraightLinePassesLeaveFoldingToSpirvOpt) {
   const char* sources[] = {
-      "float4 vs(float4 p : POSITION) : POSITION { return p + 1 + 2; }\n",
+      // A chain of constants added to a quotient (merged by spirv-opt, not by mergeChain).
+      "float4 vs(float4 p : POSITION) : POSITION { return p / p.wzyx + 1 + 2; }\n",
       // Products with a factor in common, added, also once a member is forwarded.
       "float4 vs(float4 p : POSITION) : POSITION { float s = p.x; return float4(s * p.y + s * p.z, p.w, 1, 0); }\n",
       "float4 vs(float4 p : POSITION) : POSITION { float2 c = float2(2, 2); return float4(c.x * p.y + c.y * p.z, 0, 0, 1); }\n",
