@@ -1,6 +1,7 @@
 // Render pipelines; see pipeline.h.
 #include "render/pipeline.h"
 
+#include "render/render_state.h"
 #include "render/spirv_patch.h"
 
 namespace cgvk::render {
@@ -35,6 +36,19 @@ const VkFormat kUintFormats[] = {VK_FORMAT_R32_UINT, VK_FORMAT_R32G32_UINT, VK_F
                                  VK_FORMAT_R32G32B32A32_UINT};
 
 }  // namespace
+
+RenderState drawnState(const RenderState& state, Blend blend) {
+  if (blend == Blend::None) return state;
+  RenderState s = state;
+  s.blend = true;
+  s.srcColor = BlendFactor::SrcAlpha;
+  s.dstColor = blend == Blend::Additive ? BlendFactor::One : BlendFactor::OneMinusSrcAlpha;
+  s.colorOp = s.alphaOp = BlendOp::Add;
+  s.srcAlpha = BlendFactor::One;
+  s.dstAlpha = BlendFactor::OneMinusSrcAlpha;
+  s.depthWrite = false;  // translucent layers do not occlude
+  return s;
+}
 
 RenderPipelines::RenderPipelines(vk::VulkanDevice& device, const RenderApi& api, PipelineDesc desc)
     : device_(device), api_(api), desc_(std::move(desc)) {
@@ -115,10 +129,8 @@ RenderPipelines::RenderPipelines(vk::VulkanDevice& device, const RenderApi& api,
 void RenderPipelines::destroy() noexcept {
   const vk::Api& vk = device_.api();
   VkDevice dev = device_.handle();
-  for (VkPipeline& p : pipelines_) {
-    if (p) vk.vkDestroyPipeline(dev, p, nullptr);
-    p = VK_NULL_HANDLE;
-  }
+  for (auto& [key, p] : pipelines_) vk.vkDestroyPipeline(dev, p, nullptr);
+  pipelines_.clear();
   if (vertexModule_) vk.vkDestroyShaderModule(dev, vertexModule_, nullptr);
   if (fragmentModule_) vk.vkDestroyShaderModule(dev, fragmentModule_, nullptr);
   if (geometryModule_) vk.vkDestroyShaderModule(dev, geometryModule_, nullptr);
@@ -157,9 +169,11 @@ void RenderPipelines::bindTexture(uint32_t set, uint32_t binding, VkImageView vi
   device_.api().vkUpdateDescriptorSets(device_.handle(), 1, &write, 0, nullptr);
 }
 
-VkPipeline RenderPipelines::pipeline(Primitive primitive) {
-  VkPipeline& slot = pipelines_[size_t(primitive)];
-  if (slot) return slot;
+VkPipeline RenderPipelines::pipeline(Primitive primitive, const RenderState& state) {
+  auto found = pipelines_.find({primitive, state});
+  if (found != pipelines_.end()) return found->second;
+  PipelineState fixed;
+  pipelineState(state, desc_.depthTest, device_, &fixed);
   std::vector<VkPipelineShaderStageCreateInfo> stages;
   auto addStage = [&](VkShaderStageFlagBits stage, VkShaderModule module, const std::string& entry) {
     if (!module) return;
@@ -211,42 +225,9 @@ VkPipeline RenderPipelines::pipeline(Primitive primitive) {
   viewport.viewportCount = 1;
   viewport.scissorCount = 1;
 
-  VkPipelineRasterizationStateCreateInfo raster{};
-  raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_NONE;
-  // With the y flip the winding seen on screen is OpenGL's, so its default
-  // (counter-clockwise front faces) gives FACE the same sign as in OpenGL.
-  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-  raster.lineWidth = 1.0f;
-
   VkPipelineMultisampleStateCreateInfo multisample{};
   multisample.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-
-  VkPipelineDepthStencilStateCreateInfo depth{};
-  depth.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
-  depth.depthTestEnable = desc_.depthTest;
-  depth.depthWriteEnable = desc_.depthTest && desc_.blend == Blend::None;  // translucent layers do not occlude
-  depth.depthCompareOp = VK_COMPARE_OP_LESS;
-
-  VkPipelineColorBlendAttachmentState attachment{};
-  attachment.colorWriteMask =
-      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  if (desc_.blend != Blend::None) {
-    attachment.blendEnable = VK_TRUE;
-    attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-    attachment.dstColorBlendFactor =
-        desc_.blend == Blend::Additive ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    attachment.colorBlendOp = VK_BLEND_OP_ADD;
-    attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    attachment.alphaBlendOp = VK_BLEND_OP_ADD;
-  }
-  VkPipelineColorBlendStateCreateInfo blend{};
-  blend.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
-  blend.attachmentCount = 1;
-  blend.pAttachments = &attachment;
 
   VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
   VkPipelineDynamicStateCreateInfo dynamicState{};
@@ -258,7 +239,8 @@ VkPipeline RenderPipelines::pipeline(Primitive primitive) {
   rendering.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO;
   rendering.colorAttachmentCount = 1;
   rendering.pColorAttachmentFormats = &desc_.colorFormat;
-  rendering.depthAttachmentFormat = desc_.depthTest ? VK_FORMAT_D32_SFLOAT : VK_FORMAT_UNDEFINED;
+  rendering.depthAttachmentFormat = desc_.depthTest ? kDepthStencilFormat : VK_FORMAT_UNDEFINED;
+  rendering.stencilAttachmentFormat = rendering.depthAttachmentFormat;
 
   VkGraphicsPipelineCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
@@ -269,24 +251,30 @@ VkPipeline RenderPipelines::pipeline(Primitive primitive) {
   info.pVertexInputState = &vertexInput;
   info.pInputAssemblyState = &assembly;
   info.pViewportState = &viewport;
-  info.pRasterizationState = &raster;
+  info.pRasterizationState = &fixed.raster;
   info.pMultisampleState = &multisample;
-  info.pDepthStencilState = &depth;
-  info.pColorBlendState = &blend;
+  info.pDepthStencilState = &fixed.depth;
+  info.pColorBlendState = &fixed.blend;
   info.pDynamicState = &dynamicState;
   info.layout = layout_;
-  vk::check(device_.api().vkCreateGraphicsPipelines(device_.handle(), VK_NULL_HANDLE, 1, &info, nullptr, &slot),
+  VkPipeline made = VK_NULL_HANDLE;
+  vk::check(device_.api().vkCreateGraphicsPipelines(device_.handle(), VK_NULL_HANDLE, 1, &info, nullptr, &made),
             "vkCreateGraphicsPipelines");
-  return slot;
+  pipelines_.emplace(std::pair{primitive, state}, made);
+  return made;
 }
 
-void RenderPipelines::recordRendering(VkCommandBuffer cmd, Primitive primitive, const DrawTargets& t,
-                                      const std::vector<VkBuffer>& vertexBuffers, VkBuffer indices, uint32_t count) {
+void RenderPipelines::recordRendering(VkCommandBuffer cmd, Primitive primitive, const RenderState& state,
+                                      const DrawTargets& t, const std::vector<VkBuffer>& vertexBuffers,
+                                      VkBuffer indices, uint32_t count) {
   const vk::Api& vk = device_.api();
-  VkPipeline pipe = pipeline(primitive);
+  VkPipeline pipe = pipeline(primitive, state);
   const uint32_t w = t.color->width(), h = t.color->height();
+  // Cleared depth starts from any layout; kept depth is where the draw
+  // before left it.
   if (t.depth)
-    t.depth->transition(vk, cmd, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+    t.depth->transition(vk, cmd, t.load ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
+                        VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
                         VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                         VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
                         VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
@@ -294,15 +282,15 @@ void RenderPipelines::recordRendering(VkCommandBuffer cmd, Primitive primitive, 
   color.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
   color.imageView = t.color->attachmentView();
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.loadOp = t.load ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
   color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   for (int i = 0; i < 4; ++i) color.clearValue.color.float32[i] = t.clear[size_t(i)];
   VkRenderingAttachmentInfo depth{};
   depth.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
   depth.imageView = t.depth ? t.depth->view() : VK_NULL_HANDLE;
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  depth.loadOp = t.load ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;  // a later draw onto the target keeps it
   depth.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo rendering{};
   rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
@@ -311,6 +299,7 @@ void RenderPipelines::recordRendering(VkCommandBuffer cmd, Primitive primitive, 
   rendering.colorAttachmentCount = 1;
   rendering.pColorAttachments = &color;
   rendering.pDepthAttachment = t.depth ? &depth : nullptr;
+  rendering.pStencilAttachment = t.depth ? &depth : nullptr;
   vk.vkCmdBeginRendering(cmd, &rendering);
 
   vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe);
@@ -344,14 +333,14 @@ void RenderPipelines::recordRendering(VkCommandBuffer cmd, Primitive primitive, 
   vk.vkCmdEndRendering(cmd);
 }
 
-void RenderPipelines::record(VkCommandBuffer cmd, Primitive primitive, const DrawTargets& t,
+void RenderPipelines::record(VkCommandBuffer cmd, Primitive primitive, const RenderState& state, const DrawTargets& t,
                              const std::vector<VkBuffer>& vertexBuffers, VkBuffer indices, uint32_t count) {
   const vk::Api& vk = device_.api();
   const uint32_t w = t.color->width(), h = t.color->height();
   t.color->transition(vk, cmd, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                       VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT,
                       VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
-  recordRendering(cmd, primitive, t, vertexBuffers, indices, count);
+  recordRendering(cmd, primitive, state, t, vertexBuffers, indices, count);
 
   t.color->transition(vk, cmd, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                       VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,

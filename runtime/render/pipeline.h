@@ -1,10 +1,11 @@
-// The graphics pipelines of a render pair (one per primitive topology, made
-// when first drawn), their layout and descriptor sets, and the commands of
-// one draw into offscreen targets.
+// The graphics pipelines of a render pair (one per primitive topology and
+// render state, made when first drawn), their layout and descriptor sets,
+// and the commands of one draw into offscreen targets.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -47,20 +48,31 @@ struct PipelineDesc {
   // module does not declare (the optimizer removed it) is left out.
   std::vector<AttributeDesc> attributes;
   VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
-  bool depthTest = true;
-  Blend blend = Blend::None;
+  bool depthTest = true;  // a depth/stencil attachment (kDepthStencilFormat)
   bool flipY = true;  // negative-height viewport: clip y = +1 at the top row
   // The fragment module reads the target's height from a 4-byte push
   // constant (openGLWindowY): the layout has the range, each draw pushes it.
   bool fragmentPushesHeight = false;
 };
 
+// The depth/stencil attachment's format: 32-bit float depth as before
+// stencil came, and 8 stencil bits.
+constexpr VkFormat kDepthStencilFormat = VK_FORMAT_D32_SFLOAT_S8_UINT;
+
 struct DrawTargets {
   const GpuImage* color = nullptr;
-  const GpuImage* depth = nullptr;  // null without a depth test
+  const GpuImage* depth = nullptr;  // null without a depth test; kDepthStencilFormat
   VkBuffer readback = VK_NULL_HANDLE;
   std::array<float, 4> clear{};
+  // Keep what the targets hold (colour in COLOR_ATTACHMENT_OPTIMAL, depth in
+  // DEPTH_STENCIL_ATTACHMENT_OPTIMAL from an earlier draw) instead of
+  // clearing them to `clear`, depth 1 and stencil 0.
+  bool load = false;
 };
+
+// The state as drawn: `state` with RenderOptions::blend's preset over its
+// blending where that is not None.
+RenderState drawnState(const RenderState& state, Blend blend);
 
 class RenderPipelines {
  public:
@@ -74,15 +86,15 @@ class RenderPipelines {
 
   // Records: targets to attachment layouts, clear, draw (indexed when
   // `indices` is set), colour to the readback buffer, visible to the host.
-  void record(VkCommandBuffer cmd, Primitive primitive, const DrawTargets& targets,
+  void record(VkCommandBuffer cmd, Primitive primitive, const RenderState& state, const DrawTargets& targets,
               const std::vector<VkBuffer>& vertexBuffers, VkBuffer indices, uint32_t count);
   // Records only the rendering: the colour target's first level must be in
   // COLOR_ATTACHMENT_OPTIMAL and stays there; `targets.readback` is unused.
-  void recordRendering(VkCommandBuffer cmd, Primitive primitive, const DrawTargets& targets,
+  void recordRendering(VkCommandBuffer cmd, Primitive primitive, const RenderState& state, const DrawTargets& targets,
                        const std::vector<VkBuffer>& vertexBuffers, VkBuffer indices, uint32_t count);
 
  private:
-  VkPipeline pipeline(Primitive primitive);
+  VkPipeline pipeline(Primitive primitive, const RenderState& state);
   void destroy() noexcept;
 
   vk::VulkanDevice& device_;
@@ -94,7 +106,7 @@ class RenderPipelines {
   std::vector<VkDescriptorSet> sets_;
   VkShaderModule vertexModule_ = VK_NULL_HANDLE, fragmentModule_ = VK_NULL_HANDLE, geometryModule_ = VK_NULL_HANDLE;
   VkShaderModule tessControlModule_ = VK_NULL_HANDLE, tessEvalModule_ = VK_NULL_HANDLE;
-  std::array<VkPipeline, 6> pipelines_{};  // by Primitive
+  std::map<std::pair<Primitive, RenderState>, VkPipeline> pipelines_;
   std::set<uint32_t> vertexInputs_;  // locations the vertex module declares as inputs
 };
 

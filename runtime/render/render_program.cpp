@@ -154,6 +154,9 @@ class VulkanRenderProgram final : public RenderProgram {
   Image draw(Primitive primitive, uint32_t count, uint32_t width, uint32_t height,
              std::array<float, 4> clear) override;
   void drawInto(RenderTarget& target, Primitive primitive, uint32_t count, std::array<float, 4> clear) override;
+  void drawOnto(RenderTarget& target, Primitive primitive, uint32_t count) override;
+  void setRenderState(const RenderState& state) override { state_ = state; }
+  const RenderState& renderState() const override { return state_; }
   std::shared_ptr<Device> device() const override { return device_; }
 
  private:
@@ -163,6 +166,8 @@ class VulkanRenderProgram final : public RenderProgram {
   void resizeTargets(uint32_t width, uint32_t height);
   void resizeDepth(uint32_t width, uint32_t height);
   void uploadUniforms();
+  // The draws into (`keep` false: cleared to `clear`) and onto a target.
+  void drawOn(RenderTarget& target, Primitive primitive, uint32_t count, std::array<float, 4> clear, bool keep);
   // Binds every sampler named `path` in either program; `texture` keeps
   // the image alive. Throws naming the samplers when none is.
   void bindSampler(std::string_view path, const std::shared_ptr<const void>& texture, VkImageView view,
@@ -173,6 +178,7 @@ class VulkanRenderProgram final : public RenderProgram {
   render::RenderApi api_;
   render::SamplerCache samplers_{*device_, api_};
   RenderOptions options_;
+  RenderState state_;
   std::vector<StageState> stages_;  // by descriptor set: vertex, fragment, then geometry, tess control, tess eval
   std::vector<InputSlot> slots_;
   vk::Buffer indexBuffer_;
@@ -185,7 +191,7 @@ class VulkanRenderProgram final : public RenderProgram {
 
 VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> device, RenderStages st,
                                          RenderOptions options)
-    : device_(std::move(device)), api_(*device_), options_(std::move(options)) {
+    : device_(std::move(device)), api_(*device_), options_(std::move(options)), state_(options_.state) {
   device_->checkValidation("a previous call");
   const bool hasGeometry = !st.geometry.spirv.empty();
   const bool hasTess = !st.tessControl.spirv.empty() || !st.tessEval.spirv.empty();
@@ -277,7 +283,6 @@ VulkanRenderProgram::VulkanRenderProgram(std::shared_ptr<vk::VulkanDevice> devic
   desc.lowerLeftDomain = options_.convention == ClipConvention::OpenGL;
   desc.colorFormat = render::vulkanFormat(options_.color);
   desc.depthTest = options_.depthTest;
-  desc.blend = options_.blend;
   desc.flipY = options_.convention == ClipConvention::OpenGL;
   desc.fragmentPushesHeight = pushesHeight;
   for (uint32_t s = 0; s < stages_.size(); ++s) {
@@ -521,8 +526,9 @@ void VulkanRenderProgram::checkReady(Primitive primitive, uint32_t count) const 
 
 void VulkanRenderProgram::resizeDepth(uint32_t width, uint32_t height) {
   if (!options_.depthTest || (depth_ && depth_.width() == width && depth_.height() == height)) return;
-  depth_ = render::GpuImage(*device_, api_, VK_FORMAT_D32_SFLOAT, width, height,
-                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+  depth_ = render::GpuImage(*device_, api_, render::kDepthStencilFormat, width, height,
+                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                            VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
 }
 
 void VulkanRenderProgram::resizeTargets(uint32_t width, uint32_t height) {
@@ -548,6 +554,15 @@ void VulkanRenderProgram::uploadUniforms() {
 
 void VulkanRenderProgram::drawInto(RenderTarget& target, Primitive primitive, uint32_t count,
                                    std::array<float, 4> clear) {
+  drawOn(target, primitive, count, clear, false);
+}
+
+void VulkanRenderProgram::drawOnto(RenderTarget& target, Primitive primitive, uint32_t count) {
+  drawOn(target, primitive, count, {}, true);
+}
+
+void VulkanRenderProgram::drawOn(RenderTarget& target, Primitive primitive, uint32_t count,
+                                 std::array<float, 4> clear, bool keep) {
   device_->checkValidation("a previous call");
   auto* vkTarget = dynamic_cast<render::VulkanRenderTarget*>(&target);
   if (!vkTarget || &vkTarget->device() != device_.get())
@@ -559,14 +574,15 @@ void VulkanRenderProgram::drawInto(RenderTarget& target, Primitive primitive, ui
       if (bound.get() == static_cast<const void*>(&target))
         throw Error("drawInto: the program samples the target it would draw into");
   checkReady(primitive, count);
-  resizeDepth(target.width(), target.height());
   uploadUniforms();
   std::vector<VkBuffer> vertexBuffers;
   for (const InputSlot& s : slots_) vertexBuffers.push_back(s.buffer.handle());
-  render::DrawTargets targets{&vkTarget->image(), options_.depthTest ? &depth_ : nullptr, VK_NULL_HANDLE, clear};
+  const render::GpuImage* depth = options_.depthTest ? &vkTarget->depthStencil() : nullptr;
+  render::DrawTargets targets{&vkTarget->image(), depth, VK_NULL_HANDLE, clear, keep};
+  const RenderState drawn = render::drawnState(state_, options_.blend);
   device_->submitAndWait([&](VkCommandBuffer cmd) {
-    vkTarget->beginDraw(cmd);
-    pipelines_->recordRendering(cmd, primitive, targets, vertexBuffers,
+    vkTarget->beginDraw(cmd, keep);
+    pipelines_->recordRendering(cmd, primitive, drawn, targets, vertexBuffers,
                                 indexCount_ ? indexBuffer_.handle() : VK_NULL_HANDLE, count);
     vkTarget->endDraw(cmd);
   });
@@ -583,8 +599,8 @@ Image VulkanRenderProgram::draw(Primitive primitive, uint32_t count, uint32_t wi
   for (const InputSlot& s : slots_) vertexBuffers.push_back(s.buffer.handle());
   render::DrawTargets targets{&color_, options_.depthTest ? &depth_ : nullptr, readback_.handle(), clear};
   device_->submitAndWait([&](VkCommandBuffer cmd) {
-    pipelines_->record(cmd, primitive, targets, vertexBuffers, indexCount_ ? indexBuffer_.handle() : VK_NULL_HANDLE,
-                       count);
+    pipelines_->record(cmd, primitive, render::drawnState(state_, options_.blend), targets, vertexBuffers,
+                       indexCount_ ? indexBuffer_.handle() : VK_NULL_HANDLE, count);
   });
   device_->checkValidation("drawing");
 

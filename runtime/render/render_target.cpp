@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "program/compute_program.h"
+#include "render/pipeline.h"
 
 namespace cgvk::render {
 namespace {
@@ -81,10 +82,11 @@ Image VulkanRenderTarget::read() const {
   return out;
 }
 
-void VulkanRenderTarget::beginDraw(VkCommandBuffer cmd) const {
-  // The old contents are cleared, so the layout they were in does not matter;
-  // earlier reads (any stage) must finish first.
-  image_.transitionLevels(device_->api(), cmd, 0, 1, VK_IMAGE_LAYOUT_UNDEFINED,
+void VulkanRenderTarget::beginDraw(VkCommandBuffer cmd, bool keep) const {
+  // Contents that are cleared may start from any layout; earlier reads (any
+  // stage) must finish first.
+  image_.transitionLevels(device_->api(), cmd, 0, 1,
+                          keep ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED,
                           VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0,
                           VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
                           VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
@@ -92,6 +94,27 @@ void VulkanRenderTarget::beginDraw(VkCommandBuffer cmd) const {
     image_.transitionLevels(device_->api(), cmd, 1, image_.levels() - 1, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0,
                             VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+}
+
+const GpuImage& VulkanRenderTarget::depthStencil() const {
+  if (depth_) return depth_;
+  depth_ = GpuImage(*device_, api_, kDepthStencilFormat, width(), height(),
+                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                    VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
+  const vk::Api& vk = device_->api();
+  device_->submitAndWait([&](VkCommandBuffer cmd) {
+    depth_.transition(vk, cmd, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                      VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+    VkClearDepthStencilValue cleared{1.0f, 0};
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, 0, 1, 0, 1};
+    api_.vkCmdClearDepthStencilImage(cmd, depth_.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &cleared, 1, &range);
+    depth_.transition(vk, cmd, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                      VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+                      VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+  });
+  device_->checkValidation("clearing a depth/stencil image");
+  return depth_;
 }
 
 void VulkanRenderTarget::endDraw(VkCommandBuffer cmd) const {

@@ -26,16 +26,23 @@ class VulkanRenderTarget final : public RenderTarget {
   vk::VulkanDevice& device() const { return *device_; }
   // Fills the first level with `image` (the levels below regenerated).
   void upload(const Image& image) const;
-  // Around a draw: the first level from sampled to attachment, and back
-  // to sampled with the other levels regenerated.
-  void beginDraw(VkCommandBuffer cmd) const;
+  // Around a draw: the first level from sampled to attachment (its texels
+  // kept where `keep`), and back to sampled with the other levels
+  // regenerated.
+  void beginDraw(VkCommandBuffer cmd, bool keep = false) const;
   void endDraw(VkCommandBuffer cmd) const;
+  // The depth/stencil image of the draws on this target
+  // (kDepthStencilFormat), made at the first draw that asks, cleared to
+  // depth 1 and stencil 0, and left in DEPTH_STENCIL_ATTACHMENT_OPTIMAL
+  // between draws.
+  const GpuImage& depthStencil() const;
 
  private:
   std::shared_ptr<vk::VulkanDevice> device_;
   RenderApi api_;
   ColorFormat format_;
   GpuImage image_;
+  mutable GpuImage depth_;
 };
 
 }  // namespace cgvk::render

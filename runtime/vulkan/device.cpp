@@ -216,6 +216,8 @@ void VulkanDevice::choosePhysicalDevice() {
   int64_ = features.features.shaderInt64 == VK_TRUE;
   geometry_ = features.features.geometryShader == VK_TRUE;
   tessellation_ = features.features.tessellationShader == VK_TRUE;
+  fillModeNonSolid_ = features.features.fillModeNonSolid == VK_TRUE;
+  wideLines_ = features.features.wideLines == VK_TRUE;
 
   uint32_t familyCount = 0;
   api_.vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
@@ -259,6 +261,8 @@ void VulkanDevice::createDevice() {
   features.features.shaderInt64 = int64_ ? VK_TRUE : VK_FALSE;
   features.features.geometryShader = geometry_ ? VK_TRUE : VK_FALSE;
   features.features.tessellationShader = tessellation_ ? VK_TRUE : VK_FALSE;
+  features.features.fillModeNonSolid = fillModeNonSolid_ ? VK_TRUE : VK_FALSE;
+  features.features.wideLines = wideLines_ ? VK_TRUE : VK_FALSE;
 
   const char* extensions[] = {VK_EXT_TRANSFORM_FEEDBACK_EXTENSION_NAME};
   VkDeviceCreateInfo info{};

@@ -47,6 +47,10 @@ class VulkanDevice final : public Device {
   bool geometryShader() const { return geometry_; }
   // The tessellationShader feature (enabled where the device has it).
   bool tessellationShader() const { return tessellation_; }
+  // fillModeNonSolid (line and point polygon modes) and wideLines (line
+  // widths other than 1), enabled where the device has them.
+  bool fillModeNonSolid() const { return fillModeNonSolid_; }
+  bool wideLines() const { return wideLines_; }
   // What buffers of `format` may be used for (vkGetPhysicalDeviceFormatProperties).
   VkFormatFeatureFlags bufferFeatures(VkFormat format) const;
 
@@ -102,6 +106,8 @@ class VulkanDevice final : public Device {
   bool int64_ = false;
   bool geometry_ = false;
   bool tessellation_ = false;
+  bool fillModeNonSolid_ = false;
+  bool wideLines_ = false;
   bool stageReadback_ = false;
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;

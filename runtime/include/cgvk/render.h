@@ -115,6 +115,64 @@ class RenderTarget {
 enum class ClipConvention : uint8_t { OpenGL, Vulkan };
 enum class Blend : uint8_t { None, Alpha, Additive };
 
+// The fixed-function state of a draw, in OpenGL's terms (a CgFX pass's
+// render state, docs/effects.md): each field becomes the Vulkan pipeline
+// field named beside it, and every distinct state gets a pipeline of its
+// own. The enumerators follow Vulkan's orders (VkCompareOp, VkBlendFactor,
+// VkBlendOp, VkStencilOp).
+enum class CompareOp : uint8_t { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
+enum class BlendFactor : uint8_t {
+  Zero, One, SrcColor, OneMinusSrcColor, DstColor, OneMinusDstColor, SrcAlpha, OneMinusSrcAlpha, DstAlpha,
+  OneMinusDstAlpha, ConstantColor, OneMinusConstantColor, ConstantAlpha, OneMinusConstantAlpha, SrcAlphaSaturate
+};
+enum class BlendOp : uint8_t { Add, Subtract, ReverseSubtract, Min, Max };
+enum class StencilOp : uint8_t { Keep, Zero, Replace, IncrementClamp, DecrementClamp, Invert, IncrementWrap, DecrementWrap };
+// Faces as the picture shows them: with ClipConvention::OpenGL the winding
+// is OpenGL's, so CullMode::Back culls what glCullFace(GL_BACK) culls.
+enum class CullMode : uint8_t { None, Front, Back, FrontAndBack };
+enum class FrontFace : uint8_t { CounterClockwise, Clockwise };
+// Line and Point need the device's fillModeNonSolid feature.
+enum class PolygonMode : uint8_t { Fill, Line, Point };
+struct StencilFace {                      // VkStencilOpState
+  CompareOp compare = CompareOp::Always;  // compareOp
+  StencilOp fail = StencilOp::Keep, depthFail = StencilOp::Keep, pass = StencilOp::Keep;
+  uint32_t reference = 0, compareMask = 0xFF, writeMask = 0xFF;
+  auto operator<=>(const StencilFace&) const = default;
+};
+struct RenderState {
+  // VkPipelineDepthStencilStateCreateInfo; a target without depth
+  // (RenderOptions::depthTest false) leaves depth and stencil off whatever
+  // these say. The stencil values are 8 bits.
+  bool depthTest = true;                    // depthTestEnable
+  CompareOp depthCompare = CompareOp::Less;  // depthCompareOp
+  bool depthWrite = true;                   // depthWriteEnable
+  bool stencilTest = false;                 // stencilTestEnable
+  StencilFace front, back;                  // front, back
+  // VkPipelineColorBlendAttachmentState and blendConstants.
+  bool blend = false;
+  BlendFactor srcColor = BlendFactor::One, dstColor = BlendFactor::Zero;
+  BlendFactor srcAlpha = BlendFactor::One, dstAlpha = BlendFactor::Zero;
+  BlendOp colorOp = BlendOp::Add, alphaOp = BlendOp::Add;
+  std::array<float, 4> blendConstant{0, 0, 0, 0};
+  std::array<bool, 4> colorWrite{true, true, true, true};  // colorWriteMask: R, G, B, A
+  // VkPipelineRasterizationStateCreateInfo. A width other than 1 needs the
+  // device's wideLines feature.
+  CullMode cull = CullMode::None;
+  FrontFace frontFace = FrontFace::CounterClockwise;
+  PolygonMode polygon = PolygonMode::Fill;
+  float lineWidth = 1.0f;
+  bool depthBias = false;                  // depthBiasEnable, as glPolygonOffset(slope, constant)
+  float depthBiasSlope = 0, depthBiasConstant = 0;
+  // OpenGL's initial state: what glEnable/glDepthFunc/... give before any
+  // call (depth test off), the state a CgFX pass starts from.
+  static RenderState openGL() {
+    RenderState s;
+    s.depthTest = false;
+    return s;
+  }
+  auto operator<=>(const RenderState&) const = default;
+};
+
 struct RenderOptions {
   CompileOptions vertex;    // entry and stage are set by fromFiles/fromSource
   CompileOptions fragment;
@@ -124,6 +182,10 @@ struct RenderOptions {
   Blend blend = Blend::None;
   CompileOptions geometry;  // a triple's geometry program (last, to keep the members' order above)
   CompileOptions tessControl, tessEval;  // the tessellation programs of RenderFiles
+  // The state draws start with (RenderProgram::setRenderState changes it).
+  // The default is the one above: depth test LESS, no blending. A `blend`
+  // other than None replaces its blending (and turns depth writes off).
+  RenderState state;
 };
 
 // The programs of a render set: a vertex and a fragment program, and
@@ -250,6 +312,15 @@ class RenderProgram {
   // sample it.
   virtual void drawInto(RenderTarget& target, Primitive primitive, uint32_t count,
                         std::array<float, 4> clear = {0, 0, 0, 0}) = 0;
+  // Draws onto what `target` holds: its colour, and the depth and stencil
+  // values of the draws into and onto it since its last drawInto (a target
+  // keeps one depth/stencil image for all programs that draw on it), so
+  // the passes of a multi-pass effect accumulate. A target never drawn
+  // into has depth 1 and stencil 0.
+  virtual void drawOnto(RenderTarget& target, Primitive primitive, uint32_t count) = 0;
+  // The render state of the draws from now on.
+  virtual void setRenderState(const RenderState& state) = 0;
+  virtual const RenderState& renderState() const = 0;
 
   virtual std::shared_ptr<Device> device() const = 0;
 };
