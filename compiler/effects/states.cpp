@@ -10,8 +10,8 @@ namespace {
 
 namespace sets {
 #define ENUMS(set, spellings) constexpr const char* set = spellings;
-#define STATE(name, kind, min, max, indexed, set)
-#define SAMPLER_STATE(name, kind, min, max, indexed, set)
+#define STATE(name, kind, min, max, indexed, set, vulkan, how, accepted)
+#define SAMPLER_STATE(name, kind, min, max, indexed, set, vulkan, how, accepted)
 #define PROGRAM_STATE(name, domain)
 #include "effect_states.def"
 #undef ENUMS
@@ -22,12 +22,14 @@ constexpr const char* None = "";
 }  // namespace sets
 
 using K = StateInfo::Kind;
+using V = StateInfo::Vulkan;
 
 constexpr StateInfo kPassStates[] = {
 #define ENUMS(set, spellings)
-#define STATE(name, kind, min, max, indexed, set) {name, K::kind, min, max, indexed, sets::set, Domain::Vertex},
-#define SAMPLER_STATE(name, kind, min, max, indexed, set)
-#define PROGRAM_STATE(name, domain) {name, K::Program, 1, 1, false, "", Domain::domain},
+#define STATE(name, kind, min, max, indexed, set, vulkan, how, accepted) \
+  {name, K::kind, min, max, indexed, sets::set, Domain::Vertex, V::vulkan, how, accepted},
+#define SAMPLER_STATE(name, kind, min, max, indexed, set, vulkan, how, accepted)
+#define PROGRAM_STATE(name, domain) {name, K::Program, 1, 1, false, "", Domain::domain, V::Program, "", ""},
 #include "effect_states.def"
 #undef ENUMS
 #undef STATE
@@ -37,8 +39,9 @@ constexpr StateInfo kPassStates[] = {
 
 constexpr StateInfo kSamplerStates[] = {
 #define ENUMS(set, spellings)
-#define STATE(name, kind, min, max, indexed, set)
-#define SAMPLER_STATE(name, kind, min, max, indexed, set) {name, K::kind, min, max, indexed, sets::set, Domain::Vertex},
+#define STATE(name, kind, min, max, indexed, set, vulkan, how, accepted)
+#define SAMPLER_STATE(name, kind, min, max, indexed, set, vulkan, how, accepted) \
+  {name, K::kind, min, max, indexed, sets::set, Domain::Vertex, V::vulkan, how, accepted},
 #define PROGRAM_STATE(name, domain)
 #include "effect_states.def"
 #undef ENUMS

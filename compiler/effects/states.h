@@ -11,12 +11,17 @@ namespace cgvk::effects {
 
 struct StateInfo {
   enum class Kind : uint8_t { Bool, Int, Float, Sampler, Texture, Program };
+  // What a Vulkan runtime does with it (the table's Vulkan column).
+  enum class Vulkan : uint8_t { Mapped, Sampler, Binding, Ignored, Refused, Program };
   const char* name;
   Kind kind;
   uint8_t minValues, maxValues;
   bool indexed;
   const char* enumerants;  // space-separated spellings, or "" (numbers and bools only)
   Domain domain;           // Program states
+  Vulkan vulkan;
+  const char* how;       // the pipeline or sampler field, or why it is ignored or refused
+  const char* accepted;  // Refused: the one value that passes ("false"), or ""
 };
 
 // The state called `name` (without regard to case) a pass (samplerState

@@ -1,7 +1,8 @@
 // Cg/cgVK.h: drawing a vertex+fragment pair (or a combined program's
 // vertex, tessellation, geometry and fragment domains) into the context's
 // framebuffer and reading its pixels, over cgvk::RenderProgram
-// (runtime/render).
+// (runtime/render); and drawing with an effect pass's programs and render
+// state (cgVKDrawPass).
 //
 // A vertex program keeps one RenderProgram per geometry and fragment
 // program it was drawn with (DrawPair), made at the first draw; later draws
@@ -318,10 +319,35 @@ bool primitiveFits(const DrawStages& s, Primitive primitive, CGenum cg, int coun
   return true;
 }
 
-void draw(CGprogram vertex, CGprogram fragment, int count, const unsigned int* indices, bool indexed,
-          CGenum primitive) {
-  DrawStages stages;
-  if (!drawStages(vertex, fragment, &stages)) return;
+// Draws the picture of `render` into the context's framebuffer: into a
+// fresh one (auto-clear), or onto the target that holds the last picture.
+void drawPicture(Context& ctx, RenderProgram& render, Primitive primitive, uint32_t count, bool hadPicture) {
+  const uint32_t w = uint32_t(ctx.width), h = uint32_t(ctx.height);
+  if (ctx.autoClear) {
+    ctx.picture = render.draw(primitive, count, w, h, ctx.clear);
+    ctx.targetHolds = false;
+    return;
+  }
+  const ColorFormat format = ctx.format == CG_VK_RGBA32F ? ColorFormat::RGBA32F : ColorFormat::RGBA8;
+  if (!ctx.targetHolds) {
+    // The picture so far (an auto-cleared draw's, or cgVKClear's colour) is
+    // what the draw goes onto; without one the target is cleared.
+    if (hadPicture && ctx.picture.width() == w && ctx.picture.height() == h) {
+      ctx.target = RenderTarget::fromImage(render.device(), ctx.picture, format);
+      render.drawOnto(*ctx.target, primitive, count);
+    } else {
+      ctx.target = RenderTarget::create(render.device(), w, h, format);
+      render.drawInto(*ctx.target, primitive, count, ctx.clear);
+    }
+  } else {
+    render.drawOnto(*ctx.target, primitive, count);
+  }
+  ctx.targetHolds = true;
+  ctx.picture = ctx.target->read();
+}
+
+void drawWith(DrawStages& stages, int count, const unsigned int* indices, bool indexed, CGenum primitive,
+              const RenderState& state) {
   Program* v = stages.vertex;
   Context* ctx = v->context;
   const PrimitiveEntry* prim = nullptr;
@@ -359,6 +385,7 @@ void draw(CGprogram vertex, CGprogram fragment, int count, const unsigned int* i
         return;
       }
   const uint32_t vertices = indexed ? *std::max_element(indices, indices + count) + 1u : uint32_t(count);
+  const bool hadPicture = ctx->havePicture;
   ctx->havePicture = false;
   guarded(ctx, [&] {
     DrawPair& pair = pairFor(stages);
@@ -376,9 +403,55 @@ void draw(CGprogram vertex, CGprogram fragment, int count, const unsigned int* i
       sendBuffers(*p, p->reflection().stage, render, *uploaded);
     }
     sendInputs(*v, render, pair.vertex, vertices);
-    ctx->picture = render.draw(prim->primitive, uint32_t(count), uint32_t(ctx->width), uint32_t(ctx->height), ctx->clear);
+    render.setRenderState(state);
+    drawPicture(*ctx, render, prim->primitive, uint32_t(count), hadPicture);
     ctx->havePicture = true;
   });
+}
+
+void draw(CGprogram vertex, CGprogram fragment, int count, const unsigned int* indices, bool indexed,
+          CGenum primitive) {
+  DrawStages stages;
+  if (drawStages(vertex, fragment, &stages)) drawWith(stages, count, indices, indexed, primitive, RenderState{});
+}
+
+// The programs of a pass (cgGetPassProgram's), each compiled, or false
+// with the error recorded.
+bool passStages(Pass& pass, DrawStages* s) {
+  Effect& e = *pass.technique->effect;
+  Context* ctx = e.context;
+  if (ctx->currentPass != &pass) {
+    setError(CG_INVALID_PARAMETER_ERROR, "the pass is not the current one: call cgSetPassState first", ctx);
+    return false;
+  }
+  const std::pair<effects::Domain, Program**> domains[] = {{effects::Domain::Vertex, &s->vertex},
+                                                           {effects::Domain::Geometry, &s->geometry},
+                                                           {effects::Domain::Fragment, &s->fragment}};
+  for (const auto& [domain, slot] : domains) {
+    const int k = passStatement(pass, domain);
+    if (k < 0) continue;
+    Program* p = effectProgram(e, size_t(k));
+    if (!p || !ensureCompiled(*p)) {
+      setError(CG_INVALID_PROGRAM_HANDLE_ERROR,
+               std::string("the pass's ") + effects::domainName(domain) + " program does not compile", ctx);
+      return false;
+    }
+    *slot = p;
+  }
+  if (!s->vertex || !s->fragment) {
+    setError(CG_INVALID_PROGRAM_HANDLE_ERROR,
+             std::string("the pass has no ") + (s->vertex ? "fragment" : "vertex") + " program to draw with", ctx);
+    return false;
+  }
+  return true;
+}
+
+void drawPass(CGpass handle, int count, const unsigned int* indices, bool indexed, CGenum primitive) {
+  Pass* pass = findPass(handle);
+  if (!pass) return;
+  DrawStages stages;
+  if (passStages(*pass, &stages))
+    drawWith(stages, count, indices, indexed, primitive, pass->technique->effect->context->passState);
 }
 
 // The context behind `context` with a picture to read into `data`, or nullptr.
@@ -411,6 +484,7 @@ void cgVKSetFramebufferSize(CGcontext context, int width, int height) {
   c->width = width;
   c->height = height;
   c->havePicture = false;
+  c->targetHolds = false;
 }
 
 void cgVKGetFramebufferSize(CGcontext context, int* width, int* height) {
@@ -430,6 +504,32 @@ void cgVKSetFramebufferFormat(CGcontext context, CGVKenum format) {
   }
   c->format = format;
   c->havePicture = false;
+  c->targetHolds = false;
+}
+
+void cgVKSetAutoClear(CGcontext context, CGbool autoClear) {
+  Guard g(apiMutex());
+  if (Context* c = findContext(context)) c->autoClear = autoClear != CG_FALSE;
+}
+
+CGbool cgVKGetAutoClear(CGcontext context) {
+  Guard g(apiMutex());
+  Context* c = findContext(context);
+  return c && c->autoClear ? CG_TRUE : CG_FALSE;
+}
+
+void cgVKClear(CGcontext context) {
+  Guard g(apiMutex());
+  Context* c = findContext(context);
+  if (!c) return;
+  if (c->width == 0) {
+    setError(CG_INVALID_PARAMETER_ERROR, "the context has no framebuffer: call cgVKSetFramebufferSize", c);
+    return;
+  }
+  // The next draw onto the picture starts from this colour, depth 1 and stencil 0.
+  c->picture = Image(uint32_t(c->width), uint32_t(c->height), c->clear);
+  c->havePicture = true;
+  c->targetHolds = false;
 }
 
 void cgVKSetClearColor(CGcontext context, float red, float green, float blue, float alpha) {
@@ -495,6 +595,16 @@ void cgVKDrawProgramsIndexed(CGprogram vertex, CGprogram fragment, int indexCoun
                              CGenum primitive) {
   Guard g(apiMutex());
   draw(vertex, fragment, indexCount, indices, true, primitive);
+}
+
+void cgVKDrawPass(CGpass pass, int vertexCount, CGenum primitive) {
+  Guard g(apiMutex());
+  drawPass(pass, vertexCount, nullptr, false, primitive);
+}
+
+void cgVKDrawPassIndexed(CGpass pass, int indexCount, const unsigned int* indices, CGenum primitive) {
+  Guard g(apiMutex());
+  drawPass(pass, indexCount, indices, true, primitive);
 }
 
 void cgVKReadPixels(CGcontext context, float* rgba) {

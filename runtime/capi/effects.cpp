@@ -114,15 +114,14 @@ Program* effectProgram(Effect& e, size_t k) {
   return raw;
 }
 
-namespace {
-
-// The compile statement a pass assigns to `domain`, or -1.
 int passStatement(const Pass& pass, effects::Domain domain) {
   const effects::Effect& fx = pass.technique->effect->read.effect;
   for (const effects::StateAssignment& s : pass.pass().states)
     if (s.program >= 0 && fx.programs[static_cast<size_t>(s.program)].domain == domain) return s.program;
   return -1;
 }
+
+namespace {
 
 template <class T>
 T* nextOf(const std::vector<std::unique_ptr<T>>& list, const T* current) {
@@ -142,6 +141,10 @@ bool readFile(const char* name, std::string* text) {
 }  // namespace
 
 void destroyEffect(Effect* e) {
+  if (e->context->currentPass && e->context->currentPass->technique->effect == e) {
+    e->context->currentPass = nullptr;
+    e->context->passState = e->context->passBase;
+  }
   for (Program* p : e->programs)
     if (p) destroyProgram(p);
   for (const auto& t : e->techniques) {
@@ -265,6 +268,16 @@ CGbool cgValidateTechnique(CGtechnique tech) {
       Program* p = effectProgram(*t->effect, static_cast<size_t>(s.program));
       ok = ok && p && p->compiled;
     }
+  // States Vulkan cannot express: every one named in the listing.
+  std::string refused;
+  for (const auto& pass : t->passes)
+    for (const std::string& line : refusedStates(*pass)) refused += line + "\n";
+  if (!refused.empty()) {
+    Context* ctx = t->effect->context;
+    ctx->lastListing = (ok ? std::string() : ctx->lastListing) + refused;
+    ctx->haveListing = true;
+    ok = false;
+  }
   t->validated = ok;
   return ok ? CG_TRUE : CG_FALSE;
 }

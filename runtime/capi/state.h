@@ -259,6 +259,17 @@ struct Context {
   std::array<float, 4> clear = {0, 0, 0, 0};
   Image picture;
   bool havePicture = false;
+  // cgVKSetAutoClear(CG_FALSE): draws go onto `target`, which holds the
+  // picture (with its depth and stencil) while `targetHolds`.
+  bool autoClear = true;
+  std::shared_ptr<RenderTarget> target;
+  bool targetHolds = false;
+
+  // The pass cgSetPassState made current, and the state it evaluated over
+  // `passBase` (OpenGL's initial state, with cgVKSetPassDepthTest's depth test).
+  Pass* currentPass = nullptr;
+  RenderState passBase = RenderState::openGL();
+  RenderState passState = RenderState::openGL();
 };
 
 // The one lock every API function holds for its whole call. Recursive, so an
@@ -334,6 +345,19 @@ void dropAnnotations(Effect& effect);
 void buildStateAssignments(Effect& effect);
 void dropStateAssignments(Effect& effect);
 void dropStates(Context& context);
+// A state assignment's value with the effect parameters' current values
+// (its value at read time where it no longer evaluates), and the spelling
+// of an enumerant OpenGL gives `number` (nullptr for none)
+// (state_assignments.cpp).
+effects::Value currentStateValue(StateAssignment& assignment);
+const char* glEnumerantName(double number);
+// Pass state (pass_state.cpp): the render state a pass's assignments give
+// now, over `base`; false with `why` set where one cannot be expressed. The states of a pass that Vulkan cannot express, as listing
+// lines ("file(line): pass p0: FogEnable: fixed-function fog: ...").
+bool passRenderState(Pass& pass, const RenderState& base, RenderState* state, std::string* why);
+std::vector<std::string> refusedStates(Pass& pass);
+// The compile statement a pass assigns to `domain`, or -1 (effects.cpp).
+int passStatement(const Pass& pass, effects::Domain domain);
 // The program of compile statement `index` of the effect, made and compiled
 // at its first use; nullptr, with the error recorded, where cgvk cannot make
 // one (effects.cpp).

@@ -103,6 +103,18 @@ constexpr GlEnumerant kGlEnumerants[] = {
     {"Line", 0x1B01}, {"Fill", 0x1B02},
 };
 
+}  // namespace
+
+effects::Value currentStateValue(StateAssignment& s) { return currentValue(s); }
+
+const char* glEnumerantName(double number) {
+  for (const GlEnumerant& g : kGlEnumerants)
+    if (g.value == number) return g.name.data();
+  return nullptr;
+}
+
+namespace {
+
 double numberOf(const effects::Scalar& s) {
   if (s.enumerant.empty()) return s.number;
   for (const GlEnumerant& g : kGlEnumerants)
@@ -187,10 +199,19 @@ CGtype stateType(const State& s) {
 
 // What Vulkan's sampling (one filter, one wrap mode for every axis) takes
 // of a sampler's states: MinFilter's filter and mipmaps, MipFilter's
-// mipmaps, and the wrap of WrapS or AddressU. Enumerants are the table's
-// canonical spellings.
+// mipmaps, the wrap of WrapS or AddressU, and BorderColor where it is one
+// of Vulkan's fixed borders. Enumerants are the table's canonical spellings.
 void applySamplerState(const effects::StateInfo& info, const effects::Value& v, Sampling* s) {
   if (v.scalars.empty()) return;
+  if (std::string_view(info.name) == "BorderColor") {
+    // Vulkan's fixed borders; any other colour reads transparent black.
+    auto is = [&](double r, double g, double b, double a) {
+      return v.scalars.size() == 4 && v.scalars[0].number == r && v.scalars[1].number == g &&
+             v.scalars[2].number == b && v.scalars[3].number == a;
+    };
+    s->border = is(0, 0, 0, 1) ? Border::OpaqueBlack : is(1, 1, 1, 1) ? Border::OpaqueWhite : Border::TransparentBlack;
+    return;
+  }
   const std::string& e = v.scalars[0].enumerant;
   std::string_view name = info.name;
   if (name == "MinFilter") {

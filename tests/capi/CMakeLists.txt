@@ -2,7 +2,8 @@
 # seed's key-frame loop and a drawn quad in C, and the installed package
 # used out of tree.
 add_executable(cgvk_capi_tests capi_program_test.cpp capi_run_test.cpp capi_misuse_test.cpp capi_batch_test.cpp
-  capi_draw_test.cpp capi_buffer_test.cpp capi_geometry_test.cpp capi_tessellation_test.cpp capi_effect_test.cpp)
+  capi_draw_test.cpp capi_buffer_test.cpp capi_geometry_test.cpp capi_tessellation_test.cpp capi_effect_test.cpp
+  capi_pass_test.cpp)
 target_include_directories(cgvk_capi_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(cgvk_capi_tests PRIVATE cgvk_cg cgvk_test_support cgvk_warnings GTest::gtest_main)
 # gtest_discover_tests flattens list-valued PROPERTIES (two environment
@@ -33,6 +34,16 @@ target_include_directories(cgvk_capi_draw_quad PRIVATE ${PROJECT_SOURCE_DIR}/tes
 target_link_libraries(cgvk_capi_draw_quad PRIVATE cgvk_cg m)
 add_test(NAME capi.draw_quad COMMAND cgvk_capi_draw_quad)
 set_tests_properties(capi.draw_quad PROPERTIES LABELS "capi;runtime" ENVIRONMENT "${CGVK_TEST_ENV}")
+
+# A two-pass effect from C99: a blend's pixels against OpenGL's equation by hand.
+add_executable(cgvk_capi_effect_two_pass effect_two_pass_test.c)
+set_target_properties(cgvk_capi_effect_two_pass PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+  LINKER_LANGUAGE CXX)
+target_compile_options(cgvk_capi_effect_two_pass PRIVATE -Wall -Wextra -Wpedantic)
+target_include_directories(cgvk_capi_effect_two_pass PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(cgvk_capi_effect_two_pass PRIVATE cgvk_cg m)
+add_test(NAME capi.effect_two_pass COMMAND cgvk_capi_effect_two_pass)
+set_tests_properties(capi.effect_two_pass PROPERTIES LABELS "capi;runtime" ENVIRONMENT "${CGVK_TEST_ENV}")
 
 # The installed package: install into a temporary prefix, then build and run
 # a C program against it out of tree (find_package and pkg-config), the

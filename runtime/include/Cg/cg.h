@@ -307,7 +307,10 @@ CG_API CGprogram CGENTRY cgGetProgramDomainProgram(CGprogram program, int index)
  * they belong to the effect (cgDestroyEffect destroys them; cgDestroyProgram
  * on one: CG_INVALID_PARAMETER_ERROR). cgValidateTechnique compiles every
  * program of the technique's passes and is CG_TRUE when all compile (a
- * compile that fails records CG_COMPILER_ERROR with its listing);
+ * compile that fails records CG_COMPILER_ERROR with its listing) and no
+ * pass assigns a state Vulkan cannot express (the state table's Refused
+ * states, docs/effects.md: fixed-function lighting, fog, alpha test, ...;
+ * cgGetLastListing then names each pass, state and why);
  * cgIsTechniqueValidated tells the last validation's result.
  * cgGetPassProgram gives the pass's program of CG_VERTEX_DOMAIN,
  * CG_FRAGMENT_DOMAIN or CG_GEOMETRY_DOMAIN (NULL if it has none; another
@@ -339,6 +342,18 @@ CG_API CGbool CGENTRY cgIsPass(CGpass pass);
 CG_API const char *CGENTRY cgGetPassName(CGpass pass);
 CG_API CGtechnique CGENTRY cgGetPassTechnique(CGpass pass);
 CG_API CGprogram CGENTRY cgGetPassProgram(CGpass pass, CGdomain domain);
+/* cgSetPassState makes the pass the current one of its context: its state
+ * assignments are evaluated now, with the effect parameters' current
+ * values, into the render state cgVKDrawPass draws with (starting from
+ * OpenGL's initial state), and its effect samplers' sampler_state blocks
+ * are applied (cgSetSamplerState). cgResetPassState ends it: the context
+ * has no current pass and the state is OpenGL's initial one again. A
+ * technique not validated yet is validated first; one that fails:
+ * CG_INVALID_TECHNIQUE_ERROR (the listing names why). cgResetPassState of a
+ * pass that is not current does nothing. Bad handles:
+ * CG_INVALID_PASS_HANDLE_ERROR. */
+CG_API void CGENTRY cgSetPassState(CGpass pass);
+CG_API void CGENTRY cgResetPassState(CGpass pass);
 /* Effect parameters: the effect's uniform globals of numeric and sampler
  * types, in file order (string and texture globals, and arrays of samplers
  * or structs, are not offered), with their semantics and defaults. Every

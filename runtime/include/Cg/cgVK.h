@@ -225,6 +225,44 @@ CG_API void CGENTRY cgVKDrawPrograms(CGprogram vertex, CGprogram fragment, int v
 CG_API void CGENTRY cgVKDrawProgramsIndexed(CGprogram vertex, CGprogram fragment, int indexCount,
                                             const unsigned int *indices, CGenum primitive);
 
+/* Whether each draw first clears the framebuffer (CG_TRUE, the default)
+ * to the clear colour, depth 1 and stencil 0. With CG_FALSE draws
+ * accumulate: each draws onto the picture, depth and stencil the draws
+ * before it left (the passes of a technique, blending over each other), until
+ * cgVKClear. A picture made while auto-clear was on is kept as the colour to
+ * draw onto, with depth 1 and stencil 0. */
+CG_API void CGENTRY cgVKSetAutoClear(CGcontext context, CGbool autoClear);
+CG_API CGbool CGENTRY cgVKGetAutoClear(CGcontext context);
+/* Clears the picture to the clear colour, depth to 1 and stencil to 0 (the
+ * picture reads back as the clear colour). CG_INVALID_PARAMETER_ERROR
+ * without a framebuffer size. */
+CG_API void CGENTRY cgVKClear(CGcontext context);
+
+/* Draws with an effect pass (docs/effects.md, "Passes on Vulkan"): its
+ * vertex, geometry (if any) and fragment programs (cgGetPassProgram), and
+ * the render state cgSetPassState evaluated for it: depth, stencil,
+ * blending, colour mask, culling, front face, polygon mode, line width and
+ * depth bias, each Vulkan pipeline field as the pass's states set it, the
+ * others at OpenGL's initial values (depth test off). Vertex data and
+ * textures are bound on the pass's programs (cgVKSetParameterPointer on
+ * cgGetPassProgram(pass, CG_VERTEX_DOMAIN), cgVKSetTextureParameter on an
+ * effect parameter or a program's sampler). The pass must be the current
+ * one of its context (cgSetPassState; else CG_INVALID_PARAMETER_ERROR); a
+ * pass without a vertex or fragment program, or one whose program does not
+ * compile, is CG_INVALID_PROGRAM_HANDLE_ERROR. Otherwise as
+ * cgVKDrawPrograms (primitives, counts, the framebuffer, cgVKSetAutoClear);
+ * a state the device lacks a feature for (fillModeNonSolid, wideLines) is
+ * CG_PROGRAM_LOAD_ERROR at the draw. */
+CG_API void CGENTRY cgVKDrawPass(CGpass pass, int vertexCount, CGenum primitive);
+/* Whether the state passes start from has the depth test on (CG_FALSE,
+ * OpenGL's initial state, by default): what an OpenGL application's
+ * glEnable(GL_DEPTH_TEST) outside the effect gives, which the Toolkit's
+ * CgFX samples make. A pass's DepthTestEnable still decides for it; it
+ * takes effect at the next cgSetPassState. */
+CG_API void CGENTRY cgVKSetPassDepthTest(CGcontext context, CGbool enable);
+/* The same through `indexCount` indices, as cgVKDrawProgramsIndexed. */
+CG_API void CGENTRY cgVKDrawPassIndexed(CGpass pass, int indexCount, const unsigned int *indices, CGenum primitive);
+
 /* Copies the last draw's picture: width x height RGBA pixels, the top row
  * first, as 4 floats (0..1 for CG_VK_RGBA8) or 4 bytes (floats clamped to
  * 0..1 and rounded) each. CG_INVALID_PARAMETER_ERROR before a draw. */

@@ -1,0 +1,229 @@
+// Passes on Vulkan: cgSetPassState / cgResetPassState, cgVKDrawPass with
+// the pass's render state (blending, culling, colour mask, state given by
+// effect parameters), cgVKSetAutoClear and cgVKClear, cgValidateTechnique
+// refusing state Vulkan cannot express, and the misuses through cgGetError.
+// Pixels are worked out by hand from OpenGL's equations (OpenGL 4.6,
+// 17.3.6 blending, 14.6.1 culling) and the colours below.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "capi/capi_support.h"
+
+using namespace cgvk::test;
+
+namespace {
+
+constexpr const char* kEffect = R"(
+float4 colorA = {0.2, 0.4, 0.6, 1.0};
+float4 colorB = {1.0, 0.0, 0.0, 0.25};
+bool blendOn = true;
+void vmain(float4 p : POSITION, out float4 pos : POSITION) { pos = p; }
+float4 fmain(uniform float4 c) : COLOR { return c; }
+
+technique Blend {
+  pass opaque {
+    VertexProgram = compile vp40 vmain();
+    FragmentProgram = compile fp40 fmain(colorA);
+  }
+  pass over {
+    VertexProgram = compile vp40 vmain();
+    FragmentProgram = compile fp40 fmain(colorB);
+    BlendEnable = blendOn;
+    BlendFunc = int2(SrcAlpha, OneMinusSrcAlpha);
+  }
+}
+technique Cull {
+  pass p {
+    VertexProgram = compile vp40 vmain();
+    FragmentProgram = compile fp40 fmain(colorA);
+    CullFaceEnable = true;
+    CullFace = Back;
+    ColorMask = bool4(true, false, true, true);
+  }
+}
+technique Fixed {
+  pass lit {
+    VertexProgram = compile vp40 vmain();
+    FragmentProgram = compile fp40 fmain(colorA);
+    LightingEnable = false;
+    FogEnable = true;
+    AlphaTestEnable = true;
+  }
+}
+technique NoFragment {
+  pass p { VertexProgram = compile vp40 vmain(); }
+}
+)";
+
+using Rgba = std::array<float, 4>;
+constexpr Rgba kA{0.2f, 0.4f, 0.6f, 1.0f}, kB{1.0f, 0.0f, 0.0f, 0.25f};
+
+std::vector<float> rect(float x0, float x1) {
+  return {x0, -1, 0, 1, x1, -1, 0, 1, x1, 1, 0, 1, x0, -1, 0, 1, x1, 1, 0, 1, x0, 1, 0, 1};
+}
+// Counter-clockwise as OpenGL sees it (y up), and its mirror.
+const std::vector<float> kCcw = {-1, -1, 0, 1, 1, -1, 0, 1, -1, 1, 0, 1};
+const std::vector<float> kCw = {-1, -1, 0, 1, -1, 1, 0, 1, 1, -1, 0, 1};
+
+class CgPassTest : public CgTest {
+ protected:
+  void SetUp() override {
+    CgTest::SetUp();
+    effect = cgCreateEffect(ctx, kEffect, nullptr);
+    ASSERT_TRUE(effect) << cgGetLastListing(ctx);
+    cgVKSetFramebufferSize(ctx, 4, 2);
+    cgVKSetFramebufferFormat(ctx, CG_VK_RGBA32F);
+  }
+  CGpass pass(const char* technique, const char* name) {
+    return cgGetNamedPass(cgGetNamedTechnique(effect, technique), name);
+  }
+  // Binds `positions` on the pass's vertex program, sets the pass, draws, resets.
+  void drawPass(CGpass p, const std::vector<float>& positions) {
+    cgVKSetParameterPointer(cgGetNamedParameter(cgGetPassProgram(p, CG_VERTEX_DOMAIN), "p"), 4, 0, positions.data());
+    cgSetPassState(p);
+    cgVKDrawPass(p, int(positions.size() / 4), CG_TRIANGLE);
+    cgResetPassState(p);
+  }
+  Rgba pixel(int x, int y) {
+    std::vector<float> all(4 * 2 * 4);
+    cgVKReadPixels(ctx, all.data());
+    const size_t at = size_t(y * 4 + x) * 4;
+    return {all[at], all[at + 1], all[at + 2], all[at + 3]};
+  }
+  void expectPixel(int x, int y, Rgba want) {
+    const Rgba got = pixel(x, y);
+    for (size_t i = 0; i < 4; ++i) EXPECT_NEAR(got[i], want[i], 1e-6) << "(" << x << ", " << y << ")." << i;
+  }
+  CGeffect effect = nullptr;
+};
+
+TEST_F(CgPassTest, TwoPassesBlendInOnePicture) {
+  cgVKSetAutoClear(ctx, CG_FALSE);
+  EXPECT_FALSE(cgVKGetAutoClear(ctx));
+  cgVKClear(ctx);
+  drawPass(pass("Blend", "opaque"), rect(-1, 1));
+  drawPass(pass("Blend", "over"), rect(-1, 0));
+  EXPECT_NO_CG_ERROR();
+  const float s = kB[3], d = 1 - kB[3];
+  expectPixel(0, 0, {kB[0] * s + kA[0] * d, kB[1] * s + kA[1] * d, kB[2] * s + kA[2] * d, kB[3] * s + kA[3] * d});
+  expectPixel(3, 1, kA);
+
+  // BlendEnable follows its effect parameter, read when the pass is set.
+  cgSetParameter1i(cgGetNamedEffectParameter(effect, "blendOn"), 0);
+  drawPass(pass("Blend", "over"), rect(-1, 0));
+  expectPixel(0, 0, kB);
+  EXPECT_NO_CG_ERROR();
+
+  // cgVKClear starts again from the clear colour.
+  cgVKSetClearColor(ctx, 0, 0, 1, 1);
+  cgVKClear(ctx);
+  expectPixel(2, 0, {0, 0, 1, 1});
+  cgSetParameter1i(cgGetNamedEffectParameter(effect, "blendOn"), 1);
+  drawPass(pass("Blend", "over"), rect(-1, 0));
+  expectPixel(0, 0, {s, 0, d, s * s + d});
+  expectPixel(3, 0, {0, 0, 1, 1});
+  EXPECT_NO_CG_ERROR();
+}
+
+TEST_F(CgPassTest, AutoClearClearsEachDraw) {
+  EXPECT_TRUE(cgVKGetAutoClear(ctx));
+  drawPass(pass("Blend", "opaque"), rect(-1, 1));
+  drawPass(pass("Blend", "over"), rect(-1, 0));
+  // The second draw started from the clear colour (0, 0, 0, 0): B * B.a.
+  expectPixel(0, 0, {kB[0] * kB[3], 0, 0, kB[3] * kB[3]});
+  expectPixel(3, 0, {0, 0, 0, 0});
+  EXPECT_NO_CG_ERROR();
+}
+
+TEST_F(CgPassTest, CullFaceBackAndColourMask) {
+  cgVKSetClearColor(ctx, 0.5f, 0.5f, 0.5f, 0.5f);
+  drawPass(pass("Cull", "p"), kCcw);
+  expectPixel(0, 1, {kA[0], 0.5f, kA[2], kA[3]});  // green masked off
+  drawPass(pass("Cull", "p"), kCw);
+  expectPixel(0, 1, {0.5f, 0.5f, 0.5f, 0.5f});  // a back face: culled
+  EXPECT_NO_CG_ERROR();
+}
+
+TEST_F(CgPassTest, FixedFunctionStateFailsValidation) {
+  CGtechnique fixed = cgGetNamedTechnique(effect, "Fixed");
+  EXPECT_FALSE(cgValidateTechnique(fixed));
+  EXPECT_FALSE(cgIsTechniqueValidated(fixed));
+  const std::string listing = cgGetLastListing(ctx);
+  EXPECT_NE(listing.find("FogEnable: fixed-function fog"), std::string::npos) << listing;
+  EXPECT_NE(listing.find("AlphaTestEnable: alpha test"), std::string::npos) << listing;
+  EXPECT_EQ(listing.find("LightingEnable"), std::string::npos) << listing;  // false is OpenGL's own
+  cgSetPassState(pass("Fixed", "lit"));
+  EXPECT_CG_ERROR(CG_INVALID_TECHNIQUE_ERROR);
+  cgResetPassState(pass("Fixed", "lit"));
+  EXPECT_CG_ERROR(CG_INVALID_TECHNIQUE_ERROR);
+  EXPECT_TRUE(cgValidateTechnique(cgGetNamedTechnique(effect, "Blend"))) << cgGetLastListing(ctx);
+}
+
+TEST_F(CgPassTest, Misuse) {
+  CGpass opaque = pass("Blend", "opaque");
+  cgSetPassState(nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
+  cgResetPassState(nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
+  cgVKDrawPass(nullptr, 3, CG_TRIANGLE);
+  EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
+  cgVKDrawPassIndexed(nullptr, 3, nullptr, CG_TRIANGLE);
+  EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
+
+  // Drawing a pass that is not current, before cgSetPassState and after cgResetPassState.
+  const std::vector<float> quad = rect(-1, 1);
+  cgVKSetParameterPointer(cgGetNamedParameter(cgGetPassProgram(opaque, CG_VERTEX_DOMAIN), "p"), 4, 0, quad.data());
+  cgVKDrawPass(opaque, 6, CG_TRIANGLE);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+  cgSetPassState(opaque);
+  EXPECT_NO_CG_ERROR();
+  cgVKDrawPass(pass("Blend", "over"), 6, CG_TRIANGLE);  // another pass is current
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+  cgVKDrawPass(opaque, 0, CG_TRIANGLE);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+  cgVKDrawPass(opaque, 6, CG_PATCH);
+  EXPECT_CG_ERROR(CG_INVALID_ENUMERANT_ERROR);
+  cgVKDrawPassIndexed(opaque, 6, nullptr, CG_TRIANGLE);
+  EXPECT_CG_ERROR(CG_INVALID_POINTER_ERROR);
+  const unsigned int indices[] = {0, 1, 2, 3, 4, 5};
+  cgVKDrawPassIndexed(opaque, 6, indices, CG_TRIANGLE);
+  EXPECT_NO_CG_ERROR();
+  expectPixel(1, 1, kA);
+  cgResetPassState(opaque);
+  cgVKDrawPass(opaque, 6, CG_TRIANGLE);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+  cgResetPassState(opaque);  // not current: nothing to do
+  EXPECT_NO_CG_ERROR();
+
+  // A pass without a fragment program.
+  CGpass lone = pass("NoFragment", "p");
+  cgSetPassState(lone);
+  EXPECT_NO_CG_ERROR();
+  cgVKDrawPass(lone, 3, CG_TRIANGLE);
+  EXPECT_CG_ERROR(CG_INVALID_PROGRAM_HANDLE_ERROR);
+
+  cgVKClear(nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_CONTEXT_HANDLE_ERROR);
+  cgVKSetAutoClear(nullptr, CG_FALSE);
+  EXPECT_CG_ERROR(CG_INVALID_CONTEXT_HANDLE_ERROR);
+
+  // A stale pass: its effect destroyed while it was current.
+  cgSetPassState(opaque);
+  cgDestroyEffect(effect);
+  cgVKDrawPass(opaque, 6, CG_TRIANGLE);
+  EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
+  cgSetPassState(opaque);
+  EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
+  cgResetPassState(opaque);
+  EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
+}
+
+TEST(CgPassContext, ClearNeedsAFramebuffer) {
+  CGcontext c = cgCreateContext();
+  cgVKClear(c);
+  EXPECT_CG_ERROR(CG_INVALID_PARAMETER_ERROR);
+  cgDestroyContext(c);
+}
+
+}  // namespace
