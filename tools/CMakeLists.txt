@@ -16,7 +16,8 @@ option(CGVK_CGC_ALLOCATOR "cgc's size-class allocator for C++ objects" ON)
 if(CGVK_CGC_ALLOCATOR AND NOT CGVK_SANITIZE AND NOT CGVK_FUZZ)
   target_compile_definitions(cgvk_layer_tool_cgc PRIVATE CGVK_CGC_ALLOCATOR=1)
 endif()
-cgvk_tool(cgvk-run tool_cgvk_run cgvk_job nlohmann_json::nlohmann_json)
+# --effect draws through the effect API (cgvk_cg).
+cgvk_tool(cgvk-run tool_cgvk_run cgvk_job cgvk_cg nlohmann_json::nlohmann_json)
 cgvk_tool(cgvk-preset tool_cgvk_preset cgvk_preset)
 cgvk_tool(cgvk-convert tool_cgvk_convert cgvk_convert)
 

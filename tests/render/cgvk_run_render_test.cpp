@@ -41,6 +41,40 @@ TEST(CgvkRunRender, TextureFromPngFileUGrowsRight) {
   EXPECT_EQ(img.pixel8(3, 0), (std::array<uint8_t, 4>{255, 255, 255, 255}));
 }
 
+// --effect: two_pass.cgfx's passes over the left half of a 4x2 picture,
+// cleared to opaque black. Pass `opaque` gives A = (0.2, 0.4, 0.6, 1);
+// pass `over` blends B = (1, 0, 0, 0.25) over it: B * 0.25 + A * 0.75 =
+// (0.4, 0.3, 0.45, 0.8125), in bytes (102, 76.5, 114.75, 207.2). With
+// --pass over alone it blends over black: (0.25, 0, 0, 0.0625 + 0.75).
+std::string runEffect(const std::string& technique, const std::string& rest) {
+  return binPath("cgvk-run") + " --effect " + programPath("two_pass.cgfx") + " --technique " + technique +
+         " --job " + programPath("two_pass.job.json") + " --size 4x2 --validation " + rest;
+}
+
+void expectNear(const std::array<uint8_t, 4>& got, const std::array<float, 4>& want) {
+  for (size_t i = 0; i < 4; ++i) EXPECT_NEAR(float(got[i]), want[i] * 255.0f, 1.0f) << "channel " << i;
+}
+
+TEST(CgvkRunRender, EffectPassesBlendInOrder) {
+  TempDir dir("cgvk-run-effect");
+  const std::string png = dir.path("two.png");
+  ASSERT_EQ(runCommand(runEffect("TwoPass", "--png " + png + " > /dev/null")), 0);
+  Image img = Image::load(png);
+  expectNear(img.pixel8(1, 0), {0.4f, 0.3f, 0.45f, 0.8125f});
+  expectNear(img.pixel8(2, 1), {0, 0, 0, 1});
+  ASSERT_EQ(runCommand(runEffect("TwoPass", "--pass over --png " + png + " > /dev/null")), 0);
+  expectNear(Image::load(png).pixel8(0, 1), {0.25f, 0, 0, 0.8125f});
+}
+
+TEST(CgvkRunRender, EffectThatDoesNotValidateOrIsMisnamed) {
+  TempDir dir("cgvk-run-effect");
+  const std::string png = dir.path("x.png");
+  EXPECT_EQ(runCommand(runEffect("Foggy", "--png " + png + " 2> /dev/null")), 1);
+  EXPECT_EQ(runCommand(runEffect("Nothing", "--png " + png + " 2> /dev/null")), 2);
+  EXPECT_EQ(runCommand(runEffect("TwoPass", "--pass none --png " + png + " 2> /dev/null")), 2);
+  EXPECT_EQ(runCommand(runEffect("TwoPass", "2> /dev/null")), 2);  // no --png
+}
+
 TEST(CgvkRunRender, BadPrimitiveIsAJobError) {
   TempDir dir("cgvk-run-render");
   std::string job = dir.write("bad_primitive.json", "{\"primitive\": \"quads\", \"inputs\": {}}");

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cgvk/runtime.h"
+#include "effect_run.h"  // --effect: draw a CgFX technique's passes
 #include "job/job.h"
 #include "job/render_job.h"  // --fragment: draw a vertex+fragment pair to a PNG
 #include "job/spirv_module.h"  // --spirv: run a module cgvk did not compile
@@ -46,6 +47,10 @@ constexpr const char* kUsage =
     "                is patches, each the control program's PATCH_n vertices)\n"
     "                (draws the pair into a PNG; the job gains primitive, indices, textures, clear:\n"
     "                docs/jobs.md)\n"
+    "       cgvk-run --effect FX.cgfx --technique T [--pass P] --job JOB.json --png OUT.png [--size WxH]\n"
+    "                [--depth-test] (passes start with the depth test on, as after glEnable(GL_DEPTH_TEST))\n"
+    "                (draws the technique's passes in order, or pass P alone, through the effect API:\n"
+    "                uniforms are effect parameters, textures effect samplers: docs/jobs.md)\n"
     "       cgvk-run V.cg -entry V --geometry G.cg -gentry G --job JOB.json\n"
     "                (no --fragment, no --png: prints what the geometry program emits, each vertex's\n"
     "                outputs as below, with \"primitive\" and \"primitives\": docs/jobs.md)\n"
@@ -166,7 +171,8 @@ int main(int argc, char** argv) {
       return 0;
     }
   }
-  if (cgvk::run::wantsRender(args)) return cgvk::run::renderMain(args);  // runtime/job/render_job.cpp
+  if (cgvk::run::wantsEffect(args)) return cgvk::run::effectMain(args);  // effect_run.cpp
+  if (cgvk::run::wantsRender(args)) return cgvk::run::renderMain(args);  // runtime/job/render_job.cpp  // runtime/job/render_job.cpp
   Options options;
   try {
     options = parseCommandLine(args);
