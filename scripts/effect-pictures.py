@@ -101,7 +101,8 @@ def main():
             out / 'fx_texture.png', work)
         # cgfx_bumpdemo.c: a 40 x 20 patch the vertex program rolls into a torus,
         # seen from (0, 0, 18) with gluPerspective(60, 1, 0.1, 100), its textures
-        # from brick_image.h (level 0) and normcm_image.h (six 32 x 32 faces).
+        # from brick_image.h (level 0) and normcm_image.h (six 32 x 32 faces); its
+        # clear colour, opaque (the window has no alpha).
         demo = TOOLKIT / 'OpenGL/advanced/cgfx_bumpdemo'
         brick = header_bytes(demo / 'brick_image.h')
         write_png(pathlib.Path(work) / 'brick.png', 128, 128, brick[:128 * 128 * 3])
@@ -122,7 +123,7 @@ def main():
         run(args.cgvk_run, demo / 'bumpdemo.cgfx', 'bumpdemo_nv40',
             {'inputs': {'POSITION': points}, 'indices': indices,
              'uniforms': {'ModelViewProj': mvp, 'EyePosition': [0, 0, 18], 'LightPosition': [-8, 0, 15]},
-             'textures': {'normalMap': 'brick.png', 'normalizeCube': faces}, 'clear': [0.1, 0.3, 0.6, 0]},
+             'textures': {'normalMap': 'brick.png', 'normalizeCube': faces}, 'clear': [0.1, 0.3, 0.6, 1]},
             out / 'fx_bumpdemo.png', work, ['--depth-test'])
     return 0
 
