@@ -261,22 +261,27 @@ CGbool cgValidateTechnique(CGtechnique tech) {
   Guard g(apiMutex());
   Technique* t = findTechnique(tech);
   if (!t) return CG_FALSE;
-  bool ok = true;
+  // Why it fails, for the listing: each program that does not compile (its
+  // listing), then each state Vulkan cannot express.
+  Context* ctx = t->effect->context;
+  std::string why;
   for (const effects::Pass& pass : t->technique().passes)
     for (const effects::StateAssignment& s : pass.states) {
       if (s.program < 0) continue;
+      const bool made = t->effect->programs[static_cast<size_t>(s.program)] != nullptr;
       Program* p = effectProgram(*t->effect, static_cast<size_t>(s.program));
-      ok = ok && p && p->compiled;
+      if (p && p->compiled) continue;
+      const effects::CompileStatement& cs = t->effect->read.effect.programs[static_cast<size_t>(s.program)];
+      why += made ? cs.place.file + "(" + std::to_string(cs.place.line) + "): the " + cs.profile + " program '" +
+                        cs.entry + "' does not compile\n"
+                  : ctx->lastListing;
     }
-  // States Vulkan cannot express: every one named in the listing.
-  std::string refused;
   for (const auto& pass : t->passes)
-    for (const std::string& line : refusedStates(*pass)) refused += line + "\n";
-  if (!refused.empty()) {
-    Context* ctx = t->effect->context;
-    ctx->lastListing = (ok ? std::string() : ctx->lastListing) + refused;
+    for (const std::string& line : refusedStates(*pass)) why += line + "\n";
+  const bool ok = why.empty();
+  if (!ok) {
+    ctx->lastListing = why;
     ctx->haveListing = true;
-    ok = false;
   }
   t->validated = ok;
   return ok ? CG_TRUE : CG_FALSE;

@@ -5,6 +5,9 @@
 // Pixels are worked out by hand from OpenGL's equations (OpenGL 4.6,
 // 17.3.6 blending, 14.6.1 culling) and the colours below.
 #include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -217,6 +220,39 @@ TEST_F(CgPassTest, Misuse) {
   EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
   cgResetPassState(opaque);
   EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
+}
+
+// Every technique of every Toolkit effect either validates or says why not
+// in the listing: the states Vulkan lacks, or the program that does not
+// compile. Skipped without the corpus.
+TEST(CgPassToolkit, EveryTechniqueValidatesOrSaysWhy) {
+  const char* root = std::getenv("CGVK_TOOLKIT_EXAMPLES");
+  const std::filesystem::path examples(root ? root : "/work/corpora/toolkit/examples");
+  if (!std::filesystem::exists(examples)) GTEST_SKIP() << "the Cg Toolkit examples are not present";
+  int techniques = 0, valid = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(examples)) {
+    if (entry.path().extension() != ".cgfx") continue;
+    CGcontext ctx = cgCreateContext();
+    const std::string include = "-I" + entry.path().parent_path().string();
+    const char* args[] = {include.c_str(), nullptr};
+    CGeffect e = cgCreateEffectFromFile(ctx, entry.path().c_str(), args);
+    ASSERT_TRUE(e) << entry.path() << "\n" << cgGetLastListing(ctx);
+    for (CGtechnique t = cgGetFirstTechnique(e); t; t = cgGetNextTechnique(t), ++techniques) {
+      if (cgValidateTechnique(t)) {
+        ++valid;
+        continue;
+      }
+      const char* listing = cgGetLastListing(ctx);
+      EXPECT_TRUE(listing && *listing) << entry.path() << " technique " << cgGetTechniqueName(t);
+      const std::string first = listing ? std::string(listing).substr(0, std::string(listing).find('\n')) : "";
+      std::printf("%s %s: %s\n", entry.path().lexically_relative(examples).c_str(), cgGetTechniqueName(t),
+                  first.c_str());
+    }
+    cgDestroyContext(ctx);
+    cgGetError();
+  }
+  std::printf("%d of %d Toolkit techniques validate\n", valid, techniques);
+  EXPECT_GT(techniques, 0);
 }
 
 TEST(CgPassContext, ClearNeedsAFramebuffer) {

@@ -1,5 +1,6 @@
 // cgvk-run --effect: draws the passes of a CgFX technique, in order, into one
-// picture, through the effect API (Cg/cg.h) and cgVK (Cg/cgVK.h).
+// picture, through the effect API (runtime/include/Cg/cg.h) and cgVK
+// (runtime/include/Cg/cgVK.h).
 //
 //   cgvk-run --effect FX.cgfx --technique T [--pass P] --job JOB.json --png OUT.png [--size WxH]
 //            [--depth-test] (passes start with the depth test on: cgVKSetPassDepthTest)
