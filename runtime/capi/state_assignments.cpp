@@ -4,6 +4,7 @@
 // effect parameters' current values (effects::evaluate), so a state written
 // with a parameter follows it.
 #include <cmath>
+#include <optional>
 
 #include "capi/state.h"
 #include "effects/states.h"
@@ -197,10 +198,12 @@ CGtype stateType(const State& s) {
   }
 }
 
-// What Vulkan's sampling (one filter, one wrap mode for every axis) takes
-// of a sampler's states: MinFilter's filter and mipmaps, MipFilter's
-// mipmaps, the wrap of WrapS or AddressU, and BorderColor where it is one
-// of Vulkan's fixed borders. Enumerants are the table's canonical spellings.
+// What a Vulkan sampler takes of a sampler's states: MinFilter's filter and
+// mipmaps, MagFilter's filter, MipFilter's mipmaps, the wrap of each axis
+// (WrapS/AddressU, WrapT/AddressV, WrapR/AddressW), and BorderColor where it
+// is one of Vulkan's fixed borders. Enumerants are the table's canonical
+// spellings; those Vulkan has no mode for (MirrorClamp, MirrorOnce) leave the
+// axis as it was.
 void applySamplerState(const effects::StateInfo& info, const effects::Value& v, Sampling* s) {
   if (v.scalars.empty()) return;
   if (std::string_view(info.name) == "BorderColor") {
@@ -219,11 +222,19 @@ void applySamplerState(const effects::StateInfo& info, const effects::Value& v, 
     s->mipmaps = e.find("MipMap") != std::string::npos;
   } else if (name == "MipFilter") {
     s->mipmaps = !e.empty() && e != "None";
-  } else if (name == "WrapS" || name == "AddressU") {
-    if (e == "Repeat" || e == "Wrap") s->wrap = Wrap::Repeat;
-    else if (e == "Clamp" || e == "ClampToEdge") s->wrap = Wrap::ClampToEdge;
-    else if (e == "ClampToBorder" || e == "Border") s->wrap = Wrap::ClampToBorder;
-    else if (e == "MirroredRepeat" || e == "Mirror") s->wrap = Wrap::MirroredRepeat;
+  } else if (name == "MagFilter") {
+    s->magnify = e == "Nearest" || e == "Point" ? Filter::Nearest : Filter::Linear;
+  } else if (name == "WrapS" || name == "AddressU" || name == "WrapT" || name == "AddressV" || name == "WrapR" ||
+             name == "AddressW") {
+    std::optional<Wrap> w;
+    if (e == "Repeat" || e == "Wrap") w = Wrap::Repeat;
+    else if (e == "Clamp" || e == "ClampToEdge") w = Wrap::ClampToEdge;
+    else if (e == "ClampToBorder" || e == "Border") w = Wrap::ClampToBorder;
+    else if (e == "MirroredRepeat" || e == "Mirror") w = Wrap::MirroredRepeat;
+    if (!w) return;
+    if (name == "WrapS" || name == "AddressU") s->wrap = *w;
+    else if (name == "WrapT" || name == "AddressV") s->wrapV = w;
+    else s->wrapW = w;
   }
 }
 

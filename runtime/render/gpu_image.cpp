@@ -288,8 +288,11 @@ SamplerCache::~SamplerCache() {
 }
 
 VkSampler SamplerCache::get(const Sampling& s, bool compare) {
+  const Filter magnify = s.magnify.value_or(s.filter);
+  const Wrap wrapV = s.wrapV.value_or(s.wrap), wrapW = s.wrapW.value_or(s.wrap);
   const uint32_t key = uint32_t(s.filter) | uint32_t(s.wrap) << 4 | uint32_t(s.mipmaps) << 8 | uint32_t(compare) << 9 |
-                       uint32_t(s.border) << 10;
+                       uint32_t(s.border) << 10 | uint32_t(magnify) << 12 | uint32_t(wrapV) << 14 |
+                       uint32_t(wrapW) << 16;
   for (auto& [k, sampler] : samplers_)
     if (k == key) return sampler;
   static const VkSamplerAddressMode kModes[] = {VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
@@ -298,10 +301,12 @@ VkSampler SamplerCache::get(const Sampling& s, bool compare) {
   const VkFilter filter = s.filter == Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
   VkSamplerCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
-  info.magFilter = filter;
+  info.magFilter = magnify == Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
   info.minFilter = filter;
   info.mipmapMode = s.filter == Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR;
-  info.addressModeU = info.addressModeV = info.addressModeW = kModes[size_t(s.wrap)];
+  info.addressModeU = kModes[size_t(s.wrap)];
+  info.addressModeV = kModes[size_t(wrapV)];
+  info.addressModeW = kModes[size_t(wrapW)];
   static const VkBorderColor kBorders[] = {VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK, VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK,
                                            VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE};  // by Border
   info.borderColor = kBorders[size_t(s.border)];

@@ -57,6 +57,26 @@ technique Fixed {
 technique NoFragment {
   pass p { VertexProgram = compile vp40 vmain(); }
 }
+
+)";
+
+// Samplers of their own effect: every program of an effect reflects each of
+// its sampler globals, and a draw needs a texture on each (both are set).
+constexpr const char* kSamplerEffect = R"(
+sampler2D clampedV = sampler_state { MinFilter = Nearest; AddressU = Repeat; AddressV = ClampToEdge; };
+sampler2D nearMag = sampler_state { MinFilter = Linear; MagFilter = Nearest; WrapS = ClampToEdge; WrapT = ClampToEdge; };
+void tv(float4 p : POSITION, float2 uv : TEXCOORD0, out float4 pos : POSITION, out float2 ouv : TEXCOORD0) {
+  pos = p;
+  ouv = uv;
+}
+float4 tf(float2 uv : TEXCOORD0, uniform sampler2D s) : COLOR { return tex2D(s, uv); }
+technique ClampedV {
+  pass p { VertexProgram = compile vp40 tv(); FragmentProgram = compile fp40 tf(clampedV); }
+}
+technique NearMag {
+  pass p { VertexProgram = compile vp40 tv(); FragmentProgram = compile fp40 tf(nearMag); }
+}
+
 )";
 
 using Rgba = std::array<float, 4>;
@@ -220,6 +240,41 @@ TEST_F(CgPassTest, Misuse) {
   EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
   cgResetPassState(opaque);
   EXPECT_CG_ERROR(CG_INVALID_PASS_HANDLE_ERROR);
+}
+
+// Sampler states per axis and per filter. ClampedV: a 2x2 texture (red,
+// green over blue, white) over the 4x2 picture with u 0..2 (repeat) and v
+// -2..2 from the top: pixel centres read u 0.25, 0.75, 1.25, 1.75 (columns
+// 0, 1, 0, 1) and v -1, 1, which AddressV = ClampToEdge clamps to rows 0
+// and 1 (Repeat would read row 0 twice). NearMag: a 2x1 texture (red, blue)
+// magnified over the picture, u 0..1: centres 0.125 .. 0.875, MagFilter =
+// Nearest reads red, red, blue, blue (MinFilter's Linear would mix them).
+TEST_F(CgPassTest, SamplerStatesPerAxisAndFilter) {
+  effect = cgCreateEffect(ctx, kSamplerEffect, nullptr);
+  ASSERT_TRUE(effect) << cgGetLastListing(ctx);
+  const std::vector<float> quad = rect(-1, 1);
+  const std::vector<float> square = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 1, 1, 1, 1}, pair = {1, 0, 0, 1, 0, 0, 1, 1};
+  cgVKSetTextureParameter(cgGetNamedEffectParameter(effect, "clampedV"), 2, 2, square.data());
+  cgVKSetTextureParameter(cgGetNamedEffectParameter(effect, "nearMag"), 2, 1, pair.data());
+  auto draw = [&](const char* technique, const std::vector<float>& uv) {
+    CGpass p = pass(technique, "p");
+    CGprogram v = cgGetPassProgram(p, CG_VERTEX_DOMAIN);
+    cgVKSetParameterPointer(cgGetNamedParameter(v, "p"), 4, 0, quad.data());
+    cgVKSetParameterPointer(cgGetNamedParameter(v, "uv"), 2, 0, uv.data());
+    cgSetPassState(p);
+    cgVKDrawPass(p, 6, CG_TRIANGLE);
+    cgResetPassState(p);
+    EXPECT_NO_CG_ERROR();
+  };
+  const Rgba red{1, 0, 0, 1}, green{0, 1, 0, 1}, blue{0, 0, 1, 1}, white{1, 1, 1, 1};
+  // rect's corners: (-1,-1), (1,-1), (1,1), (-1,-1), (1,1), (-1,1); y = -1 is the bottom row.
+  draw("ClampedV", {0, 2, 2, 2, 2, -2, 0, 2, 2, -2, 0, -2});
+  for (int x = 0; x < 4; ++x) {
+    expectPixel(x, 0, x % 2 ? green : red);
+    expectPixel(x, 1, x % 2 ? white : blue);
+  }
+  draw("NearMag", {0, 1, 1, 1, 1, 0, 0, 1, 1, 0, 0, 0});
+  for (int x = 0; x < 4; ++x) expectPixel(x, 1, x < 2 ? red : blue);
 }
 
 // Every technique of every Toolkit effect either validates or says why not

@@ -403,11 +403,10 @@ CG_API const CGbool *CGENTRY cgGetBoolAnnotationValues(CGannotation ann, int *nv
  * cgGetPassProgram; NULL for `= NULL`); cgGetTextureStateAssignmentValue
  * gives NULL (texture globals are no parameters). cgSetSamplerState
  * applies a sampler's states to its sampling, as cgVKSetSamplerState would:
- * MinFilter's filter and mipmaps, MipFilter's mipmaps, WrapS's or
- * AddressU's wrap mode, BorderColor where it is one of Vulkan's fixed
- * borders (0,0,0,0), (0,0,0,1), (1,1,1,1) (the rest has no place in a
- * Vulkan sampler of one filter and one wrap mode), and gives it to the
- * effect's programs.
+ * MinFilter's filter and mipmaps, MagFilter's filter, MipFilter's mipmaps,
+ * each axis's wrap mode (WrapS or AddressU, WrapT or AddressV, WrapR or
+ * AddressW), BorderColor where it is one of Vulkan's fixed borders
+ * (0,0,0,0), (0,0,0,1), (1,1,1,1), and gives it to the effect's programs.
  * Errors: CG_INVALID_STATE_ASSIGNMENT_HANDLE_ERROR,
  * CG_INVALID_STATE_HANDLE_ERROR, a NULL name or nvalues
  * CG_INVALID_PARAMETER_ERROR, a non-sampler to cgSetSamplerState

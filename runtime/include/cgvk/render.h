@@ -19,6 +19,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -87,6 +88,11 @@ struct Sampling {
   // with mipmaps. Other kinds of texture have one level.
   bool mipmaps = false;
   Border border = Border::TransparentBlack;
+  // Where set, the magnification filter, and the wrap modes of the second
+  // and third coordinates, apart from `filter` and `wrap` (a CgFX
+  // sampler_state's MagFilter, AddressV and AddressW).
+  std::optional<Filter> magnify;
+  std::optional<Wrap> wrapV, wrapW;
 };
 
 // A colour image kept on the device: programs draw into it
