@@ -91,8 +91,8 @@ struct Sampling {
   // Where set, the magnification filter, and the wrap modes of the second
   // and third coordinates, apart from `filter` and `wrap` (a CgFX
   // sampler_state's MagFilter, AddressV and AddressW).
-  std::optional<Filter> magnify;
-  std::optional<Wrap> wrapV, wrapW;
+  std::optional<Filter> magnify{};
+  std::optional<Wrap> wrapV{}, wrapW{};
 };
 
 // A colour image kept on the device: programs draw into it
