@@ -114,15 +114,14 @@ Program* effectProgram(Effect& e, size_t k) {
   return raw;
 }
 
-namespace {
-
-// The compile statement a pass assigns to `domain`, or -1.
 int passStatement(const Pass& pass, effects::Domain domain) {
   const effects::Effect& fx = pass.technique->effect->read.effect;
   for (const effects::StateAssignment& s : pass.pass().states)
     if (s.program >= 0 && fx.programs[static_cast<size_t>(s.program)].domain == domain) return s.program;
   return -1;
 }
+
+namespace {
 
 template <class T>
 T* nextOf(const std::vector<std::unique_ptr<T>>& list, const T* current) {
@@ -142,6 +141,10 @@ bool readFile(const char* name, std::string* text) {
 }  // namespace
 
 void destroyEffect(Effect* e) {
+  if (e->context->currentPass && e->context->currentPass->technique->effect == e) {
+    e->context->currentPass = nullptr;
+    e->context->passState = e->context->passBase;
+  }
   for (Program* p : e->programs)
     if (p) destroyProgram(p);
   for (const auto& t : e->techniques) {
@@ -258,13 +261,28 @@ CGbool cgValidateTechnique(CGtechnique tech) {
   Guard g(apiMutex());
   Technique* t = findTechnique(tech);
   if (!t) return CG_FALSE;
-  bool ok = true;
+  // Why it fails, for the listing: each program that does not compile (its
+  // listing), then each state Vulkan cannot express.
+  Context* ctx = t->effect->context;
+  std::string why;
   for (const effects::Pass& pass : t->technique().passes)
     for (const effects::StateAssignment& s : pass.states) {
       if (s.program < 0) continue;
+      const bool made = t->effect->programs[static_cast<size_t>(s.program)] != nullptr;
       Program* p = effectProgram(*t->effect, static_cast<size_t>(s.program));
-      ok = ok && p && p->compiled;
+      if (p && p->compiled) continue;
+      const effects::CompileStatement& cs = t->effect->read.effect.programs[static_cast<size_t>(s.program)];
+      why += made ? cs.place.file + "(" + std::to_string(cs.place.line) + "): the " + cs.profile + " program '" +
+                        cs.entry + "' does not compile\n"
+                  : ctx->lastListing;
     }
+  for (const auto& pass : t->passes)
+    for (const std::string& line : refusedStates(*pass)) why += line + "\n";
+  const bool ok = why.empty();
+  if (!ok) {
+    ctx->lastListing = why;
+    ctx->haveListing = true;
+  }
   t->validated = ok;
   return ok ? CG_TRUE : CG_FALSE;
 }
