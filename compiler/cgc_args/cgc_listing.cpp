@@ -195,3 +195,27 @@ std::string dependencyFilePath(const Options& options) {
 }
 
 }  // namespace cgvk::cgc
+
+namespace cgvk::cgc {
+
+bool programText(const CompileResult& r, const Options& o, const Target& t, std::string* program, std::string* why) {
+  if (t.profile->language == Language::Spirv) {
+    std::string text = spirv_tools::disassemble(r.spirv, why);
+    if (text.empty()) return false;
+    *program = listingHeader(r.reflection, o, ";") + text;
+    return true;
+  }
+  std::string text;
+  if (!spirv_tools::crossCompile(r.spirv, t.cross, &r.reflection, &text, why)) {
+    *why = "the program cannot be written for profile " + o.profileName + ": " + *why;
+    return false;
+  }
+  // GLSL's #version must come first (glslang insists for ES), so the header follows it.
+  size_t afterVersion = 0;
+  if (t.profile->language == Language::Glsl && text.rfind("#version", 0) == 0)
+    afterVersion = text.find('\n') == std::string::npos ? text.size() : text.find('\n') + 1;
+  *program = text.substr(0, afterVersion) + listingHeader(r.reflection, o, "//") + text.substr(afterVersion);
+  return true;
+}
+
+}  // namespace cgvk::cgc

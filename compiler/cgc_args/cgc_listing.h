@@ -21,6 +21,14 @@ namespace cgvk::cgc {
 // [offset O]"; PARAMNUM is -1 for the return value.
 std::string listingHeader(const Reflection& reflection, const Options& options, std::string_view leader);
 
+// The program as a profile prints it (cgc without -o, cgGetProgramString's
+// CG_COMPILED_PROGRAM): the listing header and the SPIR-V disassembly, or
+// the GLSL, HLSL or MSL text SPIRV-Cross writes with the header in the
+// language's comments (after GLSL's #version line, which must come first).
+// False, with `why` set, where the module cannot be written so.
+bool programText(const CompileResult& result, const Options& options, const Target& target, std::string* text,
+                 std::string* why);
+
 // The -reflect document (schema in docs/cgc.md, "Reflection JSON").
 std::string reflectionJson(const Reflection& reflection, const Options& options, const Target& target);
 

@@ -29,6 +29,12 @@ const std::vector<Profile>& profiles();
 const Profile* findProfile(std::string_view name);
 // "spirvv, spirvf, glslv, ..." for error messages.
 std::string profileList();
+// The stage of one of NVIDIA's hardware or DirectX profiles that cgvk does
+// not generate ("arbvp1": Vertex), or nothing for another name.
+std::optional<Stage> legacyProfileStage(std::string_view name);
+// The profile of `language` for `stage` ("glslv" for Glsl and Vertex), or
+// nullptr where the language has none.
+const Profile* profileFor(Language language, Stage stage);
 
 // gcc's dependency-output flags (-M -MM -MD -MMD -MP -MF -MT -MQ).
 struct DependencyOptions {

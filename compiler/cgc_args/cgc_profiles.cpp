@@ -253,6 +253,18 @@ const Profile* findProfile(std::string_view name) {
   return nullptr;
 }
 
+std::optional<Stage> legacyProfileStage(std::string_view name) {
+  for (const LegacyProfile& p : kLegacyProfiles)
+    if (name == p.name) return p.stage;
+  return std::nullopt;
+}
+
+const Profile* profileFor(Language language, Stage stage) {
+  for (const auto& p : profiles())
+    if (p.language == language && p.stage == stage) return &p;
+  return nullptr;
+}
+
 std::string profileList() {
   std::string s;
   for (const auto& p : profiles()) s += (s.empty() ? "" : ", ") + std::string(p.name);

@@ -12,25 +12,26 @@ namespace cgvk::capi {
 namespace {
 
 struct DomainEntry {
-  CGprofile profile;
   Stage stage;
   CGdomain domain;
   CGenum input, output;  // cgGetProgramInput/Output of a program that is not a geometry or evaluation program
 };
 constexpr DomainEntry kDomains[] = {
-    {CG_PROFILE_SPIRVV, Stage::Vertex, CG_VERTEX_DOMAIN, CG_VERTEX, CG_VERTEX},
-    {CG_PROFILE_SPIRVF, Stage::Fragment, CG_FRAGMENT_DOMAIN, CG_FRAGMENT, CG_FRAGMENT},
-    {CG_PROFILE_SPIRVG, Stage::Geometry, CG_GEOMETRY_DOMAIN, CG_UNKNOWN, CG_UNKNOWN},
-    {CG_PROFILE_SPIRVTC, Stage::TessControl, CG_TESSELLATION_CONTROL_DOMAIN, CG_PATCH, CG_PATCH},
-    {CG_PROFILE_SPIRVTE, Stage::TessEval, CG_TESSELLATION_EVALUATION_DOMAIN, CG_PATCH, CG_UNKNOWN},
+    {Stage::Vertex, CG_VERTEX_DOMAIN, CG_VERTEX, CG_VERTEX},
+    {Stage::Fragment, CG_FRAGMENT_DOMAIN, CG_FRAGMENT, CG_FRAGMENT},
+    {Stage::Geometry, CG_GEOMETRY_DOMAIN, CG_UNKNOWN, CG_UNKNOWN},
+    {Stage::TessControl, CG_TESSELLATION_CONTROL_DOMAIN, CG_PATCH, CG_PATCH},
+    {Stage::TessEval, CG_TESSELLATION_EVALUATION_DOMAIN, CG_PATCH, CG_UNKNOWN},
 };
 
 // The most programs a combined program holds: one of each domain.
 constexpr int kMaxDomains = int(std::size(kDomains));
 
+// The domain of a profile's stage (grammar/profiles.def, through compileProfile).
 const DomainEntry* entryOf(CGprofile profile) {
+  const cgc::Profile* compiled = compileProfile(profile);
   for (const DomainEntry& e : kDomains)
-    if (e.profile == profile) return &e;
+    if (compiled && e.stage == compiled->stage) return &e;
   return nullptr;
 }
 
@@ -62,8 +63,9 @@ Program* compiledSingle(CGprogram handle) {
 Program* geometryProgram(CGprogram handle) {
   Program* p = findProgram(handle);
   if (!p) return nullptr;
-  if (p->profile != CG_PROFILE_SPIRVG) {
-    setError(CG_INVALID_PROFILE_ERROR, "the output vertex count is a geometry program's (spirvg)", p->context);
+  if (entryOf(p->profile)->stage != Stage::Geometry) {
+    setError(CG_INVALID_PROFILE_ERROR, "the output vertex count is a geometry program's (spirvg, glslg, gp4gp)",
+             p->context);
     return nullptr;
   }
   return p;

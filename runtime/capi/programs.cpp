@@ -10,28 +10,6 @@
 namespace cgvk::capi {
 namespace {
 
-// The profiles a program may name: cgc's SPIR-V profile of each stage
-// (grammar/profiles.def). Others are CG_PROFILE_UNKNOWN: cgc's
-// cross-compiling profiles (glslv, hlslv, ...) make text, not something the
-// runtime can run.
-struct ProfileEntry {
-  CGprofile profile;
-  Stage stage;
-};
-constexpr ProfileEntry kProfiles[] = {{CG_PROFILE_SPIRVV, Stage::Vertex},
-                                      {CG_PROFILE_SPIRVF, Stage::Fragment},
-                                      {CG_PROFILE_SPIRVG, Stage::Geometry},
-                                      {CG_PROFILE_SPIRVTC, Stage::TessControl},
-                                      {CG_PROFILE_SPIRVTE, Stage::TessEval}};
-
-const char* profileName(CGprofile profile) {
-  for (const ProfileEntry& e : kProfiles)
-    if (e.profile == profile)
-      for (const cgc::Profile& p : cgc::profiles())
-        if (p.language == cgc::Language::Spirv && p.stage == e.stage) return p.name;
-  return nullptr;
-}
-
 // Options that make cgc write files or stop before code; a program object
 // has no use for them, so they are refused rather than silently ignored.
 std::string refusedOption(const cgc::Options& o) {
@@ -61,12 +39,7 @@ CGprogram createProgram(CGcontext context, CGenum type, std::string source, std:
   if (!ctx) return nullptr;
   const char* name = profileName(profile);
   if (!name) {
-    std::string names;
-    for (const ProfileEntry& e : kProfiles) {
-      const bool last = &e == std::end(kProfiles) - 1;
-      names += std::string(names.empty() ? "" : last ? " and " : ", ") + profileName(e.profile);
-    }
-    setError(CG_UNKNOWN_PROFILE_ERROR, "cgvk's profiles are " + names, ctx);
+    setError(CG_UNKNOWN_PROFILE_ERROR, "cgvk's profiles are " + profileNames(), ctx);
     return nullptr;
   }
   auto p = std::make_unique<Program>();
@@ -112,7 +85,8 @@ bool compileProgram(Program& p) {
   // The user's args first, so that the profile and entry the call names win.
   std::vector<std::string> argv = p.args;
   if (p.outputVertices > 0) argv.insert(argv.end(), {"-po", "Vertices=" + std::to_string(p.outputVertices)});
-  argv.insert(argv.end(), {"-profile", p.profileName, "-entry", p.entry, p.fileName});
+  const cgc::Profile* compiled = compileProfile(p.profile);
+  argv.insert(argv.end(), {"-profile", compiled ? compiled->name : p.profileName, "-entry", p.entry, p.fileName});
   std::string why;
   std::optional<cgc::Options> options = cgc::parseCommandLine(argv, &why);
   if (!options) return compileFailed(p, "args: " + why);
@@ -158,6 +132,19 @@ bool compileProgram(Program& p) {
   p.bindings.clear();
   buildParams(p);
   return true;
+}
+
+CompileResult plainModule(const Program& p) {
+  // The runtime runs a capture variant of a vertex module; cgc and OpenGL
+  // see the plain one.
+  if (p.result.reflection.stage != Stage::Vertex) return p.result;
+  cgc::Target target;
+  std::string why;
+  cgc::resolveTarget(p.options, &target, &why);
+  CompileOptions copts = cgc::compileOptions(p.options, target);
+  copts.targetEnv = spirv_tools::targetEnvName(target.env);
+  CompileResult shown = cgvk::compile(p.source, p.fileName, copts);
+  return shown.ok() ? shown : p.result;
 }
 
 bool ensureCompiled(Program& p) {
@@ -303,19 +290,15 @@ const char* cgGetProgramString(CGprogram program, CGenum pname) {
       if (!ensureCompiled(*p)) return "";
       if (p->compiledText.empty()) {
         // What cgc prints for the program: its listing header and the
-        // disassembly of the module it writes. The runtime runs a capture
-        // variant of the vertex module; the listing shows the plain one.
-        CompileResult shown = p->result;
-        if (shown.reflection.stage == Stage::Vertex) {
-          cgc::Target target;
-          std::string why;
-          cgc::resolveTarget(p->options, &target, &why);
-          CompileOptions copts = cgc::compileOptions(p->options, target);
-          copts.targetEnv = spirv_tools::targetEnvName(target.env);
-          shown = cgvk::compile(p->source, p->fileName, copts);
-          if (!shown.ok()) shown = p->result;
+        // disassembly of the module it writes, or the text of its language.
+        cgc::Target target;
+        std::string why;
+        cgc::resolveTarget(p->options, &target, &why);
+        if (!cgc::programText(plainModule(*p), p->options, target, &p->compiledText, &why)) {
+          setError(CG_COMPILER_ERROR, why, p->context);
+          p->compiledText.clear();
+          return "";
         }
-        p->compiledText = cgc::listingHeader(shown.reflection, p->options, ";") + disassemble(shown.spirv);
       }
       return p->compiledText.c_str();
     }
@@ -355,10 +338,7 @@ CGprogram cgGetNextProgram(CGprogram current) {
 }
 
 CGprofile cgGetProfile(const char* profile_string) {
-  if (profile_string)
-    for (const ProfileEntry& e : kProfiles)
-      if (std::string_view(profile_string) == profileName(e.profile)) return e.profile;
-  return CG_PROFILE_UNKNOWN;
+  return profile_string ? profileNamed(profile_string) : CG_PROFILE_UNKNOWN;
 }
 
 const char* cgGetProfileString(CGprofile profile) {

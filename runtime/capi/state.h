@@ -14,6 +14,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "Cg/cg.h"
@@ -351,8 +352,20 @@ bool checkLayout(Param* param, int fsize, int stride, const void* data, uint32_t
 void buildParams(Program& program);
 // Compiles the program; false (with the error recorded) on failure (programs.cpp).
 bool compileProgram(Program& program);
+// A compiled program's module as cgc writes it: a vertex program's without
+// the capture the runtime runs (programs.cpp).
+CompileResult plainModule(const Program& program);
 // Compiles a program that CG_COMPILE_LAZY left uncompiled; false if that fails.
 bool ensureCompiled(Program& program);
+
+// Profiles (profiles.cpp): a profile's name (nullptr for one cgvk lacks),
+// the profile of a name (CG_PROFILE_UNKNOWN), the cgc profile its programs
+// compile under (NVIDIA's OpenGL names: the GLSL profile of their stage),
+// and every name, as a sentence lists them.
+const char* profileName(CGprofile profile);
+CGprofile profileNamed(std::string_view name);
+const cgc::Profile* compileProfile(CGprofile profile);
+std::string profileNames();
 
 // Type tables (types.cpp).
 CGtype typeOf(const ValueType& type);

@@ -2,7 +2,7 @@
 # seed's key-frame loop and a drawn quad in C, and the installed package
 # used out of tree.
 add_executable(cgvk_capi_tests capi_program_test.cpp capi_run_test.cpp capi_misuse_test.cpp capi_batch_test.cpp
-  capi_draw_test.cpp capi_buffer_test.cpp capi_geometry_test.cpp capi_tessellation_test.cpp capi_effect_test.cpp)
+  capi_draw_test.cpp capi_buffer_test.cpp capi_geometry_test.cpp capi_tessellation_test.cpp capi_effect_test.cpp capi_profiles_test.cpp)
 target_include_directories(cgvk_capi_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(cgvk_capi_tests PRIVATE cgvk_cg cgvk_test_support cgvk_warnings GTest::gtest_main)
 # gtest_discover_tests flattens list-valued PROPERTIES (two environment

@@ -123,7 +123,7 @@ TEST_F(CgTest, ErrorsArePerThread) {
 TEST_F(CgTest, ProfilesAreSpirvvAndSpirvf) {
   EXPECT_EQ(cgGetProfile("spirvv"), CG_PROFILE_SPIRVV);
   EXPECT_EQ(cgGetProfile("spirvf"), CG_PROFILE_SPIRVF);
-  EXPECT_EQ(cgGetProfile("arbvp1"), CG_PROFILE_UNKNOWN);
+  EXPECT_EQ(cgGetProfile("vs_1_1"), CG_PROFILE_UNKNOWN);
   EXPECT_EQ(cgGetProfile(nullptr), CG_PROFILE_UNKNOWN);
   EXPECT_STREQ(cgGetProfileString(CG_PROFILE_SPIRVF), "spirvf");
   EXPECT_STREQ(cgGetProfileString(CG_PROFILE_UNKNOWN), "");

@@ -174,27 +174,11 @@ class Run {
   // The program as the profile writes it: a SPIR-V binary for -o, else text
   // headed by the listing header in the language's comment syntax.
   bool emitProgram(const CompileResult& r, std::string* program, std::string* why) {
-    if (t_.profile->language == Language::Spirv) {
-      if (!o_.output.empty()) {
-        program->assign(reinterpret_cast<const char*>(r.spirv.data()), r.spirv.size() * sizeof(uint32_t));
-        return true;
-      }
-      std::string text = spirv_tools::disassemble(r.spirv, why);
-      if (text.empty()) return false;
-      *program = listingHeader(r.reflection, o_, ";") + text;
+    if (t_.profile->language == Language::Spirv && !o_.output.empty()) {
+      program->assign(reinterpret_cast<const char*>(r.spirv.data()), r.spirv.size() * sizeof(uint32_t));
       return true;
     }
-    std::string text;
-    if (!spirv_tools::crossCompile(r.spirv, t_.cross, &r.reflection, &text, why)) {
-      *why = "the program cannot be written for profile " + o_.profileName + ": " + *why;
-      return false;
-    }
-    // GLSL's #version must come first (glslang insists for ES), so the header follows it.
-    size_t afterVersion = 0;
-    if (t_.profile->language == Language::Glsl && text.rfind("#version", 0) == 0)
-      afterVersion = text.find('\n') == std::string::npos ? text.size() : text.find('\n') + 1;
-    *program = text.substr(0, afterVersion) + listingHeader(r.reflection, o_, "//") + text.substr(afterVersion);
-    return true;
+    return programText(r, o_, t_, program, why);
   }
 
   // Diagnostics on standard error; JSON always prints its array so tools can parse it.

@@ -5,10 +5,12 @@
  * reference, so that programs written against it compile unchanged: create a
  * context, create (compile) programs from source, look parameters up by name
  * or walk them, set uniform values, read errors with cgGetError. The profiles
- * are cgvk's: CG_PROFILE_SPIRVV ("spirvv"), CG_PROFILE_SPIRVF ("spirvf"),
- * CG_PROFILE_SPIRVG ("spirvg", geometry programs), CG_PROFILE_SPIRVTC
- * ("spirvtc", tessellation control) and CG_PROFILE_SPIRVTE ("spirvte",
- * tessellation evaluation); any other profile is CG_PROFILE_UNKNOWN. Programs of different domains combine into one
+ * are cgc's (see CGprofile): the SPIR-V ones, CG_PROFILE_SPIRVV ("spirvv"),
+ * CG_PROFILE_SPIRVF ("spirvf"), CG_PROFILE_SPIRVG ("spirvg", geometry
+ * programs), CG_PROFILE_SPIRVTC ("spirvtc", tessellation control) and
+ * CG_PROFILE_SPIRVTE ("spirvte", tessellation evaluation), run on Vulkan;
+ * the GLSL, HLSL and MSL ones and NVIDIA's OpenGL names make text, which
+ * cgGL (Cg/cgGL.h) runs on OpenGL. Programs of different domains combine into one
  * (cgCombinePrograms, Cg 2). Running programs on Vulkan is Cg/cgVK.h's
  * part, as OpenGL was cgGL.h's.
  *
@@ -134,14 +136,33 @@ typedef enum {
   CG_FACE = 4410, CG_INSTANCEID = 4412, CG_VERTEXID = 4414
 } CGresource;
 
-/* Profiles: NVIDIA's CG_PROFILE_UNKNOWN and cgvk's five. */
+/* Profiles. NVIDIA's values for NVIDIA's names; cgvk's own from 7300.
+ * cgvk compiles every profile through SPIR-V: the SPIR-V profiles run on
+ * Vulkan (Cg/cgVK.h), the GLSL, HLSL and MSL ones are SPIRV-Cross's text
+ * (cgGetProgramString's CG_COMPILED_PROGRAM). NVIDIA's OpenGL assembly
+ * profiles (arbvp1, vp40, gp4fp, ...) compile as the GLSL profile of their
+ * stage (glslv, glslf, glslg, glsltc, glslte), which cgGL drives. NVIDIA's
+ * Direct3D profiles (vs_*, ps_*, ...) are CG_PROFILE_UNKNOWN's: cgvk has no
+ * Direct3D runtime. */
 typedef enum {
   CG_PROFILE_UNKNOWN = 6145,
+  CG_PROFILE_VP20 = 6146, CG_PROFILE_FP20 = 6147, CG_PROFILE_VP30 = 6148, CG_PROFILE_FP30 = 6149,
+  CG_PROFILE_ARBVP1 = 6150, CG_PROFILE_FP40 = 6151, CG_PROFILE_ARBFP1 = 7000, CG_PROFILE_VP40 = 7001,
+  CG_PROFILE_GLSLV = 7007, CG_PROFILE_GLSLF = 7008, CG_PROFILE_GLSLG = 7016,
+  CG_PROFILE_GP4FP = 7010, CG_PROFILE_GP4VP = 7011, CG_PROFILE_GP4GP = 7012,
+  CG_PROFILE_GPU_FP = 7010, CG_PROFILE_GPU_VP = 7011, CG_PROFILE_GPU_GP = 7012, /* gp4's old names */
+  CG_PROFILE_GP5FP = 7017, CG_PROFILE_GP5VP = 7018, CG_PROFILE_GP5GP = 7019,
+  CG_PROFILE_GP5TCP = 7020, CG_PROFILE_GP5TEP = 7021,
+  CG_PROFILE_HLSLV = 6158, CG_PROFILE_HLSLF = 6166,
   CG_PROFILE_SPIRVV = 7300, /* SPIR-V vertex shader for Vulkan (cgvk) */
   CG_PROFILE_SPIRVF = 7301, /* SPIR-V fragment shader for Vulkan (cgvk) */
   CG_PROFILE_SPIRVG = 7302, /* SPIR-V geometry shader for Vulkan (cgvk) */
   CG_PROFILE_SPIRVTC = 7303, /* SPIR-V tessellation control shader for Vulkan (cgvk) */
-  CG_PROFILE_SPIRVTE = 7304  /* SPIR-V tessellation evaluation shader for Vulkan (cgvk) */
+  CG_PROFILE_SPIRVTE = 7304, /* SPIR-V tessellation evaluation shader for Vulkan (cgvk) */
+  CG_PROFILE_GLSLTC = 7305, /* GLSL tessellation control shader (cgvk) */
+  CG_PROFILE_GLSLTE = 7306, /* GLSL tessellation evaluation shader (cgvk) */
+  CG_PROFILE_MSLV = 7307,   /* Metal vertex function (cgvk) */
+  CG_PROFILE_MSLF = 7308    /* Metal fragment function (cgvk) */
 } CGprofile;
 
 /* The stage a profile (and so a program) belongs to (NVIDIA's values). */
