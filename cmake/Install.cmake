@@ -24,7 +24,8 @@ install(TARGETS cgvk_compiler cgvk_runtime cgvk_render cgvk_cg cgvk_warnings EXP
 install(TARGETS cgc cgvk-run cgvk-preset RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/compiler/include/cgvk ${PROJECT_SOURCE_DIR}/runtime/include/cgvk
                   ${PROJECT_SOURCE_DIR}/runtime/include/Cg
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h"
+  PATTERN "cgGL.h" EXCLUDE)  # cgGL is not installed yet (docs/cggl.md)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/samples/keyframe DESTINATION ${CMAKE_INSTALL_DATADIR}/cgvk/samples
   FILES_MATCHING PATTERN "*.cg")
 

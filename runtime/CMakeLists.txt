@@ -22,8 +22,20 @@ cgvk_layer(job FOLDER ${r}/job DEPS program render PUBLIC job.h render_job.h spi
   INCLUDES ${CGVK_RUNTIME_INCLUDES} LINK Vulkan::Headers nlohmann_json::nlohmann_json)
 # NVIDIA's Cg runtime API (Cg/cg.h, Cg/cgVK.h): cgCreateProgram's args and
 # CG_COMPILED_PROGRAM mean what they mean to cgc (cgc_args).
-cgvk_layer(capi FOLDER ${r}/capi DEPS program cgc_args effects INCLUDES ${CGVK_RUNTIME_INCLUDES})
+cgvk_layer(capi FOLDER ${r}/capi DEPS program cgc_args effects PUBLIC state.h INCLUDES ${CGVK_RUNTIME_INCLUDES})
 target_compile_definitions(cgvk_layer_capi PRIVATE CGVK_VERSION_STRING="${PROJECT_VERSION}")
+# cgGL over OpenGL: GL through libepoxy, the current context through EGL
+# (scripts/install-deps.sh installs both); left out, with its tests, where
+# they are missing.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CGVK_GL QUIET IMPORTED_TARGET epoxy egl)
+endif()
+if(CGVK_GL_FOUND)
+  cgvk_layer(cggl FOLDER ${r}/cggl DEPS capi INCLUDES ${CGVK_RUNTIME_INCLUDES} LINK PkgConfig::CGVK_GL)
+else()
+  message(STATUS "libepoxy or EGL not found (pkg-config epoxy egl): cgGL and its tests are left out")
+endif()
 # libretro presets: .cgp parsing, pass planning, the runner.
 cgvk_layer(preset FOLDER ${r}/preset PUBLIC bindings.h config.h names.h parameters.h passes.h plan.h preset.h runner.h stock.h
   INCLUDES ${CGVK_RUNTIME_INCLUDES})
@@ -54,6 +66,11 @@ add_library(cgvk::cg ALIAS cgvk_cg)
 # cgvk_render draws vertex+fragment pairs for cgVKDrawPrograms.
 target_link_libraries(cgvk_cg PUBLIC cgvk_runtime PRIVATE cgvk_render cgvk_warnings)
 # Not installed: the tools' and the tests' libraries.
+if(CGVK_GL_FOUND)
+  cgvk_runtime_library(cgvk_cggl cggl cgvk-cggl cggl)
+  add_library(cgvk::cggl ALIAS cgvk_cggl)
+  target_link_libraries(cgvk_cggl PUBLIC cgvk_cg PkgConfig::CGVK_GL PRIVATE cgvk_warnings ${CMAKE_DL_LIBS})
+endif()
 cgvk_runtime_library(cgvk_job job cgvk-job job)
 target_link_libraries(cgvk_job PUBLIC cgvk_render PRIVATE cgvk_warnings nlohmann_json::nlohmann_json)
 cgvk_runtime_library(cgvk_preset preset cgvk-preset-lib preset)

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev llvm-14-tools clang-14 libclang-rt-14-dev
   nlohmann-json3-dev libpng-dev libassimp-dev assimp-testmodels libstb-dev zlib1g-dev
   retroarch retroarch-dev xvfb
+  libepoxy-dev libegl-dev libgl1-mesa-dri freeglut3-dev
 )
 
 missing=()

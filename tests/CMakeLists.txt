@@ -45,4 +45,5 @@ add_subdirectory(slang_check)  # cgvk-slang-check, the slang spec's oracle (ctes
 add_subdirectory(convert)  # cgvk-convert: slang and GLSL presets (ctest -L convert)
 add_subdirectory(retroarch)  # RetroArch as the oracle of GLSL presets (ctest -L retroarch, -L harness)
 add_subdirectory(capi)  # the Cg C API and the installed package (ctest -L capi, -L package)
+add_subdirectory(cggl)  # cgGL over OpenGL in headless EGL contexts (ctest -L cggl)
 add_subdirectory(layering)  # a backwards include fails the build (ctest -L layering)

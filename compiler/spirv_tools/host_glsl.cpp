@@ -198,7 +198,7 @@ std::string host(std::vector<uint32_t> words, const Reflection& r, const HostInt
   opts.version = h.glslVersion;
   opts.es = false;
   opts.vulkan_semantics = h.vulkan;
-  opts.separate_shader_objects = false;
+  opts.separate_shader_objects = h.varyingLocations;
   c.set_common_options(opts);
   auto res = c.get_shader_resources();
   auto rename = [&c](uint32_t id, const std::string& name, spv::Decoration d, int32_t value) {

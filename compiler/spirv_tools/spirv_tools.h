@@ -111,6 +111,11 @@ bool mergeVariable(std::vector<uint32_t>& spirv, uint32_t from, uint32_t into, s
 struct HostInterface {
   bool vulkan = true;  // Vulkan GLSL (a slang stage), else OpenGL GLSL
   uint32_t glslVersion = 450;
+  // Inter-stage varyings keep their Cg locations (layout(location = N), with
+  // ARB_separate_shader_objects before GLSL 4.10): OpenGL then matches them
+  // by location, which a geometry program's inputs need (they cannot take
+  // the names of the vertex program's outputs, which its outputs have).
+  bool varyingLocations = false;
   struct Name {
     uint32_t location = 0;   // the Cg program's location
     std::string name;        // the host's name

@@ -62,7 +62,13 @@ bool checkLayout(Param* q, int fsize, int stride, const void* data, uint32_t com
   return true;
 }
 
+Observers& observers() {
+  static Observers o;
+  return o;
+}
+
 void dropDeviceState(Program& p) {
+  if (observers().programDropped) observers().programDropped(p);
   p.graphics = Runner{};
   p.compute = Runner{};
   p.last = nullptr;

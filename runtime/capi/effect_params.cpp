@@ -85,6 +85,7 @@ void giveUniform(const Program& from, size_t i, Program& to) {
     const std::vector<double>& src = from.values[i];
     for (size_t k = 0; k < dst.size() && k < src.size(); ++k) dst[k] = src[k];
     to.valueStamps[j] = nextStamp();
+    if (observers().valueSet) observers().valueSet(to);
   }
 }
 

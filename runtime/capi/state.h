@@ -305,7 +305,17 @@ void setError(CGerror error, const std::string& detail = {}, Context* context = 
 
 // Destroys a program's parameters, unregistering their handles.
 void dropParams(Program& program);
-// Drops a program's runners and the draw pairs it takes part in (cgvk.cpp).
+// What a layer over the API that keeps state of its own per program (cgGL's
+// GL objects) is told: a program's device state dropped (compiled again or
+// destroyed), a uniform value of a program set. Called with the API's lock
+// held (cgvk.cpp).
+struct Observers {
+  void (*programDropped)(Program& program) = nullptr;
+  void (*valueSet)(Program& program) = nullptr;
+};
+Observers& observers();
+// Drops a program's runners and the draw pairs it takes part in, telling
+// the observers (cgvk.cpp).
 void dropDeviceState(Program& program);
 // Calls `f` on each program of the context, domain programs included.
 void forEachProgram(Context& context, const std::function<void(Program&)>& f);

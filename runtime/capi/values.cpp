@@ -53,6 +53,7 @@ double* slot(Param* q) {
 void touched(Param* q) {
   q->program->valueStamps[size_t(q->uniform)] = nextStamp();
   if (isEffectParameter(*q)) shareEffectValue(*q);
+  if (observers().valueSet) observers().valueSet(*q->program);
 }
 
 template <typename T>

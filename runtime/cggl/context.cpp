@@ -1,0 +1,139 @@
+// The current GL context and the profiles cgGL drives on it:
+// cgGLIsProfileSupported, cgGLGetLatestProfile, cgGLEnableProfile,
+// cgGLDisableProfile, the optimal options, the debug mode.
+#include "cggl/gl_state.h"
+
+#include <dlfcn.h>
+#include <epoxy/egl.h>
+
+#include <iterator>
+
+namespace cgvk::cggl {
+namespace {
+
+// The GL version each slot's GLSL needs.
+struct SlotEntry {
+  Slot slot;
+  Stage stage;
+  CGGLenum type;
+  CGprofile latest;
+  int version;
+};
+constexpr SlotEntry kSlotTable[] = {
+    {Slot::Vertex, Stage::Vertex, CG_GL_VERTEX, CG_PROFILE_GLSLV, 33},
+    {Slot::Fragment, Stage::Fragment, CG_GL_FRAGMENT, CG_PROFILE_GLSLF, 33},
+    {Slot::Geometry, Stage::Geometry, CG_GL_GEOMETRY, CG_PROFILE_GLSLG, 33},
+    {Slot::TessControl, Stage::TessControl, CG_GL_TESSELLATION_CONTROL, CG_PROFILE_GLSLTC, 40},
+    {Slot::TessEval, Stage::TessEval, CG_GL_TESSELLATION_EVALUATION, CG_PROFILE_GLSLTE, 40},
+};
+
+const SlotEntry* entryOf(CGprofile profile) {
+  const cgc::Profile* p = capi::compileProfile(profile);
+  if (!p || p->language != cgc::Language::Glsl) return nullptr;
+  for (const SlotEntry& e : kSlotTable)
+    if (e.stage == p->stage) return &e;
+  return nullptr;
+}
+
+}  // namespace
+
+State& state() {
+  static State s = [] {
+    installObservers();
+    return State{};
+  }();
+  return s;
+}
+
+ThreadState& thread() {
+  thread_local ThreadState t;
+  return t;
+}
+
+bool contextCurrent() {
+  if (eglGetCurrentContext() != EGL_NO_CONTEXT) return true;
+  using GetCurrent = void* (*)();
+  static auto glx = reinterpret_cast<GetCurrent>(dlsym(RTLD_DEFAULT, "glXGetCurrentContext"));
+  return glx && glx();
+}
+
+// 0 where cgGL cannot drive the context: none current, OpenGL ES, or one
+// without glProgramUniform* (OpenGL 4.1 or ARB_separate_shader_objects).
+int glVersion() {
+  if (!contextCurrent() || !epoxy_is_desktop_gl()) return 0;
+  const int version = epoxy_gl_version();
+  if (version < 33 || (version < 41 && !epoxy_has_gl_extension("GL_ARB_separate_shader_objects"))) return 0;
+  return version;
+}
+
+bool coreContext() {
+  if (glVersion() < 32) return false;
+  GLint mask = 0;
+  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+  return (mask & GL_CONTEXT_CORE_PROFILE_BIT) != 0;
+}
+
+bool slotOf(CGprofile profile, Slot* slot) {
+  const SlotEntry* e = entryOf(profile);
+  if (e) *slot = e->slot;
+  return e != nullptr;
+}
+
+void fail(CGerror error, const std::string& detail, capi::Context* context) { capi::setError(error, detail, context); }
+
+}  // namespace cgvk::cggl
+
+using namespace cgvk;
+using namespace cgvk::cggl;
+
+extern "C" {
+
+CGbool cgGLIsProfileSupported(CGprofile profile) {
+  capi::Guard g(capi::apiMutex());
+  const SlotEntry* e = entryOf(profile);
+  return e && glVersion() >= e->version ? CG_TRUE : CG_FALSE;
+}
+
+CGprofile cgGLGetLatestProfile(CGGLenum profile_type) {
+  capi::Guard g(capi::apiMutex());
+  for (const SlotEntry& e : kSlotTable)
+    if (e.type == profile_type) return glVersion() >= e.version ? e.latest : CG_PROFILE_UNKNOWN;
+  fail(CG_INVALID_ENUMERANT_ERROR, "CG_GL_VERTEX, CG_GL_FRAGMENT, CG_GL_GEOMETRY or a tessellation profile type");
+  return CG_PROFILE_UNKNOWN;
+}
+
+void cgGLSetOptimalOptions(CGprofile profile) {
+  capi::Guard g(capi::apiMutex());
+  Slot slot;
+  if (!slotOf(profile, &slot)) fail(CG_INVALID_PROFILE_ERROR, "not a profile cgGL drives");
+  // cgvk's GLSL does not depend on the GPU: there is nothing to tune.
+}
+
+char const** cgGLGetOptimalOptions(CGprofile profile) {
+  static const char* none[] = {nullptr};
+  (void)profile;
+  return none;
+}
+
+void cgGLEnableProfile(CGprofile profile) {
+  capi::Guard g(capi::apiMutex());
+  Slot slot;
+  if (!slotOf(profile, &slot)) return fail(CG_INVALID_PROFILE_ERROR, "not a profile cgGL drives");
+  thread().enabled[int(slot)] = true;
+  activate();
+}
+
+void cgGLDisableProfile(CGprofile profile) {
+  capi::Guard g(capi::apiMutex());
+  Slot slot;
+  if (!slotOf(profile, &slot)) return fail(CG_INVALID_PROFILE_ERROR, "not a profile cgGL drives");
+  thread().enabled[int(slot)] = false;
+  activate();
+}
+
+void cgGLSetDebugMode(CGbool debug) {
+  capi::Guard g(capi::apiMutex());
+  state().debug = debug != CG_FALSE;
+}
+
+}  // extern "C"
