@@ -48,6 +48,7 @@ GLint locationOf(CGparameter handle, Param** out = nullptr) {
 // Core contexts draw from a vertex array object: the library's where the
 // application has none bound.
 void ensureVertexArray() {
+  forgetOtherContexts();
   if (!coreContext()) return;
   GLint bound = 0;
   glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &bound);

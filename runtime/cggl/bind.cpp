@@ -167,6 +167,8 @@ void activate() {
     return;
   }
   glUseProgram(l->program);
+  for (uintptr_t h : members)
+    if (h) state().loaded.at(h).lastSet = members;
   sendValues(*l);
   for (uintptr_t h : members) {
     Program* p = h ? programOf(h) : nullptr;

@@ -6,7 +6,9 @@
 #include <dlfcn.h>
 #include <epoxy/egl.h>
 
-#include <iterator>
+#include <cstdio>
+#include <string_view>
+#include <vector>
 
 namespace cgvk::cggl {
 namespace {
@@ -26,6 +28,31 @@ constexpr SlotEntry kSlotTable[] = {
     {Slot::TessControl, Stage::TessControl, CG_GL_TESSELLATION_CONTROL, CG_PROFILE_GLSLTC, 40},
     {Slot::TessEval, Stage::TessEval, CG_GL_TESSELLATION_EVALUATION, CG_PROFILE_GLSLTE, 40},
 };
+
+struct GlslVersionEntry {
+  CGGLglslversion version;
+  const char* name;
+  int number;  // GL_SHADING_LANGUAGE_VERSION's major * 100 + minor
+};
+constexpr GlslVersionEntry kGlslVersions[] = {
+    {CG_GL_GLSL_100, "100", 100}, {CG_GL_GLSL_110, "110", 110}, {CG_GL_GLSL_120, "120", 120}};
+
+// Enables or disables the profile of each domain of a program.
+void programProfiles(CGprogram program, bool enable) {
+  Program* p = capi::findProgram(program);
+  if (!p) return;
+  std::vector<Program*> domains;
+  if (p->isCombined())
+    for (const auto& d : p->domains) domains.push_back(d.get());
+  else
+    domains.push_back(p);
+  for (Program* d : domains) {
+    Slot slot;
+    if (!slotOf(d->profile, &slot)) return fail(CG_INVALID_PROFILE_ERROR, "not a profile cgGL drives", p->context);
+    thread().enabled[int(slot)] = enable;
+  }
+  activate();
+}
 
 const SlotEntry* entryOf(CGprofile profile) {
   const cgc::Profile* p = capi::compileProfile(profile);
@@ -50,11 +77,22 @@ ThreadState& thread() {
   return t;
 }
 
-bool contextCurrent() {
-  if (eglGetCurrentContext() != EGL_NO_CONTEXT) return true;
+void* currentContext() {
+  if (EGLContext egl = eglGetCurrentContext(); egl != EGL_NO_CONTEXT) return egl;
   using GetCurrent = void* (*)();
   static auto glx = reinterpret_cast<GetCurrent>(dlsym(RTLD_DEFAULT, "glXGetCurrentContext"));
-  return glx && glx();
+  return glx ? glx() : nullptr;
+}
+
+bool contextCurrent() { return currentContext() != nullptr; }
+
+void forgetOtherContexts() {
+  ThreadState& t = thread();
+  void* now = currentContext();
+  if (now == t.glContext) return;
+  t.glContext = now;
+  t.vertexArray = 0;
+  t.pointerBuffers.clear();
 }
 
 // 0 where cgGL cannot drive the context: none current, OpenGL ES, or one
@@ -129,6 +167,69 @@ void cgGLDisableProfile(CGprofile profile) {
   if (!slotOf(profile, &slot)) return fail(CG_INVALID_PROFILE_ERROR, "not a profile cgGL drives");
   thread().enabled[int(slot)] = false;
   activate();
+}
+
+void cgGLSetContextOptimalOptions(CGcontext context, CGprofile profile) {
+  capi::Guard g(capi::apiMutex());
+  if (capi::findContext(context)) cgGLSetOptimalOptions(profile);
+}
+
+char const** cgGLGetContextOptimalOptions(CGcontext context, CGprofile profile) {
+  (void)context;
+  return cgGLGetOptimalOptions(profile);
+}
+
+void cgGLEnableProgramProfiles(CGprogram program) {
+  capi::Guard g(capi::apiMutex());
+  programProfiles(program, true);
+}
+
+void cgGLDisableProgramProfiles(CGprogram program) {
+  capi::Guard g(capi::apiMutex());
+  programProfiles(program, false);
+}
+
+void cgGLSetContextGLSLVersion(CGcontext context, CGGLglslversion version) {
+  capi::Guard g(capi::apiMutex());
+  capi::Context* c = capi::findContext(context);
+  if (!c) return;
+  if (version < CG_GL_GLSL_DEFAULT || version > CG_GL_GLSL_120)
+    return fail(CG_INVALID_ENUMERANT_ERROR, "CG_GL_GLSL_DEFAULT, CG_GL_GLSL_100, CG_GL_GLSL_110 or CG_GL_GLSL_120", c);
+  state().glslVersions[c->handle] = version;
+}
+
+CGGLglslversion cgGLGetContextGLSLVersion(CGcontext context) {
+  capi::Guard g(capi::apiMutex());
+  capi::Context* c = capi::findContext(context);
+  if (!c) return CG_GL_GLSL_DEFAULT;
+  auto it = state().glslVersions.find(c->handle);
+  return it == state().glslVersions.end() ? CG_GL_GLSL_DEFAULT : it->second;
+}
+
+const char* cgGLGetGLSLVersionString(CGGLglslversion version) {
+  for (const GlslVersionEntry& e : kGlslVersions)
+    if (e.version == version) return e.name;
+  return nullptr;
+}
+
+CGGLglslversion cgGLGetGLSLVersion(const char* version_string) {
+  if (version_string)
+    for (const GlslVersionEntry& e : kGlslVersions)
+      if (std::string_view(version_string) == e.name) return e.version;
+  return CG_GL_GLSL_DEFAULT;
+}
+
+// The newest of the enumerated versions the current context's GLSL reaches.
+CGGLglslversion cgGLDetectGLSLVersion(void) {
+  capi::Guard g(capi::apiMutex());
+  if (!contextCurrent()) return CG_GL_GLSL_DEFAULT;
+  const char* text = reinterpret_cast<const char*>(glGetString(GL_SHADING_LANGUAGE_VERSION));
+  int major = 0, minor = 0;
+  if (!text || std::sscanf(text, "%d.%d", &major, &minor) != 2) return CG_GL_GLSL_DEFAULT;
+  CGGLglslversion found = CG_GL_GLSL_DEFAULT;
+  for (const GlslVersionEntry& e : kGlslVersions)
+    if (major * 100 + minor >= e.number) found = e.version;
+  return found;
 }
 
 void cgGLSetDebugMode(CGbool debug) {

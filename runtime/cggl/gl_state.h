@@ -39,6 +39,7 @@ struct Loaded {
   std::vector<std::string> uniformNames;  // "" for a uniform the module does not read
   std::vector<std::string> samplerNames;
   std::vector<int> units;  // by reflection sampler
+  std::array<uintptr_t, kSlots> lastSet{};  // the set it was last made current in
 };
 
 // One linked GL program: the locations of its programs' uniforms and the
@@ -61,6 +62,7 @@ struct State {
   std::map<std::array<uintptr_t, kSlots>, Linked> links;        // by set
   std::map<uintptr_t, TextureBinding> textures;                  // by parameter handle
   std::map<uintptr_t, bool> manageTextures;                      // by context handle; default true
+  std::map<uintptr_t, CGGLglslversion> glslVersions;            // by context handle
   bool debug = false;
 };
 State& state();  // guarded by the C API's lock
@@ -73,6 +75,9 @@ struct ThreadState {
   std::array<std::array<float, 16>, 3> matrices{};  // modelview, projection, texture (core contexts)
   bool matricesSet = false;
   GLsizei pointerVertices = 0;
+  // The GL context the objects below belong to: they are dropped (not
+  // deleted: theirs is gone) when another is current.
+  void* glContext = nullptr;
   GLuint vertexArray = 0;                          // the library's, on core contexts with none bound
   std::map<GLuint, GLuint> pointerBuffers;         // by attribute location: the buffer holding its copy
 };
@@ -81,6 +86,10 @@ ThreadState& thread();
 // context.cpp: whether a GL context is current (EGL or GLX), its version
 // (major * 10 + minor), whether it is a core context.
 bool contextCurrent();
+// The current context's handle (EGL's or GLX's), nullptr for none; and the
+// thread's objects of another context forgotten.
+void* currentContext();
+void forgetOtherContexts();
 int glVersion();
 bool coreContext();
 // The slot of a profile cgGL drives, false for others.

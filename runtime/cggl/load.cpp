@@ -60,6 +60,14 @@ bool isRead(const std::vector<std::string>& roots, const std::string& path) {
 bool writeGlsl(const Program& p, const SlotInfo& info, Loaded& out, std::string* why) {
   const CompileResult module = capi::plainModule(p);
   const Reflection& r = module.reflection;
+  // The values are kept by the uniforms of the program's own reflection.
+  const auto& own = p.reflection().uniforms;
+  if (r.uniforms.size() != own.size() ||
+      !std::equal(own.begin(), own.end(), r.uniforms.begin(),
+                  [](const UniformMember& a, const UniformMember& b) { return a.path == b.path; })) {
+    *why = "internal error: the plain module's uniforms differ from the program's";
+    return false;
+  }
   const spirv_tools::InterfaceUse use = spirv_tools::interfaceUse(module.spirv, r);
   spirv_tools::HostInterface host;
   host.vulkan = false;
@@ -207,12 +215,12 @@ GLuint cgGLGetProgramID(CGprogram program) {
   capi::Guard g(capi::apiMutex());
   Program* p = capi::findProgram(program);
   if (!p) return 0;
-  // The GL program it is linked in now; else that of its last link.
+  // The GL program it is linked in now; else that of the set it was last current in.
   const Linked* current = currentLink();
   if (current && std::find(current->members.begin(), current->members.end(), p->handle) != current->members.end())
     return current->program;
-  for (const auto& [members, link] : state().links)
-    if (std::find(members.begin(), members.end(), p->handle) != members.end()) return link.program;
+  if (auto l = state().loaded.find(p->handle); l != state().loaded.end())
+    if (auto link = state().links.find(l->second.lastSet); link != state().links.end()) return link->second.program;
   if (!state().loaded.count(p->handle)) fail(CG_PROGRAM_NOT_LOADED_ERROR, "the program is not loaded", p->context);
   return 0;
 }

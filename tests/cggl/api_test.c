@@ -233,6 +233,24 @@ int main(void) {
     glDeleteTextures(2, textures);
   }
 
+  /* A program's profiles at once. */
+  cgGLDisableProgramProfiles(v);
+  cgGLDisableProgramProfiles(f);
+  EXPECT(cgError() == CG_NO_ERROR);
+  EXPECT(cgGLGetProgramID(v) == id); /* the set it was last current in */
+  cgGLEnableProgramProfiles(v);
+  cgGLEnableProgramProfiles(f);
+  checkQuad("profiles enabled again", 96);
+
+  /* The GLSL version calls: NVIDIA's strings; Mesa's GLSL 4.50 reaches 1.20. */
+  EXPECT(cgGLGetContextGLSLVersion(ctx) == CG_GL_GLSL_DEFAULT);
+  cgGLSetContextGLSLVersion(ctx, CG_GL_GLSL_110);
+  EXPECT(cgGLGetContextGLSLVersion(ctx) == CG_GL_GLSL_110);
+  EXPECT(strcmp(cgGLGetGLSLVersionString(CG_GL_GLSL_120), "120") == 0 && cgGLGetGLSLVersion("100") == CG_GL_GLSL_100);
+  EXPECT(cgGLGetGLSLVersion("330") == CG_GL_GLSL_DEFAULT && cgGLGetGLSLVersionString(CG_GL_GLSL_DEFAULT) == NULL);
+  EXPECT(cgGLDetectGLSLVersion() == CG_GL_GLSL_120);
+  EXPECT(cgGLGetContextOptimalOptions(ctx, vp)[0] == NULL);
+
   /* Unbinding and unloading. */
   cgGLUnbindProgram(fp);
   cgGLUnloadProgram(s);

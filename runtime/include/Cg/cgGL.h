@@ -55,6 +55,14 @@ typedef enum {
   CG_GL_TESSELLATION_EVALUATION = 12
 } CGGLenum;
 
+/* The GLSL versions of cgGLSetContextGLSLVersion (NVIDIA's values). */
+typedef enum {
+  CG_GL_GLSL_DEFAULT = 0,
+  CG_GL_GLSL_100 = 1,
+  CG_GL_GLSL_110 = 2,
+  CG_GL_GLSL_120 = 3
+} CGGLglslversion;
+
 /* Profiles. */
 CGGL_API CGbool CGGLENTRY cgGLIsProfileSupported(CGprofile profile);
 CGGL_API void CGGLENTRY cgGLEnableProfile(CGprofile profile);
@@ -62,6 +70,18 @@ CGGL_API void CGGLENTRY cgGLDisableProfile(CGprofile profile);
 CGGL_API CGprofile CGGLENTRY cgGLGetLatestProfile(CGGLenum profile_type);
 CGGL_API void CGGLENTRY cgGLSetOptimalOptions(CGprofile profile);
 CGGL_API char const **CGGLENTRY cgGLGetOptimalOptions(CGprofile profile);
+CGGL_API void CGGLENTRY cgGLSetContextOptimalOptions(CGcontext context, CGprofile profile);
+CGGL_API char const **CGGLENTRY cgGLGetContextOptimalOptions(CGcontext context, CGprofile profile);
+/* The profiles of a program's domains enabled or disabled at once. */
+CGGL_API void CGGLENTRY cgGLEnableProgramProfiles(CGprogram program);
+CGGL_API void CGGLENTRY cgGLDisableProgramProfiles(CGprogram program);
+/* The GLSL version a context's programs ask for: recorded and answered;
+ * cgGL writes GLSL 3.30 (4.00 for tessellation) whatever it is. */
+CGGL_API void CGGLENTRY cgGLSetContextGLSLVersion(CGcontext context, CGGLglslversion version);
+CGGL_API CGGLglslversion CGGLENTRY cgGLGetContextGLSLVersion(CGcontext context);
+CGGL_API const char *CGGLENTRY cgGLGetGLSLVersionString(CGGLglslversion version);
+CGGL_API CGGLglslversion CGGLENTRY cgGLGetGLSLVersion(const char *version_string);
+CGGL_API CGGLglslversion CGGLENTRY cgGLDetectGLSLVersion(void);
 
 /* Programs. */
 CGGL_API void CGGLENTRY cgGLLoadProgram(CGprogram program);
