@@ -53,6 +53,8 @@ static const char *geometrySource =
     "TRIANGLE TRIANGLE_OUT void main(AttribArray<float4> position : POSITION, AttribArray<float4> colour : COLOR0) {\n"
     "  for (int i = 0; i < 3; ++i) emitVertex(position[i] : POSITION, float4(colour[i].rgb * 0.5, colour[i].a) : COLOR0);\n"
     "}\n";
+static const char *matricesSource =
+    "void main(float4 p : POSITION, out float4 o : POSITION, uniform float2x3 ms[2]) { o = p + float4(ms[1][0], 0); }\n";
 static const char *samplersSource =
     "float4 main(float2 uv : TEXCOORD0, uniform sampler2D a, uniform sampler2D b) : COLOR {\n"
     "  return tex2D(a, uv) + tex2D(b, uv);\n"
@@ -250,6 +252,35 @@ int main(void) {
   EXPECT(cgGLGetGLSLVersion("330") == CG_GL_GLSL_DEFAULT && cgGLGetGLSLVersionString(CG_GL_GLSL_DEFAULT) == NULL);
   EXPECT(cgGLDetectGLSLVersion() == CG_GL_GLSL_120);
   EXPECT(cgGLGetContextOptimalOptions(ctx, vp)[0] == NULL);
+
+  /* Getters of one element, matrix arrays, a transposed state matrix. */
+  cgGLGetParameter4f(cgGetArrayParameter(tint, 2), got);
+  EXPECT(got[0] == 0.75f && got[1] == 0.0f && got[3] == 1.0f);
+  {
+    static const float twoByThree[] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}; /* two 2x3, row-major */
+    static const float projection[] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 3, 0, 0, 1}; /* x + 3 */
+    CGprogram mats = cgCreateProgram(ctx, CG_SOURCE, matricesSource, CG_PROFILE_GLSLV, "main", NULL);
+    CGparameter ms = cgGetNamedParameter(mats, "ms");
+    cgGLSetMatrixParameterArrayfr(ms, 0, 2, twoByThree);
+    cgGLGetMatrixParameterArrayfc(ms, 1, 1, got); /* element 1, column-major: 7 10 8 11 9 12 */
+    EXPECT(got[0] == 7 && got[1] == 10 && got[2] == 8 && got[3] == 11 && got[4] == 9 && got[5] == 12);
+    cgGLSetStateMatrix(CG_GL_PROJECTION_MATRIX, projection);
+    cgGLSetStateMatrix(CG_GL_MODELVIEW_MATRIX, scale2);
+    cgGLSetStateMatrixParameter(cgGetNamedParameter(v, "m"), CG_GL_PROJECTION_MATRIX, CG_GL_MATRIX_IDENTITY);
+    cgGLGetMatrixParameterfr(cgGetNamedParameter(v, "m"), got);
+    EXPECT(got[3] == 3 && got[12] == 0);
+    cgGLSetStateMatrixParameter(cgGetNamedParameter(v, "m"), CG_GL_PROJECTION_MATRIX, CG_GL_MATRIX_TRANSPOSE);
+    cgGLGetMatrixParameterfr(cgGetNamedParameter(v, "m"), got);
+    EXPECT(got[3] == 0 && got[12] == 3);
+    /* projection * modelview, inverted and transposed: row 3 of the inverse's transpose is (-1.5, 0, 0, 1). */
+    cgGLSetStateMatrixParameter(cgGetNamedParameter(v, "m"), CG_GL_MODELVIEW_PROJECTION_MATRIX,
+                                CG_GL_MATRIX_INVERSE_TRANSPOSE);
+    cgGLGetMatrixParameterfr(cgGetNamedParameter(v, "m"), got);
+    EXPECT(fabsf(got[0] - 0.5f) < 1e-6f && fabsf(got[12] + 1.5f) < 1e-6f && got[3] == 0 && got[15] == 1);
+    cgGLSetStateMatrixParameter(cgGetNamedParameter(v, "m"), (CGGLenum)99, CG_GL_MATRIX_IDENTITY);
+    EXPECT(cgError() == CG_INVALID_ENUMERANT_ERROR);
+    cgDestroyProgram(mats);
+  }
 
   /* Unbinding and unloading. */
   cgGLUnbindProgram(fp);
