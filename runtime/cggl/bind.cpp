@@ -79,6 +79,7 @@ Program* programOf(uintptr_t handle) {
 // Links the set's shaders; nullptr, with the error set, on failure.
 Linked* link(const std::array<uintptr_t, kSlots>& members) {
   Linked l;
+  l.glContext = currentContext();
   l.members = members;
   l.program = glCreateProgram();
   for (uintptr_t h : members)

@@ -33,6 +33,7 @@ constexpr int kSlots = 5;
 // uniforms (by reflection uniform), samplers (by reflection sampler) and
 // their texture units.
 struct Loaded {
+  void* glContext = nullptr;  // the context it was loaded in: its objects are deleted only there
   Slot slot = Slot::Vertex;
   GLuint shader = 0;
   std::string glsl;
@@ -45,6 +46,7 @@ struct Loaded {
 // One linked GL program: the locations of its programs' uniforms and the
 // stamps of the values it was given.
 struct Linked {
+  void* glContext = nullptr;
   GLuint program = 0;
   std::array<uintptr_t, kSlots> members{};  // program handles, 0 for none
   std::array<std::vector<GLint>, kSlots> locations;

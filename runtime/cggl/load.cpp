@@ -130,12 +130,21 @@ Loaded* load(Program& p) {
     fail(CG_PROGRAM_LOAD_ERROR, "no OpenGL context is current on this thread", p.context);
     return nullptr;
   }
+  if (!cgGLIsProfileSupported(p.profile)) {
+    fail(CG_PROGRAM_LOAD_ERROR,
+         "the current context cannot run " + p.profileName +
+             " programs: cgGL needs desktop OpenGL 3.3 (4.0 for tessellation) with glProgramUniform "
+             "(OpenGL 4.1 or ARB_separate_shader_objects)",
+         p.context);
+    return nullptr;
+  }
   if (!capi::ensureCompiled(p)) {
     if (!p.compiled) fail(CG_PROGRAM_LOAD_ERROR, "the program is not compiled", p.context);
     return nullptr;
   }
   const SlotInfo* info = infoOf(p.reflection().stage);
   Loaded l;
+  l.glContext = currentContext();
   l.slot = slot;
   std::string why;
   if (!info || !writeGlsl(p, *info, l, &why)) {
@@ -167,8 +176,9 @@ void unload(uintptr_t handle) {
   State& s = state();
   auto it = s.loaded.find(handle);
   if (it == s.loaded.end()) return;
-  const bool gl = contextCurrent();
-  if (gl) glDeleteShader(it->second.shader);
+  // GL names of another context (gone, or not current) may name other objects here.
+  void* gl = currentContext();
+  if (gl && gl == it->second.glContext) glDeleteShader(it->second.shader);
   s.loaded.erase(it);
   for (auto link = s.links.begin(); link != s.links.end();) {
     const auto& members = link->first;
@@ -176,7 +186,7 @@ void unload(uintptr_t handle) {
       ++link;
       continue;
     }
-    if (gl) glDeleteProgram(link->second.program);
+    if (gl && gl == link->second.glContext) glDeleteProgram(link->second.program);
     link = s.links.erase(link);
   }
 }

@@ -291,8 +291,20 @@ int main(void) {
   cgGLDisableProfile(vp);
   cgGLDisableProfile(fp);
   EXPECT(glGetError() == GL_NO_ERROR);
-  cgDestroyContext(ctx);
   glTestContextDone();
+
+  /* OpenGL ES is not driven yet: nothing is supported, nothing loads, saying why. */
+  if (glTestContextES(SIDE, SIDE, why, sizeof why) == 0) {
+    CGerror error;
+    EXPECT(!cgGLIsProfileSupported(CG_PROFILE_GLSLV) && cgGLGetLatestProfile(CG_GL_VERTEX) == CG_PROFILE_UNKNOWN);
+    cgGLLoadProgram(v);
+    EXPECT(strstr(cgGetLastErrorString(&error), "desktop OpenGL 3.3") != NULL && error == CG_PROGRAM_LOAD_ERROR);
+    EXPECT(!cgGLIsProgramLoaded(v));
+    glTestContextDone();
+  } else {
+    printf("no OpenGL ES context to check the refusal on: %s\n", why);
+  }
+  cgDestroyContext(ctx);
   printf("cgGL calls: %s\n", failures ? "FAILED" : "ok");
   return failures ? 1 : 0;
 }

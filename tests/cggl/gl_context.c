@@ -26,27 +26,31 @@ static EGLDisplay openDisplay(void) {
   return eglGetDisplay(EGL_DEFAULT_DISPLAY);
 }
 
-int glTestContext(int core, int width, int height, char *why, unsigned n) {
-  static const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                         EGL_NONE};
-  static const EGLint anyConfig[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+/* kind: 1 core, 0 compatibility, -1 OpenGL ES 3.0. */
+static int makeContext(int kind, int width, int height, char *why, unsigned n) {
+  const EGLint renderable = kind < 0 ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT;
+  const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, renderable, EGL_NONE};
+  const EGLint anyConfig[] = {EGL_RENDERABLE_TYPE, renderable, EGL_NONE};
   static const EGLint pbufferAttribs[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};
   EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
                              EGL_CONTEXT_OPENGL_PROFILE_MASK, 0, EGL_NONE};
   EGLConfig config;
   EGLint count = 0;
   GLenum status;
-  contextAttribs[5] = core ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
+  contextAttribs[5] = kind > 0 ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
+  if (kind < 0) contextAttribs[3] = 0, contextAttribs[4] = EGL_NONE; /* ES 3.0, no profile */
   display = openDisplay();
   if (display == EGL_NO_DISPLAY) return failed(why, n, "no EGL display");
   if (!eglInitialize(display, NULL, NULL)) return failed(why, n, "eglInitialize failed");
-  if (!eglBindAPI(EGL_OPENGL_API)) return failed(why, n, "EGL has no desktop OpenGL");
+  if (!eglBindAPI(kind < 0 ? EGL_OPENGL_ES_API : EGL_OPENGL_API)) return failed(why, n, "EGL lacks the API");
   if (!eglChooseConfig(display, configAttribs, &config, 1, &count) || count == 0) {
     if (!eglChooseConfig(display, anyConfig, &config, 1, &count) || count == 0)
-      return failed(why, n, "no EGL config for desktop OpenGL");
+      return failed(why, n, "no EGL config for the API");
   }
   context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
-  if (context == EGL_NO_CONTEXT) return failed(why, n, core ? "no OpenGL 3.3 core context" : "no OpenGL 3.3 compatibility context");
+  if (context == EGL_NO_CONTEXT)
+    return failed(why, n, kind > 0 ? "no OpenGL 3.3 core context" : kind == 0 ? "no OpenGL 3.3 compatibility context"
+                                                                                 : "no OpenGL ES 3.0 context");
   if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
     surface = eglCreatePbufferSurface(display, config, pbufferAttribs);
     if (surface == EGL_NO_SURFACE || !eglMakeCurrent(display, surface, surface, context))
@@ -70,6 +74,12 @@ int glTestContext(int core, int width, int height, char *why, unsigned n) {
   glViewport(0, 0, width, height);
   return 0;
 }
+
+int glTestContext(int core, int width, int height, char *why, unsigned n) {
+  return makeContext(core ? 1 : 0, width, height, why, n);
+}
+
+int glTestContextES(int width, int height, char *why, unsigned n) { return makeContext(-1, width, height, why, n); }
 
 void glTestContextDone(void) {
   if (context == EGL_NO_CONTEXT) return;

@@ -16,6 +16,8 @@
  * else compatibility, and binds a width x height framebuffer. 0 on success;
  * else nonzero with the reason in `why`. */
 int glTestContext(int core, int width, int height, char *why, unsigned whySize);
+/* The same with an OpenGL ES 3.0 context. */
+int glTestContextES(int width, int height, char *why, unsigned whySize);
 /* Releases the context and its framebuffer. */
 void glTestContextDone(void);
 
