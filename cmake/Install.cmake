@@ -1,9 +1,9 @@
 # What `cmake --install` puts under the prefix:
 #   bin/                  cgc, cgvk-run, cgvk-preset
 #   include/cgvk/         compiler.h, reflection.h, diagnostics.h, semantics.h, runtime.h (C++)
-#   include/Cg/           cg.h, cgVK.h (the Cg runtime's C API)
-#   lib/                  libcgvk-compiler.a, libcgvk-runtime.a, libcgvk-render.a, libcgvk-cg.a
-#   lib/cmake/cgvk/       find_package(cgvk): cgvk::compiler, cgvk::runtime, cgvk::render, cgvk::cg
+#   include/Cg/           cg.h, cgVK.h (the Cg runtime's C API), cgGL.h (where cgGL is built)
+#   lib/                  libcgvk-compiler.a, libcgvk-runtime.a, libcgvk-render.a, libcgvk-cg.a, libcgvk-cggl.a
+#   lib/cmake/cgvk/       find_package(cgvk): cgvk::compiler, cgvk::runtime, cgvk::render, cgvk::cg, cgvk::cggl
 #   lib/pkgconfig/cgvk.pc pkg-config cgvk
 #   share/cgvk/samples/   the seed programs
 #
@@ -24,8 +24,17 @@ install(TARGETS cgvk_compiler cgvk_runtime cgvk_render cgvk_cg cgvk_warnings EXP
 install(TARGETS cgc cgvk-run cgvk-preset RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/compiler/include/cgvk ${PROJECT_SOURCE_DIR}/runtime/include/cgvk
                   ${PROJECT_SOURCE_DIR}/runtime/include/Cg
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h"
-  PATTERN "cgGL.h" EXCLUDE)  # cgGL is not installed yet (docs/cggl.md)
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+# cgGL where it was built (libepoxy and EGL found): find_package(cgvk)
+# finds those again for cgvk::cggl.
+if(TARGET cgvk_cggl)
+  set(CGVK_INSTALL_CGGL ON)
+  install(TARGETS cgvk_cggl EXPORT cgvkTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+else()
+  set(CGVK_INSTALL_CGGL OFF)
+  install(CODE "file(REMOVE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_INCLUDEDIR}/Cg/cgGL.h\")")
+endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/samples/keyframe DESTINATION ${CMAKE_INSTALL_DATADIR}/cgvk/samples
   FILES_MATCHING PATTERN "*.cg")
 

@@ -44,6 +44,9 @@ run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
 include(${CMAKE_CURRENT_LIST_DIR}/package_shaders.cmake)
 check_package_shaders(${WORK_DIR}/consumer ${prefix}/bin/cgc)
 run(${WORK_DIR}/consumer/keyframe_demo ${samples})
+if(EXISTS ${WORK_DIR}/consumer/cggl_demo)
+  run(${WORK_DIR}/consumer/cggl_demo)
+endif()
 
 # pkg-config, found through the installed .pc alone.
 file(GLOB_RECURSE pc_files ${prefix}/*/cgvk.pc)
