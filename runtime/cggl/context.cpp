@@ -17,7 +17,7 @@ namespace {
 struct SlotEntry {
   Slot slot;
   Stage stage;
-  CGGLenum type;
+  int type;  // a CGGLenum
   CGprofile latest;
   int version;
 };
@@ -134,8 +134,9 @@ CGbool cgGLIsProfileSupported(CGprofile profile) {
 
 CGprofile cgGLGetLatestProfile(CGGLenum profile_type) {
   capi::Guard g(capi::apiMutex());
+  const int type = rawValue(profile_type);
   for (const SlotEntry& e : kSlotTable)
-    if (e.type == profile_type) return glVersion() >= e.version ? e.latest : CG_PROFILE_UNKNOWN;
+    if (e.type == type) return glVersion() >= e.version ? e.latest : CG_PROFILE_UNKNOWN;
   fail(CG_INVALID_ENUMERANT_ERROR, "CG_GL_VERTEX, CG_GL_FRAGMENT, CG_GL_GEOMETRY or a tessellation profile type");
   return CG_PROFILE_UNKNOWN;
 }
@@ -189,13 +190,14 @@ void cgGLDisableProgramProfiles(CGprogram program) {
   programProfiles(program, false);
 }
 
-void cgGLSetContextGLSLVersion(CGcontext context, CGGLglslversion version) {
+void cgGLSetContextGLSLVersion(CGcontext context, CGGLglslversion versionEnum) {
   capi::Guard g(capi::apiMutex());
   capi::Context* c = capi::findContext(context);
   if (!c) return;
+  const int version = rawValue(versionEnum);
   if (version < CG_GL_GLSL_DEFAULT || version > CG_GL_GLSL_120)
     return fail(CG_INVALID_ENUMERANT_ERROR, "CG_GL_GLSL_DEFAULT, CG_GL_GLSL_100, CG_GL_GLSL_110 or CG_GL_GLSL_120", c);
-  state().glslVersions[c->handle] = version;
+  state().glslVersions[c->handle] = versionEnum;
 }
 
 CGGLglslversion cgGLGetContextGLSLVersion(CGcontext context) {
@@ -206,7 +208,8 @@ CGGLglslversion cgGLGetContextGLSLVersion(CGcontext context) {
   return it == state().glslVersions.end() ? CG_GL_GLSL_DEFAULT : it->second;
 }
 
-const char* cgGLGetGLSLVersionString(CGGLglslversion version) {
+const char* cgGLGetGLSLVersionString(CGGLglslversion versionEnum) {
+  const int version = rawValue(versionEnum);
   for (const GlslVersionEntry& e : kGlslVersions)
     if (e.version == version) return e.name;
   return nullptr;

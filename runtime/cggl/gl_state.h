@@ -13,6 +13,7 @@
 #include <epoxy/gl.h>
 
 #include <array>
+#include <cstring>
 #include <map>
 #include <string>
 #include <vector>
@@ -84,6 +85,16 @@ struct ThreadState {
   std::map<GLuint, GLuint> pointerBuffers;         // by attribute location: the buffer holding its copy
 };
 ThreadState& thread();
+
+// An enumerant argument's value as the caller passed it: a C caller may pass
+// any int, which C++ may not load as a CGGLenum beyond its values' range.
+template <typename E>
+int rawValue(const E& e) {
+  static_assert(sizeof(E) == sizeof(int));
+  int v;
+  std::memcpy(&v, &e, sizeof v);
+  return v;
+}
 
 // context.cpp: whether a GL context is current (EGL or GLX), its version
 // (major * 10 + minor), whether it is a core context.

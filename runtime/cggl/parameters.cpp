@@ -136,7 +136,7 @@ Matrix inverse(const Matrix& m) {
 }
 
 struct StateMatrixEntry {
-  CGGLenum matrix;
+  int matrix;  // a CGGLenum
   GLenum query;  // glGetDoublev's name on a compatibility context
   int tracked;   // ThreadState::matrices index for core contexts
 };
@@ -146,7 +146,7 @@ constexpr StateMatrixEntry kStateMatrices[] = {
     {CG_GL_TEXTURE_MATRIX, GL_TEXTURE_MATRIX, 2},
 };
 
-const StateMatrixEntry* stateMatrix(CGGLenum matrix) {
+const StateMatrixEntry* stateMatrix(int matrix) {
   for (const StateMatrixEntry& e : kStateMatrices)
     if (e.matrix == matrix) return &e;
   return nullptr;
@@ -222,8 +222,9 @@ CGGL_VECTORS(d, double)
 CGGL_MATRICES(f, float)
 CGGL_MATRICES(d, double)
 
-void cgGLSetStateMatrixParameter(CGparameter param, CGGLenum matrix, CGGLenum transform) {
+void cgGLSetStateMatrixParameter(CGparameter param, CGGLenum matrixEnum, CGGLenum transformEnum) {
   capi::Guard g(capi::apiMutex());
+  const int matrix = rawValue(matrixEnum), transform = rawValue(transformEnum);
   Matrix m;
   if (matrix == CG_GL_MODELVIEW_PROJECTION_MATRIX) {
     m = multiply(readMatrix(*stateMatrix(CG_GL_PROJECTION_MATRIX)), readMatrix(*stateMatrix(CG_GL_MODELVIEW_MATRIX)));
@@ -251,7 +252,7 @@ void cgGLSetStateMatrixParameter(CGparameter param, CGGLenum matrix, CGGLenum tr
 
 void cgGLSetStateMatrix(CGGLenum matrix, const float* m) {
   capi::Guard g(capi::apiMutex());
-  const StateMatrixEntry* e = stateMatrix(matrix);
+  const StateMatrixEntry* e = stateMatrix(rawValue(matrix));
   if (!e) return fail(CG_INVALID_ENUMERANT_ERROR, "CG_GL_MODELVIEW_MATRIX, CG_GL_PROJECTION_MATRIX or CG_GL_TEXTURE_MATRIX");
   if (!m) return fail(CG_INVALID_POINTER_ERROR, "the matrix is NULL");
   ThreadState& t = thread();
