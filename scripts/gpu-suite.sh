@@ -26,8 +26,11 @@ if [[ $mode == pack ]]; then
   build=${BUILD_DIR:-build}
   rm -rf .gpu && mkdir -p .gpu/bin .gpu/tools .gpu/lib .gpu/layer .gpu/modules
   bins=()  # every program of the build: the tools, the test binaries and the samples the tests run
-  # (cgGL's test programs draw with OpenGL, which this suite does not run.)
-  for t in "$build"/bin/*; do [[ -f $t && -x $t && $t != */cgvk_cggl_* ]] && bins+=("$(basename "$t")"); done
+  # (Not cgGL's test programs, which draw with OpenGL, nor the C API's
+  # programs that only ctest runs: the run below runs the *_tests suites.)
+  for t in "$build"/bin/*; do
+    [[ -f $t && -x $t && $t != */cgvk_cggl_* && ($t != */cgvk_capi_* || $t == *_tests) ]] && bins+=("$(basename "$t")")
+  done
   for b in "${bins[@]}"; do strip -o ".gpu/bin/$b" "$build/bin/$b"; done
   # The modules tests dlopen by their build path (build/lib: the RetroArch test core).
   for m in "$build"/lib/*.so; do [[ -f $m ]] && strip -o ".gpu/modules/$(basename "$m")" "$m"; done
