@@ -168,7 +168,7 @@ def run_example(folder, binary, shim, out_dir, frames, timeout):
     w, h, rgb = read_ppm(ppm)
     write_png(os.path.join(out_dir, name + ".png"), w, h, rgb)
     if len({rgb[i:i + 3] for i in range(0, len(rgb), 3)}) == 1:
-        return "blank: every pixel is %s" % tuple(rgb[:3]), log
+        return "blank: every pixel is %s" % (tuple(rgb[:3]),), log
     return None, log
 
 
