@@ -1,6 +1,7 @@
 /* Force-included (gcc -include) by scripts/toolkit-gl-examples.py
- * --declare-missing: the parts of NVIDIA's cg.h that 24 of the 26 programs of the
- * Toolkit's examples/OpenGL/basic calls and cgvk's cg.h does not declare yet,
+ * --declare-missing: the parts of NVIDIA's cg.h that 24 of the 26 programs
+ * of the Toolkit's examples/OpenGL/basic call and cgvk's cg.h does not
+ * declare yet,
  * so that the rest of the way (loading, binding, drawing) can be measured.
  * Values are NVIDIA's (Cg 3.1 cg.h). cgvk sets every value at once (the
  * immediate mode), which the deferred mode's bind or update also reaches, so
