@@ -4,7 +4,7 @@ installed cgvk, runs each under Xvfb on Mesa's software GL and takes a frame.
 
   scripts/toolkit-gl-examples.py OUT_DIR [--build build | --prefix DIR]
       [--examples DIR] [--frames 3] [--timeout 20] [--only 05_texture_sampling ...]
-      [--declare-missing] [--thumbnails DIR]
+      [--thumbnails DIR]
 
 --build installs the package from that build folder (cmake --install) into
 OUT_DIR/prefix; --prefix takes an installed one. Each example's sources are
@@ -15,10 +15,6 @@ the Makefile has -lCgGL -lCg (cgvk installs no libraries under NVIDIA's names
 yet), then freeglut, GLU, GL and libm. Each runs in its own folder (it reads
 its .cg and data files by relative path) with scripts/toolkit-gl-capture.c
 preloaded, which writes the back buffer at the given frame and exits.
-
---declare-missing force-includes scripts/toolkit-gl-missing.h, the cg.h
-calls every example makes that cgvk does not declare yet (the sources stay as
-they are, but this is not "unchanged": the summary says so).
 
 OUT_DIR gets NN_name.png for each program that drew, build/ and logs/, and
 summary.txt: the counts and each failure with its reason and output's tail.
@@ -81,15 +77,13 @@ def makefile_sources(folder):
     return sources["C_SOURCE"], sources["CPP_SOURCE"]
 
 
-def build_example(folder, work, include, glew, libs, declare_missing):
+def build_example(folder, work, include, glew, libs):
     """Returns (binary, None, "") or (None, reason, the compiler's output)."""
     name = os.path.basename(folder)
     out = os.path.join(work, name)
     os.makedirs(out, exist_ok=True)
     c_sources, cpp_sources = makefile_sources(folder)
     flags = ["-Wall", "-I" + os.path.join(glew, "include"), "-DGLEW_STATIC", "-I" + include]
-    if declare_missing:
-        flags += ["-include", os.path.join(HERE, "toolkit-gl-missing.h")]
     objects = []
     for src, compiler in [(s, "gcc") for s in c_sources] + [(s, "g++") for s in cpp_sources]:
         obj = os.path.join(out, os.path.splitext(src)[0] + ".o")
@@ -189,8 +183,6 @@ def main():
     ap.add_argument("--frames", type=int, default=3)
     ap.add_argument("--timeout", type=int, default=20)
     ap.add_argument("--only", nargs="*", default=[])
-    ap.add_argument("--declare-missing", action="store_true",
-                    help="force-include scripts/toolkit-gl-missing.h (the programs are then not unchanged)")
     ap.add_argument("--thumbnails", help="also write <=128 px PNGs of the pictures here")
     a = ap.parse_args()
 
@@ -219,7 +211,7 @@ def main():
     failures = []
     for name in examples:
         folder = os.path.join(a.examples, name)
-        binary, reason, log = build_example(folder, work, include, glew, libs, a.declare_missing)
+        binary, reason, log = build_example(folder, work, include, glew, libs)
         if binary:
             reason, log = run_example(folder, binary, shim, out, a.frames, a.timeout)
         print("%-32s %s" % (name, reason.splitlines()[0] if reason else "frame"), flush=True)
@@ -231,8 +223,7 @@ def main():
             write_png(os.path.join(a.thumbnails, name + ".png"), *downscale(w, h, rgb, 128))
 
     lines = ["%d of %d programs built, ran and gave a picture of more than one colour (frame %d%s)"
-             % (len(examples) - len(failures), len(examples), a.frames,
-                ", with toolkit-gl-missing.h force-included" if a.declare_missing else ", unchanged"), ""]
+             % (len(examples) - len(failures), len(examples), a.frames, ", unchanged"), ""]
     for name, reason, log in failures:
         lines += ["## " + name, reason, "output tail:", tail(log) or "(none)", ""]
     open(os.path.join(out, "summary.txt"), "w").write("\n".join(lines) + "\n")

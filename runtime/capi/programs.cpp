@@ -208,6 +208,32 @@ CGenum cgGetAutoCompile(CGcontext context) {
   return c ? c->autoCompile : CG_UNKNOWN;
 }
 
+void cgSetParameterSettingMode(CGcontext context, CGenum mode) {
+  Guard g(apiMutex());
+  Context* c = findContext(context);
+  if (!c) return;
+  if (mode != CG_IMMEDIATE_PARAMETER_SETTING && mode != CG_DEFERRED_PARAMETER_SETTING) {
+    setError(CG_INVALID_ENUMERANT_ERROR, "CG_IMMEDIATE_PARAMETER_SETTING or CG_DEFERRED_PARAMETER_SETTING", c);
+    return;
+  }
+  c->parameterSetting = mode;
+}
+
+CGenum cgGetParameterSettingMode(CGcontext context) {
+  Guard g(apiMutex());
+  Context* c = findContext(context);
+  return c ? c->parameterSetting : CG_UNKNOWN;
+}
+
+// The values are the program's own and every draw reads them; a layer that
+// sends them itself (cgGL) is told to send them now.
+void cgUpdateProgramParameters(CGprogram program) {
+  Guard g(apiMutex());
+  Program* p = findProgram(program);
+  if (!p) return;
+  if (observers().valueSet) observers().valueSet(*p);
+}
+
 CGprogram cgCreateProgram(CGcontext context, CGenum program_type, const char* program, CGprofile profile,
                           const char* entry, const char** args) {
   Guard g(apiMutex());

@@ -247,6 +247,7 @@ struct Context {
   std::string lastListing;
   bool haveListing = false;
   CGenum autoCompile = CG_COMPILE_IMMEDIATE;
+  CGenum parameterSetting = CG_IMMEDIATE_PARAMETER_SETTING;
   DeviceOptions deviceOptions;
   std::shared_ptr<Device> device;  // made at first use
   std::string deviceName;

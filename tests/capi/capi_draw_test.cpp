@@ -325,6 +325,39 @@ float4 main(float4 col : COLOR, uniform float4 tint) : COLOR { return float4(col
   EXPECT_EQ(drawn(), (std::array<float, 2>{0.5f, 1.0f}));
 }
 
+// NVIDIA's deferred parameter setting: the mode is the context's, a value
+// set reaches the draw once cgUpdateProgramParameters has run (here as at
+// once: every draw reads the program's values), and misuse is an error.
+TEST_F(CgDrawTest, DeferredParameterSetting) {
+  EXPECT_EQ(cgGetParameterSettingMode(ctx), CG_IMMEDIATE_PARAMETER_SETTING);
+  cgSetParameterSettingMode(ctx, CG_COMPILE_LAZY);
+  EXPECT_CG_ERROR(CG_INVALID_ENUMERANT_ERROR);
+  EXPECT_EQ(cgGetParameterSettingMode(ctx), CG_IMMEDIATE_PARAMETER_SETTING);
+  cgSetParameterSettingMode(ctx, CG_DEFERRED_PARAMETER_SETTING);
+  EXPECT_NO_CG_ERROR();
+  EXPECT_EQ(cgGetParameterSettingMode(ctx), CG_DEFERRED_PARAMETER_SETTING);
+  CGprogram v = vertex(R"(
+void main(float4 p : POSITION, out float4 pos : POSITION) { pos = p; })");
+  CGprogram f = fragment(R"(
+float4 main(uniform float4 tint) : COLOR { return tint; })");
+  ASSERT_TRUE(v && f);
+  cgVKSetParameterPointer(named(v, "p"), 4, 0, kQuad);
+  cgVKSetFramebufferSize(ctx, 1, 1);
+  cgVKSetFramebufferFormat(ctx, CG_VK_RGBA32F);
+  cgSetParameter4f(named(f, "tint"), 0.25f, 0.5f, 0.75f, 1);
+  cgUpdateProgramParameters(v);
+  cgUpdateProgramParameters(f);
+  EXPECT_NO_CG_ERROR();
+  cgVKDrawProgramsIndexed(v, f, 6, kQuadIndices, CG_TRIANGLE);
+  std::vector<float> px = pixels(1, 1);
+  EXPECT_NO_CG_ERROR();
+  EXPECT_EQ(px, (std::vector<float>{0.25f, 0.5f, 0.75f, 1}));
+  cgUpdateProgramParameters(nullptr);
+  EXPECT_CG_ERROR(CG_INVALID_PROGRAM_HANDLE_ERROR);
+  EXPECT_EQ(cgGetParameterSettingMode(nullptr), CG_UNKNOWN);
+  EXPECT_CG_ERROR(CG_INVALID_CONTEXT_HANDLE_ERROR);
+}
+
 TEST_F(CgDrawTest, PairsFollowTheirPrograms) {
   CGprogram v = vertex(), f = fragment(kFlat);
   ASSERT_TRUE(v && f);

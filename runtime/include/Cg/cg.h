@@ -212,7 +212,8 @@ typedef enum {
   CG_LITERAL = 4118, CG_VERSION = 4119, CG_ROW_MAJOR = 4120, CG_COLUMN_MAJOR = 4121,
   CG_FRAGMENT = 4122, CG_VERTEX = 4123, CG_POINT = 4124, CG_LINE = 4125, CG_LINE_ADJ = 4126,
   CG_TRIANGLE = 4127, CG_TRIANGLE_ADJ = 4128, CG_POINT_OUT = 4129, CG_LINE_OUT = 4130,
-  CG_TRIANGLE_OUT = 4131, CG_PATCH = 4152
+  CG_TRIANGLE_OUT = 4131, CG_IMMEDIATE_PARAMETER_SETTING = 4132, CG_DEFERRED_PARAMETER_SETTING = 4133,
+  CG_PATCH = 4152
 } CGenum;
 
 typedef enum {
@@ -247,6 +248,14 @@ CG_API const char *CGENTRY cgGetLastListing(CGcontext context);
 /* CG_COMPILE_IMMEDIATE (default), CG_COMPILE_MANUAL or CG_COMPILE_LAZY. */
 CG_API void CGENTRY cgSetAutoCompile(CGcontext context, CGenum autoCompileMode);
 CG_API CGenum CGENTRY cgGetAutoCompile(CGcontext context);
+/* CG_IMMEDIATE_PARAMETER_SETTING (default) or CG_DEFERRED_PARAMETER_SETTING.
+ * Either way a value set reaches the device by the next draw (cgVK reads the
+ * values at each draw; cgGL sends them to a bound program as they are set);
+ * cgUpdateProgramParameters sends a program's values now, as NVIDIA's
+ * deferred mode asks before a draw (docs/runtime.md). */
+CG_API void CGENTRY cgSetParameterSettingMode(CGcontext context, CGenum parameterSettingMode);
+CG_API CGenum CGENTRY cgGetParameterSettingMode(CGcontext context);
+CG_API void CGENTRY cgUpdateProgramParameters(CGprogram program);
 
 /* Programs. `args` holds cgc options (-DNAME=V, -Idir, -O2, ...) and ends
  * with NULL; an entry of NULL means "main". */
