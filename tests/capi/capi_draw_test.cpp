@@ -29,11 +29,6 @@ class CgDrawTest : public CgTest {
  protected:
   CGprogram vertex(const char* source = kPassVertex) { return program(source, CG_PROFILE_SPIRVV); }
   CGprogram fragment(const char* source) { return program(source, CG_PROFILE_SPIRVF); }
-  CGprogram program(const char* source, CGprofile profile) {
-    CGprogram p = cgCreateProgram(ctx, CG_SOURCE, source, profile, "main", nullptr);
-    if (!p) ADD_FAILURE() << cgGetLastErrorString(nullptr) << "\n" << cgGetLastListing(ctx);
-    return p;
-  }
   // Binds the quad to `v`, with every vertex coloured `rgba`.
   void bindQuad(CGprogram v, const float* rgba) {
     for (int i = 0; i < 4; ++i) std::copy(rgba, rgba + 4, colors + i * 4);

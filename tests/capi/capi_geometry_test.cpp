@@ -41,14 +41,11 @@ POINT TRIANGLE_OUT void main(AttribArray<float4> position : POSITION, AttribArra
 })";
 constexpr const char* kFlat = "float4 main(float4 c : COLOR0) : COLOR { return c; }";
 
-using Rgba8 = std::array<unsigned char, 4>;
 struct Point2 {
   double x, y;
 };
 using Triangle = std::array<Point2, 3>;
 
-double centreX(int x, int w) { return -1.0 + (2.0 * x + 1.0) / w; }
-double centreY(int y, int h) { return 1.0 - (2.0 * y + 1.0) / h; }
 
 // Whether `p` is inside `t` (either winding); `nearEdge` is set within 1e-4
 // of an edge's line, where the rasterizer's tie rule decides.
@@ -77,20 +74,10 @@ const float kColors[] = {1, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 1, 0, 1, 0, 0, 1
 
 class CgGeometryTest : public CgTest {
  protected:
-  CGprogram program(const char* source, CGprofile profile) {
-    CGprogram p = cgCreateProgram(ctx, CG_SOURCE, source, profile, "main", nullptr);
-    if (!p) ADD_FAILURE() << cgGetLastErrorString(nullptr) << "\n" << cgGetLastListing(ctx);
-    return p;
-  }
-  std::vector<Rgba8> pixels(int w, int h) {
-    std::vector<Rgba8> out(size_t(w) * size_t(h));
-    cgVKReadPixelsub(ctx, out[0].data());
-    return out;
-  }
   // Checks the picture of kA and kB shrunk by `shrink` and drawn red and
   // green on black; returns the pixels covered.
   int expectShrunk(double shrink, int w, int h) {
-    const std::vector<Rgba8> got = pixels(w, h);
+    const std::vector<Rgba8> got = pixels8(w, h);
     const Triangle tris[2] = {shrunk(kA, shrink), shrunk(kB, shrink)};
     const Rgba8 colours[2] = {{255, 0, 0, 255}, {0, 255, 0, 255}};
     int covered = 0, unchecked = 0;
@@ -321,7 +308,7 @@ TEST_F(CgGeometryTest, CombinedProgramDrawsShrunkTriangles) {
   cgSetParameter1f(named(all, "shrink"), 0.6f);
   cgVKDrawProgramsIndexed(all, nullptr, 3, indices, CG_TRIANGLE);
   EXPECT_NO_CG_ERROR();
-  const std::vector<Rgba8> got = pixels(kW, kH);
+  const std::vector<Rgba8> got = pixels8(kW, kH);
   const Triangle b = shrunk(kB, 0.6), a = shrunk(kA, 0.6);
   int green = 0;
   for (int y = 0; y < kH; ++y)
@@ -359,7 +346,7 @@ TEST_F(CgGeometryTest, VertexAndGeometryCombinedDrawWithAFragmentProgram) {
   cgVKSetFramebufferSize(ctx, 32, 32);
   cgVKDrawPrograms(vg, f, 3, CG_POINT);
   EXPECT_NO_CG_ERROR();
-  const std::vector<Rgba8> got = pixels(32, 32);
+  const std::vector<Rgba8> got = pixels8(32, 32);
   int lit = 0;
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x) {
@@ -454,7 +441,7 @@ TEST_F(CgGeometryTest, TrianglesWithAdjacencyReachTheGeometryProgram) {
   cgVKDrawPrograms(all, nullptr, 6, CG_TRIANGLE_ADJ);
   EXPECT_NO_CG_ERROR();
   const Triangle t = {{{-1, -1}, {0.5, -1}, {-1, 0.5}}};
-  const std::vector<Rgba8> got = pixels(32, 32);
+  const std::vector<Rgba8> got = pixels8(32, 32);
   int lit = 0;
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x) {

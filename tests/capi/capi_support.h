@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "Cg/cg.h"
 #include "Cg/cgVK.h"
@@ -25,6 +26,12 @@ inline std::string seedPath(const char* name) { return sourcePath(std::string("s
     EXPECT_EQ(e_, CG_NO_ERROR) << s_;                                          \
   } while (0)
 
+using Rgba8 = std::array<unsigned char, 4>;
+
+// The clip-space centre of pixel column x of w and row y of h (row 0 at the top).
+inline double centreX(int x, int w) { return -1.0 + (2.0 * x + 1.0) / w; }
+inline double centreY(int y, int h) { return 1.0 - (2.0 * y + 1.0) / h; }
+
 // A context per test; lavapipe with the validation layer, whose messages fail the call.
 class CgTest : public ::testing::Test {
  protected:
@@ -41,6 +48,18 @@ class CgTest : public ::testing::Test {
     CGprogram p = cgCreateProgramFromFile(ctx, CG_SOURCE, seedPath(file).c_str(), CG_PROFILE_SPIRVV, entry, nullptr);
     if (!p) ADD_FAILURE() << cgGetLastErrorString(nullptr) << "\n" << (cgGetLastListing(ctx) ? cgGetLastListing(ctx) : "");
     return p;
+  }
+  // A program of `source`'s main, failing the test where it does not compile.
+  CGprogram program(const char* source, CGprofile profile) {
+    CGprogram p = cgCreateProgram(ctx, CG_SOURCE, source, profile, "main", nullptr);
+    if (!p) ADD_FAILURE() << cgGetLastErrorString(nullptr) << "\n" << cgGetLastListing(ctx);
+    return p;
+  }
+  // The framebuffer's 8-bit pixels, top row first.
+  std::vector<Rgba8> pixels8(int w, int h) {
+    std::vector<Rgba8> out(size_t(w) * size_t(h));
+    cgVKReadPixelsub(ctx, out[0].data());
+    return out;
   }
   CGparameter named(CGprogram p, const char* name) {
     CGparameter q = cgGetNamedParameter(p, name);

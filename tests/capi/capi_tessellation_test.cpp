@@ -72,12 +72,9 @@ TRIANGLE void main(AttribArray<float4> position : POSITION, AttribArray<float4> 
 })";
 constexpr const char* kFlat = "float4 main(float4 c : COLOR0) : COLOR { return c; }";
 
-using Rgba8 = std::array<unsigned char, 4>;
 constexpr int kTolerance = 2;
 constexpr double kEdge = 0.02;
 
-double centreX(int x, int w) { return -1.0 + (2.0 * x + 1.0) / w; }
-double centreY(int y, int h) { return 1.0 - (2.0 * y + 1.0) / h; }
 double wave(double t) { return 0.5 + 0.5 * std::cos(4 * M_PI * t); }
 int channel(double v) { return int(std::lround(std::clamp(v, 0.0, 1.0) * 255)); }
 
@@ -106,26 +103,16 @@ std::vector<float> patchPositions() {
 
 class CgTessellationTest : public CgTest {
  protected:
-  CGprogram program(const char* source, CGprofile profile) {
-    CGprogram p = cgCreateProgram(ctx, CG_SOURCE, source, profile, "main", nullptr);
-    if (!p) ADD_FAILURE() << cgGetLastErrorString(nullptr) << "\n" << cgGetLastListing(ctx);
-    return p;
-  }
   // The vertex program with the two patches' control points bound.
   CGprogram boundVertex() {
     CGprogram v = program(kPositionVertex, CG_PROFILE_SPIRVV);
     if (v) cgVKSetParameterPointer(named(v, "position"), 4, 0, positions.data());
     return v;
   }
-  std::vector<Rgba8> pixels(int w, int h) {
-    std::vector<Rgba8> out(size_t(w) * size_t(h));
-    cgVKReadPixelsub(ctx, out[0].data());
-    return out;
-  }
   // Checks the picture of the two patches at `level` on black, as the host
   // computes it; returns the pixels checked inside a patch.
   int expectGrid(int level, int w, int h) {
-    const std::vector<Rgba8> got = pixels(w, h);
+    const std::vector<Rgba8> got = pixels8(w, h);
     int inside = 0, background = 0;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
@@ -296,7 +283,7 @@ TEST_F(CgTessellationTest, DrawsThatDoNotFitTheTessellationProgramsAreRefused) {
   cgSetParameter1f(named(all, "level"), 1);
   cgVKDrawPrograms(all, nullptr, 8, CG_PATCH);
   EXPECT_NO_CG_ERROR();
-  std::vector<Rgba8> before = pixels(16, 16);
+  std::vector<Rgba8> before = pixels8(16, 16);
 
   // Tessellation programs take CG_PATCH only.
   for (CGenum wrong : {CG_TRIANGLE, CG_LINE, CG_POINT, CG_TRIANGLE_ADJ}) {
@@ -329,7 +316,7 @@ TEST_F(CgTessellationTest, DrawsThatDoNotFitTheTessellationProgramsAreRefused) {
   cgVKDrawPrograms(v, te, 8, CG_PATCH);
   EXPECT_CG_ERROR(CG_INVALID_PROFILE_ERROR);
   // None of those changed the picture.
-  EXPECT_EQ(pixels(16, 16), before);
+  EXPECT_EQ(pixels8(16, 16), before);
   EXPECT_NO_CG_ERROR();
 
   // Patches of 3 control points read by a PATCH_4 evaluation program do not
